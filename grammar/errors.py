@@ -1,0 +1,59 @@
+"""Errors the author of a spec can cause, with file, line, column and a caret.
+
+Faces (CLI, app) print ``Diagnostic.render()``; nothing here prints.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["Diagnostic", "HltlError", "SpecError", "FormulaSyntaxError"]
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One problem in a source text; ``line`` and ``column`` are 1-based (0: unknown)."""
+
+    message: str
+    file: str = "<string>"
+    line: int = 0
+    column: int = 0
+    source_line: str = ""
+    severity: str = "error"
+
+    def location(self) -> str:
+        if self.line <= 0:
+            return self.file
+        return f"{self.file}:{self.line}:{self.column}"
+
+    def render(self) -> str:
+        """``file:line:col: error: message`` plus the line and a caret under the column."""
+        text = f"{self.location()}: {self.severity}: {self.message}"
+        if self.source_line and self.line > 0:
+            caret = " " * max(self.column - 1, 0) + "^"
+            text += f"\n    {self.source_line.rstrip()}\n    {caret}"
+        return text
+
+    def as_dict(self) -> dict:
+        return {"line": self.line, "column": self.column, "message": self.message}
+
+
+class HltlError(Exception):
+    """Base of every error a user's input can cause; carries diagnostics."""
+
+    def __init__(self, diagnostics: "list[Diagnostic] | tuple[Diagnostic, ...] | Diagnostic"):
+        if isinstance(diagnostics, Diagnostic):
+            diagnostics = (diagnostics,)
+        self.diagnostics: tuple[Diagnostic, ...] = tuple(diagnostics)
+        super().__init__(self.render())
+
+    def render(self) -> str:
+        return "\n".join(d.render() for d in self.diagnostics)
+
+
+class FormulaSyntaxError(HltlError):
+    """A formula or statement that does not follow the grammar."""
+
+
+class SpecError(HltlError):
+    """A spec file with syntax errors or broken hierarchy rules."""

@@ -1,0 +1,297 @@
+"""Parsing formulas and statements with the lark grammar ``hltl.lark``.
+
+The grammar is loaded once (through package resources, so a wheel works like a
+checkout).  Lark's exceptions never leave this module: they become
+:class:`~grammar.errors.FormulaSyntaxError` with plain-word messages such as
+"expected a formula after '&'".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+
+from lark import Lark, Token, Transformer, Tree, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from grammar import formula as f
+from grammar.errors import Diagnostic, FormulaSyntaxError
+
+__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text"]
+
+OPERATOR_WORDS = frozenset({"F", "G", "X", "N", "WX", "U", "R", "W", "true", "false", "last"})
+
+
+@dataclass(frozen=True)
+class Occurrence:
+    """An identifier written in a formula, with its position."""
+
+    name: str
+    line: int
+    column: int
+
+
+@dataclass(frozen=True)
+class Statement:
+    """One parsed definition: ``NAME = formula`` (spec) or ``NAME := formula`` (macro)."""
+
+    kind: str
+    name: str
+    formula: f.Formula
+    line: int
+    column: int
+    level: int | None = None
+    level_column: int = 0
+    uses: tuple[Occurrence, ...] = ()
+
+
+def grammar_text() -> str:
+    return resources.files("grammar").joinpath("hltl.lark").read_text(encoding="utf-8")
+
+
+@lru_cache(maxsize=1)
+def _lark() -> Lark:
+    return Lark(
+        grammar_text(),
+        parser="lalr",
+        start=["start", "formula_only"],
+        propagate_positions=True,
+        maybe_placeholders=False,
+    )
+
+
+@v_args(inline=True)
+class _ToFormula(Transformer):
+    """Tree -> formula nodes (``and_``/``or_`` arrive with all operands of a chain)."""
+
+    def prop(self, token):
+        return f.Atom(str(token))
+
+    def true(self):
+        return f.TRUE
+
+    def false(self):
+        return f.FALSE
+
+    def last(self):
+        return f.LAST
+
+    def not_(self, x):
+        return f.Not(x)
+
+    def eventually(self, x):
+        return f.Eventually(x)
+
+    def always(self, x):
+        return f.Always(x)
+
+    def next(self, x):
+        return f.Next(x)
+
+    def weak_next(self, x):
+        return f.WeakNext(x)
+
+    def until(self, a, b):
+        return f.Until(a, b)
+
+    def release(self, a, b):
+        return f.Release(a, b)
+
+    def weak_until(self, a, b):
+        return f.WeakUntil(a, b)
+
+    def implies(self, a, b):
+        return f.Implies(a, b)
+
+    def equiv(self, a, b):
+        return f.Equiv(a, b)
+
+    def and_(self, *ops):
+        return f.And(tuple(ops))
+
+    def or_(self, *ops):
+        return f.Or(tuple(ops))
+
+    def formula_only(self, x):
+        return x
+
+
+def _flatten_chains(tree: Tree) -> Tree:
+    """Merge left-nested ``and_``/``or_`` nodes that came from one unparenthesised chain."""
+    for kind in ("and_", "or_"):
+        for node in tree.iter_subtrees():
+            if node.data == kind and isinstance(node.children[0], Tree) and node.children[0].data == kind \
+                    and not _parenthesised(node.children[0]):
+                inner = node.children[0]
+                node.children = list(inner.children) + node.children[1:]
+    return tree
+
+
+def _parenthesised(node: Tree) -> bool:
+    return bool(getattr(node, "_paren", False))
+
+
+def _mark_parentheses(text: str, tree: Tree) -> None:
+    """Mark sub-trees whose source text is wrapped in parentheses."""
+    for node in tree.iter_subtrees():
+        if node.data in ("and_", "or_") and not node.meta.empty:
+            start, end = node.meta.start_pos, node.meta.end_pos
+            before = text[:start].rstrip()
+            after = text[end:].lstrip()
+            if before.endswith("(") and after.startswith(")"):
+                node._paren = True
+
+
+def _to_formula(text: str, tree: Tree) -> f.Formula:
+    _mark_parentheses(text, tree)
+    return _ToFormula().transform(_flatten_chains(tree))
+
+
+def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
+    """Parse one formula (no definition), e.g. ``"F a & G !b"``.
+
+    >>> from grammar.printer import to_ascii
+    >>> to_ascii(parse_formula("p & carry U d10"))
+    'p & (carry U d10)'
+    """
+    try:
+        tree = _lark().parse(text, start="formula_only")
+    except UnexpectedInput as error:
+        raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line=1)) from None
+    return _to_formula(text, tree)
+
+
+def parse_statement(text: str, *, filename: str = "<string>", first_line: int = 1) -> Statement:
+    """Parse one definition whose text starts on line ``first_line`` of ``filename``."""
+    try:
+        tree = _lark().parse(text, start="start")
+    except UnexpectedInput as error:
+        raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line)) from None
+    definition = tree.children[0]
+    kind = "spec" if definition.data == "spec_def" else "macro"
+    children = list(definition.children)
+    level, level_column = None, 0
+    if isinstance(children[0], Tree) and children[0].data == "level":
+        token = children.pop(0).children[0]
+        level, level_column = int(token[1:]), token.column
+    name_token, body = children
+    if str(name_token) in OPERATOR_WORDS:
+        lines = text.split("\n")
+        raise FormulaSyntaxError(Diagnostic(
+            f"'{name_token}' is an operator and cannot name a definition", filename,
+            name_token.line + first_line - 1, name_token.column, lines[name_token.line - 1]))
+    uses = tuple(
+        Occurrence(str(tok), tok.line + first_line - 1, tok.column)
+        for tok in body.scan_values(lambda v: isinstance(v, Token) and v.type == "NAME")
+    )
+    formula = _to_formula(text, body)
+    return Statement(kind, str(name_token), formula, name_token.line + first_line - 1,
+                     name_token.column, level, level_column, uses)
+
+
+# --- error messages -------------------------------------------------------------------
+
+_STARTS_FORMULA = {"NAME", "LPAR", "BANG", "TILDE", "F", "G", "X", "N", "WX", "TRUE", "FALSE", "LAST"}
+
+
+def _describe_expected(expected: set[str]) -> str:
+    lark = _lark()
+    words: list[str] = []
+    patterns = {}
+    for name in expected:
+        try:
+            patterns[name] = lark.get_terminal(name).pattern.value
+        except KeyError:
+            patterns[name] = name
+    values = set(patterns.values())
+    if values & {"(", "!", "F", "G", "X", "true"} or "NAME" in expected:
+        words.append("a formula")
+    if ")" in values:
+        words.append("')'")
+    if values & {"&", "|", "U", "->"}:
+        words.append("an operator")
+    if values & {"=", ":="}:
+        words.append("'=' or ':='")
+    if "$END" in expected and not words:
+        words.append("the end of the definition")
+    if not words:
+        words = sorted(f"'{v}'" for v in values if v != "$END")
+    return " or ".join(words) if len(words) < 3 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _previous_token(text: str, line: int, column: int) -> str | None:
+    """The token written just before (line, column), for 'after ...' in messages."""
+    lines = text.split("\n")
+    offset = sum(len(l) + 1 for l in lines[: max(line - 1, 0)]) + max(column - 1, 0)
+    before = text[:offset]
+    try:
+        tokens = list(_lark().lex(before, dont_ignore=False))
+    except UnexpectedInput:
+        return None
+    return str(tokens[-1]) if tokens else None
+
+
+def _end_position(text: str) -> tuple[int, int]:
+    stripped = "\n".join(_strip_comments(text).rstrip().split("\n"))
+    lines = stripped.split("\n")
+    return len(lines), len(lines[-1]) + 1
+
+
+def _strip_comments(text: str) -> str:
+    from grammar.source import strip_comment
+
+    return "\n".join(strip_comment(line) for line in text.split("\n"))
+
+
+def _unclosed_paren(text: str) -> tuple[int, int] | None:
+    stack: list[tuple[int, int]] = []
+    for number, line in enumerate(_strip_comments(text).split("\n"), start=1):
+        for col, char in enumerate(line, start=1):
+            if char == "(":
+                stack.append((number, col))
+            elif char == ")" and stack:
+                stack.pop()
+    return stack[-1] if stack else None
+
+
+def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: int) -> Diagnostic:
+    lines = text.split("\n")
+    if isinstance(error, UnexpectedCharacters):
+        line, column = error.line, error.column
+        char = text[error.pos_in_stream] if error.pos_in_stream < len(text) else "?"
+        message = f"unexpected character '{char}'"
+    elif isinstance(error, (UnexpectedEOF,)) or (
+            isinstance(error, UnexpectedToken) and error.token.type == "$END"):
+        line, column = _end_position(text)
+        expected = set(getattr(error, "expected", ()) or ())
+        previous = _previous_token(text, line, column)
+        unclosed = _unclosed_paren(text)
+        if unclosed and ("RPAR" in expected or not expected):
+            line, column = unclosed
+            message = "this '(' is never closed"
+        else:
+            message = f"expected {_describe_expected(expected)}"
+            message += f" after '{previous}'" if previous else ""
+    elif isinstance(error, UnexpectedToken):
+        token = error.token
+        line, column = token.line, token.column
+        previous = _previous_token(text, line, column)
+        found = str(token)
+        if found == ")" and _balance_before(text, token) < 0:
+            message = "this ')' has no matching '('"
+        else:
+            message = f"expected {_describe_expected(set(error.expected))}"
+            message += f" after '{previous}'" if previous else ""
+            message += f", found '{found}'"
+            if found in OPERATOR_WORDS and "NAME" in error.expected:
+                message += f" ('{found}' is an operator, not a name)"
+    else:  # pragma: no cover - lark has no other kinds
+        line, column, message = error.line, error.column, str(error)
+    source_line = lines[line - 1] if 0 < line <= len(lines) else ""
+    return Diagnostic(message, filename, line + first_line - 1, column, source_line)
+
+
+def _balance_before(text: str, token: Token) -> int:
+    code = _strip_comments(text[: token.start_pos + 1])
+    return code.count("(") - code.count(")")

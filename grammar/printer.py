@@ -1,0 +1,139 @@
+"""Printing formulas as ASCII (parseable again), Unicode and LaTeX; formula length.
+
+One precedence table drives all three notations, so parentheses are placed the
+same way everywhere: only where the grammar's precedence needs them.
+"""
+
+from __future__ import annotations
+
+from functools import singledispatch
+
+from grammar import formula as f
+
+__all__ = ["to_ascii", "to_unicode", "to_latex", "length", "NOTATIONS"]
+
+# Binding strength, tightest highest; mirrors the ladder in hltl.lark.
+_PRECEDENCE = {
+    f.Equiv: 1, f.Implies: 2, f.Or: 3, f.And: 4,
+    f.Until: 5, f.Release: 5, f.WeakUntil: 5,
+}
+_ATOMIC = 7  # atoms, constants and unary operators never need parentheses around them
+
+NOTATIONS: dict[str, dict[type, str]] = {
+    "ascii": {
+        f.TrueF: "true", f.FalseF: "false", f.Last: "last", f.Not: "!", f.Next: "X ",
+        f.WeakNext: "N ", f.Eventually: "F ", f.Always: "G ", f.Until: " U ",
+        f.Release: " R ", f.WeakUntil: " W ", f.Implies: " -> ", f.Equiv: " <-> ",
+        f.And: " & ", f.Or: " | ",
+    },
+    "unicode": {
+        f.TrueF: "⊤", f.FalseF: "⊥", f.Last: "last", f.Not: "¬", f.Next: "○ ",
+        f.WeakNext: "N ", f.Eventually: "◇ ", f.Always: "□ ", f.Until: " 𝒰 ",
+        f.Release: " R ", f.WeakUntil: " W ", f.Implies: " → ", f.Equiv: " ↔ ",
+        f.And: " ∧ ", f.Or: " ∨ ",
+    },
+    "latex": {
+        f.TrueF: r"\top", f.FalseF: r"\bot", f.Last: r"\mathsf{last}", f.Not: r"\neg ",
+        f.Next: r"\bigcirc ", f.WeakNext: r"\mathsf{N}\, ", f.Eventually: r"\Diamond ",
+        f.Always: r"\Box ", f.Until: r" \mathcal{U} ", f.Release: r" \mathcal{R} ",
+        f.WeakUntil: r" \mathcal{W} ", f.Implies: r" \Rightarrow ", f.Equiv: r" \Leftrightarrow ",
+        f.And: r" \wedge ", f.Or: r" \vee ",
+    },
+}
+
+
+def _precedence(node: f.Formula) -> int:
+    return _PRECEDENCE.get(type(node), _ATOMIC)
+
+
+def _atom_text(name: str, notation: str) -> str:
+    if notation != "latex":
+        return name
+    base, _, sub = name.partition("_")
+    if name.startswith("_") or not sub:
+        return rf"\mathit{{{name}}}" if len(name) > 1 else name
+    return rf"\mathit{{{base}}}_{{\mathit{{{sub}}}}}"
+
+
+def render(node: f.Formula, notation: str = "ascii") -> str:
+    """``node`` in one of :data:`NOTATIONS`, with the fewest parentheses."""
+    symbols = NOTATIONS[notation]
+    open_, close = ("\\left(", "\\right)") if notation == "latex" else ("(", ")")
+
+    def wrap(child: f.Formula, needed: bool) -> str:
+        text = go(child)
+        return f"{open_}{text}{close}" if needed else text
+
+    def go(node: f.Formula) -> str:
+        if isinstance(node, f.Atom):
+            return _atom_text(node.name, notation)
+        if isinstance(node, f.Constant):
+            return symbols[type(node)]
+        if isinstance(node, f.Unary):
+            return symbols[type(node)] + wrap(node.operand, _precedence(node.operand) < _ATOMIC)
+        mine = _precedence(node)
+        if isinstance(node, f.NAry):
+            # Same-kind operands inside an n-ary node were written in parentheses.
+            parts = [wrap(op, _precedence(op) <= mine) for op in node.operands]
+            return symbols[type(node)].join(parts)
+        assert isinstance(node, f.Binary)
+        if isinstance(node, (f.Until, f.Release, f.WeakUntil, f.Implies)):  # right-associative
+            left = wrap(node.left, _precedence(node.left) <= mine)
+            right = wrap(node.right, _precedence(node.right) < mine)
+        else:  # <-> is left-associative
+            left = wrap(node.left, _precedence(node.left) < mine)
+            right = wrap(node.right, _precedence(node.right) <= mine)
+        return left + symbols[type(node)] + right
+
+    return go(node)
+
+
+def to_ascii(node: f.Formula) -> str:
+    """ASCII text that :func:`grammar.parser.parse_formula` reads back to ``node``."""
+    return render(node, "ascii")
+
+
+def to_unicode(node: f.Formula) -> str:
+    return render(node, "unicode")
+
+
+def to_latex(node: f.Formula) -> str:
+    return render(node, "latex")
+
+
+@singledispatch
+def length(node: f.Formula) -> int:
+    """The number of logical and temporal operators, the paper's formula length.
+
+    An n-ary ``a & b & c`` counts as the two operators written.
+
+    >>> from grammar.parser import parse_formula
+    >>> length(parse_formula("F (a & F b) & G !c"))
+    6
+    """
+    raise TypeError(f"no length for {node!r}")
+
+
+@length.register
+def _(node: f.Atom) -> int:
+    return 0
+
+
+@length.register
+def _(node: f.Constant) -> int:
+    return 0
+
+
+@length.register
+def _(node: f.Unary) -> int:
+    return 1 + length(node.operand)
+
+
+@length.register
+def _(node: f.Binary) -> int:
+    return 1 + length(node.left) + length(node.right)
+
+
+@length.register
+def _(node: f.NAry) -> int:
+    return len(node.operands) - 1 + sum(length(op) for op in node.operands)

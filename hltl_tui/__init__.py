@@ -1,0 +1,1 @@
+"""The faces of H-LTL_f Studio: the ``hltl`` command line and the Textual app."""

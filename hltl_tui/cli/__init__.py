@@ -1,0 +1,56 @@
+"""The ``hltl`` command line.
+
+Each subcommand lives in its own module of this package, exposing
+``register(subparsers)``; a module imports what it needs (lark, networkx, pandas,
+textual...) inside its handler, so ``hltl check`` starts fast.
+
+Exit codes: 0 success, 1 errors in the input, 2 usage errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+__all__ = ["main", "build_parser", "COMMANDS"]
+
+# Module names under hltl_tui.cli, in the order `hltl --help` lists them.
+COMMANDS = ("check", "flatten", "eval", "automaton", "compare", "plan", "study", "bench")
+
+EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="hltl",
+        description="H-LTL_f Studio: check, flatten, evaluate, compile and plan hierarchical "
+        "LTL_f specifications.",
+    )
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        try:
+            module = importlib.import_module(f"hltl_tui.cli.{name}")
+        except ModuleNotFoundError as error:
+            if error.name == f"hltl_tui.cli.{name}":
+                continue  # a command not built yet
+            raise
+        module.register(subparsers)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "handler", None):
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return int(args.handler(args) or 0)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Bundled data: specs (.hltl), worlds and scenarios (YAML). Read via importlib.resources."""
