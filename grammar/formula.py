@@ -276,3 +276,26 @@ def disjoin(parts: tuple[Formula, ...]) -> Formula:
 
 
 __all__ += ["conjoin", "disjoin"]
+
+
+def rebuild(node: Formula, children: tuple[Formula, ...]) -> Formula:
+    """A node of the same kind as ``node`` over new ``children``."""
+    if isinstance(node, NAry):
+        return type(node)(tuple(children))
+    if not children:
+        return node
+    return type(node)(*children)
+
+
+def substitute(formula: Formula, mapping: "dict[str, Formula]") -> Formula:
+    """``formula`` with every atom named in ``mapping`` replaced by its formula (once, not recursively)."""
+    done: dict[Formula, Formula] = {}
+    for node in subformulas(formula):
+        if isinstance(node, Atom):
+            done[node] = mapping.get(node.name, node)
+        else:
+            done[node] = rebuild(node, tuple(done[c] for c in node.children))
+    return done[formula]
+
+
+__all__ += ["rebuild", "substitute"]

@@ -17,6 +17,7 @@ _PRECEDENCE = {
     f.Equiv: 1, f.Implies: 2, f.Or: 3, f.And: 4,
     f.Until: 5, f.Release: 5, f.WeakUntil: 5,
 }
+_TEMPORAL = 5
 _ATOMIC = 7  # atoms, constants and unary operators never need parentheses around them
 
 NOTATIONS: dict[str, dict[type, str]] = {
@@ -73,8 +74,10 @@ def render(node: f.Formula, notation: str = "ascii") -> str:
             return symbols[type(node)] + wrap(node.operand, _precedence(node.operand) < _ATOMIC)
         mine = _precedence(node)
         if isinstance(node, f.NAry):
-            # Same-kind operands inside an n-ary node were written in parentheses.
-            parts = [wrap(op, _precedence(op) <= mine) for op in node.operands]
+            # Same-kind operands inside an n-ary node were written in parentheses;
+            # U/R/W operands get them too, for the reader (as Spot prints them).
+            parts = [wrap(op, _precedence(op) <= mine or _precedence(op) == _TEMPORAL)
+                     for op in node.operands]
             return symbols[type(node)].join(parts)
         assert isinstance(node, f.Binary)
         if isinstance(node, (f.Until, f.Release, f.WeakUntil, f.Implies)):  # right-associative
