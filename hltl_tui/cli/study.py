@@ -1,0 +1,325 @@
+"""``hltl study check|items|run|analyze|export``: comprehension studies from the command line.
+
+FILE may be left out to use the bundled study (the paper's user study).
+Errors in the input (study file, answers file, database) print one screen and
+exit 1; usage errors exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, read_text
+
+__all__ = ["register"]
+
+
+def register(subparsers) -> None:
+    study = subparsers.add_parser("study", help="define, run and analyse comprehension studies",
+                                  description=__doc__)
+    commands = study.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
+    study.set_defaults(handler=lambda args: (study.print_help(), 2)[1])
+    file_help = "study definition (YAML); default: the bundled study"
+
+    check = commands.add_parser("check", help="validate a study file")
+    check.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    check.set_defaults(handler=_check)
+
+    items = commands.add_parser("items", help="list a study's items")
+    items.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    items.add_argument("--json", action="store_true", help="print JSON")
+    items.set_defaults(handler=_items)
+
+    run = commands.add_parser("run", help="administer the study to one participant")
+    run.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    run.add_argument("--db", required=True, metavar="DB", help="SQLite database (created if missing)")
+    who = run.add_mutually_exclusive_group()
+    who.add_argument("--participant", metavar="CODE", help="pseudonymous code (default: a new one)")
+    who.add_argument("--resume", metavar="CODE", help="continue the unfinished session of CODE")
+    run.add_argument("--answers", metavar="ANSWERS.json",
+                     help='scripted participant: {item id: {"answer": ..., "seconds": ...}}')
+    run.add_argument("--seed", type=int, metavar="N", help="seed of the randomised order")
+    run.add_argument("--pace", type=float, default=0.0, metavar="SECONDS",
+                     help="with --answers: wait this long before each answer (demos, crash tests)")
+    run.set_defaults(handler=_run)
+
+    analyze = commands.add_parser("analyze", help="tables and figures from recorded answers")
+    analyze.add_argument("--db", required=True, metavar="DB")
+    analyze.add_argument("--min-accuracy", type=_fraction, default=None, metavar="X",
+                         help="exclude participants whose objective accuracy is below X (0-1; default 0.5)")
+    analyze.add_argument("--max-attention-failures", type=int, default=None, metavar="N",
+                         help="also exclude participants failing more than N attention checks")
+    analyze.add_argument("--figures", metavar="DIR", help="write preferences.png and objective.png here")
+    analyze.add_argument("--json", action="store_true", help="print the report as JSON")
+    analyze.set_defaults(handler=_analyze)
+
+    export = commands.add_parser("export", help="long-format CSV, one row per answer")
+    export.add_argument("--db", required=True, metavar="DB")
+    export.add_argument("--csv", required=True, metavar="FILE", help="output file ('-': stdout)")
+    export.set_defaults(handler=_export)
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"give a fraction between 0 and 1 (e.g. 0.5), not {text}")
+    return value
+
+
+def _reporting(handler):
+    """Run a handler; a user's error becomes a one-screen message and exit code 1."""
+    from functools import wraps
+
+    from grammar.errors import HltlError
+
+    @wraps(handler)
+    def wrapped(args) -> int:
+        try:
+            return handler(args)
+        except HltlError as error:
+            print_error(error)
+            return EXIT_INPUT
+    return wrapped
+
+
+def _load(path: str | None):
+    from studies.model import bundled_study, load_study
+
+    if path is None:
+        return bundled_study()
+    return load_study(read_text(path), filename=path)
+
+
+@_reporting
+def _check(args) -> int:
+    from collections import Counter
+
+    study = _load(args.file)
+    kinds = Counter(item.kind for item in study.items)
+    summary = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
+    print(f"{study.filename}: ok - {len(study.items)} items ({summary}), {len(study.pages)} pages, "
+          f"{len(study.groups)} groups")
+    return EXIT_OK
+
+
+@_reporting
+def _items(args) -> int:
+    study = _load(args.file)
+    if args.json:
+        print_json([item.as_dict() for item in study.items])
+        return EXIT_OK
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table("id", "kind", "task", "form", "options", "correct", title=study.title)
+    for item in study.items:
+        table.add_row(item.id, item.kind, item.task or "", item.form or "", str(len(item.options)),
+                      "" if item.correct is None else str(item.correct))
+    Console().print(table)
+    return EXIT_OK
+
+
+@_reporting
+def _run(args) -> int:
+    from studies import runner
+    from studies.store import Store
+
+    if args.resume and args.seed is not None:
+        raise _usage("--seed cannot be used with --resume (the order was recorded when the session began)")
+    study = _load(args.file)
+    script = None
+    if args.answers:
+        script = runner.load_script(read_text(args.answers), study, filename=args.answers)
+    with Store(args.db) as store:
+        if args.resume:
+            record, session = runner.resume(store, study, args.resume)
+        else:
+            record, session = runner.start(store, study, code=args.participant, seed=args.seed)
+        if script is not None:
+            return _scripted(store, record, session, script, args)
+        return _interview(store, record, session)
+
+
+def _scripted(store, record, session, script, args) -> int:
+    from studies import runner
+
+    before = len(session.answered)
+    stopped = runner.run_script(store, record, session, script, pace=args.pace)
+    given = len(session.answered) - before
+    answered, total = session.progress()
+    if stopped is None:
+        print(f"participant {record.participant}: {given} answers recorded, study completed "
+              f"({answered}/{total})")
+        return EXIT_OK
+    from grammar.errors import Diagnostic
+    from studies.model import StudyError
+
+    print(f"participant {record.participant}: {given} answers recorded ({answered}/{total})")
+    raise StudyError(Diagnostic(f"no answer for item '{stopped}'; the session stays open: continue "
+                                f"with --resume {record.participant}", script.filename))
+
+
+def _usage(message: str):
+    from grammar.errors import Diagnostic, HltlError
+
+    return HltlError(Diagnostic(message, "hltl study run"))
+
+
+@_reporting
+def _analyze(args) -> int:
+    from studies.analysis import DEFAULT_MIN_ACCURACY, analyze, frame
+    from studies.store import Store
+
+    with Store(args.db, create=False) as store:
+        rows = store.answers()
+    minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
+    report = analyze(frame(rows), min_accuracy=minimum, max_attention_failures=args.max_attention_failures)
+    written = []
+    if args.figures:
+        from studies.figures import write_figures
+
+        written = write_figures(report, args.figures)
+    if args.json:
+        print_json(report)
+    else:
+        _print_report(report, written)
+    return EXIT_OK
+
+
+def _print_report(report: dict, written) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    def show(value, unit="") -> str:
+        return "-" if value is None else f"{value:.1f}{unit}"
+
+    console = Console()
+    console.print(f"participants: {report['participants']}, valid: {report['valid_participants']} "
+                  f"(objective accuracy >= {100 * report['min_accuracy']:.0f} %)")
+    summary = Table("", "standard", "hierarchical", title="Over all answers of valid participants")
+    summary.add_row("preferred", *(show(report["preference"][f], " %") for f in ("standard", "hierarchical")))
+    summary.add_row("accuracy", *(show(report["accuracy"][f], " %") for f in ("standard", "hierarchical")))
+    summary.add_row("mean time", *(show(report["mean_seconds"][f], " s") for f in ("standard", "hierarchical")))
+    console.print(summary)
+    tasks = Table("task", "kind", "form", "n", "accuracy", "mean time", "prefer H", title="Per task")
+    for row in report["per_task"]:
+        tasks.add_row(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
+                      show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
+    console.print(tasks)
+    for path in written:
+        console.print(f"wrote {path}")
+
+
+@_reporting
+def _export(args) -> int:
+    import csv
+    import sys
+
+    from studies.store import ANSWER_COLUMNS, Store
+
+    with Store(args.db, create=False) as store:
+        rows = store.answers()
+    try:
+        out = sys.stdout if args.csv == "-" else open(args.csv, "w", newline="", encoding="utf-8")
+    except OSError as error:
+        from grammar.errors import Diagnostic, HltlError
+
+        raise HltlError(Diagnostic(error.strerror or str(error), args.csv)) from None
+    try:
+        writer = csv.DictWriter(out, fieldnames=ANSWER_COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    finally:
+        if out is not sys.stdout:
+            out.close()
+    if out is not sys.stdout:
+        print(f"wrote {len(rows)} answers to {args.csv}")
+    return EXIT_OK
+
+
+# --- the interactive runner (rich prompts) -------------------------------------------------------
+
+
+def _interview(store, record, session) -> int:
+    """Ask a participant at the terminal; every answer is committed as it is given."""
+    from rich.console import Console
+
+    from studies import runner
+
+    console = Console(highlight=False)
+    console.print(f"[bold]{session.study.title}[/]\nparticipant code: [bold]{record.participant}[/] "
+                  "(keep it: with it you can continue later)\n")
+    try:
+        while session.state in ("page", "item"):
+            if session.state == "page":
+                session.continue_page(agree=_show_page(console, session))
+                continue
+            value = _ask_item(console, session)
+            answer = runner.give(store, record, session, value)
+            if answer.timed_out:
+                console.print("[yellow]the time limit had passed; recorded as timed out[/]")
+    except (KeyboardInterrupt, EOFError):
+        console.print(f"\nstopped; your answers are saved. Continue with --resume {record.participant}")
+        return 130
+    runner.finish_if_done(store, record, session)
+    console.print("declined: nothing was recorded" if session.state == "declined" else "done, thank you")
+    return EXIT_OK
+
+
+def _show_page(console, session) -> bool:
+    from rich.panel import Panel
+    from rich.prompt import Confirm, Prompt
+    from rich.table import Table
+
+    page = session.study.page(session.current.id)
+    console.print(Panel(page.text.strip(), title=page.title, expand=False))
+    if page.examples:
+        table = Table("formula", "meaning", show_lines=True)
+        for example in page.examples:
+            table.add_row(_unicode(example.formula, "standard"), example.explanation)
+        console.print(table)
+    if page.kind == "consent":
+        return Confirm.ask("Do you agree to take part?")
+    Prompt.ask("[dim]press Enter to continue[/]", default="", show_default=False)
+    return True
+
+
+def _ask_item(console, session):
+    """Show the current item; the value to record (option index or form name)."""
+    from rich.panel import Panel
+    from rich.prompt import Prompt
+
+    item, step = session.item, session.current
+    answered, total = session.progress()
+    limit = f" - time limit {item.time_limit:g} s" if item.time_limit else ""
+    console.rule(f"question {answered + 1} of {total}{limit}")
+    console.print(item.prompt)
+    if item.kind == "preference":
+        order = [step.first, "hierarchical" if step.first == "standard" else "standard"]
+        for label, form in zip("AB", order):
+            console.print(Panel(_unicode(item.formula_of(form), form), title=f"formula {label}", expand=False))
+        session.present()
+        reply = Prompt.ask("Which is easier to understand and clearer?", choices=["A", "B"])
+        return order["AB".index(reply)]
+    if item.formula:
+        console.print(Panel(_unicode(item.formula, item.form), expand=False))
+    if item.trace:
+        steps = "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}" for k, s in enumerate(item.trace, 1))
+        console.print(Panel(steps, title="what the robot did", expand=False))
+    for number, option in enumerate(item.options, 1):
+        console.print(f"  {number}. {option}")
+    session.present()
+    reply = Prompt.ask("Your answer", choices=[str(n) for n in range(1, len(item.options) + 1)])
+    return int(reply) - 1
+
+
+def _unicode(text: str, form: str | None) -> str:
+    """A formula (or hierarchical spec) in Unicode notation, for reading."""
+    from grammar import load_spec, parse_formula, to_unicode
+
+    if form == "hierarchical":
+        return load_spec(text).to_text("unicode").rstrip()
+    return to_unicode(parse_formula(text))

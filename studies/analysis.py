@@ -1,0 +1,128 @@
+"""Analysis of recorded answers with pandas: exclusion, preference, accuracy, response times.
+
+The rules (the paper's, made explicit):
+
+- Only completed sessions count.  ``participants`` is their number.
+- A participant's *objective accuracy* is the share of their ``choice`` answers
+  that are correct (a timed-out answer is wrong).  Participants below
+  ``min_accuracy`` (a fraction) are excluded; so are those failing more than
+  ``max_attention_failures`` attention checks, when that limit is given.
+  Participants with no choice answers are kept.
+- Over the participants kept: ``preference`` is the percentage of preference
+  answers choosing each form (timed-out ones left out); ``accuracy`` and
+  ``mean_seconds`` per form are over ``choice`` answers; ``per_task`` gives the
+  same per task (and per form for choice and trace items).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+
+from studies.model import FORMS
+
+__all__ = ["frame", "analyze", "DEFAULT_MIN_ACCURACY"]
+
+DEFAULT_MIN_ACCURACY = 0.5
+_KIND_ORDER = {"preference": 0, "choice": 1, "trace": 2}
+
+
+def frame(rows: Iterable[dict]):
+    """Answers (``Store.answers()`` rows) as a DataFrame with typed columns."""
+    import pandas as pd
+
+    columns = ["participant", "item", "task", "kind", "form", "first", "position", "answer",
+               "correct", "seconds", "timed_out", "answered_at", "status"]
+    df = pd.DataFrame(list(rows), columns=columns)
+    df["correct"] = df["correct"].astype("Float64")
+    df["seconds"] = df["seconds"].astype(float)
+    df["timed_out"] = df["timed_out"].fillna(0).astype(bool)
+    return df
+
+
+def analyze(df, *, min_accuracy: float = DEFAULT_MIN_ACCURACY,
+            max_attention_failures: int | None = None) -> dict:
+    """The report ``hltl study analyze --json`` prints (percentages 0-100, seconds)."""
+    df = df[df["status"] == "completed"]
+    people = _participants(df)
+    keep = people["objective_accuracy"].isna() | (people["objective_accuracy"] >= min_accuracy)
+    if max_attention_failures is not None:
+        keep &= people["attention_failures"] <= max_attention_failures
+    valid = set(people.index[keep])
+    kept = df[df["participant"].isin(valid)]
+    choice = kept[kept["kind"] == "choice"]
+    return {
+        "participants": int(len(people)),
+        "valid_participants": len(valid),
+        "min_accuracy": min_accuracy,
+        "excluded": [
+            {"participant": code, "objective_accuracy": _number(row["objective_accuracy"], 100),
+             "attention_failures": int(row["attention_failures"])}
+            for code, row in people[~keep].iterrows()
+        ],
+        "preference": _preference(kept[kept["kind"] == "preference"]),
+        "accuracy": {form: _percent(choice[choice["form"] == form]["correct"]) for form in FORMS},
+        "mean_seconds": {form: _mean(choice[choice["form"] == form]["seconds"]) for form in FORMS},
+        "attention": {"n": int((kept["kind"] == "attention").sum()),
+                      "accuracy": _percent(kept[kept["kind"] == "attention"]["correct"])},
+        "per_task": _per_task(kept),
+    }
+
+
+def _participants(df):
+    """Per participant: objective accuracy (fraction) and attention failures."""
+    import pandas as pd
+
+    codes = sorted(df["participant"].unique())
+    choice = df[df["kind"] == "choice"].groupby("participant")["correct"].mean()
+    attention = df[df["kind"] == "attention"]
+    failures = (attention["correct"] != 1).groupby(attention["participant"]).sum()
+    return pd.DataFrame({
+        "objective_accuracy": choice.reindex(codes).astype(float),
+        "attention_failures": failures.reindex(codes).fillna(0).astype(int),
+    }, index=pd.Index(codes, name="participant"))
+
+
+def _preference(answers) -> dict:
+    chosen = answers["answer"].dropna()
+    return {form: (100.0 * float((chosen == form).mean()) if len(chosen) else None) for form in FORMS}
+
+
+def _per_task(kept) -> list[dict]:
+    rows = []
+    graded = kept[kept["kind"].isin(_KIND_ORDER)]
+    for (kind, task, form), group in graded.groupby(
+            ["kind", "task", graded["form"].fillna("")], sort=False):
+        row = {"task": task, "kind": kind, "form": form or None, "n": int(len(group)),
+               "accuracy": None, "mean_seconds": _mean(group["seconds"]),
+               "preference_hierarchical": None}
+        if kind == "preference":
+            chosen = group["answer"].dropna()
+            row["preference_hierarchical"] = _preference(group)["hierarchical"]
+            row["counts"] = {f: int((chosen == f).sum()) for f in FORMS}
+        else:
+            row["accuracy"] = _percent(group["correct"])
+        rows.append(row)
+    rows.sort(key=lambda r: (_KIND_ORDER[r["kind"]], _natural(r["task"]),
+                             FORMS.index(r["form"]) if r["form"] else -1))
+    return rows
+
+
+def _percent(correct) -> float | None:
+    values = correct.fillna(0).astype(float)
+    return 100.0 * float(values.mean()) if len(values) else None
+
+
+def _mean(values) -> float | None:
+    return float(values.mean()) if len(values) else None
+
+
+def _number(value, scale: float = 1.0) -> float | None:
+    return None if value is None or (isinstance(value, float) and math.isnan(value)) else scale * float(value)
+
+
+def _natural(text: str) -> tuple:
+    """'task10' after 'task9'."""
+    import re
+
+    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", text or ""))

@@ -1,0 +1,82 @@
+"""The paper's two figures from an analysis report, as PNG files (matplotlib, Agg backend).
+
+- ``preferences.png``: the count of preferences per task (standard vs hierarchical);
+- ``objective.png``: accuracy and mean response time per task, by formalism.
+
+matplotlib is imported inside the functions, so importing this module is cheap.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ["write_figures", "preference_figure", "objective_figure"]
+
+COLOURS = {"standard": "#8c8c8c", "hierarchical": "#1f77b4"}
+LABELS = {"standard": "standard LTL$_f$", "hierarchical": "H-LTL$_f$"}
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def write_figures(report: dict, directory: str | Path) -> list[Path]:
+    """Write both figures into ``directory`` (created if needed); returns the paths written."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    return [preference_figure(report, directory / "preferences.png"),
+            objective_figure(report, directory / "objective.png")]
+
+
+def _bars(axis, tasks: list[str], values: dict[str, list[float]], ylabel: str) -> None:
+    width = 0.38
+    for k, form in enumerate(("standard", "hierarchical")):
+        xs = [i + (k - 0.5) * width for i in range(len(tasks))]
+        heights = [0.0 if v is None else v for v in values[form]]
+        axis.bar(xs, heights, width, label=LABELS[form], color=COLOURS[form])
+    axis.set_xticks(range(len(tasks)), tasks)
+    axis.set_ylabel(ylabel)
+    axis.grid(axis="y", alpha=0.3)
+    axis.set_axisbelow(True)
+
+
+def preference_figure(report: dict, path: str | Path) -> Path:
+    plt = _pyplot()
+    rows = [r for r in report["per_task"] if r["kind"] == "preference"]
+    tasks = [r["task"] for r in rows]
+    counts = {form: [r["counts"][form] for r in rows] for form in ("standard", "hierarchical")}
+    figure, axis = plt.subplots(figsize=(7, 3.6), layout="constrained")
+    _bars(axis, tasks, counts, "participants preferring")
+    axis.set_title(f"Preference per task ({report['valid_participants']} participants)")
+    axis.yaxis.get_major_locator().set_params(integer=True)
+    axis.legend(frameon=False)
+    figure.savefig(path, dpi=150)
+    plt.close(figure)
+    return Path(path)
+
+
+def objective_figure(report: dict, path: str | Path) -> Path:
+    plt = _pyplot()
+    rows = [r for r in report["per_task"] if r["kind"] == "choice"]
+    tasks = sorted({r["task"] for r in rows}, key=[r["task"] for r in rows].index)
+    by = {(r["task"], r["form"]): r for r in rows}
+
+    def column(key: str, form: str) -> list:
+        return [by.get((t, form), {}).get(key) for t in tasks]
+
+    figure, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
+    _bars(left, tasks, {f: column("accuracy", f) for f in ("standard", "hierarchical")}, "accuracy (%)")
+    left.set_ylim(0, 105)
+    left.set_title("Accuracy per task")
+    _bars(right, tasks, {f: column("mean_seconds", f) for f in ("standard", "hierarchical")},
+          "mean response time (s)")
+    right.set_title("Response time per task")
+    left.legend(frameon=False, loc="lower left")
+    figure.savefig(path, dpi=150)
+    plt.close(figure)
+    return Path(path)

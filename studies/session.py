@@ -1,0 +1,169 @@
+"""The administration engine: one participant's way through the realised steps.
+
+A plain state machine any front end can drive (the terminal runner of
+``hltl study run`` now, the Textual app later)::
+
+    session = Session(study, steps)
+    while session.state != "done":
+        step = session.current          # a page or an item
+        session.present()               # the front end shows it: the clock starts
+        if session.state == "page":
+            session.continue_page(agree=True)
+        else:
+            answer = session.answer(value)   # an Answer to record at once
+
+States: ``"page"``, ``"item"``, ``"done"``, ``"declined"`` (consent refused).
+Times come from a monotonic clock in milliseconds (injectable for tests).  An
+item with a ``time_limit`` answered later than its limit (or closed with
+:meth:`Session.time_out`) is recorded as timed out: no answer, not correct,
+``seconds`` equal to the limit.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from grammar.errors import Diagnostic
+
+from studies.model import FORMS, Item, Study, StudyError
+from studies.randomise import Step
+
+__all__ = ["Answer", "Session", "monotonic_ms"]
+
+
+def monotonic_ms() -> int:
+    return time.monotonic_ns() // 1_000_000
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One given answer, with what analysis needs about its item."""
+
+    item: str
+    kind: str
+    task: str | None
+    form: str | None
+    first: str | None
+    position: int
+    answer: str | None
+    correct: bool | None
+    seconds: float
+    timed_out: bool = False
+
+
+class Session:
+    def __init__(self, study: Study, steps: Sequence[Step], *, answered: Iterable[str] = (),
+                 clock: Callable[[], int] = monotonic_ms):
+        self.study, self.steps, self.clock = study, tuple(steps), clock
+        done = set(answered)
+        given = [k for k, s in enumerate(self.steps) if s.kind == "item" and s.id in done]
+        self.position = given[-1] + 1 if given else 0
+        self.answered = done
+        self.declined = False
+        self._shown_ms: int | None = None
+
+    # --- where we are ------------------------------------------------------------------
+    @property
+    def state(self) -> str:
+        if self.declined:
+            return "declined"
+        if self.position >= len(self.steps):
+            return "done"
+        return self.steps[self.position].kind
+
+    @property
+    def current(self) -> Step | None:
+        return self.steps[self.position] if self.position < len(self.steps) else None
+
+    @property
+    def item(self) -> Item | None:
+        step = self.current
+        return self.study.item(step.id) if step is not None and step.kind == "item" else None
+
+    def progress(self) -> tuple[int, int]:
+        """(items answered, items in the study)."""
+        total = sum(1 for s in self.steps if s.kind == "item")
+        return len(self.answered), total
+
+    def present(self) -> int:
+        """The front end shows the current step now; returns the clock reading (ms)."""
+        self._shown_ms = self.clock()
+        return self._shown_ms
+
+    def remaining_ms(self) -> int | None:
+        """Milliseconds left on the current item's time limit (None: no limit)."""
+        item = self.item
+        if item is None or item.time_limit is None:
+            return None
+        elapsed = self.clock() - self._started()
+        return max(int(item.time_limit * 1000) - elapsed, 0)
+
+    # --- moving on -----------------------------------------------------------------------
+    def continue_page(self, *, agree: bool = True) -> None:
+        """Leave the current page; refusing a consent page ends the session."""
+        self._expect("page")
+        if self.study.page(self.current.id).kind == "consent" and not agree:
+            self.declined = True
+            return
+        self._advance()
+
+    def answer(self, value, *, seconds: float | None = None) -> Answer:
+        """Answer the current item: an option index, or a form name for preference items.
+
+        ``seconds`` overrides the clock (a scripted participant's recorded time).
+        """
+        self._expect("item")
+        item = self.item
+        text = normalise_answer(item, value)
+        if seconds is None:
+            seconds = (self.clock() - self._started()) / 1000.0
+        if item.time_limit is not None and seconds > item.time_limit:
+            return self._record(item, None, item.time_limit, timed_out=True)
+        return self._record(item, text, float(seconds))
+
+    def time_out(self) -> Answer:
+        """Close the current item because its time limit has run out."""
+        self._expect("item")
+        item = self.item
+        limit = item.time_limit if item.time_limit is not None else (self.clock() - self._started()) / 1000
+        return self._record(item, None, float(limit), timed_out=True)
+
+    # --- inside ----------------------------------------------------------------------
+    def _record(self, item: Item, text: str | None, seconds: float, *, timed_out=False) -> Answer:
+        step = self.current
+        correct = None
+        if item.correct is not None:
+            correct = text is not None and int(text) == item.correct
+        answer = Answer(item.id, item.kind, item.task, item.form, step.first, self.position,
+                        text, correct, round(seconds, 3), timed_out)
+        self.answered.add(item.id)
+        self._advance()
+        return answer
+
+    def _started(self) -> int:
+        if self._shown_ms is None:
+            self.present()
+        return self._shown_ms
+
+    def _advance(self) -> None:
+        self.position += 1
+        self._shown_ms = None
+
+    def _expect(self, state: str) -> None:
+        if self.state != state:
+            raise RuntimeError(f"the session is at a {self.state}, not at a {state}")
+
+
+def normalise_answer(item: Item, value, *, source: str = "<answer>") -> str:
+    """The stored text of an answer, or StudyError (located at ``source``) when it does not fit."""
+    if item.kind == "preference":
+        if value in FORMS:
+            return value
+        raise StudyError(Diagnostic(f"item '{item.id}': a preference answer is "
+                                    f"'standard' or 'hierarchical', not {value!r}", source))
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value < len(item.options):
+        raise StudyError(Diagnostic(f"item '{item.id}': the answer is an option index "
+                                    f"0..{len(item.options) - 1}, not {value!r}", source))
+    return str(value)

@@ -1,0 +1,181 @@
+"""Recording in SQLite (stdlib ``sqlite3``, WAL journal): studies, participants, sessions, answers.
+
+Every answer is one row, committed the moment it is given (autocommit, full
+sync), so killing the process loses no given answer.  ``UNIQUE(session, item)``
+makes a second answer to one item impossible, also after a resume.  Each process
+opens its own connection; WAL plus a busy timeout lets several participants run
+against one database at once.  Participants are pseudonymous codes only.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sqlite3
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+from grammar.errors import Diagnostic
+
+from studies.model import Study, StudyError
+from studies.randomise import Step
+from studies.session import Answer
+
+__all__ = ["Store", "SessionRecord", "ANSWER_COLUMNS", "valid_code"]
+
+SCHEMA_VERSION = 1
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS studies (
+    sha256 TEXT PRIMARY KEY, id TEXT NOT NULL, title TEXT NOT NULL, version TEXT NOT NULL,
+    source TEXT NOT NULL, added_at TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS participants (
+    code TEXT PRIMARY KEY, created_at TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS sessions (
+    id INTEGER PRIMARY KEY, participant TEXT NOT NULL UNIQUE REFERENCES participants(code),
+    study TEXT NOT NULL REFERENCES studies(sha256), seed INTEGER NOT NULL, steps TEXT NOT NULL,
+    status TEXT NOT NULL CHECK (status IN ('running', 'completed', 'declined')),
+    started_at TEXT NOT NULL, finished_at TEXT);
+CREATE TABLE IF NOT EXISTS answers (
+    id INTEGER PRIMARY KEY, session INTEGER NOT NULL REFERENCES sessions(id),
+    participant TEXT NOT NULL, item TEXT NOT NULL, kind TEXT NOT NULL, task TEXT, form TEXT,
+    first TEXT, position INTEGER NOT NULL, answer TEXT, correct INTEGER, seconds REAL NOT NULL,
+    timed_out INTEGER NOT NULL, answered_at TEXT NOT NULL, UNIQUE (session, item));
+"""
+ANSWER_COLUMNS = ("participant", "item", "task", "kind", "form", "answer", "correct", "seconds",
+                  "answered_at")
+_CODE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,39}$")
+
+
+def valid_code(code: str) -> bool:
+    """A pseudonymous participant code: letters, digits, '-' and '_' (at most 40)."""
+    return bool(_CODE.match(code))
+
+
+def _now() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+
+
+@dataclass(frozen=True)
+class SessionRecord:
+    id: int
+    participant: str
+    study: str
+    seed: int
+    steps: tuple[Step, ...]
+    status: str
+
+
+class Store:
+    """One connection to a study database; ``create=False`` insists that it exists."""
+
+    def __init__(self, path: str | Path, *, create: bool = True):
+        self.path = str(path)
+        if not create and not Path(self.path).is_file():
+            raise StudyError(Diagnostic("no such database (run a participant first)", self.path))
+        try:
+            self.db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
+            self.db.row_factory = sqlite3.Row
+            self.db.execute("PRAGMA busy_timeout = 30000")
+            self.db.execute("PRAGMA journal_mode = WAL")
+            self.db.execute("PRAGMA synchronous = FULL")
+            self.db.execute("PRAGMA foreign_keys = ON")
+            self._migrate()
+        except sqlite3.DatabaseError as error:
+            raise StudyError(Diagnostic(f"not a study database: {error}", self.path)) from None
+
+    def _migrate(self) -> None:
+        version = self.db.execute("PRAGMA user_version").fetchone()[0]
+        if version > SCHEMA_VERSION:
+            raise StudyError(Diagnostic(f"written by a newer version (schema {version})", self.path))
+        if version < SCHEMA_VERSION:
+            with self._transaction():
+                for statement in _SCHEMA.split(";"):
+                    if statement.strip():
+                        self.db.execute(statement)
+                self.db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+
+    def _transaction(self):
+        return _Immediate(self.db)
+
+    def close(self) -> None:
+        self.db.close()
+
+    def __enter__(self) -> "Store":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # --- sessions -----------------------------------------------------------------------
+    def new_session(self, code: str, study: Study, seed: int, steps) -> SessionRecord:
+        """Register participant ``code`` and their session; StudyError if the code is taken."""
+        with self._transaction():
+            row = self.db.execute("SELECT status FROM sessions WHERE participant = ?", (code,)).fetchone()
+            if row is not None:
+                hint = f"continue with --resume {code}" if row[0] == "running" else f"the study was {row[0]}"
+                raise StudyError(Diagnostic(f"participant '{code}' already exists; {hint}", self.path))
+            self.db.execute("INSERT OR IGNORE INTO studies VALUES (?, ?, ?, ?, ?, ?)",
+                            (study.sha256, study.id, study.title, study.version, study.source, _now()))
+            self.db.execute("INSERT INTO participants VALUES (?, ?)", (code, _now()))
+            cursor = self.db.execute(
+                "INSERT INTO sessions (participant, study, seed, steps, status, started_at) "
+                "VALUES (?, ?, ?, ?, 'running', ?)",
+                (code, study.sha256, seed, json.dumps([s.as_dict() for s in steps]), _now()))
+        return SessionRecord(cursor.lastrowid, code, study.sha256, seed, tuple(steps), "running")
+
+    def session(self, code: str) -> SessionRecord:
+        row = self.db.execute("SELECT * FROM sessions WHERE participant = ?", (code,)).fetchone()
+        if row is None:
+            raise StudyError(Diagnostic(f"no participant '{code}' in this database", self.path))
+        steps = tuple(Step.from_dict(d) for d in json.loads(row["steps"]))
+        return SessionRecord(row["id"], code, row["study"], row["seed"], steps, row["status"])
+
+    def study_source(self, sha256: str) -> str:
+        return self.db.execute("SELECT source FROM studies WHERE sha256 = ?", (sha256,)).fetchone()[0]
+
+    def finish(self, session_id: int, status: str = "completed") -> None:
+        self.db.execute("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
+                        (status, _now(), session_id))
+
+    # --- answers ------------------------------------------------------------------------
+    def record(self, session: SessionRecord, answer: Answer) -> None:
+        """Store one answer now (its own committed transaction)."""
+        correct = None if answer.correct is None else int(answer.correct)
+        self.db.execute(
+            "INSERT INTO answers (session, participant, item, kind, task, form, first, position, "
+            "answer, correct, seconds, timed_out, answered_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)",
+            (session.id, session.participant, answer.item, answer.kind, answer.task, answer.form,
+             answer.first, answer.position, answer.answer, correct, answer.seconds,
+             int(answer.timed_out), _now()))
+
+    def answered_items(self, session_id: int) -> list[str]:
+        rows = self.db.execute("SELECT item FROM answers WHERE session = ? ORDER BY id", (session_id,))
+        return [r[0] for r in rows]
+
+    def answers(self, *, completed_only: bool = False) -> list[dict]:
+        """Every answer as a dict (long format), with its session's status, oldest first."""
+        where = "WHERE s.status = 'completed'" if completed_only else ""
+        rows = self.db.execute(
+            "SELECT a.participant, a.item, a.task, a.kind, a.form, a.first, a.position, a.answer, "
+            "a.correct, a.seconds, a.timed_out, a.answered_at, s.status, s.study "
+            f"FROM answers a JOIN sessions s ON s.id = a.session {where} ORDER BY a.id")
+        return [dict(r) for r in rows]
+
+    def sessions(self) -> list[dict]:
+        rows = self.db.execute("SELECT participant, study, seed, status, started_at, finished_at "
+                               "FROM sessions ORDER BY id")
+        return [dict(r) for r in rows]
+
+
+class _Immediate:
+    """``BEGIN IMMEDIATE`` ... ``COMMIT`` (``ROLLBACK`` on error): one writer at a time."""
+
+    def __init__(self, db: sqlite3.Connection):
+        self.db = db
+
+    def __enter__(self):
+        self.db.execute("BEGIN IMMEDIATE")
+
+    def __exit__(self, kind, value, traceback):
+        self.db.execute("ROLLBACK" if kind else "COMMIT")
