@@ -36,6 +36,7 @@ FORMS = ("standard", "hierarchical")
 PAGE_KINDS = ("consent", "instructions")
 TRACE_OPTIONS = ("satisfies the formula", "does not satisfy the formula")
 BUNDLED = "paper.yaml"
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present
 
 
 class StudyError(HltlError):
@@ -190,24 +191,42 @@ class _Document:
         if node is None or diagnostic.line <= 0:
             self.error(path, diagnostic.message)
             return
-        if node.style in ("|", ">"):
-            row = node.start_mark.line + diagnostic.line  # 0-based: content starts below '|'
-            body = [l for l in self.lines[node.start_mark.line + 1: node.end_mark.line + 1] if l.strip()]
-            indent = min((len(l) - len(l.lstrip(" ")) for l in body), default=0)
-            column = indent + diagnostic.column
-        else:
-            row = node.start_mark.line + diagnostic.line - 1
-            quote = 1 if node.style in ("'", '"') else 0
-            column = node.start_mark.column + quote + diagnostic.column
+        row, column = self._place(node, diagnostic.line, diagnostic.column)
         source = self.lines[row] if 0 <= row < len(self.lines) else ""
         self.diagnostics.append(Diagnostic(
             f"{render_path(path)}: {diagnostic.message}", self.filename, row + 1, column, source))
 
+    def _place(self, node: yaml.ScalarNode, line: int, column: int) -> tuple[int, int]:
+        """File row (0-based) and column (1-based) of ``line:column`` in a scalar's value."""
+        start, end = node.start_mark, node.end_mark
+        if node.style == "|":  # literal: one value line per file line
+            body = [l for l in self.lines[start.line + 1:] if l.strip()]
+            indent = len(body[0]) - len(body[0].lstrip(" ")) if body else 0
+            return start.line + line, indent + column
+        # folded ('>', plain or quoted over several lines): file lines joined by spaces
+        if node.style == ">":
+            rows = range(start.line + 1, end.line + (1 if end.column else 0))
+            segments = [(r, len(self.lines[r]) - len(self.lines[r].lstrip(" ")))
+                        for r in rows if r < len(self.lines) and self.lines[r].strip()]
+        else:
+            first = start.column + (1 if node.style in ("'", '"') else 0)
+            segments = [(start.line, first)] + [
+                (r, len(self.lines[r]) - len(self.lines[r].lstrip(" ")))
+                for r in range(start.line + 1, min(end.line + 1, len(self.lines)))]
+        offset = column - 1
+        for row, first in segments:
+            width = len(self.lines[row].rstrip()) - first
+            if offset <= width or row == segments[-1][0]:
+                return row, first + offset + 1
+            offset -= width + 1
+        return start.line, start.column + 1
+
     # reading
     def build(self) -> Study | None:
-        try:
-            root = yaml.compose(self.text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(self.text)
+        loader = _LOADER(self.text)
+        try:  # one parse: the node tree (for positions), then the data built from it
+            root = loader.get_single_node()
+            data = loader.construct_document(root) if root is not None else None
         except yaml.YAMLError as error:
             mark = getattr(error, "problem_mark", None)
             problem = getattr(error, "problem", None) or str(error)
@@ -216,6 +235,8 @@ class _Document:
             self.diagnostics.append(
                 Diagnostic(f"not valid YAML: {problem}", self.filename, line, column, source))
             return None
+        finally:
+            loader.dispose()
         if root is not None:
             self._record(root, ())
         from studies.schema import build_study

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from studies.model import FORMS, Study
 
-__all__ = ["Step", "realise", "adjacent_clashes"]
+__all__ = ["Step", "realise", "adjacent_clashes", "spaced_order"]
 
 
 @dataclass(frozen=True)
@@ -52,7 +52,7 @@ def realise(study: Study, seed: int) -> tuple[Step, ...]:
         order = list(group.items)
         if group.shuffle:
             tasks = {i: study.item(i).task for i in order}
-            order = _spaced(order, tasks, rng) if group.no_adjacent_same_task else rng.sample(order, len(order))
+            order = spaced_order(order, tasks, rng) if group.no_adjacent_same_task else rng.sample(order, len(order))
         firsts = _first_forms(study, order, rng, group.counterbalance_forms)
         steps.extend(Step("item", i, group.id, firsts.get(i)) for i in order)
     return tuple(steps)
@@ -74,7 +74,7 @@ def _first_forms(study: Study, order: list[str], rng: random.Random, balance: bo
     return dict(zip(preference, firsts))
 
 
-def _spaced(order: list[str], tasks: dict[str, str | None], rng: random.Random) -> list[str]:
+def spaced_order(order: list[str], tasks: dict[str, str | None], rng: random.Random) -> list[str]:
     """A random order in which no two neighbours share a task: depth-first search over a
     shuffled pool, pruned by counting (the schema checked that such an order exists)."""
     pool = rng.sample(order, len(order))

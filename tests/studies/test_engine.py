@@ -1,0 +1,149 @@
+"""The realised order (randomise) and the administration engine (session)."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+from hypothesis import given, strategies as st
+
+from studies.model import Group, Item, Study, StudyError
+from studies.randomise import spaced_order, adjacent_clashes, realise
+from studies.session import Session
+
+
+# --- randomise -----------------------------------------------------------------------------------
+
+
+def test_order_is_a_function_of_the_seed(study):
+    assert realise(study, 7) == realise(study, 7)
+    assert len({tuple(s.id for s in realise(study, seed)) for seed in range(20)}) > 10
+
+
+def test_every_item_appears_once_and_pages_follow_the_flow(study):
+    steps = realise(study, 3)
+    items = [s.id for s in steps if s.kind == "item"]
+    assert sorted(items) == sorted(i.id for i in study.items)
+    assert [s.id for s in steps if s.kind == "page"] == [f for f in study.flow if f not in
+                                                          {g.id for g in study.groups}]
+    assert steps[0].id == "consent"
+
+
+def test_no_two_adjacent_choice_questions_share_a_task(study):
+    for seed in range(300):
+        assert adjacent_clashes(study, realise(study, seed)) == 0
+
+
+def test_subjective_part_keeps_its_order_and_balances_the_first_form(study):
+    for seed in range(50):
+        steps = [s for s in realise(study, seed) if s.group == "subjective"]
+        assert [s.id for s in steps] == list(study.group("subjective").items)
+        firsts = Counter(s.first for s in steps if s.first)
+        assert abs(firsts["standard"] - firsts["hierarchical"]) <= 1
+    shown_first = {realise(study, seed)[3].first for seed in range(30)}
+    assert shown_first == {"standard", "hierarchical"}
+
+
+@given(st.lists(st.sampled_from("abcd"), min_size=1, max_size=12), st.integers(0, 2**31))
+def test_spacing_holds_whenever_it_is_possible(tasks, seed):
+    import random
+
+    ids = [f"i{k}" for k in range(len(tasks))]
+    task_of = dict(zip(ids, tasks))
+    most = max(Counter(tasks).values())
+    if most > (len(tasks) + 1) // 2:
+        return
+    order = spaced_order(ids, task_of, random.Random(seed))
+    assert sorted(order) == sorted(ids)
+    assert all(task_of[a] != task_of[b] for a, b in zip(order, order[1:]))
+
+
+# --- session -------------------------------------------------------------------------------------
+
+
+class FakeClock:
+    def __init__(self):
+        self.now = 1_000
+
+    def __call__(self) -> int:
+        return self.now
+
+
+def _tiny_study(limit=None) -> Study:
+    items = (
+        Item("p1", "preference", "t1", "Do it", ("standard", "hierarchical"),
+             forms=(("standard", "F a"), ("hierarchical", "r = F x\nx = F a")), time_limit=limit),
+        Item("c1", "choice", "t2", "Which?", ("one", "two", "three"), correct=1, form="standard",
+             formula="F a", time_limit=limit),
+    )
+    from studies.model import Page
+
+    pages = (Page("consent", "consent", "Hi", "Agree?"), Page("bye", "instructions", "Bye", "Thanks"))
+    return Study("tiny", "Tiny", "1", ("a",), pages, items, (Group("g", ("p1", "c1")),),
+                 ("consent", "g", "bye"), source="tiny")
+
+
+def test_session_walks_pages_and_items_with_millisecond_timing():
+    clock, study = FakeClock(), _tiny_study()
+    session = Session(study, realise(study, 0), clock=clock)
+    assert session.state == "page" and session.current.id == "consent"
+    session.continue_page(agree=True)
+    assert session.state == "item" and session.item.id == "p1"
+    session.present()
+    clock.now += 2_345
+    first = session.answer("hierarchical")
+    assert (first.item, first.answer, first.correct, first.seconds, first.timed_out) == \
+        ("p1", "hierarchical", None, 2.345, False)
+    session.present()
+    clock.now += 500
+    second = session.answer(1)
+    assert (second.answer, second.correct, second.seconds, second.form) == ("1", True, 0.5, "standard")
+    assert session.progress() == (2, 2)
+    session.continue_page()
+    assert session.state == "done" and session.current is None
+
+
+def test_declining_consent_ends_the_session():
+    session = Session(_tiny_study(), realise(_tiny_study(), 0))
+    session.continue_page(agree=False)
+    assert session.state == "declined"
+    with pytest.raises(RuntimeError):
+        session.answer(0)
+
+
+def test_scripted_seconds_override_the_clock_and_wrong_answers_are_refused():
+    study = _tiny_study()
+    session = Session(study, realise(study, 0))
+    session.continue_page()
+    with pytest.raises(StudyError, match="preference answer"):
+        session.answer(0)
+    assert session.answer("standard", seconds=12.5).seconds == 12.5
+    for bad in (3, -1, "1", True):
+        with pytest.raises(StudyError, match="option index"):
+            session.answer(bad)
+    assert session.answer(0, seconds=1).correct is False
+
+
+def test_time_limit_marks_late_answers_as_timed_out():
+    clock, study = FakeClock(), _tiny_study(limit=10)
+    session = Session(study, realise(study, 0), clock=clock)
+    session.continue_page()
+    session.present()
+    clock.now += 4_000
+    assert session.remaining_ms() == 6_000
+    clock.now += 7_000
+    assert session.remaining_ms() == 0
+    late = session.answer("standard")
+    assert (late.answer, late.timed_out, late.seconds) == (None, True, 10.0)
+    session.present()
+    closed = session.time_out()
+    assert (closed.answer, closed.correct, closed.timed_out, closed.seconds) == (None, False, True, 10.0)
+
+
+def test_resume_starts_after_the_last_answered_item():
+    study = _tiny_study()
+    steps = realise(study, 0)
+    session = Session(study, steps, answered=["p1"])
+    assert session.state == "item" and session.item.id == "c1" and session.progress() == (1, 2)
+    assert Session(study, steps, answered=["p1", "c1"]).current.id == "bye"
+    assert Session(study, steps).current.id == "consent"

@@ -1,0 +1,224 @@
+"""The study format: the bundled study, and clear errors (file, document path, line, column)."""
+
+from __future__ import annotations
+
+import itertools
+import textwrap
+
+import pytest
+
+from grammar import load_spec, parse_formula
+from grammar.formula import atoms
+from grammar.semantics import StateSpec, holds, satisfies
+from studies.model import StudyError, load_study
+
+PAPER_TASK5_STANDARD = (
+    "F(s_cc & F t_cc) & F(s_dm & F t_dm) & F(s_st & F t_st) & F(s_ht & F t_ht) & (!s_dm U t_cc) "
+    "& (!s_st U t_cc) & (!s_ht U t_dm) & (!s_ht U t_st)")
+
+
+# --- the bundled study ------------------------------------------------------------------------
+
+
+def test_bundled_study_has_the_papers_design(study):
+    kinds = [item.kind for item in study.items]
+    assert kinds.count("preference") == 7
+    choice = [item for item in study.items if item.kind == "choice"]
+    assert len(choice) == 8
+    assert sorted({i.task for i in choice}) == ["obj1", "obj2", "obj3", "obj4"]
+    assert sorted(i.form for i in choice) == ["hierarchical"] * 4 + ["standard"] * 4
+    assert all(len(i.options) == 4 and i.correct in range(4) for i in choice)
+    assert kinds.count("trace") >= 1 and kinds.count("attention") >= 1
+    assert {p.kind for p in study.pages} == {"consent", "instructions"}
+    assert study.flow[0] == "consent"
+    assert any(p.examples for p in study.pages)
+
+
+def test_paper_tasks_4_and_5_are_verbatim(study):
+    task4, task5 = study.item("task4"), study.item("task5")
+    assert task4.prompt == ("Place the circle, diamond, star and heart. Diamond should be after "
+                            "circle and heart should be after star.")
+    assert task5.prompt == ("First place the circle, then place diamond and star in any order, "
+                            "and lastly place the heart.")
+    assert parse_formula(task5.formula_of("standard")) is parse_formula(PAPER_TASK5_STANDARD)
+    spec = load_spec(task5.formula_of("hierarchical"))
+    assert spec.formula(spec.root) is parse_formula("F (a & F (b & F c))")
+    assert spec.formula("a") is parse_formula("F (s_cc & F t_cc)")
+    assert spec.formula("b") is parse_formula("F (s_dm & F t_dm) & F (s_st & F t_st)")
+    assert spec.formula("c") is parse_formula("F (s_ht & F t_ht)")
+
+
+def _every_formula(study):
+    for item in study.items:
+        for form, text in (item.forms or ((item.form, item.formula),)):
+            if text is not None:
+                yield item.id, form, text
+    for page in study.pages:
+        for example in page.examples:
+            yield page.id, "standard", example.formula
+
+
+def test_every_formula_passes_the_language_checker(study):
+    checked = 0
+    for where, form, text in _every_formula(study):
+        if form == "hierarchical":
+            spec = load_spec(text, filename=where, vocabulary=study.propositions)
+            assert len(spec.names) >= 3, where
+        else:
+            assert atoms(parse_formula(text)) <= set(study.propositions), where
+        checked += 1
+    assert checked == 7 * 2 + 8 + 3 + 3
+
+
+def _placements():
+    """Traces placing some blocks one after another: pick (s_x) then drop (t_x)."""
+    for k in range(5):
+        for order in itertools.permutations(("cc", "dm", "st", "ht"), k):
+            yield order, [frozenset({f"{side}_{shape}"}) for shape in order for side in "st"]
+
+
+def _pairs(study):
+    for item in study.items:
+        if item.kind == "preference":
+            yield item.id, item.formula_of("standard"), item.formula_of("hierarchical")
+        elif item.kind == "choice" and item.form == "standard":
+            other = study.item(item.id.replace(".standard", ".hierarchical"))
+            yield item.task, item.formula, other.formula
+
+
+@pytest.mark.parametrize("index", range(11))
+def test_both_forms_of_a_task_accept_its_intended_orders(study, index):
+    """Every placement order the standard form accepts, the hierarchy accepts too (the paper
+    notes the two are not equivalent: the hierarchy orders completions, so it may accept more)."""
+    task, standard, hierarchical = list(_pairs(study))[index]
+    formula, spec = parse_formula(standard), load_spec(hierarchical)
+    formulas = {n: spec.formula(n) for n in spec.names}
+    children = {n: spec.children(n) for n in spec.names}
+    leaf_of = {p: leaf for leaf in spec.leaves for p in atoms(spec.formula(leaf))}
+    accepted = 0
+    for order, trace in _placements():
+        if holds(formula, trace):
+            accepted += 1
+            sequence = [[StateSpec(step, leaf_of.get(next(iter(step))))] for step in trace]
+            assert satisfies(formulas, children, spec.root, sequence), (task, order)
+    assert accepted >= 1, task
+
+
+# --- errors -------------------------------------------------------------------------------------
+
+MINIMAL = """\
+study: {id: s, title: T, version: 1}
+propositions: [p, q]
+pages:
+  - {id: consent, kind: consent, title: Hello, text: Do you agree}
+items:
+  - id: pref
+    kind: preference
+    prompt: Do p, then q.
+    forms:
+      standard: F (p & F q)
+      hierarchical: |
+        root = F (a & F b)
+        a = F p
+        b = F q
+  - id: obj
+    kind: choice
+    forms: {standard: F p, hierarchical: "root = F a\\na = F p"}
+    options: [p happens, q happens]
+    correct: 0
+groups:
+  - {id: g, items: [pref, obj]}
+flow: [consent, g]
+"""
+
+
+def _errors(text: str) -> list:
+    with pytest.raises(StudyError) as caught:
+        load_study(textwrap.dedent(text), filename="my.yaml")
+    return list(caught.value.diagnostics)
+
+
+def test_minimal_study_loads_and_choice_items_expand_per_form():
+    study = load_study(MINIMAL)
+    assert [i.id for i in study.items] == ["pref", "obj.standard", "obj.hierarchical"]
+    assert study.group("g").items == ("pref", "obj.standard", "obj.hierarchical")
+
+
+def test_broken_yaml_reports_line_and_column():
+    (error,) = _errors("study: {id: s\nitems: [\n")
+    assert error.file == "my.yaml" and error.line >= 2 and "not valid YAML" in error.message
+
+
+def test_standard_formula_error_points_into_the_file():
+    (error,) = _errors(MINIMAL.replace("standard: F (p & F q)", "standard: F (p & & q)"))
+    assert error.message.startswith("items[0].forms.standard: ")
+    assert error.line == 10
+    assert error.source_line[error.column - 1:].startswith("& q)")
+
+
+def test_hierarchical_formula_error_points_into_the_block():
+    (error,) = _errors(MINIMAL.replace("a = F p\n", "a = F (p\n"))
+    assert error.message.startswith("items[0].forms.hierarchical: ")
+    assert error.line == 13
+    assert error.source_line[error.column - 1] == "("
+
+
+def test_hierarchy_rules_are_checked():
+    errors = _errors(MINIMAL.replace("b = F q", "b = F zz"))
+    assert any("unknown proposition 'zz'" in e.message and e.line == 14 for e in errors)
+
+
+def test_unknown_proposition_in_standard_form():
+    (error,) = _errors(MINIMAL.replace("standard: F (p & F q)", "standard: F (p & F r)"))
+    assert "unknown proposition r" in error.message and error.line == 10
+
+
+@pytest.mark.parametrize("change, path, words", [
+    (("kind: choice", "kind: choise"), "items[1].kind", "item kind must be one of"),
+    (("correct: 0", "correct: 5"), "items[1].correct", "index"),
+    (("prompt: Do p", "promt: Do p"), "items[0].promt", "did you mean 'prompt'"),
+    (("items: [pref, obj]", "items: [pref, obj, nope]"), "groups[0].items[2]", "no item 'nope'"),
+    (("flow: [consent, g]", "flow: [consent]"), "flow", "group 'g' is not in the flow"),
+    (("kind: consent", "kind: welcome"), "pages[0].kind", "page kind"),
+    (("{id: g, items: [pref, obj]}", "{id: g, items: [pref]}"), "items", "'obj.standard' is in no group"),
+])
+def test_schema_errors_name_the_path(change, path, words):
+    errors = _errors(MINIMAL.replace(*change))
+    assert any(e.message.startswith(path + ":") and words in e.message and e.line > 0 for e in errors), \
+        [e.render() for e in errors]
+
+
+def test_all_problems_are_reported_at_once():
+    text = MINIMAL.replace("correct: 0", "correct: 9").replace("standard: F p,", "standard: F (p,")
+    assert len(_errors(text)) == 2
+
+
+def test_impossible_spacing_is_rejected():
+    text = MINIMAL.replace(
+        "  - {id: g, items: [pref, obj]}",
+        "  - {id: g, items: [pref]}\n  - {id: h, items: [obj], shuffle: true, no_adjacent_same_task: true}",
+    ).replace("flow: [consent, g]", "flow: [consent, g, h]")
+    (error,) = _errors(text)
+    assert error.message.startswith("groups[1].no_adjacent_same_task:") and "cannot be met" in error.message
+
+
+def test_trace_answer_must_match_the_semantics():
+    text = MINIMAL.replace("groups:", """\
+  - id: tr
+    kind: trace
+    prompt: Does it?
+    formula: F (p & X q)
+    trace: [[p], [q]]
+    satisfies: false
+groups:""").replace("items: [pref, obj]", "items: [pref, obj, tr]")
+    (error,) = _errors(text)
+    assert error.message.startswith("items[2].satisfies:") and "satisfies the formula" in error.message
+    study = load_study(text.replace("satisfies: false", "satisfies: true"))
+    assert study.item("tr").correct == 0 and study.item("tr").options[0].startswith("satisfies")
+
+
+def test_error_in_a_folded_formula_points_to_its_file_line():
+    text = MINIMAL.replace("standard: F (p & F q)", "standard: >-\n        F (p & F q)\n        & F (q & )")
+    (error,) = _errors(text)
+    assert error.line == 12 and error.source_line.strip() == "& F (q & )"
+    assert error.source_line[error.column - 1] == ")"

@@ -1,0 +1,136 @@
+"""The SQLite store: one committed row per answer, resume, crash safety, concurrent participants."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import time
+from dataclasses import replace
+
+import pytest
+
+from studies import runner
+from studies.store import Store
+
+from tests.studies.conftest import hltl, hltl_command, script_for
+
+
+def _rows(db) -> list[tuple]:
+    with sqlite3.connect(db) as connection:
+        return connection.execute(
+            "SELECT participant, item, answer, seconds, answered_at FROM answers ORDER BY id").fetchall()
+
+
+def test_answers_are_committed_one_by_one_in_wal_mode(tmp_path, study):
+    db = tmp_path / "s.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code="P1", seed=1)
+        session.continue_page()
+        while session.state == "page":
+            session.continue_page()
+        runner.give(store, record, session, "standard", seconds=3)
+        # another connection sees the answer at once: it is committed
+        assert _rows(db) == [("P1", "task1", "standard", 3.0, _rows(db)[0][4])]
+        assert store.db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+        again = replace(session.answer("hierarchical", seconds=1), item="task1")
+        with pytest.raises(sqlite3.IntegrityError):  # never twice for one item
+            store.record(record, again)
+
+
+def test_codes_are_unique_and_pseudonymous(tmp_path, study):
+    with Store(tmp_path / "s.db") as store:
+        runner.start(store, study, code="P1")
+        with pytest.raises(Exception, match="already exists; continue with --resume P1"):
+            runner.start(store, study, code="P1")
+        with pytest.raises(Exception, match="not a participant code"):
+            runner.start(store, study, code="jane.doe@example.org")
+        record, _ = runner.start(store, study)
+        assert record.participant.startswith("P-")
+
+
+def test_resume_refuses_a_changed_study_file(tmp_path, study):
+    from studies.model import load_study
+
+    with Store(tmp_path / "s.db") as store:
+        runner.start(store, study, code="P1")
+        changed = load_study(study.source + "\n# edited\n", filename="edited.yaml")
+        with pytest.raises(Exception, match="different version"):
+            runner.resume(store, changed, "P1")
+        with pytest.raises(Exception, match="no participant 'P9'"):
+            runner.resume(store, study, "P9")
+
+
+def _wait_for_answers(db, count: int, process, deadline: float = 30.0) -> None:
+    end = time.monotonic() + deadline
+    while time.monotonic() < end:
+        assert process.poll() is None, process.communicate()
+        if db.exists():
+            try:
+                if len(_rows(db)) >= count:
+                    return
+            except sqlite3.OperationalError:
+                pass  # the tables are being created
+        time.sleep(0.01)
+    raise AssertionError("the run did not record answers in time")
+
+
+def test_killed_run_resumes_with_exactly_the_answers_given(tmp_path, study, answers_file):
+    db, k = tmp_path / "s.db", 6
+    process = subprocess.Popen(
+        hltl_command("study", "run", "--db", db, "--participant", "K1", "--answers", answers_file,
+                     "--seed", 5, "--pace", 0.1),
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        _wait_for_answers(db, k, process)
+    finally:
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait()
+    before = _rows(db)
+    assert k <= len(before) < len(study.items)
+
+    hltl("study", "run", "--db", db, "--resume", "K1", "--answers", answers_file)
+    after = _rows(db)
+    assert after[:len(before)] == before  # nothing given was lost or rewritten
+    items = [row[1] for row in after]
+    assert sorted(items) == sorted(i.id for i in study.items)  # every item exactly once
+    script = json.loads(answers_file.read_text())
+    for _, item, answer, seconds, _ in after:
+        assert answer == str(script[item]["answer"]) and seconds == script[item]["seconds"]
+    with Store(db) as store:
+        record = store.session("K1")
+        assert record.status == "completed"
+        assert items == [s.id for s in record.steps if s.kind == "item"]  # the recorded order
+
+
+def test_several_participants_at_once_against_one_database(tmp_path, study, answers_file):
+    db = tmp_path / "s.db"
+    codes = [f"C{n}" for n in range(5)]
+    processes = [subprocess.Popen(
+        hltl_command("study", "run", "--db", db, "--participant", code, "--answers", answers_file,
+                     "--pace", 0.05), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for code in codes]
+    for process in processes:
+        out, err = process.communicate(timeout=60)
+        assert process.returncode == 0, err
+    rows = _rows(db)
+    assert len(rows) == len(codes) * len(study.items)
+    assert len({(r[0], r[1]) for r in rows}) == len(rows)
+    switches = sum(1 for a, b in zip(rows, rows[1:]) if a[0] != b[0])
+    assert switches > len(codes), "the runs did not overlap"
+    with Store(db) as store:
+        assert {s["participant"]: s["status"] for s in store.sessions()} == dict.fromkeys(codes, "completed")
+        assert len({s["seed"] for s in store.sessions()}) == len(codes)
+
+
+def test_partial_script_leaves_the_session_open(tmp_path, study):
+    db, path = tmp_path / "s.db", tmp_path / "half.json"
+    script = script_for(study)
+    path.write_text(json.dumps({k: script[k] for k in ("task1", "task2")}))
+    result = hltl("study", "run", "--db", db, "--participant", "H", "--answers", path, "--seed", 1,
+                  check_rc=1)
+    assert "no answer for item 'task3'" in result.stderr and "--resume H" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert [r[1] for r in _rows(db)] == ["task1", "task2"]
