@@ -33,16 +33,27 @@ def write_figures(report: dict, directory: str | Path) -> list[Path]:
             objective_figure(report, directory / "objective.png")]
 
 
-def _bars(axis, tasks: list[str], values: dict[str, list[float]], ylabel: str) -> None:
+def _bars(axis, tasks: list[str], values: dict[str, list[float]], ylabel: str, fmt: str) -> None:
+    """Grouped bars (standard, hierarchical) per task, each labelled with its value."""
     width = 0.38
+    top = 0.0
     for k, form in enumerate(("standard", "hierarchical")):
         xs = [i + (k - 0.5) * width for i in range(len(tasks))]
         heights = [0.0 if v is None else v for v in values[form]]
-        axis.bar(xs, heights, width, label=LABELS[form], color=COLOURS[form])
+        bars = axis.bar(xs, heights, width, label=LABELS[form], color=COLOURS[form])
+        axis.bar_label(bars, labels=["" if v is None else fmt.format(v) for v in values[form]],
+                       padding=2, fontsize=8)
+        top = max([top, *heights])
     axis.set_xticks(range(len(tasks)), tasks)
+    axis.set_ylim(0, max(top, 1) * 1.12)
     axis.set_ylabel(ylabel)
     axis.grid(axis="y", alpha=0.3)
     axis.set_axisbelow(True)
+    axis.spines[["top", "right"]].set_visible(False)
+
+
+def _legend(figure, axis) -> None:
+    figure.legend(*axis.get_legend_handles_labels(), loc="outside upper center", ncols=2, frameon=False)
 
 
 def preference_figure(report: dict, path: str | Path) -> Path:
@@ -50,11 +61,11 @@ def preference_figure(report: dict, path: str | Path) -> Path:
     rows = [r for r in report["per_task"] if r["kind"] == "preference"]
     tasks = [r["task"] for r in rows]
     counts = {form: [r["counts"][form] for r in rows] for form in ("standard", "hierarchical")}
-    figure, axis = plt.subplots(figsize=(7, 3.6), layout="constrained")
-    _bars(axis, tasks, counts, "participants preferring")
-    axis.set_title(f"Preference per task ({report['valid_participants']} participants)")
+    figure, axis = plt.subplots(figsize=(7, 3.8), layout="constrained")
+    _bars(axis, tasks, counts, "participants preferring", "{:.0f}")
+    axis.set_title(f"Preferences per task ({report['valid_participants']} valid participants)", fontsize=10)
     axis.yaxis.get_major_locator().set_params(integer=True)
-    axis.legend(frameon=False)
+    _legend(figure, axis)
     figure.savefig(path, dpi=150)
     plt.close(figure)
     return Path(path)
@@ -69,14 +80,14 @@ def objective_figure(report: dict, path: str | Path) -> Path:
     def column(key: str, form: str) -> list:
         return [by.get((t, form), {}).get(key) for t in tasks]
 
-    figure, (left, right) = plt.subplots(1, 2, figsize=(9, 3.6), layout="constrained")
-    _bars(left, tasks, {f: column("accuracy", f) for f in ("standard", "hierarchical")}, "accuracy (%)")
-    left.set_ylim(0, 105)
-    left.set_title("Accuracy per task")
+    figure, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), layout="constrained")
+    _bars(left, tasks, {f: column("accuracy", f) for f in ("standard", "hierarchical")},
+          "accuracy (%)", "{:.0f}")
+    left.set_title("Accuracy per task", fontsize=10)
     _bars(right, tasks, {f: column("mean_seconds", f) for f in ("standard", "hierarchical")},
-          "mean response time (s)")
-    right.set_title("Response time per task")
-    left.legend(frameon=False, loc="lower left")
+          "mean response time (s)", "{:.1f}")
+    right.set_title("Response time per task", fontsize=10)
+    _legend(figure, left)
     figure.savefig(path, dpi=150)
     plt.close(figure)
     return Path(path)

@@ -8,8 +8,9 @@ exit 1; usage errors exit 2.
 from __future__ import annotations
 
 import argparse
+import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, read_text
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json, read_text
 
 __all__ = ["register"]
 
@@ -128,7 +129,12 @@ def _run(args) -> int:
     from studies.store import Store
 
     if args.resume and args.seed is not None:
-        raise _usage("--seed cannot be used with --resume (the order was recorded when the session began)")
+        print("hltl study run: error: --seed cannot be used with --resume (the order was recorded "
+              "when the session began)", file=sys.stderr)
+        return EXIT_USAGE
+    if args.pace < 0:
+        print("hltl study run: error: --pace must be >= 0", file=sys.stderr)
+        return EXIT_USAGE
     study = _load(args.file)
     script = None
     if args.answers:
@@ -160,12 +166,6 @@ def _scripted(store, record, session, script, args) -> int:
     print(f"participant {record.participant}: {given} answers recorded ({answered}/{total})")
     raise StudyError(Diagnostic(f"no answer for item '{stopped}'; the session stays open: continue "
                                 f"with --resume {record.participant}", script.filename))
-
-
-def _usage(message: str):
-    from grammar.errors import Diagnostic, HltlError
-
-    return HltlError(Diagnostic(message, "hltl study run"))
 
 
 @_reporting
@@ -216,7 +216,6 @@ def _print_report(report: dict, written) -> None:
 @_reporting
 def _export(args) -> int:
     import csv
-    import sys
 
     from studies.store import ANSWER_COLUMNS, Store
 

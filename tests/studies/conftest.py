@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -11,6 +12,7 @@ import pytest
 from studies.model import bundled_study
 
 CLI = "import sys; from hltl_tui.cli import main; sys.exit(main(sys.argv[1:]))"
+ENV = {**os.environ, "COLUMNS": "200"}  # rich wraps messages at 80 columns otherwise
 
 
 def hltl_command(*args) -> list[str]:
@@ -19,7 +21,7 @@ def hltl_command(*args) -> list[str]:
 
 def hltl(*args, check_rc: int | None = 0, timeout: float = 60) -> subprocess.CompletedProcess:
     """Run ``hltl ARGS`` in a fresh interpreter; assert its exit code unless ``check_rc`` is None."""
-    result = subprocess.run(hltl_command(*args), capture_output=True, text=True, timeout=timeout)
+    result = subprocess.run(hltl_command(*args), capture_output=True, text=True, timeout=timeout, env=ENV)
     if check_rc is not None:
         assert result.returncode == check_rc, (result.returncode, result.stdout, result.stderr)
     return result

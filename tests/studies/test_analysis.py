@@ -1,0 +1,157 @@
+"""Analysis on a synthetic data set with known answers and times, checked by hand.
+
+Five participants take the bundled study (answers written through the store):
+
+===========  ====================  ========================  ========================  =========
+participant  preferences (7)       standard choice correct   hierarch. choice correct  attention
+===========  ====================  ========================  ========================  =========
+P1           H H H H H S S         obj1 obj2 (2/4), 80 s     all 4, 40 s               ok ok
+P2           H x 7                 obj1 obj2 obj3, 60-90 s   obj1 obj2 obj3, 30-60 s   ok ok
+P3           H H H S H H H         obj1 (1/4), 100 s         obj2 obj3 obj4, 50 s      ok fail
+P4           S x 7                 none, 10 s                obj1, 10 s                fail fail
+P5           (session not completed: left out entirely)
+===========  ====================  ========================  ========================  =========
+
+Objective accuracy: P1 6/8, P2 6/8, P3 4/8, P4 1/8, so with the default threshold 0.5
+P4 is excluded and P3 (exactly 0.5) kept.  P2's times per task obj1..obj4 are 60, 70, 80, 90
+(standard) and 30, 40, 50, 60 (hierarchical).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+from PIL import Image
+
+from studies.randomise import realise
+from studies.session import Answer
+from studies.store import Store
+
+from tests.studies.conftest import hltl
+
+PREFERENCES = {"P1": "HHHHHSS", "P2": "HHHHHHH", "P3": "HHHSHHH", "P4": "SSSSSSS", "P5": "SSSSSSS"}
+CORRECT = {  # (standard, hierarchical) objective tasks answered correctly
+    "P1": ({1, 2}, {1, 2, 3, 4}), "P2": ({1, 2, 3}, {1, 2, 3}), "P3": ({1}, {2, 3, 4}),
+    "P4": (set(), {1}), "P5": (set(), set()),
+}
+SECONDS = {  # (standard, hierarchical) seconds per objective task obj1..obj4
+    "P1": ([80] * 4, [40] * 4), "P2": ([60, 70, 80, 90], [30, 40, 50, 60]),
+    "P3": ([100] * 4, [50] * 4), "P4": ([10] * 4, [10] * 4), "P5": ([1] * 4, [1] * 4),
+}
+ATTENTION_OK = {"P1": (True, True), "P2": (True, True), "P3": (True, False), "P4": (False, False),
+                "P5": (True, True)}
+
+
+def _answers(study, code):
+    for n, choice in enumerate(PREFERENCES[code], start=1):
+        yield f"task{n}", "hierarchical" if choice == "H" else "standard", 20.0
+    for k, form in enumerate(("standard", "hierarchical")):
+        for task in range(1, 5):
+            item = study.item(f"obj{task}.{form}")
+            right = task in CORRECT[code][k]
+            yield item.id, item.correct if right else (item.correct + 1) % 4, SECONDS[code][k][task - 1]
+    for n, ok in enumerate(ATTENTION_OK[code], start=1):
+        item = study.item(f"attention{n}")
+        yield item.id, item.correct if ok else (item.correct + 1) % 4, 5.0
+    for item in ("trace1", "trace2", "trace3"):
+        yield item, study.item(item).correct, 15.0
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory, study):
+    db = tmp_path_factory.mktemp("analysis") / "synthetic.db"
+    with Store(db) as store:
+        for code in PREFERENCES:
+            record = store.new_session(code, study, 0, realise(study, 0))
+            for position, (item_id, value, seconds) in enumerate(_answers(study, code)):
+                item = study.item(item_id)
+                correct = None if item.correct is None else int(value) == item.correct
+                store.record(record, Answer(item.id, item.kind, item.task, item.form, None, position,
+                                            str(value), correct, float(seconds)))
+            if code != "P5":
+                store.finish(record.id)
+    return db
+
+
+def _report(db, *options) -> dict:
+    return json.loads(hltl("study", "analyze", "--db", db, "--json", *options).stdout)
+
+
+@pytest.fixture(scope="module")
+def report(dataset) -> dict:
+    return _report(dataset)
+
+
+def test_analyze_reproduces_the_hand_computed_numbers(report):
+    assert report["participants"] == 4 and report["valid_participants"] == 3
+    assert [e["participant"] for e in report["excluded"]] == ["P4"]
+    assert report["excluded"][0]["objective_accuracy"] == pytest.approx(12.5)
+    # preferences: H in 5 + 7 + 6 of 21 answers
+    assert report["preference"]["hierarchical"] == pytest.approx(100 * 18 / 21)
+    assert report["preference"]["standard"] == pytest.approx(100 * 3 / 21)
+    # accuracy: standard (2 + 3 + 1) / 12, hierarchical (4 + 3 + 3) / 12
+    assert report["accuracy"]["standard"] == pytest.approx(50.0)
+    assert report["accuracy"]["hierarchical"] == pytest.approx(100 * 10 / 12)
+    # times: standard (320 + 300 + 400) / 12, hierarchical (160 + 180 + 200) / 12
+    assert report["mean_seconds"]["standard"] == pytest.approx(85.0)
+    assert report["mean_seconds"]["hierarchical"] == pytest.approx(45.0)
+
+
+def test_per_task_rows(report):
+    rows = {(r["task"], r["form"]): r for r in report["per_task"]}
+    assert len(rows) == 7 + 8 + 3
+    assert rows[("task1", None)]["preference_hierarchical"] == pytest.approx(100.0)
+    assert rows[("task4", None)]["preference_hierarchical"] == pytest.approx(200 / 3)
+    assert rows[("task6", None)]["preference_hierarchical"] == pytest.approx(200 / 3)
+    assert rows[("task6", None)]["counts"] == {"standard": 1, "hierarchical": 2}
+    assert rows[("task4", None)]["accuracy"] is None and rows[("task4", None)]["n"] == 3
+    expected_accuracy = {("obj1", "standard"): 100.0, ("obj2", "standard"): 200 / 3,
+                         ("obj3", "standard"): 100 / 3, ("obj4", "standard"): 0.0,
+                         ("obj1", "hierarchical"): 200 / 3, ("obj2", "hierarchical"): 100.0,
+                         ("obj3", "hierarchical"): 100.0, ("obj4", "hierarchical"): 200 / 3}
+    for key, accuracy in expected_accuracy.items():
+        assert rows[key]["accuracy"] == pytest.approx(accuracy), key
+        assert rows[key]["kind"] == "choice" and rows[key]["preference_hierarchical"] is None
+    assert rows[("obj1", "standard")]["mean_seconds"] == pytest.approx((80 + 60 + 100) / 3)
+    assert rows[("obj4", "hierarchical")]["mean_seconds"] == pytest.approx((40 + 60 + 50) / 3)
+    assert rows[("trace2", "standard")]["accuracy"] == pytest.approx(100.0)
+    assert list(rows)[:2] == [("task1", None), ("task2", None)]
+
+
+def test_exclusion_threshold_and_attention_rule(dataset):
+    strict = _report(dataset, "--min-accuracy", "0.6")
+    assert strict["valid_participants"] == 2
+    assert strict["accuracy"]["standard"] == pytest.approx(100 * 5 / 8)
+    assert strict["preference"]["hierarchical"] == pytest.approx(100 * 12 / 14)
+    everyone = _report(dataset, "--min-accuracy", "0")
+    assert everyone["valid_participants"] == 4
+    assert everyone["accuracy"]["hierarchical"] == pytest.approx(100 * 11 / 16)
+    careful = _report(dataset, "--max-attention-failures", "0")
+    assert careful["valid_participants"] == 2
+    assert sorted(e["participant"] for e in careful["excluded"]) == ["P3", "P4"]
+
+
+def test_figures_are_written_and_tables_printed(dataset, tmp_path):
+    result = hltl("study", "analyze", "--db", dataset, "--figures", tmp_path / "fig")
+    assert "valid: 3" in result.stdout and "85.0 s" in result.stdout
+    for name in ("preferences.png", "objective.png"):
+        path = tmp_path / "fig" / name
+        assert path.stat().st_size > 10_000
+        with Image.open(path) as image:
+            assert image.width > 800 and image.height > 400
+
+
+def test_export_is_long_format_one_row_per_answer(dataset, tmp_path):
+    out = tmp_path / "answers.csv"
+    hltl("study", "export", "--db", dataset, "--csv", out)
+    with out.open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert list(rows[0]) == ["participant", "item", "task", "kind", "form", "answer", "correct",
+                             "seconds", "answered_at"]  # the columns the issue fixes
+    assert len(rows) == 5 * 20
+    p2 = {r["item"]: r for r in rows if r["participant"] == "P2"}
+    assert p2["obj4.standard"]["seconds"] == "90.0" and p2["obj4.standard"]["correct"] == "0"
+    assert p2["task1"]["answer"] == "hierarchical" and p2["task1"]["correct"] == ""
+

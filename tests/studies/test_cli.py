@@ -1,0 +1,183 @@
+"""``hltl study ...`` contracts, and bad input as one-screen messages (never a traceback)."""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+import subprocess
+import sys
+
+import pytest
+
+from studies.model import bundled_path
+
+from tests.studies.conftest import hltl, hltl_command
+
+BROKEN_FORMULA = """\
+study: {id: s, title: T, version: 1}
+propositions: [p]
+pages: []
+items:
+  - {id: c, kind: choice, forms: {standard: "F (p &"}, options: [x, y], correct: 0}
+groups: [{id: g, items: [c]}]
+flow: [g]
+"""
+
+
+def _no_traceback(result) -> None:
+    assert "Traceback" not in result.stderr + result.stdout
+    assert len(result.stderr.splitlines()) <= 25
+
+
+def test_check_the_bundled_study():
+    result = hltl("study", "check", bundled_path())
+    assert "ok - 20 items" in result.stdout
+    assert "ok" in hltl("study", "check").stdout  # FILE defaults to the bundled study
+
+
+@pytest.mark.parametrize("text, words", [
+    ("study: [\n", "not valid YAML"),
+    (BROKEN_FORMULA, "items[0].forms.standard:"),
+    ("- just a list\n", "a study file is a mapping"),
+])
+def test_check_reports_bad_files(tmp_path, text, words):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    result = hltl("study", "check", path, check_rc=1)
+    assert words in result.stderr and str(path) in result.stderr
+    _no_traceback(result)
+
+
+def test_check_a_missing_file(tmp_path):
+    result = hltl("study", "check", tmp_path / "nope.yaml", check_rc=1)
+    assert "no such file" in result.stderr
+    _no_traceback(result)
+
+
+def test_items_json_contract(study):
+    items = json.loads(hltl("study", "items", "--json").stdout)
+    assert len(items) == len(study.items)
+    assert all(list(row) == ["id", "kind", "task", "form", "options", "correct"] for row in items)
+    by_id = {row["id"]: row for row in items}
+    assert by_id["task5"] == {"id": "task5", "kind": "preference", "task": "task5", "form": None,
+                              "options": ["standard", "hierarchical"], "correct": None}
+    assert by_id["obj2.hierarchical"]["form"] == "hierarchical"
+    assert by_id["obj2.hierarchical"]["correct"] == 2 and len(by_id["obj2.hierarchical"]["options"]) == 4
+    assert by_id["attention1"]["task"] is None
+
+
+def test_scripted_participant_completes_the_bundled_study(tmp_path, study, answers_file):
+    db = tmp_path / "s.db"
+    result = hltl("study", "run", "--db", db, "--participant", "S1", "--answers", answers_file,
+                  "--seed", 11)
+    assert "20 answers recorded, study completed" in result.stdout
+    with sqlite3.connect(db) as connection:
+        assert connection.execute("SELECT status, seed FROM sessions").fetchall() == [("completed", 11)]
+        rows = connection.execute("SELECT item, correct, seconds FROM answers").fetchall()
+    assert len(rows) == 20 and {r[2] for r in rows} == {5.0}
+    assert all(correct in (None, 1) for _, correct, _ in rows)
+    again = hltl("study", "run", "--db", db, "--participant", "S1", "--answers", answers_file, check_rc=1)
+    assert "already exists" in again.stderr
+    done = hltl("study", "run", "--db", db, "--resume", "S1", "--answers", answers_file, check_rc=1)
+    assert "already completed" in done.stderr
+
+
+def test_bad_answers_files_are_refused_before_anything_is_recorded(tmp_path, answers_file):
+    db = tmp_path / "s.db"
+    script = json.loads(answers_file.read_text())
+    cases = {
+        "unknown.json": {**script, "task55": {"answer": 0, "seconds": 1}},
+        "value.json": {**script, "obj1.standard": {"answer": 7, "seconds": 1}},
+        "pref.json": {**script, "task1": {"answer": 1, "seconds": 1}},
+        "seconds.json": {**script, "task2": {"answer": "standard", "seconds": -3}},
+    }
+    messages = {"unknown.json": "unknown item id 'task55'", "value.json": "option index 0..3",
+                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "seconds must be"}
+    for name, data in cases.items():
+        path = tmp_path / name
+        path.write_text(json.dumps(data))
+        result = hltl("study", "run", "--db", db, "--answers", path, check_rc=1)
+        assert messages[name] in result.stderr and name in result.stderr
+        _no_traceback(result)
+    (tmp_path / "broken.json").write_text('{"task1": {"answer": }')
+    result = hltl("study", "run", "--db", db, "--answers", tmp_path / "broken.json", check_rc=1)
+    assert "not valid JSON" in result.stderr and ":1:" in result.stderr
+    if db.exists():
+        with sqlite3.connect(db) as connection:
+            assert connection.execute("SELECT COUNT(*) FROM answers").fetchone()[0] == 0
+
+
+def test_database_errors(tmp_path):
+    missing = hltl("study", "analyze", "--db", tmp_path / "none.db", check_rc=1)
+    assert "no such database" in missing.stderr
+    _no_traceback(missing)
+    junk = tmp_path / "junk.db"
+    junk.write_bytes(b"this is not sqlite" * 100)
+    for command in (("analyze",), ("export", "--csv", tmp_path / "x.csv")):
+        result = hltl("study", *command, "--db", junk, check_rc=1)
+        assert "not a study database" in result.stderr
+        _no_traceback(result)
+    resume = hltl("study", "run", "--db", tmp_path / "new.db", "--resume", "P9", check_rc=1)
+    assert "no participant 'P9'" in resume.stderr
+
+
+def test_usage_errors_exit_2(tmp_path):
+    assert hltl("study", "run", "--db", tmp_path / "d.db", "--resume", "A", "--seed", 3,
+                check_rc=2).stderr
+    assert "fraction" in hltl("study", "analyze", "--db", tmp_path / "d.db", "--min-accuracy", "50",
+                              check_rc=2).stderr
+    assert hltl("study", "run", "--participant", "A", check_rc=2).stderr  # --db is required
+
+
+def test_analyze_an_empty_database(tmp_path, study, answers_file):
+    db = tmp_path / "s.db"
+    half = tmp_path / "half.json"
+    half.write_text(json.dumps({"task1": {"answer": "standard", "seconds": 2}}))
+    hltl("study", "run", "--db", db, "--participant", "U", "--answers", half, check_rc=1)
+    report = json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    assert report["participants"] == 0 and report["per_task"] == []
+    assert report["preference"] == {"standard": None, "hierarchical": None}
+    hltl("study", "analyze", "--db", db, "--figures", tmp_path / "figs")
+    assert (tmp_path / "figs" / "objective.png").stat().st_size > 0
+
+
+def test_interactive_run_with_typed_answers(tmp_path, study):
+    """The rich prompts, fed through stdin: consent, pages and every item."""
+    db = tmp_path / "s.db"
+    from studies.randomise import realise
+
+    lines = []
+    for step in realise(study, 2):
+        if step.kind == "page":
+            lines.append("y" if study.page(step.id).kind == "consent" else "")
+        elif study.item(step.id).kind == "preference":
+            lines.append("A")
+        else:
+            lines.append("1")
+    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "I1", "--seed", 2),
+                            input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert "done, thank you" in result.stdout and "question 20 of 20" in result.stdout
+    with sqlite3.connect(db) as connection:
+        rows = dict(connection.execute("SELECT item, answer FROM answers").fetchall())
+        firsts = dict(connection.execute("SELECT item, first FROM answers").fetchall())
+    assert len(rows) == 20 and rows["obj1.standard"] == "0"
+    assert all(rows[i] == firsts[i] for i in rows if i.startswith("task"))  # 'A' is the form shown first
+
+
+def test_interactive_decline(tmp_path):
+    db = tmp_path / "s.db"
+    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "D1"),
+                            input="n\n", capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0 and "declined" in result.stdout
+    with sqlite3.connect(db) as connection:
+        assert connection.execute("SELECT status FROM sessions").fetchall() == [("declined",)]
+
+
+def test_importing_studies_loads_no_ui_and_no_pandas():
+    code = ("import sys, studies, studies.model, studies.schema, studies.randomise, studies.session, "
+            "studies.store, studies.runner, studies.analysis, studies.figures; "
+            "studies.bundled_study(); "
+            "print(sorted(m for m in ('textual', 'rich', 'pandas', 'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
