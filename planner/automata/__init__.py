@@ -1,0 +1,24 @@
+"""LTL_f -> minimal DFA, in process: the engine under sizes, comparisons and the planner.
+
+>>> from grammar.parser import parse_formula
+>>> from planner.automata import ltlf_to_dfa
+>>> dfa = ltlf_to_dfa(parse_formula("F a & G !b"))
+>>> dfa.num_states, dfa.sizes().transitions
+(2, 3)
+>>> ldfa = dfa.over_letters([frozenset(), frozenset({"a"}), frozenset({"b"})])
+>>> ldfa.delta[0], ldfa.sink
+((0, 1, 2), 2)
+
+Modules, one job each: ``terms`` (state formulas), ``mtbdd`` (symbolic
+transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
+``compile`` (entry point, compositional path), ``dfa`` (the symbolic DFA),
+``letters`` and ``decompose`` (explicit alphabet, decomposition sets, progress),
+``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals), ``bench``.
+"""
+
+from planner.automata.compile import clear_cache, ltlf_to_dfa
+from planner.automata.dfa import DFA, SINK, Sizes
+from planner.automata.letters import LetterDFA
+from planner.automata.limits import AutomatonTooLarge
+
+__all__ = ["ltlf_to_dfa", "clear_cache", "DFA", "LetterDFA", "AutomatonTooLarge", "Sizes", "SINK"]

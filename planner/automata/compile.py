@@ -1,0 +1,117 @@
+"""``ltlf_to_dfa``: the engine's entry point, with the compositional path for conjunctions.
+
+A formula whose negation normal form is a conjunction is compiled conjunct by
+conjunct; each part is minimised, then parts are intersected smallest first
+and minimised after every product (flat specs are big conjunctions of task
+formulas, and the product of minimal parts stays far smaller than what
+progression of the whole formula would reach).  Other formulas go through
+progression and minimisation directly.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from collections import OrderedDict
+from collections.abc import Callable
+
+from grammar import formula as f
+from planner.automata import terms as t
+from planner.automata.dfa import DFA
+from planner.automata.limits import Budget
+from planner.automata.minimise import minimise
+from planner.automata.product import intersect
+from planner.automata.progression import explore
+from planner.automata.raw import Raw
+
+__all__ = ["ltlf_to_dfa", "clear_cache"]
+
+_CACHE: "OrderedDict[f.Formula, DFA]" = OrderedDict()
+_PARTS: "OrderedDict[t.Term, Raw]" = OrderedDict()
+_CACHE_SIZE = 512
+
+
+def ltlf_to_dfa(
+    formula: f.Formula,
+    *,
+    max_states: int | None = None,
+    timeout: float | None = None,
+    progress: Callable[[int], None] | None = None,
+    cancel: Callable[[], bool] | None = None,
+) -> DFA:
+    """The minimal trimmed DFA of an LTL_f formula, with symbolic guards.
+
+    Parameters
+    ----------
+    formula : grammar.formula.Formula
+    max_states : int, optional
+        Stop when a construction step (progression or one product) reaches
+        more states than this, before minimisation.
+    timeout : float, optional
+        Seconds; checked while states are created.
+    progress : callable, optional
+        Called now and then with the number of states of the current step.
+    cancel : callable, optional
+        Polled now and then; returning True stops the construction.
+
+    Raises
+    ------
+    AutomatonTooLarge
+        At a limit (``states_reached``, ``seconds`` say how far it got).
+
+    Results are cached per formula (and shared by later calls whatever their
+    limits).  The empty word is accepted exactly when ``grammar.semantics``
+    says the formula holds on the empty trace.
+
+    Examples
+    --------
+    >>> from grammar.parser import parse_formula
+    >>> dfa = ltlf_to_dfa(parse_formula("F a & F b"))
+    >>> dfa.num_states, dfa.initial, sorted(dfa.accepting)
+    (4, 0, [3])
+    >>> dfa.accepts([{"b"}, {"a"}])
+    True
+    """
+    found = _CACHE.get(formula)
+    if found is not None:
+        _CACHE.move_to_end(formula)
+        return found
+    budget = Budget(max_states, timeout, progress, cancel)
+    dfa = DFA(formula, _compile(t.nnf(formula), budget))
+    _remember(_CACHE, formula, dfa)
+    return dfa
+
+
+def clear_cache() -> None:
+    """Forget compiled automata (benchmarks use this to time cold builds)."""
+    _CACHE.clear()
+    _PARTS.clear()
+
+
+def _remember(cache: OrderedDict, key, value) -> None:
+    cache[key] = value
+    if len(cache) > _CACHE_SIZE:
+        cache.popitem(last=False)
+
+
+def _compile(term: t.Term, budget: Budget) -> Raw:
+    if term.op != t.OP_AND:
+        return _part(term, budget)
+    parts = [_part(conjunct, budget) for conjunct in term.args]
+    tie = itertools.count()
+    heap = [(raw.size, next(tie), raw) for raw in parts]
+    heapq.heapify(heap)
+    while len(heap) > 1:
+        _, _, a = heapq.heappop(heap)
+        _, _, b = heapq.heappop(heap)
+        both = minimise(intersect(a, b, budget))
+        heapq.heappush(heap, (both.size, next(tie), both))
+    return heap[0][2]
+
+
+def _part(term: t.Term, budget: Budget) -> Raw:
+    found = _PARTS.get(term)
+    if found is None:
+        found = minimise(explore(term, budget))
+        _remember(_PARTS, term, found)
+    return found

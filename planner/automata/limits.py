@@ -1,0 +1,58 @@
+"""Limits on a construction: a state budget, a time budget, progress and cancel hooks."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+__all__ = ["AutomatonTooLarge", "Budget"]
+
+
+class AutomatonTooLarge(Exception):
+    """A construction stopped at its limit: more than ``states_reached`` states, ``seconds`` spent.
+
+    Also raised when the ``cancel`` hook asks to stop (then ``cancelled`` is true).
+    """
+
+    def __init__(self, states_reached: int, seconds: float, cancelled: bool = False):
+        self.states_reached = states_reached
+        self.seconds = seconds
+        self.cancelled = cancelled
+        why = "cancelled" if cancelled else "stopped at the limit"
+        super().__init__(f"> {states_reached} states ({why} after {seconds:.2f} s)")
+
+
+class Budget:
+    """Shared by every step of one ``ltlf_to_dfa`` call; ``charge`` is called per new state."""
+
+    __slots__ = ("max_states", "deadline", "started", "progress", "cancel", "_ticks")
+
+    def __init__(
+        self,
+        max_states: int | None = None,
+        timeout: float | None = None,
+        progress: Callable[[int], None] | None = None,
+        cancel: Callable[[], bool] | None = None,
+    ):
+        self.started = time.perf_counter()
+        self.max_states = max_states
+        self.deadline = None if timeout is None else self.started + timeout
+        self.progress, self.cancel = progress, cancel
+        self._ticks = 0
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.started
+
+    def charge(self, states: int) -> None:
+        """Raise AutomatonTooLarge when ``states`` (reached so far in this step) is over a limit."""
+        if self.max_states is not None and states > self.max_states:
+            raise AutomatonTooLarge(self.max_states, self.elapsed())
+        self._ticks += 1
+        if self._ticks & 255:
+            return
+        if self.deadline is not None and time.perf_counter() > self.deadline:
+            raise AutomatonTooLarge(states, self.elapsed())
+        if self.cancel is not None and self.cancel():
+            raise AutomatonTooLarge(states, self.elapsed(), cancelled=True)
+        if self.progress is not None:
+            self.progress(states)

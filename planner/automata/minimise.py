@@ -1,0 +1,83 @@
+"""Trimming and minimisation of symbolic DFAs (Moore partition refinement).
+
+States that cannot reach acceptance are merged into the SINK terminal first.
+Then classes are refined until stable: a state's signature is its transition
+diagram with every successor replaced by its class, which is canonical (one
+integer) because diagrams are reduced and ordered.  Each round costs one pass
+over the diagrams; the number of rounds is the length of the longest shortest
+distinguishing word, small for task automata.  (Hopcroft's algorithm has a
+better worst case but needs an explicit alphabet, which we avoid here.)
+The result is numbered breadth-first from the initial state, which gets 0.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from planner.automata import mtbdd
+from planner.automata.raw import SINK, Raw
+
+__all__ = ["minimise", "successors"]
+
+
+def successors(raw: Raw) -> list[list[int]]:
+    """Per state, the distinct successor states (SINK excluded)."""
+    return [[s for s in mtbdd.leaves(d) if s != SINK] for d in raw.trans]
+
+
+def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:
+    preds: list[list[int]] = [[] for _ in raw.trans]
+    for q, targets in enumerate(succ):
+        for s in targets:
+            preds[s].append(q)
+    live = list(raw.accepting)
+    queue = deque(q for q, acc in enumerate(live) if acc)
+    while queue:
+        for p in preds[queue.popleft()]:
+            if not live[p]:
+                live[p] = True
+                queue.append(p)
+    return live
+
+
+def _refine(trans: list[int], accepting: list[bool], states: list[int]) -> dict[int, int]:
+    """Class of each state in ``states`` (the live ones) under language equivalence."""
+    cls = {q: int(accepting[q]) for q in states}
+    count = len(set(cls.values()))
+    while True:
+        memo: dict = {}
+        relabel = lambda s: cls.get(s, SINK)  # noqa: E731  (SINK stays SINK)
+        keys: dict[tuple[int, int], int] = {}
+        new = {q: keys.setdefault((cls[q], mtbdd.map_leaves(trans[q], relabel, memo)), len(keys))
+               for q in states}
+        if len(keys) == count:
+            return new
+        cls, count = new, len(keys)
+
+
+def minimise(raw: Raw) -> Raw:
+    """The minimal trimmed DFA of the same language (initial SINK when it is empty)."""
+    if raw.initial == SINK:
+        return Raw([], [], SINK)
+    succ = successors(raw)
+    live = _live(raw, succ)
+    if not live[raw.initial]:
+        return Raw([], [], SINK)
+    states = [q for q in range(raw.size) if live[q]]
+    cls = _refine(raw.trans, raw.accepting, states)
+    rep: dict[int, int] = {}
+    for q in states:
+        rep.setdefault(cls[q], q)
+    # breadth-first numbering of the classes from the initial state
+    number = {cls[raw.initial]: 0}
+    order = [cls[raw.initial]]
+    for c in order:
+        for s in succ[rep[c]]:
+            if live[s] and cls[s] not in number:
+                number[cls[s]] = len(order)
+                order.append(cls[s])
+    relabel = lambda s: number[cls[s]] if live[s] else SINK  # noqa: E731
+    memo: dict = {}
+    trans = [mtbdd.map_leaves(raw.trans[rep[c]], lambda s: SINK if s == SINK else relabel(s), memo)
+             for c in order]
+    return Raw(trans, [raw.accepting[rep[c]] for c in order])

@@ -1,0 +1,164 @@
+"""Multi-terminal binary decision diagrams: the symbolic transition functions.
+
+A DFA state's transition function maps each letter (a valuation of the atoms)
+to a successor.  We store it as a reduced, ordered decision diagram whose inner
+nodes test an atom and whose terminals hold arbitrary hashable values: state
+formulas while progressing, state numbers afterwards, 0/1 for plain guards.
+
+Why this representation: the diagrams are canonical for a fixed variable order
+(atoms ordered by name), so two states have the same transition function
+exactly when their diagrams are the same node.  That makes minimisation by
+partition refinement a matter of relabelling terminals and comparing integers,
+and products of automata a memoised ``apply``.  Work scales with the atoms a
+state actually tests, never with ``2^|AP|``.
+
+Nodes are small integers in one process-wide unique table (nodes are never
+freed; a few hundred thousand of them take a few tens of MB).  Terminal values
+are compared by equality, so never mix ``True``/``1`` in one diagram.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Collection, Hashable
+
+__all__ = [
+    "leaf", "node", "is_leaf", "value", "var", "low", "high", "literal",
+    "apply", "map_leaves", "leaves", "evaluate", "paths",
+]
+
+_VAR: list[str | None] = []  # None for a terminal
+_LO: list[int] = []
+_HI: list[int] = []
+_VAL: list[Hashable] = []
+_UNIQUE: dict[tuple[str, int, int], int] = {}
+_LEAVES: dict[Hashable, int] = {}
+
+
+def leaf(value_: Hashable) -> int:
+    """The terminal node holding ``value_``."""
+    found = _LEAVES.get(value_)
+    if found is None:
+        found = _LEAVES[value_] = len(_VAR)
+        _VAR.append(None)
+        _LO.append(-1)
+        _HI.append(-1)
+        _VAL.append(value_)
+    return found
+
+
+def node(name: str, lo: int, hi: int) -> int:
+    """The reduced node testing atom ``name``: ``hi`` where it holds, ``lo`` elsewhere."""
+    if lo == hi:
+        return lo
+    key = (name, lo, hi)
+    found = _UNIQUE.get(key)
+    if found is None:
+        found = _UNIQUE[key] = len(_VAR)
+        _VAR.append(name)
+        _LO.append(lo)
+        _HI.append(hi)
+        _VAL.append(None)
+    return found
+
+
+def is_leaf(n: int) -> bool:
+    return _VAR[n] is None
+
+
+def value(n: int) -> Hashable:
+    return _VAL[n]
+
+
+def var(n: int) -> str | None:
+    return _VAR[n]
+
+
+def low(n: int) -> int:
+    return _LO[n]
+
+
+def high(n: int) -> int:
+    return _HI[n]
+
+
+def literal(name: str, when_false: Hashable, when_true: Hashable) -> int:
+    """A one-test diagram: ``when_true`` where ``name`` holds, else ``when_false``."""
+    return node(name, leaf(when_false), leaf(when_true))
+
+
+def apply(op: Callable[[Hashable, Hashable], Hashable], a: int, b: int, memo: dict) -> int:
+    """Pointwise ``op`` of two diagrams; ``memo`` must be private to ``op``."""
+    key = (a, b)
+    found = memo.get(key)
+    if found is not None:
+        return found
+    va, vb = _VAR[a], _VAR[b]
+    if va is None and vb is None:
+        result = leaf(op(_VAL[a], _VAL[b]))
+    elif vb is None or (va is not None and va < vb):
+        result = node(va, apply(op, _LO[a], b, memo), apply(op, _HI[a], b, memo))
+    elif va is None or vb < va:
+        result = node(vb, apply(op, a, _LO[b], memo), apply(op, a, _HI[b], memo))
+    else:
+        result = node(va, apply(op, _LO[a], _LO[b], memo), apply(op, _HI[a], _HI[b], memo))
+    memo[key] = result
+    return result
+
+
+def map_leaves(n: int, fn: Callable[[Hashable], Hashable], memo: dict) -> int:
+    """``n`` with every terminal value ``v`` replaced by ``fn(v)``, reduced again."""
+    found = memo.get(n)
+    if found is not None:
+        return found
+    name = _VAR[n]
+    if name is None:
+        result = leaf(fn(_VAL[n]))
+    else:
+        result = node(name, map_leaves(_LO[n], fn, memo), map_leaves(_HI[n], fn, memo))
+    memo[n] = result
+    return result
+
+
+def leaves(n: int) -> list[Hashable]:
+    """The distinct terminal values reachable from ``n``, in depth-first order."""
+    out: list[Hashable] = []
+    seen: set[int] = set()
+    stack = [n]
+    while stack:
+        m = stack.pop()
+        if m in seen:
+            continue
+        seen.add(m)
+        if _VAR[m] is None:
+            out.append(_VAL[m])
+        else:
+            stack.append(_HI[m])
+            stack.append(_LO[m])
+    return out
+
+
+def evaluate(n: int, letter: Collection[str]) -> Hashable:
+    """The terminal value selected by ``letter`` (the set of atoms that hold)."""
+    name = _VAR[n]
+    while name is not None:
+        n = _HI[n] if name in letter else _LO[n]
+        name = _VAR[n]
+    return _VAL[n]
+
+
+def paths(n: int) -> list[tuple[dict[str, bool], Hashable]]:
+    """Every root-to-terminal path as (partial valuation, terminal value)."""
+    out: list[tuple[dict[str, bool], Hashable]] = []
+
+    def walk(m: int, cube: dict[str, bool]) -> None:
+        name = _VAR[m]
+        if name is None:
+            out.append((dict(cube), _VAL[m]))
+            return
+        for branch, child in ((False, _LO[m]), (True, _HI[m])):
+            cube[name] = branch
+            walk(child, cube)
+            del cube[name]
+
+    walk(n, {})
+    return out
