@@ -75,6 +75,9 @@ class Store:
             raise StudyError(Diagnostic("no such database (run a participant first)", self.path))
         try:
             self.db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
+        except sqlite3.Error as error:
+            raise StudyError(Diagnostic(f"cannot open the database: {error}", self.path)) from None
+        try:
             self.db.row_factory = sqlite3.Row
             self.db.execute("PRAGMA busy_timeout = 30000")
             self.db.execute("PRAGMA journal_mode = WAL")

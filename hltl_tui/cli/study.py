@@ -16,8 +16,11 @@ __all__ = ["register"]
 
 
 def register(subparsers) -> None:
-    study = subparsers.add_parser("study", help="define, run and analyse comprehension studies",
-                                  description=__doc__)
+    study = subparsers.add_parser(
+        "study", help="define, run and analyse comprehension studies",
+        description="Comprehension studies: check a study file, list its items, run participants "
+        "(interactive or scripted), analyse the answers and export them. FILE may be left out to "
+        "use the bundled study, a replication of the paper's user study.")
     commands = study.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
     study.set_defaults(handler=lambda args: (study.print_help(), 2)[1])
     file_help = "study definition (YAML); default: the bundled study"
@@ -72,9 +75,10 @@ def _fraction(text: str) -> float:
 
 def _reporting(handler):
     """Run a handler; a user's error becomes a one-screen message and exit code 1."""
+    import sqlite3
     from functools import wraps
 
-    from grammar.errors import HltlError
+    from grammar.errors import Diagnostic, HltlError
 
     @wraps(handler)
     def wrapped(args) -> int:
@@ -82,7 +86,11 @@ def _reporting(handler):
             return handler(args)
         except HltlError as error:
             print_error(error)
-            return EXIT_INPUT
+        except OSError as error:  # a figures directory that is a file, a full disk...
+            print_error(HltlError(Diagnostic(error.strerror or str(error), str(error.filename or ""))))
+        except sqlite3.Error as error:  # e.g. the database stayed locked for 30 s
+            print_error(HltlError(Diagnostic(f"database error: {error}", getattr(args, "db", ""))))
+        return EXIT_INPUT
     return wrapped
 
 

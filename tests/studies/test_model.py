@@ -222,3 +222,12 @@ def test_error_in_a_folded_formula_points_to_its_file_line():
     (error,) = _errors(text)
     assert error.line == 12 and error.source_line.strip() == "& F (q & )"
     assert error.source_line[error.column - 1] == ")"
+
+
+def test_the_example_in_the_docs_is_a_valid_study():
+    from pathlib import Path
+
+    text = (Path(__file__).parents[2] / "docs" / "studies.md").read_text(encoding="utf-8")
+    example = text.split("```yaml\n", 1)[1].split("```", 1)[0]
+    study = load_study(example, filename="docs/studies.md")
+    assert [i.kind for i in study.items] == ["preference", "choice", "choice", "trace", "attention"]
