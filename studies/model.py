@@ -151,10 +151,10 @@ def load_study(text: str, *, filename: str = "<study>") -> Study:
 
 # --- the document and its checks --------------------------------------------------------
 
-Path = tuple  # ("items", 3, "forms", "standard")
+DocPath = tuple  # a place in the document: ("items", 3, "forms", "standard")
 
 
-def render_path(path: Path) -> str:
+def render_path(path: DocPath) -> str:
     out = ""
     for part in path:
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
@@ -167,17 +167,17 @@ class _Document:
     def __init__(self, text: str, filename: str):
         self.text, self.filename = text, filename
         self.lines = text.splitlines()
-        self.nodes: dict[Path, yaml.Node] = {}
+        self.nodes: dict[DocPath, yaml.Node] = {}
         self.diagnostics: list[Diagnostic] = []
 
     # reporting
-    def error(self, path: Path, message: str) -> None:
+    def error(self, path: DocPath, message: str) -> None:
         line, column = self._position(path)
         source = self.lines[line - 1] if 0 < line <= len(self.lines) else ""
         self.diagnostics.append(
             Diagnostic(f"{render_path(path)}: {message}", self.filename, line, column, source))
 
-    def _position(self, path: Path) -> tuple[int, int]:
+    def _position(self, path: DocPath) -> tuple[int, int]:
         while path and path not in self.nodes:
             path = path[:-1]
         node = self.nodes.get(path)
@@ -185,7 +185,7 @@ class _Document:
             return 0, 0
         return node.start_mark.line + 1, node.start_mark.column + 1
 
-    def formula_error(self, path: Path, diagnostic: Diagnostic) -> None:
+    def formula_error(self, path: DocPath, diagnostic: Diagnostic) -> None:
         """A diagnostic from the language core, moved from the formula text into the file."""
         node = self.nodes.get(path)
         if node is None or diagnostic.line <= 0:
@@ -243,7 +243,7 @@ class _Document:
 
         return build_study(self, data)
 
-    def _record(self, node: yaml.Node, path: Path) -> None:
+    def _record(self, node: yaml.Node, path: DocPath) -> None:
         self.nodes[path] = node
         if isinstance(node, yaml.MappingNode):
             for key, value in node.value:
