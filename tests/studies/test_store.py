@@ -110,7 +110,7 @@ def test_several_participants_at_once_against_one_database(tmp_path, study, answ
     codes = [f"C{n}" for n in range(5)]
     processes = [subprocess.Popen(
         hltl_command("study", "run", "--db", db, "--participant", code, "--answers", answers_file,
-                     "--pace", 0.05), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                     "--pace", 0.08), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         for code in codes]
     for process in processes:
         out, err = process.communicate(timeout=60)
