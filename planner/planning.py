@@ -1,0 +1,98 @@
+"""The planner's entry point: problem and options in, verified plan (or a reason) out."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from planner.extract import extract_plans
+from planner.guidance import CostToGo
+from planner.hierarchy import compile_hierarchy
+from planner.plan import PlanResult
+from planner.problem import Problem
+from planner.search import SearchLimits, dijkstra_search
+from planner.team import HEURISTICS, TeamModel, leaf_precedence
+from planner.transition import transition_system, world_letters
+from planner.verify import verify_plan
+
+__all__ = ["PlanOptions", "plan", "parse_heuristics", "DEFAULT_WEIGHT"]
+
+DEFAULT_WEIGHT = 10.0
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    heuristics: frozenset[str] = field(default_factory=lambda: frozenset(HEURISTICS))
+    weight: float = DEFAULT_WEIGHT   # automaton guidance: cost units per unit of task progress
+    objective: str = "sum"           # sum | minmax
+    omega: float = 0.9               # min-max mix: omega * max + (1 - omega) * sum
+    timeout: float | None = None
+    max_expanded: int | None = None
+
+
+def parse_heuristics(text: str) -> frozenset[str]:
+    """``all``, ``none`` or a comma list of ``order``, ``switch``, ``automaton``."""
+    text = text.strip().lower()
+    if text == "all":
+        return frozenset(HEURISTICS)
+    if text in ("none", ""):
+        return frozenset()
+    names = frozenset(part.strip() for part in text.split(","))
+    unknown = names - set(HEURISTICS)
+    if unknown:
+        raise ValueError(f"unknown heuristic(s) {', '.join(sorted(unknown))}; "
+                         f"use all, none or a list of {', '.join(HEURISTICS)}")
+    return names
+
+
+def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None, progress=None,
+         to_dfa=None) -> PlanResult:
+    """Search the hierarchical team models and return a verified plan or why there is none.
+
+    ``to_dfa(formula)`` builds automata (default: ``planner.automata.ltlf_to_dfa``);
+    ``cancel()`` is polled and ``progress(expanded, generated)`` called during the search.
+    """
+    started = time.perf_counter()
+    if to_dfa is None:
+        from planner.automata import ltlf_to_dfa as to_dfa
+    world, robots = problem.world, problem.robots
+    hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa)
+    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
+    starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
+    used = options.heuristics
+    task = TeamModel(hierarchy, systems, starts, order="order" in used, switch="switch" in used)
+    limits = SearchLimits(options.timeout, options.max_expanded, cancel, progress)
+    guide = None
+    if used & {"automaton", "distance"}:
+        weight = options.weight if "automaton" in used else 0.0
+        cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
+            if "distance" in used else None
+        guide = task.guide(weight, cost_to_go)
+    found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
+                            guide=guide, limits=limits)
+    common = dict(objective=options.objective, omega=options.omega, expanded=found.expanded,
+                  generated=found.generated)
+    if found.status != "solved":
+        return PlanResult(found.status, None, runtime_s=time.perf_counter() - started,
+                          message=_why(found, hierarchy, used), **common)
+    precedes = task.precedes if task.use_order else leaf_precedence(hierarchy)
+    problems: tuple[str, ...] = ()
+    for _, candidate in extract_plans(found.path, world, robots, systems, starts, hierarchy.names,
+                                      precedes):
+        problems = verify_plan(candidate, world, problem.spec)
+        if not problems:
+            return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started,
+                              verified=True, **common)
+    return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started, verified=False,
+                      problems=problems, message="the plan failed verification (a planner bug)", **common)
+
+
+def _why(found, hierarchy, used) -> str:
+    if found.status == "infeasible":
+        pruned = used & {"order", "switch"}
+        if pruned:
+            return ("no plan exists in the team models pruned by the heuristic(s) "
+                    f"{', '.join(sorted(pruned))}; without them the search is complete")
+        return "no plan exists: the hierarchical team models have no path to the root's acceptance"
+    return (f"search stopped ({found.status}) after {found.expanded} expansions, "
+            f"{found.generated} generated nodes, {found.runtime_s:.2f} s")
