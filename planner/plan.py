@@ -16,7 +16,7 @@ from planner.problem import Robot
 from planner.search import objective_value
 from planner.world import Cell
 
-__all__ = ["RobotStep", "Plan", "PlanResult", "is_hold"]
+__all__ = ["RobotStep", "Plan", "PlanResult", "is_hold", "result_json"]
 
 
 @dataclass(frozen=True)
@@ -93,3 +93,21 @@ class PlanResult:
     @property
     def cost(self) -> float | None:
         return None if self.plan is None else self.plan.cost(self.objective, self.omega)
+
+
+def result_json(result: PlanResult, robots: tuple[Robot, ...]) -> dict:
+    """The ``hltl plan --json`` document (schema in docs/planner.md)."""
+    plan = result.plan
+    return {
+        "status": result.status if result.status in ("solved", "infeasible") else "timeout",
+        "objective": result.objective,
+        "cost": None if plan is None else round(plan.cost(result.objective, result.omega), 6),
+        "total_cost": None if plan is None else plan.total_cost,
+        "makespan": None if plan is None else plan.makespan,
+        "horizon": None if plan is None else plan.horizon,
+        "runtime_s": round(result.runtime_s, 6),
+        "verified": result.verified,
+        "robots": [{"name": r.name, "start": list(r.start)} for r in robots],
+        "steps": [] if plan is None else [[s.as_json() for s in instant] for instant in plan.steps],
+        "search": {"expanded": result.expanded, "generated": result.generated},
+    }

@@ -1,0 +1,217 @@
+"""``hltl plan``: task allocation and planning for a team of robots on a world.
+
+    hltl plan SCENARIO.yaml [options]
+    hltl plan --world WORLD.yaml SPEC.hltl [options]
+
+Exit codes: 0 a verified plan, 1 errors in the input (or a plan that failed
+verification), 2 usage errors, 3 no plan (infeasible or out of time).
+"""
+
+from __future__ import annotations
+
+import sys
+
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json
+
+EXIT_NO_PLAN = 3
+SHOW = ("map", "gantt")
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "plan", help="allocate and plan tasks for a robot team",
+        description="Search the hierarchical team models for a plan that satisfies the spec, "
+        "verify it, and show it (map, timeline) or write it as JSON.",
+        epilog="exit codes: 0 verified plan, 1 input errors, 2 usage, 3 no plan found")
+    parser.add_argument("file", metavar="SCENARIO.yaml|SPEC.hltl",
+                        help="a scenario file, or a spec file together with --world")
+    parser.add_argument("--world", metavar="WORLD.yaml", help="world file (with a spec file)")
+    parser.add_argument("--robots", type=int, metavar="N", help="number of robots (sampled starts)")
+    parser.add_argument("--seed", type=int, metavar="S", help="seed for sampling start cells")
+    parser.add_argument("--starts", metavar='"x,y x,y ..."', help="explicit start cells")
+    parser.add_argument("--heuristics", metavar="all|none|order,switch,automaton,distance",
+                        help="heuristics to use (default: all)")
+    parser.add_argument("--weight", type=float, metavar="W", help="automaton guidance weight")
+    parser.add_argument("--objective", choices=("sum", "minmax"), help="cost to minimise")
+    parser.add_argument("--omega", type=float, metavar="W", help="min-max mix (default 0.9)")
+    parser.add_argument("--timeout", type=float, metavar="SEC", help="search time budget")
+    parser.add_argument("--json", action="store_true", help="write the result as JSON")
+    parser.add_argument("--show", default="map,gantt", metavar="map,gantt",
+                        help="what to draw besides the summary (default: map,gantt; 'none')")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from grammar.errors import HltlError
+
+    try:
+        problem, options = _problem(args)
+    except HltlError as error:
+        print_error(error)
+        return EXIT_INPUT
+    except ValueError as error:
+        print(f"hltl plan: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    from planner import plan
+    from planner.plan import result_json
+
+    result = plan(problem, options)
+    if args.json:
+        print_json(result_json(result, problem.robots))
+    else:
+        show_result(result, problem, _shows(args.show))
+    if result.status == "solved":
+        return EXIT_OK if result.verified else EXIT_INPUT
+    return EXIT_NO_PLAN
+
+
+def _shows(text: str) -> set[str]:
+    parts = {p.strip() for p in text.split(",") if p.strip()} - {"none"}
+    unknown = parts - set(SHOW)
+    if unknown:
+        raise ValueError(f"--show takes {', '.join(SHOW)} or none, not {', '.join(sorted(unknown))}")
+    return parts
+
+
+def _problem(args):
+    from planner import PlanOptions, make_problem, parse_heuristics
+    from planner.scenario import load_scenario, load_spec_file
+    from planner.world import load_world
+
+    _shows(args.show)
+    if args.file.endswith((".yaml", ".yml")):
+        if args.world:
+            raise ValueError("--world goes with a spec file, not a scenario")
+        scenario = load_scenario(args.file)
+        world, spec, defaults = scenario.world, scenario.spec, scenario.planner
+        robots = scenario.team(count=args.robots, seed=args.seed, starts=_starts(args.starts))
+    else:
+        if not args.world:
+            raise ValueError("a spec file needs --world WORLD.yaml (or give a scenario file)")
+        world, spec, defaults = load_world(args.world), load_spec_file(args.file), {}
+        from planner.problem import robots_at
+
+        starts = _starts(args.starts) or world.sample_starts(args.robots or 1, args.seed or 0)
+        robots = robots_at(world, starts)
+    if args.starts and args.robots and args.robots != len(robots):
+        raise ValueError(f"--robots {args.robots} but --starts gives {len(robots)} cells")
+
+    def pick(name, default):
+        value = getattr(args, name)
+        return value if value is not None else defaults.get(name, default)
+
+    options = PlanOptions(
+        heuristics=parse_heuristics(str(pick("heuristics", "all"))),
+        weight=float(pick("weight", PlanOptions().weight)),
+        objective=str(pick("objective", "sum")),
+        omega=float(pick("omega", 0.9)),
+        timeout=pick("timeout", None),
+    )
+    if options.objective not in ("sum", "minmax"):
+        raise ValueError(f"objective must be sum or minmax, not {options.objective!r}")
+    return make_problem(world, spec, robots), options
+
+
+def _starts(text: str | None):
+    if not text:
+        return None
+    cells = []
+    for part in text.replace(";", " ").split():
+        try:
+            x, y = (int(v) for v in part.split(","))
+        except ValueError:
+            raise ValueError(f"--starts wants cells like \"3,2 20,6\", not {part!r}") from None
+        cells.append((x, y))
+    return tuple(cells)
+
+
+# --- rich rendering: summary, map with paths, timeline per robot ---------------------
+
+COLOURS = ("red", "green", "blue", "magenta", "cyan", "yellow", "bright_red", "bright_green",
+           "bright_blue", "bright_magenta")
+LEAF_MARKS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def show_result(result, problem, shows: set[str], console=None) -> None:
+    from rich.console import Console
+
+    console = console or Console(highlight=False)
+    console.print(_summary(result))
+    plan = result.plan
+    if plan is None:
+        return
+    if "map" in shows:
+        console.print(_map(plan, problem.world))
+    if "gantt" in shows:
+        console.print(_gantt(plan, problem.spec))
+
+
+def _summary(result):
+    from rich.markup import escape
+    from rich.table import Table
+
+    table = Table(show_header=False, box=None, padding=(0, 2))
+    status = {"solved": "green", "infeasible": "yellow"}.get(result.status, "red")
+    table.add_row("status", f"[{status}]{result.status}[/]")
+    if result.plan is not None:
+        plan = result.plan
+        table.add_row(f"cost ({result.objective})", f"{plan.cost(result.objective, result.omega):g}")
+        table.add_row("robot costs", " ".join(f"{r.name}={c}" for r, c in zip(plan.robots, plan.costs)))
+        table.add_row("horizon / makespan", f"{plan.horizon} / {plan.makespan}  ({plan.schedule} layout)")
+        verdict = "[green]verified[/]" if result.verified else "[red]FAILED[/] " + escape("; ".join(result.problems))
+        table.add_row("verification", verdict)
+    table.add_row("runtime", f"{result.runtime_s:.3f} s")
+    table.add_row("search", f"{result.expanded} expanded, {result.generated} generated")
+    if result.message:
+        table.add_row("note", escape(result.message))
+    return table
+
+
+def _map(plan, world):
+    """The grid, top row first; each robot's path in its colour, its start in bold."""
+    from rich.text import Text
+
+    owner: dict = {}
+    for instant in plan.steps:
+        for r, step in enumerate(instant):
+            owner[step.cell] = r
+    starts = {robot.start: r for r, robot in enumerate(plan.robots)}
+    text = Text()
+    for y in range(world.height, 0, -1):
+        text.append(f"{y:>2} ")
+        for x in range(1, world.width + 1):
+            cell = (x, y)
+            ch = world.char(cell)
+            if ch == "#":
+                text.append("█", style="grey37")
+            elif cell in starts:
+                text.append(str(starts[cell] + 1)[-1], style=f"bold reverse {COLOURS[starts[cell] % len(COLOURS)]}")
+            elif cell in owner:
+                region = sorted(world.regions_at(cell))
+                mark = region[0][0] if region else "·"
+                text.append(mark, style=COLOURS[owner[cell] % len(COLOURS)])
+            else:
+                text.append(ch if ch != "." else " ", style="dim")
+        text.append("\n")
+    return text
+
+
+def _gantt(plan, spec):
+    """One row per robot: which leaf it works on at each instant (· idle)."""
+    from rich.table import Table
+    from rich.text import Text
+
+    leaves = list(spec.leaves)
+    marks = {leaf: LEAF_MARKS[i % len(LEAF_MARKS)] for i, leaf in enumerate(leaves)}
+    table = Table(title="timeline (instants left to right)", show_lines=False, box=None)
+    table.add_column("robot")
+    table.add_column("work")
+    table.add_column("cost", justify="right")
+    for r, robot in enumerate(plan.robots):
+        row = Text()
+        for leaf in plan.leaf_timeline(r):
+            row.append(marks[leaf] if leaf else "·", style=COLOURS[leaves.index(leaf) % len(COLOURS)] if leaf else "dim")
+        table.add_row(robot.name, row, str(plan.costs[r]))
+    legend = "  ".join(f"{marks[leaf]}={leaf}" for leaf in leaves)
+    table.caption = legend
+    return table

@@ -1,0 +1,11 @@
+# Scenarios 1, 2 and 3 as one standard LTL_f formula.
+name: flat123
+description: "Scenarios 1, 2 and 3 as one standard LTL_f formula."
+world: ../worlds/office.yaml
+spec: ../specs/flat123.hltl
+robots:
+  count: 6        # placed on unlabelled cells, drawn with the seed (as in the paper's trials)
+  seed: 0
+planner:
+  heuristics: all
+  objective: sum

@@ -1,0 +1,11 @@
+# Scenarios 1 and 3 together.
+name: scenario13
+description: "Scenarios 1 and 3 together."
+world: ../worlds/office.yaml
+spec: ../specs/scenario13.hltl
+robots:
+  count: 6        # placed on unlabelled cells, drawn with the seed (as in the paper's trials)
+  seed: 0
+planner:
+  heuristics: all
+  objective: sum
