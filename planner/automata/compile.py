@@ -2,16 +2,15 @@
 
 A formula whose negation normal form is a conjunction is compiled conjunct by
 conjunct; each part is minimised, then parts are intersected smallest first
-and minimised after every product (flat specs are big conjunctions of task
-formulas, and the product of minimal parts stays far smaller than what
-progression of the whole formula would reach).  Other formulas go through
+and minimised after every product.  Flat specs are big conjunctions of task
+formulas, and products of minimal parts stay far smaller than what
+progression of the whole formula would reach; the left fold multiplies by one
+small factor per step, so intermediate automata stay near the final size.  Other formulas go through
 progression and minimisation directly.
 """
 
 from __future__ import annotations
 
-import heapq
-import itertools
 from collections import OrderedDict
 from collections.abc import Callable
 
@@ -97,16 +96,11 @@ def _remember(cache: OrderedDict, key, value) -> None:
 def _compile(term: t.Term, budget: Budget) -> Raw:
     if term.op != t.OP_AND:
         return _part(term, budget)
-    parts = [_part(conjunct, budget) for conjunct in term.args]
-    tie = itertools.count()
-    heap = [(raw.size, next(tie), raw) for raw in parts]
-    heapq.heapify(heap)
-    while len(heap) > 1:
-        _, _, a = heapq.heappop(heap)
-        _, _, b = heapq.heappop(heap)
-        both = minimise(intersect(a, b, budget))
-        heapq.heappush(heap, (both.size, next(tie), both))
-    return heap[0][2]
+    parts = sorted((_part(conjunct, budget) for conjunct in term.args), key=lambda raw: raw.size)
+    result = parts[0]
+    for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
+        result = minimise(intersect(result, part, budget))
+    return result
 
 
 def _part(term: t.Term, budget: Budget) -> Raw:

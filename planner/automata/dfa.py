@@ -48,7 +48,7 @@ class DFA:
     """
 
     __slots__ = ("formula", "atoms", "num_states", "initial", "accepting", "_trans",
-                 "_atom_set", "_letter_cache", "__weakref__")
+                 "_atom_set", "_letter_cache", "_targets", "__weakref__")
 
     def __init__(self, formula: f.Formula, raw: Raw):
         object.__setattr__(self, "formula", formula)
@@ -60,6 +60,7 @@ class DFA:
                            frozenset(q for q, acc in enumerate(raw.accepting) if acc))
         object.__setattr__(self, "_trans", tuple(raw.trans))
         object.__setattr__(self, "_letter_cache", {})
+        object.__setattr__(self, "_targets", None)
 
     def __setattr__(self, name, value):
         raise AttributeError("DFA is immutable")
@@ -93,7 +94,9 @@ class DFA:
     # --- structure --------------------------------------------------------------------
     def targets(self, state: int) -> list[int]:
         """Distinct successors of ``state``, SINK included when some letter leads there."""
-        return list(mtbdd.leaves(self._trans[state]))
+        if self._targets is None:
+            object.__setattr__(self, "_targets", tuple(mtbdd.leaf_sets(list(self._trans))))
+        return list(self._targets[state])
 
     def edges(self) -> Iterator[tuple[int, int, f.Formula]]:
         """Every (source, target, guard) with a non-empty guard; target SINK included."""

@@ -22,7 +22,7 @@ __all__ = ["minimise", "successors"]
 
 def successors(raw: Raw) -> list[list[int]]:
     """Per state, the distinct successor states (SINK excluded)."""
-    return [[s for s in mtbdd.leaves(d) if s != SINK] for d in raw.trans]
+    return [[s for s in targets if s != SINK] for targets in mtbdd.leaf_sets(raw.trans)]
 
 
 def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:

@@ -23,7 +23,7 @@ from collections.abc import Callable, Collection, Hashable
 
 __all__ = [
     "leaf", "node", "is_leaf", "value", "var", "low", "high", "literal",
-    "apply", "map_leaves", "leaves", "evaluate", "paths",
+    "apply", "map_leaves", "leaves", "leaf_sets", "evaluate", "paths",
 ]
 
 _VAR: list[str | None] = []  # None for a terminal
@@ -135,6 +135,23 @@ def leaves(n: int) -> list[Hashable]:
             stack.append(_HI[m])
             stack.append(_LO[m])
     return out
+
+
+def leaf_sets(roots: list[int], memo: dict | None = None) -> list[frozenset]:
+    """The terminal values below each root, sharing work between roots (and calls, via ``memo``)."""
+    memo = {} if memo is None else memo
+
+    def below(n: int) -> frozenset:
+        found = memo.get(n)
+        if found is None:
+            if _VAR[n] is None:
+                found = frozenset((_VAL[n],))
+            else:
+                found = below(_LO[n]) | below(_HI[n])
+            memo[n] = found
+        return found
+
+    return [below(n) for n in roots]
 
 
 def evaluate(n: int, letter: Collection[str]) -> Hashable:
