@@ -99,13 +99,13 @@ def _compile(term: t.Term, budget: Budget) -> Raw:
     parts = sorted((_part(conjunct, budget) for conjunct in term.args), key=lambda raw: raw.size)
     result = parts[0]
     for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
-        result = minimise(intersect(result, part, budget))
+        result = minimise(intersect(result, part, budget), budget)
     return result
 
 
 def _part(term: t.Term, budget: Budget) -> Raw:
     found = _PARTS.get(term)
     if found is None:
-        found = minimise(explore(term, budget))
+        found = minimise(explore(term, budget), budget)
         _remember(_PARTS, term, found)
     return found

@@ -29,14 +29,20 @@ def to_formula(diagram: int, memo: dict | None = None) -> f.Formula:
     return result
 
 
+def _join(kind: type, x: f.Formula, y: f.Formula) -> f.Formula:
+    """``x`` and ``y`` joined by And/Or, nested operands of the same kind flattened."""
+    parts = [op for part in (x, y) for op in (part.operands if isinstance(part, kind) else (part,))]
+    return kind(tuple(parts))
+
+
 def _ite(atom: f.Formula, hi: f.Formula, lo: f.Formula) -> f.Formula:
     neg = f.Not(atom)
     if lo is f.FALSE:
-        return atom if hi is f.TRUE else f.And((atom, hi))
+        return atom if hi is f.TRUE else _join(f.And, atom, hi)
     if hi is f.FALSE:
-        return neg if lo is f.TRUE else f.And((neg, lo))
+        return neg if lo is f.TRUE else _join(f.And, neg, lo)
     if hi is f.TRUE:
-        return f.Or((atom, lo))
+        return _join(f.Or, atom, lo)
     if lo is f.TRUE:
-        return f.Or((neg, hi))
-    return f.Or((f.And((atom, hi)), f.And((neg, lo))))
+        return _join(f.Or, neg, hi)
+    return _join(f.Or, _join(f.And, atom, hi), _join(f.And, neg, lo))

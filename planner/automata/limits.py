@@ -48,8 +48,11 @@ class Budget:
         if self.max_states is not None and states > self.max_states:
             raise AutomatonTooLarge(self.max_states, self.elapsed())
         self._ticks += 1
-        if self._ticks & 255:
-            return
+        if not self._ticks & 255:
+            self.check(states)
+
+    def check(self, states: int) -> None:
+        """Raise AutomatonTooLarge when out of time or cancelled; report progress."""
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise AutomatonTooLarge(states, self.elapsed())
         if self.cancel is not None and self.cancel():

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections import deque
 
 from planner.automata import mtbdd
+from planner.automata.limits import Budget
 from planner.automata.raw import SINK, Raw
 
 __all__ = ["minimise", "successors"]
@@ -40,11 +41,13 @@ def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:
     return live
 
 
-def _refine(trans: list[int], accepting: list[bool], states: list[int]) -> dict[int, int]:
+def _refine(trans: list[int], accepting: list[bool], states: list[int], budget) -> dict[int, int]:
     """Class of each state in ``states`` (the live ones) under language equivalence."""
     cls = {q: int(accepting[q]) for q in states}
     count = len(set(cls.values()))
     while True:
+        if budget is not None:
+            budget.check(len(trans))
         memo: dict = {}
         relabel = lambda s: cls.get(s, SINK)  # noqa: E731  (SINK stays SINK)
         keys: dict[tuple[int, int], int] = {}
@@ -55,7 +58,7 @@ def _refine(trans: list[int], accepting: list[bool], states: list[int]) -> dict[
         cls, count = new, len(keys)
 
 
-def minimise(raw: Raw) -> Raw:
+def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty)."""
     if raw.initial == SINK:
         return Raw([], [], SINK)
@@ -64,7 +67,7 @@ def minimise(raw: Raw) -> Raw:
     if not live[raw.initial]:
         return Raw([], [], SINK)
     states = [q for q in range(raw.size) if live[q]]
-    cls = _refine(raw.trans, raw.accepting, states)
+    cls = _refine(raw.trans, raw.accepting, states, budget)
     rep: dict[int, int] = {}
     for q in states:
         rep.setdefault(cls[q], q)

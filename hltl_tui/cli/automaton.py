@@ -1,0 +1,135 @@
+"""``hltl automaton``: the minimal DFA of a spec's formulas, or of one formula.
+
+    hltl automaton FILE                      sizes of every formula in the spec
+    hltl automaton FILE --spec NAME          one formula's states and edges
+    hltl automaton FILE [--spec NAME] --json|--dot|--hoa   export (default: the root)
+    hltl automaton --formula "F a & G !b" [--json|--dot|--hoa]
+"""
+
+from __future__ import annotations
+
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_error, print_json
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "automaton", help="compile formulas to minimal DFAs (sizes, edges, JSON/DOT/HOA)",
+        description="Compile a spec's formulas (or one formula) to minimal deterministic finite "
+        "automata. Sizes leave the rejecting sink out; 'transitions' counts state pairs joined by "
+        "a non-empty guard, 'no loops' the same without self-loops.")
+    parser.add_argument("file", metavar="FILE", nargs="?", help="a .hltl spec")
+    parser.add_argument("--formula", metavar="TEXT", help="compile this formula instead of a file")
+    parser.add_argument("--spec", metavar="NAME", help="the spec of FILE to show (exports: default root)")
+    out = parser.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="the complete DFA as JSON")
+    out.add_argument("--dot", action="store_true", help="Graphviz DOT (sink left out)")
+    out.add_argument("--hoa", action="store_true", help="HOA v1 (sink left out)")
+    parser.add_argument("--max-states", type=int, metavar="N", help="stop above N states")
+    parser.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    parser.set_defaults(handler=run, _parser=parser)
+
+
+def run(args) -> int:
+    from grammar import HltlError
+
+    if (args.file is None) == (args.formula is None):
+        args._parser.error("give either FILE or --formula TEXT")
+    if args.formula is not None and args.spec:
+        args._parser.error("--spec needs FILE, not --formula")
+    try:
+        targets = _targets(args)
+    except HltlError as error:
+        print_error(error)
+        return EXIT_INPUT
+    if args.file is not None and not args.spec and not _exporting(args):
+        return _size_table(targets, args)
+    return _one(*next(iter(targets.items())), args)
+
+
+def _exporting(args) -> bool:
+    return args.json or args.dot or args.hoa
+
+
+def _targets(args) -> dict:
+    """Name -> formula to compile (one entry unless a whole spec's table is wanted)."""
+    from grammar import Diagnostic, HltlError, parse_formula
+
+    if args.formula is not None:
+        return {"formula": parse_formula(args.formula)}
+    spec = load_spec_file(args.file)
+    if args.spec:
+        if args.spec not in spec.names:
+            known = ", ".join(spec.names)
+            raise HltlError(Diagnostic(f"no spec named {args.spec!r} (specs: {known})", args.file))
+        return {args.spec: spec.formula(args.spec)}
+    if _exporting(args):
+        return {spec.root: spec.formula(spec.root)}
+    return {name: spec.formula(name) for name in spec.names}
+
+
+def _compile(formula, args):
+    from planner.automata import AutomatonTooLarge, ltlf_to_dfa
+
+    try:
+        return ltlf_to_dfa(formula, max_states=args.max_states, timeout=args.timeout)
+    except AutomatonTooLarge as error:
+        from rich.console import Console
+
+        Console(stderr=True).print(f"[bold red]automaton too large:[/] {error}")
+        return None
+
+
+def _one(name: str, formula, args) -> int:
+    from planner.automata import SINK
+    from planner.automata import export
+
+    dfa = _compile(formula, args)
+    if dfa is None:
+        return EXIT_INPUT
+    if args.json:
+        print_json(export.as_dict(dfa))
+        return EXIT_OK
+    if args.dot or args.hoa:
+        print(export.to_dot(dfa) if args.dot else export.to_hoa(dfa), end="")
+        return EXIT_OK
+    from rich.console import Console
+    from rich.table import Table
+
+    from grammar.printer import to_ascii
+
+    sizes = dfa.sizes()
+    console = Console(highlight=False)
+    console.print(f"[bold]{name}[/] = {to_ascii(formula)}")
+    console.print(f"{sizes.states} states, {sizes.transitions} transitions "
+                  f"({sizes.transitions_no_loops} without self-loops); initial {dfa.initial}, "
+                  f"accepting {sorted(dfa.accepting)}; atoms {', '.join(dfa.atoms) or '-'}")
+    table = Table("from", "to", "guard")
+    for q, s, guard in dfa.edges():
+        if s != SINK:
+            table.add_row(str(q), str(s), to_ascii(guard))
+    console.print(table)
+    return EXIT_OK
+
+
+def _size_table(targets: dict, args) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    from planner.automata.sizes import build, total
+
+    table = Table("spec", "states", "transitions", "no loops", "ms", title=args.file)
+    builds = {}
+    for name, formula in targets.items():
+        builds[name] = b = build(formula, max_states=args.max_states, timeout=args.timeout)
+        if b.stopped:
+            table.add_row(name, f"> {b.states_reached}", "-", "-", f"{b.seconds * 1000:.1f}")
+        else:
+            table.add_row(name, str(b.sizes.states), str(b.sizes.transitions),
+                          str(b.sizes.transitions_no_loops), f"{b.seconds * 1000:.1f}")
+    all_ = total(builds.values())
+    if all_ is not None:
+        table.add_section()
+        table.add_row("total", str(all_.sizes.states), str(all_.sizes.transitions),
+                      str(all_.sizes.transitions_no_loops), f"{all_.seconds * 1000:.1f}")
+    Console(highlight=False).print(table)
+    return EXIT_OK if all_ is not None else EXIT_INPUT

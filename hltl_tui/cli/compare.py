@@ -1,0 +1,87 @@
+"""``hltl compare FILE``: the paper's Table 2 columns for one hierarchical spec.
+
+Length and automaton size of the hierarchical spec (summed over its formulas)
+against its flattened standard formula, with build times.  A flat automaton
+over the limit shows as "> N states" with the time spent.
+"""
+
+from __future__ import annotations
+
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_error, print_json
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "compare", help="hierarchical spec vs its flattened standard formula (Table 2)",
+        description="Compare formula length, automaton size (states/transitions, rejecting sink "
+        "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
+        "its flattened standard formula.")
+    parser.add_argument("file", metavar="FILE")
+    parser.add_argument("--max-states", type=int, default=200_000, metavar="N",
+                        help="stop the flat automaton above N states (default 200000)")
+    parser.add_argument("--timeout", type=float, default=120.0, metavar="S",
+                        help="stop the flat automaton after S seconds (default 120)")
+    parser.add_argument("--json", action="store_true", help="print the figures as JSON")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from grammar import HltlError
+    from grammar.flatten import flatten
+    from grammar.printer import length
+    from planner.automata import clear_cache
+    from planner.automata.sizes import build, spec_builds, total
+
+    try:
+        spec = load_spec_file(args.file)
+        flat = flatten(spec)
+    except HltlError as error:
+        print_error(error)
+        return EXIT_INPUT
+    clear_cache()  # time cold builds, not what an earlier command left behind
+    hier = total(spec_builds(spec).values())
+    clear_cache()
+    std = build(flat.formula, max_states=args.max_states, timeout=args.timeout)
+    row = {
+        "file": args.file,
+        "l_std": length(flat.formula),
+        "l_hier": sum(length(spec.formula(name)) for name in spec.names),
+        "A_std": _sizes(std), "A_hier": _sizes(hier),
+        "t_std": round(std.seconds, 4), "t_hier": round(hier.seconds, 4),
+        "flat_exact": flat.exact,
+    }
+    if args.json:
+        print_json(row)
+    else:
+        _print(row, std, flat.notes)
+    return EXIT_OK
+
+
+def _sizes(b) -> dict:
+    if b.stopped:
+        return {"states": None, "transitions": None, "transitions_no_loops": None,
+                "states_reached": b.states_reached}
+    return {"states": b.sizes.states, "transitions": b.sizes.transitions,
+            "transitions_no_loops": b.sizes.transitions_no_loops}
+
+
+def _cell(sizes: dict) -> str:
+    if sizes["states"] is None:
+        return f"> {sizes['states_reached']} states"
+    return f"{sizes['states']} / {sizes['transitions']} ({sizes['transitions_no_loops']})"
+
+
+def _print(row: dict, std, notes) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table("", "standard (flat)", "hierarchical", title=row["file"],
+                  caption="A: states / transitions (without self-loops), rejecting sink left out")
+    table.add_row("length l", str(row["l_std"]), str(row["l_hier"]))
+    table.add_row("automaton A", _cell(row["A_std"]), _cell(row["A_hier"]))
+    table.add_row("build time t", f"{row['t_std']:.3f} s" + (" (stopped)" if std.stopped else ""),
+                  f"{row['t_hier']:.3f} s")
+    console = Console(highlight=False)
+    console.print(table)
+    for note in notes:
+        console.print(f"[dim]{note}[/]")

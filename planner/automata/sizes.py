@@ -1,0 +1,52 @@
+"""Automaton sizes of a hierarchical spec and of its flattened standard formula (Table 2)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from grammar import formula as f
+from planner.automata.compile import ltlf_to_dfa
+from planner.automata.dfa import Sizes
+from planner.automata.limits import AutomatonTooLarge
+
+__all__ = ["Build", "build", "spec_builds", "total"]
+
+
+@dataclass(frozen=True)
+class Build:
+    """One formula's automaton size and build time; ``sizes`` None when stopped at a limit."""
+
+    formula: f.Formula
+    sizes: Sizes | None
+    seconds: float
+    states_reached: int = 0  # at the limit, how far it got
+
+    @property
+    def stopped(self) -> bool:
+        return self.sizes is None
+
+
+def build(formula: f.Formula, *, max_states: int | None = None, timeout: float | None = None) -> Build:
+    """Compile ``formula`` and measure it; a limit gives a stopped Build instead of raising."""
+    started = time.perf_counter()
+    try:
+        dfa = ltlf_to_dfa(formula, max_states=max_states, timeout=timeout)
+    except AutomatonTooLarge as error:
+        return Build(formula, None, time.perf_counter() - started, error.states_reached)
+    seconds = time.perf_counter() - started
+    return Build(formula, dfa.sizes(), seconds)
+
+
+def spec_builds(spec, **limits) -> dict[str, Build]:
+    """A Build per spec name (each formula over atoms or child names), in spec order."""
+    return {name: build(spec.formula(name), **limits) for name in spec.names}
+
+
+def total(builds) -> Build | None:
+    """Sum of sizes and times (None if any build stopped)."""
+    builds = list(builds)
+    if any(b.stopped for b in builds):
+        return None
+    sizes = sum((b.sizes for b in builds), Sizes(0, 0, 0))
+    return Build(f.TRUE, sizes, sum(b.seconds for b in builds))
