@@ -16,6 +16,7 @@ name to its parent and starts afresh from its initial state.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from planner.transition import Letters
 
 __all__ = ["SpecTable", "Hierarchy", "compile_hierarchy", "MAX_CHILDREN"]
@@ -36,6 +37,16 @@ class SpecTable:
     progress: tuple[int, ...]
     sink: int | None
     children: tuple[int, ...] = ()
+
+    def idle_accepts(self, q: int) -> bool:
+        """Whether reading only the empty letter (id 0) leads from ``q`` to acceptance."""
+        seen = set()
+        while q not in seen:
+            if self.accepting[q]:
+                return True
+            seen.add(q)
+            q = self.step[q][0]
+        return False
 
     def can_accept(self, q: int, allowed: int) -> bool:
         """Whether acceptance is reachable from ``q`` reading only masks within ``allowed``."""
@@ -81,6 +92,10 @@ class Hierarchy:
     def index(self, name: str) -> int:
         return self.names.index(name)
 
+    @cached_property
+    def lineages(self) -> tuple[int, ...]:
+        return tuple(self.lineage_mask(i) for i in range(len(self.specs)))
+
     def lineage_mask(self, i: int) -> int:
         """Bits of spec ``i`` and all its ancestors."""
         mask = 0
@@ -113,27 +128,31 @@ class Hierarchy:
         return tuple(out), fired
 
     def root_alive(self, qs: tuple[int, ...], done: int) -> bool:
-        """Whether the root can still complete, given which specs are dead.
+        """Whether the root can still complete, given which specs can still fire.
 
-        A leaf is dead in its sink (unless it has completed already); a non-leaf
-        is dead when its automaton cannot reach acceptance with letters made of
-        live children only.  Pruning dead nodes keeps the search out of runs
-        that have already failed (e.g. a ``carrybin U dispose`` interrupted).
+        A leaf that is still open can fire unless it is in its sink; a leaf that
+        is closed (it, or an ancestor, has completed: no robot works on it any
+        more) fires again only if the empty letters alone lead it to acceptance.
+        A non-leaf can fire when its automaton can reach acceptance reading live
+        children only.  Pruning dead nodes keeps the search out of runs that
+        have already failed (an interrupted ``carrybin U dispose``, or a leaf
+        completed too early for a sequence that needs it later).
         """
+        if done >> self.root & 1:
+            return True
         alive = 0
         for i, table in enumerate(self.specs):
-            if done >> i & 1:
-                alive |= 1 << i
-            elif table.leaf:
-                if qs[i] != table.sink:
-                    alive |= 1 << i
+            if table.leaf:
+                closed = done & self.lineages[i]
+                live = table.idle_accepts(qs[i]) if closed else qs[i] != table.sink
             else:
                 kids = 0
                 for bit, child in enumerate(table.children):
                     if alive >> child & 1:
                         kids |= 1 << bit
-                if table.can_accept(qs[i], kids):
-                    alive |= 1 << i
+                live = table.can_accept(qs[i], kids)
+            if live:
+                alive |= 1 << i
         return bool(alive >> self.root & 1)
 
     def initial(self) -> tuple[tuple[int, ...], int]:

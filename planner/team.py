@@ -57,7 +57,8 @@ class TeamModel:
 
     def initial_nodes(self) -> list[tuple]:
         qs, done = self.h.initial()
-        return [(0, leaf, self.starts, qs, done) for leaf in self.leaves]
+        first = [leaf for leaf in self.leaves if not (self.use_order and self.precedes[leaf])]
+        return [(0, leaf, self.starts, qs, done) for leaf in first or self.leaves]
 
     def is_goal(self, node: tuple) -> bool:
         return bool(node[4] & self.root_bit)
@@ -199,18 +200,20 @@ def leaf_precedence(h: Hierarchy) -> tuple[int, ...]:
 
 
 def _can_come_first(table, a_bit: int, b_bit: int) -> bool:
-    """Whether some accepted word has child ``b`` complete while ``a`` has not yet."""
-    letters = [0] + [1 << i for i in range(len(table.children))]
-    start = (table.initial, False, False)  # (state, a seen, b came first)
+    """Whether some accepted word has child ``b`` complete while ``a`` has not yet.
+
+    Words complete each child at most once (bounded one-time satisfaction).
+    """
+    singles = [1 << i for i in range(len(table.children))]
+    start = (table.initial, 0, False)  # (state, children used, b came before a)
     seen, stack = {start}, [start]
     while stack:
-        q, a_seen, early = stack.pop()
+        q, used, early = stack.pop()
         if early and table.accepting[q]:
             return True
-        for mask in letters:
-            q2 = table.step[q][mask]
-            state = (q2, a_seen or mask >> a_bit & 1 == 1,
-                     early or (mask >> b_bit & 1 == 1 and not a_seen))
+        for mask in [0] + [m for m in singles if not used & m]:
+            state = (table.step[q][mask], used | mask,
+                     early or (mask >> b_bit & 1 == 1 and not used >> a_bit & 1))
             if state not in seen:
                 seen.add(state)
                 stack.append(state)
