@@ -76,9 +76,9 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
         closed.add(node)
         if task.is_goal(node):
             return outcome("solved", node)
-        expanded += 1
-        if limits.max_expanded is not None and expanded > limits.max_expanded:
+        if limits.max_expanded is not None and expanded >= limits.max_expanded:
             return outcome("node-budget")
+        expanded += 1
         if expanded % CHECK_EVERY == 0:
             stop = _check(limits, deadline, expanded, generated)
             if stop:

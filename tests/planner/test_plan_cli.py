@@ -1,0 +1,85 @@
+"""``hltl plan`` end to end, through a subprocess: JSON schema, errors, exit codes."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+STEP_KEYS = {"cell", "mode", "action", "labels", "spec"}
+
+
+def hltl(*args: str, cwd=ROOT):
+    code = "import sys; from hltl_tui.cli import main; sys.exit(main(sys.argv[1:]))"
+    return subprocess.run([sys.executable, "-c", code, *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_scenario_json_schema():
+    done = hltl("plan", "samples/scenarios/scenario1.yaml", "--json", "--robots", "3", "--seed", "2")
+    assert done.returncode == 0, done.stderr
+    data = json.loads(done.stdout)
+    assert set(data) == {"status", "objective", "cost", "total_cost", "makespan", "horizon",
+                         "runtime_s", "verified", "robots", "steps", "search"}
+    assert data["status"] == "solved" and data["verified"] is True
+    assert data["objective"] == "sum" and data["cost"] == data["total_cost"]
+    assert len(data["robots"]) == 3 and set(data["robots"][0]) == {"name", "start"}
+    assert len(data["steps"]) == data["horizon"] + 1
+    assert all(len(instant) == 3 for instant in data["steps"])
+    assert set(data["steps"][0][0]) == STEP_KEYS
+    assert set(data["search"]) == {"expanded", "generated"}
+
+
+def test_spec_with_world_and_starts_and_minmax():
+    done = hltl("plan", "--world", "samples/worlds/office.yaml", "samples/specs/scenario2.hltl",
+                "--starts", "3,2 20,2", "--objective", "minmax", "--omega", "0.5", "--json")
+    assert done.returncode == 0, done.stderr
+    data = json.loads(done.stdout)
+    assert [r["start"] for r in data["robots"]] == [[3, 2], [20, 2]]
+    assert data["objective"] == "minmax"
+
+
+def test_rich_output_shows_map_and_timeline():
+    done = hltl("plan", "samples/scenarios/scenario1.yaml", "--robots", "2")
+    assert done.returncode == 0, done.stderr
+    assert "verified" in done.stdout and "timeline" in done.stdout and "phi2_1" in done.stdout
+
+
+def test_infeasible_exit_code(tmp_path):
+    spec = tmp_path / "never.hltl"
+    spec.write_text("root = F a\na = F (d5 & d7)\n")
+    done = hltl("plan", "--world", "samples/worlds/office.yaml", str(spec), "--starts", "26,6",
+                "--heuristics", "none", "--json")
+    assert done.returncode == 3
+    data = json.loads(done.stdout)
+    assert data["status"] == "infeasible" and data["steps"] == [] and data["cost"] is None
+
+
+def test_timeout_status():
+    done = hltl("plan", "samples/scenarios/scenario3.yaml", "--heuristics", "none", "--timeout", "0.3",
+                "--json")
+    assert done.returncode == 3
+    assert json.loads(done.stdout)["status"] == "timeout"
+
+
+def test_unknown_proposition_is_an_input_error(tmp_path):
+    spec = tmp_path / "bad.hltl"
+    spec.write_text("root = F a\na = F (d5 & teleport)\n")
+    done = hltl("plan", "--world", "samples/worlds/office.yaml", str(spec))
+    assert done.returncode == 1
+    assert "teleport" in done.stderr and "bad.hltl:2" in done.stderr
+
+
+def test_broken_scenario_reports_line(tmp_path):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("world: nowhere.yaml\nspec: x.hltl\n")
+    done = hltl("plan", str(scenario))
+    assert done.returncode == 1
+    assert "s.yaml:1" in done.stderr and "no such file" in done.stderr
+
+
+def test_usage_errors():
+    assert hltl("plan", "samples/specs/scenario1.hltl").returncode == 2          # no --world
+    assert hltl("plan", "samples/scenarios/scenario1.yaml", "--heuristics", "magic").returncode == 2
