@@ -45,8 +45,15 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return EXIT_USAGE
+    from grammar.errors import HltlError
+
     try:
         return int(args.handler(args) or 0)
+    except HltlError as error:  # bad input anywhere below: a one-screen message, exit 1
+        from hltl_tui.cli.common import print_error
+
+        print_error(error)
+        return EXIT_INPUT
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130

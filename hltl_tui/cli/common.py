@@ -30,7 +30,7 @@ def print_error(error: HltlError) -> None:
     from rich.console import Console
     from rich.markup import escape
 
-    console = Console(stderr=True, highlight=False)
+    console = Console(stderr=True, highlight=False, soft_wrap=True)
     for diagnostic in error.diagnostics[:20]:
         head, _, rest = diagnostic.render().partition("\n")
         console.print(f"[bold red]{escape(head)}[/]")
@@ -41,5 +41,30 @@ def print_error(error: HltlError) -> None:
 
 
 def print_json(data) -> None:
-    json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
-    sys.stdout.write("\n")
+    """JSON on stdout; a reader that stops early (``| head``) is not an error."""
+    try:
+        json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
+        sys.stdout.write("\n")
+        sys.stdout.flush()
+    except BrokenPipeError:
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+
+
+def vocabulary_of(args) -> frozenset[str] | None:
+    """The known atomic propositions from ``--vocabulary`` or ``--world`` (None: any)."""
+    if getattr(args, "vocabulary", None):
+        return frozenset(p.strip() for p in args.vocabulary.split(",") if p.strip())
+    if getattr(args, "world", None):
+        from planner.world import load_world
+
+        return frozenset(load_world(args.world).propositions)
+    return None
+
+
+def load_spec_file(path: str, vocabulary=None):
+    """The checked spec in ``path``; raises HltlError with every problem found."""
+    from grammar import load_spec
+
+    return load_spec(read_text(path), path, vocabulary)

@@ -1,0 +1,98 @@
+"""Hypothesis strategies for formulas and traces, shared by the language and automata tests."""
+
+from __future__ import annotations
+
+from hypothesis import strategies as st
+
+from grammar import formula as f
+
+ATOM_NAMES = ("a", "b", "c")
+
+UNARY = (f.Not, f.Next, f.WeakNext, f.Eventually, f.Always)
+BINARY = (f.Until, f.Release, f.WeakUntil, f.Implies, f.Equiv)
+
+
+def formulas(atom_names=ATOM_NAMES, max_leaves: int = 12):
+    """Random formulas over ``atom_names`` using every operator of the language."""
+    leaves = st.one_of(
+        st.sampled_from([f.Atom(n) for n in atom_names]),
+        st.sampled_from([f.TRUE, f.FALSE, f.LAST]),
+    )
+
+    def extend(children):
+        return st.one_of(
+            st.tuples(st.sampled_from(UNARY), children).map(lambda p: p[0](p[1])),
+            st.tuples(st.sampled_from(BINARY), children, children).map(lambda p: p[0](p[1], p[2])),
+            st.tuples(st.sampled_from((f.And, f.Or)), st.lists(children, min_size=2, max_size=3))
+            .map(lambda p: p[0](tuple(p[1]))),
+        )
+
+    return st.recursive(leaves, extend, max_leaves=max_leaves)
+
+
+def traces(atom_names=ATOM_NAMES, max_size: int = 6):
+    """Random finite traces, the empty trace included."""
+    letter = st.frozensets(st.sampled_from(atom_names))
+    return st.lists(letter, min_size=0, max_size=max_size)
+
+
+def grammar_strings(start: str = "formula_only", max_depth: int = 8):
+    """Strings derived from the rules of ``hltl.lark`` itself, depth-bounded.
+
+    Hypothesis's ``from_lark`` picks alternatives blindly; on a precedence
+    ladder of this height nearly every draw overruns, so it needs minutes per
+    example.  This walk uses the compiled lark rules the same way but, past
+    ``max_depth``, takes only the alternatives that end soonest.  Every token is
+    written with spaces around it, so ``X X true`` does not lex as the name ``XX``.
+    """
+    from grammar.parser import _lark
+
+    lark = _lark()
+    alternatives: dict[str, list] = {}
+    for rule in lark.rules:
+        alternatives.setdefault(rule.origin.name, []).append(rule.expansion)
+    patterns = {t.name: t.pattern for t in lark.terminals}
+    height = _heights(alternatives)
+
+    def token(name: str):
+        if name == "NAME":
+            return st.sampled_from(["a", "b", "carry", "d10", "s_cc"])
+        if name == "LEVEL":
+            return st.just("L1")
+        return st.just(patterns[name].value)
+
+    @st.composite
+    def derive(draw):
+        def expand(symbol, depth: int) -> str:
+            if symbol.is_term:
+                return " " + draw(token(symbol.name)) + " "
+            options = alternatives[symbol.name]
+            if depth >= max_depth:
+                best = min(_cost(o, height) for o in options)
+                options = [o for o in options if _cost(o, height) == best]
+            chosen = draw(st.sampled_from(options))
+            return "".join(expand(s, depth + 1) for s in chosen)
+
+        from lark.grammar import NonTerminal
+
+        return expand(NonTerminal(start), 0).strip()
+
+    return derive()
+
+
+def _cost(expansion, height) -> int:
+    return max((0 if s.is_term else height[s.name] for s in expansion), default=0)
+
+
+def _heights(alternatives) -> dict[str, int]:
+    """Fewest expansion steps from each rule to terminals only (a fixpoint)."""
+    inf = 10**9
+    height = {name: inf for name in alternatives}
+    changed = True
+    while changed:
+        changed = False
+        for name, options in alternatives.items():
+            best = min(1 + _cost(o, height) for o in options)
+            if best < height[name]:
+                height[name], changed = best, True
+    return height

@@ -1,0 +1,125 @@
+"""The language commands end to end: hltl check, flatten and eval as a user runs them."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tests.conftest import ROOT, SPECS
+
+ENV = {**os.environ, "COLUMNS": "200"}
+
+
+def hltl(*args: str, cwd=ROOT) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "hltl_tui.cli", *args], capture_output=True,
+                          text=True, cwd=cwd, env=ENV, timeout=120)
+
+
+def test_check_every_sample():
+    result = hltl("check", *map(str, SPECS))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.count("✓") == len(SPECS)
+
+
+def test_check_json_schema():
+    result = hltl("check", "--json", "samples/specs/scenario3.hltl")
+    report = json.loads(result.stdout)
+    assert set(report) == {"file", "ok", "root", "specs", "errors"}
+    assert report["ok"] and report["root"] == "phi1_1" and report["errors"] == []
+    assert report["specs"]["phi2_1"] == {
+        "level": 2, "leaf": False, "children": ["phi3_1", "phi3_2", "phi3_3"], "length": 5,
+        "formula": "F phi3_1 & F phi3_2 & F phi3_3"}
+    assert report["specs"]["phi2_2"]["formula"] == "F (d5 & (carry U (d3 & X !carry))) & notpublic"
+
+
+BROKEN = {
+    "syntax": ("r = F a & F b\na = F (x &\nb = F y\n", 2, 11, "expected a formula after '&'"),
+    "unclosed": ("r = F (a\n", 1, 7, "never closed"),
+    "two roots": ("r = F a\nq = F b\na = F x\nb = F y\n", 2, 1, "second root"),
+    "mixed": ("r = F a & x\na = F y\n", 1, 1, "mixes atomic propositions"),
+    "two parents": ("r = F a & F b\na = F c\nb = F c\nc = F x\n", 3, 7, "already used by 'a'"),
+    "cycle": ("a = F b\nb = F a\n", 1, 1, "cycle"),
+    "duplicate": ("r = F x\nr = F y\n", 2, 1, "already defined"),
+    "macro order": ("r = F x & m\nm := G y\n", 1, 11, "used before it is defined"),
+    "level": ("L2: r = F x\n", 1, 1, "labelled L2"),
+}
+
+
+@pytest.mark.parametrize("kind", BROKEN)
+def test_broken_input_gets_a_positioned_message_and_exit_1(kind, tmp_path):
+    text, line, column, words = BROKEN[kind]
+    path = tmp_path / "broken.hltl"
+    path.write_text(text)
+    result = hltl("check", str(path))
+    assert result.returncode == 1
+    assert f"broken.hltl:{line}:{column}: error:" in result.stderr and words in result.stderr
+    assert "Traceback" not in result.stderr
+    report = json.loads(hltl("check", "--json", str(path)).stdout)
+    assert not report["ok"] and {"line": line, "column": column} .items() <= report["errors"][0].items()
+
+
+def test_unknown_proposition_against_a_vocabulary():
+    result = hltl("check", "--vocabulary", "d5,g,default,carrybin,dispose,emptybin",
+                  "samples/specs/scenario1.hltl")
+    assert result.returncode == 1
+    assert "unknown proposition 'public'" in result.stderr
+
+
+def test_missing_file_and_usage_errors():
+    missing = hltl("check", "no/such.hltl")
+    assert missing.returncode == 1 and "no such file" in missing.stderr
+    assert hltl("check").returncode == 2
+    assert hltl("frobnicate").returncode == 2
+
+
+def test_flatten_prints_a_spec_that_checks_again(tmp_path):
+    result = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "phi2_1")
+    assert result.returncode == 0
+    assert "phi2_1 = F (m1 & photo) & F (m4 & photo) & F (m6 & photo) & G (!meeting -> !camera)" in result.stdout
+    path = tmp_path / "flat.hltl"
+    path.write_text(result.stdout)
+    assert hltl("check", str(path)).returncode == 0
+    unknown = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "nope")
+    assert unknown.returncode == 1 and "no specification named 'nope'" in unknown.stderr
+
+
+def test_eval_the_papers_worked_example(tmp_path):
+    trace = tmp_path / "trace.yaml"
+    trace.write_text("- []\n- [s_a]\n- [t_a]\n- [s_b]\n- []\n- [t_b]\n- []\n- [s_c]\n- [t_c]\n- []\n")
+    result = hltl("eval", "samples/specs/example1.hltl", "--trace", str(trace), "--json")
+    report = json.loads(result.stdout)
+    assert report["satisfied"] and report["satisfied_at"] == {
+        "phi2_1": [2], "phi2_2": [5], "phi2_3": [8], "phi1_1": [8]}
+    table = hltl("eval", "samples/specs/example1.hltl", "--trace", str(trace))
+    assert "phi1_1: satisfied at t = 8" in table.stdout
+
+
+def test_eval_a_state_specification_sequence(tmp_path):
+    steps = tmp_path / "steps.yaml"
+    steps.write_text("steps:\n  - [{labels: [a], leaf: phi2_1}, {labels: [b], leaf: phi2_2}]\n")
+    report = json.loads(hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(steps), "--json").stdout)
+    assert report["satisfied"]
+    steps.write_text("steps:\n  - [{labels: [a], leaf: phi2_1}, {labels: [b], leaf: phi2_1}]\n")
+    report = json.loads(hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(steps), "--json").stdout)
+    assert not report["satisfied"]
+
+
+def test_eval_broken_trace_files(tmp_path):
+    trace = tmp_path / "t.yaml"
+    trace.write_text("steps:\n  - [{labels: [a], leaf: nope}]\n")
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
+    assert result.returncode == 1 and "t.yaml:2:6" in result.stderr and "not a leaf" in result.stderr
+    trace.write_text("steps: [\n")
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
+    assert result.returncode == 1 and "not valid YAML" in result.stderr
+
+
+def test_check_loads_no_heavy_modules():
+    code = ("import sys; from hltl_tui.cli import main; main(['check', 'samples/specs/scenario1.hltl']); "
+            "print(sorted({m.split('.')[0] for m in sys.modules} & {'textual', 'pandas', 'matplotlib', 'networkx'}))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=ENV)
+    assert result.stdout.strip().endswith("[]"), result.stdout + result.stderr
