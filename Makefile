@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test bench clean
+.PHONY: run test app bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -12,8 +12,12 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-run: $(STAMP)  ## check every bundled spec, then start the app
+run: $(STAMP)  ## the main job: check the bundled specs, compare automata, plan scenario 1
 	$(BIN)/hltl check samples/specs/*.hltl
+	$(BIN)/hltl compare samples/specs/scenario1.hltl
+	$(BIN)/hltl plan samples/scenarios/scenario1.yaml --robots 6 --seed 1
+
+app: $(STAMP)  ## the terminal app
 	$(BIN)/hltl-tui
 
 test: $(STAMP)  ## the whole test suite
