@@ -1,0 +1,59 @@
+"""The paper's reference sizes (minimal DFAs from MONA run directly, sink not counted)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from grammar import load_spec
+from grammar.flatten import flatten
+from planner.automata import ltlf_to_dfa
+from planner.automata.sizes import spec_builds, total
+
+SPECS = Path(__file__).resolve().parents[2] / "samples" / "specs"
+
+HIERARCHICAL = {  # scenario: (states, transitions) summed over all formulas of the spec
+    "scenario1": (15, 43), "scenario2": (23, 75), "scenario3": (32, 95), "scenario12": (42, 127),
+    "scenario13": (51, 147), "scenario23": (59, 179), "scenario123": (78, 240),
+}
+FLAT = {"scenario1": 20, "scenario2": 53, "scenario3": 200, "scenario12": 868}
+FLAT_SLOW = {"scenario13": 4000, "scenario23": 7680}  # 10-15 s each on 2 cores
+
+
+def spec(name: str):
+    path = SPECS / f"{name}.hltl"
+    return load_spec(path.read_text(encoding="utf-8"), filename=str(path))
+
+
+@pytest.mark.parametrize("name", sorted(HIERARCHICAL))
+def test_hierarchical_totals(name):
+    sizes = total(spec_builds(spec(name)).values()).sizes
+    assert (sizes.states, sizes.transitions) == HIERARCHICAL[name]
+
+
+@pytest.mark.parametrize("name", sorted(FLAT))
+def test_flat_sizes(name):
+    assert ltlf_to_dfa(flatten(spec(name)).formula).num_states == FLAT[name]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(FLAT_SLOW))
+def test_big_flat_sizes(name):
+    assert ltlf_to_dfa(flatten(spec(name)).formula).num_states == FLAT_SLOW[name]
+
+
+def test_flat_files_match_flattened_specs():
+    for number in ("1", "2", "3", "12"):
+        standard = spec(f"flat{number}")
+        assert ltlf_to_dfa(standard.formula(standard.root)).num_states == FLAT[f"scenario{number}"]
+
+
+@pytest.mark.parametrize("path", sorted(SPECS.glob("*.hltl")), ids=lambda p: p.stem)
+def test_every_sample_formula_compiles_within_limits(path):
+    if path.stem.startswith("flat") and path.stem not in ("flat1", "flat2", "flat3", "flat12"):
+        pytest.skip("big flat specs are covered by the slow tests and the benchmark")
+    loaded = load_spec(path.read_text(encoding="utf-8"), filename=str(path))
+    for name in loaded.names:
+        dfa = ltlf_to_dfa(loaded.formula(name), timeout=30)
+        assert dfa.num_states >= 1
