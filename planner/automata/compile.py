@@ -20,6 +20,7 @@ from planner.automata.dfa import DFA
 from planner.automata.limits import Budget
 from planner.automata.minimise import minimise
 from planner.automata.product import intersect
+from planner.automata import progression
 from planner.automata.progression import explore
 from planner.automata.raw import Raw
 
@@ -82,9 +83,14 @@ def ltlf_to_dfa(
 
 
 def clear_cache() -> None:
-    """Forget compiled automata (benchmarks use this to time cold builds)."""
+    """Forget compiled automata and construction memos (benchmarks time cold builds so).
+
+    DFAs already handed out stay valid: diagram nodes are never freed.
+    """
     _CACHE.clear()
     _PARTS.clear()
+    progression.clear_memos()
+    t.clear_memos()
 
 
 def _remember(cache: OrderedDict, key, value) -> None:

@@ -20,11 +20,16 @@ from planner.automata import terms as t
 from planner.automata.limits import Budget
 from planner.automata.raw import SINK, Raw
 
-__all__ = ["unfold", "explore"]
+__all__ = ["unfold", "explore", "clear_memos"]
 
 _UNFOLD: dict[t.Term, int] = {}
 _AND_MEMO: dict = {}
 _OR_MEMO: dict = {}
+
+
+def clear_memos() -> None:
+    for memo in (_UNFOLD, _AND_MEMO, _OR_MEMO):
+        memo.clear()
 
 
 def _and(x: t.Term, y: t.Term) -> t.Term:

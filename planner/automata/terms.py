@@ -251,6 +251,10 @@ def show(term: Term) -> str:
 _CANON: dict[Term, Term] = {}
 
 
+def clear_memos() -> None:
+    _CANON.clear()
+
+
 def canonical(term: Term) -> Term:
     """An equivalent term in disjunctive normal form over non-Boolean terms, clauses absorbed.
 
