@@ -15,6 +15,7 @@ Dijkstra over (cell, automaton state), about a thousand nodes.
 from __future__ import annotations
 
 import heapq
+from functools import lru_cache
 
 from planner.hierarchy import SpecTable
 from planner.transition import Letters, TransitionSystem
@@ -31,57 +32,90 @@ class CostToGo:
     def __init__(self, world: World, letters: Letters, specs: tuple[SpecTable, ...],
                  systems: tuple[TransitionSystem, ...]):
         self.specs = specs
-        cells = world.free_cells
-        index = {c: i for i, c in enumerate(cells)}
-        # letters a robot can show on arriving at each cell, with the action's cost
-        default = world.actions.default
-        model = world.actions
-        options: dict[frozenset[str], list[tuple[int, str]]] = {}
-        for letter_id, letter in enumerate(letters.sets):
-            actions = [a for a in letter if a in model.actions]
-            if len(actions) == 1:
-                options.setdefault(letter - {actions[0]}, []).append((letter_id, actions[0]))
-        moves = tuple(tuple(index[m] for m in world.moves(c)) for c in cells)
+        self.world = world
+        index = {c: i for i, c in enumerate(world.free_cells)}
         self.cell_of = tuple(tuple(index[s[0]] for s in ts.states) for ts in systems)
-        # (from cell, letter, cost) for entering each cell; preconditions hold at the from cell
-        self.enter = tuple(
-            tuple((i, letter, (i != j) + (action != default))
-                  for i in range(len(cells)) if j in moves[i]
-                  for letter, action in options.get(world.regions_at(cells[j]), ())
-                  if model.allowed_at(action, world.regions_at(cells[i])))
-            for j in range(len(cells)))
+        self.enter = _entries(world, letters)
         self._tables: dict[int, tuple[tuple[int, ...], ...]] = {}
 
     def table(self, leaf: int, q: int) -> tuple[int, ...]:
         found = self._tables.get(leaf)
         if found is None:
-            found = self._tables[leaf] = self._build(self.specs[leaf])
+            found = self._tables[leaf] = _cost_to_accept(self.world, self.specs[leaf])
         return found[q]
 
-    def _build(self, spec: SpecTable) -> tuple[tuple[int, ...], ...]:
-        """Backward Dijkstra from accepting arrivals over (cell, state) pairs."""
-        n_cells, n_states = len(self.enter), len(spec.accepting)
-        cost = [[FAR] * n_cells for _ in range(n_states)]
-        heap = []
-        preds: dict[tuple[int, int], list[tuple[int, int, int]]] = {}
-        for j, entries in enumerate(self.enter):
-            for q in range(n_states):
-                row = spec.step[q]
-                for i, letter, c in entries:
-                    q2 = row[letter]
-                    if q2 == spec.sink:
-                        continue
-                    if spec.accepting[q2]:
-                        heap.append((c, i, q))
-                    else:
-                        preds.setdefault((j, q2), []).append((i, q, c))
-        heapq.heapify(heap)
-        while heap:
-            c, i, q = heapq.heappop(heap)
-            if c >= cost[q][i]:
-                continue
-            cost[q][i] = c
-            for i0, q0, c0 in preds.get((i, q), ()):
-                if c + c0 < cost[q0][i0]:
-                    heapq.heappush(heap, (c + c0, i0, q0))
-        return tuple(tuple(row) for row in cost)
+
+@lru_cache(maxsize=8)
+def _entries(world: World, letters: Letters) -> tuple[tuple[tuple[int, int, int], ...], ...]:
+    """For each cell j: ``(from cell i, letter id, cost)`` of every relaxed step into j.
+
+    A step shows a letter made of j's regions and one action whose precondition
+    holds at i; it costs 1 for moving plus 1 for a non-default action.
+    """
+    cells = world.free_cells
+    index = {c: i for i, c in enumerate(cells)}
+    model = world.actions
+    options: dict[frozenset[str], list[tuple[int, str]]] = {}
+    for letter_id, letter in enumerate(letters.sets):
+        actions = [a for a in letter if a in model.actions]
+        if len(actions) == 1:
+            options.setdefault(letter - {actions[0]}, []).append((letter_id, actions[0]))
+    moves = tuple(tuple(index[m] for m in world.moves(c)) for c in cells)
+    return tuple(
+        tuple((i, letter, (i != j) + (action != model.default))
+              for i in range(len(cells)) if j in moves[i]
+              for letter, action in options.get(world.regions_at(cells[j]), ())
+              if model.allowed_at(action, world.regions_at(cells[i])))
+        for j in range(len(cells)))
+
+
+@lru_cache(maxsize=256)
+def _cost_to_accept(world: World, spec: SpecTable) -> tuple[tuple[int, ...], ...]:
+    """Backward Dijkstra from accepting steps over (cell, automaton state) pairs.
+
+    Letters that act alike on every state of the automaton are merged first,
+    so each cell has only a handful of distinct incoming steps.
+    """
+    letters = len(spec.step[0])
+    n_states = len(spec.accepting)
+    column = {}
+    kind = [column.setdefault(tuple(row[L] for row in spec.step), len(column)) for L in range(letters)]
+    sample = {k: L for L, k in reversed(list(enumerate(kind)))}
+    entries = []
+    for steps in _entries(world, _letters_of(world)):
+        best: dict[tuple[int, int], int] = {}
+        for i, letter, c in steps:
+            key = (i, kind[letter])
+            if c < best.get(key, FAR):
+                best[key] = c
+        entries.append([(i, sample[k], c) for (i, k), c in best.items()])
+    cost = [[FAR] * len(entries) for _ in range(n_states)]
+    heap = []
+    preds: dict[tuple[int, int], list[tuple[int, int, int]]] = {}
+    for j, steps in enumerate(entries):
+        for q in range(n_states):
+            row = spec.step[q]
+            for i, letter, c in steps:
+                q2 = row[letter]
+                if q2 == spec.sink:
+                    continue
+                if spec.accepting[q2]:
+                    heap.append((c, i, q))
+                else:
+                    preds.setdefault((j, q2), []).append((i, q, c))
+    heapq.heapify(heap)
+    while heap:
+        c, i, q = heapq.heappop(heap)
+        if c >= cost[q][i]:
+            continue
+        cost[q][i] = c
+        for i0, q0, c0 in preds.get((i, q), ()):
+            if c + c0 < cost[q0][i0]:
+                heapq.heappush(heap, (c + c0, i0, q0))
+    return tuple(tuple(row) for row in cost)
+
+
+def _letters_of(world: World) -> Letters:
+    from planner.transition import world_letters
+
+    return world_letters(world)

@@ -24,6 +24,7 @@ DEFAULT_WEIGHT = 10.0
 class PlanOptions:
     heuristics: frozenset[str] = field(default_factory=lambda: frozenset(HEURISTICS))
     weight: float = DEFAULT_WEIGHT   # automaton guidance: cost units per unit of task progress
+    distance_weight: float = 2.0     # cost-to-go estimate: 1 = A*-like, > 1 greedier
     objective: str = "sum"           # sum | minmax
     omega: float = 0.9               # min-max mix: omega * max + (1 - omega) * sum
     timeout: float | None = None
@@ -67,7 +68,7 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         weight = options.weight if "automaton" in used else 0.0
         cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
             if "distance" in used else None
-        guide = task.guide(weight, cost_to_go)
+        guide = task.guide(weight, cost_to_go, options.distance_weight)
     found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
                             guide=guide, limits=limits)
     common = dict(objective=options.objective, omega=options.omega, expanded=found.expanded,

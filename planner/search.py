@@ -3,7 +3,7 @@
 The search touches only ``task.initial_nodes()``, ``task.is_goal(node)``,
 ``task.successors(node) -> [(node, robot, cost)]``, so tests can pass in toy
 tasks; ``guide(node)``, when given, is added to a node's cost in its priority.  Costs are kept
-per robot, which the min-max objective needs; ties break on a counter.
+per robot, which the min-max objective needs; ties break towards the costlier (deeper) node, then on a counter.
 """
 
 from __future__ import annotations
@@ -61,7 +61,7 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
     for node in task.initial_nodes():
         best[node] = zero
         parent[node] = None
-        heapq.heappush(heap, (guide(node) if guide else 0, next(tie), node))
+        heapq.heappush(heap, (guide(node) if guide else 0, 0, next(tie), node))
     expanded = generated = 0
 
     def outcome(status, node=None):
@@ -70,7 +70,7 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
                              expanded, generated, time.perf_counter() - started)
 
     while heap:
-        _, _, node = heapq.heappop(heap)
+        _, _, _, node = heapq.heappop(heap)
         if node in closed:
             continue
         closed.add(node)
@@ -98,9 +98,10 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
                 continue
             best[succ] = new
             parent[succ] = node
+            depth = -value  # among equal priorities, prefer the node that has done more
             if guide:
                 value += guide(succ)
-            heapq.heappush(heap, (value, next(tie), succ))
+            heapq.heappush(heap, (value, depth, next(tie), succ))
     return outcome("infeasible")
 
 

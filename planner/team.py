@@ -141,7 +141,7 @@ class TeamModel:
 
     # --- heuristic 3: automaton-state guidance (and grid distance) -------------------
 
-    def guide(self, weight: float, cost_to_go=None):
+    def guide(self, weight: float, cost_to_go=None, ahead_weight: float = 1.0):
         """``node -> -weight * c_q(node) [+ estimated cost to go]`` for the search."""
         progress = self.task_progress
         if cost_to_go is None:
@@ -157,7 +157,7 @@ class TeamModel:
                 if not done & lineage[leaf]:
                     row = table(leaf, qs[leaf])
                     ahead += min(row[c] for c in cells)
-            return ahead - weight * progress(node) if weight else ahead
+            return ahead_weight * ahead - weight * progress(node) if weight else ahead_weight * ahead
 
         return value
 

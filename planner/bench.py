@@ -1,0 +1,119 @@
+"""Planner benchmarks: bundled scenarios over seeds, medians and means (``hltl bench plan``).
+
+Each run samples the team's start cells with its seed, as in the paper's trials,
+plans with the given options and records wall time, costs, horizon, search
+effort and whether the plan verified.  Faces format the rows; nothing here prints.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from dataclasses import asdict, dataclass
+
+from planner.planning import PlanOptions, parse_heuristics, plan
+from planner.problem import make_problem
+from planner.scenario import bundled_scenarios, load_scenario
+
+__all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "summarise", "REFERENCE",
+           "DEFAULT_SCENARIOS"]
+
+DEFAULT_SCENARIOS = ("scenario1", "scenario2", "scenario3", "scenario12", "scenario13", "scenario23",
+                     "scenario123", "scenario1or2and3")
+
+# The issue's reference figures, 6 robots, all heuristics: (paper's own code here: median
+# seconds, costs), (paper: seconds, mean cost); None where not reported.
+REFERENCE = {
+    "scenario1": ((3.5, "75-78"), (4.9, 69.0)),
+    "scenario2": ((10.8, "84-107"), (7.0, 88.6)),
+    "scenario3": ((23.4, "91-107"), (14.5, 97.1)),
+    "scenario12": ((26.0, None), (16.4, 148.8)),
+    "scenario13": ((43.0, None), (47.9, 166.4)),
+    "scenario23": ((36.0, None), (42.5, 175.4)),
+    "scenario123": ((145.5, "249-268"), (89.6, 246.6)),
+    "scenario1or2and3": ((85.0, None), (71.5, 213.1)),
+    "scenario1or2or3": ((None, None), (63.4, 163.9)),
+}
+
+
+@dataclass(frozen=True)
+class BenchRun:
+    scenario: str
+    seed: int
+    robots: int
+    status: str
+    verified: bool
+    runtime_s: float
+    total_cost: int | None
+    cost: float | None
+    horizon: int | None
+    expanded: int
+    generated: int
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class BenchSummary:
+    scenario: str
+    runs: int
+    solved: int
+    verified: int
+    median_s: float
+    max_s: float
+    mean_cost: float | None
+    min_cost: float | None
+    max_cost: float | None
+    median_expanded: float
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def run_plan_benchmark(names=None, *, seeds=range(5), robots: int = 6, heuristics: str = "all",
+                       objective: str = "sum", omega: float = 0.9, timeout: float | None = 60.0,
+                       progress=None) -> list[BenchRun]:
+    """Plan every scenario in ``names`` (default: ``DEFAULT_SCENARIOS``) for every seed.
+
+    ``progress(scenario, seed, run)`` is called after each run (for a bar).
+    Scenario files and automata are loaded once per scenario, outside the timing.
+    """
+    files = bundled_scenarios()
+    options = PlanOptions(heuristics=parse_heuristics(heuristics), objective=objective, omega=omega,
+                          timeout=timeout)
+    runs = []
+    for name in names or DEFAULT_SCENARIOS:
+        if name not in files:
+            raise ValueError(f"no bundled scenario '{name}' (have: {', '.join(files)})")
+        scenario = load_scenario(files[name])
+        warm = make_problem(scenario.world, scenario.spec, scenario.team(count=1, seed=0))
+        plan(warm, PlanOptions(timeout=0.0))  # compile the automata once, outside the timing
+        for seed in seeds:
+            problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed))
+            started = time.perf_counter()
+            result = plan(problem, options)
+            elapsed = time.perf_counter() - started
+            p = result.plan
+            run = BenchRun(name, seed, robots, result.status, result.verified, elapsed,
+                           None if p is None else p.total_cost, result.cost,
+                           None if p is None else p.horizon, result.expanded, result.generated)
+            runs.append(run)
+            if progress is not None:
+                progress(name, seed, run)
+    return runs
+
+
+def summarise(runs: list[BenchRun]) -> list[BenchSummary]:
+    """One row per scenario: medians of time and effort, mean and range of cost."""
+    out = []
+    for name in dict.fromkeys(r.scenario for r in runs):
+        mine = [r for r in runs if r.scenario == name]
+        costs = [r.cost for r in mine if r.cost is not None]
+        times = [r.runtime_s for r in mine]
+        out.append(BenchSummary(
+            name, len(mine), sum(r.status == "solved" for r in mine), sum(r.verified for r in mine),
+            statistics.median(times), max(times),
+            statistics.mean(costs) if costs else None, min(costs, default=None), max(costs, default=None),
+            statistics.median(r.expanded for r in mine)))
+    return out
