@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from planner.automata import mtbdd
 from planner.automata.limits import Budget
-from planner.automata.raw import SINK, Raw
+from planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["intersect"]
 
@@ -18,22 +18,14 @@ def intersect(a: Raw, b: Raw, budget: Budget) -> Raw:
     """The product automaton of ``a`` and ``b`` accepting the intersection."""
     if a.initial == SINK or b.initial == SINK:
         return Raw([], [], SINK)
-    number: dict[tuple[int, int], int] = {(a.initial, b.initial): 0}
-    pairs: list[tuple[int, int]] = [(a.initial, b.initial)]
+    numbering = Numbering((a.initial, b.initial), budget)
 
     def pair(x: int, y: int) -> int:
-        if x == SINK or y == SINK:
-            return SINK
-        key = (x, y)
-        found = number.get(key)
-        if found is None:
-            found = number[key] = len(pairs)
-            pairs.append(key)
-            budget.charge(len(pairs))
-        return found
+        return SINK if x == SINK or y == SINK else numbering((x, y))
 
     memo: dict = {}
     trans: list[int] = []
+    pairs = numbering.keys
     while len(trans) < len(pairs):
         x, y = pairs[len(trans)]
         trans.append(mtbdd.apply(pair, a.trans[x], b.trans[y], memo))

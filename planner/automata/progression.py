@@ -18,7 +18,7 @@ from __future__ import annotations
 from planner.automata import mtbdd
 from planner.automata import terms as t
 from planner.automata.limits import Budget
-from planner.automata.raw import SINK, Raw
+from planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["unfold", "explore", "clear_memos"]
 
@@ -93,22 +93,14 @@ def explore(start: t.Term, budget: Budget) -> Raw:
     start = t.canonical(start)
     if start is t.FALSE:
         return Raw([], [], SINK)
-    number: dict[t.Term, int] = {start: 0}
-    order: list[t.Term] = [start]
+    numbering = Numbering(start, budget)
 
     def state_of(term: t.Term) -> int:
         term = t.canonical(term)
-        if term is t.FALSE:
-            return SINK
-        found = number.get(term)
-        if found is None:
-            found = number[term] = len(order)
-            order.append(term)
-            budget.charge(len(order))
-        return found
+        return SINK if term is t.FALSE else numbering(term)
 
     trans: list[int] = []
-    while len(trans) < len(order):
-        diagram = unfold(order[len(trans)])
+    while len(trans) < len(numbering.keys):
+        diagram = unfold(numbering.keys[len(trans)])
         trans.append(mtbdd.map_leaves(diagram, state_of, {}))
-    return Raw(trans, [term.end for term in order])
+    return Raw(trans, [term.end for term in numbering.keys])

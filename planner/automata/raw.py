@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Raw", "SINK"]
+__all__ = ["Raw", "SINK", "Numbering"]
 
 SINK = -1  # terminal value of the rejecting sink in transition diagrams
 
@@ -23,3 +23,22 @@ class Raw:
     @property
     def size(self) -> int:
         return len(self.trans)
+
+
+class Numbering:
+    """Numbers states by their keys (terms, pairs) in the order they are first met."""
+
+    __slots__ = ("number", "keys", "budget")
+
+    def __init__(self, first, budget):
+        self.number = {first: 0}
+        self.keys = [first]
+        self.budget = budget
+
+    def __call__(self, key) -> int:
+        found = self.number.get(key)
+        if found is None:
+            found = self.number[key] = len(self.keys)
+            self.keys.append(key)
+            self.budget.charge(len(self.keys))
+        return found
