@@ -11,7 +11,9 @@ progression and minimisation directly.
 
 from __future__ import annotations
 
+import gc
 from collections import OrderedDict
+from contextlib import contextmanager
 from collections.abc import Callable
 
 from grammar import formula as f
@@ -77,9 +79,23 @@ def ltlf_to_dfa(
         _CACHE.move_to_end(formula)
         return found
     budget = Budget(max_states, timeout, progress, cancel)
-    dfa = DFA(formula, _compile(t.nnf(formula), budget))
+    with _no_gc():
+        dfa = DFA(formula, _compile(t.nnf(formula), budget))
     _remember(_CACHE, formula, dfa)
     return dfa
+
+
+@contextmanager
+def _no_gc():
+    """Pause the cyclic garbage collector: construction allocates millions of small tuples
+    (no cycles), and collections over the growing heap took 60% of the time of big builds."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def clear_cache() -> None:

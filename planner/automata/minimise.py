@@ -21,9 +21,9 @@ from planner.automata.raw import SINK, Raw
 __all__ = ["minimise", "successors"]
 
 
-def successors(raw: Raw) -> list[list[int]]:
+def successors(raw: Raw, order: list[int] | None = None) -> list[list[int]]:
     """Per state, the distinct successor states (SINK excluded)."""
-    return [[s for s in targets if s != SINK] for targets in mtbdd.leaf_sets(raw.trans)]
+    return [[s for s in targets if s != SINK] for targets in mtbdd.leaf_sets(raw.trans, order)]
 
 
 def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:
@@ -41,18 +41,19 @@ def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:
     return live
 
 
-def _refine(trans: list[int], accepting: list[bool], states: list[int], budget) -> dict[int, int]:
+def _refine(trans: list[int], accepting: list[bool], states: list[int], order, budget) -> dict[int, int]:
     """Class of each state in ``states`` (the live ones) under language equivalence."""
+    roots = [trans[q] for q in states]
     cls = {q: int(accepting[q]) for q in states}
     count = len(set(cls.values()))
+    dead = dict.fromkeys(range(-1, len(trans)), SINK)  # SINK and states outside ``states``
     while True:
         if budget is not None:
             budget.check(len(trans))
-        memo: dict = {}
-        relabel = lambda s: cls.get(s, SINK)  # noqa: E731  (SINK stays SINK)
+        mapping = dead | cls
+        relabelled = mtbdd.relabel_all(order, mapping)
         keys: dict[tuple[int, int], int] = {}
-        new = {q: keys.setdefault((cls[q], mtbdd.map_leaves(trans[q], relabel, memo)), len(keys))
-               for q in states}
+        new = {q: keys.setdefault((cls[q], relabelled[root]), len(keys)) for q, root in zip(states, roots)}
         if len(keys) == count:
             return new
         cls, count = new, len(keys)
@@ -62,12 +63,13 @@ def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty)."""
     if raw.initial == SINK:
         return Raw([], [], SINK)
-    succ = successors(raw)
+    order = mtbdd.post_order(raw.trans)
+    succ = successors(raw, order)
     live = _live(raw, succ)
     if not live[raw.initial]:
         return Raw([], [], SINK)
     states = [q for q in range(raw.size) if live[q]]
-    cls = _refine(raw.trans, raw.accepting, states, budget)
+    cls = _refine(raw.trans, raw.accepting, states, order, budget)
     rep: dict[int, int] = {}
     for q in states:
         rep.setdefault(cls[q], q)

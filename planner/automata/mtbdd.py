@@ -23,7 +23,7 @@ from collections.abc import Callable, Collection, Hashable
 
 __all__ = [
     "leaf", "node", "is_leaf", "value", "var", "low", "high", "literal",
-    "apply", "map_leaves", "leaves", "leaf_sets", "evaluate", "paths",
+    "apply", "map_leaves", "leaves", "leaf_sets", "post_order", "relabel_all", "evaluate", "paths",
 ]
 
 _VAR: list[str | None] = []  # None for a terminal
@@ -137,21 +137,56 @@ def leaves(n: int) -> list[Hashable]:
     return out
 
 
-def leaf_sets(roots: list[int], memo: dict | None = None) -> list[frozenset]:
-    """The terminal values below each root, sharing work between roots (and calls, via ``memo``)."""
-    memo = {} if memo is None else memo
+def leaf_sets(roots: list[int], order: list[int] | None = None) -> list[frozenset]:
+    """The terminal values below each root; ``order`` (from ``post_order``) may be reused."""
+    below: dict[int, frozenset] = {}
+    var_, lo_, hi_, val_ = _VAR, _LO, _HI, _VAL
+    for n in post_order(roots) if order is None else order:
+        below[n] = frozenset((val_[n],)) if var_[n] is None else below[lo_[n]] | below[hi_[n]]
+    return [below[r] for r in roots]
 
-    def below(n: int) -> frozenset:
-        found = memo.get(n)
-        if found is None:
-            if _VAR[n] is None:
-                found = frozenset((_VAL[n],))
-            else:
-                found = below(_LO[n]) | below(_HI[n])
-            memo[n] = found
-        return found
 
-    return [below(n) for n in roots]
+def post_order(roots: list[int]) -> list[int]:
+    """Every node below ``roots`` once, children before parents."""
+    seen: set[int] = set()
+    order: list[int] = []
+    for root in roots:
+        if root in seen:
+            continue
+        stack = [(root, False)]
+        while stack:
+            n, expanded = stack.pop()
+            if expanded:
+                order.append(n)
+            elif n not in seen:
+                seen.add(n)
+                stack.append((n, True))
+                if _VAR[n] is not None:
+                    stack.append((_HI[n], False))
+                    stack.append((_LO[n], False))
+    return order
+
+
+def relabel_all(order: list[int], mapping: dict) -> dict[int, int]:
+    """Node -> node with terminal values ``v`` replaced by ``mapping[v]``, for nodes in ``order``.
+
+    ``order`` comes from ``post_order``; one flat pass, for minimisation rounds.
+    """
+    result: dict[int, int] = {}
+    unique, var_, lo_, hi_, val_ = _UNIQUE, _VAR, _LO, _HI, _VAL
+    for n in order:
+        name = var_[n]
+        if name is None:
+            result[n] = leaf(mapping[val_[n]])
+            continue
+        lo, hi = result[lo_[n]], result[hi_[n]]
+        if lo == hi:
+            result[n] = lo
+            continue
+        key = (name, lo, hi)
+        found = unique.get(key)
+        result[n] = found if found is not None else node(name, lo, hi)
+    return result
 
 
 def evaluate(n: int, letter: Collection[str]) -> Hashable:
