@@ -12,6 +12,7 @@ progression and minimisation directly.
 from __future__ import annotations
 
 import gc
+import threading
 from collections import OrderedDict
 from contextlib import contextmanager
 from collections.abc import Callable
@@ -31,6 +32,7 @@ __all__ = ["ltlf_to_dfa", "clear_cache"]
 _CACHE: "OrderedDict[f.Formula, DFA]" = OrderedDict()
 _PARTS: "OrderedDict[t.Term, Raw]" = OrderedDict()
 _CACHE_SIZE = 512
+_LOCK = threading.RLock()
 
 
 def ltlf_to_dfa(
@@ -78,10 +80,10 @@ def ltlf_to_dfa(
     if found is not None:
         _CACHE.move_to_end(formula)
         return found
-    budget = Budget(max_states, timeout, progress, cancel)
-    with _no_gc():
+    with _LOCK, _no_gc():  # the memos are shared: one construction at a time
+        budget = Budget(max_states, timeout, progress, cancel)
         dfa = DFA(formula, _compile(t.nnf(formula), budget))
-    _remember(_CACHE, formula, dfa)
+        _remember(_CACHE, formula, dfa)
     return dfa
 
 
@@ -103,10 +105,11 @@ def clear_cache() -> None:
 
     DFAs already handed out stay valid: diagram nodes are never freed.
     """
-    _CACHE.clear()
-    _PARTS.clear()
-    progression.clear_memos()
-    t.clear_memos()
+    with _LOCK:
+        _CACHE.clear()
+        _PARTS.clear()
+        progression.clear_memos()
+        t.clear_memos()
 
 
 def _remember(cache: OrderedDict, key, value) -> None:

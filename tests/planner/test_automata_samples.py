@@ -57,3 +57,18 @@ def test_every_sample_formula_compiles_within_limits(path):
     for name in loaded.names:
         dfa = ltlf_to_dfa(loaded.formula(name), timeout=30)
         assert dfa.num_states >= 1
+
+
+def test_limits_stop_cleanly():
+    from planner.automata import AutomatonTooLarge, clear_cache
+
+    formula = flatten(spec("scenario3")).formula
+    clear_cache()
+    with pytest.raises(AutomatonTooLarge) as stop:
+        ltlf_to_dfa(formula, max_states=30)
+    assert stop.value.states_reached == 30 and "> 30 states" in str(stop.value)
+    with pytest.raises(AutomatonTooLarge) as stop:
+        ltlf_to_dfa(formula, cancel=lambda: True)
+    assert stop.value.cancelled
+    seen = []
+    assert ltlf_to_dfa(formula, progress=seen.append).num_states == 200
