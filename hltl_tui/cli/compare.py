@@ -17,8 +17,8 @@ def register(subparsers) -> None:
         "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
         "its flattened standard formula.")
     parser.add_argument("file", metavar="FILE")
-    parser.add_argument("--max-states", type=int, default=200_000, metavar="N",
-                        help="stop the flat automaton above N states (default 200000)")
+    parser.add_argument("--max-states", type=int, default=100_000, metavar="N",
+                        help="stop the flat automaton above N states (default 100000)")
     parser.add_argument("--timeout", type=float, default=120.0, metavar="S",
                         help="stop the flat automaton after S seconds (default 120)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")

@@ -66,14 +66,19 @@ def _median_time(work: Callable[[], object], repeat: int) -> tuple[float, object
 
 def _hierarchical(specs: dict, repeat: int) -> list[Result]:
     """Slowest single formula over the hierarchical samples, and the editor's full recompute."""
-    worst = (0.0, "", 0)
+    worst = {True: (0.0, "", 0), False: (0.0, "", 0)}  # hierarchical spec or standard formula
     for spec_name, spec in specs.items():
-        if spec_name.startswith("flat") or spec_name.endswith("_standard"):
+        if spec_name.startswith("flat"):  # the flat scenarios are measured below
             continue
+        standard = spec_name.endswith("_standard")
         for name in spec.names:
             seconds, dfa = _median_time(lambda: ltlf_to_dfa(spec.formula(name)), repeat)
-            worst = max(worst, (seconds, f"{spec_name}:{name}", dfa.num_states))
-    results = [Result(f"slowest sample formula ({worst[1]})", worst[0], 0.020, worst[2])]
+            worst[standard] = max(worst[standard], (seconds, f"{spec_name}:{name}", dfa.num_states))
+    seconds, label, states = worst[False]
+    results = [Result(f"slowest sample formula ({label})", seconds, 0.020, states)]
+    seconds, label, states = worst[True]
+    if label:
+        results.append(Result(f"slowest standard sample ({label})", seconds, None, states))
     if "scenario123" in specs:
         spec = specs["scenario123"]
         seconds, dfas = _median_time(lambda: [ltlf_to_dfa(spec.formula(n)) for n in spec.names], repeat)
@@ -110,7 +115,7 @@ def _flat(specs: dict, repeat: int, big_repeat: int, limit_s: float, max_states:
 
 
 def run(*, repeat: int = 5, big_repeat: int = 3, flat: bool = True, limit_s: float = 120.0,
-        max_states: int = 2_000_000, progress: Callable[[str], None] | None = None) -> list[Result]:
+        max_states: int = 100_000, progress: Callable[[str], None] | None = None) -> list[Result]:
     """All automata benchmarks; ``flat=False`` skips the flat formulas (seconds instead of minutes)."""
     progress = progress or (lambda message: None)
     specs = sample_specs()

@@ -5,7 +5,13 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-__all__ = ["AutomatonTooLarge", "Budget"]
+from planner.automata import mtbdd
+
+__all__ = ["AutomatonTooLarge", "Budget", "MAX_NEW_NODES"]
+
+# Diagram nodes one construction may add (~200 bytes each, never freed): a guard against
+# running out of memory when neither limit is set (flat scenario 1∧2∧3 would need > 23 GB).
+MAX_NEW_NODES = 12_000_000
 
 
 class AutomatonTooLarge(Exception):
@@ -25,7 +31,7 @@ class AutomatonTooLarge(Exception):
 class Budget:
     """Shared by every step of one ``ltlf_to_dfa`` call; ``charge`` is called per new state."""
 
-    __slots__ = ("max_states", "deadline", "started", "progress", "cancel", "_ticks")
+    __slots__ = ("max_states", "deadline", "started", "progress", "cancel", "_ticks", "_nodes")
 
     def __init__(
         self,
@@ -39,6 +45,7 @@ class Budget:
         self.deadline = None if timeout is None else self.started + timeout
         self.progress, self.cancel = progress, cancel
         self._ticks = 0
+        self._nodes = mtbdd.node_count()
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.started
@@ -52,7 +59,9 @@ class Budget:
             self.check(states)
 
     def check(self, states: int) -> None:
-        """Raise AutomatonTooLarge when out of time or cancelled; report progress."""
+        """Raise AutomatonTooLarge when out of time or memory, or cancelled; report progress."""
+        if mtbdd.node_count() - self._nodes > MAX_NEW_NODES:
+            raise AutomatonTooLarge(states, self.elapsed())
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise AutomatonTooLarge(states, self.elapsed())
         if self.cancel is not None and self.cancel():

@@ -61,6 +61,11 @@ def node(name: str, lo: int, hi: int) -> int:
     return found
 
 
+def node_count() -> int:
+    """Nodes created so far in this process (a memory gauge: about 200 bytes each)."""
+    return len(_VAR)
+
+
 def is_leaf(n: int) -> bool:
     return _VAR[n] is None
 

@@ -75,3 +75,9 @@ def test_compare_json(capsys):
 def test_compare_over_the_limit(capsys):
     code, out, _ = run(capsys, "compare", str(SPECS / "scenario3.hltl"), "--max-states", "50")
     assert code == 0 and "> 50 states" in out
+
+
+def test_bench_quick_json(capsys):
+    code, out, _ = run(capsys, "bench", "automata", "--quick", "--repeat", "1", "--json")
+    results = json.loads(out)
+    assert code in (0, 1) and results and {"name", "median_s", "target_s", "ok"} <= set(results[0])
