@@ -59,6 +59,7 @@ def _table(results) -> None:
 
     table = Table("benchmark", "median", "target", "states", "", "note",
                   caption=f"{os.cpu_count()} CPUs; cold builds")
+    table.columns[0].no_wrap = True
     for r in results:
         states = "-" if r.states is None else str(r.states)
         target = "-" if r.target_s is None else _seconds(r.target_s)

@@ -75,15 +75,15 @@ def _hierarchical(specs: dict, repeat: int) -> list[Result]:
             seconds, dfa = _median_time(lambda: ltlf_to_dfa(spec.formula(name)), repeat)
             worst[standard] = max(worst[standard], (seconds, f"{spec_name}:{name}", dfa.num_states))
     seconds, label, states = worst[False]
-    results = [Result(f"slowest sample formula ({label})", seconds, 0.020, states)]
+    results = [Result("slowest sample formula", seconds, 0.020, states, label)]
     seconds, label, states = worst[True]
     if label:
-        results.append(Result(f"slowest standard sample ({label})", seconds, None, states))
+        results.append(Result("slowest standard formula", seconds, None, states, label))
     if "scenario123" in specs:
         spec = specs["scenario123"]
         seconds, dfas = _median_time(lambda: [ltlf_to_dfa(spec.formula(n)) for n in spec.names], repeat)
-        results.append(Result("all formulas of scenario 1∧2∧3", seconds, 0.200,
-                              sum(d.num_states for d in dfas)))
+        results.append(Result("all formulas, scenario 1∧2∧3", seconds, 0.200,
+                              sum(d.num_states for d in dfas), f"{len(dfas)} formulas"))
     return results
 
 
