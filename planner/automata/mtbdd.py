@@ -23,7 +23,7 @@ from collections.abc import Callable, Collection, Hashable
 
 __all__ = [
     "leaf", "node", "is_leaf", "value", "var", "low", "high", "literal",
-    "apply", "map_leaves", "leaves", "leaf_sets", "post_order", "relabel_all", "evaluate", "paths",
+    "apply", "map_leaves", "leaf_sets", "post_order", "relabel_all", "evaluate", "node_count",
 ]
 
 _VAR: list[str | None] = []  # None for a terminal
@@ -124,24 +124,6 @@ def map_leaves(n: int, fn: Callable[[Hashable], Hashable], memo: dict) -> int:
     return result
 
 
-def leaves(n: int) -> list[Hashable]:
-    """The distinct terminal values reachable from ``n``, in depth-first order."""
-    out: list[Hashable] = []
-    seen: set[int] = set()
-    stack = [n]
-    while stack:
-        m = stack.pop()
-        if m in seen:
-            continue
-        seen.add(m)
-        if _VAR[m] is None:
-            out.append(_VAL[m])
-        else:
-            stack.append(_HI[m])
-            stack.append(_LO[m])
-    return out
-
-
 def leaf_sets(roots: list[int], order: list[int] | None = None) -> list[frozenset]:
     """The terminal values below each root; ``order`` (from ``post_order``) may be reused."""
     below: dict[int, frozenset] = {}
@@ -201,21 +183,3 @@ def evaluate(n: int, letter: Collection[str]) -> Hashable:
         n = _HI[n] if name in letter else _LO[n]
         name = _VAR[n]
     return _VAL[n]
-
-
-def paths(n: int) -> list[tuple[dict[str, bool], Hashable]]:
-    """Every root-to-terminal path as (partial valuation, terminal value)."""
-    out: list[tuple[dict[str, bool], Hashable]] = []
-
-    def walk(m: int, cube: dict[str, bool]) -> None:
-        name = _VAR[m]
-        if name is None:
-            out.append((dict(cube), _VAL[m]))
-            return
-        for branch, child in ((False, _LO[m]), (True, _HI[m])):
-            cube[name] = branch
-            walk(child, cube)
-            del cube[name]
-
-    walk(n, {})
-    return out

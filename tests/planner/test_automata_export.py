@@ -53,3 +53,14 @@ def test_dot_and_hoa_shapes():
     assert hoa[0] == "HOA: v1" and "States: 2" in hoa and 'AP: 2 "a" "b"' in hoa
     assert "State: 1 {0}" in hoa and hoa[-1] == "--END--"
     assert "[(0&!1)] 1" in hoa
+
+
+def test_engine_imports_no_ui():
+    import subprocess
+    import sys
+
+    code = ("import sys, pkgutil, importlib, planner.automata as pa\n"
+            "for m in pkgutil.iter_modules(pa.__path__): importlib.import_module('planner.automata.' + m.name)\n"
+            "print(sorted(n for n in sys.modules if n.split('.')[0] in ('rich', 'textual', 'hltl_tui')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
