@@ -1,12 +1,14 @@
 """Differential tests against MONA (through ltlf2dfa): minimal sizes and sampled words agree.
 
 ltlf2dfa writes one fixed file inside its package, so these run serially.
-Needs the ``mona`` binary (Debian: ``apt-get install mona``); skipped without it.
+Needs the ``mona`` binary (Debian: ``apt-get install mona``); skipped without it, unless
+``HLTL_REQUIRE_MONA`` is set (CI), which makes a missing mona an error.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import random
 import re
 import shutil
@@ -20,6 +22,9 @@ from grammar import load_spec, semantics
 from grammar.parser import parse_formula
 from planner.automata import ltlf_to_dfa
 from tests.planner.formulas import formulas
+
+if shutil.which("mona") is None and os.environ.get("HLTL_REQUIRE_MONA"):
+    pytest.fail("HLTL_REQUIRE_MONA is set but mona is not on PATH", pytrace=False)
 
 pytestmark = [
     pytest.mark.mona,
