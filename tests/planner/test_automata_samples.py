@@ -49,10 +49,12 @@ def test_flat_files_match_flattened_specs():
         assert ltlf_to_dfa(standard.formula(standard.root)).num_states == FLAT[f"scenario{number}"]
 
 
-@pytest.mark.parametrize("path", sorted(SPECS.glob("*.hltl")), ids=lambda p: p.stem)
+# flat13, flat23 (seconds) and flat123 (stops at the limit) are left to the slow tests and the bench
+QUICK_SPECS = [p for p in sorted(SPECS.glob("*.hltl")) if p.stem not in ("flat13", "flat23", "flat123")]
+
+
+@pytest.mark.parametrize("path", QUICK_SPECS, ids=lambda p: p.stem)
 def test_every_sample_formula_compiles_within_limits(path):
-    if path.stem.startswith("flat") and path.stem not in ("flat1", "flat2", "flat3", "flat12"):
-        pytest.skip("big flat specs are covered by the slow tests and the benchmark")
     loaded = load_spec(path.read_text(encoding="utf-8"), filename=str(path))
     for name in loaded.names:
         dfa = ltlf_to_dfa(loaded.formula(name), timeout=30)
