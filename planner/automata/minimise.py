@@ -63,8 +63,11 @@ def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty)."""
     if raw.initial == SINK:
         return Raw([], [], SINK)
+    check = budget.check if budget is not None else (lambda states: None)
     order = mtbdd.post_order(raw.trans)
+    check(raw.size)  # between passes, so a time limit stops within one pass
     succ = successors(raw, order)
+    check(raw.size)
     live = _live(raw, succ)
     if not live[raw.initial]:
         return Raw([], [], SINK)
@@ -75,14 +78,13 @@ def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
         rep.setdefault(cls[q], q)
     # breadth-first numbering of the classes from the initial state
     number = {cls[raw.initial]: 0}
-    order = [cls[raw.initial]]
-    for c in order:
+    classes = [cls[raw.initial]]
+    for c in classes:
         for s in succ[rep[c]]:
             if live[s] and cls[s] not in number:
-                number[cls[s]] = len(order)
-                order.append(cls[s])
-    relabel = lambda s: number[cls[s]] if live[s] else SINK  # noqa: E731
+                number[cls[s]] = len(classes)
+                classes.append(cls[s])
+    relabel = lambda s: SINK if s == SINK or not live[s] else number[cls[s]]  # noqa: E731
     memo: dict = {}
-    trans = [mtbdd.map_leaves(raw.trans[rep[c]], lambda s: SINK if s == SINK else relabel(s), memo)
-             for c in order]
-    return Raw(trans, [raw.accepting[rep[c]] for c in order])
+    trans = [mtbdd.map_leaves(raw.trans[rep[c]], relabel, memo) for c in classes]
+    return Raw(trans, [raw.accepting[rep[c]] for c in classes])
