@@ -142,17 +142,19 @@ def test_random_formulas_agree_with_mona(formula):
     check_against_mona(formula, random.Random(0))
 
 
-# MONA through ltlf2dfa needs 2-170 s for these (12 s flat1, 153 s study_task4_standard);
-# flat2 and bigger flat specs take minutes to hours there, so only our own reference test covers them.
-SLOW_FOR_MONA = ("flat1", "study_task4_standard", "study_task5_standard")
+# MONA through ltlf2dfa needs 12 s for flat1 and 153 s for study_task4_standard here;
+# study_task5_standard (over 10 minutes), flat2 and the bigger flat specs take far longer, so
+# only our own tests (semantics, reference sizes) cover those.
+SLOW_FOR_MONA = ("flat1", "study_task4_standard")
+TOO_SLOW_FOR_MONA = ("study_task5_standard",)
 
 
 def _sample_formulas(slow: bool) -> list[tuple[str, f.Formula]]:
     out = {}
     for path in SPECS:
         big = path.stem.startswith("flat") or path.stem.endswith("_standard")
-        if (path.stem in SLOW_FOR_MONA) != slow or (big and path.stem not in SLOW_FOR_MONA
-                                                    and path.stem != "example1_standard"):
+        if (path.stem in SLOW_FOR_MONA) != slow or path.stem in TOO_SLOW_FOR_MONA or (
+                big and path.stem not in SLOW_FOR_MONA and path.stem != "example1_standard"):
             continue
         spec = load_spec(path.read_text(encoding="utf-8"), filename=str(path))
         for name in spec.names:
