@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test app bench clean
+.PHONY: run test test-slow app bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,8 +20,11 @@ run: $(STAMP)  ## the main job: check the bundled specs, compare automata, plan 
 app: $(STAMP)  ## the terminal app
 	$(BIN)/hltl-tui
 
-test: $(STAMP)  ## the whole test suite
-	$(BIN)/python -m pytest
+test: $(STAMP)  ## the whole test suite (the few long oracle runs are in test-slow)
+	$(BIN)/python -m pytest -m "not slow"
+
+test-slow: $(STAMP)  ## long runs: big flat automata sizes, MONA on big formulas
+	$(BIN)/python -m pytest -m slow
 
 bench: $(STAMP)
 	$(BIN)/hltl bench automata
