@@ -15,7 +15,7 @@ from planner.planning import PlanOptions, parse_heuristics, plan
 from planner.problem import make_problem
 from planner.scenario import bundled_scenarios, load_scenario
 
-__all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "summarise", "REFERENCE",
+__all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "summarise", "target_results", "REFERENCE",
            "DEFAULT_SCENARIOS"]
 
 DEFAULT_SCENARIOS = ("scenario1", "scenario2", "scenario3", "scenario12", "scenario13", "scenario23",
@@ -116,4 +116,45 @@ def summarise(runs: list[BenchRun]) -> list[BenchSummary]:
             statistics.median(times), max(times),
             statistics.mean(costs) if costs else None, min(costs, default=None), max(costs, default=None),
             statistics.median(r.expanded for r in mine)))
+    return out
+
+
+# --- rows for ``hltl bench plan`` (the shape hltl_tui/cli/bench.py renders) -------------
+
+TARGETS = {("scenario1", 6): 0.05, ("scenario2", 6): 0.2, ("scenario3", 6): 0.5,
+           ("scenario123", 6): 1.5, ("scenario123", 30): 10.0}
+
+
+@dataclass(frozen=True)
+class TargetResult:
+    name: str
+    median_s: float
+    target_s: float | None
+    ok: bool
+    note: str
+    states: int | None = None
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def target_results(*, seeds=range(5), quick: bool = False, progress=None) -> list[TargetResult]:
+    """The issue's speed targets: medians over ``seeds``, with mean costs and the paper's."""
+    cases = [("scenario1", 6), ("scenario2", 6), ("scenario3", 6), ("scenario123", 6)]
+    if not quick:
+        cases.append(("scenario123", 30))
+    out = []
+    for name, robots in cases:
+        runs = run_plan_benchmark([name], seeds=seeds, robots=robots, timeout=60.0)
+        row = summarise(runs)[0]
+        target = TARGETS.get((name, robots))
+        paper = REFERENCE.get(name, (None, (None, None)))[1][1]
+        note = (f"{robots} robots, {row.verified}/{row.runs} verified, mean cost "
+                f"{row.mean_cost:.1f}" if row.mean_cost is not None else f"{robots} robots, unsolved")
+        if paper is not None:
+            note += f" (paper {paper})"
+        ok = row.verified == row.runs and (target is None or row.median_s <= target)
+        out.append(TargetResult(f"plan {name} x{robots}", row.median_s, target, ok, note))
+        if progress is not None:
+            progress(f"plan {name} x{robots}: {row.median_s:.3f} s")
     return out

@@ -54,10 +54,22 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     ``cancel()`` is polled and ``progress(expanded, generated)`` called during the search.
     """
     started = time.perf_counter()
+    common = dict(objective=options.objective, omega=options.omega)
     if to_dfa is None:
-        from planner.automata import ltlf_to_dfa as to_dfa
+        from planner.automata import ltlf_to_dfa
+
+        def to_dfa(formula):  # the time budget covers building the automata too
+            return ltlf_to_dfa(formula, timeout=options.timeout, cancel=cancel)
     world, robots = problem.world, problem.robots
-    hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa)
+    try:
+        hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa)
+    except Exception as error:  # AutomatonTooLarge: out of time building a DFA
+        if type(error).__name__ != "AutomatonTooLarge":
+            raise
+        status = "cancelled" if getattr(error, "cancelled", False) else "timeout"
+        return PlanResult(status, None, expanded=0, generated=0,
+                          runtime_s=time.perf_counter() - started,
+                          message=f"building the automata stopped: {error}", **common)
     systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
     starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
     used = options.heuristics
@@ -71,8 +83,7 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         guide = task.guide(weight, cost_to_go, options.distance_weight)
     found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
                             guide=guide, limits=limits)
-    common = dict(objective=options.objective, omega=options.omega, expanded=found.expanded,
-                  generated=found.generated)
+    common.update(expanded=found.expanded, generated=found.generated)
     if found.status != "solved":
         return PlanResult(found.status, None, runtime_s=time.perf_counter() - started,
                           message=_why(found, hierarchy, used), **common)

@@ -1,6 +1,7 @@
 """``hltl bench KIND``: speed benchmarks (medians over repeats), rendered as a table or JSON.
 
-Kinds: ``automata`` (planner.automata.bench).  Each kind is a function
+Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
+--quick skips 30 robots).  Each kind is a function
 returning results with ``name``, ``median_s``, ``target_s``, ``ok``; add one
 to ``KINDS`` to extend.
 """
@@ -23,7 +24,17 @@ def _automata(args):
                      limit_s=args.limit, progress=progress)
 
 
-KINDS = {"automata": _automata}
+def _plan(args):
+    from planner import bench
+
+    def progress(message: str) -> None:
+        if not args.json:
+            print(f"… {message}", file=sys.stderr, flush=True)
+
+    return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=progress)
+
+
+KINDS = {"automata": _automata, "plan": _plan}
 
 
 def register(subparsers) -> None:
