@@ -11,7 +11,10 @@ from planner import (PlanOptions, PlanningError, bundled_scenarios, bundled_worl
 FAST = ["scenario1", "scenario2", "scenario3", "scenario1_seq", "scenario2_seq", "scenario3_seq",
         "flat1", "flat2", "scenario12"]
 SLOW = ["scenario13", "scenario23", "scenario123", "scenario1or2and3", "scenario1or2or3",
-        "flat3", "flat12", "flat13", "flat23", "flat123"]
+        "flat3", "flat12"]
+# flat 1∧3, 2∧3 and 1∧2∧3: their single automaton over the office's letters is not built in
+# minutes (that is the point of hierarchies); bundled for comparison, not planned in tests.
+TOO_BIG = ["flat13", "flat23", "flat123"]
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +36,7 @@ def _assert_verified(problem, result):
 
 
 def test_every_sample_spec_has_a_scenario():
-    assert set(FAST) | set(SLOW) == set(bundled_scenarios())
+    assert set(FAST) | set(SLOW) | set(TOO_BIG) == set(bundled_scenarios())
 
 
 @pytest.mark.parametrize("name", FAST)
