@@ -160,8 +160,12 @@ class Hierarchy:
         return self.advance(tuple(t.initial for t in self.specs), None, 0)
 
 
-def compile_hierarchy(spec, letters: Letters, to_dfa) -> Hierarchy:
-    """Tables for every spec of ``spec`` over ``letters``; ``to_dfa(formula)`` builds DFAs."""
+def compile_hierarchy(spec, letters: Letters, to_dfa, check=None) -> Hierarchy:
+    """Tables for every spec of ``spec`` over ``letters``; ``to_dfa(formula)`` builds DFAs.
+
+    ``check()``, when given, is polled while decomposition sets are computed
+    (cubic in the states) and may raise to stop.
+    """
     order = [n for n in spec.post_order() if spec.is_leaf(n)]
     order += [n for n in spec.post_order() if not spec.is_leaf(n)]
     index = {name: i for i, name in enumerate(order)}
@@ -169,39 +173,40 @@ def compile_hierarchy(spec, letters: Letters, to_dfa) -> Hierarchy:
     for name in order:
         dfa = to_dfa(spec.formula(name))
         if spec.is_leaf(name):
-            tables.append(_leaf_table(name, dfa, letters))
+            tables.append(_leaf_table(name, dfa, letters, check))
         else:
             kids = spec.children(name)
-            tables.append(_non_leaf_table(name, dfa, kids, tuple(index[k] for k in kids)))
+            tables.append(_non_leaf_table(name, dfa, kids, tuple(index[k] for k in kids), check))
     parent = tuple(None if spec.parent(n) is None else index[spec.parent(n)] for n in order)
     return Hierarchy(tuple(tables), sum(spec.is_leaf(n) for n in order), parent, tuple(order))
 
 
-def _leaf_table(name: str, dfa, letters: Letters) -> SpecTable:
+def _leaf_table(name: str, dfa, letters: Letters, check) -> SpecTable:
     atoms = frozenset(dfa.atoms)
     local: dict[frozenset[str], int] = {}
     column = [local.setdefault(letter & atoms, len(local)) for letter in letters.sets]
     ldfa = dfa.over_letters(list(local))
     step = tuple(tuple(row[c] for c in column) for row in ldfa.delta)
-    return _table(name, True, ldfa, step, ())
+    return _table(name, True, ldfa, step, (), check)
 
 
-def _non_leaf_table(name: str, dfa, kids: tuple[str, ...], kid_ids: tuple[int, ...]) -> SpecTable:
+def _non_leaf_table(name: str, dfa, kids: tuple[str, ...], kid_ids: tuple[int, ...], check) -> SpecTable:
     if len(kids) > MAX_CHILDREN:
         raise ValueError(f"spec {name} has {len(kids)} children; at most {MAX_CHILDREN} are supported")
     masks = range(1 << len(kids))
     letters = [frozenset(k for bit, k in enumerate(kids) if m >> bit & 1) for m in masks]
     ldfa = dfa.over_letters(letters)
-    return _table(name, False, ldfa, ldfa.delta, kid_ids)
+    return _table(name, False, ldfa, ldfa.delta, kid_ids, check)
 
 
-def _table(name, leaf, ldfa, step, children) -> SpecTable:
+def _table(name, leaf, ldfa, step, children, check) -> SpecTable:
     n = ldfa.num_states
+    decomposition = ldfa.decomposition if check is None else ldfa.decomposition_within(check)
     return SpecTable(
         name=name, leaf=leaf, initial=ldfa.initial,
         accepting=tuple(q in ldfa.accepting for q in range(n)),
         step=step,
-        decomposition=tuple(q in ldfa.decomposition for q in range(n)),
+        decomposition=tuple(q in decomposition for q in range(n)),
         progress=tuple(ldfa.progress), sink=ldfa.sink, children=children,
     )
 

@@ -61,15 +61,19 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         def to_dfa(formula):  # the time budget covers building the automata too
             return ltlf_to_dfa(formula, timeout=options.timeout, cancel=cancel)
     world, robots = problem.world, problem.robots
+    from planner.automata.limits import Budget
+
+    budget = Budget(timeout=options.timeout, cancel=cancel)
     try:
-        hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa)
+        hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa,
+                                      check=lambda: budget.check(0))
     except Exception as error:  # AutomatonTooLarge: out of time building a DFA
         if type(error).__name__ != "AutomatonTooLarge":
             raise
         status = "cancelled" if getattr(error, "cancelled", False) else "timeout"
         return PlanResult(status, None, expanded=0, generated=0,
                           runtime_s=time.perf_counter() - started,
-                          message=f"building the automata stopped: {error}", **common)
+                          message=_automata_stopped(error), **common)
     systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
     starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
     used = options.heuristics
@@ -108,3 +112,12 @@ def _why(found, hierarchy, used) -> str:
         return "no plan exists: the hierarchical team models have no path to the root's acceptance"
     return (f"search stopped ({found.status}) after {found.expanded} expansions, "
             f"{found.generated} generated nodes, {found.runtime_s:.2f} s")
+
+
+def _automata_stopped(error) -> str:
+    if error.cancelled:
+        return f"cancelled while building the automata ({error.seconds:.1f} s)"
+    if error.states_reached == 0:  # stopped in the decomposition sets, not in a construction
+        return (f"the time budget ran out after {error.seconds:.1f} s while computing decomposition "
+                "sets (their cost grows with the cube of an automaton's states)")
+    return f"building the automata stopped: {error}"

@@ -17,6 +17,9 @@ EXIT_NO_PLAN = 3
 SHOW = ("map", "gantt")
 
 
+DEFAULT_TIMEOUT = 120.0  # a plan command never hangs: without --timeout it stops after this
+
+
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "plan", help="allocate and plan tasks for a robot team",
@@ -34,7 +37,8 @@ def register(subparsers) -> None:
     parser.add_argument("--weight", type=float, metavar="W", help="automaton guidance weight")
     parser.add_argument("--objective", choices=("sum", "minmax"), help="cost to minimise")
     parser.add_argument("--omega", type=float, metavar="W", help="min-max mix (default 0.9)")
-    parser.add_argument("--timeout", type=float, metavar="SEC", help="search time budget")
+    parser.add_argument("--timeout", type=float, metavar="SEC",
+                        help=f"time budget for automata and search (default {DEFAULT_TIMEOUT:g} s)")
     parser.add_argument("--json", action="store_true", help="write the result as JSON")
     parser.add_argument("--show", default="map,gantt", metavar="map,gantt",
                         help="what to draw besides the summary (default: map,gantt; 'none')")
@@ -105,7 +109,7 @@ def _problem(args):
         weight=float(pick("weight", PlanOptions().weight)),
         objective=str(pick("objective", "sum")),
         omega=float(pick("omega", 0.9)),
-        timeout=pick("timeout", None),
+        timeout=pick("timeout", DEFAULT_TIMEOUT),
     )
     if options.objective not in ("sum", "minmax"):
         raise ValueError(f"objective must be sum or minmax, not {options.objective!r}")

@@ -11,11 +11,15 @@ if TYPE_CHECKING:
 __all__ = ["decomposition_set", "longest_progress"]
 
 
-def _pairs_from(table, starts, sink):
+def _pairs_from(table, starts, sink, check):
     """All pairs (x, y) reachable from ``starts`` by reading the same word in both."""
     seen = set(starts)
     queue = deque(seen)
+    popped = 0
     while queue:
+        popped += 1
+        if check is not None and not popped & 4095:
+            check()
         x, y = queue.popleft()
         for s, t in zip(table[x], table[y]):
             if s == sink or t == sink:  # nothing beyond a sink matters to the callers
@@ -26,20 +30,27 @@ def _pairs_from(table, starts, sink):
     return seen
 
 
-def _belongs(dfa: "LetterDFA", q: int) -> bool:
+def _belongs(dfa: "LetterDFA", q: int, check) -> bool:
     table, init, acc, sink = dfa.table, dfa.initial, dfa.accepting, dfa.sink
     # P: where the initial state goes on the words v that lead q to acceptance
-    starts_p = {x for x, y in _pairs_from(table, {(init, q)}, sink) if y in acc}
+    starts_p = {x for x, y in _pairs_from(table, {(init, q)}, sink, check) if y in acc}
     # every u from init to q must lead each p in P to acceptance
-    pairs = _pairs_from(table, {(init, p) for p in starts_p}, None)
+    pairs = _pairs_from(table, {(init, p) for p in starts_p}, None, check)
     return not any(x == q and y not in acc for x, y in pairs)
 
 
-def decomposition_set(dfa: "LetterDFA") -> frozenset[int]:
-    """States q with v.u accepted for all u: init ->* q and v: q ->* accepting."""
+def decomposition_set(dfa: "LetterDFA", check=None) -> frozenset[int]:
+    """States q with v.u accepted for all u: init ->* q and v: q ->* accepting.
+
+    The cost grows with the cube of the states, so big automata take long:
+    ``check()``, when given, is called every few thousand steps and may raise
+    to stop (a time budget or a cancel request).
+    """
     members = {dfa.initial} | set(dfa.accepting)
     for q in range(dfa.num_states):
-        if q not in members and q != dfa.sink and _belongs(dfa, q):
+        if check is not None:
+            check()
+        if q not in members and q != dfa.sink and _belongs(dfa, q, check):
             members.add(q)
     members.discard(dfa.sink)
     return frozenset(members)

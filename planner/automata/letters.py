@@ -72,6 +72,14 @@ class LetterDFA:
 
         return decomposition_set(self)
 
+    def decomposition_within(self, check) -> frozenset[int]:
+        """:attr:`decomposition`, computed (once) under ``check()``, which may raise to stop."""
+        if "decomposition" not in self.__dict__:
+            from planner.automata.decompose import decomposition_set
+
+            self.__dict__["decomposition"] = decomposition_set(self, check)
+        return self.__dict__["decomposition"]
+
     @cached_property
     def progress(self) -> tuple[int, ...]:
         """Task progress per state: the longest distance from the initial state.

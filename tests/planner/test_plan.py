@@ -138,3 +138,23 @@ def test_cancel_and_progress(office):
                   cancel=lambda: len(seen) >= 3)
     assert result.status == "cancelled"
     assert len(seen) == 3 and seen[0][0] < seen[-1][0]
+
+
+def test_too_big_flat_specs_stop_within_the_time_budget():
+    import time
+
+    scenario = load_scenario(bundled_scenarios()["flat13"])
+    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
+    started = time.perf_counter()
+    result = plan(problem, PlanOptions(timeout=2))
+    assert result.status == "timeout" and result.plan is None
+    assert time.perf_counter() - started < 10
+    assert "time budget" in result.message or "stopped" in result.message
+
+
+def test_cancel_stops_the_decomposition_sets_too():
+    scenario = load_scenario(bundled_scenarios()["flat13"])
+    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
+    calls = []
+    result = plan(problem, PlanOptions(timeout=60), cancel=lambda: calls.append(1) or len(calls) > 50)
+    assert result.status == "cancelled"
