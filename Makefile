@@ -28,6 +28,7 @@ test-slow: $(STAMP)  ## long runs: big flat automata sizes, MONA on big formulas
 
 bench: $(STAMP)
 	$(BIN)/hltl bench automata
+	$(BIN)/hltl bench plan
 
 clean:
 	rm -rf $(VENV) build *.egg-info
