@@ -65,6 +65,11 @@ def flatten(spec: Spec, nodes: Iterable[str] | None = None) -> FlattenResult:
     if unknown:
         raise HltlError(Diagnostic(f"no specification named '{unknown[0]}' (known: {', '.join(spec.names)})",
                                    spec.filename))
+    leaves = [n for n in targets if spec.is_leaf(n) and nodes is not None]
+    if leaves:
+        raise HltlError(Diagnostic(f"'{leaves[0]}' is a leaf; only non-leaf specifications can be "
+                                   f"flattened (non-leaves: {', '.join(spec.non_leaves) or 'none'})",
+                                   spec.filename))
     notes: list[str] = []
     written: dict[str, f.Formula] = {}
 

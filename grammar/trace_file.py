@@ -47,11 +47,16 @@ def read_trace(text: str, filename: str, leaves: tuple[str, ...]) -> TraceInput:
                                    _line(text, line))) from None
     where = _Locator(text, filename, node)
     if isinstance(data, dict) and "steps" in data:
-        return TraceInput(_steps(data["steps"], where.child("steps"), leaves), single=False)
+        steps = _steps(data["steps"], where.child("steps"), leaves)
+        if not steps:
+            raise where.child("steps").error("the sequence is empty; LTL_f traces have at least one instant")
+        return TraceInput(steps, single=False)
     letters = data.get("trace") if isinstance(data, dict) else data
     locator = where.child("trace") if isinstance(data, dict) else where
     if not isinstance(letters, list):
         raise where.error("expected a list of label lists, or a mapping with 'trace' or 'steps'")
+    if not letters:
+        raise locator.error("the trace is empty; LTL_f traces have at least one instant")
     steps = []
     for index, letter in enumerate(letters):
         labels = _labels(letter, locator.child(index))

@@ -120,4 +120,6 @@ def _automata_stopped(error) -> str:
     if error.states_reached == 0:  # stopped in the decomposition sets, not in a construction
         return (f"the time budget ran out after {error.seconds:.1f} s while computing decomposition "
                 "sets (their cost grows with the cube of an automaton's states)")
-    return f"building the automata stopped: {error}"
+    # No state limit is set here: a construction stops for time (or the memory guard).
+    return (f"the time budget ran out after {error.seconds:.1f} s while building the automata "
+            f"({error.states_reached} states reached)")

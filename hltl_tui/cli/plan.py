@@ -80,9 +80,10 @@ def _shows(text: str) -> set[str]:
 def _problem(args):
     from planner import PlanOptions, make_problem, parse_heuristics
     from planner.scenario import load_scenario, load_spec_file
-    from planner.world import load_world
 
     _shows(args.show)
+    _check_numbers(args)
+    args.file = _bundled_scenario(args.file)
     if args.file.endswith((".yaml", ".yml")):
         if args.world:
             raise ValueError("--world goes with a spec file, not a scenario")
@@ -92,7 +93,7 @@ def _problem(args):
     else:
         if not args.world:
             raise ValueError("a spec file needs --world WORLD.yaml (or give a scenario file)")
-        world, spec, defaults = load_world(args.world), load_spec_file(args.file), {}
+        world, spec, defaults = _world(args.world), load_spec_file(args.file), {}
         from planner.problem import robots_at
 
         starts = _starts(args.starts) or world.sample_starts(args.robots or 1, args.seed or 0)
@@ -114,6 +115,42 @@ def _problem(args):
     if options.objective not in ("sum", "minmax"):
         raise ValueError(f"objective must be sum or minmax, not {options.objective!r}")
     return make_problem(world, spec, robots), options
+
+
+def _check_numbers(args) -> None:
+    """Option values that make no sense are usage errors, not silently used."""
+    if args.robots is not None and args.robots < 1:
+        raise ValueError(f"--robots must be at least 1, not {args.robots}")
+    if args.omega is not None and not 0 <= args.omega <= 1:
+        raise ValueError(f"--omega must lie between 0 and 1, not {args.omega:g}")
+    if args.weight is not None and args.weight < 0:
+        raise ValueError(f"--weight must not be negative, not {args.weight:g}")
+    if args.timeout is not None and args.timeout <= 0:
+        raise ValueError(f"--timeout must be positive, not {args.timeout:g}")
+
+
+def _bundled_scenario(name: str) -> str:
+    """A path as given, or the bundled scenario of that name (``hltl plan scenario1``)."""
+    from pathlib import Path
+
+    from planner.scenario import bundled_scenarios
+
+    path = Path(name)
+    bundled = bundled_scenarios()
+    if not path.exists() and path.suffix in ("", ".yaml", ".yml") and path.stem in bundled:
+        return str(bundled[path.stem])
+    return name
+
+
+def _world(name: str):
+    """A world file, or a bundled world by name (``--world office``)."""
+    from pathlib import Path
+
+    from planner.world import bundled_world, load_world
+
+    if not Path(name).exists() and not Path(name).suffix:
+        return bundled_world(name)
+    return load_world(name)
 
 
 def _starts(text: str | None):

@@ -123,3 +123,12 @@ def test_check_loads_no_heavy_modules():
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'textual', 'pandas', 'matplotlib', 'networkx'}))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=ENV)
     assert result.stdout.strip().endswith("[]"), result.stdout + result.stderr
+
+
+def test_empty_traces_and_leaf_nodes_are_input_errors(tmp_path):
+    empty = tmp_path / "empty.yaml"
+    empty.write_text("[]\n")
+    result = hltl("eval", "samples/specs/scenario1.hltl", "--trace", str(empty))
+    assert result.returncode == 1 and "the trace is empty" in result.stderr
+    leaf = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "phi3_1")
+    assert leaf.returncode == 1 and "'phi3_1' is a leaf" in leaf.stderr

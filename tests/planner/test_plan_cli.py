@@ -83,3 +83,19 @@ def test_broken_scenario_reports_line(tmp_path):
 def test_usage_errors():
     assert hltl("plan", "samples/specs/scenario1.hltl").returncode == 2          # no --world
     assert hltl("plan", "samples/scenarios/scenario1.yaml", "--heuristics", "magic").returncode == 2
+
+
+def test_nonsense_option_values_are_usage_errors():
+    for option, value, words in [("--robots", "0", "at least 1"), ("--robots", "-1", "at least 1"),
+                                 ("--omega", "2", "between 0 and 1"), ("--weight", "-1", "negative"),
+                                 ("--timeout", "0", "positive")]:
+        result = hltl("plan", "samples/scenarios/scenario1.yaml", option, value)
+        assert result.returncode == 2 and words in result.stderr, (option, value, result.stderr)
+
+
+def test_bundled_scenarios_and_worlds_by_name(tmp_path):
+    by_name = hltl("plan", "scenario1", "--robots", "2", "--json", cwd=tmp_path)
+    assert by_name.returncode == 0 and json.loads(by_name.stdout)["verified"]
+    spec = str(ROOT / "samples/specs/scenario2.hltl")
+    with_world = hltl("plan", "--world", "office", spec, "--robots", "2", "--json", cwd=tmp_path)
+    assert with_world.returncode == 0 and json.loads(with_world.stdout)["status"] == "solved"
