@@ -146,20 +146,73 @@ class TeamModel:
         progress = self.task_progress
         if cost_to_go is None:
             return lambda node: -weight * progress(node)
-        cell_of, table, lineage, leaves = cost_to_go.cell_of, cost_to_go.table, self.lineage, self.leaves
+        cell_of, table, lineage = cost_to_go.cell_of, cost_to_go.table, self.lineage
         robots_ids = range(self.n)
+        specs, root, sufficient = self.h.specs, self.h.root, self._sufficient_children()
+        leaves = self.leaves
+
+        def summed(node):
+            """Every open leaf counts: exact when no non-leaf offers alternatives (the fast path)."""
+            _, _, robots, qs, done = node
+            cells = [cell_of[r][robots[r]] for r in robots_ids]
+            estimate = 0
+            for leaf in leaves:
+                if not done & lineage[leaf]:
+                    row = table(leaf, qs[leaf])
+                    estimate += min(row[c] for c in cells)
+            return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
+
+        if all(len(options) <= 1 for per_state in sufficient.values() for options in per_state):
+            return summed
 
         def value(node):
             _, _, robots, qs, done = node
             cells = [cell_of[r][robots[r]] for r in robots_ids]
-            ahead = 0
-            for leaf in leaves:
-                if not done & lineage[leaf]:
-                    row = table(leaf, qs[leaf])
-                    ahead += min(row[c] for c in cells)
-            return ahead_weight * ahead - weight * progress(node) if weight else ahead_weight * ahead
+
+            def ahead(i: int) -> int:
+                """Estimated cost to complete spec ``i``: leaves by distance, a non-leaf by
+                its cheapest sufficient set of children (a disjunction costs one branch)."""
+                if done >> i & 1:
+                    return 0
+                if i < self.h.num_leaves:
+                    if done & lineage[i]:
+                        return 0
+                    row = table(i, qs[i])
+                    return min(row[c] for c in cells)
+                kids = specs[i].children
+                options = sufficient[i][qs[i]]
+                return min((sum(ahead(kids[b]) for b in bits) for bits in options), default=0)
+
+            estimate = ahead(root)
+            return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
 
         return value
+
+    def _sufficient_children(self) -> dict[int, list[tuple[tuple[int, ...], ...]]]:
+        """Per non-leaf and automaton state: the minimal sets of children (as child positions)
+        whose completion, one at a time in some order, leads to acceptance."""
+        result = {}
+        for i, spec in enumerate(self.h.specs):
+            if spec.leaf:
+                continue
+            width = len(spec.children)
+            per_state = []
+            for q in range(len(spec.step)):
+                found: set[int] = set()
+                seen, stack = {(q, 0)}, [(q, 0)]
+                while stack:
+                    state, used = stack.pop()
+                    if spec.accepting[state]:
+                        found.add(used)
+                    for bit in [0] + [1 << b for b in range(width) if not used >> b & 1]:
+                        nxt = (spec.step[state][bit], used | bit)
+                        if nxt not in seen:
+                            seen.add(nxt)
+                            stack.append(nxt)
+                minimal = [m for m in found if not any(o != m and o & m == o for o in found)]
+                per_state.append(tuple(tuple(b for b in range(width) if m >> b & 1) for m in minimal))
+            result[i] = per_state
+        return result
 
     def task_progress(self, node: tuple) -> int:
         """c_q: the summed progress of all leaves (a completed leaf counts in full)."""

@@ -158,3 +158,13 @@ def test_cancel_stops_the_decomposition_sets_too():
     calls = []
     result = plan(problem, PlanOptions(timeout=60), cancel=lambda: calls.append(1) or len(calls) > 50)
     assert result.status == "cancelled"
+
+
+def test_a_disjunction_is_planned_through_one_branch_only():
+    problem, result = _solve("scenario1or2and3", 0)
+    _assert_verified(problem, result)
+    worked = {pair.spec for step in result.plan.steps for pair in step if pair.spec}
+    scenario1, scenario2 = {"phi3_1", "phi3_2"}, {"phi3_3", "phi3_4", "phi3_5"}
+    assert not (worked & scenario1 and worked & scenario2), worked
+    _, both = _solve("scenario123", 0)
+    assert result.plan.total_cost < both.plan.total_cost
