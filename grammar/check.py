@@ -27,7 +27,13 @@ from grammar.parser import Occurrence, Statement, parse_statement
 from grammar.source import split_statements
 from grammar.spec import Definition, Spec
 
-__all__ = ["Analysis", "analyse", "load_spec"]
+__all__ = ["Analysis", "analyse", "load_spec", "did_you_mean"]
+
+
+def did_you_mean(name: str, known) -> str:
+    """``"; did you mean 'x'?"`` for the closest known name, or nothing."""
+    hint = difflib.get_close_matches(name, sorted(known), n=1)
+    return f"; did you mean '{hint[0]}'?" if hint else ""
 
 
 @dataclass(frozen=True)
@@ -195,9 +201,8 @@ class _Checker:
         for st in [*macros, *definitions]:
             for use in st.uses:
                 if use.name not in names and use.name not in known:
-                    hint = difflib.get_close_matches(use.name, sorted(known), n=1)
-                    suggestion = f"; did you mean '{hint[0]}'?" if hint else ""
-                    self.report(f"unknown proposition '{use.name}'{suggestion}", use.line, use.column)
+                    self.report(f"unknown proposition '{use.name}'{did_you_mean(use.name, known)}",
+                                use.line, use.column)
 
 
 def _check_levels(spec: Spec, definitions: list[Statement], checker: _Checker) -> bool:

@@ -68,8 +68,12 @@ def make_problem(world: World, spec, robots: tuple[Robot, ...]) -> Problem:
     """A checked problem; raises ``PlanningError`` naming the first bad proposition."""
     unknown = sorted(spec.atoms - world.propositions)
     if unknown:
+        from grammar.check import did_you_mean
+
         raise PlanningError(tuple(_at_use(spec, p, f"the world '{world.name}' has no proposition "
-                                                 f"'{p}' (not a region or action)") for p in unknown))
+                                                 f"'{p}' (not a region or action)"
+                                                 f"{did_you_mean(p, world.propositions)}")
+                                  for p in unknown))
     makeable = reachable_propositions(world, robots)
     unreachable = sorted(spec.atoms - makeable)
     if unreachable:

@@ -168,3 +168,11 @@ def test_a_disjunction_is_planned_through_one_branch_only():
     assert not (worked & scenario1 and worked & scenario2), worked
     _, both = _solve("scenario123", 0)
     assert result.plan.total_cost < both.plan.total_cost
+
+
+def test_a_misspelt_proposition_gets_a_suggestion(office):
+    spec = load_spec("r = F a & F b\na = F (d5 & photox)\nb = F d3\n", filename="typo.hltl")
+    with pytest.raises(PlanningError, match="did you mean 'photo'") as caught:
+        make_problem(office, spec, robots_at(office, [(3, 2)]))
+    (diagnostic,) = caught.value.diagnostics
+    assert (diagnostic.file, diagnostic.line, diagnostic.column) == ("typo.hltl", 2, 13)
