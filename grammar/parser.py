@@ -192,9 +192,6 @@ def parse_statement(text: str, *, filename: str = "<string>", first_line: int = 
 
 # --- error messages -------------------------------------------------------------------
 
-_STARTS_FORMULA = {"NAME", "LPAR", "BANG", "TILDE", "F", "G", "X", "N", "WX", "TRUE", "FALSE", "LAST"}
-
-
 def _describe_expected(expected: set[str]) -> str:
     lark = _lark()
     words: list[str] = []

@@ -72,12 +72,8 @@ def _(node) -> bool:
 @_at_end.register(f.WeakNext)
 @_at_end.register(f.Always)
 @_at_end.register(f.Release)
+@_at_end.register(f.WeakUntil)
 def _(node) -> bool:
-    return True
-
-
-@_at_end.register
-def _(node: f.WeakUntil) -> bool:
     return True
 
 

@@ -61,15 +61,13 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         def to_dfa(formula):  # the time budget covers building the automata too
             return ltlf_to_dfa(formula, timeout=options.timeout, cancel=cancel)
     world, robots = problem.world, problem.robots
-    from planner.automata.limits import Budget
+    from planner.automata.limits import AutomatonTooLarge, Budget
 
     budget = Budget(timeout=options.timeout, cancel=cancel)
     try:
         hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa,
                                       check=lambda: budget.check(0))
-    except Exception as error:  # AutomatonTooLarge: out of time building a DFA
-        if type(error).__name__ != "AutomatonTooLarge":
-            raise
+    except AutomatonTooLarge as error:  # out of time (or cancelled) building the automata
         status = "cancelled" if getattr(error, "cancelled", False) else "timeout"
         return PlanResult(status, None, expanded=0, generated=0,
                           runtime_s=time.perf_counter() - started,

@@ -8,7 +8,7 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_error, print_json
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_json
 
 
 def register(subparsers) -> None:
@@ -30,17 +30,11 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from grammar import HltlError
-
     if (args.file is None) == (args.formula is None):
         args._parser.error("give either FILE or --formula TEXT")
     if args.formula is not None and args.spec:
         args._parser.error("--spec needs FILE, not --formula")
-    try:
-        targets = _targets(args)
-    except HltlError as error:
-        print_error(error)
-        return EXIT_INPUT
+    targets = _targets(args)  # bad input raises HltlError; main() prints it and exits 1
     if args.file is not None and not args.spec and not _exporting(args):
         return _size_table(targets, args)
     return _one(*next(iter(targets.items())), args)

@@ -7,7 +7,7 @@ over the limit shows as "> N states" with the time spent.
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_error, print_json
+from hltl_tui.cli.common import EXIT_OK, load_spec_file, print_json
 
 
 def register(subparsers) -> None:
@@ -26,18 +26,13 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from grammar import HltlError
     from grammar.flatten import flatten
     from grammar.printer import length
     from planner.automata import clear_cache
     from planner.automata.sizes import build, spec_builds, total
 
-    try:
-        spec = load_spec_file(args.file)
-        flat = flatten(spec)
-    except HltlError as error:
-        print_error(error)
-        return EXIT_INPUT
+    spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
+    flat = flatten(spec)
     clear_cache()  # time cold builds, not what an earlier command left behind
     hier = total(spec_builds(spec).values())
     clear_cache()

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_json
 
 EXIT_NO_PLAN = 3
 SHOW = ("map", "gantt")
@@ -46,13 +46,8 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from grammar.errors import HltlError
-
-    try:
+    try:  # bad input raises HltlError; main() prints it and exits 1
         problem, options = _problem(args)
-    except HltlError as error:
-        print_error(error)
-        return EXIT_INPUT
     except ValueError as error:
         print(f"hltl plan: {error}", file=sys.stderr)
         return EXIT_USAGE
