@@ -158,3 +158,75 @@ def target_results(*, seeds=range(5), quick: bool = False, progress=None) -> lis
         if progress is not None:
             progress(f"plan {name} x{robots}: {row.median_s:.3f} s")
     return out
+
+
+# --- optimal costs, for judging the planner's (``hltl bench optimum``) -----------------
+
+def optimal_cost(problem, *, timeout: float = 120.0) -> tuple[float | None, str]:
+    """The optimal sum of costs of ``problem`` and how it was obtained (or None and why not).
+
+    When every leaf's decomposition set is only its initial and accepting states,
+    each leaf is done start to finish by one robot, so an optimal plan uses at most
+    as many robots as there are leaves, and the team model of those robots alone
+    reaches every way of sharing the leaves among them.  So the optimum is the
+    least over such sub-teams of an A* search with the admissible bound.
+    """
+    from itertools import combinations
+
+    from planner.automata import ltlf_to_dfa
+    from planner.hierarchy import compile_hierarchy
+    from planner.transition import world_letters
+
+    hierarchy = compile_hierarchy(problem.spec, world_letters(problem.world), ltlf_to_dfa)
+    leaves = [hierarchy.specs[i] for i in hierarchy.leaves]
+    trivial = all(sum(t.decomposition) == len({t.initial} | {q for q, a in enumerate(t.accepting) if a})
+                  for t in leaves)
+    if not trivial:
+        return None, "a leaf has decomposition states besides its initial and accepting ones"
+    size = min(len(leaves), len(problem.robots))
+    best = None
+    for k in range(1, size + 1):  # small teams first: their optimum caps the bigger searches
+        for team in combinations(problem.robots, k):
+            options = PlanOptions(heuristics=frozenset({"bound"}), timeout=timeout, below=best)
+            result = plan(make_problem(problem.world, problem.spec, team), options)
+            if result.status not in ("solved", "infeasible"):
+                return None, f"a sub-team search stopped ({result.status})"
+            if result.plan is not None and (best is None or result.plan.total_cost < best):
+                best = result.plan.total_cost
+    return best, f"A* with the admissible bound over every sub-team of at most {size} robots"
+
+
+def optimum_results(names=("scenario1",), *, seeds=range(5), robots: int = 6,
+                    progress=None) -> list[TargetResult]:
+    """Per scenario: the planner's mean cost (default options) against the mean optimum."""
+    out = []
+    files = bundled_scenarios()
+    for name in names:
+        scenario = load_scenario(files[name])
+        ours, best, times = [], [], []
+        how = ""
+        for seed in seeds:
+            problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed))
+            started = time.perf_counter()
+            result = plan(problem)
+            times.append(time.perf_counter() - started)
+            optimum, how = optimal_cost(problem)
+            if optimum is None or result.plan is None:
+                break
+            ours.append(result.plan.total_cost)
+            best.append(optimum)
+            if progress is not None:
+                progress(f"{name} seed {seed}: planner {result.plan.total_cost}, optimum {optimum}")
+        paper = REFERENCE.get(name, (None, (None, None)))[1][1]
+        if len(best) < len(seeds):
+            out.append(TargetResult(f"optimum {name} x{robots}", statistics.median(times), None, False,
+                                    f"no optimum: {how}"))
+            continue
+        mean_ours, mean_best = statistics.mean(ours), statistics.mean(best)
+        note = (f"{len(best)} seeds: planner mean {mean_ours:.2f}, optimum mean {mean_best:.2f} "
+                f"(+{100 * (mean_ours / mean_best - 1):.1f} %)")
+        if paper is not None:
+            note += f"; paper {paper} is {100 * (paper / mean_best - 1):+.1f} % from the optimum"
+        out.append(TargetResult(f"optimum {name} x{robots}", statistics.median(times), None, True,
+                                f"{note}; {how}"))
+    return out

@@ -38,6 +38,11 @@ class CostToGo:
         self.enter = _entries(world, letters)
         self._tables: dict[int, tuple[tuple[int, ...], ...]] = {}
 
+    def estimate(self, leaf: int, q: int, robots: tuple[int, ...]) -> int:
+        """The nearest robot's relaxed cost to complete ``leaf`` from ``q``."""
+        row = self.table(leaf, q)
+        return min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
+
     def table(self, leaf: int, q: int) -> tuple[int, ...]:
         found = self._tables.get(leaf)
         if found is None:

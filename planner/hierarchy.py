@@ -37,6 +37,7 @@ class SpecTable:
     progress: tuple[int, ...]
     sink: int | None
     children: tuple[int, ...] = ()
+    decomposition_exact: bool = True  # False: a subset, cut short by its time budget
 
     def idle_accepts(self, q: int) -> bool:
         """Whether reading only the empty letter (id 0) leads from ``q`` to acceptance."""
@@ -127,9 +128,11 @@ class Hierarchy:
             out[i] = q
         return tuple(out), fired
 
-    def root_alive(self, qs: tuple[int, ...], done: int) -> bool:
+    def root_alive(self, qs: tuple[int, ...], done: int, dead: int = 0) -> bool:
         """Whether the root can still complete, given which specs can still fire.
 
+        Specs in the bit mask ``dead`` are taken never to fire again (to ask
+        whether the root needs them).
         A leaf that is still open can fire unless it is in its sink; a leaf that
         is closed (it, or an ancestor, has completed: no robot works on it any
         more) fires again only if the empty letters alone lead it to acceptance.
@@ -151,7 +154,7 @@ class Hierarchy:
                     if alive >> child & 1:
                         kids |= 1 << bit
                 live = table.can_accept(qs[i], kids)
-            if live:
+            if live and not dead >> i & 1:
                 alive |= 1 << i
         return bool(alive >> self.root & 1)
 
@@ -160,12 +163,16 @@ class Hierarchy:
         return self.advance(tuple(t.initial for t in self.specs), None, 0)
 
 
-def compile_hierarchy(spec, letters: Letters, to_dfa, check=None) -> Hierarchy:
+def compile_hierarchy(spec, letters: Letters, to_dfa, check=None,
+                      decomposition_seconds: float | None = None) -> Hierarchy:
     """Tables for every spec of ``spec`` over ``letters``; ``to_dfa(formula)`` builds DFAs.
 
     ``check()``, when given, is polled while decomposition sets are computed
-    (cubic in the states) and may raise to stop.
+    (cubic in the states) and may raise to stop.  ``decomposition_seconds``
+    caps each decomposition set: past it, the states confirmed so far are used
+    (``SpecTable.decomposition_exact`` is then False).
     """
+    limits = (check, decomposition_seconds)
     order = [n for n in spec.post_order() if spec.is_leaf(n)]
     order += [n for n in spec.post_order() if not spec.is_leaf(n)]
     index = {name: i for i, name in enumerate(order)}
@@ -173,40 +180,45 @@ def compile_hierarchy(spec, letters: Letters, to_dfa, check=None) -> Hierarchy:
     for name in order:
         dfa = to_dfa(spec.formula(name))
         if spec.is_leaf(name):
-            tables.append(_leaf_table(name, dfa, letters, check))
+            tables.append(_leaf_table(name, dfa, letters, limits))
         else:
             kids = spec.children(name)
-            tables.append(_non_leaf_table(name, dfa, kids, tuple(index[k] for k in kids), check))
+            tables.append(_non_leaf_table(name, dfa, kids, tuple(index[k] for k in kids), limits))
     parent = tuple(None if spec.parent(n) is None else index[spec.parent(n)] for n in order)
     return Hierarchy(tuple(tables), sum(spec.is_leaf(n) for n in order), parent, tuple(order))
 
 
-def _leaf_table(name: str, dfa, letters: Letters, check) -> SpecTable:
+def _leaf_table(name: str, dfa, letters: Letters, limits) -> SpecTable:
     atoms = frozenset(dfa.atoms)
     local: dict[frozenset[str], int] = {}
     column = [local.setdefault(letter & atoms, len(local)) for letter in letters.sets]
     ldfa = dfa.over_letters(list(local))
     step = tuple(tuple(row[c] for c in column) for row in ldfa.delta)
-    return _table(name, True, ldfa, step, (), check)
+    return _table(name, True, ldfa, step, (), limits)
 
 
-def _non_leaf_table(name: str, dfa, kids: tuple[str, ...], kid_ids: tuple[int, ...], check) -> SpecTable:
+def _non_leaf_table(name: str, dfa, kids: tuple[str, ...], kid_ids: tuple[int, ...], limits) -> SpecTable:
     if len(kids) > MAX_CHILDREN:
         raise ValueError(f"spec {name} has {len(kids)} children; at most {MAX_CHILDREN} are supported")
     masks = range(1 << len(kids))
     letters = [frozenset(k for bit, k in enumerate(kids) if m >> bit & 1) for m in masks]
     ldfa = dfa.over_letters(letters)
-    return _table(name, False, ldfa, ldfa.delta, kid_ids, check)
+    return _table(name, False, ldfa, ldfa.delta, kid_ids, limits)
 
 
-def _table(name, leaf, ldfa, step, children, check) -> SpecTable:
+def _table(name, leaf, ldfa, step, children, limits) -> SpecTable:
     n = ldfa.num_states
-    decomposition = ldfa.decomposition if check is None else ldfa.decomposition_within(check)
+    check, seconds = limits
+    if check is None and seconds is None:
+        decomposition, exact = ldfa.decomposition, True
+    else:
+        decomposition, exact = ldfa.decomposition_within(check, seconds)
     return SpecTable(
         name=name, leaf=leaf, initial=ldfa.initial,
         accepting=tuple(q in ldfa.accepting for q in range(n)),
         step=step,
         decomposition=tuple(q in decomposition for q in range(n)),
         progress=tuple(ldfa.progress), sink=ldfa.sink, children=children,
+        decomposition_exact=exact,
     )
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from planner.bounds import LowerBound
 from planner.extract import extract_plans
 from planner.guidance import CostToGo
 from planner.hierarchy import compile_hierarchy
@@ -24,25 +25,35 @@ DEFAULT_WEIGHT = 10.0
 class PlanOptions:
     heuristics: frozenset[str] = field(default_factory=lambda: frozenset(HEURISTICS))
     weight: float = DEFAULT_WEIGHT   # automaton guidance: cost units per unit of task progress
-    distance_weight: float = 2.0     # cost-to-go estimate: 1 = A*-like, > 1 greedier
+    distance_weight: float = 1.4     # cost-to-go estimate: 1 = A*-like, > 1 greedier
     objective: str = "sum"           # sum | minmax
     omega: float = 0.9               # min-max mix: omega * max + (1 - omega) * sum
     timeout: float | None = None
     max_expanded: int | None = None
+    decomposition_seconds: float | None = 5.0  # per automaton; past it, a sound subset is used
+    below: float | None = None       # search only for plans cheaper than this (with "bound": exact)
 
 
 def parse_heuristics(text: str) -> frozenset[str]:
-    """``all``, ``none`` or a comma list of ``order``, ``switch``, ``automaton``."""
+    """``all``, ``none`` or a comma list of ``order``, ``switch``, ``automaton``, ``distance``, ``bound``.
+
+    ``bound`` (an admissible A* estimate, not in ``all``) keeps the search
+    optimal, so it does not mix with the guides that give optimality up.
+    """
     text = text.strip().lower()
     if text == "all":
         return frozenset(HEURISTICS)
     if text in ("none", ""):
         return frozenset()
     names = frozenset(part.strip() for part in text.split(","))
-    unknown = names - set(HEURISTICS)
+    known = (*HEURISTICS, "bound")
+    unknown = names - set(known)
     if unknown:
         raise ValueError(f"unknown heuristic(s) {', '.join(sorted(unknown))}; "
-                         f"use all, none or a list of {', '.join(HEURISTICS)}")
+                         f"use all, none or a list of {', '.join(known)}")
+    if "bound" in names and names & {"automaton", "distance"}:
+        raise ValueError("'bound' keeps the search optimal: combine it with order or switch only, "
+                         "not with automaton or distance")
     return names
 
 
@@ -66,7 +77,8 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     budget = Budget(timeout=options.timeout, cancel=cancel)
     try:
         hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa,
-                                      check=lambda: budget.check(0))
+                                      check=lambda: budget.check(0),
+                                      decomposition_seconds=options.decomposition_seconds)
     except AutomatonTooLarge as error:  # out of time (or cancelled) building the automata
         status = "cancelled" if getattr(error, "cancelled", False) else "timeout"
         return PlanResult(status, None, expanded=0, generated=0,
@@ -76,8 +88,10 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
     used = options.heuristics
     task = TeamModel(hierarchy, systems, starts, order="order" in used, switch="switch" in used)
-    limits = SearchLimits(options.timeout, options.max_expanded, cancel, progress)
+    limits = SearchLimits(options.timeout, options.max_expanded, cancel, progress, options.below)
     guide = None
+    if "bound" in used:  # A*: still optimal (parse_heuristics keeps it apart from the guides)
+        guide = LowerBound(hierarchy, systems, 1.0 if options.objective == "sum" else 1 - options.omega)
     if used & {"automaton", "distance"}:
         weight = options.weight if "automaton" in used else 0.0
         cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
@@ -96,9 +110,17 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         problems = verify_plan(candidate, world, problem.spec)
         if not problems:
             return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started,
-                              verified=True, **common)
+                              verified=True, message=_approximations(hierarchy), **common)
     return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started, verified=False,
                       problems=problems, message="the plan failed verification (a planner bug)", **common)
+
+
+def _approximations(hierarchy) -> str:
+    cut = [t.name for t in hierarchy.specs if not t.decomposition_exact]
+    if not cut:
+        return ""
+    return (f"decomposition set(s) of {', '.join(cut)} cut short by their time budget: a subset was "
+            "used, so robots hand over that spec at fewer points and the plan may cost more")
 
 
 def _why(found, hierarchy, used) -> str:

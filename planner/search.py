@@ -24,6 +24,7 @@ class SearchLimits:
     max_expanded: int | None = None   # node budget
     cancel: object = None             # callable -> bool: stop when it returns True
     progress: object = None           # callable(expanded, generated)
+    below: float | None = None        # only nodes whose priority is below this (A*: cheaper plans)
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,8 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
             depth = -value  # among equal priorities, prefer the node that has done more
             if guide:
                 value += guide(succ)
+            if limits.below is not None and value >= limits.below:
+                continue
             heapq.heappush(heap, (value, depth, next(tie), succ))
     return outcome("infeasible")
 

@@ -146,20 +146,17 @@ class TeamModel:
         progress = self.task_progress
         if cost_to_go is None:
             return lambda node: -weight * progress(node)
-        cell_of, table, lineage = cost_to_go.cell_of, cost_to_go.table, self.lineage
-        robots_ids = range(self.n)
+        estimate_leaf, lineage = cost_to_go.estimate, self.lineage
         specs, root, sufficient = self.h.specs, self.h.root, self._sufficient_children()
         leaves = self.leaves
 
         def summed(node):
             """Every open leaf counts: exact when no non-leaf offers alternatives (the fast path)."""
             _, _, robots, qs, done = node
-            cells = [cell_of[r][robots[r]] for r in robots_ids]
             estimate = 0
             for leaf in leaves:
                 if not done & lineage[leaf]:
-                    row = table(leaf, qs[leaf])
-                    estimate += min(row[c] for c in cells)
+                    estimate += estimate_leaf(leaf, qs[leaf], robots)
             return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
 
         if all(len(options) <= 1 for per_state in sufficient.values() for options in per_state):
@@ -167,7 +164,6 @@ class TeamModel:
 
         def value(node):
             _, _, robots, qs, done = node
-            cells = [cell_of[r][robots[r]] for r in robots_ids]
 
             def ahead(i: int) -> int:
                 """Estimated cost to complete spec ``i``: leaves by distance, a non-leaf by
@@ -175,10 +171,7 @@ class TeamModel:
                 if done >> i & 1:
                     return 0
                 if i < self.h.num_leaves:
-                    if done & lineage[i]:
-                        return 0
-                    row = table(i, qs[i])
-                    return min(row[c] for c in cells)
+                    return 0 if done & lineage[i] else estimate_leaf(i, qs[i], robots)
                 kids = specs[i].children
                 options = sufficient[i][qs[i]]
                 return min((sum(ahead(kids[b]) for b in bits) for bits in options), default=0)

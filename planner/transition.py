@@ -40,7 +40,7 @@ class Letters:
         return len(self.sets)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # identity: one instance per world and group (cached)
 class TransitionSystem:
     """One robot group's reachable states over the whole grid, as tables."""
 

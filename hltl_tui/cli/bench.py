@@ -1,7 +1,8 @@
 """``hltl bench KIND``: speed benchmarks (medians over repeats), rendered as a table or JSON.
 
 Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
---quick skips 30 robots).  Each kind is a function
+--quick skips 30 robots), ``optimum`` (scenario 1's optimal costs against the planner's;
+seeds = --repeat).  Each kind is a function
 returning results with ``name``, ``median_s``, ``target_s``, ``ok``; add one
 to ``KINDS`` to extend.
 """
@@ -34,7 +35,17 @@ def _plan(args):
     return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=progress)
 
 
-KINDS = {"automata": _automata, "plan": _plan}
+def _optimum(args):
+    from planner import bench
+
+    def progress(message: str) -> None:
+        if not args.json:
+            print(f"… {message}", file=sys.stderr, flush=True)
+
+    return bench.optimum_results(seeds=range(args.repeat), progress=progress)
+
+
+KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum}
 
 
 def register(subparsers) -> None:

@@ -32,8 +32,9 @@ def register(subparsers) -> None:
     parser.add_argument("--robots", type=int, metavar="N", help="number of robots (sampled starts)")
     parser.add_argument("--seed", type=int, metavar="S", help="seed for sampling start cells")
     parser.add_argument("--starts", metavar='"x,y x,y ..."', help="explicit start cells")
-    parser.add_argument("--heuristics", metavar="all|none|order,switch,automaton,distance",
-                        help="heuristics to use (default: all)")
+    parser.add_argument("--heuristics", metavar="all|none|order,switch,automaton,distance|bound",
+                        help="heuristics to use (default: all); 'bound' alone (or with order, "
+                             "switch) is an admissible A* estimate: optimal like 'none', faster")
     parser.add_argument("--weight", type=float, metavar="W", help="automaton guidance weight")
     parser.add_argument("--objective", choices=("sum", "minmax"), help="cost to minimise")
     parser.add_argument("--omega", type=float, metavar="W", help="min-max mix (default 0.9)")

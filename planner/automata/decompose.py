@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import time
 from collections import deque
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from planner.automata.letters import LetterDFA
 
-__all__ = ["decomposition_set", "longest_progress"]
+__all__ = ["decomposition_set", "decomposition_subset", "longest_progress"]
 
 
 def _pairs_from(table, starts, sink, check):
@@ -46,14 +47,28 @@ def decomposition_set(dfa: "LetterDFA", check=None) -> frozenset[int]:
     ``check()``, when given, is called every few thousand steps and may raise
     to stop (a time budget or a cancel request).
     """
+    return decomposition_subset(dfa, check)[0]
+
+
+def decomposition_subset(dfa: "LetterDFA", check=None,
+                         deadline: float | None = None) -> tuple[frozenset[int], bool]:
+    """:func:`decomposition_set`, stopped at ``deadline`` (a ``time.perf_counter()`` value).
+
+    Returns the states confirmed by then and whether every state was examined.
+    A subset keeps planning sound: it only offers fewer switch points.
+    """
     members = {dfa.initial} | set(dfa.accepting)
+    complete = True
     for q in range(dfa.num_states):
         if check is not None:
             check()
+        if deadline is not None and time.perf_counter() > deadline:
+            complete = False
+            break
         if q not in members and q != dfa.sink and _belongs(dfa, q, check):
             members.add(q)
     members.discard(dfa.sink)
-    return frozenset(members)
+    return frozenset(members), complete
 
 
 def _components(succ: list[list[int]]) -> list[int]:

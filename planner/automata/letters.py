@@ -72,13 +72,23 @@ class LetterDFA:
 
         return decomposition_set(self)
 
-    def decomposition_within(self, check) -> frozenset[int]:
-        """:attr:`decomposition`, computed (once) under ``check()``, which may raise to stop."""
-        if "decomposition" not in self.__dict__:
-            from planner.automata.decompose import decomposition_set
+    def decomposition_within(self, check, seconds: float | None = None) -> tuple[frozenset[int], bool]:
+        """:attr:`decomposition` under ``check()`` (which may raise to stop), and whether it is exact.
 
-            self.__dict__["decomposition"] = decomposition_set(self, check)
-        return self.__dict__["decomposition"]
+        With ``seconds``, the states confirmed by then are returned, a subset
+        (initial and accepting states always belong); only an exact set is kept.
+        """
+        if "decomposition" in self.__dict__:
+            return self.__dict__["decomposition"], True
+        import time
+
+        from planner.automata.decompose import decomposition_subset
+
+        deadline = None if seconds is None else time.perf_counter() + seconds
+        found, exact = decomposition_subset(self, check, deadline)
+        if exact:
+            self.__dict__["decomposition"] = found
+        return found, exact
 
     @cached_property
     def progress(self) -> tuple[int, ...]:

@@ -1,0 +1,117 @@
+"""Cost tables and the admissible bound: checked against independent searches.
+
+``finish_costs`` (one robot alone) must equal what plain Dijkstra over the team
+model finds for a one-leaf spec; the ``bound`` heuristic must never exceed the
+true optimum and must leave the optimum unchanged; partial decomposition sets
+must be subsets that still give verified plans.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from grammar import load_spec
+from grammar.printer import to_ascii
+from planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_world, plan, robots_at
+from planner.bounds import LowerBound, cheapest_assignment, finish_costs
+from planner.hierarchy import compile_hierarchy
+from planner.transition import transition_system, world_letters
+from tests.planner.test_plan_optimal import CASES, CORRIDOR
+
+NONE = frozenset()
+BOUND = frozenset({"bound"})
+
+
+@pytest.mark.parametrize("world_text, starts, spec_text, depth", CASES)
+def test_the_bound_keeps_the_search_optimal(world_text, starts, spec_text, depth):
+    world = parse_world(world_text)
+    problem = make_problem(world, load_spec(spec_text), robots_at(world, starts))
+    plain = plan(problem, PlanOptions(heuristics=NONE))
+    bounded = plan(problem, PlanOptions(heuristics=BOUND))
+    assert bounded.status == "solved" and bounded.verified, bounded.problems
+    assert bounded.plan.total_cost == plain.plan.total_cost
+
+
+def _office_pieces(name: str, robots):
+    from planner.automata import ltlf_to_dfa
+
+    scenario = load_scenario(bundled_scenarios()[name])
+    world = scenario.world
+    hierarchy = compile_hierarchy(scenario.spec, world_letters(world), ltlf_to_dfa)
+    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
+    starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
+    return scenario, hierarchy, systems, starts
+
+
+@pytest.mark.parametrize("seed", [0, 3])
+def test_finish_costs_equal_the_optimum_of_a_one_leaf_spec(seed):
+    """A leaf of scenario 1 as a spec of its own, one robot: table lookup == Dijkstra."""
+    scenario = load_scenario(bundled_scenarios()["scenario1"])
+    robot = scenario.team(count=1, seed=seed)
+    leaf = "phi2_2"
+    spec = load_spec(f"root = F leaf\nleaf = {to_ascii(scenario.spec.formula(leaf))}\n")
+    result = plan(make_problem(scenario.world, spec, robot), PlanOptions(heuristics=NONE, timeout=60))
+    _, hierarchy, systems, starts = _office_pieces("scenario1", robot)
+    table = hierarchy.specs[hierarchy.index(leaf)]
+    assert result.verified
+    assert finish_costs(table, systems[0])[table.initial][starts[0]] == result.plan.total_cost
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_bound_never_exceeds_the_optimum_on_the_office(seed):
+    scenario = load_scenario(bundled_scenarios()["scenario1"])
+    robot = scenario.team(count=1, seed=seed)
+    optimum = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=NONE, timeout=60))
+    bounded = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=BOUND, timeout=60))
+    _, hierarchy, systems, starts = _office_pieces("scenario1", robot)
+    from planner.team import TeamModel
+
+    start_node = TeamModel(hierarchy, systems, starts).initial_nodes()[0]
+    assert 0 < LowerBound(hierarchy, systems)(start_node) <= optimum.plan.total_cost
+    assert bounded.plan.total_cost == optimum.plan.total_cost
+    assert bounded.expanded < optimum.expanded
+
+
+def _assignment_brute_force(values):
+    leaves, robots = len(values), len(values[0])
+    best = None
+    for owner in itertools.product(range(robots), repeat=leaves):
+        cost = sum(max((values[leaf][r] for leaf in range(leaves) if owner[leaf] == r), default=0)
+                   for r in range(robots))
+        best = cost if best is None else min(best, cost)
+    return best
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 4).flatmap(lambda robots: st.lists(
+    st.lists(st.integers(0, 30), min_size=robots, max_size=robots), min_size=0, max_size=4)))
+def test_cheapest_assignment_matches_brute_force(values):
+    expected = _assignment_brute_force(values) if values else 0
+    assert cheapest_assignment(values) == expected
+    if len(values) > 2:  # fewer leaves considered: a lower bound, never more
+        assert cheapest_assignment(values, width=2) <= expected
+
+
+def test_a_cut_short_decomposition_set_is_a_subset_and_plans_still_verify():
+    from planner.automata import clear_cache, ltlf_to_dfa
+    from planner.automata.decompose import decomposition_set, decomposition_subset
+
+    clear_cache()  # fresh automata: none has its exact decomposition set cached yet
+    world = parse_world(CORRIDOR)
+    spec = load_spec("root = F p\np = F a & F b\n")
+    dfa = ltlf_to_dfa(spec.formula("p")).over_letters(
+        [frozenset(), frozenset({"a"}), frozenset({"b"}), frozenset({"a", "b"})])
+    exact = decomposition_set(dfa)
+    none_checked, complete = decomposition_subset(dfa, deadline=0.0)
+    assert not complete and none_checked < exact
+    assert none_checked == frozenset({dfa.initial} | set(dfa.accepting)) - {dfa.sink}
+    assert decomposition_subset(dfa) == (exact, True)
+
+    problem = make_problem(world, spec, robots_at(world, [(2, 1), (2, 1)]))
+    result = plan(problem, PlanOptions(decomposition_seconds=0.0))
+    assert result.verified and "cut short" in result.message
+    assert plan(problem, PlanOptions()).message == ""
