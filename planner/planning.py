@@ -11,7 +11,7 @@ from planner.guidance import CostToGo
 from planner.hierarchy import compile_hierarchy
 from planner.plan import PlanResult
 from planner.problem import Problem
-from planner.search import SearchLimits, dijkstra_search
+from planner.search import SearchLimits, dijkstra_search, pareto_search
 from planner.team import HEURISTICS, TeamModel, leaf_precedence
 from planner.transition import transition_system, world_letters
 from planner.verify import verify_plan
@@ -97,8 +97,11 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
             if "distance" in used else None
         guide = task.guide(weight, cost_to_go, options.distance_weight)
-    found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
-                            guide=guide, limits=limits)
+    if options.objective != "sum" and "bound" in used:  # exact min-max, as A*
+        found = pareto_search(task, len(robots), omega=options.omega, guide=guide, limits=limits)
+    else:
+        found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
+                                guide=guide, limits=limits)
     common.update(expanded=found.expanded, generated=found.generated)
     if found.status != "solved":
         return PlanResult(found.status, None, runtime_s=time.perf_counter() - started,

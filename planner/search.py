@@ -13,7 +13,7 @@ import time
 from dataclasses import dataclass
 from itertools import count
 
-__all__ = ["SearchLimits", "SearchOutcome", "dijkstra_search", "objective_value"]
+__all__ = ["SearchLimits", "SearchOutcome", "dijkstra_search", "pareto_search", "objective_value"]
 
 CHECK_EVERY = 512  # expansions between clock, cancel and progress checks
 
@@ -49,7 +49,13 @@ def objective_value(costs, objective: str = "sum", omega: float = 0.9) -> float:
 
 def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: float = 0.9,
                     guide=None, limits: SearchLimits = SearchLimits()) -> SearchOutcome:
-    """Cheapest path to a goal node (with ``guide``: a best-first search by cost + guide)."""
+    """Cheapest path to a goal node (with ``guide``: a best-first search by cost + guide).
+
+    Min-max without a guide is searched exactly (:func:`pareto_search`): the mixed
+    value of a path's end says too little about its future, the cost vector does.
+    """
+    if objective != "sum" and guide is None:
+        return pareto_search(task, num_robots, omega=omega, limits=limits)
     started = time.perf_counter()
     deadline = None if limits.timeout is None else started + limits.timeout
     tie = count()
@@ -105,6 +111,71 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
             if limits.below is not None and value >= limits.below:
                 continue
             heapq.heappush(heap, (value, depth, next(tie), succ))
+    return outcome("infeasible")
+
+
+def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
+                  limits: SearchLimits = SearchLimits()) -> SearchOutcome:
+    """Optimal min-max search: labels ``(node, per-robot costs)``, kept unless dominated.
+
+    The mixed value ``omega * max + (1 - omega) * sum`` never decreases along a
+    path, so labels come off the heap in value order and the first goal is
+    optimal.  A label is dropped when another at the same node costs no more for
+    every robot: whatever follows it, follows the other at most as dearly.
+    ``guide`` must then be an admissible, consistent estimate of the value still
+    to come (A*), such as ``planner.bounds.LowerBound`` scaled by ``1 - omega``.
+    """
+    started = time.perf_counter()
+    deadline = None if limits.timeout is None else started + limits.timeout
+    tie = count()
+    zero = (0,) * num_robots
+    labels: dict = {}   # node -> cost vectors of labels not dominated so far
+    parent: dict = {}   # (node, costs) -> previous label
+    done: set = set()
+    heap: list = []
+    for node in task.initial_nodes():
+        labels[node] = [zero]
+        parent[(node, zero)] = None
+        heapq.heappush(heap, (0.0, 0, next(tie), node, zero))
+    expanded = generated = 0
+
+    def outcome(status, label=None):
+        if label is None:
+            return SearchOutcome(status, None, None, expanded, generated, time.perf_counter() - started)
+        trail, at = [], label
+        while at is not None:
+            trail.append(at[0])
+            at = parent[at]
+        return SearchOutcome(status, tuple(reversed(trail)), label[1], expanded, generated,
+                             time.perf_counter() - started)
+
+    while heap:
+        _, _, _, node, costs = heapq.heappop(heap)
+        if (node, costs) in done or costs not in labels[node]:
+            continue  # expanded already, or dominated since it was pushed
+        done.add((node, costs))
+        if task.is_goal(node):
+            return outcome("solved", (node, costs))
+        if limits.max_expanded is not None and expanded >= limits.max_expanded:
+            return outcome("node-budget")
+        expanded += 1
+        if expanded % CHECK_EVERY == 0:
+            stop = _check(limits, deadline, expanded, generated)
+            if stop:
+                return outcome(stop)
+        for succ, robot, cost in task.successors(node):
+            generated += 1
+            new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if robot >= 0 and cost else costs
+            known = labels.setdefault(succ, [])
+            if any(all(a <= b for a, b in zip(old, new)) for old in known):
+                continue
+            known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
+            parent[(succ, new)] = (node, costs)
+            mixed = objective_value(new, "minmax", omega)
+            priority = mixed + guide(succ) if guide else mixed
+            if limits.below is not None and priority >= limits.below:
+                continue
+            heapq.heappush(heap, (priority, -sum(new), next(tie), succ, new))
     return outcome("infeasible")
 
 

@@ -36,6 +36,15 @@ def test_the_bound_keeps_the_search_optimal(world_text, starts, spec_text, depth
     assert bounded.plan.total_cost == plain.plan.total_cost
 
 
+@pytest.mark.parametrize("world_text, starts, spec_text, depth", [c for c in CASES if len(c[1]) > 1])
+def test_the_bound_keeps_minmax_optimal(world_text, starts, spec_text, depth):
+    world = parse_world(world_text)
+    problem = make_problem(world, load_spec(spec_text), robots_at(world, starts))
+    plain = plan(problem, PlanOptions(heuristics=NONE, objective="minmax"))
+    bounded = plan(problem, PlanOptions(heuristics=BOUND, objective="minmax"))
+    assert bounded.verified and bounded.cost == pytest.approx(plain.cost)
+
+
 def _office_pieces(name: str, robots):
     from planner.automata import ltlf_to_dfa
 

@@ -15,6 +15,7 @@ import pytest
 from grammar import load_spec
 from grammar.semantics import StateSpec, satisfies
 from planner import PlanOptions, make_problem, parse_world, plan, robots_at
+from planner.search import objective_value
 
 def _world_text(rows: list[str], a: tuple[int, int], b: tuple[int, int]) -> str:
     """A grid with regions a and b, and an action grab (only in a) followed by hold."""
@@ -38,8 +39,9 @@ CASES = [  # world, starts, spec, brute-force depth (steps)
 ]
 
 
-def brute_force(world, starts, spec, max_depth: int) -> int | None:
-    """Cheapest cost of a sequential plan of at most ``max_depth`` steps that satisfies ``spec``."""
+def brute_force(world, starts, spec, max_depth: int, objective: str = "sum") -> float | None:
+    """Cheapest cost (``objective``) of a sequential plan of at most ``max_depth`` steps that
+    satisfies ``spec``."""
     formulas = {n: spec.formula(n) for n in spec.names}
     children = {n: spec.children(n) for n in spec.names}
     model = world.actions
@@ -56,11 +58,12 @@ def brute_force(world, starts, spec, max_depth: int) -> int | None:
                 for cell2 in world.moves(cell):
                     yield (cell2, mode2, action), (cell2 != cell) + (action != model.default)
 
-    def search(states, sequence, cost, depth):
-        if best[0] is not None and cost >= best[0]:
-            return
+    def search(states, sequence, costs, depth):
+        value = objective_value(costs, objective)
+        if best[0] is not None and value >= best[0]:
+            return  # costs only grow: no extension can do better
         if satisfies(formulas, children, spec.root, sequence):
-            best[0] = cost
+            best[0] = value
             return
         if depth == max_depth:
             return
@@ -68,10 +71,11 @@ def brute_force(world, starts, spec, max_depth: int) -> int | None:
             for leaf in spec.leaves:
                 for new, c in steps(state):
                     states2 = states[:r] + [new] + states[r + 1:]
+                    costs2 = costs[:r] + (costs[r] + c,) + costs[r + 1:]
                     instant = [pair(s, leaf if i == r else None) for i, s in enumerate(states2)]
-                    search(states2, sequence + [instant], cost + c, depth + 1)
+                    search(states2, sequence + [instant], costs2, depth + 1)
 
-    search(start, [[pair(s, None) for s in start]], 0, 0)
+    search(start, [[pair(s, None) for s in start]], (0,) * len(start), 0)
     return best[0]
 
 
@@ -85,6 +89,20 @@ def test_search_without_heuristics_is_optimal(world_text, starts, spec_text, dep
     assert expected is not None, "the case should be feasible within the brute-force depth"
     assert result.status == "solved" and result.verified, result.problems
     assert result.plan.total_cost == expected
+
+
+@pytest.mark.parametrize("world_text, starts, spec_text, depth",
+                         [case for case in CASES if len(case[1]) > 1] + [
+                             # both robots start on a, b is two steps away: one robot should do everything
+                             (CORRIDOR, [(1, 1), (1, 1)], "root = F p & F q\np = F b\nq = F a & F b", 4)])
+def test_minmax_without_heuristics_is_optimal(world_text, starts, spec_text, depth):
+    world = parse_world(world_text)
+    spec = load_spec(spec_text)
+    result = plan(make_problem(world, spec, robots_at(world, starts)),
+                  PlanOptions(heuristics=frozenset(), objective="minmax"))
+    expected = brute_force(world, starts, spec, max_depth=depth, objective="minmax")
+    assert result.status == "solved" and result.verified, result.problems
+    assert result.cost == pytest.approx(expected)
 
 
 @pytest.mark.parametrize("heuristics", ["all", "order", "switch", "automaton", "distance"])

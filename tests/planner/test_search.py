@@ -41,6 +41,15 @@ def test_minmax_prefers_balanced_costs():
     assert objective_value((3, 3), "minmax", 0.9) < objective_value((4, 0), "minmax", 0.9)
 
 
+def test_minmax_keeps_every_undominated_cost_vector():
+    # node 1 is reached with costs (2, 0) (mixed 2.0) or (1, 2) (mixed 2.1); robot 0 then pays 2
+    # more: (4, 0) is worth 4.0 but (3, 2) only 3.2 -- keeping the cheaper label at node 1 loses
+    task = Graph({0: [(1, 0, 2), (2, 0, 1)], 2: [(1, 1, 2)], 1: [(3, 0, 2)]}, goals=[3])
+    out = dijkstra_search(task, 2, objective="minmax", omega=0.9)
+    assert out.status == "solved" and out.costs == (3, 2) and out.path == (0, 2, 1, 3)
+    assert dijkstra_search(task, 2).costs == (4, 0)  # the sum: 4 against 5
+
+
 def test_guide_changes_order_not_feasibility():
     task = Graph({0: [(1, 0, 1), (2, 0, 1)], 1: [(3, 0, 1)], 2: [(3, 0, 5)]}, goals=[3])
     out = dijkstra_search(task, 1, guide=lambda node: -10 if node in (2, 3) else 0)
