@@ -83,13 +83,10 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
         closed.add(node)
         if task.is_goal(node):
             return outcome("solved", node)
-        if limits.max_expanded is not None and expanded >= limits.max_expanded:
-            return outcome("node-budget")
+        stop = _budget(limits, deadline, expanded, generated)
+        if stop:
+            return outcome(stop)
         expanded += 1
-        if expanded % CHECK_EVERY == 0:
-            stop = _check(limits, deadline, expanded, generated)
-            if stop:
-                return outcome(stop)
         costs = best[node]
         for succ, robot, cost in task.successors(node):
             if succ in closed:
@@ -156,13 +153,10 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
         done.add((node, costs))
         if task.is_goal(node):
             return outcome("solved", (node, costs))
-        if limits.max_expanded is not None and expanded >= limits.max_expanded:
-            return outcome("node-budget")
+        stop = _budget(limits, deadline, expanded, generated)
+        if stop:
+            return outcome(stop)
         expanded += 1
-        if expanded % CHECK_EVERY == 0:
-            stop = _check(limits, deadline, expanded, generated)
-            if stop:
-                return outcome(stop)
         for succ, robot, cost in task.successors(node):
             generated += 1
             new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if robot >= 0 and cost else costs
@@ -177,6 +171,15 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
                 continue
             heapq.heappush(heap, (priority, -sum(new), next(tie), succ, new))
     return outcome("infeasible")
+
+
+def _budget(limits: SearchLimits, deadline, expanded: int, generated: int) -> str | None:
+    """Before expanding one more node: the node budget, and every so often clock and cancel."""
+    if limits.max_expanded is not None and expanded >= limits.max_expanded:
+        return "node-budget"
+    if (expanded + 1) % CHECK_EVERY == 0:
+        return _check(limits, deadline, expanded + 1, generated)
+    return None
 
 
 def _check(limits: SearchLimits, deadline, expanded: int, generated: int) -> str | None:
