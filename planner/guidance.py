@@ -43,11 +43,23 @@ class CostToGo:
         row = self.table(leaf, q)
         return min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
 
+    def estimate_after(self, leaf: int, q: int, robots: tuple[int, ...], worker: int, current: int,
+                       current_q: int) -> int:
+        """:meth:`estimate`, or less when ``leaf`` is cheaper to start where robot ``worker``
+        will end the leaf ``current`` it is on: the same robot may do both, one after the other."""
+        row = self.table(leaf, q)
+        best = min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
+        there = self._both(current)[1][current_q][self.cell_of[worker][robots[worker]]]
+        return min(best, row[there]) if there >= 0 else best
+
     def table(self, leaf: int, q: int) -> tuple[int, ...]:
+        return self._both(leaf)[0][q]
+
+    def _both(self, leaf: int):
         found = self._tables.get(leaf)
         if found is None:
             found = self._tables[leaf] = _cost_to_accept(self.world, self.specs[leaf])
-        return found[q]
+        return found
 
 
 @lru_cache(maxsize=8)
@@ -75,11 +87,13 @@ def _entries(world: World, letters: Letters) -> tuple[tuple[tuple[int, int, int]
 
 
 @lru_cache(maxsize=256)
-def _cost_to_accept(world: World, spec: SpecTable) -> tuple[tuple[int, ...], ...]:
+def _cost_to_accept(world: World, spec: SpecTable) -> tuple[tuple[tuple[int, ...], ...], tuple[tuple[int, ...], ...]]:
     """Backward Dijkstra from accepting steps over (cell, automaton state) pairs.
 
-    Letters that act alike on every state of the automaton are merged first,
-    so each cell has only a handful of distinct incoming steps.
+    Returns ``(cost, end)``: ``cost[q][cell]`` and ``end[q][cell]``, the cell
+    where the cheapest completion from there ends (-1 if none).  Letters that
+    act alike on every state of the automaton are merged first, so each cell
+    has only a handful of distinct incoming steps.
     """
     letters = len(spec.step[0])
     n_states = len(spec.accepting)
@@ -95,6 +109,7 @@ def _cost_to_accept(world: World, spec: SpecTable) -> tuple[tuple[int, ...], ...
                 best[key] = c
         entries.append([(i, sample[k], c) for (i, k), c in best.items()])
     cost = [[FAR] * len(entries) for _ in range(n_states)]
+    end = [[-1] * len(entries) for _ in range(n_states)]
     heap = []
     preds: dict[tuple[int, int], list[tuple[int, int, int]]] = {}
     for j, steps in enumerate(entries):
@@ -105,19 +120,20 @@ def _cost_to_accept(world: World, spec: SpecTable) -> tuple[tuple[int, ...], ...
                 if q2 == spec.sink:
                     continue
                 if spec.accepting[q2]:
-                    heap.append((c, i, q))
+                    heap.append((c, i, q, j))  # the completion ends in cell j
                 else:
                     preds.setdefault((j, q2), []).append((i, q, c))
     heapq.heapify(heap)
     while heap:
-        c, i, q = heapq.heappop(heap)
+        c, i, q, last = heapq.heappop(heap)
         if c >= cost[q][i]:
             continue
         cost[q][i] = c
+        end[q][i] = last
         for i0, q0, c0 in preds.get((i, q), ()):
             if c + c0 < cost[q0][i0]:
-                heapq.heappush(heap, (c + c0, i0, q0))
-    return tuple(tuple(row) for row in cost)
+                heapq.heappush(heap, (c + c0, i0, q0, last))
+    return tuple(tuple(row) for row in cost), tuple(tuple(row) for row in end)
 
 
 def _letters_of(world: World) -> Letters:

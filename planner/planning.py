@@ -25,7 +25,7 @@ DEFAULT_WEIGHT = 10.0
 class PlanOptions:
     heuristics: frozenset[str] = field(default_factory=lambda: frozenset(HEURISTICS))
     weight: float = DEFAULT_WEIGHT   # automaton guidance: cost units per unit of task progress
-    distance_weight: float = 1.4     # cost-to-go estimate: 1 = A*-like, > 1 greedier
+    distance_weight: float = 2.0     # cost-to-go estimate: 1 = A*-like, > 1 greedier
     objective: str = "sum"           # sum | minmax
     omega: float = 0.9               # min-max mix: omega * max + (1 - omega) * sum
     timeout: float | None = None

@@ -146,24 +146,32 @@ class TeamModel:
         progress = self.task_progress
         if cost_to_go is None:
             return lambda node: -weight * progress(node)
-        estimate_leaf, lineage = cost_to_go.estimate, self.lineage
+        plain, after, lineage = cost_to_go.estimate, cost_to_go.estimate_after, self.lineage
         specs, root, sufficient = self.h.specs, self.h.root, self._sufficient_children()
         leaves = self.leaves
+        initial = tuple(specs[leaf].initial for leaf in leaves)
+
+        def estimate_leaf(leaf, node):
+            """A leaf not yet begun may follow, on the same robot, the leaf being worked on."""
+            r, current, robots, qs, done = node
+            if leaf != current and qs[leaf] == initial[leaf] and not done & lineage[current]:
+                return after(leaf, qs[leaf], robots, r, current, qs[current])
+            return plain(leaf, qs[leaf], robots)
 
         def summed(node):
             """Every open leaf counts: exact when no non-leaf offers alternatives (the fast path)."""
-            _, _, robots, qs, done = node
+            done = node[4]
             estimate = 0
             for leaf in leaves:
                 if not done & lineage[leaf]:
-                    estimate += estimate_leaf(leaf, qs[leaf], robots)
+                    estimate += estimate_leaf(leaf, node)
             return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
 
         if all(len(options) <= 1 for per_state in sufficient.values() for options in per_state):
             return summed
 
         def value(node):
-            _, _, robots, qs, done = node
+            qs, done = node[3], node[4]
 
             def ahead(i: int) -> int:
                 """Estimated cost to complete spec ``i``: leaves by distance, a non-leaf by
@@ -171,7 +179,7 @@ class TeamModel:
                 if done >> i & 1:
                     return 0
                 if i < self.h.num_leaves:
-                    return 0 if done & lineage[i] else estimate_leaf(i, qs[i], robots)
+                    return 0 if done & lineage[i] else plain(i, qs[i], node[2])
                 kids = specs[i].children
                 options = sufficient[i][qs[i]]
                 return min((sum(ahead(kids[b]) for b in bits) for bits in options), default=0)

@@ -124,3 +124,22 @@ def test_a_cut_short_decomposition_set_is_a_subset_and_plans_still_verify():
     result = plan(problem, PlanOptions(decomposition_seconds=0.0))
     assert result.verified and "cut short" in result.message
     assert plan(problem, PlanOptions()).message == ""
+
+
+@pytest.mark.parametrize("seed", [0, 7])
+def test_scenario1_plans_reach_the_optimum(seed):
+    """Scenario 1's two leaves are independent and each is done by one robot, so the optimum
+    is the cheaper of one robot doing both (exact A*) and two robots doing one each (tables)."""
+    scenario = load_scenario(bundled_scenarios()["scenario1"])
+    team = scenario.team(count=6, seed=seed)
+    _, hierarchy, systems, starts = _office_pieces("scenario1", team)
+    assert all(sum(t.decomposition) == 2 for t in hierarchy.specs[:hierarchy.num_leaves])
+    alone = [finish_costs(hierarchy.specs[leaf], systems[0])[hierarchy.specs[leaf].initial]
+             for leaf in hierarchy.leaves]
+    split = min(alone[0][starts[a]] + alone[1][starts[b]]
+                for a in range(len(team)) for b in range(len(team)) if a != b)
+    chains = [plan(make_problem(scenario.world, scenario.spec, (robot,)),
+                   PlanOptions(heuristics=BOUND, timeout=60)).plan.total_cost for robot in team]
+    result = plan(make_problem(scenario.world, scenario.spec, team))
+    assert result.verified
+    assert result.plan.total_cost == min(split, *chains)
