@@ -113,7 +113,8 @@ items:
         L2: a = F (s_cc & F t_cc) & F (s_dm & F t_dm)
             b = F (s_st & F t_st) & F (s_ht & F t_ht)
 
-  - id: task4              # the paper's task 4, verbatim
+  - id: task4              # the paper's task 4 prompt; it prints no formulas for it, these are ours
+                           # (samples/specs/study_task4.hltl is a two-level variant)
     kind: preference
     prompt: Place the circle, diamond, star and heart. Diamond should be after circle and heart should be after star.
     forms:
