@@ -178,7 +178,7 @@ class TeamModel:
                 its cheapest sufficient set of children (a disjunction costs one branch)."""
                 if done >> i & 1:
                     return 0
-                if i < self.h.num_leaves:
+                if i < self.h.num_leaves:  # robots' cells only: chains made (1∨2)∧3 slow here
                     return 0 if done & lineage[i] else plain(i, qs[i], node[2])
                 kids = specs[i].children
                 options = sufficient[i][qs[i]]
