@@ -38,19 +38,16 @@ class CostToGo:
         self.enter = _entries(world, letters)
         self._tables: dict[int, tuple[tuple[int, ...], ...]] = {}
 
-    def estimate(self, leaf: int, q: int, robots: tuple[int, ...]) -> int:
-        """The nearest robot's relaxed cost to complete ``leaf`` from ``q``."""
-        row = self.table(leaf, q)
-        return min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
-
-    def estimate_after(self, leaf: int, q: int, robots: tuple[int, ...], worker: int, current: int,
-                       current_q: int) -> int:
-        """:meth:`estimate`, or less when ``leaf`` is cheaper to start where robot ``worker``
-        will end the leaf ``current`` it is on: the same robot may do both, one after the other."""
+    def estimate(self, leaf: int, q: int, robots: tuple[int, ...], also: int = -1) -> int:
+        """The nearest robot's relaxed cost to complete ``leaf`` from ``q``; with ``also``, a
+        cell where some robot will be (see :meth:`end_cell`) counts as a robot's cell too."""
         row = self.table(leaf, q)
         best = min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
-        there = self._both(current)[1][current_q][self.cell_of[worker][robots[worker]]]
-        return min(best, row[there]) if there >= 0 else best
+        return min(best, row[also]) if also >= 0 else best
+
+    def end_cell(self, leaf: int, q: int, robot: int, state: int) -> int:
+        """Where robot ``robot`` in ``state`` ends ``leaf`` from ``q`` on its cheapest way (-1: never)."""
+        return self._both(leaf)[1][q][self.cell_of[robot][state]]
 
     def table(self, leaf: int, q: int) -> tuple[int, ...]:
         return self._both(leaf)[0][q]

@@ -208,11 +208,7 @@ def _non_leaf_table(name: str, dfa, kids: tuple[str, ...], kid_ids: tuple[int, .
 
 def _table(name, leaf, ldfa, step, children, limits) -> SpecTable:
     n = ldfa.num_states
-    check, seconds = limits
-    if check is None and seconds is None:
-        decomposition, exact = ldfa.decomposition, True
-    else:
-        decomposition, exact = ldfa.decomposition_within(check, seconds)
+    decomposition, exact = ldfa.decomposition_within(*limits)
     return SpecTable(
         name=name, leaf=leaf, initial=ldfa.initial,
         accepting=tuple(q in ldfa.accepting for q in range(n)),

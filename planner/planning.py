@@ -97,7 +97,7 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
         cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
             if "distance" in used else None
         guide = task.guide(weight, cost_to_go, options.distance_weight)
-    if options.objective != "sum" and "bound" in used:  # exact min-max, as A*
+    if options.objective != "sum" and not used & {"automaton", "distance"}:  # exact min-max (A* with bound)
         found = pareto_search(task, len(robots), omega=options.omega, guide=guide, limits=limits)
     else:
         found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,

@@ -163,12 +163,12 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
             known = labels.setdefault(succ, [])
             if any(all(a <= b for a, b in zip(old, new)) for old in known):
                 continue
-            known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
-            parent[(succ, new)] = (node, costs)
             mixed = objective_value(new, "minmax", omega)
             priority = mixed + guide(succ) if guide else mixed
             if limits.below is not None and priority >= limits.below:
                 continue
+            known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
+            parent[(succ, new)] = (node, costs)
             heapq.heappush(heap, (priority, -sum(new), next(tie), succ, new))
     return outcome("infeasible")
 

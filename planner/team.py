@@ -146,26 +146,24 @@ class TeamModel:
         progress = self.task_progress
         if cost_to_go is None:
             return lambda node: -weight * progress(node)
-        plain, after, lineage = cost_to_go.estimate, cost_to_go.estimate_after, self.lineage
+        estimate, end_cell, lineage = cost_to_go.estimate, cost_to_go.end_cell, self.lineage
         specs, root, sufficient = self.h.specs, self.h.root, self._sufficient_children()
         leaves = self.leaves
         initial = tuple(specs[leaf].initial for leaf in leaves)
 
-        def estimate_leaf(leaf, node):
-            """A leaf not yet begun may follow, on the same robot, the leaf being worked on."""
-            r, current, robots, qs, done = node
-            if leaf != current and qs[leaf] == initial[leaf] and not done & lineage[current]:
-                return after(leaf, qs[leaf], robots, r, current, qs[current])
-            return plain(leaf, qs[leaf], robots)
-
         def summed(node):
-            """Every open leaf counts: exact when no non-leaf offers alternatives (the fast path)."""
-            done = node[4]
-            estimate = 0
+            """Every open leaf counts: exact when no non-leaf offers alternatives (the fast path).
+
+            A leaf not yet begun may also start where the robot at work will end
+            its leaf: one robot doing both, one after the other."""
+            r, current, robots, qs, done = node
+            there = -1 if done & lineage[current] else end_cell(current, qs[current], r, robots[r])
+            total = 0
             for leaf in leaves:
                 if not done & lineage[leaf]:
-                    estimate += estimate_leaf(leaf, node)
-            return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
+                    fresh = leaf != current and qs[leaf] == initial[leaf]
+                    total += estimate(leaf, qs[leaf], robots, there if fresh else -1)
+            return ahead_weight * total - weight * progress(node) if weight else ahead_weight * total
 
         if all(len(options) <= 1 for per_state in sufficient.values() for options in per_state):
             return summed
@@ -179,13 +177,13 @@ class TeamModel:
                 if done >> i & 1:
                     return 0
                 if i < self.h.num_leaves:  # robots' cells only: chains made (1∨2)∧3 slow here
-                    return 0 if done & lineage[i] else plain(i, qs[i], node[2])
+                    return 0 if done & lineage[i] else estimate(i, qs[i], node[2])
                 kids = specs[i].children
                 options = sufficient[i][qs[i]]
                 return min((sum(ahead(kids[b]) for b in bits) for bits in options), default=0)
 
-            estimate = ahead(root)
-            return ahead_weight * estimate - weight * progress(node) if weight else ahead_weight * estimate
+            total = ahead(root)
+            return ahead_weight * total - weight * progress(node) if weight else ahead_weight * total
 
         return value
 
