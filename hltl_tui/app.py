@@ -1,33 +1,104 @@
-"""The Textual app: a welcome screen until the app issue brings the editor and previews."""
+"""The Textual app: an editor with live checking, plan previews and a study runner.
+
+This module only assembles: what to open comes in a :class:`Launch`, each mode's
+screen lives in ``hltl_tui.screens``, keys in ``hltl_tui.keymap``, looks in
+``app.tcss``.  ``make_app`` is a factory so tests drive the app without a terminal.
+"""
 
 from __future__ import annotations
 
-WELCOME = (
-    "H-LTL_f Studio\n\n"
-    "The editor with live checking, plan previews and the study runner arrive with the app issue.\n"
-    "Meanwhile the `hltl` command does the work: `hltl --help`.\n\n"
-    "Press q to quit."
-)
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["Launch", "make_app", "main"]
+
+MODES = ("editor", "plan", "study")
 
 
-def make_app():
-    """The app object (a factory, so tests build it without running it)."""
-    from textual.app import App, ComposeResult
-    from textual.binding import Binding
-    from textual.widgets import Footer, Header, Static
+@dataclass(frozen=True)
+class Launch:
+    """What the app opens with; every field has a default a newcomer can live with."""
+
+    spec: str | None = None  # the .hltl file the editor opens (created on first save)
+    world: str | None = None  # check propositions against this world's (name or path)
+    mode: str = "editor"
+    study: str | None = None  # study file for the study runner (default: the bundled paper study)
+    store: str = "study-results.sqlite"  # where the study runner records answers
+
+
+def make_app(launch: Launch = Launch()):
+    """The app object, built but not running."""
+    from textual.app import App
+
+    from hltl_tui.keymap import APP, bindings
+    from hltl_tui.screens.editor import EditorScreen
+    from hltl_tui.screens.message import ConfirmDialog
+    from hltl_tui.screens.plan import PlanScreen
+    from hltl_tui.screens.study import StudyScreen
 
     class StudioApp(App):
         TITLE = "H-LTL_f Studio"
-        BINDINGS = [Binding("q", "quit", "Quit", id="quit")]
+        CSS_PATH = "app.tcss"
+        BINDINGS = bindings(APP)
 
-        def compose(self) -> ComposeResult:
-            yield Header()
-            yield Static(WELCOME, id="welcome")
-            yield Footer()
+        def __init__(self):
+            super().__init__()
+            self.launch = launch
+            self.add_mode("editor", lambda: EditorScreen(launch))
+            self.add_mode("plan", lambda: PlanScreen(launch))
+            self.add_mode("study", lambda: StudyScreen(launch))
+
+        def on_mount(self) -> None:
+            self.switch_mode(launch.mode)
+
+        def plan_spec(self, text: str, filename: str) -> None:
+            """Hand the editor's spec to the plan screen and show it."""
+            self.switch_mode("plan")
+            self.screen.use_spec(text, filename)
+
+        def unsaved_work(self) -> list[str]:
+            """What quitting now would lose, one line per screen that has some."""
+            found = []
+            for mode in MODES:
+                for screen in self._screen_stacks.get(mode, []):
+                    describe = getattr(screen, "unsaved", None)
+                    if describe is not None and describe():
+                        found.append(describe())
+            return found
+
+        def action_request_quit(self) -> None:
+            unsaved = self.unsaved_work()
+            if not unsaved:
+                self.exit(0)
+                return
+            question = "Quit and lose this?\n\n" + "\n".join(unsaved)
+            self.push_screen(ConfirmDialog(question, yes="Quit", no="Stay"),
+                             lambda yes: self.exit(0) if yes else None)
 
     return StudioApp()
 
 
-def main() -> int:
-    make_app().run()
-    return 0
+def parse_args(argv=None) -> Launch:
+    parser = argparse.ArgumentParser(
+        prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
+        "automaton sizes and the flat comparison; preview plans; run comprehension studies.")
+    parser.add_argument("spec", nargs="?", metavar="FILE.hltl",
+                        help="spec to edit (a new file is created on first save)")
+    parser.add_argument("--world", metavar="WORLD",
+                        help="check propositions against a world (bundled name such as 'office', or a path)")
+    parser.add_argument("--mode", choices=MODES, default="editor", help="the screen to start on")
+    parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
+    parser.add_argument("--store", metavar="RESULTS.sqlite", default=Launch.store,
+                        help=f"where answers are recorded (default {Launch.store})")
+    args = parser.parse_args(argv)
+    if args.spec is not None and Path(args.spec).is_dir():
+        parser.error(f"{args.spec} is a directory, not a spec file")
+    return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store)
+
+
+def main(argv=None) -> int:
+    launch = parse_args(argv)
+    app = make_app(launch)
+    app.run()
+    return app.return_code or 0

@@ -26,29 +26,23 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from grammar.flatten import flatten
-    from grammar.printer import length
-    from planner.automata import clear_cache
-    from planner.automata.sizes import build, spec_builds, total
+    from planner.automata.sizes import compare
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
-    flat = flatten(spec)
-    clear_cache()  # time cold builds, not what an earlier command left behind
-    hier = total(spec_builds(spec).values())
-    clear_cache()
-    std = build(flat.formula, max_states=args.max_states, timeout=args.timeout)
+    found = compare(spec, max_states=args.max_states, timeout=args.timeout, cold=True)
+    hier, std = found.hierarchical, found.standard
     row = {
         "file": args.file,
-        "l_std": length(flat.formula),
-        "l_hier": sum(length(spec.formula(name)) for name in spec.names),
+        "l_std": found.l_std,
+        "l_hier": found.l_hier,
         "A_std": _sizes(std), "A_hier": _sizes(hier),
         "t_std": round(std.seconds, 4), "t_hier": round(hier.seconds, 4),
-        "flat_exact": flat.exact,
+        "flat_exact": found.flat_exact,
     }
     if args.json:
         print_json(row)
     else:
-        _print(row, std, flat.notes)
+        _print(row, std, found.notes)
     return EXIT_OK
 
 

@@ -6,11 +6,11 @@ import time
 from dataclasses import dataclass
 
 from grammar import formula as f
-from planner.automata.compile import ltlf_to_dfa
+from planner.automata.compile import clear_cache, ltlf_to_dfa
 from planner.automata.dfa import Sizes
 from planner.automata.limits import AutomatonTooLarge
 
-__all__ = ["Build", "build", "spec_builds", "total"]
+__all__ = ["Build", "build", "spec_builds", "total", "Comparison", "compare"]
 
 
 @dataclass(frozen=True)
@@ -27,12 +27,19 @@ class Build:
         return self.sizes is None
 
 
-def build(formula: f.Formula, *, max_states: int | None = None, timeout: float | None = None) -> Build:
-    """Compile ``formula`` and measure it; a limit gives a stopped Build instead of raising."""
+def build(formula: f.Formula, *, max_states: int | None = None, timeout: float | None = None,
+          cancel=None) -> Build:
+    """Compile ``formula`` and measure it; a limit gives a stopped Build instead of raising.
+
+    A ``cancel`` hook that fires raises :class:`AutomatonTooLarge` (``cancelled``): the
+    caller asked to stop, so there is no measurement to report.
+    """
     started = time.perf_counter()
     try:
-        dfa = ltlf_to_dfa(formula, max_states=max_states, timeout=timeout)
+        dfa = ltlf_to_dfa(formula, max_states=max_states, timeout=timeout, cancel=cancel)
     except AutomatonTooLarge as error:
+        if error.cancelled:
+            raise
         return Build(formula, None, time.perf_counter() - started, error.states_reached)
     seconds = time.perf_counter() - started
     return Build(formula, dfa.sizes(), seconds)
@@ -50,3 +57,38 @@ def total(builds) -> Build | None:
         return None
     sizes = sum((b.sizes for b in builds), Sizes(0, 0, 0))
     return Build(f.TRUE, sizes, sum(b.seconds for b in builds))
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """The paper's Table 2 row for one spec: lengths, sizes and times, hierarchical vs flat."""
+
+    l_std: int
+    l_hier: int
+    hierarchical: Build | None  # None when a formula of the spec stopped at a limit
+    standard: Build
+    flat_exact: bool
+    notes: tuple[str, ...]
+
+
+def compare(spec, *, max_states: int | None = None, timeout: float | None = None,
+            cancel=None, cold: bool = False) -> Comparison:
+    """Build every formula of ``spec`` and its flattened standard formula; the limits bound the flat one.
+
+    ``cold`` empties the automaton cache before each side, so neither side's time
+    profits from automata the other (or an earlier call) built: what a benchmark wants.
+    """
+    from grammar.flatten import flatten
+    from grammar.printer import length
+
+    flat = flatten(spec)
+    if cold:
+        clear_cache()
+    hier = total(spec_builds(spec, cancel=cancel).values())
+    if cold:
+        clear_cache()
+    std = build(flat.formula, max_states=max_states, timeout=timeout, cancel=cancel)
+    return Comparison(
+        l_std=length(flat.formula),
+        l_hier=sum(length(spec.formula(name)) for name in spec.names),
+        hierarchical=hier, standard=std, flat_exact=flat.exact, notes=flat.notes)

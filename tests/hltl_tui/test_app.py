@@ -1,21 +1,38 @@
-"""The app's placeholder screen starts, shows the welcome text and quits on q."""
+"""The app starts on the mode asked for, switches modes by key and quits."""
 
 from __future__ import annotations
 
 import asyncio
 
-from hltl_tui.app import WELCOME, make_app
+from hltl_tui.app import Launch, make_app, parse_args
 
 
-def test_welcome_screen_and_quit():
+def run(app, steps):
     async def scenario():
-        app = make_app()
-        async with app.run_test() as pilot:
-            welcome = app.query_one("#welcome")
-            assert "H-LTL_f Studio" in str(welcome.render())
-            await pilot.press("q")
+        async with app.run_test(size=(140, 45)) as pilot:
+            await steps(app, pilot)
         return app
+    return asyncio.run(scenario())
 
-    app = asyncio.run(scenario())
+
+def test_modes_switch_by_key_and_ctrl_q_quits():
+    seen = []
+
+    async def steps(app, pilot):
+        seen.append(app.current_mode)
+        await pilot.press("f2")
+        seen.append(app.current_mode)
+        await pilot.press("f3")
+        seen.append(app.current_mode)
+        await pilot.press("f1")
+        seen.append(app.current_mode)
+        await pilot.press("ctrl+q")
+
+    app = run(make_app(), steps)
+    assert seen == ["editor", "plan", "study", "editor"]
     assert app.return_code == 0
-    assert "hltl --help" in WELCOME
+
+
+def test_launch_from_the_command_line():
+    launch = parse_args(["x.hltl", "--world", "office", "--mode", "plan"])
+    assert launch == Launch(spec="x.hltl", world="office", mode="plan")

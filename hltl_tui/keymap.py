@@ -1,0 +1,52 @@
+"""Every key the app answers to, as data: one place to read them, ids to remap them.
+
+A binding's ``id`` is what a user keymap names (``App.set_keymap``), so keys can
+change without touching the screens.  Screens build their ``BINDINGS`` from here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "bindings"]
+
+
+@dataclass(frozen=True)
+class Key:
+    id: str
+    keys: str
+    action: str
+    description: str
+    show: bool = True
+    priority: bool = False
+
+
+APP = (
+    Key("app.editor", "f1", "app.switch_mode('editor')", "Editor"),
+    Key("app.plan", "f2", "app.switch_mode('plan')", "Plan"),
+    Key("app.study", "f3", "app.switch_mode('study')", "Study"),
+    Key("app.quit", "ctrl+q", "app.request_quit", "Quit", priority=True),
+)
+
+EDITOR = (
+    Key("editor.save", "ctrl+s", "save", "Save", priority=True),
+    Key("editor.open", "ctrl+o", "open", "Open", priority=True),
+    Key("editor.next_problem", "f8", "next_problem", "Next problem"),
+    Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", priority=True),
+    Key("editor.plan", "ctrl+p", "plan", "Plan this spec", priority=True),
+)
+
+PLAN = (
+    Key("plan.run", "ctrl+g", "run", "Plan", priority=True),
+    Key("plan.cancel", "escape", "cancel", "Cancel"),
+)
+
+STUDY = ()
+
+
+def bindings(keys) -> list:
+    """Textual ``Binding`` objects for ``keys`` (imported here so the CLI never loads Textual)."""
+    from textual.binding import Binding
+
+    return [Binding(k.keys, k.action, k.description, show=k.show, priority=k.priority, id=k.id)
+            for k in keys]
