@@ -76,6 +76,7 @@ def _shows(text: str) -> set[str]:
 def _problem(args):
     from planner import PlanOptions, make_problem, parse_heuristics
     from planner.scenario import load_scenario, load_spec_file
+    from planner.world import find_world
 
     _shows(args.show)
     _check_numbers(args)
@@ -89,7 +90,7 @@ def _problem(args):
     else:
         if not args.world:
             raise ValueError("a spec file needs --world WORLD.yaml (or give a scenario file)")
-        world, spec, defaults = _world(args.world), load_spec_file(args.file), {}
+        world, spec, defaults = find_world(args.world), load_spec_file(args.file), {}
         from planner.problem import robots_at
 
         starts = _starts(args.starts) or world.sample_starts(args.robots or 1, args.seed or 0)
@@ -138,17 +139,6 @@ def _bundled_scenario(name: str) -> str:
     return name
 
 
-def _world(name: str):
-    """A world file, or a bundled world by name (``--world office``)."""
-    from pathlib import Path
-
-    from planner.world import bundled_world, load_world
-
-    if not Path(name).exists() and not Path(name).suffix:
-        return bundled_world(name)
-    return load_world(name)
-
-
 def _starts(text: str | None):
     if not text:
         return None
@@ -162,93 +152,18 @@ def _starts(text: str | None):
     return tuple(cells)
 
 
-# --- rich rendering: summary, map with paths, timeline per robot ---------------------
-
-COLOURS = ("red", "green", "blue", "magenta", "cyan", "yellow", "bright_red", "bright_green",
-           "bright_blue", "bright_magenta")
-LEAF_MARKS = "abcdefghijklmnopqrstuvwxyz"
-
-
 def show_result(result, problem, shows: set[str], console=None) -> None:
+    """The summary, then the map and timeline asked for (drawn by ``hltl_tui.plan_view``)."""
     from rich.console import Console
 
+    from hltl_tui.plan_view import grid_map, summary, timeline
+
     console = console or Console(highlight=False)
-    console.print(_summary(result))
+    console.print(summary(result))
     plan = result.plan
     if plan is None:
         return
     if "map" in shows:
-        console.print(_map(plan, problem.world))
+        console.print(grid_map(plan, problem.world))
     if "gantt" in shows:
-        console.print(_gantt(plan, problem.spec))
-
-
-def _summary(result):
-    from rich.markup import escape
-    from rich.table import Table
-
-    table = Table(show_header=False, box=None, padding=(0, 2))
-    status = {"solved": "green", "infeasible": "yellow"}.get(result.status, "red")
-    table.add_row("status", f"[{status}]{result.status}[/]")
-    if result.plan is not None:
-        plan = result.plan
-        table.add_row(f"cost ({result.objective})", f"{plan.cost(result.objective, result.omega):g}")
-        table.add_row("robot costs", " ".join(f"{r.name}={c}" for r, c in zip(plan.robots, plan.costs)))
-        table.add_row("horizon / makespan", f"{plan.horizon} / {plan.makespan}  ({plan.schedule} layout)")
-        verdict = "[green]verified[/]" if result.verified else "[red]FAILED[/] " + escape("; ".join(result.problems))
-        table.add_row("verification", verdict)
-    table.add_row("runtime", f"{result.runtime_s:.3f} s")
-    table.add_row("search", f"{result.expanded} expanded, {result.generated} generated")
-    if result.message:
-        table.add_row("note", escape(result.message))
-    return table
-
-
-def _map(plan, world):
-    """The grid, top row first; each robot's path in its colour, its start in bold."""
-    from rich.text import Text
-
-    owner: dict = {}
-    for instant in plan.steps:
-        for r, step in enumerate(instant):
-            owner[step.cell] = r
-    starts = {robot.start: r for r, robot in enumerate(plan.robots)}
-    text = Text()
-    for y in range(world.height, 0, -1):
-        text.append(f"{y:>2} ")
-        for x in range(1, world.width + 1):
-            cell = (x, y)
-            ch = world.char(cell)
-            if ch == "#":
-                text.append("█", style="grey37")
-            elif cell in starts:
-                text.append(str(starts[cell] + 1)[-1], style=f"bold reverse {COLOURS[starts[cell] % len(COLOURS)]}")
-            elif cell in owner:
-                region = sorted(world.regions_at(cell))
-                mark = region[0][0] if region else "·"
-                text.append(mark, style=COLOURS[owner[cell] % len(COLOURS)])
-            else:
-                text.append(ch if ch != "." else " ", style="dim")
-        text.append("\n")
-    return text
-
-
-def _gantt(plan, spec):
-    """One row per robot: which leaf it works on at each instant (· idle)."""
-    from rich.table import Table
-    from rich.text import Text
-
-    leaves = list(spec.leaves)
-    marks = {leaf: LEAF_MARKS[i % len(LEAF_MARKS)] for i, leaf in enumerate(leaves)}
-    table = Table(title="timeline (instants left to right)", show_lines=False, box=None)
-    table.add_column("robot")
-    table.add_column("work")
-    table.add_column("cost", justify="right")
-    for r, robot in enumerate(plan.robots):
-        row = Text()
-        for leaf in plan.leaf_timeline(r):
-            row.append(marks[leaf] if leaf else "·", style=COLOURS[leaves.index(leaf) % len(COLOURS)] if leaf else "dim")
-        table.add_row(robot.name, row, str(plan.costs[r]))
-    legend = "  ".join(f"{marks[leaf]}={leaf}" for leaf in leaves)
-    table.caption = legend
-    return table
+        console.print(timeline(plan, problem.spec))
