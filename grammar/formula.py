@@ -14,6 +14,7 @@ True
 
 from __future__ import annotations
 
+import threading
 import weakref
 from typing import ClassVar, Iterator
 
@@ -25,6 +26,7 @@ __all__ = [
 ]
 
 _TABLE: "weakref.WeakValueDictionary[tuple, Formula]" = weakref.WeakValueDictionary()
+_MAKING = threading.Lock()  # two threads making one formula must still get one node
 
 
 class _Interned(type):
@@ -34,8 +36,11 @@ class _Interned(type):
         key = (cls, operands)
         node = _TABLE.get(key)
         if node is None:
-            node = super().__call__(*operands)
-            _TABLE[key] = node
+            with _MAKING:
+                node = _TABLE.get(key)
+                if node is None:
+                    node = super().__call__(*operands)
+                    _TABLE[key] = node
         return node
 
 

@@ -8,7 +8,28 @@ not safe for two threads at once.  Workers take ``ENGINE`` around every call int
 from __future__ import annotations
 
 import threading
+from contextlib import contextmanager
 
-__all__ = ["ENGINE"]
+__all__ = ["ENGINE", "Cancelled", "engine_turn"]
 
 ENGINE = threading.Lock()
+
+
+class Cancelled(Exception):
+    """A worker was replaced or stopped while it waited for the engine."""
+
+
+@contextmanager
+def engine_turn(cancelled=lambda: False):
+    """Hold the engine for one piece of work; raise :class:`Cancelled` if stopped while waiting.
+
+    A long plan holds the engine for its whole run; a worker waiting behind it
+    checks every 50 ms whether it is still wanted, so stale work never piles up.
+    """
+    while not ENGINE.acquire(timeout=0.05):
+        if cancelled():
+            raise Cancelled
+    try:
+        yield
+    finally:
+        ENGINE.release()

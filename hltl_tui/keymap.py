@@ -33,7 +33,7 @@ EDITOR = (
     Key("editor.open", "ctrl+o", "open", "Open", priority=True),
     Key("editor.next_problem", "f8", "next_problem", "Next problem"),
     Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", priority=True),
-    Key("editor.plan", "ctrl+p", "plan", "Plan this spec", priority=True),
+    Key("editor.plan", "f5", "plan", "Plan this spec"),
 )
 
 PLAN = (

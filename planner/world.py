@@ -17,7 +17,7 @@ from pathlib import Path
 from planner.errors import WorldError
 from planner.yamldoc import YamlDoc, load_yaml
 
-__all__ = ["Cell", "ActionModel", "RobotGroup", "World", "load_world", "parse_world",
+__all__ = ["Cell", "ActionModel", "RobotGroup", "World", "load_world", "find_world", "parse_world",
            "bundled_world", "OBSTACLE", "FREE"]
 
 Cell = tuple[int, int]
@@ -165,6 +165,13 @@ def load_world(path: str | Path) -> World:
 
         raise WorldError(Diagnostic(error.strerror or str(error), str(path))) from None
     return parse_world(text, filename=str(path))
+
+
+def find_world(name: str | Path) -> World:
+    """A world file, or a bundled world by its bare name (``office``)."""
+    if not Path(name).exists() and not Path(name).suffix:
+        return bundled_world(str(name))
+    return load_world(name)
 
 
 def bundled_world(name: str) -> World:
