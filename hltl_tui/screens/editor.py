@@ -30,6 +30,7 @@ __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
 SHOWN_PROBLEMS = 6
+FLAT_SHOWN = 300  # characters of the flat formula the comparison panel prints
 
 
 class Checked(Message):
@@ -358,9 +359,15 @@ def comparison_table(found):
     table.add_row("length", str(found.l_std), str(found.l_hier))
     table.add_row("states / transitions", live.describe_build(found.standard),
                   live.describe_build(found.hierarchical))
-    hier_seconds = "—" if found.hierarchical is None else f"{found.hierarchical.seconds:.3f} s"
-    table.add_row("build time", f"{found.standard.seconds:.3f} s", hier_seconds)
-    notes = []
+    hier_time = "—" if found.hierarchical is None else f"{found.hierarchical.seconds * 1000:.1f} ms"
+    table.add_row("build time", f"{found.standard.seconds * 1000:.1f} ms", hier_time)
+    from grammar.printer import to_unicode
+    from rich.text import Text
+
+    flat_text = to_unicode(found.standard.formula)
+    if len(flat_text) > FLAT_SHOWN:
+        flat_text = flat_text[:FLAT_SHOWN] + f" … ({len(flat_text)} characters)"
+    notes = [Text("flat: " + flat_text, style="dim")]
     if not found.flat_exact:
         notes.append("[yellow]the flat formula is not equivalent here (a child was substituted)[/]")
     if found.standard.stopped:
