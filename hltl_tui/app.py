@@ -25,6 +25,7 @@ class Launch:
     mode: str = "editor"
     study: str | None = None  # study file for the study runner (default: the bundled paper study)
     store: str = "study-results.sqlite"  # where the study runner records answers
+    keys: tuple[tuple[str, str], ...] = ()  # (binding id, keys) the user chose over the defaults
 
 
 def make_app(launch: Launch = Launch()):
@@ -50,6 +51,8 @@ def make_app(launch: Launch = Launch()):
             self.add_mode("study", lambda: StudyScreen(launch))
 
         def on_mount(self) -> None:
+            if launch.keys:
+                self.set_keymap(dict(launch.keys))
             self.switch_mode(launch.mode)
 
         def plan_spec(self, text: str, filename: str) -> None:
@@ -91,14 +94,33 @@ def parse_args(argv=None) -> Launch:
     parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
     parser.add_argument("--store", metavar="RESULTS.sqlite", default=Launch.store,
                         help=f"where answers are recorded (default {Launch.store})")
+    parser.add_argument("--keys", metavar="KEYS.yaml",
+                        help="your own keys: binding id -> keys (default: ~/.config/hltl/keys.yaml if present)")
     args = parser.parse_args(argv)
     if args.spec is not None and Path(args.spec).is_dir():
         parser.error(f"{args.spec} is a directory, not a spec file")
-    return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store)
+    return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store,
+                  keys=_user_keys(args.keys))
+
+
+def _user_keys(named: str | None) -> tuple[tuple[str, str], ...]:
+    from hltl_tui.user_keys import default_path, load_keys
+
+    path = Path(named) if named else default_path()
+    if named is None and not path.exists():
+        return ()
+    return load_keys(path)
 
 
 def main(argv=None) -> int:
-    launch = parse_args(argv)
+    from grammar.errors import HltlError
+    from hltl_tui.cli.common import EXIT_USAGE, print_error
+
+    try:
+        launch = parse_args(argv)
+    except HltlError as error:
+        print_error(error)
+        return EXIT_USAGE
     app = make_app(launch)
     app.run()
     return app.return_code or 0

@@ -36,3 +36,42 @@ def test_modes_switch_by_key_and_ctrl_q_quits():
 def test_launch_from_the_command_line():
     launch = parse_args(["x.hltl", "--world", "office", "--mode", "plan"])
     assert launch == Launch(spec="x.hltl", world="office", mode="plan")
+
+
+def test_a_keys_file_remaps_a_binding(tmp_path):
+    keys = tmp_path / "keys.yaml"
+    keys.write_text("editor.save: ctrl+w\n")
+    spec = tmp_path / "s.hltl"
+    spec.write_text("root = F a\n")
+    launch = parse_args([str(spec), "--keys", str(keys)])
+    assert launch.keys == (("editor.save", "ctrl+w"),)
+
+    async def steps(app, pilot):
+        await pilot.pause(0.1)
+        app.screen.query_one("#source").load_text("root = F b\n")
+        await pilot.press("ctrl+w")
+        await pilot.pause(0.1)
+
+    run(make_app(launch), steps)
+    assert spec.read_text() == "root = F b\n"
+
+
+def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys):
+    from hltl_tui.app import main
+
+    keys = tmp_path / "keys.yaml"
+    keys.write_text("editor.save: ctrl+w\neditor.sav: ctrl+e\n")
+    assert main(["--keys", str(keys)]) == 2
+    err = capsys.readouterr().err
+    assert "keys.yaml:2:1" in err and "did you mean 'editor.save'" in err
+
+    keys.write_text("editor.save: [ctrl+w\n")
+    assert main(["--keys", str(keys)]) == 2
+    assert "not valid YAML" in capsys.readouterr().err
+
+    keys.write_text("editor.save: 'ctrl w'\n")
+    assert main(["--keys", str(keys)]) == 2
+    assert "needs keys such as" in capsys.readouterr().err
+
+    assert main(["--keys", str(tmp_path / "missing.yaml")]) == 2
+    assert "cannot read the keys file" in capsys.readouterr().err
