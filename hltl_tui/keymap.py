@@ -39,6 +39,14 @@ EDITOR = (
 PLAN = (
     Key("plan.run", "ctrl+g", "run", "Plan", priority=True),
     Key("plan.cancel", "escape", "cancel", "Cancel"),
+    # [ and ] step through the plan from anywhere (no form field needs brackets);
+    # the arrows and home/end do too unless a text field wants them for its cursor.
+    Key("plan.earlier", "[", "step(-1)", "t-1", priority=True),
+    Key("plan.later", "]", "step(1)", "t+1", priority=True),
+    Key("plan.earlier_arrow", "left", "step(-1)", "t-1", show=False),
+    Key("plan.later_arrow", "right", "step(1)", "t+1", show=False),
+    Key("plan.first", "home", "step_to(0)", "t=0", show=False),
+    Key("plan.last", "end", "step_to(-1)", "last t", show=False),
 )
 
 STUDY = ()

@@ -101,6 +101,7 @@ def instant(plan, at: int) -> Table:
         table.add_column(name)
     for r, (robot, step) in enumerate(zip(plan.robots, plan.steps[at])):
         x, y = step.cell
+        labels = " ".join(sorted(step.labels))
         table.add_row(Text(robot.name, style=f"bold {colour(r)}"), f"{x},{y}", escape(step.mode),
-                      escape(step.action), escape(step.spec or "· idle"), escape(" ".join(sorted(step.labels))))
+                      escape(step.action), escape(step.spec or "· idle"), escape(labels))
     return table

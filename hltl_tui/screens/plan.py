@@ -1,23 +1,466 @@
-"""Plan previews (placeholder until the plan screen lands)."""
+"""Plan previews: pick a task and a team, plan it in the background, step through the plan.
+
+The form on the left says what to plan (a bundled scenario, or the editor's spec
+on the launch world), the pane on the right shows the result the way ``hltl plan``
+prints it, plus one instant ``t`` that the user moves with the keys in
+``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
+cancelled, reports progress to the status line and posts its result as a message.
+"""
 
 from __future__ import annotations
 
-from textual.app import ComposeResult
-from textual.screen import Screen
-from textual.widgets import Footer, Header, Static
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
 
+from textual import on, work
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.message import Message
+from textual.screen import Screen
+from textual.widgets import Button, Footer, Header, Input, Label, Select, Static
+from textual.worker import Worker, WorkerState, get_current_worker
+
+from grammar.errors import HltlError
+from hltl_tui import plan_view
+from hltl_tui.engine import Cancelled, engine_turn
+from hltl_tui.keymap import PLAN, bindings
+from hltl_tui.screens.message import ErrorDialog
+
+__all__ = ["PlanScreen", "PlanRequest", "read_form"]
+
+EDITOR_SPEC = "<editor>"  # the source value meaning "the spec the editor handed over"
+DEFAULT_WORLD = "office"  # what the editor's spec is planned on without --world
+PROGRESS_EVERY = 0.1      # seconds between progress reports from the worker
+
+
+# --- the form: text in, checked values (or a message per field) out ------------------
+
+def _robots(text: str) -> int:
+    value = _integer(text, "robots")
+    if value < 1:
+        raise ValueError(f"robots must be at least 1, not {value}")
+    return value
+
+
+def _integer(text: str, name: str) -> int:
+    try:
+        return int(text.strip())
+    except ValueError:
+        raise ValueError(f"{name} must be a whole number, not {text.strip()!r}") from None
+
+
+def _heuristics(text: str) -> frozenset[str]:
+    from planner import parse_heuristics
+
+    return parse_heuristics(text)
+
+
+def _timeout(text: str) -> float:
+    try:
+        value = float(text.strip())
+    except ValueError:
+        raise ValueError(f"timeout must be a number of seconds, not {text.strip()!r}") from None
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"timeout must be a positive number of seconds, not {text.strip()}")
+    return value
+
+
+# id, label, default, reader: the text fields, in the order the form shows them
+FIELDS = (
+    ("robots", "Robots", "6", _robots),
+    ("seed", "Seed", "1", lambda text: _integer(text, "seed")),
+    ("heuristics", "Heuristics (all, none, bound, list)", "all", _heuristics),
+    ("timeout", "Timeout (s)", "120", _timeout),
+)
+
+
+def read_form(texts: dict[str, str]) -> tuple[dict, dict[str, str]]:
+    """The form's values by field id, and a message for each field that is wrong."""
+    values, errors = {}, {}
+    for name, _, _, reader in FIELDS:
+        try:
+            values[name] = reader(texts[name])
+        except ValueError as error:
+            errors[name] = str(error)
+    return values, errors
+
+
+@dataclass(frozen=True)
+class PlanRequest:
+    """One run's inputs, fixed when the user asks, so the worker reads no widgets."""
+
+    source: str                 # a bundled scenario's name, or EDITOR_SPEC
+    robots: int
+    seed: int
+    heuristics: frozenset[str]
+    objective: str
+    timeout: float
+    spec_text: str | None = None
+    spec_file: str = "<editor>"
+    world: str = DEFAULT_WORLD
+
+    def describe(self) -> str:
+        task = f"{self.spec_file} on {self.world}" if self.source == EDITOR_SPEC else self.source
+        return f"{task} · {self.robots} robots (seed {self.seed}) · {self.objective}"
+
+    def build(self):
+        """The checked problem and the options; input errors raise HltlError."""
+        from planner import PlanOptions, make_problem
+
+        world, spec, robots, defaults = self._task()
+        options = PlanOptions(heuristics=self.heuristics, objective=self.objective, timeout=self.timeout,
+                              weight=float(defaults.get("weight", PlanOptions.weight)),
+                              omega=float(defaults.get("omega", PlanOptions.omega)))
+        return make_problem(world, spec, robots), options
+
+    def _task(self):
+        """World, spec, team and the scenario's option defaults (weight, omega)."""
+        from grammar import load_spec
+        from planner import bundled_scenarios, load_scenario, robots_at
+        from planner.world import find_world
+
+        if self.source != EDITOR_SPEC:
+            scenario = load_scenario(bundled_scenarios()[self.source])
+            team = scenario.team(count=self.robots, seed=self.seed)
+            return scenario.world, scenario.spec, team, scenario.planner
+        world = find_world(self.world)
+        spec = load_spec(self.spec_text or "", self.spec_file)
+        return world, spec, robots_at(world, world.sample_starts(self.robots, self.seed)), {}
+
+
+# --- messages from the worker --------------------------------------------------------
+
+class Planned(Message):
+    """The planner's answer (solved, infeasible, timeout or cancelled) for run ``run``."""
+
+    def __init__(self, run: int, problem, result):
+        super().__init__()
+        self.run, self.problem, self.result = run, problem, result
+
+
+class Refused(Message):
+    """The inputs of run ``run`` could not be planned: the error says where and why."""
+
+    def __init__(self, run: int, error: Exception):
+        super().__init__()
+        self.run, self.error = run, error
+
+
+class MapView(Static, can_focus=True):
+    """The map at instant t; focused after a plan so the step keys reach the screen."""
+
+
+class ResultPane(VerticalScroll, can_focus=False):
+    """Scrolls with the mouse but takes no focus, so ←/→ step through time, not sideways."""
+
+
+# --- the screen ----------------------------------------------------------------------
 
 class PlanScreen(Screen):
+    BINDINGS = bindings(PLAN)
+
     def __init__(self, launch):
         super().__init__()
         self.launch = launch
         self.spec_text: str | None = None
         self.spec_file: str | None = None
+        self._run = 0                 # the newest run; older runs' messages are stale
+        self._running: PlanRequest | None = None
+        self._started = 0.0
+        self._counts = (0, 0)         # expanded, generated, from the newest progress report
+        self._shown = None            # (problem, result) on display
+        self._worker: Worker | None = None
+        self._t = 0
 
     def compose(self) -> ComposeResult:
+        from planner import bundled_scenarios
+
         yield Header()
-        yield Static("Plan previews", id="plan-placeholder")
+        with Horizontal(id="plan-body"):
+            with Vertical(id="plan-form"):
+                yield Label("Task")
+                names = list(bundled_scenarios())
+                yield Select([(n, n) for n in names], value="scenario1" if "scenario1" in names else names[0],
+                             allow_blank=False, id="plan-source")
+                for name, label, default, _ in FIELDS:
+                    yield Label(label)
+                    yield Input(default, id=f"plan-{name}")
+                yield Label("Objective")
+                yield Select([("sum", "sum"), ("minmax", "minmax")], value="sum", allow_blank=False,
+                             id="plan-objective")
+                with Horizontal(id="plan-buttons"):
+                    yield Button("Plan", id="plan-run", variant="primary")
+                    yield Button("Cancel", id="plan-cancel", disabled=True)
+                yield Static("", id="plan-form-errors", markup=False)
+            with ResultPane(id="plan-result"):
+                yield Static("", id="plan-title", markup=False)
+                yield Static("", id="plan-summary")
+                yield Static("", id="plan-problem", markup=False)
+                with Horizontal(id="plan-now"):
+                    yield MapView("", id="plan-map")
+                    yield Static("", id="plan-instant")
+                yield Static("", id="plan-timeline")
+        yield Static("", id="plan-status", markup=False)
         yield Footer()
 
+    def on_mount(self) -> None:
+        self.query_one("#plan-problem").display = False
+        self.query_one("#plan-now").display = False
+        self._ticker = self.set_interval(0.25, self._show_running, pause=True)  # elapsed time while running
+        self._status(f"{self._key('plan.run')} or Plan runs the search")
+        if self.spec_text is not None:
+            self._offer_editor_spec()
+
     def use_spec(self, text: str, filename: str) -> None:
+        """Plan the editor's spec (on the launch world) now; it stays a choice of the form."""
         self.spec_text, self.spec_file = text, filename
+        if self.is_mounted:
+            self._offer_editor_spec()
+
+    def _offer_editor_spec(self) -> None:
+        from planner import bundled_scenarios
+
+        source = self.query_one("#plan-source", Select)
+        editor = f"editor's spec: {Path(self.spec_file).name}"
+        source.set_options([(editor, EDITOR_SPEC), *((n, n) for n in bundled_scenarios())])
+        source.value = EDITOR_SPEC
+        self.action_run()
+
+    # --- running -------------------------------------------------------------------
+
+    def action_run(self) -> None:
+        request = self._request()
+        if request is None:
+            return
+        self._run += 1
+        self._running, self._started, self._counts = request, time.monotonic(), (0, 0)
+        self.query_one("#plan-cancel", Button).disabled = False
+        if self._shown is None:
+            self.query_one("#plan-title", Static).update(f"Planning {request.describe()} …")
+        else:  # the old result stays, dimmed, until the new one replaces it
+            self.query_one("#plan-result").add_class("-stale")
+        self._ticker.resume()
+        self.refresh_bindings()
+        self._show_running()
+        self._worker = self._plan(request, self._run)
+
+    @on(Button.Pressed, "#plan-run")
+    @on(Input.Submitted)
+    def _run_pressed(self) -> None:
+        self.action_run()
+
+    @on(Button.Pressed, "#plan-cancel")
+    def action_cancel(self) -> None:
+        if self._running is None:
+            return
+        self.workers.cancel_group(self, "plan")
+        self._status(f"cancelling {self._running.describe()} …")
+
+    def _request(self) -> PlanRequest | None:
+        """The form as a request, or None after marking what is wrong."""
+        texts = {name: self.query_one(f"#plan-{name}", Input).value for name, *_ in FIELDS}
+        values, errors = read_form(texts)
+        for name, *_ in FIELDS:
+            self.query_one(f"#plan-{name}", Input).set_class(name in errors, "-invalid")
+        self.query_one("#plan-form-errors", Static).update("\n".join(errors.values()))
+        if errors:
+            self._status("fix the form first: " + "; ".join(errors))
+            return None
+        source = self.query_one("#plan-source", Select).value
+        objective = self.query_one("#plan-objective", Select).value
+        return PlanRequest(str(source), objective=str(objective), spec_text=self.spec_text,
+                           spec_file=self.spec_file or "<editor>",
+                           world=self.launch.world or DEFAULT_WORLD, **values)
+
+    @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
+    def _plan(self, request: PlanRequest, run: int) -> None:
+        """Build and solve the problem under the engine lock; post what came of it."""
+        from planner import PlanOptions, PlanResult, plan
+
+        worker = get_current_worker()
+
+        def cancelled() -> bool:
+            return worker.is_cancelled
+
+        started = time.perf_counter()
+        try:
+            with engine_turn(cancelled):
+                problem, options = request.build()
+                result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled))
+        except Cancelled:
+            result = PlanResult("cancelled", None, request.objective, PlanOptions.omega, 0, 0,
+                                time.perf_counter() - started,
+                                message="cancelled while waiting for the engine")
+            problem = None
+        except (HltlError, ValueError) as error:  # ValueError: a scenario's weight or omega is not a number
+            self.post_message(Refused(run, error))
+            return
+        self.post_message(Planned(run, problem, result))
+
+    def _reporter(self, run: int, cancelled):
+        """A progress callback for the worker thread that updates the status a few times a second."""
+        last = [0.0]
+
+        def report(expanded: int, generated: int) -> None:
+            now = time.monotonic()
+            if now - last[0] < PROGRESS_EVERY or cancelled():
+                return  # a cancelled worker must not wait on an app that may be closing
+            last[0] = now
+            try:
+                self.app.call_from_thread(self._progress, run, expanded, generated)
+            except RuntimeError:  # the app stopped between the check and the call
+                pass
+        return report
+
+    def _progress(self, run: int, expanded: int, generated: int) -> None:
+        if run == self._run and self._running is not None:
+            self._counts = (expanded, generated)
+            self._show_running()
+
+    def _show_running(self) -> None:
+        if self._running is None:
+            return
+        expanded, generated = self._counts
+        elapsed, run = time.monotonic() - self._started, self._running
+        self._status(f"planning {run.describe()} · {elapsed:.1f} s of {run.timeout:g} s · {expanded:,} "
+                     f"expanded, {generated:,} generated · {self._key('plan.cancel')} cancels")
+
+    def _finish(self) -> PlanRequest:
+        """The run is over (whatever came of it): stop the clock, give back its request."""
+        request, self._running = self._running, None
+        self._ticker.pause()
+        self.query_one("#plan-cancel", Button).disabled = True
+        self.refresh_bindings()
+        return request
+
+    def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
+        if event.worker is self._worker and event.state == WorkerState.ERROR:
+            self._finish()
+            self.query_one("#plan-result").remove_class("-stale")
+            self._status("the planner failed: an internal error (please report it)")
+            self.app.push_screen(ErrorDialog("The planner hit an internal error (please report it)",
+                                             repr(event.worker.error)))
+
+    # --- results -------------------------------------------------------------------
+
+    def on_refused(self, message: Refused) -> None:
+        if message.run != self._run:
+            return
+        request = self._finish()
+        text = message.error.render() if isinstance(message.error, HltlError) else str(message.error)
+        self._show(f"Cannot plan {request.describe()}", None, problem=text)
+        self._status(f"cannot plan {request.describe()}: see the message")
+        self.app.push_screen(ErrorDialog(f"Cannot plan {request.describe()}", text))
+
+    def on_planned(self, message: Planned) -> None:
+        if message.run != self._run:
+            return
+        request, result = self._finish(), message.result
+        self._show(request.describe(), (message.problem, result), problem=_why_no_plan(result))
+        self._status(_outcome(result) + (f" · {self._steps_hint()}" if result.plan else ""))
+        if result.plan is not None:
+            self.query_one("#plan-map").focus()
+
+    def _show(self, title: str, shown, problem: str | None) -> None:
+        """A finished run: title, summary, the problem panel if any, map and timeline if a plan."""
+        self._shown, self._t = shown, 0
+        result = None if shown is None else shown[1]
+        self.query_one("#plan-result").remove_class("-stale")
+        self.query_one("#plan-title", Static).update(title)
+        summary = self.query_one("#plan-summary", Static)
+        summary.display = result is not None
+        summary.update("" if result is None else plan_view.summary(result))
+        panel = self.query_one("#plan-problem", Static)
+        panel.display = problem is not None
+        panel.update(problem or "")
+        has_plan = result is not None and result.plan is not None
+        self.query_one("#plan-now").display = has_plan
+        self.query_one("#plan-timeline").display = has_plan
+        if has_plan:
+            self._draw_instant()
+        self.refresh_bindings()
+
+    def _draw_instant(self) -> None:
+        problem, result = self._shown
+        plan = result.plan
+        grid = plan_view.grid_map(plan, problem.world, at=self._t)
+        grid.rstrip()  # the CLI's trailing blank line would pad the map's frame
+        self.query_one("#plan-map", Static).update(grid)
+        self.query_one("#plan-instant", Static).update(plan_view.instant(plan, self._t))
+        self.query_one("#plan-timeline", Static).update(plan_view.timeline(plan, problem.spec, at=self._t))
+
+    # --- the time scrubber ---------------------------------------------------------
+
+    def check_action(self, action: str, parameters) -> bool | None:
+        """Step keys need a plan and Cancel a run; otherwise they show dimmed (None)."""
+        if action in ("step", "step_to"):
+            return self._plan_shown() is not None or None
+        if action == "cancel":
+            return self._running is not None or None
+        return True
+
+    def action_step(self, delta: int) -> None:
+        self._go_to(self._t + delta)
+
+    def action_step_to(self, t: int) -> None:
+        """Show instant ``t``; a negative ``t`` counts from the end, as in Python."""
+        plan = self._plan_shown()
+        if plan is not None:
+            self._go_to(t if t >= 0 else plan.horizon + 1 + t)
+
+    def _go_to(self, t: int) -> None:
+        """Show instant ``t``, held within the plan (stepping past either end stays there)."""
+        plan = self._plan_shown()
+        if plan is not None:
+            self._t = min(max(t, 0), plan.horizon)
+            self._draw_instant()
+
+    def _plan_shown(self):
+        return None if self._shown is None else self._shown[1].plan
+
+    @property
+    def t(self) -> int:
+        """The instant on display (tests and users read it in the instant table's title)."""
+        return self._t
+
+    # --- small helpers -------------------------------------------------------------
+
+    def _steps_hint(self) -> str:
+        return f"{self._key('plan.earlier')} and {self._key('plan.later')} step through time"
+
+    def _key(self, binding_id: str) -> str:
+        """The key a binding id is on now (a user keymap may have moved it)."""
+        for active in self.active_bindings.values():
+            if active.binding.id == binding_id:
+                return self.app.get_key_display(active.binding)
+        return next(k.keys.split(",")[0] for k in PLAN if k.id == binding_id)
+
+    def _status(self, text: str) -> None:
+        self.query_one("#plan-status", Static).update(text)
+
+
+def _outcome(result) -> str:
+    """One status line for a finished run."""
+    seconds = f"{result.runtime_s:.2f} s"
+    if result.status == "solved":
+        verdict = "verified" if result.verified else "FAILED verification"
+        return f"solved in {seconds} · cost {result.cost:g} · {verdict}"
+    if result.status == "cancelled":
+        return f"cancelled after {seconds}"
+    return f"no plan: {result.status} after {seconds}"
+
+
+def _why_no_plan(result) -> str | None:
+    """The problem panel's text for a run without a (verified) plan; None when all is well."""
+    if result.status == "solved":
+        return None if result.verified else "The plan failed verification (a planner bug):\n" + \
+            "\n".join(result.problems)
+    advice = {
+        "infeasible": "No plan exists for this task and team.",
+        "timeout": "Out of time before a plan was found: raise the timeout, or try heuristics all "
+                   "(fast) or bound (optimal).",
+        "cancelled": "Cancelled: nothing was planned.",
+    }.get(result.status, f"The search stopped ({result.status}).")
+    return advice  # the summary's note above says what the planner found
