@@ -1,0 +1,138 @@
+"""What a participant sees: one page or one item of a study, with progress and a countdown.
+
+The view only renders; the study screen drives the engine and tells the view
+what to show.  Item bodies are rich renderables (panels, tables) in one Static,
+so a new step replaces one widget's content instead of mounting new widgets.
+"""
+
+from __future__ import annotations
+
+import math
+
+from rich.console import Group
+from rich.panel import Panel
+from rich.table import Table
+from rich.text import Text
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.widgets import Button, OptionList, Static
+
+__all__ = ["StepView", "answer_value", "shown_forms", "readable"]
+
+PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
+FORMULA_LABELS = ("Formula A", "Formula B")
+
+
+def readable(text: str, form: str | None) -> str:
+    """A formula (or hierarchical spec) in Unicode notation, the way participants read it."""
+    from grammar import load_spec, parse_formula, to_unicode
+
+    if form == "hierarchical":
+        return load_spec(text).to_text("unicode").rstrip()
+    return to_unicode(parse_formula(text))
+
+
+def shown_forms(step) -> tuple[str, str]:
+    """The order a preference item shows its two forms in: the recorded first one leads."""
+    other = "hierarchical" if step.first == "standard" else "standard"
+    return step.first, other
+
+
+def answer_value(item, step, index: int):
+    """What the engine gets for option ``index`` (from 0): a form name or an option index.
+
+    An index with no option is passed on as it is, so the engine's check refuses it.
+    """
+    if item.kind != "preference":
+        return index
+    forms = shown_forms(step)
+    return forms[index] if 0 <= index < len(forms) else str(index + 1)
+
+
+def option_labels(item) -> list[str]:
+    labels = FORMULA_LABELS if item.kind == "preference" else item.options
+    return [f"{number}. {label}" for number, label in enumerate(labels, 1)]
+
+
+def page_body(page) -> Group:
+    parts = [Text(page.title, style="bold"), Text(""), Text(page.text.strip())]
+    if page.examples:
+        table = Table("formula", "meaning", show_lines=True, expand=False)
+        for example in page.examples:
+            table.add_row(readable(example.formula, "standard"), example.explanation)
+        parts += [Text(""), table]
+    return Group(*parts)
+
+
+def item_body(item, step) -> Group:
+    parts = [Text(item.prompt, style="bold")]
+    if item.kind == "preference":
+        for label, form in zip(FORMULA_LABELS, shown_forms(step)):
+            parts.append(Panel(Text(readable(item.formula_of(form), form)), title=label, expand=False))
+        parts.append(Text(PREFERENCE_QUESTION))
+    elif item.formula:
+        parts.append(Panel(Text(readable(item.formula, item.form)), expand=False))
+    if item.trace:
+        steps = "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}"
+                          for k, s in enumerate(item.trace, 1))
+        parts.append(Panel(Text(steps), title="what the robot did", expand=False))
+    return Group(*parts)
+
+
+class StepView(Vertical):
+    """One step at a time: progress, countdown, the step's text, its options or buttons."""
+
+    def compose(self) -> ComposeResult:
+        yield Static(id="study-progress", markup=False)
+        yield Static(id="study-countdown", markup=False)
+        with VerticalScroll(id="study-body"):
+            yield Static(id="study-body-text")
+        yield OptionList(id="study-options")
+        yield Static(id="study-error", markup=False)
+        with Horizontal(id="study-page-buttons"):
+            yield Button("Continue", id="study-continue", variant="primary")
+            yield Button("I agree", id="study-agree", variant="primary")
+            yield Button("I do not agree", id="study-decline", variant="error")
+
+    def show_page(self, page, progress: str) -> None:
+        consent = page.kind == "consent"
+        self._show(progress, page_body(page), options=None)
+        self.query_one("#study-continue").display = not consent
+        self.query_one("#study-agree").display = consent
+        self.query_one("#study-decline").display = consent
+        self.query_one("#study-agree" if consent else "#study-continue").focus()
+
+    def show_item(self, item, step, progress: str) -> None:
+        self._show(progress, item_body(item, step), options=option_labels(item))
+        self.query_one(OptionList).focus()
+
+    def show_countdown(self, remaining_ms: int | None) -> None:
+        countdown = self.query_one("#study-countdown", Static)
+        countdown.display = remaining_ms is not None
+        if remaining_ms is not None:
+            countdown.update(f"Time left: {math.ceil(remaining_ms / 1000)} s")
+
+    def show_refused(self, reason: str) -> None:
+        """An answer the engine refused, under the options, in its words; the item stays."""
+        count = self.query_one(OptionList).option_count
+        self._show_error(f"Choose one of the options 1-{count}. (Not recorded: {reason})")
+
+    def _show_error(self, text: str) -> None:
+        error = self.query_one("#study-error", Static)
+        error.update(text)
+        error.display = bool(text)
+
+    def _show(self, progress: str, body, *, options: list[str] | None) -> None:
+        self.query_one("#study-progress", Static).update(progress)
+        self.query_one("#study-body-text", Static).update(body)
+        self.query_one("#study-body", VerticalScroll).scroll_home(animate=False)
+        choices = self.query_one(OptionList)
+        choices.clear_options()
+        choices.display = options is not None
+        if options is not None:
+            choices.add_options(options)
+            choices.highlighted = None  # nothing chosen until the participant chooses
+            choices.border_title = f"Your answer: press 1-{len(options)} or click an option"
+        self.query_one("#study-page-buttons").display = options is None
+        self.show_countdown(None)
+        self._show_error("")
