@@ -1,18 +1,353 @@
-"""The study runner (placeholder until the study screen lands)."""
+"""The study runner: start or resume a participant, administer the study, read the results.
+
+A second front end over the engine ``hltl study run`` uses: ``studies.runner``
+starts or resumes a (record, session) pair, the screen shows ``session.current``,
+calls ``session.present()`` when an item is on screen (the session's clock times
+the answer) and hands every answer to ``runner.give``, which commits it before
+the next step is shown.  Loading the study and the pandas analysis run in
+thread workers; the store of a running session stays in the UI thread, because
+an SQLite connection belongs to the thread that opened it.
+"""
 
 from __future__ import annotations
 
+import sqlite3
+
+from textual import work
 from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Static
+from textual.widgets import (Button, ContentSwitcher, Footer, Header, Input, OptionList, Static,
+                             TabbedContent, TabPane)
+from textual.worker import Worker, WorkerState, get_current_worker
+
+from grammar.errors import HltlError
+from hltl_tui.keymap import STUDY, bindings
+from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.widgets.study_results import ResultsPanel, load_report
+from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
+from hltl_tui.widgets.study_step import StepView, answer_value
+from studies import runner
+from studies.session import monotonic_ms
+
+__all__ = ["StudyScreen"]
+
+COUNTDOWN_TICK = 0.2  # seconds between countdown updates (and time-out checks)
+# Actions that make sense in one phase only (the others are hidden from the footer).
+PHASE_OF_ACTION = {"start": "start", "resume": "start", "reload": "start",
+                   "pick": "item", "next_participant": "finish"}
+PANEL_OF_PHASE = {"start": "study-start-panel", "page": "study-step", "item": "study-step",
+                  "finish": "study-finish"}
+
+
+def describe(error: Exception) -> str:
+    """A user's error as text to read: diagnostics with their place, or the database's words."""
+    if isinstance(error, sqlite3.Error):
+        return f"database error: {error}"
+    return "\n".join(d.message if d.file.startswith(("--", "<")) else d.render()
+                     for d in error.diagnostics)
+
+
+def read_study(path: str | None):
+    """The study to run: the file given at launch, or the bundled paper study."""
+    from hltl_tui.cli.common import read_text
+    from studies.model import bundled_study, load_study
+
+    return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
 
 class StudyScreen(Screen):
+    BINDINGS = bindings(STUDY)
+
+    class StudyLoaded(Message):
+        def __init__(self, study, problem: str = ""):
+            super().__init__()
+            self.study, self.problem = study, problem  # study None: the problem says why
+
+    class ResultsReady(Message):
+        def __init__(self, outcome: dict | str):
+            super().__init__()
+            self.outcome = outcome  # a report, or a sentence saying why there is none
+
+    class WorkFailed(Message):
+        def __init__(self, title: str, text: str):
+            super().__init__()
+            self.title, self.text = title, text
+
     def __init__(self, launch):
         super().__init__()
         self.launch = launch
+        self.clock = monotonic_ms  # the clock sessions time answers with (tests put a fake here)
+        self.study = None
+        self.phase = "start"  # start | page | item | finish
+        self.store = self.record = self.session = None
+        self._countdown = None
 
     def compose(self) -> ComposeResult:
         yield Header()
-        yield Static("Study runner", id="study-placeholder")
+        with TabbedContent(id="study-tabs"):
+            with TabPane("Run", id="study-run"):
+                with ContentSwitcher(initial="study-start-panel", id="study-switcher"):
+                    yield StartPanel(self.launch.store, id="study-start-panel")
+                    yield StepView(id="study-step")
+                    with Vertical(id="study-finish"):
+                        yield Static(id="study-finish-text", markup=False)
+                        yield Button("Next participant", id="study-next", variant="primary")
+            with TabPane("Results", id="study-results"):
+                yield ResultsPanel(id="study-results-panel")
         yield Footer()
+
+    def on_mount(self) -> None:
+        self.load_study()
+
+    def on_unmount(self) -> None:
+        self._close_store()
+
+    def unsaved(self) -> None:
+        """Nothing to lose: every answer is committed as it is given, and a session resumes by code."""
+        return None
+
+    # --- the study file ------------------------------------------------------------------
+    @work(thread=True, exclusive=True, group="study-load", exit_on_error=False)
+    def load_study(self) -> None:
+        try:
+            study = read_study(self.launch.study)
+        except HltlError as error:
+            self._post_unless_replaced(self.StudyLoaded(None, describe(error)))
+        else:
+            self._post_unless_replaced(self.StudyLoaded(study))
+
+    def _post_unless_replaced(self, message: Message) -> None:
+        """A worker's result, unless a newer worker of its group took over meanwhile."""
+        if not get_current_worker().is_cancelled:
+            self.post_message(message)
+
+    def on_study_screen_study_loaded(self, message: StudyLoaded) -> None:
+        self.study = message.study
+        if self.study is not None:
+            self._show_start()
+            return
+        self.query_one(StartPanel).show_unavailable(
+            "No study to run: fix the study file, then reload it (Ctrl+L).")
+        self.refresh_bindings()
+        self.app.push_screen(ErrorDialog("Cannot use this study file", message.problem))
+
+    def action_reload(self) -> None:
+        self.study = None
+        self.query_one(StartPanel).show_unavailable("Loading the study...")
+        self.refresh_bindings()
+        self.load_study()
+
+    # --- starting and resuming ------------------------------------------------------------
+    def action_start(self) -> None:
+        self._open_session(lambda store, code: runner.start(store, self.study, code=code or None))
+
+    def action_resume(self) -> None:
+        self._open_session(lambda store, code: runner.resume(store, self.study, code))
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        if event.input.id == "study-code" and self.study is not None:
+            self.action_start()
+
+    def _open_session(self, open_with) -> None:
+        """Start or resume through the engine; any refusal is a message, the panel stays."""
+        from studies.store import Store
+
+        code, store = self.query_one(StartPanel).code, None
+        try:
+            store = Store(self.launch.store)
+            record, session = open_with(store, code)
+        except (HltlError, sqlite3.Error) as error:
+            if store is not None:
+                store.close()
+            self.app.push_screen(ErrorDialog(f"Cannot run participant '{code}'", describe(error)))
+            return
+        session.clock = self.clock
+        self.store, self.record, self.session = store, record, session
+        self._show_current()
+
+    def action_next_participant(self) -> None:
+        self._show_start()
+        self.query_one(StartPanel).new_participant()
+
+    def _show_start(self) -> None:
+        self.sub_title = self.study.title
+        self.query_one(StartPanel).show_study(self.study, unfinished_codes(self.launch.store, self.study))
+        self._enter("start")
+
+    # --- administering --------------------------------------------------------------------
+    def _show_current(self) -> None:
+        """Show where the session stands: a page, an item (its clock starts) or the end."""
+        self._stop_countdown()
+        state = self.session.state
+        if state == "page":
+            page = self.study.page(self.session.current.id)
+            self.query_one(StepView).show_page(page, self._whereabouts())
+            self._enter("page")
+        elif state == "item":
+            self._show_item()
+        else:
+            self._finish()
+
+    def _show_item(self) -> None:
+        item = self.session.item
+        self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
+        self._enter("item")
+        self.session.present()
+        if item.time_limit is not None:
+            self._countdown = self.set_interval(COUNTDOWN_TICK, self._tick)
+            self._tick()
+
+    def _whereabouts(self) -> str:
+        answered, total = self.session.progress()
+        where = f"Question {answered + 1} of {total}" if self.session.state == "item" \
+            else f"{answered} of {total} questions answered"
+        return (f"{where}  ·  participant {self.record.participant} (answers are saved as given; "
+                "this code resumes the session)")
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        pressed = {
+            "study-start": self.action_start, "study-resume": self.action_resume,
+            "study-next": self.action_next_participant,
+            "study-continue": lambda: self._leave_page(agree=True),
+            "study-agree": lambda: self._leave_page(agree=True),
+            "study-decline": lambda: self._leave_page(agree=False),
+        }.get(event.button.id)
+        if pressed is not None:
+            event.stop()
+            pressed()
+
+    def _leave_page(self, *, agree: bool) -> None:
+        if self.phase == "page":
+            self.session.continue_page(agree=agree)
+            self._show_current()
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        if self.phase == "item":
+            self._commit(answer_value(self.session.item, self.session.current, event.option_index))
+
+    def action_pick(self, number: int) -> None:
+        self._commit(answer_value(self.session.item, self.session.current, number - 1))
+
+    def _commit(self, value=None, *, timed_out: bool = False) -> None:
+        """Record the answer through the engine, then show the next step; a refused answer stays."""
+        try:
+            answer = runner.give(self.store, self.record, self.session, value, timed_out=timed_out)
+        except HltlError as error:
+            self.query_one(StepView).show_refused(describe(error))
+            return
+        except sqlite3.Error as error:
+            self._stop_on_store_failure(error)
+            return
+        if answer.timed_out:
+            self.notify("The time was up: recorded as timed out.", title=answer.item)
+        self._show_current()
+
+    def _tick(self) -> None:
+        if self.phase != "item":
+            return
+        remaining = self.session.remaining_ms()
+        self.query_one(StepView).show_countdown(remaining)
+        if remaining == 0:
+            self._commit(timed_out=True)
+
+    def _stop_countdown(self) -> None:
+        if self._countdown is not None:
+            self._countdown.stop()
+            self._countdown = None
+
+    def _stop_on_store_failure(self, error: sqlite3.Error) -> None:
+        """The last answer is not in the store: drop the session, so resuming asks it again."""
+        code = self.record.participant
+        self._stop_countdown()
+        self._close_store()
+        self.record = self.session = None
+        self._show_start()
+        self.app.push_screen(ErrorDialog(
+            "The answer could not be saved",
+            f"{describe(error)}\n\nThe session of '{code}' has stopped. Every earlier answer is saved: "
+            f"once the database works again, resume with the code {code}."))
+
+    def _finish(self) -> None:
+        declined = self.session.state == "declined"
+        try:
+            runner.finish_if_done(self.store, self.record, self.session)
+        except sqlite3.Error as error:
+            self._stop_on_store_failure(error)
+            return
+        answered, total = self.session.progress()
+        self.query_one("#study-finish-text", Static).update(
+            f"Participant {self.record.participant} declined to take part; no answers were recorded."
+            if declined else
+            f"Done, thank you! Participant {self.record.participant}: all {answered} of {total} "
+            "answers are saved.")
+        self._close_store()
+        self._enter("finish")
+        self.query_one("#study-next", Button).focus()
+
+    def _close_store(self) -> None:
+        if self.store is not None:
+            self.store.close()
+        self.store = None
+
+    def _enter(self, phase: str) -> None:
+        """Show the phase's panel; the footer's keys change with the phase only (it is slow)."""
+        self.query_one("#study-switcher", ContentSwitcher).current = PANEL_OF_PHASE[phase]
+        if phase != self.phase:
+            self.phase = phase
+            self.refresh_bindings()
+
+    def check_action(self, action: str, parameters: tuple) -> bool | None:
+        """Keys of one phase only work (and show) in that phase; answer keys only on the Run tab."""
+        phase = PHASE_OF_ACTION.get(action)
+        if phase is None:
+            return True
+        if phase != self.phase:
+            return False
+        if action == "pick":
+            return self.query_one(TabbedContent).active == "study-run"
+        if action in ("start", "resume"):
+            return self.study is not None or None
+        return True
+
+    # --- results --------------------------------------------------------------------------
+    def action_toggle_results(self) -> None:
+        tabs = self.query_one(TabbedContent)
+        tabs.active = "study-run" if tabs.active == "study-results" else "study-results"
+
+    def on_tabbed_content_tab_activated(self, event: TabbedContent.TabActivated) -> None:
+        self.refresh_bindings()
+        if event.pane.id == "study-results":
+            self.action_refresh_results()
+
+    def action_refresh_results(self) -> None:
+        self.query_one(ResultsPanel).show_note("Computing the results...")
+        self.compute_results()
+
+    @work(thread=True, exclusive=True, group="study-results", exit_on_error=False)
+    def compute_results(self) -> None:
+        try:
+            outcome = load_report(self.launch.store)
+        except (HltlError, sqlite3.Error) as error:
+            outcome = f"Cannot read the results: {describe(error)}"
+            self.post_message(self.WorkFailed("Cannot read the results", describe(error)))
+        self._post_unless_replaced(self.ResultsReady(outcome))
+
+    def on_study_screen_results_ready(self, message: ResultsReady) -> None:
+        panel = self.query_one(ResultsPanel)
+        if isinstance(message.outcome, str):
+            panel.show_note(message.outcome)
+        else:
+            panel.show_report(message.outcome)
+
+    # --- problems -------------------------------------------------------------------------
+    def on_study_screen_work_failed(self, message: WorkFailed) -> None:
+        self.app.push_screen(ErrorDialog(message.title, message.text))
+
+    def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
+        """A bug in a worker is a message to read, not a crash of the app."""
+        if event.state == WorkerState.ERROR:
+            error = event.worker.error
+            self.post_message(self.WorkFailed("Unexpected error", f"{type(error).__name__}: {error}"))
