@@ -1,0 +1,364 @@
+"""The study screen: a participant from start to finish, refused answers, resume, time-outs,
+results and broken inputs, all through the UI and checked in the SQLite store."""
+
+from __future__ import annotations
+
+import asyncio
+
+from hltl_tui.app import Launch, make_app
+from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.screens.study import StudyScreen
+from studies import runner
+from studies.model import load_study
+from studies.store import Store
+from tests.studies.test_engine import FakeClock
+from tests.studies.test_model import MINIMAL
+from textual.widgets import DataTable, Input, Static
+
+# The studies tests' minimal study (a consent page, a preference item, a choice item in
+# both forms), grown to every kind the model has in a fixed order, and two more pages.
+PAGES = """\
+  - id: intro
+    kind: instructions
+    title: How to read
+    text: F p means p happens at some point.
+    examples:
+      - {formula: F p, explanation: p at some point}
+  - {id: bye, kind: instructions, title: Almost done, text: One more page.}
+"""
+MORE_ITEMS = """\
+  - id: tr
+    kind: trace
+    prompt: Does this run complete the task?
+    formula: F (p & X q)
+    trace: [[p], [q]]
+  - id: att
+    kind: attention
+    prompt: Please pick the third option.
+    options: [one, two, three]
+    correct: 2
+"""
+
+
+def edited(text: str, *changes: tuple[str, str]) -> str:
+    for old, new in changes:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return text
+
+
+STUDY = edited(MINIMAL, ("title: T,", "title: Tiny study,"), ("items:\n", PAGES + "items:\n"),
+               ("groups:\n", MORE_ITEMS + "groups:\n"), ("items: [pref, obj]", "items: [pref, obj, tr, att]"),
+               ("flow: [consent, g]", "flow: [consent, intro, g, bye]"))
+ORDER = ["pref", "obj.standard", "obj.hierarchical", "tr", "att"]
+# (key pressed, answer stored, correct) per item, in ORDER
+RIGHT = {"pref": ("2", "hierarchical", None), "obj.standard": ("1", "0", 1),
+         "obj.hierarchical": ("2", "1", 0), "tr": ("1", "0", 1), "att": ("3", "2", 1)}
+
+
+def study_file(tmp_path, text=STUDY, name="study.yaml") -> str:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+def launch_for(tmp_path, **fields) -> Launch:
+    if "study" not in fields:
+        fields["study"] = study_file(tmp_path)
+    return Launch(mode="study", store=str(tmp_path / "answers.sqlite"), **fields)
+
+
+def run(launch: Launch, steps):
+    app = make_app(launch)
+
+    async def scenario():
+        async with app.run_test(size=(160, 50)) as pilot:
+            await app.workers.wait_for_complete()
+            await pilot.pause()
+            await steps(app, study_screen(app), pilot)
+    asyncio.run(scenario())
+    return app
+
+
+def study_screen(app) -> StudyScreen:
+    return next(s for s in app.screen_stack if isinstance(s, StudyScreen))
+
+
+async def until(pilot, condition, *, tries: int = 100) -> None:
+    """Let the app run until ``condition()`` holds (bounded; no fixed sleeps)."""
+    for _ in range(tries):
+        if condition():
+            return
+        await pilot.pause(0.02)
+    raise AssertionError("the app never got there")
+
+
+async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> None:
+    screen.query_one("#study-code", Input).value = code
+    await pilot.press(key)
+    await pilot.pause()
+
+
+async def through_pages(screen, pilot) -> None:
+    """Agree to consent and read on until an item (or the end) is shown."""
+    while screen.phase == "page":
+        await pilot.press("enter")
+        await pilot.pause()
+
+
+def stored(store_path) -> dict[str, dict]:
+    with Store(store_path, create=False) as store:
+        return {row["item"]: row for row in store.answers()}
+
+
+def text_of(screen, selector: str) -> str:
+    return str(screen.query_one(selector, Static).render())
+
+
+# --- tests -----------------------------------------------------------------------------------
+
+
+def test_a_participant_goes_from_start_to_finish_and_every_answer_is_stored(tmp_path):
+    launch, clock = launch_for(tmp_path), FakeClock()
+    seen = []
+
+    async def steps(app, screen, pilot):
+        assert "Tiny study" in text_of(screen, "#study-which") and "5 items" in text_of(screen, "#study-which")
+        screen.clock = clock
+        await begin(screen, pilot, "P-ONE")
+        await through_pages(screen, pilot)
+        seen.append(text_of(screen, "#study-progress").split("  ")[0])
+        clock.now += 4_321
+        await pilot.click("#study-options", offset=(4, 2))  # below the border: Formula B
+        for item_id in ORDER[1:]:
+            await through_pages(screen, pilot)
+            seen.append(text_of(screen, "#study-progress").split("  ")[0])
+            await pilot.press(RIGHT[item_id][0])
+        await through_pages(screen, pilot)
+        assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
+
+    run(launch, steps)
+    assert seen == [f"Question {n} of 5" for n in range(1, 6)]
+    rows = stored(launch.store)
+    assert {item: (row["answer"], row["correct"]) for item, row in rows.items()} == \
+        {item: answer[1:] for item, answer in RIGHT.items()}
+    assert [rows[item]["position"] for item in ORDER] == sorted(row["position"] for row in rows.values())
+    assert rows["pref"]["seconds"] == 4.321  # the session's clock times the answer, as in the CLI
+    assert all(row["status"] == "completed" and row["timed_out"] == 0 for row in rows.values())
+
+
+def test_an_answer_with_no_option_is_refused_inline_and_the_item_stays(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-WRONG")
+        await through_pages(screen, pilot)
+        await pilot.press("2")  # pref
+        await pilot.press("7")  # obj.standard has two options
+        assert screen.session.item.id == "obj.standard"
+        assert "Choose one of the options 1-2" in text_of(screen, "#study-error")
+        assert "option index 0..1" in text_of(screen, "#study-error")  # the engine refused it
+        assert screen.query_one("#study-error").display
+        await pilot.press("1")
+        assert screen.session.item.id == "obj.hierarchical" and not screen.query_one("#study-error").display
+
+    run(launch, steps)
+    assert set(stored(launch.store)) == {"pref", "obj.standard"}
+
+
+def test_declining_consent_ends_the_session_with_nothing_recorded(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-NO")
+        await pilot.click("#study-decline")
+        assert screen.phase == "finish" and "declined" in text_of(screen, "#study-finish-text")
+        await pilot.press("ctrl+n")  # the next participant gets a fresh code
+        assert screen.phase == "start" and screen.query_one("#study-code", Input).value != "P-NO"
+
+    run(launch, steps)
+    with Store(launch.store, create=False) as store:
+        assert [s["status"] for s in store.sessions()] == ["declined"] and store.answers() == []
+
+
+def test_resume_after_quitting_mid_study_continues_at_the_next_unanswered_item(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def first_visit(app, screen, pilot):
+        await begin(screen, pilot, "P-BACK")
+        await through_pages(screen, pilot)
+        await pilot.press("2")
+        assert screen.unsaved() is None
+        await pilot.press("ctrl+q")  # nothing is lost, so no question is asked
+
+    assert run(launch, first_visit).return_code == 0
+    assert set(stored(launch.store)) == {"pref"}
+    seen = []
+
+    async def second_visit(app, screen, pilot):
+        assert "P-BACK" in text_of(screen, "#study-unfinished")
+        await begin(screen, pilot, "P-BACK", key="ctrl+r")
+        seen.append(screen.session.item.id)
+        seen.append(text_of(screen, "#study-progress").split("  ")[0])
+        for item_id in ORDER[1:]:
+            await pilot.press(RIGHT[item_id][0])
+        await through_pages(screen, pilot)
+        assert screen.phase == "finish"
+
+    run(launch, second_visit)
+    assert seen == ["obj.standard", "Question 2 of 5"]
+    rows = stored(launch.store)
+    assert sorted(rows) == sorted(ORDER) and rows["pref"]["answer"] == "hierarchical"
+    assert {row["status"] for row in rows.values()} == {"completed"}
+
+
+def test_an_answer_the_store_cannot_take_stops_the_session_and_resume_asks_it_again(tmp_path, monkeypatch):
+    import sqlite3
+
+    launch = launch_for(tmp_path)
+
+    def full_disk(self, session, answer):
+        raise sqlite3.OperationalError("database or disk is full")
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-FULL")
+        await through_pages(screen, pilot)
+        with monkeypatch.context() as patched:
+            patched.setattr(Store, "record", full_disk)
+            await pilot.press("2")
+        assert "disk is full" in dialog_text(app) and "resume with the code P-FULL" in dialog_text(app)
+        await pilot.press("escape")
+        assert screen.phase == "start" and screen.session is None
+        await begin(screen, pilot, "P-FULL", key="ctrl+r")
+        await through_pages(screen, pilot)  # nothing was saved, so the session starts over
+        assert screen.session.item.id == "pref"
+        await pilot.press("2")
+
+    run(launch, steps)
+    assert set(stored(launch.store)) == {"pref"}
+
+
+def test_a_timed_item_times_out_through_the_engine(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
+        STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))))
+    clock = FakeClock()
+
+    async def steps(app, screen, pilot):
+        screen.clock = clock
+        await begin(screen, pilot, "P-SLOW")
+        await through_pages(screen, pilot)
+        assert text_of(screen, "#study-countdown") == "Time left: 30 s"
+        clock.now += 12_500
+        await until(pilot, lambda: text_of(screen, "#study-countdown") == "Time left: 18 s")
+        clock.now += 17_500
+        await until(pilot, lambda: screen.session.item.id == "obj.standard")
+        assert not screen.query_one("#study-countdown").display  # the next item has no limit
+
+    run(launch, steps)
+    (row,) = stored(launch.store).values()
+    assert (row["item"], row["answer"], row["correct"], row["timed_out"], row["seconds"]) == \
+        ("pref", None, None, 1, 30.0)
+
+
+def _complete_by_script(store_path, study_text: str, code: str) -> None:
+    """A participant who answers everything right, recorded through the engine (no UI)."""
+    import json
+
+    study = load_study(study_text)
+    answers = {i.id: {"answer": "hierarchical" if i.kind == "preference" else i.correct, "seconds": 3}
+               for i in study.items}
+    with Store(store_path) as store:
+        record, session = runner.start(store, study, code=code, seed=1)
+        assert runner.run_script(store, record, session, runner.load_script(json.dumps(answers), study)) is None
+
+
+async def _show_results(app, pilot, key: str) -> None:
+    await pilot.press(key)
+    await app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+def test_results_panel_shows_the_analysis_and_refreshes(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await _show_results(app, pilot, "ctrl+t")
+        assert "No answers yet" in text_of(screen, "#results-summary")
+        assert not screen.query_one("#results-tasks").display
+        _complete_by_script(launch.store, STUDY, "P-DONE")
+        await _show_results(app, pilot, "f5")
+        assert text_of(screen, "#results-summary").startswith("participants: 1, valid: 1")
+        overview = screen.query_one("#results-overview", DataTable)
+        assert overview.get_row_at(0) == ["preferred", "0.0 %", "100.0 %"]
+        assert overview.get_row_at(1) == ["accuracy", "100.0 %", "100.0 %"]
+        tasks = screen.query_one("#results-tasks", DataTable)
+        assert [tasks.get_row_at(k)[:3] for k in range(tasks.row_count)] == [
+            ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
+            ["tr", "trace", "standard"]]
+
+    run(launch, steps)
+
+
+def dialog_text(app) -> str:
+    assert isinstance(app.screen, ErrorDialog)
+    return str(app.screen.query_one("#dialog-text", Static).render())
+
+
+def test_a_broken_study_file_shows_the_error_and_the_app_stays_up(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(STUDY, ("correct: 2", "correct: 7"))))
+
+    async def steps(app, screen, pilot):
+        await until(pilot, lambda: isinstance(app.screen, ErrorDialog))
+        assert "items[3].correct" in dialog_text(app)
+        await pilot.press("escape")
+        assert app.screen is screen and screen.study is None
+        await pilot.press("ctrl+n")  # nothing to start
+        assert screen.phase == "start" and not (tmp_path / "answers.sqlite").exists()
+        (tmp_path / "study.yaml").write_text(STUDY, encoding="utf-8")
+        await pilot.press("ctrl+l")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert screen.study is not None and "Tiny study" in text_of(screen, "#study-which")
+
+    run(launch, steps)
+
+
+def test_refusals_of_the_engine_are_messages_and_the_start_panel_stays(tmp_path):
+    launch = launch_for(tmp_path)
+    _complete_by_script(launch.store, STUDY, "P-DONE")
+    with Store(launch.store) as store:
+        runner.start(store, load_study(STUDY + "# an older version\n"), code="P-OLD")
+    messages = []
+
+    async def steps(app, screen, pilot):
+        for code, key in (("P-DONE", "ctrl+n"), ("P-DONE", "ctrl+r"), ("no spaces", "ctrl+n"),
+                          ("P-NOBODY", "ctrl+r"), ("P-OLD", "ctrl+r")):
+            await begin(screen, pilot, code, key)
+            messages.append(dialog_text(app))
+            await pilot.press("escape")
+            assert screen.phase == "start" and app.screen is screen
+
+    run(launch, steps)
+    assert "already exists; the study was completed" in messages[0]
+    assert "has already completed the study" in messages[1]
+    assert "is not a participant code" in messages[2] and "--participant" not in messages[2]
+    assert "no participant 'P-NOBODY'" in messages[3]
+    assert "different version of this study file" in messages[4]
+
+
+def test_a_broken_database_is_a_message_for_running_and_for_results(tmp_path):
+    launch = launch_for(tmp_path)
+    (tmp_path / "answers.sqlite").write_text("not a database at all " * 100, encoding="utf-8")
+    messages = []
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-NEW")
+        messages.append(dialog_text(app))
+        await pilot.press("escape")
+        await _show_results(app, pilot, "ctrl+t")
+        messages.append(dialog_text(app))
+        await pilot.press("escape")
+        assert "Cannot read the results" in text_of(screen, "#results-summary")
+
+    run(launch, steps)
+    assert all("not a study database" in m for m in messages), messages
