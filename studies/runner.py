@@ -2,7 +2,7 @@
 
 A front end asks :func:`start` or :func:`resume` for a (record, session) pair,
 shows steps, and passes each answer to :func:`give`, which records it before
-the engine moves on.  :func:`load_script` reads an answers file for a scripted
+the session moves on: a failed write leaves the session at the same item.  :func:`load_script` reads an answers file for a scripted
 participant and :func:`run_script` plays it.
 """
 
@@ -18,7 +18,7 @@ from grammar.errors import Diagnostic
 
 from studies.model import Study, StudyError
 from studies.randomise import realise
-from studies.session import Answer, Session, normalise_answer
+from studies.session import Answer, Session, monotonic_ms, normalise_answer
 from studies.store import SessionRecord, Store, valid_code
 
 __all__ = ["start", "resume", "give", "new_code", "Scripted", "load_script", "run_script"]
@@ -31,7 +31,9 @@ def new_code() -> str:
 
 
 def start(store: Store, study: Study, *, code: str | None = None,
-          seed: int | None = None) -> tuple[SessionRecord, Session]:
+          seed: int | None = None, clock: Callable[[], int] = monotonic_ms
+          ) -> tuple[SessionRecord, Session]:
+    """A new session for ``code`` (default: a fresh one); ``clock`` times its answers (ms)."""
     code = code or new_code()
     if not valid_code(code):
         raise StudyError(Diagnostic(f"'{code}' is not a participant code (letters, digits, '-', '_'; "
@@ -39,10 +41,12 @@ def start(store: Store, study: Study, *, code: str | None = None,
     seed = secrets.randbits(31) if seed is None else seed
     steps = realise(study, seed)
     record = store.new_session(code, study, seed, steps)
-    return record, Session(study, steps)
+    return record, Session(study, steps, clock=clock)
 
 
-def resume(store: Store, study: Study, code: str) -> tuple[SessionRecord, Session]:
+def resume(store: Store, study: Study, code: str, *,
+           clock: Callable[[], int] = monotonic_ms) -> tuple[SessionRecord, Session]:
+    """The running session of ``code``, at its first unanswered item; ``clock`` as in start."""
     record = store.session(code)
     if record.status != "running":
         raise StudyError(Diagnostic(f"participant '{code}' has already {record.status} the study",
@@ -50,14 +54,19 @@ def resume(store: Store, study: Study, code: str) -> tuple[SessionRecord, Sessio
     if record.study != study.sha256:
         raise StudyError(Diagnostic(f"participant '{code}' started a different version of this study "
                                     "file; resume with the file they started with", study.filename))
-    return record, Session(study, record.steps, answered=store.answered_items(record.id))
+    return record, Session(study, record.steps, answered=store.answered_items(record.id), clock=clock)
 
 
 def give(store: Store, record: SessionRecord, session: Session, value=None, *,
          seconds: float | None = None, timed_out: bool = False) -> Answer:
-    """Answer the current item and commit the answer before anything else happens."""
-    answer = session.time_out() if timed_out else session.answer(value, seconds=seconds)
+    """Answer the current item and commit the answer before anything else happens.
+
+    The session moves on only once the store has the answer: if the write raises,
+    the session is still at the item, so the same answer can be given again.
+    """
+    answer = session.judge_time_out() if timed_out else session.judge(value, seconds=seconds)
     store.record(record, answer)
+    session.accept(answer)
     return answer
 
 
@@ -121,7 +130,7 @@ def run_script(store: Store, record: SessionRecord, session: Session, script: Sc
     """Play the script from where the session stands (consent is given).
 
     Returns None when the study is done, or the id of the first item the script
-    has no answer for (the session stays open for ``--resume``).
+    has no answer for (the session stays open, to be resumed).
     """
     while session.state in ("page", "item"):
         if session.state == "page":

@@ -1,7 +1,7 @@
 """The administration engine: one participant's way through the realised steps.
 
 A plain state machine any front end can drive (the terminal runner of
-``hltl study run`` now, the Textual app later)::
+``hltl study run`` and the app's study screen)::
 
     session = Session(study, steps)
     while session.state != "done":
@@ -10,8 +10,11 @@ A plain state machine any front end can drive (the terminal runner of
         if session.state == "page":
             session.continue_page(agree=True)
         else:
-            answer = session.answer(value)   # an Answer to record at once
+            answer = session.judge(value)    # the Answer, still at this item
+            ...                              # the front end records it, then
+            session.accept(answer)           # the session moves on
 
+:meth:`Session.answer` does both at once where nothing is recorded in between.
 States: ``"page"``, ``"item"``, ``"done"``, ``"declined"`` (consent refused).
 Times come from a monotonic clock in milliseconds (injectable for tests).  An
 item with a ``time_limit`` answered later than its limit (or closed with
@@ -109,9 +112,10 @@ class Session:
             return
         self._advance()
 
-    def answer(self, value, *, seconds: float | None = None) -> Answer:
-        """Answer the current item: an option index, or a form name for preference items.
+    def judge(self, value, *, seconds: float | None = None) -> Answer:
+        """The Answer to the current item, without moving on: the front end records it first.
 
+        ``value`` is an option index, or a form name for preference items;
         ``seconds`` overrides the clock (a scripted participant's recorded time).
         """
         self._expect("item")
@@ -120,27 +124,45 @@ class Session:
         if seconds is None:
             seconds = (self.clock() - self._started()) / 1000.0
         if item.time_limit is not None and seconds > item.time_limit:
-            return self._record(item, None, item.time_limit, timed_out=True)
-        return self._record(item, text, float(seconds))
+            return self._judged(item, None, item.time_limit, timed_out=True)
+        return self._judged(item, text, float(seconds))
 
-    def time_out(self) -> Answer:
-        """Close the current item because its time limit has run out."""
+    def judge_time_out(self) -> Answer:
+        """The Answer that closes the current item because its time limit has run out."""
         self._expect("item")
         item = self.item
         limit = item.time_limit if item.time_limit is not None else (self.clock() - self._started()) / 1000
-        return self._record(item, None, float(limit), timed_out=True)
+        return self._judged(item, None, float(limit), timed_out=True)
+
+    def accept(self, answer: Answer) -> None:
+        """Move on past the item ``answer`` (from :meth:`judge`) is for, once it is recorded."""
+        self._expect("item")
+        if (answer.item, answer.position) != (self.item.id, self.position):
+            raise RuntimeError(f"the answer is for '{answer.item}' at {answer.position}, "
+                               f"the session is at '{self.item.id}' at {self.position}")
+        self.answered.add(answer.item)
+        self._advance()
+
+    def answer(self, value, *, seconds: float | None = None) -> Answer:
+        """Judge and accept in one go, for callers that record nothing in between."""
+        answer = self.judge(value, seconds=seconds)
+        self.accept(answer)
+        return answer
+
+    def time_out(self) -> Answer:
+        """Close the current item as timed out and move on (judge_time_out, then accept)."""
+        answer = self.judge_time_out()
+        self.accept(answer)
+        return answer
 
     # --- inside ----------------------------------------------------------------------
-    def _record(self, item: Item, text: str | None, seconds: float, *, timed_out=False) -> Answer:
+    def _judged(self, item: Item, text: str | None, seconds: float, *, timed_out=False) -> Answer:
         step = self.current
         correct = None
         if item.correct is not None:
             correct = text is not None and int(text) == item.correct
-        answer = Answer(item.id, item.kind, item.task, item.form, step.first, self.position,
-                        text, correct, round(seconds, 3), timed_out)
-        self.answered.add(item.id)
-        self._advance()
-        return answer
+        return Answer(item.id, item.kind, item.task, item.form, step.first, self.position,
+                      text, correct, round(seconds, 3), timed_out)
 
     def _started(self) -> int:
         if self._shown_ms is None:

@@ -141,10 +141,11 @@ class StudyScreen(Screen):
 
     # --- starting and resuming ------------------------------------------------------------
     def action_start(self) -> None:
-        self._open_session(lambda store, code: runner.start(store, self.study, code=code or None))
+        self._open_session(lambda store, code: runner.start(store, self.study, code=code or None,
+                                                            clock=self.clock))
 
     def action_resume(self) -> None:
-        self._open_session(lambda store, code: runner.resume(store, self.study, code))
+        self._open_session(lambda store, code: runner.resume(store, self.study, code, clock=self.clock))
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         if event.input.id == "study-code" and self.study is not None:
@@ -163,7 +164,6 @@ class StudyScreen(Screen):
                 store.close()
             self.app.push_screen(ErrorDialog(f"Cannot run participant '{code}'", describe(error)))
             return
-        session.clock = self.clock
         self.store, self.record, self.session = store, record, session
         self._show_current()
 
@@ -259,7 +259,8 @@ class StudyScreen(Screen):
             self._countdown = None
 
     def _stop_on_store_failure(self, error: sqlite3.Error) -> None:
-        """The last answer is not in the store: drop the session, so resuming asks it again."""
+        """The answer is not in the store (the session is still at its item): stop, rather than
+        let the participant go on into a failing database; resuming asks the item again."""
         code = self.record.participant
         self._stop_countdown()
         self._close_store()

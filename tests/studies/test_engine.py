@@ -103,6 +103,30 @@ def test_session_walks_pages_and_items_with_millisecond_timing():
     assert session.state == "done" and session.current is None
 
 
+def _shown_timed_item(clock) -> Session:
+    """A session of the tiny study, 10 s per item, with its first item on screen."""
+    study = _tiny_study(limit=10)
+    session = Session(study, realise(study, 0), clock=clock)
+    session.continue_page()
+    session.present()
+    return session
+
+
+def test_judging_does_not_move_on_until_the_answer_is_accepted():
+    clock = FakeClock()
+    session = _shown_timed_item(clock)
+    clock.now += 1_500
+    judged = session.judge("standard")
+    assert (judged.item, judged.answer, judged.seconds) == ("p1", "standard", 1.5)
+    assert session.item.id == "p1" and session.answered == set() and session.remaining_ms() == 8_500
+    assert session.judge_time_out().timed_out and session.item.id == "p1"
+    session.accept(judged)
+    assert session.item.id == "c1" and session.answered == {"p1"}
+    with pytest.raises(RuntimeError, match="'p1'"):  # an answer for another item moves nothing
+        session.accept(judged)
+    assert session.item.id == "c1"
+
+
 def test_declining_consent_ends_the_session():
     session = Session(_tiny_study(), realise(_tiny_study(), 0))
     session.continue_page(agree=False)
@@ -125,10 +149,8 @@ def test_scripted_seconds_override_the_clock_and_wrong_answers_are_refused():
 
 
 def test_time_limit_marks_late_answers_as_timed_out():
-    clock, study = FakeClock(), _tiny_study(limit=10)
-    session = Session(study, realise(study, 0), clock=clock)
-    session.continue_page()
-    session.present()
+    clock = FakeClock()
+    session = _shown_timed_item(clock)
     clock.now += 4_000
     assert session.remaining_ms() == 6_000
     clock.now += 7_000

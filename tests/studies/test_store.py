@@ -40,6 +40,29 @@ def test_answers_are_committed_one_by_one_in_wal_mode(tmp_path, study):
             store.record(record, again)
 
 
+
+def test_a_failed_write_leaves_the_session_at_the_item_and_a_retry_records_it_once(tmp_path, study,
+                                                                                  monkeypatch):
+    db = tmp_path / "s.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code="P1", seed=1)
+        while session.state == "page":
+            session.continue_page()
+        before = (session.position, session.state, session.item.id, set(session.answered))
+
+        def full_disk(self, record, answer):
+            raise sqlite3.OperationalError("database or disk is full")
+
+        with monkeypatch.context() as patched:
+            patched.setattr(Store, "record", full_disk)
+            with pytest.raises(sqlite3.OperationalError):
+                runner.give(store, record, session, "standard", seconds=3)
+        assert (session.position, session.state, session.item.id, set(session.answered)) == before
+        answer = runner.give(store, record, session, "standard", seconds=3)
+        assert (answer.item, answer.position) == (before[2], before[0])
+        assert session.position == before[0] + 1 and session.answered == {before[2]}
+    assert [(row[1], row[2]) for row in _rows(db)] == [(before[2], "standard")]
+
 def test_codes_are_unique_and_pseudonymous(tmp_path, study):
     with Store(tmp_path / "s.db") as store:
         runner.start(store, study, code="P1")
