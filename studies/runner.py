@@ -37,7 +37,7 @@ def start(store: Store, study: Study, *, code: str | None = None,
     code = code or new_code()
     if not valid_code(code):
         raise StudyError(Diagnostic(f"'{code}' is not a participant code (letters, digits, '-', '_'; "
-                                    "no names or e-mail addresses)", "--participant"))
+                                    "no names or e-mail addresses)", "<participant code>"))
     seed = secrets.randbits(31) if seed is None else seed
     steps = realise(study, seed)
     record = store.new_session(code, study, seed, steps)

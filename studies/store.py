@@ -116,7 +116,7 @@ class Store:
         with self._transaction():
             row = self.db.execute("SELECT status FROM sessions WHERE participant = ?", (code,)).fetchone()
             if row is not None:
-                hint = f"continue with --resume {code}" if row[0] == "running" else f"the study was {row[0]}"
+                hint = f"resume with the code {code}" if row[0] == "running" else f"the study was {row[0]}"
                 raise StudyError(Diagnostic(f"participant '{code}' already exists; {hint}", self.path))
             self.db.execute("INSERT OR IGNORE INTO studies VALUES (?, ?, ?, ?, ?, ?)",
                             (study.sha256, study.id, study.title, study.version, study.source, _now()))

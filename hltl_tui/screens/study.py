@@ -45,7 +45,7 @@ def describe(error: Exception) -> str:
     """A user's error as text to read: diagnostics with their place, or the database's words."""
     if isinstance(error, sqlite3.Error):
         return f"database error: {error}"
-    return "\n".join(d.message if d.file.startswith(("--", "<")) else d.render()
+    return "\n".join(d.message if d.file.startswith("<") else d.render()
                      for d in error.diagnostics)
 
 

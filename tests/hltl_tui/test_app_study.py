@@ -332,7 +332,7 @@ def test_refusals_of_the_engine_are_messages_and_the_start_panel_stays(tmp_path)
 
     async def steps(app, screen, pilot):
         for code, key in (("P-DONE", "ctrl+n"), ("P-DONE", "ctrl+r"), ("no spaces", "ctrl+n"),
-                          ("P-NOBODY", "ctrl+r"), ("P-OLD", "ctrl+r")):
+                          ("P-NOBODY", "ctrl+r"), ("P-OLD", "ctrl+r"), ("P-OLD", "ctrl+n")):
             await begin(screen, pilot, code, key)
             messages.append(dialog_text(app))
             await pilot.press("escape")
@@ -344,6 +344,7 @@ def test_refusals_of_the_engine_are_messages_and_the_start_panel_stays(tmp_path)
     assert "is not a participant code" in messages[2] and "--participant" not in messages[2]
     assert "no participant 'P-NOBODY'" in messages[3]
     assert "different version of this study file" in messages[4]
+    assert "already exists; resume with the code P-OLD" in messages[5] and "--" not in messages[5]
 
 
 def test_a_broken_database_is_a_message_for_running_and_for_results(tmp_path):

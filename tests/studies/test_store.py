@@ -66,7 +66,7 @@ def test_a_failed_write_leaves_the_session_at_the_item_and_a_retry_records_it_on
 def test_codes_are_unique_and_pseudonymous(tmp_path, study):
     with Store(tmp_path / "s.db") as store:
         runner.start(store, study, code="P1")
-        with pytest.raises(Exception, match="already exists; continue with --resume P1"):
+        with pytest.raises(Exception, match="already exists; resume with the code P1"):
             runner.start(store, study, code="P1")
         with pytest.raises(Exception, match="not a participant code"):
             runner.start(store, study, code="jane.doe@example.org")
