@@ -201,22 +201,17 @@ def _print_report(report: dict, written) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    def show(value, unit="") -> str:
-        return "-" if value is None else f"{value:.1f}{unit}"
+    from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
+                                     participants_line, task_rows)
 
     console = Console()
-    console.print(f"participants: {report['participants']}, valid: {report['valid_participants']} "
-                  f"(objective accuracy >= {100 * report['min_accuracy']:.0f} %)")
-    summary = Table("", "standard", "hierarchical", title="Over all answers of valid participants")
-    summary.add_row("preferred", *(show(report["preference"][f], " %") for f in ("standard", "hierarchical")))
-    summary.add_row("accuracy", *(show(report["accuracy"][f], " %") for f in ("standard", "hierarchical")))
-    summary.add_row("mean time", *(show(report["mean_seconds"][f], " s") for f in ("standard", "hierarchical")))
-    console.print(summary)
-    tasks = Table("task", "kind", "form", "n", "accuracy", "mean time", "prefer H", title="Per task")
-    for row in report["per_task"]:
-        tasks.add_row(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
-                      show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
-    console.print(tasks)
+    console.print(participants_line(report))
+    for columns, title, rows in ((("", *FORMS), OVERVIEW_TITLE, overview_rows(report)),
+                                 (TASK_COLUMNS, TASKS_TITLE, task_rows(report))):
+        table = Table(*columns, title=title)
+        for row in rows:
+            table.add_row(*row)
+        console.print(table)
     for path in written:
         console.print(f"wrote {path}")
 
@@ -281,12 +276,14 @@ def _show_page(console, session) -> bool:
     from rich.prompt import Confirm, Prompt
     from rich.table import Table
 
+    from hltl_tui.study_view import example_rows
+
     page = session.study.page(session.current.id)
     console.print(Panel(page.text.strip(), title=page.title, expand=False))
     if page.examples:
         table = Table("formula", "meaning", show_lines=True)
-        for example in page.examples:
-            table.add_row(_unicode(example.formula, "standard"), example.explanation)
+        for row in example_rows(page):
+            table.add_row(*row)
         console.print(table)
     if page.kind == "consent":
         return Confirm.ask("Do you agree to take part?")
@@ -299,34 +296,26 @@ def _ask_item(console, session):
     from rich.panel import Panel
     from rich.prompt import Prompt
 
+    from hltl_tui.study_view import PREFERENCE_QUESTION, readable, shown_forms, trace_text
+
     item, step = session.item, session.current
     answered, total = session.progress()
     limit = f" - time limit {item.time_limit:g} s" if item.time_limit else ""
     console.rule(f"question {answered + 1} of {total}{limit}")
     console.print(item.prompt)
     if item.kind == "preference":
-        order = [step.first, "hierarchical" if step.first == "standard" else "standard"]
+        order = shown_forms(step)
         for label, form in zip("AB", order):
-            console.print(Panel(_unicode(item.formula_of(form), form), title=f"formula {label}", expand=False))
+            console.print(Panel(readable(item.formula_of(form), form), title=f"formula {label}", expand=False))
         session.present()
-        reply = Prompt.ask("Which is easier to understand and clearer?", choices=["A", "B"])
+        reply = Prompt.ask(PREFERENCE_QUESTION, choices=["A", "B"])
         return order["AB".index(reply)]
     if item.formula:
-        console.print(Panel(_unicode(item.formula, item.form), expand=False))
+        console.print(Panel(readable(item.formula, item.form), expand=False))
     if item.trace:
-        steps = "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}" for k, s in enumerate(item.trace, 1))
-        console.print(Panel(steps, title="what the robot did", expand=False))
+        console.print(Panel(trace_text(item.trace), title="what the robot did", expand=False))
     for number, option in enumerate(item.options, 1):
         console.print(f"  {number}. {option}")
     session.present()
     reply = Prompt.ask("Your answer", choices=[str(n) for n in range(1, len(item.options) + 1)])
     return int(reply) - 1
-
-
-def _unicode(text: str, form: str | None) -> str:
-    """A formula (or hierarchical spec) in Unicode notation, for reading."""
-    from grammar import load_spec, parse_formula, to_unicode
-
-    if form == "hierarchical":
-        return load_spec(text).to_text("unicode").rstrip()
-    return to_unicode(parse_formula(text))

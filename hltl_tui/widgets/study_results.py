@@ -12,11 +12,12 @@ from textual.app import ComposeResult
 from textual.containers import VerticalScroll
 from textual.widgets import DataTable, Static
 
+from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
+                                 participants_line, show, task_rows)
+
 __all__ = ["ResultsPanel", "load_report", "NO_ANSWERS"]
 
-FORMS = ("standard", "hierarchical")
 NO_ANSWERS = "No answers yet"
-TASK_COLUMNS = ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H")
 
 
 def load_report(store_path: str) -> dict | str:
@@ -37,33 +38,12 @@ def load_report(store_path: str) -> dict | str:
     return report
 
 
-def show(value, unit: str = "") -> str:
-    return "-" if value is None else f"{value:.1f}{unit}"
-
-
 def summary_line(report: dict) -> str:
     """Who counts: the CLI's first line, with the excluded codes and the attention checks."""
     excluded = ", ".join(p["participant"] for p in report["excluded"])
     attention = report["attention"]
-    line = (f"participants: {report['participants']}, valid: {report['valid_participants']} "
-            f"(objective accuracy >= {100 * report['min_accuracy']:.0f} %)")
-    line += f"; excluded: {excluded}" if excluded else ""
+    line = participants_line(report) + (f"; excluded: {excluded}" if excluded else "")
     return line + f"\nattention checks: {attention['n']} answered, {show(attention['accuracy'], ' %')} right"
-
-
-def overview_rows(report: dict) -> list[tuple[str, ...]]:
-    """Preference, accuracy and mean time per form, over the valid participants."""
-    return [
-        ("preferred", *(show(report["preference"][f], " %") for f in FORMS)),
-        ("accuracy", *(show(report["accuracy"][f], " %") for f in FORMS)),
-        ("mean time", *(show(report["mean_seconds"][f], " s") for f in FORMS)),
-    ]
-
-
-def task_rows(report: dict) -> list[tuple[str, ...]]:
-    return [(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
-             show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
-            for row in report["per_task"]]
 
 
 class ResultsPanel(VerticalScroll):
@@ -72,11 +52,11 @@ class ResultsPanel(VerticalScroll):
                      markup=False)
         overview = DataTable(id="results-overview", cursor_type="row", zebra_stripes=True)
         overview.add_columns("", *FORMS)
-        overview.border_title = "Over all answers of valid participants"
+        overview.border_title = OVERVIEW_TITLE
         yield overview
         tasks = DataTable(id="results-tasks", cursor_type="row", zebra_stripes=True)
         tasks.add_columns(*TASK_COLUMNS)
-        tasks.border_title = "Per task"
+        tasks.border_title = TASKS_TITLE
         yield tasks
 
     def show_note(self, text: str) -> None:

@@ -17,25 +17,11 @@ from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import Button, OptionList, Static
 
-__all__ = ["StepView", "answer_value", "shown_forms", "readable"]
+from hltl_tui.study_view import PREFERENCE_QUESTION, example_rows, readable, shown_forms, trace_text
 
-PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
+__all__ = ["StepView", "answer_value"]
+
 FORMULA_LABELS = ("Formula A", "Formula B")
-
-
-def readable(text: str, form: str | None) -> str:
-    """A formula (or hierarchical spec) in Unicode notation, the way participants read it."""
-    from grammar import load_spec, parse_formula, to_unicode
-
-    if form == "hierarchical":
-        return load_spec(text).to_text("unicode").rstrip()
-    return to_unicode(parse_formula(text))
-
-
-def shown_forms(step) -> tuple[str, str]:
-    """The order a preference item shows its two forms in: the recorded first one leads."""
-    other = "hierarchical" if step.first == "standard" else "standard"
-    return step.first, other
 
 
 def answer_value(item, step, index: int):
@@ -58,8 +44,8 @@ def page_body(page) -> Group:
     parts = [Text(page.title, style="bold"), Text(""), Text(page.text.strip())]
     if page.examples:
         table = Table("formula", "meaning", show_lines=True, expand=False)
-        for example in page.examples:
-            table.add_row(readable(example.formula, "standard"), example.explanation)
+        for row in example_rows(page):
+            table.add_row(*row)
         parts += [Text(""), table]
     return Group(*parts)
 
@@ -73,9 +59,7 @@ def item_body(item, step) -> Group:
     elif item.formula:
         parts.append(Panel(Text(readable(item.formula, item.form)), expand=False))
     if item.trace:
-        steps = "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}"
-                          for k, s in enumerate(item.trace, 1))
-        parts.append(Panel(Text(steps), title="what the robot did", expand=False))
+        parts.append(Panel(Text(trace_text(item.trace)), title="what the robot did", expand=False))
     return Group(*parts)
 
 

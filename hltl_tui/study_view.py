@@ -1,0 +1,76 @@
+"""What a study shows, as plain strings and rows: formulas in Unicode, pages' examples,
+a run's steps, the order of a preference item's forms, the analysis tables.
+
+Shared by ``hltl study`` (rich prompts and tables) and the app's study widgets, so
+a participant reads the same formulas and a researcher the same numbers in both.
+No Textual and no console output here; each front end lays the pieces out.
+"""
+
+from __future__ import annotations
+
+__all__ = ["FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
+           "readable", "shown_forms", "example_rows", "trace_text", "show", "participants_line",
+           "overview_rows", "task_rows"]
+
+FORMS = ("standard", "hierarchical")
+PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
+OVERVIEW_TITLE = "Over all answers of valid participants"
+TASKS_TITLE = "Per task"
+TASK_COLUMNS = ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H")
+
+
+# --- what a participant reads -------------------------------------------------------------------
+
+
+def readable(text: str, form: str | None) -> str:
+    """A formula (or hierarchical spec) in Unicode notation, the way participants read it."""
+    from grammar import load_spec, parse_formula, to_unicode
+
+    if form == "hierarchical":
+        return load_spec(text).to_text("unicode").rstrip()
+    return to_unicode(parse_formula(text))
+
+
+def shown_forms(step) -> tuple[str, str]:
+    """The order a preference item shows its two forms in: the recorded first one leads."""
+    other = "hierarchical" if step.first == "standard" else "standard"
+    return step.first, other
+
+
+def example_rows(page) -> list[tuple[str, str]]:
+    """A page's examples as (formula in Unicode, meaning)."""
+    return [(readable(example.formula, "standard"), example.explanation) for example in page.examples]
+
+
+def trace_text(trace) -> str:
+    """A trace item's run, one line per step with its true propositions."""
+    return "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}" for k, s in enumerate(trace, 1))
+
+
+# --- what a researcher reads --------------------------------------------------------------------
+
+
+def show(value, unit: str = "") -> str:
+    """A percentage or a time with one decimal; '-' where there is nothing to average."""
+    return "-" if value is None else f"{value:.1f}{unit}"
+
+
+def participants_line(report: dict) -> str:
+    return (f"participants: {report['participants']}, valid: {report['valid_participants']} "
+            f"(objective accuracy >= {100 * report['min_accuracy']:.0f} %)")
+
+
+def overview_rows(report: dict) -> list[tuple[str, ...]]:
+    """Preference, accuracy and mean time per form, over the valid participants."""
+    return [
+        ("preferred", *(show(report["preference"][f], " %") for f in FORMS)),
+        ("accuracy", *(show(report["accuracy"][f], " %") for f in FORMS)),
+        ("mean time", *(show(report["mean_seconds"][f], " s") for f in FORMS)),
+    ]
+
+
+def task_rows(report: dict) -> list[tuple[str, ...]]:
+    """One row per task and form, in TASK_COLUMNS order."""
+    return [(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
+             show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
+            for row in report["per_task"]]
