@@ -12,6 +12,7 @@ an SQLite connection belongs to the thread that opened it.
 from __future__ import annotations
 
 import sqlite3
+import time
 
 from textual import work
 from textual.app import ComposeResult
@@ -59,6 +60,9 @@ def read_study(path: str | None):
 
 class StudyScreen(Screen):
     BINDINGS = bindings(STUDY)
+    # An answer this soon (s) after its item appeared is the second half of a double press
+    # meant for the item before: ignored.  Wall time, not the session's clock (tests fake it).
+    settle_seconds = 0.3
 
     class StudyLoaded(Message):
         def __init__(self, study, problem: str = ""):
@@ -83,6 +87,7 @@ class StudyScreen(Screen):
         self.phase = "start"  # start | page | item | finish
         self.store = self.record = self.session = None
         self._countdown = None
+        self._item_shown_at = 0.0  # time.monotonic() when the current item appeared
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -194,6 +199,7 @@ class StudyScreen(Screen):
         item = self.session.item
         self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
         self._enter("item")
+        self._item_shown_at = time.monotonic()
         self.session.present()
         if item.time_limit is not None:
             self._countdown = self.set_interval(COUNTDOWN_TICK, self._tick)
@@ -225,11 +231,16 @@ class StudyScreen(Screen):
 
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
         event.stop()
-        if self.phase == "item":
+        if self.phase == "item" and self._settled():
             self._commit(answer_value(self.session.item, self.session.current, event.option_index))
 
     def action_pick(self, number: int) -> None:
-        self._commit(answer_value(self.session.item, self.session.current, number - 1))
+        if self._settled():
+            self._commit(answer_value(self.session.item, self.session.current, number - 1))
+
+    def _settled(self) -> bool:
+        """Whether the item has been shown long enough for a key or click to be meant for it."""
+        return time.monotonic() - self._item_shown_at >= self.settle_seconds
 
     def _commit(self, value=None, *, timed_out: bool = False) -> None:
         """Record the answer through the engine, then show the next step; a refused answer stays."""

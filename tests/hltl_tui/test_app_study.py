@@ -13,6 +13,7 @@ from studies.model import load_study
 from studies.store import Store
 from tests.studies.test_engine import FakeClock
 from tests.studies.test_model import MINIMAL
+from textual import events
 from textual.widgets import DataTable, Input, Static
 
 # The studies tests' minimal study (a consent page, a preference item, a choice item in
@@ -68,14 +69,18 @@ def launch_for(tmp_path, **fields) -> Launch:
     return Launch(mode="study", store=str(tmp_path / "answers.sqlite"), **fields)
 
 
-def run(launch: Launch, steps):
+def run(launch: Launch, steps, *, settle: float | None = 0.0):
+    """Run ``steps`` in the app; answers count at once unless ``settle`` is None (the default wait)."""
     app = make_app(launch)
 
     async def scenario():
         async with app.run_test(size=(160, 50)) as pilot:
             await app.workers.wait_for_complete()
             await pilot.pause()
-            await steps(app, study_screen(app), pilot)
+            screen = study_screen(app)
+            if settle is not None:
+                screen.settle_seconds = settle
+            await steps(app, screen, pilot)
     asyncio.run(scenario())
     return app
 
@@ -145,6 +150,26 @@ def test_a_participant_goes_from_start_to_finish_and_every_answer_is_stored(tmp_
     assert [rows[item]["position"] for item in ORDER] == sorted(row["position"] for row in rows.values())
     assert rows["pref"]["seconds"] == 4.321  # the session's clock times the answer, as in the CLI
     assert all(row["status"] == "completed" and row["timed_out"] == 0 for row in rows.values())
+
+
+def test_a_quick_double_press_answers_one_item_only(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-TWICE")
+        await through_pages(screen, pilot)
+        await pilot.pause(screen.settle_seconds)  # the participant has read the first item
+        for _ in range(2):  # two presses that arrive together, as a quick double press does
+            app.post_message(events.Key("1", "1"))
+        await pilot.pause()
+        assert screen.session.item.id == "obj.standard" and not screen.query_one("#study-error").display
+        screen.settle_seconds = 60  # a click this soon after the item appeared is ignored too
+        await pilot.click("#study-options", offset=(4, 2))
+        assert screen.session.item.id == "obj.standard"
+
+    run(launch, steps, settle=None)
+    assert StudyScreen.settle_seconds == 0.3
+    assert {item: row["answer"] for item, row in stored(launch.store).items()} == {"pref": "standard"}
 
 
 def test_an_answer_with_no_option_is_refused_inline_and_the_item_stays(tmp_path):
