@@ -74,7 +74,6 @@ def _compile(formula, args):
 
 
 def _one(name: str, formula, args) -> int:
-    from planner.automata import SINK
     from planner.automata import export
 
     dfa = _compile(formula, args)
@@ -87,21 +86,10 @@ def _one(name: str, formula, args) -> int:
         print(export.to_dot(dfa) if args.dot else export.to_hoa(dfa), end="")
         return EXIT_OK
     from rich.console import Console
-    from rich.table import Table
 
-    from grammar.printer import to_ascii
+    from hltl_tui.automaton_view import automaton_view
 
-    sizes = dfa.sizes()
-    console = Console(highlight=False)
-    console.print(f"[bold]{name}[/] = {to_ascii(formula)}")
-    console.print(f"{sizes.states} states, {sizes.transitions} transitions "
-                  f"({sizes.transitions_no_loops} without self-loops); initial {dfa.initial}, "
-                  f"accepting {sorted(dfa.accepting)}; atoms {', '.join(dfa.atoms) or '-'}")
-    table = Table("from", "to", "guard")
-    for q, s, guard in dfa.edges():
-        if s != SINK:
-            table.add_row(str(q), str(s), to_ascii(guard))
-    console.print(table)
+    Console(highlight=False).print(automaton_view(name, formula, dfa))
     return EXIT_OK
 
 

@@ -23,6 +23,7 @@ from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl_tui import live
 from hltl_tui.engine import Cancelled, engine_turn
+from hltl_tui.files import write_whole
 from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PathDialog
 
@@ -49,6 +50,12 @@ class Compared(Message):
     def __init__(self, generation: int, comparison):
         super().__init__()
         self.generation, self.comparison = generation, comparison
+
+
+class AutomatonReady(Message):
+    def __init__(self, name: str, formula, dfa):
+        super().__init__()
+        self.name, self.formula, self.dfa = name, formula, dfa
 
 
 class EditorScreen(Screen):
@@ -158,14 +165,10 @@ class EditorScreen(Screen):
         self._write(path)
 
     def _write(self, path: Path) -> None:
-        """Write beside the file, then rename: a crash leaves the old file or the new, never half."""
         text = self.source.text
-        partial = path.with_name(f".{path.name}.saving")
         try:
-            partial.write_text(text, encoding="utf-8")
-            partial.replace(path)
+            write_whole(path, text)
         except OSError as error:
-            partial.unlink(missing_ok=True)
             self._report_error(f"Could not save {path}", error)
             return
         self.path, self.saved_text, self.saved_mtime = path, text, path.stat().st_mtime
@@ -230,9 +233,9 @@ class EditorScreen(Screen):
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
-        if event.worker.group == "live" and event.state == WorkerState.ERROR:
-            self._status("live checking failed; see the message")
-            self._report_error("Live checking hit an internal error (please report it)", event.worker.error)
+        if event.worker.group in ("live", "automaton") and event.state == WorkerState.ERROR:
+            self._status(f"{event.worker.group} failed; see the message")
+            self._report_error("The editor hit an internal error (please report it)", event.worker.error)
 
     def on_checked(self, message: Checked) -> None:
         if message.generation != self.generation:
@@ -268,6 +271,41 @@ class EditorScreen(Screen):
         found = message.comparison
         self.query_one("#comparison", Static).update(comparison_table(found))
         self._status("ok · sizes and flat comparison up to date")
+
+    @on(DataTable.RowSelected, "#sizes")
+    def _open_automaton(self, event: DataTable.RowSelected) -> None:
+        name = event.row_key.value
+        if self.analysis is None or not self.analysis.ok or name not in self.analysis.spec.names:
+            return  # the total row, or a table left from an older text
+        self._status(f"building the automaton of {name}…")
+        self._build_automaton(name, self.analysis.spec.formula(name))
+
+    @work(thread=True, exclusive=True, group="automaton", exit_on_error=False)
+    def _build_automaton(self, name: str, formula) -> None:
+        from planner.automata import AutomatonTooLarge, ltlf_to_dfa
+
+        worker = get_current_worker()
+        try:
+            with engine_turn(lambda: worker.is_cancelled):
+                dfa = ltlf_to_dfa(formula, timeout=live.LIVE.seconds_per_formula)
+        except Cancelled:
+            return
+        except AutomatonTooLarge as error:
+            self.app.call_from_thread(self.notify, f"{name}: {error}", severity="warning")
+            return
+        self.post_message(AutomatonReady(name, formula, dfa))
+
+    def on_automaton_ready(self, message: AutomatonReady) -> None:
+        from hltl_tui.automaton_view import automaton_view
+        from hltl_tui.screens.automaton import AutomatonDialog
+        from planner.automata.export import to_dot
+
+        folder = self.path.parent if self.path else Path.cwd()
+        stem = self.path.stem if self.path else "untitled"
+        self._status(f"automaton of {message.name}")
+        self.app.push_screen(AutomatonDialog(f"automaton of {message.name}",
+                                             automaton_view(message.name, message.formula, message.dfa),
+                                             to_dot(message.dfa), folder / f"{stem}.{message.name}.dot"))
 
     @staticmethod
     def _length(spec, name: str) -> int:

@@ -239,3 +239,31 @@ def test_f5_hands_a_valid_spec_to_the_plan_screen_and_refuses_a_broken_one(tmp_p
 
     drive(Launch(spec=str(tmp_path / "s.hltl")), steps)
     assert seen == {"broken": "editor", "valid": "plan"}
+
+
+def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path):
+    from grammar import load_spec
+    from planner.automata import ltlf_to_dfa
+    from planner.automata.export import to_dot
+
+    path = tmp_path / "s1.hltl"
+    shutil.copy(SCENARIO1, path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        table = app.screen.query_one("#sizes")
+        table.focus()
+        table.move_cursor(row=list(table_rows(app)).index("phi2_2"))
+        await pilot.press("enter")
+        await until(pilot, lambda: type(app.screen).__name__ == "AutomatonDialog", "the automaton dialog")
+        await pilot.press("d")
+        await pilot.pause(0.1)
+        await pilot.press("escape")
+        await pilot.pause(0.05)
+        seen["back"] = type(app.screen).__name__
+
+    drive(Launch(spec=str(path)), steps)
+    dfa = ltlf_to_dfa(load_spec(path.read_text(), str(path)).formula("phi2_2"))
+    assert (tmp_path / "s1.phi2_2.dot").read_text() == to_dot(dfa)
+    assert seen["back"] == "EditorScreen"

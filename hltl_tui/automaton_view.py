@@ -1,0 +1,30 @@
+"""One automaton drawn for people: its formula, sizes, and every edge with its guard.
+
+Shared by ``hltl automaton --spec NAME`` and the editor's automaton dialog, so both
+show the same thing.  Rich renderables only; no Textual.
+"""
+
+from __future__ import annotations
+
+__all__ = ["automaton_view"]
+
+
+def automaton_view(name: str, formula, dfa):
+    """Heading, a sizes line and the edge table (the rejecting sink left out)."""
+    from rich.console import Group
+    from rich.table import Table
+    from rich.text import Text
+
+    from grammar.printer import to_ascii
+    from planner.automata import SINK
+
+    sizes = dfa.sizes()
+    heading = Text.assemble((name, "bold"), f" = {to_ascii(formula)}")
+    summary = Text(f"{sizes.states} states, {sizes.transitions} transitions "
+                   f"({sizes.transitions_no_loops} without self-loops); initial {dfa.initial}, "
+                   f"accepting {sorted(dfa.accepting)}; atoms {', '.join(dfa.atoms) or '-'}")
+    table = Table("from", "to", "guard")
+    for q, s, guard in dfa.edges():
+        if s != SINK:
+            table.add_row(str(q), str(s), to_ascii(guard))
+    return Group(heading, summary, table)
