@@ -101,34 +101,61 @@ async def until(pilot, condition, *, tries: int = 100) -> None:
 async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> None:
     screen.query_one("#study-code", Input).value = code
     await pilot.press(key)
-    await pilot.pause()
 
 
 async def through_pages(screen, pilot) -> None:
     """Agree to consent and read on until an item (or the end) is shown."""
     while screen.phase == "page":
         await pilot.press("enter")
-        await pilot.pause()
 
 
-def stored(store_path) -> dict[str, dict]:
+def stored(store_path, code: str | None = None) -> dict[str, dict]:
+    """The stored answers by item (of participant ``code`` only, if given)."""
     with Store(store_path, create=False) as store:
-        return {row["item"]: row for row in store.answers()}
+        return {row["item"]: row for row in store.answers() if code in (None, row["participant"])}
 
 
 def text_of(screen, selector: str) -> str:
     return str(screen.query_one(selector, Static).render())
 
 
+def _complete_by_script(store_path, study_text: str, code: str) -> None:
+    """A participant who answers everything right, recorded through the engine (no UI)."""
+    import json
+
+    study = load_study(study_text)
+    answers = {i.id: {"answer": "hierarchical" if i.kind == "preference" else i.correct, "seconds": 3}
+               for i in study.items}
+    with Store(store_path) as store:
+        record, session = runner.start(store, study, code=code, seed=1)
+        assert runner.run_script(store, record, session, runner.load_script(json.dumps(answers), study)) is None
+
+
+async def _show_results(app, pilot, key: str) -> None:
+    await pilot.press(key)
+    await app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+def dialog_text(app) -> str:
+    assert isinstance(app.screen, ErrorDialog)
+    return str(app.screen.query_one("#dialog-text", Static).render())
+
+
 # --- tests -----------------------------------------------------------------------------------
 
 
-def test_a_participant_goes_from_start_to_finish_and_every_answer_is_stored(tmp_path):
+def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_results_show_it(
+        tmp_path):
     launch, clock = launch_for(tmp_path), FakeClock()
     seen = []
 
     async def steps(app, screen, pilot):
         assert "Tiny study" in text_of(screen, "#study-which") and "5 items" in text_of(screen, "#study-which")
+        await _show_results(app, pilot, "ctrl+t")
+        assert "No answers yet" in text_of(screen, "#results-summary")
+        assert not screen.query_one("#results-tasks").display
+        await pilot.press("ctrl+t")  # back to the Run tab
         screen.clock = clock
         await begin(screen, pilot, "P-ONE")
         await through_pages(screen, pilot)
@@ -141,10 +168,22 @@ def test_a_participant_goes_from_start_to_finish_and_every_answer_is_stored(tmp_
             await pilot.press(RIGHT[item_id][0])
         await through_pages(screen, pilot)
         assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
+        await _show_results(app, pilot, "ctrl+t")
+        assert text_of(screen, "#results-summary").startswith("participants: 1, valid: 1")
+        _complete_by_script(launch.store, STUDY, "P-DONE")  # one more, alike, while the tab is open
+        await _show_results(app, pilot, "f5")
+        assert text_of(screen, "#results-summary").startswith("participants: 2, valid: 2")
+        overview = screen.query_one("#results-overview", DataTable)
+        assert overview.get_row_at(0) == ["preferred", "0.0 %", "100.0 %"]
+        assert overview.get_row_at(1) == ["accuracy", "100.0 %", "50.0 %"]  # P-ONE missed obj.hierarchical
+        tasks = screen.query_one("#results-tasks", DataTable)
+        assert [tasks.get_row_at(k)[:3] for k in range(tasks.row_count)] == [
+            ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
+            ["tr", "trace", "standard"]]
 
     run(launch, steps)
     assert seen == [f"Question {n} of 5" for n in range(1, 6)]
-    rows = stored(launch.store)
+    rows = stored(launch.store, "P-ONE")
     assert {item: (row["answer"], row["correct"]) for item, row in rows.items()} == \
         {item: answer[1:] for item, answer in RIGHT.items()}
     assert [rows[item]["position"] for item in ORDER] == sorted(row["position"] for row in rows.values())
@@ -152,11 +191,11 @@ def test_a_participant_goes_from_start_to_finish_and_every_answer_is_stored(tmp_
     assert all(row["status"] == "completed" and row["timed_out"] == 0 for row in rows.values())
 
 
-def test_a_quick_double_press_answers_one_item_only(tmp_path):
+def test_a_key_answers_one_item_only_and_a_key_with_no_option_is_refused_inline(tmp_path):
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-TWICE")
+        await begin(screen, pilot, "P-KEYS")
         await through_pages(screen, pilot)
         await pilot.pause(screen.settle_seconds)  # the participant has read the first item
         for _ in range(2):  # two presses that arrive together, as a quick double press does
@@ -166,19 +205,7 @@ def test_a_quick_double_press_answers_one_item_only(tmp_path):
         screen.settle_seconds = 60  # a click this soon after the item appeared is ignored too
         await pilot.click("#study-options", offset=(4, 2))
         assert screen.session.item.id == "obj.standard"
-
-    run(launch, steps, settle=None)
-    assert StudyScreen.settle_seconds == 0.3
-    assert {item: row["answer"] for item, row in stored(launch.store).items()} == {"pref": "standard"}
-
-
-def test_an_answer_with_no_option_is_refused_inline_and_the_item_stays(tmp_path):
-    launch = launch_for(tmp_path)
-
-    async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-WRONG")
-        await through_pages(screen, pilot)
-        await pilot.press("2")  # pref
+        screen.settle_seconds = 0
         await pilot.press("7")  # obj.standard has two options
         assert screen.session.item.id == "obj.standard"
         assert "Choose one of the options 1-2" in text_of(screen, "#study-error")
@@ -187,8 +214,10 @@ def test_an_answer_with_no_option_is_refused_inline_and_the_item_stays(tmp_path)
         await pilot.press("1")
         assert screen.session.item.id == "obj.hierarchical" and not screen.query_one("#study-error").display
 
-    run(launch, steps)
-    assert set(stored(launch.store)) == {"pref", "obj.standard"}
+    run(launch, steps, settle=None)
+    assert StudyScreen.settle_seconds == 0.3
+    assert {item: row["answer"] for item, row in stored(launch.store).items()} == \
+        {"pref": "standard", "obj.standard": "0"}
 
 
 def test_declining_consent_ends_the_session_with_nothing_recorded(tmp_path):
@@ -283,50 +312,6 @@ def test_a_timed_item_times_out_through_the_engine(tmp_path):
     (row,) = stored(launch.store).values()
     assert (row["item"], row["answer"], row["correct"], row["timed_out"], row["seconds"]) == \
         ("pref", None, None, 1, 30.0)
-
-
-def _complete_by_script(store_path, study_text: str, code: str) -> None:
-    """A participant who answers everything right, recorded through the engine (no UI)."""
-    import json
-
-    study = load_study(study_text)
-    answers = {i.id: {"answer": "hierarchical" if i.kind == "preference" else i.correct, "seconds": 3}
-               for i in study.items}
-    with Store(store_path) as store:
-        record, session = runner.start(store, study, code=code, seed=1)
-        assert runner.run_script(store, record, session, runner.load_script(json.dumps(answers), study)) is None
-
-
-async def _show_results(app, pilot, key: str) -> None:
-    await pilot.press(key)
-    await app.workers.wait_for_complete()
-    await pilot.pause()
-
-
-def test_results_panel_shows_the_analysis_and_refreshes(tmp_path):
-    launch = launch_for(tmp_path)
-
-    async def steps(app, screen, pilot):
-        await _show_results(app, pilot, "ctrl+t")
-        assert "No answers yet" in text_of(screen, "#results-summary")
-        assert not screen.query_one("#results-tasks").display
-        _complete_by_script(launch.store, STUDY, "P-DONE")
-        await _show_results(app, pilot, "f5")
-        assert text_of(screen, "#results-summary").startswith("participants: 1, valid: 1")
-        overview = screen.query_one("#results-overview", DataTable)
-        assert overview.get_row_at(0) == ["preferred", "0.0 %", "100.0 %"]
-        assert overview.get_row_at(1) == ["accuracy", "100.0 %", "100.0 %"]
-        tasks = screen.query_one("#results-tasks", DataTable)
-        assert [tasks.get_row_at(k)[:3] for k in range(tasks.row_count)] == [
-            ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
-            ["tr", "trace", "standard"]]
-
-    run(launch, steps)
-
-
-def dialog_text(app) -> str:
-    assert isinstance(app.screen, ErrorDialog)
-    return str(app.screen.query_one("#dialog-text", Static).render())
 
 
 def test_a_broken_study_file_shows_the_error_and_the_app_stays_up(tmp_path):
