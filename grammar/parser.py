@@ -157,13 +157,28 @@ def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     """
     try:
         tree = _lark().parse(text, start="formula_only")
+        return _to_formula(text, tree)
     except UnexpectedInput as error:
         raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line=1)) from None
-    return _to_formula(text, tree)
+    except RecursionError:
+        raise FormulaSyntaxError(_too_deep(text, filename, 1)) from None
 
 
 def parse_statement(text: str, *, filename: str = "<string>", first_line: int = 1) -> Statement:
     """Parse one definition whose text starts on line ``first_line`` of ``filename``."""
+    try:
+        return _statement(text, filename, first_line)
+    except RecursionError:
+        raise FormulaSyntaxError(_too_deep(text, filename, first_line)) from None
+
+
+def _too_deep(text: str, filename: str, first_line: int) -> Diagnostic:
+    """Python's stack ends before the formula does (about a thousand operators in a row)."""
+    return Diagnostic("this formula nests too deeply to read (hundreds of operators in one chain); "
+                      "split it into named sub-specs", filename, first_line, 1, text.split("\n", 1)[0])
+
+
+def _statement(text: str, filename: str, first_line: int) -> Statement:
     try:
         tree = _lark().parse(text, start="start")
     except UnexpectedInput as error:

@@ -46,9 +46,15 @@ def make_app(launch: Launch = Launch()):
         def __init__(self):
             super().__init__()
             self.launch = launch
-            self.add_mode("editor", lambda: EditorScreen(launch))
-            self.add_mode("plan", lambda: PlanScreen(launch))
-            self.add_mode("study", lambda: StudyScreen(launch))
+            self.mode_screens: dict = {}  # mode -> its screen, once made
+            for mode, screen in (("editor", EditorScreen), ("plan", PlanScreen), ("study", StudyScreen)):
+                self.add_mode(mode, self._maker(mode, screen))
+
+        def _maker(self, mode: str, screen):
+            def make():
+                self.mode_screens[mode] = made = screen(launch)
+                return made
+            return make
 
         def on_mount(self) -> None:
             if launch.keys:
@@ -63,14 +69,16 @@ def make_app(launch: Launch = Launch()):
         def unsaved_work(self) -> list[str]:
             """What quitting now would lose, one line per screen that has some."""
             found = []
-            for mode in MODES:
-                for screen in self._screen_stacks.get(mode, []):
-                    describe = getattr(screen, "unsaved", None)
-                    if describe is not None and describe():
-                        found.append(describe())
+            for screen in self.mode_screens.values():
+                describe = getattr(screen, "unsaved", None)
+                line = describe() if describe is not None else None
+                if line:
+                    found.append(line)
             return found
 
         def action_request_quit(self) -> None:
+            if isinstance(self.screen, ConfirmDialog):
+                return  # the question is already asked
             unsaved = self.unsaved_work()
             if not unsaved:
                 self.exit(0)
@@ -83,6 +91,7 @@ def make_app(launch: Launch = Launch()):
 
 
 def parse_args(argv=None) -> Launch:
+    """The Launch a command line asks for; bad files raise HltlError (printed by ``main``)."""
     parser = argparse.ArgumentParser(
         prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
         "automaton sizes and the flat comparison; preview plans; run comprehension studies.")
@@ -99,6 +108,10 @@ def parse_args(argv=None) -> Launch:
     args = parser.parse_args(argv)
     if args.spec is not None and Path(args.spec).is_dir():
         parser.error(f"{args.spec} is a directory, not a spec file")
+    if args.world is not None:
+        from planner.world import find_world
+
+        find_world(args.world)  # a broken world stops here, with its place, not inside the app
     return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store,
                   keys=_user_keys(args.keys))
 
@@ -113,6 +126,7 @@ def _user_keys(named: str | None) -> tuple[tuple[str, str], ...]:
 
 
 def main(argv=None) -> int:
+    """``hltl-tui``: check the command line, then run the app until the user quits."""
     from grammar.errors import HltlError
     from hltl_tui.cli.common import EXIT_USAGE, print_error
 

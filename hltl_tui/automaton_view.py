@@ -9,8 +9,12 @@ from __future__ import annotations
 __all__ = ["automaton_view"]
 
 
-def automaton_view(name: str, formula, dfa):
-    """Heading, a sizes line and the edge table (the rejecting sink left out)."""
+def automaton_view(name: str, formula, dfa, *, max_edges: int | None = None):
+    """Heading, a sizes line and the edge table (the rejecting sink left out).
+
+    ``max_edges`` cuts the table (a flat automaton can have a million edges; no one
+    reads them in a terminal) and says how many were left out.
+    """
     from rich.console import Group
     from rich.table import Table
     from rich.text import Text
@@ -24,7 +28,14 @@ def automaton_view(name: str, formula, dfa):
                    f"({sizes.transitions_no_loops} without self-loops); initial {dfa.initial}, "
                    f"accepting {sorted(dfa.accepting)}; atoms {', '.join(dfa.atoms) or '-'}")
     table = Table("from", "to", "guard")
+    shown = 0
     for q, s, guard in dfa.edges():
-        if s != SINK:
-            table.add_row(str(q), str(s), to_ascii(guard))
+        if s == SINK:
+            continue
+        if max_edges is not None and shown == max_edges:
+            left = sizes.transitions - shown
+            table.add_row("…", "…", f"{left} more edges (not shown)")
+            break
+        table.add_row(str(q), str(s), to_ascii(guard))
+        shown += 1
     return Group(heading, summary, table)

@@ -20,15 +20,19 @@ class Cancelled(Exception):
 
 
 @contextmanager
-def engine_turn(cancelled=lambda: False):
+def engine_turn(cancelled=lambda: False, on_wait=None):
     """Hold the engine for one piece of work; raise :class:`Cancelled` if stopped while waiting.
 
     A long plan holds the engine for its whole run; a worker waiting behind it
     checks every 50 ms whether it is still wanted, so stale work never piles up.
+    ``on_wait`` is called once if the engine is busy, so the user hears why nothing moves.
     """
-    while not ENGINE.acquire(timeout=0.05):
-        if cancelled():
-            raise Cancelled
+    if not ENGINE.acquire(blocking=False):
+        if on_wait is not None:
+            on_wait()
+        while not ENGINE.acquire(timeout=0.05):
+            if cancelled():
+                raise Cancelled
     try:
         yield
     finally:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-__all__ = ["Limits", "LIVE", "THOROUGH", "Row", "Measured", "check", "measure", "compare_flat",
+__all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
            "hierarchy_rows", "world_vocabulary", "STARTER"]
 
 STARTER = """\
@@ -36,6 +36,11 @@ class Limits:
 
 LIVE = Limits(seconds_per_formula=2.0, flat_seconds=3.0, flat_states=50_000)
 THOROUGH = Limits(seconds_per_formula=60.0, flat_seconds=120.0, flat_states=1_000_000)
+
+
+def worst_case_seconds(spec, limits: Limits) -> float:
+    """How long building ``spec`` under ``limits`` can take at most (every formula, then the flat one)."""
+    return limits.seconds_per_formula * len(spec.names) + limits.flat_seconds
 
 
 @dataclass(frozen=True)
@@ -96,17 +101,22 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     return Measured(builds, time.perf_counter() - started)
 
 
-def compare_flat(spec, limits: Limits = LIVE, cancel=None):
-    """The Table 2 comparison of ``spec`` with its flat formula (flat side bounded by ``limits``)."""
+def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | None = None):
+    """The Table 2 comparison of ``spec`` with its flat formula, both sides within ``limits``.
+
+    The hierarchical side is ``measured`` (the sizes just shown) or measured now.
+    """
     from planner.automata.sizes import compare
 
-    return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel)
+    measured = measured or measure(spec, limits, cancel)
+    return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
+                   builds=measured.builds)
 
 
 def describe_build(build) -> str:
     """``15 / 43`` states / transitions, or ``> 1200 states (2.0 s)`` when it stopped."""
     if build is None:
-        return "—"
+        return "— (a formula stopped at its limit)"
     if build.stopped:
         return f"> {build.states_reached} states ({build.seconds:.1f} s, stopped)"
     return f"{build.sizes.states} / {build.sizes.transitions}"

@@ -11,23 +11,41 @@ A mistake stops the app with the file, line and column, never a half-applied key
 from __future__ import annotations
 
 import os
-import re
 from pathlib import Path
 
-__all__ = ["default_path", "load_keys", "known_ids"]
+__all__ = ["default_path", "load_keys", "known_ids", "valid_key"]
 
-KEY_TEXT = re.compile(r"^[a-z0-9_+\-]+(,[a-z0-9_+\-]+)*$")
+MODIFIERS = frozenset({"ctrl", "shift", "alt", "meta", "super", "hyper"})
 
 
 def default_path() -> Path:
+    """Where a user's keys live unless ``--keys`` says otherwise (XDG config folder)."""
     config = os.environ.get("XDG_CONFIG_HOME") or Path.home() / ".config"
     return Path(config) / "hltl" / "keys.yaml"
 
 
-def known_ids() -> frozenset[str]:
+def _scopes():
+    """Keys that are live together: the app's with each screen's."""
     from hltl_tui import keymap
 
-    return frozenset(k.id for keys in (keymap.APP, keymap.EDITOR, keymap.PLAN, keymap.STUDY) for k in keys)
+    return {"editor": keymap.APP + keymap.EDITOR, "plan": keymap.APP + keymap.PLAN,
+            "study": keymap.APP + keymap.STUDY}
+
+
+def known_ids() -> frozenset[str]:
+    """Every binding id a keys file may name."""
+    return frozenset(k.id for keys in _scopes().values() for k in keys)
+
+
+def valid_key(key: str) -> bool:
+    """Whether Textual knows ``key`` (``ctrl+w``, ``f5``, ``[``, ``left_square_bracket``...)."""
+    from textual.keys import Keys, key_to_character
+
+    *modifiers, name = key.split("+") if key != "+" else ["+"]
+    if not name or any(m not in MODIFIERS for m in modifiers):
+        return False
+    named = {k.value.split("+")[-1] for k in Keys}
+    return (len(name) == 1 and name.isprintable()) or name in named or key_to_character(name) is not None
 
 
 def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
@@ -52,7 +70,27 @@ def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
     for name, keys in doc.data.items():
         if name not in known:
             raise doc.error(HltlError, (name,), f"no binding '{name}'{did_you_mean(str(name), known)}")
-        if not isinstance(keys, str) or not KEY_TEXT.match(keys.strip().lower()):
-            raise doc.error(HltlError, (name,), f"'{name}' needs keys such as 'ctrl+w' or 'f5,ctrl+g', "
+        if not isinstance(keys, str) or not keys.strip() or not all(
+                valid_key(k.strip()) for k in keys.split(",")):
+            raise doc.error(HltlError, (name,), f"'{name}' needs keys such as 'ctrl+w', 'f5' or 'f5,ctrl+g', "
                                                 f"not {keys!r}")
-    return tuple((name, keys.strip().lower()) for name, keys in doc.data.items())
+    chosen = {name: keys.replace(" ", "") for name, keys in doc.data.items()}
+    _refuse_clashes(doc, chosen)
+    return tuple(chosen.items())
+
+
+def _refuse_clashes(doc, chosen: dict[str, str]) -> None:
+    """Two bindings live at once on one key: the user's choice would silently hide one."""
+    from grammar.errors import HltlError
+
+    defaults = {k.id: k.keys for keys in _scopes().values() for k in keys}
+    changed = {name for name, keys in chosen.items() if keys != defaults[name]}
+    for scope, keys in _scopes().items():
+        owner: dict[str, str] = {}
+        for k in keys:
+            for key in chosen.get(k.id, k.keys).split(","):
+                other = owner.setdefault(key, k.id)
+                if other != k.id and (k.id in changed or other in changed):
+                    mine = k.id if k.id in changed else other
+                    raise doc.error(HltlError, (mine,), f"'{key}' would do both '{other}' and '{k.id}' "
+                                                        f"on the {scope} screen; choose another key")

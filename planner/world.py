@@ -164,6 +164,11 @@ def load_world(path: str | Path) -> World:
         from grammar.errors import Diagnostic
 
         raise WorldError(Diagnostic(error.strerror or str(error), str(path))) from None
+    except UnicodeDecodeError as error:
+        from grammar.errors import Diagnostic
+
+        raise WorldError(Diagnostic(f"not a UTF-8 text file ({error.reason} at byte {error.start})",
+                                    str(path))) from None
     return parse_world(text, filename=str(path))
 
 

@@ -56,16 +56,33 @@ def load_yaml(text: str, filename: str, kind: type[HltlError]) -> YamlDoc:
     except yaml.YAMLError as error:
         raise kind(Diagnostic(f"not valid YAML: {error}", filename)) from None
     marks: dict = {}
-    data = _convert(node, (), marks) if node is not None else None
+    try:
+        data = _convert(node, (), marks) if node is not None else None
+    except _DuplicateKey as twice:
+        line, column = twice.at
+        source = lines[line - 1] if 0 < line <= len(lines) else ""
+        message = f"'{twice.key}' is given twice in one mapping (first on line {twice.first}); keep one"
+        raise kind(Diagnostic(message, filename, line, column, source)) from None
     return YamlDoc(data, filename, lines, marks)
+
+
+class _DuplicateKey(Exception):
+    """A mapping names one key twice: PyYAML would silently keep the last value."""
+
+    def __init__(self, key, at: tuple[int, int], first: int):
+        self.key, self.at, self.first = key, at, first
 
 
 def _convert(node: yaml.Node, path: Path, marks: dict):
     marks[path] = (node.start_mark.line + 1, node.start_mark.column + 1)
     if isinstance(node, yaml.MappingNode):
-        out = {}
+        out, first_line = {}, {}
         for key_node, value_node in node.value:
             key = _scalar(key_node) if isinstance(key_node, yaml.ScalarNode) else str(key_node.value)
+            at = (key_node.start_mark.line + 1, key_node.start_mark.column + 1)
+            if key in out:
+                raise _DuplicateKey(key, at, first_line[key])
+            first_line[key] = at[0]
             out[key] = _convert(value_node, path + (key,), marks)
         return out
     if isinstance(node, yaml.SequenceNode):

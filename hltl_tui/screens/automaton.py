@@ -11,28 +11,46 @@ from textual.screen import ModalScreen
 from textual.widgets import Footer, Label, Static
 
 from hltl_tui.files import write_whole
+from hltl_tui.screens.message import ConfirmDialog
 
 __all__ = ["AutomatonDialog"]
 
 
 class AutomatonDialog(ModalScreen[None]):
-    """States and guarded edges of one DFA; ``d`` writes its DOT next to the spec."""
+    """States and guarded edges of one DFA; ``d`` writes its DOT next to the spec.
+
+    The drawing and the DOT text are made by the worker that built the automaton
+    (they read the engine's tables); ``dot`` is None when it is too big to offer.
+    """
 
     BINDINGS = [Binding("escape,enter", "dismiss", "Close"), Binding("d", "save_dot", "Save DOT")]
 
-    def __init__(self, title: str, drawing, dot: str, dot_path: Path):
+    def __init__(self, title: str, drawing, dot: str | None, dot_path: Path):
         super().__init__(classes="dialog")
         self._title, self._drawing, self._dot, self.dot_path = title, drawing, dot, dot_path
 
     def compose(self) -> ComposeResult:
+        hint = (f"d: save as {self.dot_path}   Esc: close" if self._dot is not None else
+                "too big to save from here: use hltl automaton FILE --spec NAME --dot   Esc: close")
         with Vertical(id="automaton-dialog"):
-            yield Label(self._title, id="dialog-title")
+            yield Label(self._title, id="dialog-title", markup=False)
             with VerticalScroll():
                 yield Static(self._drawing, id="automaton-drawing")
-            yield Label(f"d: save as {self.dot_path}   Esc: close", id="automaton-hint")
+            yield Label(hint, id="automaton-hint", markup=False)
         yield Footer()
 
     def action_save_dot(self) -> None:
+        if self._dot is None:
+            self.notify("too big to save from the app; use hltl automaton --dot", severity="warning")
+            return
+        if self.dot_path.exists():
+            self.app.push_screen(ConfirmDialog(f"{self.dot_path} already exists. Replace it?",
+                                               yes="Replace", no="Keep"),
+                                 lambda yes: self._write() if yes else None)
+            return
+        self._write()
+
+    def _write(self) -> None:
         try:
             write_whole(self.dot_path, self._dot)
         except OSError as error:

@@ -3,9 +3,8 @@
 Each pause in typing starts one worker (a newer edit replaces it) that checks the
 text, then sizes every formula's automaton, then compares with the flattened
 standard formula, posting each result as soon as it has it.  Results of an older
-text are dropped by their generation number.  Nothing is written to disk except
-by an explicit save, which never overwrites a file that changed behind our back
-without asking.
+text are dropped by their generation number, and panels still showing an older
+text's figures are dimmed.  The disk is touched only through ``SpecFile``.
 """
 
 from __future__ import annotations
@@ -23,39 +22,50 @@ from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl_tui import live
 from hltl_tui.engine import Cancelled, engine_turn
-from hltl_tui.files import write_whole
 from hltl_tui.keymap import EDITOR, bindings
-from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PathDialog
+from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
+from hltl_tui.spec_file import FileProblem, SpecFile
+from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
 
 __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
 SHOWN_PROBLEMS = 6
-FLAT_SHOWN = 300  # characters of the flat formula the comparison panel prints
+MAX_EDGES_SHOWN = 500  # rows of an automaton's edge table in its dialog
+MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
-class Checked(Message):
-    def __init__(self, generation: int, analysis, rows, seconds: float):
+class TextChecked(Message):
+    """The analysis of the text of ``generation`` (and the text itself)."""
+
+    def __init__(self, generation: int, text: str, analysis, rows, seconds: float):
         super().__init__()
-        self.generation, self.analysis, self.rows, self.seconds = generation, analysis, rows, seconds
+        self.generation, self.text, self.analysis, self.rows, self.seconds = (
+            generation, text, analysis, rows, seconds)
 
 
-class Measured(Message):
+class SizesReady(Message):
+    """Every formula's automaton size for the text of ``generation``."""
+
     def __init__(self, generation: int, measured):
         super().__init__()
         self.generation, self.measured = generation, measured
 
 
-class Compared(Message):
+class ComparisonReady(Message):
+    """The flat comparison for the text of ``generation``."""
+
     def __init__(self, generation: int, comparison):
         super().__init__()
         self.generation, self.comparison = generation, comparison
 
 
 class AutomatonReady(Message):
-    def __init__(self, name: str, formula, dfa):
+    """One formula's automaton, drawn (and as DOT) by the worker that built it."""
+
+    def __init__(self, name: str, drawing, dot: str | None):
         super().__init__()
-        self.name, self.formula, self.dfa = name, formula, dfa
+        self.name, self.drawing, self.dot = name, drawing, dot
 
 
 class EditorScreen(Screen):
@@ -66,12 +76,13 @@ class EditorScreen(Screen):
     def __init__(self, launch):
         super().__init__()
         self.launch = launch
-        self.path: Path | None = Path(launch.spec) if launch.spec else None
-        self.saved_text = ""
-        self.saved_mtime: float | None = None
+        self.file = SpecFile(None, live.STARTER)
         self.generation = 0
         self.analysis = None
+        self.analysed_text: str | None = None
+        self.rows = ()
         self.vocabulary = None
+        self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
 
@@ -82,21 +93,19 @@ class EditorScreen(Screen):
         with Horizontal(id="editor-body"):
             yield TextArea.code_editor("", id="source", soft_wrap=False, tab_behavior="indent")
             with Vertical(id="insight"):
-                yield Tree("spec", id="hierarchy")
-                yield DataTable(id="sizes", cursor_type="row", zebra_stripes=True)
-                yield Static("", id="comparison")
-        yield Static("", id="problems")
-        yield Static("", id="status")
+                yield HierarchyTree("spec", id="hierarchy")
+                yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
+                yield ComparisonPanel("", id="comparison")
+        yield Static("", id="problems", markup=False)
+        yield Static("", id="status", markup=False)
         yield Footer()
 
     def on_mount(self) -> None:
-        table = self.query_one("#sizes", DataTable)
-        table.add_columns("spec", "level", "length", "states / transitions", "time")
-        self.query_one("#hierarchy", Tree).border_title = "hierarchy"
-        self.query_one("#sizes", DataTable).border_title = "automata"
-        self.query_one("#comparison", Static).border_title = "hierarchical vs flat"
+        self.query_one("#hierarchy").border_title = "hierarchy"
+        self.query_one("#sizes").border_title = "automata (Enter: show one)"
+        self.query_one("#comparison").border_title = "hierarchical vs flat"
         self._load_vocabulary()
-        self._open(self.path)
+        self._open(Path(self.launch.spec) if self.launch.spec else None)
 
     def _load_vocabulary(self) -> None:
         if not self.launch.world:
@@ -106,80 +115,77 @@ class EditorScreen(Screen):
         try:
             self.vocabulary = live.world_vocabulary(self.launch.world)
         except HltlError as error:
-            self._report_error("The world could not be read; propositions are not checked", error)
-
-    # --- files ---------------------------------------------------------------
-
-    @property
-    def filename(self) -> str:
-        return str(self.path) if self.path else "untitled.hltl"
+            report_error(self, "The world could not be read; propositions are not checked", str(error))
 
     @property
     def source(self) -> TextArea:
         return self.query_one("#source", TextArea)
 
+    # --- files ---------------------------------------------------------------
+
     def unsaved(self) -> str | None:
         """One line for the quit question when the text differs from the file."""
-        if self.source.text == self.saved_text:
+        if self.source.text == self.file.text:
             return None
-        return f"unsaved changes to {self.filename}"
+        return f"unsaved changes to {self.file.name}"
 
     def _open(self, path: Path | None) -> None:
-        text, mtime = live.STARTER, None
-        if path is not None and path.exists():
-            try:
-                text, mtime = path.read_text(encoding="utf-8"), path.stat().st_mtime
-            except (OSError, UnicodeDecodeError) as error:
-                self._report_error(f"Could not open {path}", error)
-                return
-        self.path = path
-        self.saved_text = text  # the starter text of a new file counts as nothing to lose
-        self.saved_mtime = mtime
-        self.source.load_text(text)
+        """Show ``path`` (a new file there if missing); a file that cannot be read is left alone."""
+        try:
+            self.file = SpecFile.read(path, live.STARTER) if path else SpecFile(None, live.STARTER)
+        except FileProblem as error:
+            report_error(self, "Could not open the file", str(error))
+            if self.analysed_text is not None:
+                return  # keep what is being edited
+            self.file = SpecFile(None, live.STARTER)  # saving asks for a path: the bad file stays untouched
+        self._scheduled_text = self.file.text
+        self.source.load_text(self.file.text)
         self._show_title()
         self._recheck_now()
 
     def _show_title(self) -> None:
         mark = "" if self.unsaved() is None else " (modified)"
-        self.sub_title = self.filename + mark
+        self.sub_title = self.file.name + mark
 
     def action_save(self) -> None:
-        if self.path is None:
-            self.app.push_screen(PathDialog("Save as (path of a .hltl file):", "spec.hltl"), self._save_as)
+        if self.file.path is None:
+            suggestion = self.launch.spec or "spec.hltl"
+            self.app.push_screen(PathDialog("Save as (path of a .hltl file):", suggestion), self._save_as)
         else:
-            self._save(self.path)
+            self._save(self.file.path)
 
     def _save_as(self, answer: str | None) -> None:
         if answer:
-            self._save(Path(answer).expanduser(), ask_overwrite=True)
+            self._save(Path(answer).expanduser())
 
-    def _save(self, path: Path, *, ask_overwrite: bool = False) -> None:
-        changed_on_disk = (path == self.path and self.saved_mtime is not None and path.exists()
-                           and path.stat().st_mtime != self.saved_mtime)
-        new_target = ask_overwrite and path.exists() and path != self.path
-        if changed_on_disk or new_target:
-            why = "changed on disk since it was opened" if changed_on_disk else "already exists"
-            self.app.push_screen(ConfirmDialog(f"{path} {why}. Overwrite it?", yes="Overwrite", no="Cancel"),
-                                 lambda yes: self._write(path) if yes else None)
-            return
-        self._write(path)
-
-    def _write(self, path: Path) -> None:
-        text = self.source.text
+    def _save(self, target: Path) -> None:
         try:
-            write_whole(path, text)
-        except OSError as error:
-            self._report_error(f"Could not save {path}", error)
+            question = self.file.question_before_saving(target)
+        except FileProblem as error:
+            report_error(self, "Not saved", str(error))
             return
-        self.path, self.saved_text, self.saved_mtime = path, text, path.stat().st_mtime
+        if question is None:
+            self._write(target)
+        else:
+            self.app.push_screen(ConfirmDialog(question, yes="Replace", no="Cancel"),
+                                 lambda yes: self._write(target) if yes else None)
+
+    def _write(self, target: Path) -> None:
+        renamed = target != self.file.path
+        try:
+            self.file = self.file.saved_as(target, self.source.text)
+        except FileProblem as error:
+            report_error(self, "Not saved", str(error))
+            return
         self._show_title()
-        self.notify(f"saved {path}")
-        self._recheck_now()  # the file name is part of every diagnostic
+        self.notify(f"saved {target}")
+        if renamed:
+            self._recheck_now()  # the file name is part of every diagnostic
 
     def action_open(self) -> None:
         def ask_path(go: bool | None = True) -> None:
             if go:
-                self.app.push_screen(PathDialog("Open (path of a .hltl file):", self.filename), opened)
+                self.app.push_screen(PathDialog("Open (path of a .hltl file):", self.file.name), opened)
 
         def opened(answer: str | None) -> None:
             if answer:
@@ -195,123 +201,125 @@ class EditorScreen(Screen):
     @on(TextArea.Changed, "#source")
     def _text_changed(self) -> None:
         self._show_title()
+        if self.source.text == self._scheduled_text:
+            return  # a text just loaded, already being checked
         if self._pause_timer is not None:
             self._pause_timer.stop()
         self._pause_timer = self.set_timer(PAUSE, self._recheck_now)
 
     def _recheck_now(self, limits: live.Limits = live.LIVE) -> None:
         self.generation += 1
+        self._scheduled_text = self.source.text
         self._status("checking…")
-        self._live(self.source.text, self.filename, self.generation, limits)
+        self._live(self.source.text, self.file.name, self.generation, limits)
 
     def action_compare(self) -> None:
-        """Rebuild with the long limits, for a flat automaton the live limits stopped."""
+        """Rebuild with the long limits, for an automaton the live limits stopped."""
+        if self.analysis is None or not self.analysis.ok:
+            self.notify("fix the problems first: only a valid spec has automata", severity="warning")
+            return
         self._recheck_now(live.THOROUGH)
-        self.notify("building with the long limits (up to 2 minutes); typing stops it")
+        seconds = live.worst_case_seconds(self.analysis.spec, live.THOROUGH)
+        self.notify(f"building with the long limits (at most {seconds / 60:.0f} min); typing stops it")
 
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
     def _live(self, text: str, filename: str, generation: int, limits: live.Limits) -> None:
+        from planner.automata import AutomatonTooLarge
+
         worker = get_current_worker()
 
         def cancelled() -> bool:
             return worker.is_cancelled
 
-        from planner.automata import AutomatonTooLarge
+        def waiting() -> None:
+            self.app.call_from_thread(self._status, "checked · waiting for the engine (a plan is running)…")
 
         started = time.perf_counter()
         analysis = live.check(text, filename, self.vocabulary)
         rows = live.hierarchy_rows(analysis.spec) if analysis.ok else ()
-        self.post_message(Checked(generation, analysis, rows, time.perf_counter() - started))
+        self.post_message(TextChecked(generation, text, analysis, rows, time.perf_counter() - started))
         if not analysis.ok or cancelled():
             return
         try:
-            with engine_turn(cancelled):
-                self.post_message(Measured(generation, live.measure(analysis.spec, limits, cancelled)))
-            with engine_turn(cancelled):
-                self.post_message(Compared(generation, live.compare_flat(analysis.spec, limits, cancelled)))
+            with engine_turn(cancelled, waiting):
+                measured = live.measure(analysis.spec, limits, cancelled)
+                self.post_message(SizesReady(generation, measured))
+                comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
+                self.post_message(ComparisonReady(generation, comparison))
         except (Cancelled, AutomatonTooLarge):
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker.group in ("live", "automaton") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
-            self._report_error("The editor hit an internal error (please report it)", event.worker.error)
+            report_error(self, "The editor hit an internal error (please report it)", repr(event.worker.error))
 
-    def on_checked(self, message: Checked) -> None:
+    def on_text_checked(self, message: TextChecked) -> None:
         if message.generation != self.generation:
             return
-        self.analysis = message.analysis
+        self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
         self._problem_index = -1
         self._show_problems(message.analysis.diagnostics)
-        self._show_tree(message.rows, message.analysis.spec)
-        if not message.analysis.ok:
-            self.query_one("#sizes", DataTable).clear()
-            self.query_one("#comparison", Static).update("")
+        self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
+        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel)):
+            panel.set_class(True, "-stale")  # until this text's figures arrive
         ms = message.seconds * 1000
         verdict = "ok" if message.analysis.ok else f"{len(message.analysis.diagnostics)} problem(s)"
         self._status(f"checked in {ms:.0f} ms: {verdict}" + (" · sizing automata…" if message.analysis.ok else ""))
 
-    def on_measured(self, message: Measured) -> None:
-        if message.generation != self.generation or self.analysis is None or not self.analysis.ok:
-            return
-        spec = self.analysis.spec
-        table = self.query_one("#sizes", DataTable)
-        table.clear()
-        for name, build in message.measured.builds.items():
-            table.add_row(name, str(spec.level(name)), str(self._length(spec, name)),
-                          live.describe_build(build), f"{build.seconds * 1000:.0f} ms", key=name)
-        total = message.measured.total
-        table.add_row("total", "", "", live.describe_build(total),
-                      f"{message.measured.seconds * 1000:.0f} ms", key="(total)")
-        self._status(f"automata sized in {message.measured.seconds * 1000:.0f} ms · comparing with the flat formula…")
-
-    def on_compared(self, message: Compared) -> None:
+    def on_sizes_ready(self, message: SizesReady) -> None:
         if message.generation != self.generation:
             return
-        found = message.comparison
-        self.query_one("#comparison", Static).update(comparison_table(found))
+        self.query_one(SizesTable).show(self.rows, message.measured)
+        self._status(f"automata sized in {message.measured.seconds * 1000:.0f} ms · comparing with the flat formula…")
+
+    def on_comparison_ready(self, message: ComparisonReady) -> None:
+        if message.generation != self.generation:
+            return
+        self.query_one(ComparisonPanel).show(message.comparison)
         self._status("ok · sizes and flat comparison up to date")
+
+    # --- one automaton -------------------------------------------------------
 
     @on(DataTable.RowSelected, "#sizes")
     def _open_automaton(self, event: DataTable.RowSelected) -> None:
         name = event.row_key.value
-        if self.analysis is None or not self.analysis.ok or name not in self.analysis.spec.names:
+        if name == TOTAL or self.analysis is None or not self.analysis.ok or name not in self.analysis.spec.names:
             return  # the total row, or a table left from an older text
         self._status(f"building the automaton of {name}…")
         self._build_automaton(name, self.analysis.spec.formula(name))
 
     @work(thread=True, exclusive=True, group="automaton", exit_on_error=False)
     def _build_automaton(self, name: str, formula) -> None:
+        """Build, draw and export under the engine lock: drawing reads the engine's tables too."""
+        from hltl_tui.automaton_view import automaton_view
         from planner.automata import AutomatonTooLarge, ltlf_to_dfa
+        from planner.automata.export import to_dot
 
         worker = get_current_worker()
+        cancelled = lambda: worker.is_cancelled  # noqa: E731
         try:
-            with engine_turn(lambda: worker.is_cancelled):
-                dfa = ltlf_to_dfa(formula, timeout=live.LIVE.seconds_per_formula)
+            with engine_turn(cancelled):
+                dfa = ltlf_to_dfa(formula, timeout=live.LIVE.seconds_per_formula, cancel=cancelled)
+                drawing = automaton_view(name, formula, dfa, max_edges=MAX_EDGES_SHOWN)
+                dot = to_dot(dfa) if dfa.sizes().transitions <= MAX_DOT_EDGES else None
         except Cancelled:
             return
         except AutomatonTooLarge as error:
-            self.app.call_from_thread(self.notify, f"{name}: {error}", severity="warning")
+            self.app.call_from_thread(self._status, f"{name}: {error}")
             return
-        self.post_message(AutomatonReady(name, formula, dfa))
+        self.post_message(AutomatonReady(name, drawing, dot))
 
     def on_automaton_ready(self, message: AutomatonReady) -> None:
-        from hltl_tui.automaton_view import automaton_view
         from hltl_tui.screens.automaton import AutomatonDialog
-        from planner.automata.export import to_dot
 
-        folder = self.path.parent if self.path else Path.cwd()
-        stem = self.path.stem if self.path else "untitled"
         self._status(f"automaton of {message.name}")
-        self.app.push_screen(AutomatonDialog(f"automaton of {message.name}",
-                                             automaton_view(message.name, message.formula, message.dfa),
-                                             to_dot(message.dfa), folder / f"{stem}.{message.name}.dot"))
-
-    @staticmethod
-    def _length(spec, name: str) -> int:
-        from grammar import length
-
-        return length(spec.formula(name))
+        if not self.is_current:
+            return  # the user went elsewhere meanwhile
+        path = self.file.path
+        folder, stem = (path.parent, path.stem) if path else (Path.cwd(), "untitled")
+        self.app.push_screen(AutomatonDialog(f"automaton of {message.name}", message.drawing, message.dot,
+                                             folder / f"{stem}.{message.name}.dot"))
 
     # --- showing what was found ----------------------------------------------
 
@@ -326,31 +334,6 @@ class EditorScreen(Screen):
         if more > 0:
             shown.append(f"… and {more} more (F8 walks through them)")
         panel.update("\n".join(shown))
-
-    def _show_tree(self, rows, spec) -> None:
-        tree = self.query_one("#hierarchy", Tree)
-        tree.clear()
-        if spec is None:
-            tree.root.set_label("(fix the problems to see the hierarchy)")
-            return
-        by_name = {row.name: row for row in rows}
-
-        def label(row: live.Row) -> str:
-            kind = "leaf" if row.leaf else "composite"
-            return f"{row.name}  L{row.level} · {kind} · length {row.length}"
-
-        def add(node, name: str) -> None:
-            row = by_name[name]
-            child = node.add(label(row), data=row, expand=True) if row.children else node.add_leaf(label(row), data=row)
-            for name in row.children:
-                add(child, name)
-
-        root = by_name[spec.root]
-        tree.root.set_label(label(root))
-        tree.root.data = root
-        for name in root.children:
-            add(tree.root, name)
-        tree.root.expand_all()
 
     @on(Tree.NodeSelected, "#hierarchy")
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:
@@ -374,40 +357,13 @@ class EditorScreen(Screen):
         self.source.cursor_location = (line - 1, max(column - 1, 0))
 
     def action_plan(self) -> None:
-        if self.analysis is None or not self.analysis.ok:
+        """Hand the text on screen to the plan screen, checked now if typing outran the worker."""
+        text = self.source.text
+        analysis = self.analysis if text == self.analysed_text else live.check(text, self.file.name, self.vocabulary)
+        if analysis is None or not analysis.ok:
             self.notify("fix the problems first: only a valid spec can be planned", severity="warning")
             return
-        self.app.plan_spec(self.source.text, self.filename)
-
-    # --- messages ------------------------------------------------------------
+        self.app.plan_spec(text, self.file.name)
 
     def _status(self, text: str) -> None:
         self.query_one("#status", Static).update(text)
-
-    def _report_error(self, title: str, error: BaseException) -> None:
-        self.app.push_screen(ErrorDialog(title, str(error) or type(error).__name__))
-
-
-def comparison_table(found):
-    """Table 2's columns for this spec, with a word on what the flat side means."""
-    from rich.console import Group
-    from rich.table import Table
-
-    table = Table("", "flat", "hierarchical", box=None, padding=(0, 1))
-    table.add_row("length", str(found.l_std), str(found.l_hier))
-    table.add_row("states / transitions", live.describe_build(found.standard),
-                  live.describe_build(found.hierarchical))
-    hier_time = "—" if found.hierarchical is None else f"{found.hierarchical.seconds * 1000:.1f} ms"
-    table.add_row("build time", f"{found.standard.seconds * 1000:.1f} ms", hier_time)
-    from grammar.printer import to_unicode
-    from rich.text import Text
-
-    flat_text = to_unicode(found.standard.formula)
-    if len(flat_text) > FLAT_SHOWN:
-        flat_text = flat_text[:FLAT_SHOWN] + f" … ({len(flat_text)} characters)"
-    notes = [Text("flat: " + flat_text, style="dim")]
-    if not found.flat_exact:
-        notes.append("[yellow]the flat formula is not equivalent here (a child was substituted)[/]")
-    if found.standard.stopped:
-        notes.append("[dim]the flat build stopped at the live limit; ctrl+r builds it with long limits[/]")
-    return Group(table, *notes)

@@ -8,7 +8,7 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
 from textual.widgets import Button, Input, Label, Static
 
-__all__ = ["ErrorDialog", "ConfirmDialog", "PathDialog"]
+__all__ = ["ErrorDialog", "ConfirmDialog", "PathDialog", "report_error"]
 
 
 class ErrorDialog(ModalScreen[None]):
@@ -22,7 +22,7 @@ class ErrorDialog(ModalScreen[None]):
 
     def compose(self) -> ComposeResult:
         with Vertical(id="dialog"):
-            yield Label(self._title, id="dialog-title")
+            yield Label(self._title, id="dialog-title", markup=False)
             yield Static(self._text, id="dialog-text", markup=False)
             yield Button("Close", id="close", variant="primary")
 
@@ -31,9 +31,9 @@ class ErrorDialog(ModalScreen[None]):
 
 
 class ConfirmDialog(ModalScreen[bool]):
-    """A yes/no question; Escape answers no."""
+    """A yes/no question; Escape, ``n`` and Enter answer no: losing work takes a deliberate ``y``."""
 
-    BINDINGS = [Binding("escape", "answer(False)", "No"), Binding("y", "answer(True)", "Yes")]
+    BINDINGS = [Binding("escape,n", "answer(False)", "No"), Binding("y", "answer(True)", "Yes")]
 
     def __init__(self, question: str, yes: str = "Yes", no: str = "No"):
         super().__init__(classes="dialog")
@@ -45,6 +45,9 @@ class ConfirmDialog(ModalScreen[bool]):
             with Horizontal(id="dialog-buttons"):
                 yield Button(self._yes, id="yes", variant="error")
                 yield Button(self._no, id="no", variant="primary")
+
+    def on_mount(self) -> None:
+        self.query_one("#no", Button).focus()  # Enter on its own never takes the risky answer
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         self.dismiss(event.button.id == "yes")
@@ -64,7 +67,7 @@ class PathDialog(ModalScreen[str | None]):
 
     def compose(self) -> ComposeResult:
         with Vertical(id="dialog"):
-            yield Label(self._prompt, id="dialog-title")
+            yield Label(self._prompt, id="dialog-title", markup=False)
             yield Input(self._value, id="path")
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
@@ -72,3 +75,12 @@ class PathDialog(ModalScreen[str | None]):
 
     def action_dismiss_none(self) -> None:
         self.dismiss(None)
+
+
+def report_error(screen, title: str, text: str) -> None:
+    """A dialog if ``screen`` is in front; otherwise a short notice, so no dialog lands on
+    another screen (say, in front of a study participant)."""
+    if screen.is_current:
+        screen.app.push_screen(ErrorDialog(title, text))
+    else:
+        screen.app.notify(f"{title}: {text}"[:300], severity="error", timeout=8)

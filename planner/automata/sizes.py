@@ -72,11 +72,13 @@ class Comparison:
 
 
 def compare(spec, *, max_states: int | None = None, timeout: float | None = None,
-            cancel=None, cold: bool = False) -> Comparison:
+            cancel=None, cold: bool = False, builds: dict | None = None) -> Comparison:
     """Build every formula of ``spec`` and its flattened standard formula; the limits bound the flat one.
 
     ``cold`` empties the automaton cache before each side, so neither side's time
     profits from automata the other (or an earlier call) built: what a benchmark wants.
+    ``builds`` (name -> Build, from :func:`spec_builds` under the caller's limits) is
+    used for the hierarchical side instead of building it again without limits.
     """
     from grammar.flatten import flatten
     from grammar.printer import length
@@ -84,7 +86,7 @@ def compare(spec, *, max_states: int | None = None, timeout: float | None = None
     flat = flatten(spec)
     if cold:
         clear_cache()
-    hier = total(spec_builds(spec, cancel=cancel).values())
+    hier = total((builds if builds is not None else spec_builds(spec, cancel=cancel)).values())
     if cold:
         clear_cache()
     std = build(flat.formula, max_states=max_states, timeout=timeout, cancel=cancel)

@@ -83,3 +83,13 @@ def test_statements_derived_from_the_grammar_parse(text):
 
     statement = parse_statement(text)
     assert statement.kind in ("spec", "macro") and statement.name
+
+
+def test_a_formula_too_deep_for_the_stack_is_an_input_error_not_a_crash():
+    from grammar import analyse
+
+    chain = " & ".join(f"F a{i}" for i in range(2000))
+    analysis = analyse(f"root = {chain}\n", "deep.hltl")
+    assert not analysis.ok
+    assert "nests too deeply" in analysis.diagnostics[0].message
+    assert analysis.diagnostics[0].location() == "deep.hltl:1:1"

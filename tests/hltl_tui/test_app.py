@@ -46,14 +46,18 @@ def test_a_keys_file_remaps_a_binding(tmp_path):
     launch = parse_args([str(spec), "--keys", str(keys)])
     assert launch.keys == (("editor.save", "ctrl+w"),)
 
-    async def steps(app, pilot):
-        await pilot.pause(0.1)
-        app.screen.query_one("#source").load_text("root = F b\n")
-        await pilot.press("ctrl+w")
-        await pilot.pause(0.1)
+    def type_then(text: str, key: str):
+        async def steps(app, pilot):
+            await pilot.pause(0.1)
+            app.screen.query_one("#source").load_text(text)
+            await pilot.press(key)
+            await pilot.pause(0.1)
+        return steps
 
-    run(make_app(launch), steps)
+    run(make_app(launch), type_then("root = F b\n", "ctrl+w"))
     assert spec.read_text() == "root = F b\n"
+    run(make_app(launch), type_then("root = F c\n", "ctrl+s"))
+    assert spec.read_text() == "root = F b\n"  # ctrl+s no longer saves
 
 
 def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys):
@@ -75,3 +79,34 @@ def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys
 
     assert main(["--keys", str(tmp_path / "missing.yaml")]) == 2
     assert "cannot read the keys file" in capsys.readouterr().err
+
+    keys.write_text("editor.save: ctrl+zz\n")
+    assert main(["--keys", str(keys)]) == 2
+    assert "needs keys such as" in capsys.readouterr().err
+
+    keys.write_text("editor.save: ctrl+w\neditor.save: ctrl+e\n")
+    assert main(["--keys", str(keys)]) == 2
+    assert "given twice" in capsys.readouterr().err
+
+    keys.write_text("app.quit: ctrl+s\n")
+    assert main(["--keys", str(keys)]) == 2
+    err = capsys.readouterr().err
+    assert "would do both 'app.quit' and 'editor.save' on the editor screen" in err
+
+
+def test_keys_textual_knows_are_accepted(tmp_path):
+    from hltl_tui.user_keys import load_keys
+
+    keys = tmp_path / "keys.yaml"
+    keys.write_text("plan.earlier: '['\nplan.later: right_square_bracket\nstudy.start: ctrl+n\n")
+    assert load_keys(keys) == (("plan.earlier", "["), ("plan.later", "right_square_bracket"),
+                               ("study.start", "ctrl+n"))  # a default clash is not the user's
+
+
+def test_a_broken_world_stops_before_the_app(tmp_path, capsys):
+    from hltl_tui.app import main
+
+    binary = tmp_path / "w.yaml"
+    binary.write_bytes(b"\xff\xfe\x00grid")
+    assert main(["--world", str(binary)]) == 2
+    assert "not a UTF-8 text file" in capsys.readouterr().err

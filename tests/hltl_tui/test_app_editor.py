@@ -81,6 +81,20 @@ def test_comparison_panel_matches_the_compare_command():
     assert found.standard.sizes.states == 20
 
 
+def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
+    from grammar import load_spec
+    from hltl_tui import live
+
+    path = ROOT / "samples" / "specs" / "flat123.hltl"
+    spec = load_spec(path.read_text(), str(path))  # one formula, the flat 1∧2∧3
+    quick = live.Limits(seconds_per_formula=0.3, flat_seconds=0.3, flat_states=2_000)
+    measured = live.measure(spec, quick)
+    found = live.compare_flat(spec, quick, measured=measured)
+    assert all(b.stopped for b in measured.builds.values())
+    assert found.hierarchical is None and found.standard.stopped  # neither side ran unbounded
+    assert live.describe_build(found.hierarchical).startswith("— (a formula stopped")
+
+
 def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
     from grammar import load_spec
     from hltl_tui import live
@@ -104,7 +118,7 @@ def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
         await until(pilot, lambda: "problem" in status(app), "the problem")
         seen["problems"] = panel(app, "#problems")
         seen["tree"] = str(app.screen.query_one("#hierarchy").root.label)
-        seen["rows"] = app.screen.query_one("#sizes").row_count
+        seen["stale"] = app.screen.query_one("#sizes").has_class("-stale")
         source.cursor_location = (0, 0)
         await pilot.press("f8")
         seen["cursor"] = source.cursor_location
@@ -112,7 +126,7 @@ def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
     drive(Launch(spec=str(tmp_path / "new.hltl")), steps)
     assert "new.hltl:2:" in seen["problems"] and "error" in seen["problems"]
     assert "fix the problems" in seen["tree"]
-    assert seen["rows"] == 0  # no sizes for a broken text
+    assert seen["stale"]  # the last valid text's sizes stay, dimmed
     assert seen["cursor"][0] == 1  # line 2, zero-based
 
 
@@ -129,24 +143,91 @@ def test_an_unknown_proposition_is_named_when_a_world_is_given(tmp_path):
     assert "kitchn" in seen["problems"]
 
 
-def test_the_latest_text_wins_when_edits_come_quickly(tmp_path):
+def test_results_of_an_older_text_are_dropped(tmp_path):
+    from hltl_tui import live
+    from hltl_tui.screens.editor import TextChecked
+
     seen = {}
 
     async def steps(app, pilot):
         await settled(app, pilot)
-        source = app.screen.query_one("#source")
-        source.load_text("root = F a & F b\na = F x\nb = G y\n")
-        await pilot.pause(0.01)
-        source.load_text("root = F a\na = F (x U\n")
-        await until(pilot, lambda: "problem" in status(app), "the second text's problem")
-        await app.workers.wait_for_complete()
-        await pilot.pause(0.5)  # a stale result would land in this window
+        screen = app.screen
+        broken = live.check("root = F (x U\n", "old.hltl")
+        screen.post_message(TextChecked(screen.generation - 1, "root = F (x U\n", broken, (), 0.0))
+        await pilot.pause(0.1)
         seen["problems"] = panel(app, "#problems")
-        seen["status"] = status(app)
 
-    drive(Launch(spec=str(tmp_path / "s.hltl")), steps)
-    assert "s.hltl:2:" in seen["problems"]
-    assert "problem" in seen["status"]
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    assert seen["problems"] == "no problems"
+
+
+def test_while_the_engine_is_busy_the_old_figures_are_dimmed_and_the_status_says_why(tmp_path):
+    from hltl_tui.engine import ENGINE
+
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        ENGINE.acquire()  # as a running plan would
+        try:
+            app.screen.query_one("#source").load_text("root = F a & F b\na = F x\nb = G y\n")
+            await until(pilot, lambda: "waiting for the engine" in status(app), "the waiting note")
+            seen["stale"] = app.screen.query_one("#sizes").has_class("-stale")
+            seen["tree"] = [str(n.label).split()[0] for n in app.screen.query_one("#hierarchy").root.children]
+        finally:
+            ENGINE.release()
+        await until(pilot, lambda: "up to date" in status(app), "the new figures")
+        seen["rows"] = set(table_rows(app))
+        seen["fresh"] = not app.screen.query_one("#sizes").has_class("-stale")
+
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    assert seen["stale"] and seen["fresh"]
+    assert seen["tree"] == ["a", "b"]  # the check itself does not wait for the engine
+    assert seen["rows"] == {"root", "a", "b", "total"}
+
+
+def test_a_file_that_cannot_be_read_is_never_overwritten_by_a_save(tmp_path):
+    path = tmp_path / "latin1.hltl"
+    original = "# café\nroot = F a\n".encode("latin-1")
+    path.write_bytes(original)
+    seen = {}
+
+    async def steps(app, pilot):
+        await until(pilot, lambda: type(app.screen).__name__ == "ErrorDialog", "the error")
+        seen["error"] = str(app.screen.query_one("#dialog-text").render())
+        await pilot.press("escape")
+        app.screen.query_one("#source").load_text("root = F b\n")
+        await pilot.press("ctrl+s")
+        await until(pilot, lambda: type(app.screen).__name__ == "PathDialog", "save as")
+        seen["suggested"] = app.screen.query_one("#path").value
+        await pilot.press("enter")
+        await until(pilot, lambda: type(app.screen).__name__ == "ConfirmDialog", "the question")
+        await pilot.press("enter")  # Enter alone answers no
+        await pilot.pause(0.05)
+        seen["after"] = type(app.screen).__name__
+
+    drive(Launch(spec=str(path)), steps)
+    assert "not a UTF-8 text file" in seen["error"]
+    assert seen["suggested"] == str(path)
+    assert seen["after"] == "EditorScreen"
+    assert path.read_bytes() == original
+
+
+def test_enter_in_the_quit_question_stays(tmp_path):
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        app.screen.query_one("#source").insert("# more\n", (0, 0))
+        await pilot.press("ctrl+q")
+        await pilot.press("ctrl+q")  # asked once, not twice
+        await pilot.press("enter")
+        await pilot.pause(0.05)
+        seen["screen"] = type(app.screen).__name__
+
+    app = drive(Launch(spec=str(tmp_path / "s.hltl")), steps)
+    assert seen["screen"] == "EditorScreen"
+    assert app.return_code is None  # still running when the test ended it
 
 
 def test_save_writes_the_file_and_a_new_spec_asks_for_a_path(tmp_path, monkeypatch):
@@ -236,9 +317,24 @@ def test_f5_hands_a_valid_spec_to_the_plan_screen_and_refuses_a_broken_one(tmp_p
         await pilot.press("f5")
         await pilot.pause(0.1)
         seen["valid"] = app.current_mode
+        seen["handed"] = app.screen.spec_text
 
     drive(Launch(spec=str(tmp_path / "s.hltl")), steps)
-    assert seen == {"broken": "editor", "valid": "plan"}
+    assert (seen["broken"], seen["valid"]) == ("editor", "plan")
+    assert seen["handed"] == SCENARIO1.read_text()
+
+
+def test_f5_right_after_typing_checks_the_text_on_screen_not_the_last_checked_one(tmp_path):
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        app.screen.query_one("#source").insert("(", (0, 0))  # broken, and not yet checked
+        await pilot.press("f5")
+        seen["mode"] = app.current_mode
+
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    assert seen["mode"] == "editor"
 
 
 def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path):

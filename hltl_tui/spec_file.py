@@ -1,0 +1,70 @@
+"""The editor's file, as data: which path, what text was last saved there, and when.
+
+Every decision about the disk is made here, away from the screen: whether a save
+must ask first (the file changed behind our back, or another file would be
+replaced) and whether a path can be written at all.  Nothing is ever written
+without a user's save, and nothing is replaced without a question.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from hltl_tui.files import write_whole
+
+__all__ = ["SpecFile", "FileProblem"]
+
+
+class FileProblem(Exception):
+    """A path that cannot be read or written, in words a user can act on."""
+
+
+@dataclass(frozen=True)
+class SpecFile:
+    path: Path | None  # None: not saved anywhere yet
+    text: str  # what the disk holds (or the starter text of a new file)
+    mtime: float | None = None  # when we last read or wrote it; None: we never saw it on disk
+
+    @property
+    def name(self) -> str:
+        return str(self.path) if self.path else "untitled.hltl"
+
+    @classmethod
+    def read(cls, path: Path, starter: str) -> "SpecFile":
+        """The file at ``path``, or a new one there (holding ``starter``) if it does not exist."""
+        if not path.exists():
+            return cls(path, starter)
+        if path.is_dir():
+            raise FileProblem(f"{path} is a folder, not a spec file")
+        try:
+            return cls(path, path.read_text(encoding="utf-8"), path.stat().st_mtime)
+        except UnicodeDecodeError as error:
+            raise FileProblem(f"{path} is not a UTF-8 text file ({error.reason} at byte {error.start}); "
+                              "it was not opened, so nothing of it can be lost") from None
+        except OSError as error:
+            raise FileProblem(f"cannot read {path}: {error.strerror or error}") from None
+
+    def question_before_saving(self, target: Path) -> str | None:
+        """Why a save to ``target`` must ask first, or None; raises FileProblem if it cannot work."""
+        if target.is_dir():
+            raise FileProblem(f"{target} is a folder; give a file name inside it")
+        if not target.parent.exists():
+            raise FileProblem(f"the folder {target.parent} does not exist")
+        if not target.exists():
+            return None
+        if target != self.path:
+            return f"{target} already exists. Replace it?"
+        if self.mtime is None:
+            return f"{target} was created by someone else after it was opened here. Replace it?"
+        if target.stat().st_mtime != self.mtime:
+            return f"{target} changed on disk since it was opened. Replace it with this text?"
+        return None
+
+    def saved_as(self, target: Path, text: str) -> "SpecFile":
+        """Write ``text`` to ``target`` whole; the file as it now is on disk."""
+        try:
+            write_whole(target, text)
+        except OSError as error:
+            raise FileProblem(f"could not save {target}: {error.strerror or error}") from None
+        return SpecFile(target, text, target.stat().st_mtime)

@@ -1,0 +1,97 @@
+"""What the editor shows beside the text: the hierarchy, the automata, the flat comparison.
+
+Each panel is filled from the immutable results of ``hltl_tui.live``; none of
+them computes anything, so they are cheap to redraw on every result.
+"""
+
+from __future__ import annotations
+
+from textual.widgets import DataTable, Static, Tree
+
+from hltl_tui import live
+
+__all__ = ["HierarchyTree", "SizesTable", "ComparisonPanel", "comparison_table", "FLAT_SHOWN"]
+
+FLAT_SHOWN = 300  # characters of the flat formula the comparison panel prints
+TOTAL = "(total)"  # the sizes table's key of its sum row
+
+
+class HierarchyTree(Tree):
+    """The spec's names from the root down; a node's data is its ``live.Row``."""
+
+    def show(self, rows, spec) -> None:
+        self.clear()
+        if spec is None:
+            self.root.set_label("(fix the problems to see the hierarchy)")
+            self.root.data = None
+            return
+        by_name = {row.name: row for row in rows}
+
+        def add(node, name: str) -> None:
+            row = by_name[name]
+            if row.children:
+                child = node.add(_label(row), data=row, expand=True)
+                for below in row.children:
+                    add(child, below)
+            else:
+                node.add_leaf(_label(row), data=row)
+
+        root = by_name[spec.root]
+        self.root.set_label(_label(root))
+        self.root.data = root
+        for name in root.children:
+            add(self.root, name)
+        self.root.expand_all()
+
+
+def _label(row: live.Row) -> str:
+    kind = "leaf" if row.leaf else "composite"
+    return f"{row.name}  L{row.level} · {kind} · length {row.length}"
+
+
+class SizesTable(DataTable):
+    """One row per formula (states / transitions, build time) and their total; Enter opens one."""
+
+    def on_mount(self) -> None:
+        self.add_columns("spec", "level", "length", "states / transitions", "time")
+
+    def show(self, rows, measured) -> None:
+        self.clear()
+        for row in rows:
+            build = measured.builds[row.name]
+            self.add_row(row.name, str(row.level), str(row.length), live.describe_build(build),
+                         f"{build.seconds * 1000:.0f} ms", key=row.name)
+        self.add_row("total", "", "", live.describe_build(measured.total),
+                     f"{measured.seconds * 1000:.0f} ms", key=TOTAL)
+        self.set_class(False, "-stale")
+
+
+class ComparisonPanel(Static):
+    def show(self, comparison) -> None:
+        self.update(comparison_table(comparison))
+        self.set_class(False, "-stale")
+
+
+def comparison_table(found):
+    """Table 2's columns for this spec, with a word on what the flat side means."""
+    from rich.console import Group
+    from rich.table import Table
+    from rich.text import Text
+
+    from grammar.printer import to_unicode
+
+    table = Table("", "flat", "hierarchical", box=None, padding=(0, 1))
+    table.add_row("length", str(found.l_std), str(found.l_hier))
+    table.add_row("states / transitions", live.describe_build(found.standard),
+                  live.describe_build(found.hierarchical))
+    hier_time = "—" if found.hierarchical is None else f"{found.hierarchical.seconds * 1000:.1f} ms"
+    table.add_row("build time", f"{found.standard.seconds * 1000:.1f} ms", hier_time)
+    flat_text = to_unicode(found.standard.formula)
+    if len(flat_text) > FLAT_SHOWN:
+        flat_text = flat_text[:FLAT_SHOWN] + f" … ({len(flat_text)} characters)"
+    notes = [Text("flat: " + flat_text, style="dim")]
+    if not found.flat_exact:
+        notes.append(Text("the flat formula is not equivalent here (a child was substituted)", style="yellow"))
+    if found.standard.stopped or found.hierarchical is None:
+        notes.append(Text("a build stopped at the live limit; ctrl+r builds again with long limits", style="dim"))
+    return Group(table, *notes)
