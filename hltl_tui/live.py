@@ -92,12 +92,31 @@ def hierarchy_rows(spec) -> tuple[Row, ...]:
                  for name in spec.names)
 
 
+_STOPPED: dict = {}  # (formula, seconds) -> the Build that stopped at that limit
+_STOPPED_KEPT = 64
+
+
 def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
-    """A Build per formula of ``spec``; a formula over its time limit shows how far it got."""
-    from planner.automata.sizes import spec_builds
+    """A Build per formula of ``spec``; a formula over its time limit shows how far it got.
+
+    Finished automata are cached by the engine; a formula that ran out of time is
+    remembered here, so typing elsewhere in a spec does not pay its limit again.
+    """
+    from planner.automata.sizes import build
 
     started = time.perf_counter()
-    builds = spec_builds(spec, timeout=limits.seconds_per_formula, cancel=cancel)
+    builds = {}
+    for name in spec.names:
+        formula = spec.formula(name)
+        key = (formula, limits.seconds_per_formula)
+        found = _STOPPED.get(key)
+        if found is None:
+            found = build(formula, timeout=limits.seconds_per_formula, cancel=cancel)
+            if found.stopped:
+                if len(_STOPPED) >= _STOPPED_KEPT:
+                    _STOPPED.pop(next(iter(_STOPPED)))
+                _STOPPED[key] = found
+        builds[name] = found
     return Measured(builds, time.perf_counter() - started)
 
 

@@ -93,6 +93,8 @@ def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
     assert all(b.stopped for b in measured.builds.values())
     assert found.hierarchical is None and found.standard.stopped  # neither side ran unbounded
     assert live.describe_build(found.hierarchical).startswith("— (a formula stopped")
+    again = live.measure(spec, quick)  # typing elsewhere does not pay the limit again
+    assert all(again.builds[name] is measured.builds[name] for name in spec.names)
 
 
 def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
