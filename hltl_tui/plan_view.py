@@ -22,14 +22,15 @@ def colour(robot: int) -> str:
 
 
 def summary(result) -> Table:
-    """Status first, then what the plan costs and how it was found."""
+    """Status first, then what the plan costs and how it was found (names and notes as written)."""
     table = Table(show_header=False, box=None, padding=(0, 2))
     status = {"solved": "green", "infeasible": "yellow"}.get(result.status, "red")
     table.add_row("status", f"[{status}]{result.status}[/]")
     if result.plan is not None:
         plan = result.plan
         table.add_row(f"cost ({result.objective})", f"{plan.cost(result.objective, result.omega):g}")
-        table.add_row("robot costs", " ".join(f"{r.name}={c}" for r, c in zip(plan.robots, plan.costs)))
+        costs = " ".join(f"{r.name}={c}" for r, c in zip(plan.robots, plan.costs))
+        table.add_row("robot costs", escape(costs))
         table.add_row("horizon / makespan", f"{plan.horizon} / {plan.makespan}  ({plan.schedule} layout)")
         verdict = "[green]verified[/]" if result.verified else "[red]FAILED[/] " + escape("; ".join(result.problems))
         table.add_row("verification", verdict)
@@ -89,8 +90,8 @@ def timeline(plan, spec, at: int | None = None) -> Table:
         for t, leaf in enumerate(plan.leaf_timeline(r)):
             style = colour(leaves.index(leaf)) if leaf else "dim"
             row.append(marks[leaf] if leaf else "·", style=f"{style} reverse" if t == at else style)
-        table.add_row(robot.name, row, str(plan.costs[r]))
-    table.caption = "  ".join(f"{marks[leaf]}={leaf}" for leaf in leaves)
+        table.add_row(Text(robot.name), row, str(plan.costs[r]))
+    table.caption = Text("  ".join(f"{marks[leaf]}={leaf}" for leaf in leaves))
     return table
 
 

@@ -14,6 +14,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from rich.text import Text
 from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
@@ -223,7 +224,7 @@ class PlanScreen(Screen):
         from planner import bundled_scenarios
 
         source = self.query_one("#plan-source", Select)
-        editor = f"editor's spec: {Path(self.spec_file).name}"
+        editor = Text(f"editor's spec: {Path(self.spec_file).name}")  # Text: a name is not markup
         source.set_options([(editor, EDITOR_SPEC), *((n, n) for n in bundled_scenarios())])
         source.value = EDITOR_SPEC
         self.action_run()

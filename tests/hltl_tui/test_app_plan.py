@@ -9,6 +9,7 @@ import re
 import subprocess
 import sys
 import time
+from dataclasses import replace
 
 from rich.console import Console
 
@@ -234,3 +235,29 @@ def test_views_import_no_textual():
     code = "import sys, hltl_tui.plan_view, hltl_tui.cli.plan; print('textual' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert done.stdout.strip() == "False", done.stderr
+
+
+def test_names_are_shown_as_written_not_as_markup():
+    from grammar import load_spec
+    from hltl_tui.plan_view import summary, timeline
+    from textual.widgets._select import SelectCurrent
+
+    problem, result = small_plan()
+    robots = tuple(replace(robot, name="[bold]r0") for robot in result.plan.robots)
+    odd = replace(result, plan=replace(result.plan, robots=robots))
+    shown = Console(width=120, file=io.StringIO(), record=True)
+    shown.print(summary(odd), timeline(odd.plan, load_spec("root = F a\na = F (d5 & default)")))
+    printed = shown.export_text()
+    assert "[bold]r0=" in printed and "[bold]r0 " in printed
+    found = {}
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        fill(app, robots="1")
+        app.plan_spec("root = F a\na = F (d5 & default)\n", "notes/[bold]spec.hltl")
+        await pilot.pause()
+        found["source"] = app.screen.query_one("#plan-source").query_one(SelectCurrent).query_one("#label")
+        found["source"] = found["source"].render().plain
+
+    run(make_app(Launch(mode="plan")), steps)
+    assert found["source"] == "editor's spec: [bold]spec.hltl"
