@@ -144,7 +144,7 @@ class Planned(Message):
 class Refused(Message):
     """The inputs of run ``run`` could not be planned: the error says where and why."""
 
-    def __init__(self, run: int, error: Exception):
+    def __init__(self, run: int, error: HltlError):
         super().__init__()
         self.run, self.error = run, error
 
@@ -288,16 +288,17 @@ class PlanScreen(Screen):
         started = time.perf_counter()
         try:
             with engine_turn(cancelled):
-                problem, options = request.build()
+                try:
+                    problem, options = request.build()
+                except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
+                    self.post_message(Refused(run, error))
+                    return
                 result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled))
         except Cancelled:
             result = PlanResult("cancelled", None, request.objective, PlanOptions.omega, 0, 0,
                                 time.perf_counter() - started,
                                 message="cancelled while waiting for the engine")
             problem = None
-        except (HltlError, ValueError) as error:  # ValueError: a scenario's weight or omega is not a number
-            self.post_message(Refused(run, error))
-            return
         self.post_message(Planned(run, problem, result))
 
     def _reporter(self, run: int, cancelled):
@@ -350,7 +351,7 @@ class PlanScreen(Screen):
         if message.run != self._run:
             return
         request = self._finish()
-        text = message.error.render() if isinstance(message.error, HltlError) else str(message.error)
+        text = message.error.render()
         self._show(f"Cannot plan {request.describe()}", None, problem=text)
         self._status(f"cannot plan {request.describe()}: see the message")
         self.app.push_screen(ErrorDialog(f"Cannot plan {request.describe()}", text))

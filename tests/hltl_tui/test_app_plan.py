@@ -70,6 +70,11 @@ def results(seen, kind):
     return [m for m in seen if isinstance(m, kind)]
 
 
+def quick(app) -> None:
+    """A form that plans scenario 1 in well under a second."""
+    fill(app, robots="2")
+
+
 def test_scenario1_plans_verified_and_steps_through_time():
     seen, found = [], {}
 
@@ -261,3 +266,27 @@ def test_names_are_shown_as_written_not_as_markup():
 
     run(make_app(Launch(mode="plan")), steps)
     assert found["source"] == "editor's spec: [bold]spec.hltl"
+
+
+# --- sharing the engine, dialogs, cancelling, errors that are bugs ---------------------
+
+def test_a_planner_bug_is_an_internal_error_not_a_refusal(monkeypatch):
+    import planner
+
+    def broken(*args, **kwargs):
+        raise ValueError("a planner bug")
+
+    monkeypatch.setattr(planner, "plan", broken)
+    seen, found = [], {}
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        quick(app)
+        await pilot.press("ctrl+g")
+        await until(pilot, lambda: isinstance(app.screen, ErrorDialog) and app.screen.query("#dialog-text"))
+        found["title"] = text(app.screen.query_one("#dialog-title"))
+        found["dialog"] = text(app.screen.query_one("#dialog-text"))
+
+    run(make_app(Launch(mode="plan")), steps, seen)
+    assert "internal error" in found["title"] and "a planner bug" in found["dialog"]
+    assert not results(seen, Refused)
