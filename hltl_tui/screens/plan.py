@@ -5,6 +5,11 @@ on the launch world), the pane on the right shows the result the way ``hltl plan
 prints it, plus one instant ``t`` that the user moves with the keys in
 ``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
 cancelled, reports progress to the status line and posts its result as a message.
+
+What went wrong is kept in the result pane's panel; a dialog shows it too, but
+only while this screen is in front: a run that ends while the user is on another
+screen (the study, say) only leaves a brief notice there, and no dialog follows
+when the user comes back (the panel has the message).
 """
 
 from __future__ import annotations
@@ -340,10 +345,8 @@ class PlanScreen(Screen):
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is self._worker and event.state == WorkerState.ERROR:
             self._finish()
-            self.query_one("#plan-result").remove_class("-stale")
-            self._status("the planner failed: an internal error (please report it)")
-            self.app.push_screen(ErrorDialog("The planner hit an internal error (please report it)",
-                                             repr(event.worker.error)))
+            self._fail("The planner hit an internal error (please report it)", repr(event.worker.error),
+                       "the planner failed: an internal error (please report it)")
 
     # --- results -------------------------------------------------------------------
 
@@ -351,10 +354,21 @@ class PlanScreen(Screen):
         if message.run != self._run:
             return
         request = self._finish()
-        text = message.error.render()
-        self._show(f"Cannot plan {request.describe()}", None, problem=text)
-        self._status(f"cannot plan {request.describe()}: see the message")
-        self.app.push_screen(ErrorDialog(f"Cannot plan {request.describe()}", text))
+        self._fail(f"Cannot plan {request.describe()}", message.error.render(),
+                   f"cannot plan {request.describe()}: see the message")
+
+    def _fail(self, title: str, text: str, status: str) -> None:
+        """A run that went wrong: the panel keeps the message; a dialog only if this screen is in front.
+
+        Titles and texts go to the dialog as plain strings (never markup built from a path).
+        """
+        self._show(title, None, problem=text)
+        self._status(status)
+        if self.is_current:
+            self.app.push_screen(ErrorDialog(title, text))
+        else:  # e.g. the study is showing: no dialog in front of a participant
+            self.notify(f"{title}: the message is on the plan screen", severity="warning", timeout=3,
+                        markup=False)
 
     def on_planned(self, message: Planned) -> None:
         if message.run != self._run:

@@ -9,13 +9,16 @@ import re
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import replace
 
 from rich.console import Console
 
 from hltl_tui.app import Launch, make_app
+from hltl_tui.engine import ENGINE
 from hltl_tui.screens.message import ErrorDialog
-from hltl_tui.screens.plan import Planned, Refused, read_form
+from hltl_tui.screens.plan import PlanScreen, Planned, Refused, read_form
+from hltl_tui.screens.study import StudyScreen
 
 
 def run(app, steps, seen=None):
@@ -68,6 +71,21 @@ def expanded_so_far(app) -> int:
 
 def results(seen, kind):
     return [m for m in seen if isinstance(m, kind)]
+
+
+@contextmanager
+def engine_busy():
+    """The engine held by the test, as a long build of the editor's would hold it."""
+    assert ENGINE.acquire(timeout=10), "the engine stayed busy"
+    try:
+        yield
+    finally:
+        ENGINE.release()
+
+
+def planning(app) -> bool:
+    """A plan worker has started (it may still be waiting for the engine)."""
+    return any(worker.group == "plan" and worker.is_running for worker in app.workers)
 
 
 def quick(app) -> None:
@@ -269,6 +287,31 @@ def test_names_are_shown_as_written_not_as_markup():
 
 
 # --- sharing the engine, dialogs, cancelling, errors that are bugs ---------------------
+
+def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dialog(tmp_path):
+    seen, found, notices = [], {}, []
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        notify = app.notify
+        app.notify = lambda message, **how: (notices.append(message), notify(message, **how))
+        with engine_busy():
+            app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl")
+            await until(pilot, lambda: planning(app))
+            app.switch_mode("study")  # in front of a participant, say
+            await pilot.pause()
+        await until(pilot, lambda: results(seen, Refused))
+        await pilot.pause()
+        found["away"] = type(app.screen)
+        app.switch_mode("plan")
+        await pilot.pause()
+        found["back"], found["panel"] = type(app.screen), text(app.screen.query_one("#plan-problem"))
+
+    run(make_app(Launch(mode="plan", store=str(tmp_path / "results.sqlite"))), steps, seen)
+    assert found["away"] is StudyScreen and found["back"] is PlanScreen
+    assert "teleport" in found["panel"]
+    assert len(notices) == 1 and notices[0].startswith("Cannot plan bad.hltl")
+
 
 def test_a_planner_bug_is_an_internal_error_not_a_refusal(monkeypatch):
     import planner
