@@ -6,10 +6,11 @@ prints it, plus one instant ``t`` that the user moves with the keys in
 ``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
 cancelled, reports progress to the status line and posts its result as a message.
 
-What went wrong is kept in the result pane's panel; a dialog shows it too, but
-only while this screen is in front: a run that ends while the user is on another
-screen (the study, say) only leaves a brief notice there, and no dialog follows
-when the user comes back (the panel has the message).
+A cancelled run leaves the previous result on display.  What went wrong is kept
+in the result pane's panel; a dialog shows it too, but only while this screen is
+in front: a run that ends while the user is on another screen (the study, say)
+only leaves a brief notice there, and no dialog follows when the user comes back
+(the panel has the message).
 """
 
 from __future__ import annotations
@@ -374,10 +375,20 @@ class PlanScreen(Screen):
         if message.run != self._run:
             return
         request, result = self._finish(), message.result
+        if result.status == "cancelled" and self._shown is not None:
+            self._keep_previous(result)
+            return
         self._show(request.describe(), (message.problem, result), problem=_why_no_plan(result))
         self._status(_outcome(result) + (f" · {self._steps_hint()}" if result.plan else ""))
         if result.plan is not None:
             self.query_one("#plan-map").focus()
+
+    def _keep_previous(self, result) -> None:
+        """A cancelled run: the result shown before it stays, at the same instant."""
+        self.query_one("#plan-result").remove_class("-stale")
+        kept = "plan" if self._plan_shown() is not None else "result"
+        hint = f" · {self._steps_hint()}" if kept == "plan" else ""
+        self._status(f"{_outcome(result)} · the {kept} shown is the previous one{hint}")
 
     def _show(self, title: str, shown, problem: str | None) -> None:
         """A finished run: title, summary, the problem panel if any, map and timeline if a plan."""

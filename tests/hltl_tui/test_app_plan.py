@@ -313,6 +313,36 @@ def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dial
     assert len(notices) == 1 and notices[0].startswith("Cannot plan bad.hltl")
 
 
+def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
+    seen, found = [], {}
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        quick(app)
+        await pilot.press("ctrl+g")
+        await until(pilot, lambda: results(seen, Planned))
+        await pilot.press("]", "]")
+        screen = app.screen
+        before = [text(screen.query_one(f"#plan-{part}")) for part in ("title", "summary", "map", "instant")]
+        with engine_busy():
+            fill(app, robots="3")
+            press_while_busy(app, "ctrl+g")
+            await until(pilot, lambda: planning(app))
+            press_while_busy(app, "escape")
+            await until(pilot, lambda: len(results(seen, Planned)) == 2)
+            await pilot.pause()
+        found["same"] = before == [text(screen.query_one(f"#plan-{part}"))
+                                   for part in ("title", "summary", "map", "instant")]
+        found["t"], found["status"] = screen.t, status(app)
+        found["stale"] = screen.query_one("#plan-result").has_class("-stale")
+        found["panel"] = screen.query_one("#plan-problem").display
+
+    run(make_app(Launch(mode="plan")), steps, seen)
+    assert results(seen, Planned)[-1].result.status == "cancelled"
+    assert found["same"] and found["t"] == 2 and not found["stale"] and not found["panel"]
+    assert found["status"].startswith("cancelled") and "the plan shown is the previous one" in found["status"]
+
+
 def test_a_planner_bug_is_an_internal_error_not_a_refusal(monkeypatch):
     import planner
 
