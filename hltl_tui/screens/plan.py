@@ -6,11 +6,13 @@ prints it, plus one instant ``t`` that the user moves with the keys in
 ``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
 cancelled, reports progress to the status line and posts its result as a message.
 
-A cancelled run leaves the previous result on display.  What went wrong is kept
-in the result pane's panel; a dialog shows it too, but only while this screen is
-in front: a run that ends while the user is on another screen (the study, say)
-only leaves a brief notice there, and no dialog follows when the user comes back
-(the panel has the message).
+The engine is shared with the editor's background builds: a run first stops the
+editor's live checks, says so while it waits for the engine, and starts its clock
+(the planner's timeout) only once it holds it.  A cancelled run leaves the previous
+result on display.  What went wrong is kept in the result pane's panel; a dialog
+shows it too, but only while this screen is in front: a run that ends while the
+user is on another screen (the study, say) only leaves a brief notice there, and
+no dialog follows when the user comes back (the panel has the message).
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ from textual.worker import Worker, WorkerState, get_current_worker
 
 from grammar.errors import HltlError
 from hltl_tui import plan_view
-from hltl_tui.engine import Cancelled, engine_turn
+from hltl_tui.engine import ENGINE, Cancelled, engine_turn
 from hltl_tui.keymap import PLAN, bindings
 from hltl_tui.screens.message import ErrorDialog
 
@@ -147,6 +149,14 @@ class Planned(Message):
         self.run, self.problem, self.result = run, problem, result
 
 
+class EngineHeld(Message):
+    """Run ``run`` holds the engine since ``at`` (``time.monotonic``): its clock starts there."""
+
+    def __init__(self, run: int, at: float):
+        super().__init__()
+        self.run, self.at = run, at
+
+
 class Refused(Message):
     """The inputs of run ``run`` could not be planned: the error says where and why."""
 
@@ -175,7 +185,7 @@ class PlanScreen(Screen):
         self.spec_file: str | None = None
         self._run = 0                 # the newest run; older runs' messages are stale
         self._running: PlanRequest | None = None
-        self._started = 0.0
+        self._started: float | None = None  # when the newest run got the engine (None: not yet)
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
         self._shown = None            # (problem, result) on display
         self._worker: Worker | None = None
@@ -242,7 +252,8 @@ class PlanScreen(Screen):
         if request is None:
             return
         self._run += 1
-        self._running, self._started, self._counts = request, time.monotonic(), (0, 0)
+        self._running, self._started, self._counts = request, None, (0, 0)
+        self._stop_live_checks()
         self.query_one("#plan-cancel", Button).disabled = False
         if self._shown is None:
             self.query_one("#plan-title", Static).update(f"Planning {request.describe()} …")
@@ -252,6 +263,12 @@ class PlanScreen(Screen):
         self.refresh_bindings()
         self._show_running()
         self._worker = self._plan(request, self._run)
+
+    def _stop_live_checks(self) -> None:
+        """Cancel the editor's live checks so they let go of the engine soon (they poll for it)."""
+        for worker in self.app.workers:
+            if worker.group == "live":
+                worker.cancel()
 
     @on(Button.Pressed, "#plan-run")
     @on(Input.Submitted)
@@ -294,6 +311,7 @@ class PlanScreen(Screen):
         started = time.perf_counter()
         try:
             with engine_turn(cancelled):
+                self.post_message(EngineHeld(run, time.monotonic()))
                 try:
                     problem, options = request.build()
                 except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
@@ -327,13 +345,24 @@ class PlanScreen(Screen):
             self._counts = (expanded, generated)
             self._show_running()
 
+    def on_engine_held(self, message: EngineHeld) -> None:
+        if message.run == self._run and self._running is not None:
+            self._started = message.at
+            self._show_running()
+
     def _show_running(self) -> None:
+        """The status while a run is on: waiting for the engine, or its clock and progress."""
         if self._running is None:
             return
+        run, cancels = self._running, f"{self._key('plan.cancel')} cancels"
+        if self._started is None and ENGINE.locked():  # held by someone else (or just now by this run)
+            self._status(f"waiting for the engine (another build is running)… · {run.describe()} · "
+                         f"{cancels}")
+            return
         expanded, generated = self._counts
-        elapsed, run = time.monotonic() - self._started, self._running
+        elapsed = 0.0 if self._started is None else time.monotonic() - self._started
         self._status(f"planning {run.describe()} · {elapsed:.1f} s of {run.timeout:g} s · {expanded:,} "
-                     f"expanded, {generated:,} generated · {self._key('plan.cancel')} cancels")
+                     f"expanded, {generated:,} generated · {cancels}")
 
     def _finish(self) -> PlanRequest:
         """The run is over (whatever came of it): stop the clock, give back its request."""

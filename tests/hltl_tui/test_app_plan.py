@@ -8,14 +8,16 @@ import io
 import re
 import subprocess
 import sys
+import threading
 import time
 from contextlib import contextmanager
 from dataclasses import replace
 
 from rich.console import Console
+from textual.worker import get_current_worker
 
 from hltl_tui.app import Launch, make_app
-from hltl_tui.engine import ENGINE
+from hltl_tui.engine import ENGINE, engine_turn
 from hltl_tui.screens.message import ErrorDialog
 from hltl_tui.screens.plan import PlanScreen, Planned, Refused, read_form
 from hltl_tui.screens.study import StudyScreen
@@ -81,6 +83,17 @@ def engine_busy():
         yield
     finally:
         ENGINE.release()
+
+
+def statuses(screen) -> list[tuple[float, str]]:
+    """From now on, every status line the screen shows, with when it showed it."""
+    shown, show = [], screen._status
+
+    def logged(line: str) -> None:
+        shown.append((time.monotonic(), line))
+        show(line)
+    screen._status = logged
+    return shown
 
 
 def planning(app) -> bool:
@@ -287,6 +300,57 @@ def test_names_are_shown_as_written_not_as_markup():
 
 
 # --- sharing the engine, dialogs, cancelling, errors that are bugs ---------------------
+
+def test_a_plan_waits_for_a_busy_engine_says_so_and_starts_its_clock_when_it_gets_it():
+    seen, found = [], {}
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        quick(app)
+        fill(app, timeout="0.5")  # shorter than the wait: the wait must not count against it
+        shown = statuses(app.screen)
+        with engine_busy():
+            await pilot.press("ctrl+g")
+            await until(pilot, lambda: len([s for _, s in shown if s.startswith("waiting")]) >= 3)
+            found["waiting"] = status(app)
+            released = time.monotonic()
+        await until(pilot, lambda: results(seen, Planned))
+        found["clock"] = [(at - released, line) for at, line in shown if line.startswith("planning")]
+
+    run(make_app(Launch(mode="plan")), steps, seen)
+    assert found["waiting"].startswith("waiting for the engine (another build is running)…")
+    assert "scenario1" in found["waiting"] and "s of" not in found["waiting"]
+    assert results(seen, Planned)[-1].result.status == "solved"
+    for since_release, line in found["clock"]:  # the clock never counts the wait
+        elapsed = float(re.search(r"· ([\d.]+) s of", line).group(1))
+        assert elapsed <= since_release + 0.05, line
+
+
+def test_a_plan_stops_the_editors_live_checks_so_it_gets_the_engine_soon():
+    seen, holding = [], threading.Event()
+
+    def live_check():  # a long build, as the editor's on a huge spec: it lets go when cancelled
+        worker = get_current_worker()
+        with engine_turn(lambda: worker.is_cancelled):
+            holding.set()
+            deadline = time.monotonic() + 30
+            while not worker.is_cancelled and time.monotonic() < deadline:
+                time.sleep(0.01)
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        await app.workers.wait_for_complete()  # the editor's own check of its starter text
+        app.screen.run_worker(live_check, thread=True, group="live", exit_on_error=False)
+        await until(pilot, holding.is_set)
+        app.switch_mode("plan")
+        await pilot.pause()
+        quick(app)
+        await pilot.press("ctrl+g")
+        await until(pilot, lambda: results(seen, Planned), seconds=5)
+
+    run(make_app(Launch(mode="editor")), steps, seen)
+    assert results(seen, Planned)[-1].result.status == "solved"
+
 
 def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dialog(tmp_path):
     seen, found, notices = [], {}, []
