@@ -26,6 +26,7 @@ from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
+from hltl_tui.widgets.spec_text import SpecTextArea
 
 __all__ = ["EditorScreen"]
 
@@ -91,7 +92,7 @@ class EditorScreen(Screen):
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="editor-body"):
-            yield TextArea.code_editor("", id="source", soft_wrap=False, tab_behavior="indent")
+            yield SpecTextArea(id="source")
             with Vertical(id="insight"):
                 yield HierarchyTree("spec", id="hierarchy")
                 yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
@@ -118,8 +119,8 @@ class EditorScreen(Screen):
             report_error(self, "The world could not be read; propositions are not checked", str(error))
 
     @property
-    def source(self) -> TextArea:
-        return self.query_one("#source", TextArea)
+    def source(self) -> SpecTextArea:
+        return self.query_one("#source", SpecTextArea)
 
     # --- files ---------------------------------------------------------------
 
@@ -201,6 +202,7 @@ class EditorScreen(Screen):
     @on(TextArea.Changed, "#source")
     def _text_changed(self) -> None:
         self._show_title()
+        self.source.forget_problems()  # their places were in the text before this edit
         if self.source.text == self._scheduled_text:
             return  # a text just loaded, already being checked
         if self._pause_timer is not None:
@@ -260,6 +262,8 @@ class EditorScreen(Screen):
         self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
         self._problem_index = -1
         self._show_problems(message.analysis.diagnostics)
+        if message.text == self.source.text:  # places in an older text would point at the wrong words
+            self.source.show_problems((d.line, d.column) for d in message.analysis.diagnostics)
         self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
         for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel)):
             panel.set_class(True, "-stale")  # until this text's figures arrive

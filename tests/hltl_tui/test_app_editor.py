@@ -365,3 +365,28 @@ def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path
     dfa = ltlf_to_dfa(load_spec(path.read_text(), str(path)).formula("phi2_2"))
     assert (tmp_path / "s1.phi2_2.dot").read_text() == to_dot(dfa)
     assert seen["back"] == "EditorScreen"
+
+
+def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(tmp_path):
+    from hltl_tui.widgets.spec_text import ERROR, STYLE_OF_KIND
+
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        source.load_text("root = F (d5 & kitchn)\n")
+        await until(pilot, lambda: "problem" in status(app), "the unknown proposition")
+        seen["line0"] = sorted(source._highlights[0])
+        source.insert(" ", (1, 0))
+        await pilot.pause(0.05)  # the Changed message, well before the next check (0.3 s)
+        seen["after_edit"] = [h for h in source._highlights[0] if h[2] == ERROR]
+
+    drive(Launch(spec=str(tmp_path / "s.hltl"), world="office"), steps)
+    line = "root = F (d5 & kitchn)"
+    styles = {line[start:end]: style for start, end, style in seen["line0"] if style != ERROR}
+    assert styles["F"] == STYLE_OF_KIND["temporal"] and styles["&"] == STYLE_OF_KIND["boolean"]
+    assert styles["root"] == STYLE_OF_KIND["definition"] and styles["d5"] == STYLE_OF_KIND["name"]
+    underlined = [line[start:end] for start, end, style in seen["line0"] if style == ERROR]
+    assert underlined == ["kitchn"]
+    assert seen["after_edit"] == []  # an edit moves words: old places are forgotten

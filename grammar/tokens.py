@@ -1,0 +1,68 @@
+"""The words of a spec line and what kind each is: what an editor colours.
+
+Read with the grammar's own lexer (``hltl.lark`` stays the one source of syntax),
+one line at a time, so a character the language does not know is marked
+``invalid`` and the rest of the line is still read.
+"""
+
+from __future__ import annotations
+
+from lark.exceptions import UnexpectedCharacters
+
+__all__ = ["KINDS", "classify"]
+
+KINDS = ("temporal", "boolean", "name", "definition", "level", "constant", "comment", "punctuation", "invalid")
+
+TEMPORAL = frozenset({"F", "<>", "◇", "◊", "G", "[]", "□", "X", "○", "N", "WX", "U", "𝒰", "R", "W"})
+CONSTANTS = frozenset({"true", "false", "⊤", "⊥", "last"})
+PUNCTUATION = frozenset({"(", ")", ":", "=", ":="})
+
+
+def classify(line: str) -> list[tuple[int, int, str]]:
+    """``(start, end, kind)`` per word of ``line`` (0-based character offsets), left to right.
+
+    >>> [(line[s:e], k) for line in ["L2: a = F x # note"] for s, e, k in classify(line)]
+    [('L2', 'level'), (':', 'punctuation'), ('a', 'definition'), ('=', 'punctuation'), \
+('F', 'temporal'), ('x', 'name'), ('# note', 'comment')]
+    """
+    from grammar.parser import _lark
+
+    words: list[tuple[int, int, str]] = []
+    start = 0
+    while start < len(line):
+        try:
+            for token in _lark().lex(line[start:], dont_ignore=True):
+                if token.type != "WS":
+                    begin = start + token.column - 1
+                    words.append((begin, begin + len(token), _kind(token.type, str(token))))
+            break
+        except UnexpectedCharacters as error:
+            bad = start + error.column - 1
+            words.append((bad, bad + 1, "invalid"))
+            start = bad + 1
+    return _mark_definition(words, line)
+
+
+def _kind(token_type: str, text: str) -> str:
+    if token_type == "NAME":
+        return "name"
+    if token_type == "LEVEL":
+        return "level"
+    if token_type == "COMMENT":
+        return "comment"
+    if text in CONSTANTS:
+        return "constant"
+    if text in PUNCTUATION:
+        return "punctuation"
+    return "temporal" if text in TEMPORAL else "boolean"
+
+
+def _mark_definition(words, line: str):
+    """The name before ``=`` or ``:=`` is the one being defined."""
+    for i in range(len(words) - 1):
+        s, e, kind = words[i]
+        ns, ne, _ = words[i + 1]
+        if kind == "name" and line[ns:ne] in ("=", ":="):
+            words[i] = (s, e, "definition")
+            break
+    return words

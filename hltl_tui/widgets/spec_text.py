@@ -1,0 +1,88 @@
+"""The editor's text area: coloured by the grammar's own word kinds, problems underlined.
+
+Textual colours text from tree-sitter captures; there is no tree-sitter grammar
+for H-LTL_f, so this fills the same highlight map from ``grammar.tokens``
+instead (byte offsets per line, as Textual expects) and adds one more style,
+``hltl.error``, for the place of each problem the checker reported.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from rich.style import Style
+from textual._text_area_theme import TextAreaTheme
+from textual.widgets import TextArea
+
+__all__ = ["SpecTextArea", "STYLE_OF_KIND"]
+
+STYLE_OF_KIND = {
+    "temporal": "keyword",
+    "boolean": "operator",
+    "name": "variable.builtin",
+    "definition": "function",
+    "level": "type",
+    "constant": "boolean",
+    "comment": "comment",
+    "punctuation": "punctuation.bracket",
+    "invalid": "hltl.error",
+}
+ERROR = "hltl.error"
+
+
+def _theme() -> TextAreaTheme:
+    base = TextAreaTheme.get_builtin_theme("monokai")
+    styles = {**base.syntax_styles, ERROR: Style(color="bright_red", underline=True, bold=True)}
+    return dataclasses.replace(base, name="hltl", syntax_styles=styles)
+
+
+class SpecTextArea(TextArea):
+    """A code editor for ``.hltl`` text; ``show_problems`` underlines where the checker points."""
+
+    _problems: tuple[tuple[int, int], ...] = ()  # (row, column), 0-based; TextArea colours during __init__
+
+    def __init__(self, text: str = "", **kwargs):
+        super().__init__(text, soft_wrap=False, tab_behavior="indent", show_line_numbers=True,
+                         highlight_cursor_line=True, **kwargs)
+        self.register_theme(_theme())
+        self.theme = "hltl"
+
+    def show_problems(self, places) -> None:
+        """Underline the word at each ``(line, column)`` (1-based, as diagnostics give them)."""
+        self._problems = tuple((line - 1, max(column - 1, 0)) for line, column in places if line > 0)
+        self._build_highlight_map()
+        self.refresh()
+
+    def forget_problems(self) -> None:
+        if self._problems:
+            self.show_problems(())
+
+    def _build_highlight_map(self) -> None:
+        from grammar.tokens import classify
+
+        self._line_cache.clear()
+        highlights = self._highlights
+        highlights.clear()
+        lines = self.document.lines
+        for row, line in enumerate(lines):
+            for start, end, kind in classify(line):
+                highlights[row].append((_byte(line, start), _byte(line, end), STYLE_OF_KIND[kind]))
+        for row, column in self._problems:
+            if row < len(lines):
+                line = lines[row]
+                end = _word_end(line, column)
+                highlights[row].append((_byte(line, column), _byte(line, end), ERROR))
+
+
+def _byte(line: str, column: int) -> int:
+    return len(line[:column].encode("utf-8"))
+
+
+def _word_end(line: str, column: int) -> int:
+    """The end of the word at ``column`` (at least one character, or the line's end)."""
+    if column >= len(line):
+        return len(line)
+    end = column + 1
+    while end < len(line) and (line[end].isalnum() or line[end] == "_") and (line[column].isalnum() or line[column] == "_"):
+        end += 1
+    return end
