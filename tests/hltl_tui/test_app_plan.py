@@ -96,6 +96,11 @@ def statuses(screen) -> list[tuple[float, str]]:
     return shown
 
 
+def cancelled(seen) -> bool:
+    """A run has come back cancelled (each message is seen twice: it bubbles to the app)."""
+    return any(m.result.status == "cancelled" for m in results(seen, Planned))
+
+
 def planning(app) -> bool:
     """A plan worker has started (it may still be waiting for the engine)."""
     return any(worker.group == "plan" and worker.is_running for worker in app.workers)
@@ -393,7 +398,7 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
             press_while_busy(app, "ctrl+g")
             await until(pilot, lambda: planning(app))
             press_while_busy(app, "escape")
-            await until(pilot, lambda: len(results(seen, Planned)) == 2)
+            await until(pilot, lambda: cancelled(seen))
             await pilot.pause()
         found["same"] = before == [text(screen.query_one(f"#plan-{part}"))
                                    for part in ("title", "summary", "map", "instant")]
@@ -402,7 +407,6 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
         found["panel"] = screen.query_one("#plan-problem").display
 
     run(make_app(Launch(mode="plan")), steps, seen)
-    assert results(seen, Planned)[-1].result.status == "cancelled"
     assert found["same"] and found["t"] == 2 and not found["stale"] and not found["panel"]
     assert found["status"].startswith("cancelled") and "the plan shown is the previous one" in found["status"]
 
