@@ -54,6 +54,6 @@ class AutomatonDialog(ModalScreen[None]):
         try:
             write_whole(self.dot_path, self._dot)
         except OSError as error:
-            self.notify(f"could not save {self.dot_path}: {error}", severity="error")
+            self.notify(f"could not save {self.dot_path}: {error}", severity="error", markup=False)
             return
-        self.notify(f"saved {self.dot_path}")
+        self.notify(f"saved {self.dot_path}", markup=False)

@@ -86,6 +86,8 @@ class EditorScreen(Screen):
         self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
+        self._live_worker = None  # the check of the text on screen, while it runs
+        self._size_again = False  # a plan took the engine before this text was sized
 
     # --- layout --------------------------------------------------------------
 
@@ -179,7 +181,7 @@ class EditorScreen(Screen):
             report_error(self, "Not saved", str(error))
             return
         self._show_title()
-        self.notify(f"saved {target}")
+        self.notify(f"saved {target}", markup=False)
         if renamed:
             self._recheck_now()  # the file name is part of every diagnostic
 
@@ -213,7 +215,7 @@ class EditorScreen(Screen):
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")
-        self._live(self.source.text, self.file.name, self.generation, limits)
+        self._live_worker = self._live(self.source.text, self.file.name, self.generation, limits)
 
     def action_compare(self) -> None:
         """Rebuild with the long limits, for an automaton the live limits stopped."""
@@ -252,6 +254,9 @@ class EditorScreen(Screen):
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
+        if event.worker is self._live_worker and event.state == WorkerState.CANCELLED:
+            self._size_again = True  # stopped by a plan, not replaced by a newer text
+            self._status("sizing stopped: a plan needed the engine; sizes again when you come back")
         if event.worker.group in ("live", "automaton") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
             report_error(self, "The editor hit an internal error (please report it)", repr(event.worker.error))
@@ -282,6 +287,11 @@ class EditorScreen(Screen):
             return
         self.query_one(ComparisonPanel).show(message.comparison)
         self._status("ok · sizes and flat comparison up to date")
+
+    def on_screen_resume(self) -> None:
+        if self._size_again:
+            self._size_again = False
+            self._recheck_now()
 
     # --- one automaton -------------------------------------------------------
 

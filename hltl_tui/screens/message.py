@@ -83,4 +83,4 @@ def report_error(screen, title: str, text: str) -> None:
     if screen.is_current:
         screen.app.push_screen(ErrorDialog(title, text))
     else:
-        screen.app.notify(f"{title}: {text}"[:300], severity="error", timeout=8)
+        screen.app.notify(f"{title}: {text}"[:300], severity="error", timeout=8, markup=False)

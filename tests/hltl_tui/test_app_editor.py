@@ -390,3 +390,29 @@ def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(
     underlined = [line[start:end] for start, end, style in seen["line0"] if style == ERROR]
     assert underlined == ["kitchn"]
     assert seen["after_edit"] == []  # an edit moves words: old places are forgotten
+
+
+def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
+    from hltl_tui.engine import ENGINE
+
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        ENGINE.acquire()  # a plan is starting
+        try:
+            app.screen.query_one("#source").load_text("root = F a & F b\na = F x\nb = G y\n")
+            await until(pilot, lambda: "waiting for the engine" in status(app), "the wait")
+            for worker in app.workers:
+                if worker.group == "live":
+                    worker.cancel()  # what the plan screen does before it runs
+            await until(pilot, lambda: "sizing stopped" in status(app), "the stop note")
+        finally:
+            ENGINE.release()
+        await pilot.press("f2")
+        await pilot.press("f1")
+        await until(pilot, lambda: "up to date" in status(app), "sizes again")
+        seen["rows"] = set(table_rows(app))
+
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    assert seen["rows"] == {"root", "a", "b", "total"}
