@@ -31,6 +31,18 @@ class Problem:
     robots: tuple[Robot, ...]
 
 
+def parse_cells(text: str) -> tuple[tuple[int, int], ...]:
+    """Cells written ``"3,2 20,6"`` (spaces or semicolons between cells); ValueError otherwise."""
+    cells = []
+    for part in text.replace(";", " ").split():
+        try:
+            x, y = (int(v) for v in part.split(","))
+        except ValueError:
+            raise ValueError(f"cells look like \"3,2 20,6\", not {part!r}") from None
+        cells.append((x, y))
+    return tuple(cells)
+
+
 def robots_at(world: World, starts, group: str | None = None) -> tuple[Robot, ...]:
     """Robots ``r1, r2, ...`` of ``group`` at ``starts`` (checked to be free cells)."""
     group_name = world.group(group).name

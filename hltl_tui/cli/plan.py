@@ -140,16 +140,14 @@ def _bundled_scenario(name: str) -> str:
 
 
 def _starts(text: str | None):
+    from planner.problem import parse_cells
+
     if not text:
         return None
-    cells = []
-    for part in text.replace(";", " ").split():
-        try:
-            x, y = (int(v) for v in part.split(","))
-        except ValueError:
-            raise ValueError(f"--starts wants cells like \"3,2 20,6\", not {part!r}") from None
-        cells.append((x, y))
-    return tuple(cells)
+    try:
+        return parse_cells(text)
+    except ValueError as error:
+        raise ValueError(f"--starts: {error}") from None
 
 
 def show_result(result, problem, shows: set[str], console=None) -> None:

@@ -32,6 +32,7 @@ from textual.widgets import Button, Footer, Header, Input, Label, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from grammar.errors import HltlError
+from planner.planning import PlanOptions
 from hltl_tui import plan_view
 from hltl_tui.engine import ENGINE, Cancelled, engine_turn
 from hltl_tui.keymap import PLAN, bindings
@@ -76,21 +77,60 @@ def _timeout(text: str) -> float:
     return value
 
 
+def _starts(text: str):
+    """Start cells, or None to sample them with the seed."""
+    from planner.problem import parse_cells
+
+    if not text.strip():
+        return None
+    try:
+        cells = parse_cells(text)
+    except ValueError as error:
+        raise ValueError(f"start cells: {error}") from None
+    return cells or None
+
+
+def _optional_number(name: str, low: float, high: float | None = None):
+    """A reader for a number field that may stay empty (then the scenario's value is used)."""
+    def read(text: str) -> float | None:
+        if not text.strip():
+            return None
+        try:
+            value = float(text.strip())
+        except ValueError:
+            raise ValueError(f"{name} must be a number, not {text.strip()!r}") from None
+        if not math.isfinite(value) or value < low or (high is not None and value > high):
+            bounds = f"between {low:g} and {high:g}" if high is not None else f"at least {low:g}"
+            raise ValueError(f"{name} must be {bounds}, not {text.strip()}")
+        return value
+    return read
+
+
 # id, label, default, reader: the text fields, in the order the form shows them
 FIELDS = (
     ("robots", "Robots", "6", _robots),
     ("seed", "Seed", "1", lambda text: _integer(text, "seed")),
+    ("starts", "Start cells (x,y x,y …)", "", _starts),
     ("heuristics", "Heuristics (all, none, bound, list)", "all", _heuristics),
+    ("weight", "Automaton guide weight w", "", _optional_number("weight", 0.0)),
+    ("omega", "ω of min-max", "", _optional_number("omega", 0.0, 1.0)),
     ("timeout", "Timeout (s)", "120", _timeout),
 )
 
 
+# what an empty optional field means, shown inside it
+PLACEHOLDERS = {"starts": "empty: sampled by the seed",
+                "weight": f"empty: the scenario's or {PlanOptions.weight:g}",
+                "omega": f"empty: the scenario's or {PlanOptions.omega:g}"}
+
+
 def read_form(texts: dict[str, str]) -> tuple[dict, dict[str, str]]:
-    """The form's values by field id, and a message for each field that is wrong."""
+    """The form's values by field id, and a message for each field that is wrong (a field not
+    given reads as its default)."""
     values, errors = {}, {}
-    for name, _, _, reader in FIELDS:
+    for name, _, default, reader in FIELDS:
         try:
-            values[name] = reader(texts[name])
+            values[name] = reader(texts.get(name, default))
         except ValueError as error:
             errors[name] = str(error)
     return values, errors
@@ -106,22 +146,28 @@ class PlanRequest:
     heuristics: frozenset[str]
     objective: str
     timeout: float
+    starts: tuple | None = None  # given cells (then they set the team's size), or sampled by seed
+    weight: float | None = None  # None: the scenario's, else the planner's default
+    omega: float | None = None
     spec_text: str | None = None
     spec_file: str = "<editor>"
     world: str = DEFAULT_WORLD
 
     def describe(self) -> str:
         task = f"{self.spec_file} on {self.world}" if self.source == EDITOR_SPEC else self.source
-        return f"{task} · {self.robots} robots (seed {self.seed}) · {self.objective}"
+        team = (f"{len(self.starts)} robots at given cells" if self.starts
+                else f"{self.robots} robots (seed {self.seed})")
+        return f"{task} · {team} · {self.objective}"
 
     def build(self):
         """The checked problem and the options; input errors raise HltlError."""
         from planner import PlanOptions, make_problem
 
         world, spec, robots, defaults = self._task()
+        weight = self.weight if self.weight is not None else defaults.get("weight", PlanOptions.weight)
+        omega = self.omega if self.omega is not None else defaults.get("omega", PlanOptions.omega)
         options = PlanOptions(heuristics=self.heuristics, objective=self.objective, timeout=self.timeout,
-                              weight=float(defaults.get("weight", PlanOptions.weight)),
-                              omega=float(defaults.get("omega", PlanOptions.omega)))
+                              weight=float(weight), omega=float(omega))
         return make_problem(world, spec, robots), options
 
     def _task(self):
@@ -132,11 +178,12 @@ class PlanRequest:
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])
-            team = scenario.team(count=self.robots, seed=self.seed)
+            team = scenario.team(count=self.robots, seed=self.seed, starts=self.starts)
             return scenario.world, scenario.spec, team, scenario.planner
         world = find_world(self.world)
         spec = load_spec(self.spec_text or "", self.spec_file)
-        return world, spec, robots_at(world, world.sample_starts(self.robots, self.seed)), {}
+        starts = self.starts or world.sample_starts(self.robots, self.seed)
+        return world, spec, robots_at(world, starts), {}
 
 
 # --- messages from the worker --------------------------------------------------------
@@ -196,21 +243,21 @@ class PlanScreen(Screen):
 
         yield Header()
         with Horizontal(id="plan-body"):
-            with Vertical(id="plan-form"):
+            with VerticalScroll(id="plan-form", can_focus=False):
+                with Horizontal(id="plan-buttons"):
+                    yield Button("Plan", id="plan-run", variant="primary")
+                    yield Button("Cancel", id="plan-cancel", disabled=True)
+                yield Static("", id="plan-form-errors", markup=False)
                 yield Label("Task")
                 names = list(bundled_scenarios())
                 yield Select([(n, n) for n in names], value="scenario1" if "scenario1" in names else names[0],
                              allow_blank=False, id="plan-source")
                 for name, label, default, _ in FIELDS:
                     yield Label(label)
-                    yield Input(default, id=f"plan-{name}")
+                    yield Input(default, id=f"plan-{name}", placeholder=PLACEHOLDERS.get(name, ""))
                 yield Label("Objective")
                 yield Select([("sum", "sum"), ("minmax", "minmax")], value="sum", allow_blank=False,
                              id="plan-objective")
-                with Horizontal(id="plan-buttons"):
-                    yield Button("Plan", id="plan-run", variant="primary")
-                    yield Button("Cancel", id="plan-cancel", disabled=True)
-                yield Static("", id="plan-form-errors", markup=False)
             with ResultPane(id="plan-result"):
                 yield Static("", id="plan-title", markup=False)
                 yield Static("", id="plan-summary")

@@ -19,7 +19,7 @@ from textual.worker import get_current_worker
 from hltl_tui.app import Launch, make_app
 from hltl_tui.engine import ENGINE, engine_turn
 from hltl_tui.screens.message import ErrorDialog
-from hltl_tui.screens.plan import PlanScreen, Planned, Refused, read_form
+from hltl_tui.screens.plan import PlanRequest, PlanScreen, Planned, Refused, read_form
 from hltl_tui.screens.study import StudyScreen
 
 
@@ -221,9 +221,24 @@ def test_invalid_form_values_are_marked_next_to_the_form():
 def test_read_form_accepts_what_the_cli_accepts():
     values, errors = read_form({"robots": " 4", "seed": "-2", "heuristics": "order,bound", "timeout": "1.5"})
     assert errors == {}
-    assert values == {"robots": 4, "seed": -2, "heuristics": frozenset({"order", "bound"}), "timeout": 1.5}
+    assert values == {"robots": 4, "seed": -2, "heuristics": frozenset({"order", "bound"}), "timeout": 1.5,
+                      "starts": None, "weight": None, "omega": None}
     assert set(read_form({"robots": "x", "seed": "1.5", "heuristics": "all", "timeout": "inf"})[1]) == \
         {"robots", "seed", "timeout"}
+    values, errors = read_form({"starts": "3,2; 20,2", "weight": "1.5", "omega": "0.5"})
+    assert errors == {} and (values["starts"], values["weight"], values["omega"]) == (((3, 2), (20, 2)), 1.5, 0.5)
+    errors = read_form({"starts": "3 2", "weight": "-1", "omega": "2"})[1]
+    assert set(errors) == {"starts", "weight", "omega"}
+    assert "cells look like" in errors["starts"] and "between 0 and 1" in errors["omega"]
+
+
+def test_given_start_cells_and_weight_reach_the_planner():
+    request = PlanRequest("scenario1", robots=6, seed=1, heuristics=frozenset({"all"}), objective="minmax",
+                          timeout=10.0, starts=((3, 2), (20, 2)), weight=1.5, omega=0.25)
+    problem, options = request.build()
+    assert [r.start for r in problem.robots] == [(3, 2), (20, 2)]
+    assert (options.weight, options.omega, options.objective) == (1.5, 0.25, "minmax")
+    assert "2 robots at given cells" in request.describe()
 
 
 # --- the rich views both faces use ---------------------------------------------------
