@@ -19,7 +19,8 @@ from textual.worker import get_current_worker
 from hltl_tui.app import Launch, make_app
 from hltl_tui.engine import ENGINE, engine_turn
 from hltl_tui.screens.message import ErrorDialog
-from hltl_tui.screens.plan import PlanRequest, PlanScreen, Planned, Refused, read_form
+from hltl_tui.plan_form import PlanRequest, read_form
+from hltl_tui.screens.plan import PlanScreen, Planned, Refused
 from hltl_tui.screens.study import StudyScreen
 
 
