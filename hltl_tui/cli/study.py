@@ -123,10 +123,12 @@ def _items(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    table = Table("id", "kind", "task", "form", "options", "correct", title=study.title)
+    from rich.text import Text
+
+    table = Table("id", "kind", "task", "form", "options", "correct", title=Text(study.title))
     for item in study.items:
-        table.add_row(item.id, item.kind, item.task or "", item.form or "", str(len(item.options)),
-                      "" if item.correct is None else str(item.correct))
+        table.add_row(*map(Text, (item.id, item.kind, item.task or "", item.form or "",
+                                  str(len(item.options)), "" if item.correct is None else str(item.correct))))
     Console().print(table)
     return EXIT_OK
 
@@ -200,6 +202,7 @@ def _analyze(args) -> int:
 def _print_report(report: dict, written) -> None:
     from rich.console import Console
     from rich.table import Table
+    from rich.text import Text
 
     from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
                                      participants_line, task_rows)
@@ -210,10 +213,10 @@ def _print_report(report: dict, written) -> None:
                                  (TASK_COLUMNS, TASKS_TITLE, task_rows(report))):
         table = Table(*columns, title=title)
         for row in rows:
-            table.add_row(*row)
+            table.add_row(*map(Text, row))  # task ids are the study's, not markup
         console.print(table)
     for path in written:
-        console.print(f"wrote {path}")
+        console.print(Text(f"wrote {path}"))
 
 
 @_reporting
@@ -248,12 +251,13 @@ def _export(args) -> int:
 def _interview(store, record, session) -> int:
     """Ask a participant at the terminal; every answer is committed as it is given."""
     from rich.console import Console
+    from rich.text import Text
 
     from studies import runner
 
     console = Console(highlight=False)
-    console.print(f"[bold]{session.study.title}[/]\nparticipant code: [bold]{record.participant}[/] "
-                  "(keep it: with it you can continue later)\n")
+    console.print(Text.assemble((session.study.title, "bold"), "\nparticipant code: ",
+                                (record.participant, "bold"), " (keep it: with it you can continue later)\n"))
     try:
         while session.state in ("page", "item"):
             if session.state == "page":
@@ -275,15 +279,17 @@ def _show_page(console, session) -> bool:
     from rich.panel import Panel
     from rich.prompt import Confirm, Prompt
     from rich.table import Table
+    from rich.text import Text
 
     from hltl_tui.study_view import example_rows
 
+    # Every study text is Text: a study's '[' is a bracket, not Rich markup.
     page = session.study.page(session.current.id)
-    console.print(Panel(page.text.strip(), title=page.title, expand=False))
+    console.print(Panel(Text(page.text.strip()), title=Text(page.title), expand=False))
     if page.examples:
         table = Table("formula", "meaning", show_lines=True)
         for row in example_rows(page):
-            table.add_row(*row)
+            table.add_row(*map(Text, row))
         console.print(table)
     if page.kind == "consent":
         return Confirm.ask("Do you agree to take part?")
@@ -295,6 +301,7 @@ def _ask_item(console, session):
     """Show the current item; the value to record (option index or form name)."""
     from rich.panel import Panel
     from rich.prompt import Prompt
+    from rich.text import Text
 
     from hltl_tui.study_view import PREFERENCE_QUESTION, readable, shown_forms, trace_text
 
@@ -302,20 +309,21 @@ def _ask_item(console, session):
     answered, total = session.progress()
     limit = f" - time limit {item.time_limit:g} s" if item.time_limit else ""
     console.rule(f"question {answered + 1} of {total}{limit}")
-    console.print(item.prompt)
+    console.print(Text(item.prompt))  # study texts as Text, never markup
     if item.kind == "preference":
         order = shown_forms(step)
         for label, form in zip("AB", order):
-            console.print(Panel(readable(item.formula_of(form), form), title=f"formula {label}", expand=False))
+            console.print(Panel(Text(readable(item.formula_of(form), form)), title=f"formula {label}",
+                                expand=False))
         session.present()
         reply = Prompt.ask(PREFERENCE_QUESTION, choices=["A", "B"])
         return order["AB".index(reply)]
     if item.formula:
-        console.print(Panel(readable(item.formula, item.form), expand=False))
+        console.print(Panel(Text(readable(item.formula, item.form)), expand=False))
     if item.trace:
-        console.print(Panel(trace_text(item.trace), title="what the robot did", expand=False))
+        console.print(Panel(Text(trace_text(item.trace)), title="what the robot did", expand=False))
     for number, option in enumerate(item.options, 1):
-        console.print(f"  {number}. {option}")
+        console.print(Text(f"  {number}. {option}"))
     session.present()
     reply = Prompt.ask("Your answer", choices=[str(n) for n in range(1, len(item.options) + 1)])
     return int(reply) - 1

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
 from textual.widgets import DataTable, Static
@@ -72,5 +73,5 @@ class ResultsPanel(VerticalScroll):
                                ("#results-tasks", task_rows(report))):
             table = self.query_one(table_id, DataTable)
             table.clear()
-            table.add_rows(rows)
+            table.add_rows([tuple(map(Text, row)) for row in rows])  # item ids are not markup
             table.display = True

@@ -45,7 +45,7 @@ def page_body(page) -> Group:
     if page.examples:
         table = Table("formula", "meaning", show_lines=True, expand=False)
         for row in example_rows(page):
-            table.add_row(*row)
+            table.add_row(*map(Text, row))  # Text: a study's '[' is a bracket, not markup
         parts += [Text(""), table]
     return Group(*parts)
 
@@ -70,8 +70,8 @@ class StepView(Vertical):
         yield Static(id="study-progress", markup=False)
         yield Static(id="study-countdown", markup=False)
         with VerticalScroll(id="study-body"):
-            yield Static(id="study-body-text")
-        yield OptionList(id="study-options")
+            yield Static(id="study-body-text", markup=False)
+        yield OptionList(id="study-options", markup=False)  # options say '[Enter]', not markup
         yield Static(id="study-error", markup=False)
         with Horizontal(id="study-page-buttons"):
             yield Button("Continue", id="study-continue", variant="primary")

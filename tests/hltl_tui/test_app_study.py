@@ -104,9 +104,13 @@ async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> None:
 
 
 async def through_pages(screen, pilot) -> None:
-    """Agree to consent and read on until an item (or the end) is shown."""
-    while screen.phase == "page":
+    """Agree to consent and read on until an item (or the end) is shown (bounded: a crashed
+    app stays at its page)."""
+    for _ in range(10):
+        if screen.phase != "page":
+            return
         await pilot.press("enter")
+    raise AssertionError(f"still at a page: {screen.session and screen.session.current}")
 
 
 def stored(store_path, code: str | None = None) -> dict[str, dict]:
@@ -135,6 +139,11 @@ async def _show_results(app, pilot, key: str) -> None:
     await pilot.press(key)
     await app.workers.wait_for_complete()
     await pilot.pause()
+
+
+def row_text(table, k: int) -> list[str]:
+    """Row ``k`` of a results table as strings (the cells are rich Text)."""
+    return [str(cell) for cell in table.get_row_at(k)]
 
 
 def dialog_text(app) -> str:
@@ -174,10 +183,10 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         await _show_results(app, pilot, "f5")
         assert text_of(screen, "#results-summary").startswith("participants: 2, valid: 2")
         overview = screen.query_one("#results-overview", DataTable)
-        assert overview.get_row_at(0) == ["preferred", "0.0 %", "100.0 %"]
-        assert overview.get_row_at(1) == ["accuracy", "100.0 %", "50.0 %"]  # P-ONE missed obj.hierarchical
+        assert row_text(overview, 0) == ["preferred", "0.0 %", "100.0 %"]
+        assert row_text(overview, 1) == ["accuracy", "100.0 %", "50.0 %"]  # P-ONE missed obj.hierarchical
         tasks = screen.query_one("#results-tasks", DataTable)
-        assert [tasks.get_row_at(k)[:3] for k in range(tasks.row_count)] == [
+        assert [row_text(tasks, k)[:3] for k in range(tasks.row_count)] == [
             ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
             ["tr", "trace", "standard"]]
 
@@ -373,3 +382,42 @@ def test_a_broken_database_is_a_message_for_running_and_for_results(tmp_path):
 
     run(launch, steps)
     assert all("not a study database" in m for m in messages), messages
+
+
+def screen_lines(app) -> str:
+    """What the terminal shows now, as text."""
+    return "\n".join(strip.text for strip in app.screen._compositor.render_strips())
+
+
+# Strings a study may contain that Rich or Textual would read as markup: shown as written.
+MARKUP = edited(STUDY, ("options: [p happens, q happens]", 'options: ["[/]", "press [Enter]"]'),
+                ("explanation: p at some point}", 'explanation: "p at [/] some [Enter] point"}'),
+                ("  - id: tr\n", '  - id: "tr[/]"\n'), ("items: [pref, obj, tr, att]", 'items: [pref, obj, "tr[/]", att]'))
+
+
+def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, MARKUP))
+    _complete_by_script(launch.store, MARKUP, "P-DONE")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-MARK")
+        await pilot.press("enter")  # consent
+        await pilot.pause()
+        seen["example"] = screen_lines(app)
+        await through_pages(screen, pilot)
+        await pilot.press("1")  # pref
+        await pilot.pause()
+        seen["options"] = screen_lines(app)
+        for _ in range(5):  # the four items left, then the last page
+            await pilot.press("enter" if screen.phase == "page" else "1")
+        assert screen.phase == "finish"
+        await _show_results(app, pilot, "ctrl+t")
+        tasks = screen.query_one("#results-tasks", DataTable)
+        seen["tasks"] = [row_text(tasks, k)[0] for k in range(tasks.row_count)]
+
+    run(launch, steps)
+    assert "p at [/] some [Enter] point" in seen["example"]
+    assert "1. [/]" in seen["options"] and "2. press [Enter]" in seen["options"]
+    assert "tr[/]" in seen["tasks"]
+    assert stored(launch.store, "P-MARK")["tr[/]"]["status"] == "completed"

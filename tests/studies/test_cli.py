@@ -181,3 +181,41 @@ def test_importing_studies_loads_no_ui_and_no_pandas():
             "print(sorted(m for m in ('textual', 'rich', 'pandas', 'matplotlib') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+# A study whose texts contain what Rich would read as markup.
+MARKUP_STUDY = """\
+study: {id: m, title: "Markup [b]study[/b] [/]", version: 1}
+propositions: [p, q]
+pages:
+  - {id: consent, kind: consent, title: "Hello [/]", text: "Do you agree [Enter]"}
+  - id: intro
+    kind: instructions
+    title: How to read
+    text: F p means p happens at some point.
+    examples:
+      - {formula: F p, explanation: "p at [/] some [Enter] point"}
+items:
+  - {id: "tr[/]", kind: trace, prompt: "Does this run [/] complete it?", formula: F (p & X q), trace: [[p], [q]]}
+  - {id: "obj[/]", kind: choice, forms: {standard: F p}, options: ["[/]", "press [Enter]"], correct: 0}
+groups: [{id: g, items: ["tr[/]", "obj[/]"]}]
+flow: [consent, intro, g]
+"""
+
+
+def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
+    study_path, db = tmp_path / "markup.yaml", tmp_path / "s.db"
+    study_path.write_text(MARKUP_STUDY, encoding="utf-8")
+    asked = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "M1"),
+                           input="y\n\n1\n2\n", capture_output=True, text=True, timeout=60)
+    assert asked.returncode == 0, asked.stderr
+    for shown in ("Markup [b]study[/b] [/]", "Hello [/]", "Do you agree [Enter]", "p at [/] some [Enter] point",
+                  "Does this run [/] complete it?", "1. [/]", "2. press [Enter]"):
+        assert shown in asked.stdout, shown
+    answers = tmp_path / "answers.json"
+    answers.write_text(json.dumps({"tr[/]": {"answer": 0, "seconds": 2},
+                                   "obj[/].standard": {"answer": 0, "seconds": 3}}))
+    hltl("study", "run", study_path, "--db", db, "--participant", "M2", "--answers", answers)
+    assert "tr[/]" in hltl("study", "items", study_path).stdout
+    report = hltl("study", "analyze", "--db", db)
+    assert "tr[/]" in report.stdout and "obj[/]" in report.stdout
