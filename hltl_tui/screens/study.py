@@ -328,6 +328,24 @@ class StudyScreen(Screen):
     def action_toggle_results(self) -> None:
         tabs = self.query_one(TabbedContent)
         tabs.active = "study-run" if tabs.active == "study-results" else "study-results"
+        self._focus_into(tabs.active)
+
+    def _focus_into(self, pane_id: str) -> None:
+        """Focus a widget of the pane now shown.  Left in the hidden pane, the focus would move
+        to a sibling there, and the tabs follow the focus: back to the pane just left."""
+        if pane_id == "study-results":
+            panel = self.query_one(ResultsPanel)
+            if not panel.has_focus_within:
+                self.set_focus(panel)
+        else:
+            self._focus_phase()
+
+    def _focus_phase(self) -> None:
+        """The focus where the current phase wants it: the code, the step's options or button, Next."""
+        if self.phase in ("page", "item"):
+            self.set_focus(self.query_one(StepView).focus_target())
+        else:
+            self.set_focus(self.query_one("#study-code" if self.phase == "start" else "#study-next"))
 
     def on_tabbed_content_tab_activated(self, event: TabbedContent.TabActivated) -> None:
         self.refresh_bindings()

@@ -84,11 +84,19 @@ class StepView(Vertical):
         self.query_one("#study-continue").display = not consent
         self.query_one("#study-agree").display = consent
         self.query_one("#study-decline").display = consent
-        self.query_one("#study-agree" if consent else "#study-continue").focus()
+        self.focus_target().focus()
 
     def show_item(self, item, step, progress: str) -> None:
         self._show(progress, item_body(item, step), options=option_labels(item))
-        self.query_one(OptionList).focus()
+        self.focus_target().focus()
+
+    def focus_target(self):
+        """The widget the step wants the keys in: the options, or the page's first button."""
+        options = self.query_one(OptionList)
+        if options.display:
+            return options
+        agree = self.query_one("#study-agree")
+        return agree if agree.display else self.query_one("#study-continue")
 
     def show_countdown(self, remaining_ms: int | None) -> None:
         countdown = self.query_one("#study-countdown", Static)

@@ -162,6 +162,7 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
     async def steps(app, screen, pilot):
         assert "Tiny study" in text_of(screen, "#study-which") and "5 items" in text_of(screen, "#study-which")
         await _show_results(app, pilot, "ctrl+t")
+        assert screen.query_one("#study-tabs").active == "study-results"
         assert "No answers yet" in text_of(screen, "#results-summary")
         assert not screen.query_one("#results-tasks").display
         await pilot.press("ctrl+t")  # back to the Run tab
@@ -178,6 +179,7 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         await through_pages(screen, pilot)
         assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
         await _show_results(app, pilot, "ctrl+t")
+        assert screen.query_one("#study-tabs").active == "study-results"
         assert text_of(screen, "#results-summary").startswith("participants: 1, valid: 1")
         _complete_by_script(launch.store, STUDY, "P-DONE")  # one more, alike, while the tab is open
         await _show_results(app, pilot, "f5")
@@ -421,3 +423,28 @@ def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
     assert "1. [/]" in seen["options"] and "2. press [Enter]" in seen["options"]
     assert "tr[/]" in seen["tasks"]
     assert stored(launch.store, "P-MARK")["tr[/]"]["status"] == "completed"
+
+
+def test_ctrl_t_shows_the_results_and_back_with_the_focus_in_the_pane_shown(tmp_path):
+    launch = launch_for(tmp_path)
+    _complete_by_script(launch.store, STUDY, "P-DONE")
+    seen = []
+
+    async def steps(app, screen, pilot):
+        tabs = screen.query_one("#study-tabs")
+        for phase in ("start", "finish"):
+            await _show_results(app, pilot, "ctrl+t")
+            seen.append((phase, tabs.active, screen.query_one("#study-results").has_focus_within))
+            await _show_results(app, pilot, "ctrl+t")
+            seen.append((phase, tabs.active, app.focused.id))
+            if phase == "start":
+                await begin(screen, pilot, "P-TAB")
+                for _ in range(8):  # the pages and the five items
+                    await pilot.press("enter" if screen.phase == "page" else "1")
+                assert screen.phase == "finish"
+        await pilot.press("enter")  # the focus is on Next participant again
+        assert screen.phase == "start"
+
+    run(launch, steps)
+    assert seen == [("start", "study-results", True), ("start", "study-run", "study-code"),
+                    ("finish", "study-results", True), ("finish", "study-run", "study-next")]
