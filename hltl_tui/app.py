@@ -66,6 +66,12 @@ def make_app(launch: Launch = Launch()):
             self.switch_mode("plan")
             self.screen.use_spec(text, filename)
 
+        def check_action(self, action: str, parameters: tuple) -> bool | None:
+            """App keys (mode switches, the palette) are the screens' to refuse: a study
+            participant mid-session must not reach the researcher's screens."""
+            return all(getattr(screen, "allows_app_action", lambda a: True)(action)
+                       for screen in self.screen_stack)
+
         def unsaved_work(self) -> list[str]:
             """What quitting now would lose, one line per screen that has some."""
             found = []

@@ -38,6 +38,9 @@ COUNTDOWN_TICK = 0.2  # seconds between countdown updates (and time-out checks)
 # Actions that make sense in one phase only (the others are hidden from the footer).
 PHASE_OF_ACTION = {"start": "start", "resume": "start", "reload": "start",
                    "pick": "item", "next_participant": "finish"}
+# Researcher keys a participant must not reach mid-session (a page or an item is shown).
+RESEARCHER_ACTIONS = {"toggle_results", "refresh_results"}
+RESEARCHER_APP_ACTIONS = {"switch_mode", "command_palette"}
 PANEL_OF_PHASE = {"start": "study-start-panel", "page": "study-step", "item": "study-step",
                   "finish": "study-finish"}
 
@@ -109,9 +112,21 @@ class StudyScreen(Screen):
     def on_unmount(self) -> None:
         self._close_store()
 
-    def unsaved(self) -> None:
-        """Nothing to lose: every answer is committed as it is given, and a session resumes by code."""
-        return None
+    @property
+    def mid_session(self) -> bool:
+        return self.phase in ("page", "item")
+
+    def unsaved(self) -> str | None:
+        """Answers are committed as given, so nothing is lost; but a participant mid-session
+        should not be dropped by one stray key: the app asks before quitting."""
+        if not self.mid_session:
+            return None
+        code = self.record.participant
+        return f"A participant is mid-session (answers so far are saved; resume with the code {code}) - quit?"
+
+    def allows_app_action(self, action: str) -> bool:
+        """The app asks before running its own keys: none of the researcher's mid-session."""
+        return not (self.mid_session and action in RESEARCHER_APP_ACTIONS)
 
     # --- the study file ------------------------------------------------------------------
     @work(thread=True, exclusive=True, group="study-load", exit_on_error=False)
@@ -309,10 +324,17 @@ class StudyScreen(Screen):
         self.query_one("#study-switcher", ContentSwitcher).current = PANEL_OF_PHASE[phase]
         if phase != self.phase:
             self.phase = phase
+            tabs = self.query_one(TabbedContent)
+            if self.mid_session:  # the participant sees the Run tab, with no tab row to click away
+                tabs.active = "study-run"
+            tabs.set_class(self.mid_session, "-participant")
             self.refresh_bindings()
 
     def check_action(self, action: str, parameters: tuple) -> bool | None:
-        """Keys of one phase only work (and show) in that phase; answer keys only on the Run tab."""
+        """Keys of one phase only work (and show) in that phase; answer keys only on the Run tab;
+        the researcher's keys not while a participant is mid-session."""
+        if action in RESEARCHER_ACTIONS:
+            return not self.mid_session
         phase = PHASE_OF_ACTION.get(action)
         if phase is None:
             return True

@@ -6,7 +6,7 @@ from __future__ import annotations
 import asyncio
 
 from hltl_tui.app import Launch, make_app
-from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.screens.message import ConfirmDialog, ErrorDialog
 from hltl_tui.screens.study import StudyScreen
 from studies import runner
 from studies.model import load_study
@@ -146,6 +146,11 @@ def row_text(table, k: int) -> list[str]:
     return [str(cell) for cell in table.get_row_at(k)]
 
 
+def dialog_question(app) -> str:
+    assert isinstance(app.screen, ConfirmDialog), app.screen
+    return str(app.screen.query_one("#dialog-text", Static).render())
+
+
 def dialog_text(app) -> str:
     assert isinstance(app.screen, ErrorDialog)
     return str(app.screen.query_one("#dialog-text", Static).render())
@@ -253,8 +258,9 @@ def test_resume_after_quitting_mid_study_continues_at_the_next_unanswered_item(t
         await begin(screen, pilot, "P-BACK")
         await through_pages(screen, pilot)
         await pilot.press("2")
-        assert screen.unsaved() is None
-        await pilot.press("ctrl+q")  # nothing is lost, so no question is asked
+        await pilot.press("ctrl+q")  # nothing is lost, but the app asks: a participant is mid-session
+        assert "P-BACK" in dialog_question(app)
+        await pilot.press("y")
 
     assert run(launch, first_visit).return_code == 0
     assert set(stored(launch.store)) == {"pref"}
@@ -448,3 +454,42 @@ def test_ctrl_t_shows_the_results_and_back_with_the_focus_in_the_pane_shown(tmp_
     run(launch, steps)
     assert seen == [("start", "study-results", True), ("start", "study-run", "study-code"),
                     ("finish", "study-results", True), ("finish", "study-run", "study-next")]
+
+
+def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_path):
+    launch, clock = launch_for(tmp_path), FakeClock()
+
+    async def steps(app, screen, pilot):
+        tabs = screen.query_one("#study-tabs")
+        screen.clock = clock
+        await _show_results(app, pilot, "ctrl+t")
+        await begin(screen, pilot, "P-MID")  # from the Results tab: the participant sees the Run tab
+        assert tabs.active == "study-run" and not tabs.query_one("ContentTabs").display
+        for key in ("ctrl+t", "f5", "f1", "f2"):  # at the consent page
+            await pilot.press(key)
+        await pilot.press("enter")  # agrees: the focus stayed on I agree
+        assert app.screen is screen and screen.session.current.id == "intro"
+        await through_pages(screen, pilot)
+        clock.now += 2_000
+        for key in ("f1", "f2", "ctrl+t", "f5", "ctrl+p"):
+            await pilot.press(key)
+            await pilot.pause()
+            assert app.screen is screen and tabs.active == "study-run", key
+        shown = {active.binding.action for active in screen.active_bindings.values()}
+        assert not shown & {"app.switch_mode('editor')", "toggle_results", "refresh_results"}, shown
+        await pilot.press("ctrl+q")
+        assert "P-MID" in dialog_question(app) and "resume with the code P-MID" in dialog_question(app)
+        await pilot.press("enter")  # the dialog's default is to stay
+        assert app.screen is screen and app.return_code is None
+        clock.now += 1_000
+        await pilot.press("2")
+        await through_pages(screen, pilot)
+        for item_id in ORDER[1:]:
+            await pilot.press(RIGHT[item_id][0])
+        await through_pages(screen, pilot)
+        assert screen.phase == "finish" and screen.unsaved() is None and tabs.query_one("ContentTabs").display
+        await pilot.press("f1")  # the researcher's keys are back
+        assert app.screen is not screen
+
+    run(launch, steps)
+    assert stored(launch.store)["pref"]["seconds"] == 3.0  # the keys did not touch the item's clock
