@@ -211,14 +211,28 @@ class StudyScreen(Screen):
             self._finish()
 
     def _show_item(self) -> None:
+        """Show the item; its clock (and countdown) start only while it is in front."""
+        self._stop_countdown()
         item = self.session.item
         self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
         self._enter("item")
         self._item_shown_at = time.monotonic()
+        if not self.is_current:
+            return  # covered: on_screen_resume presents it
         self.session.present()
         if item.time_limit is not None:
             self._countdown = self.set_interval(COUNTDOWN_TICK, self._tick)
             self._tick()
+
+    def on_screen_suspend(self) -> None:
+        """Covered (a dialog) or hidden: the participant cannot see the item, so it stops."""
+        self._stop_countdown()
+
+    def on_screen_resume(self) -> None:
+        """In front again: the item is shown anew and its clock restarts (the time behind a
+        dialog is not the participant's)."""
+        if self.phase == "item" and self.session is not None:
+            self._show_item()
 
     def _whereabouts(self) -> str:
         answered, total = self.session.progress()

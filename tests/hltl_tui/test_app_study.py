@@ -477,13 +477,11 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_
             assert app.screen is screen and tabs.active == "study-run", key
         shown = {active.binding.action for active in screen.active_bindings.values()}
         assert not shown & {"app.switch_mode('editor')", "toggle_results", "refresh_results"}, shown
-        await pilot.press("ctrl+q")
-        assert "P-MID" in dialog_question(app) and "resume with the code P-MID" in dialog_question(app)
-        await pilot.press("enter")  # the dialog's default is to stay
-        assert app.screen is screen and app.return_code is None
-        clock.now += 1_000
         await pilot.press("2")
-        await through_pages(screen, pilot)
+        await pilot.press("ctrl+q")
+        assert "resume with the code P-MID" in dialog_question(app)
+        await pilot.press("enter")  # the dialog's default is to stay
+        assert app.screen is screen and app.return_code is None and screen.session.item.id == "obj.standard"
         for item_id in ORDER[1:]:
             await pilot.press(RIGHT[item_id][0])
         await through_pages(screen, pilot)
@@ -492,4 +490,30 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_
         assert app.screen is not screen
 
     run(launch, steps)
-    assert stored(launch.store)["pref"]["seconds"] == 3.0  # the keys did not touch the item's clock
+    assert stored(launch.store)["pref"]["seconds"] == 2.0  # the keys did not touch the item's clock
+
+
+def test_a_covered_item_does_not_time_out_and_its_clock_restarts_when_it_is_shown_again(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
+        STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))))
+    clock = FakeClock()
+
+    async def steps(app, screen, pilot):
+        screen.clock = clock
+        await begin(screen, pilot, "P-COVER")
+        await through_pages(screen, pilot)
+        clock.now += 10_000
+        await pilot.press("ctrl+q")  # the quit question covers the item
+        assert isinstance(app.screen, ConfirmDialog)
+        clock.now += 25_000  # past the limit, behind the dialog
+        await pilot.pause(0.5)  # a couple of countdown ticks
+        assert screen.session.item.id == "pref"
+        await pilot.press("n")
+        assert app.screen is screen and text_of(screen, "#study-countdown") == "Time left: 30 s"
+        clock.now += 4_000
+        await pilot.press("2")
+        assert screen.session.item.id == "obj.standard"
+
+    run(launch, steps)
+    (row,) = stored(launch.store).values()
+    assert (row["item"], row["timed_out"], row["seconds"]) == ("pref", 0, 4.0)
