@@ -113,6 +113,17 @@ async def through_pages(screen, pilot) -> None:
     raise AssertionError(f"still at a page: {screen.session and screen.session.current}")
 
 
+# The study with 30 s for its first item, pref.
+TIMED = edited(STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))
+
+
+async def at_first_item(screen, pilot, code: str, clock) -> None:
+    """Start ``code`` with ``clock`` timing the answers, through the pages to the first item."""
+    screen.clock = clock
+    await begin(screen, pilot, code)
+    await through_pages(screen, pilot)
+
+
 def stored(store_path, code: str | None = None) -> dict[str, dict]:
     """The stored answers by item (of participant ``code`` only, if given)."""
     with Store(store_path, create=False) as store:
@@ -171,9 +182,7 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         assert "No answers yet" in text_of(screen, "#results-summary")
         assert not screen.query_one("#results-tasks").display
         await pilot.press("ctrl+t")  # back to the Run tab
-        screen.clock = clock
-        await begin(screen, pilot, "P-ONE")
-        await through_pages(screen, pilot)
+        await at_first_item(screen, pilot, "P-ONE", clock)
         seen.append(text_of(screen, "#study-progress").split("  ")[0])
         clock.now += 4_321
         await pilot.click("#study-options", offset=(4, 2))  # below the border: Formula B
@@ -310,14 +319,10 @@ def test_an_answer_the_store_cannot_take_stops_the_session_and_resume_asks_it_ag
 
 
 def test_a_timed_item_times_out_through_the_engine(tmp_path):
-    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
-        STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))))
-    clock = FakeClock()
+    launch, clock = launch_for(tmp_path, study=study_file(tmp_path, TIMED)), FakeClock()
 
     async def steps(app, screen, pilot):
-        screen.clock = clock
-        await begin(screen, pilot, "P-SLOW")
-        await through_pages(screen, pilot)
+        await at_first_item(screen, pilot, "P-SLOW", clock)
         assert text_of(screen, "#study-countdown") == "Time left: 30 s"
         clock.now += 12_500
         await until(pilot, lambda: text_of(screen, "#study-countdown") == "Time left: 18 s")
@@ -494,14 +499,10 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_
 
 
 def test_a_covered_item_does_not_time_out_and_its_clock_restarts_when_it_is_shown_again(tmp_path):
-    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
-        STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))))
-    clock = FakeClock()
+    launch, clock = launch_for(tmp_path, study=study_file(tmp_path, TIMED)), FakeClock()
 
     async def steps(app, screen, pilot):
-        screen.clock = clock
-        await begin(screen, pilot, "P-COVER")
-        await through_pages(screen, pilot)
+        await at_first_item(screen, pilot, "P-COVER", clock)
         clock.now += 10_000
         await pilot.press("ctrl+q")  # the quit question covers the item
         assert isinstance(app.screen, ConfirmDialog)
