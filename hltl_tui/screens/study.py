@@ -66,6 +66,9 @@ class StudyScreen(Screen):
     # An answer this soon (s) after its item appeared is the second half of a double press
     # meant for the item before: ignored.  Wall time, not the session's clock (tests fake it).
     settle_seconds = 0.3
+    # Start this soon (s) after the start panel came back is the rest of the double press that
+    # left the finish page (Enter on Next participant, or ctrl+n, which both start and next use).
+    start_settle_seconds = 0.5
 
     class StudyLoaded(Message):
         def __init__(self, study, problem: str = ""):
@@ -90,7 +93,8 @@ class StudyScreen(Screen):
         self.phase = "start"  # start | page | item | finish
         self.store = self.record = self.session = None
         self._countdown = None
-        self._item_shown_at = 0.0  # time.monotonic() when the current item appeared
+        self._step_shown_at = 0.0  # time.monotonic() when the current page or item appeared
+        self._phase_entered_at = 0.0  # time.monotonic() when the phase last changed
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -172,9 +176,14 @@ class StudyScreen(Screen):
             self.action_start()
 
     def _open_session(self, open_with) -> None:
-        """Start or resume through the engine; any refusal is a message, the panel stays."""
+        """Start or resume through the engine; any refusal is a message, the panel stays.
+
+        Only from the start panel, and not in the instant after it came back: a second Enter
+        in the code field (or on Next participant) would start a second session."""
         from studies.store import Store
 
+        if self.phase != "start" or time.monotonic() - self._phase_entered_at < self.start_settle_seconds:
+            return
         code, store = self.query_one(StartPanel).code, None
         try:
             store = Store(self.launch.store)
@@ -205,6 +214,7 @@ class StudyScreen(Screen):
             page = self.study.page(self.session.current.id)
             self.query_one(StepView).show_page(page, self._whereabouts())
             self._enter("page")
+            self._step_shown_at = time.monotonic()
         elif state == "item":
             self._show_item()
         else:
@@ -216,7 +226,7 @@ class StudyScreen(Screen):
         item = self.session.item
         self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
         self._enter("item")
-        self._item_shown_at = time.monotonic()
+        self._step_shown_at = time.monotonic()
         if not self.is_current:
             return  # covered: on_screen_resume presents it
         self.session.present()
@@ -254,7 +264,7 @@ class StudyScreen(Screen):
             pressed()
 
     def _leave_page(self, *, agree: bool) -> None:
-        if self.phase == "page":
+        if self.phase == "page" and self._settled():  # a held Enter must not skip pages
             self.session.continue_page(agree=agree)
             self._show_current()
 
@@ -268,8 +278,8 @@ class StudyScreen(Screen):
             self._commit(answer_value(self.session.item, self.session.current, number - 1))
 
     def _settled(self) -> bool:
-        """Whether the item has been shown long enough for a key or click to be meant for it."""
-        return time.monotonic() - self._item_shown_at >= self.settle_seconds
+        """Whether the step has been shown long enough for a key or click to be meant for it."""
+        return time.monotonic() - self._step_shown_at >= self.settle_seconds
 
     def _commit(self, value=None, *, timed_out: bool = False) -> None:
         """Record the answer through the engine, then show the next step; a refused answer stays."""
@@ -338,6 +348,7 @@ class StudyScreen(Screen):
         self.query_one("#study-switcher", ContentSwitcher).current = PANEL_OF_PHASE[phase]
         if phase != self.phase:
             self.phase = phase
+            self._phase_entered_at = time.monotonic()
             tabs = self.query_one(TabbedContent)
             if self.mid_session:  # the participant sees the Run tab, with no tab row to click away
                 tabs.active = "study-run"

@@ -79,7 +79,7 @@ def run(launch: Launch, steps, *, settle: float | None = 0.0):
             await pilot.pause()
             screen = study_screen(app)
             if settle is not None:
-                screen.settle_seconds = settle
+                screen.settle_seconds = screen.start_settle_seconds = settle
             await steps(app, screen, pilot)
     asyncio.run(scenario())
     return app
@@ -518,3 +518,60 @@ def test_a_covered_item_does_not_time_out_and_its_clock_restarts_when_it_is_show
     run(launch, steps)
     (row,) = stored(launch.store).values()
     assert (row["item"], row["timed_out"], row["seconds"]) == ("pref", 0, 4.0)
+
+
+async def to_the_end(screen, pilot) -> None:
+    """Read every page and answer every item with 1, to the finish (bounded)."""
+    for _ in range(20):
+        if screen.phase == "finish":
+            return
+        await pilot.press("enter" if screen.phase == "page" else "1")
+    raise AssertionError(f"not at the end: {screen.phase}")
+
+
+def sessions_of(store_path) -> list[tuple[str, str]]:
+    with Store(store_path, create=False) as store:
+        return [(s["participant"], s["status"]) for s in store.sessions()]
+
+
+async def double(app, pilot, key: str) -> None:
+    """Two presses of ``key`` that arrive together, as a quick double press (or a held key) does."""
+    for _ in range(2):
+        app.post_message(events.Key(key, None))
+    await pilot.pause()
+    await pilot.pause()
+
+
+def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(  # two pages in a row
+        STUDY, ("flow: [consent, intro, g, bye]", "flow: [consent, intro, bye, g]"))))
+    seen = []
+
+    async def steps(app, screen, pilot):
+        screen.query_one("#study-code", Input).value = ""  # a fresh code is made per start
+        screen.set_focus(screen.query_one("#study-code", Input))
+        await double(app, pilot, "enter")
+        seen.append((screen.session.current.id, len(sessions_of(launch.store))))
+        await pilot.pause(screen.settle_seconds)
+        await pilot.press("enter")  # agrees
+        await pilot.pause(screen.settle_seconds)
+        await pilot.press("enter")  # reads on to 'bye'
+        screen.settle_seconds = 60  # Enter held down: it repeats after the button's own 0.2 s guard
+        await pilot.pause(0.25)
+        await pilot.press("enter")
+        seen.append(screen.session.current.id)
+        screen.settle_seconds = 0
+        await to_the_end(screen, pilot)
+        await double(app, pilot, "enter")  # Next participant, and not Start at once
+        seen.append(screen.phase)
+        await begin(screen, pilot, "P-TWO")  # at once: still the double press
+        seen.append(screen.phase)
+        await pilot.pause(StudyScreen.start_settle_seconds)
+        await pilot.press("ctrl+n")
+        await to_the_end(screen, pilot)
+        await double(app, pilot, "ctrl+n")
+        seen.append(screen.phase)
+
+    run(launch, steps, settle=None)
+    assert seen == [("consent", 1), "bye", "start", "start", "start"]
+    assert [status for _, status in sessions_of(launch.store)] == ["completed", "completed"]
