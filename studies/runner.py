@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import secrets
+import sqlite3
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -21,7 +22,12 @@ from studies.randomise import realise
 from studies.session import Answer, Session, monotonic_ms, normalise_answer
 from studies.store import SessionRecord, Store, valid_code
 
-__all__ = ["start", "resume", "give", "new_code", "Scripted", "load_script", "run_script"]
+__all__ = ["start", "resume", "give", "AlreadyAnswered", "new_code", "Scripted", "load_script",
+           "run_script"]
+
+
+class AlreadyAnswered(StudyError):
+    """The store has an answer to this item already: the session is open twice."""
 
 
 def new_code() -> str:
@@ -62,10 +68,18 @@ def give(store: Store, record: SessionRecord, session: Session, value=None, *,
     """Answer the current item and commit the answer before anything else happens.
 
     The session moves on only once the store has the answer: if the write raises,
-    the session is still at the item, so the same answer can be given again.
+    the session is still at the item, so the same answer can be given again.  An answer
+    the store has already (the session open twice) is :class:`AlreadyAnswered`.
     """
     answer = session.judge_time_out() if timed_out else session.judge(value, seconds=seconds)
-    store.record(record, answer)
+    try:
+        store.record(record, answer)
+    except sqlite3.IntegrityError as error:
+        if "UNIQUE" not in str(error):
+            raise
+        raise AlreadyAnswered(Diagnostic(
+            "this item was already answered - is this participant's session open in another window?",
+            store.path)) from None
     session.accept(answer)
     return answer
 

@@ -285,6 +285,12 @@ class StudyScreen(Screen):
         """Record the answer through the engine, then show the next step; a refused answer stays."""
         try:
             answer = runner.give(self.store, self.record, self.session, value, timed_out=timed_out)
+        except runner.AlreadyAnswered as error:
+            code = self.record.participant
+            self._stop_session("This answer was not recorded", (
+                f"{describe(error)}\n\nThe session of '{code}' has stopped here. Continue in the other "
+                f"window, or close it and resume here with the code {code}."))
+            return
         except HltlError as error:
             self.query_one(StepView).show_refused(describe(error))
             return
@@ -312,14 +318,17 @@ class StudyScreen(Screen):
         """The answer is not in the store (the session is still at its item): stop, rather than
         let the participant go on into a failing database; resuming asks the item again."""
         code = self.record.participant
+        self._stop_session("The answer could not be saved", (
+            f"{describe(error)}\n\nThe session of '{code}' has stopped. Every earlier answer is saved: "
+            f"once the database works again, resume with the code {code}."))
+
+    def _stop_session(self, title: str, text: str) -> None:
+        """End the session here (its answers stay in the store) and say why, on the start panel."""
         self._stop_countdown()
         self._close_store()
         self.record = self.session = None
         self._show_start()
-        self.app.push_screen(ErrorDialog(
-            "The answer could not be saved",
-            f"{describe(error)}\n\nThe session of '{code}' has stopped. Every earlier answer is saved: "
-            f"once the database works again, resume with the code {code}."))
+        self.app.push_screen(ErrorDialog(title, text))
 
     def _finish(self) -> None:
         declined = self.session.state == "declined"

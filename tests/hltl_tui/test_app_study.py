@@ -575,3 +575,24 @@ def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
     run(launch, steps, settle=None)
     assert seen == [("consent", 1), "bye", "start", "start", "start"]
     assert [status for _, status in sessions_of(launch.store)] == ["completed", "completed"]
+
+
+def test_a_session_open_in_two_windows_stops_at_the_answer_the_other_window_gave(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-TWICE")
+        await through_pages(screen, pilot)
+        with Store(launch.store) as other:  # the other window answers the same item first
+            record, session = runner.resume(other, load_study(STUDY), "P-TWICE")
+            session.continue_page()
+            session.continue_page()
+            runner.give(other, record, session, "standard", seconds=2)
+        await pilot.press("2")
+        assert "already answered - is this participant's session open in another window?" in dialog_text(app)
+        assert "UNIQUE" not in dialog_text(app) and "resume here with the code P-TWICE" in dialog_text(app)
+        await pilot.press("escape")
+        assert screen.phase == "start" and screen.store is None
+
+    run(launch, steps)
+    assert {item: row["answer"] for item, row in stored(launch.store).items()} == {"pref": "standard"}

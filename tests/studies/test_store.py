@@ -157,3 +157,22 @@ def test_partial_script_leaves_the_session_open(tmp_path, study):
     assert "no answer for item 'task3'" in result.stderr and "--resume H" in result.stderr
     assert "Traceback" not in result.stderr
     assert [r[1] for r in _rows(db)] == ["task1", "task2"]
+
+
+def test_an_item_answered_in_another_window_is_a_study_error_and_not_recorded_twice(tmp_path, study):
+    from studies.model import StudyError
+
+    db = tmp_path / "s.db"
+    with Store(db) as first, Store(db) as second:
+        record, mine = runner.start(first, study, code="P2", seed=1)
+        while mine.state == "page":
+            mine.continue_page()
+        _, theirs = runner.resume(second, study, "P2")  # the same session, open twice
+        while theirs.state == "page":
+            theirs.continue_page()
+        runner.give(first, record, mine, "standard", seconds=3)
+        before = (theirs.position, theirs.item.id)
+        with pytest.raises(StudyError, match="already answered.*open in another window"):
+            runner.give(second, record, theirs, "hierarchical", seconds=4)
+        assert (theirs.position, theirs.item.id) == before
+    assert [row[1:4] for row in _rows(db)] == [("task1", "standard", 3.0)]
