@@ -84,8 +84,15 @@ class Store:
             self.db.execute("PRAGMA synchronous = FULL")
             self.db.execute("PRAGMA foreign_keys = ON")
             self._migrate()
+        except sqlite3.OperationalError as error:  # read-only, locked, no room: not a wrong file
+            self.db.close()
+            raise StudyError(Diagnostic(f"cannot open or write the database: {error}", self.path)) from None
         except sqlite3.DatabaseError as error:
+            self.db.close()
             raise StudyError(Diagnostic(f"not a study database: {error}", self.path)) from None
+        except StudyError:  # written by a newer version
+            self.db.close()
+            raise
 
     def _migrate(self) -> None:
         version = self.db.execute("PRAGMA user_version").fetchone()[0]

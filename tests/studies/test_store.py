@@ -176,3 +176,18 @@ def test_an_item_answered_in_another_window_is_a_study_error_and_not_recorded_tw
             runner.give(second, record, theirs, "hierarchical", seconds=4)
         assert (theirs.position, theirs.item.id) == before
     assert [row[1:4] for row in _rows(db)] == [("task1", "standard", 3.0)]
+
+
+def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_database(tmp_path,
+                                                                                       monkeypatch):
+    from studies.model import StudyError
+
+    def read_only(self):
+        raise sqlite3.OperationalError("attempt to write a readonly database")
+
+    monkeypatch.setattr(Store, "_migrate", read_only)
+    with pytest.raises(StudyError) as caught:
+        Store(tmp_path / "s.db")
+    message = caught.value.diagnostics[0].message
+    assert "cannot open or write the database: attempt to write a readonly database" in message
+    assert "not a study database" not in message
