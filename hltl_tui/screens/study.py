@@ -332,12 +332,16 @@ class StudyScreen(Screen):
 
     def _finish(self) -> None:
         declined = self.session.state == "declined"
+        answered, total = self.session.progress()
         try:
             runner.finish_if_done(self.store, self.record, self.session)
         except sqlite3.Error as error:
-            self._stop_on_store_failure(error)
+            code = self.record.participant
+            self._stop_session("The end of the session could not be saved", (
+                f"{describe(error)}\n\nEvery answer given is saved ({answered} of {total}), but the "
+                f"session of '{code}' is not marked {'declined' if declined else 'completed'} yet: once "
+                f"the database works again, resume with the code {code} to record it."))
             return
-        answered, total = self.session.progress()
         self.query_one("#study-finish-text", Static).update(
             f"Participant {self.record.participant} declined to take part; no answers were recorded."
             if declined else

@@ -596,3 +596,32 @@ def test_a_session_open_in_two_windows_stops_at_the_answer_the_other_window_gave
 
     run(launch, steps)
     assert {item: row["answer"] for item, row in stored(launch.store).items()} == {"pref": "standard"}
+
+
+def test_a_session_end_the_store_cannot_take_is_its_own_message_and_resume_records_it(tmp_path,
+                                                                                    monkeypatch):
+    import sqlite3
+
+    launch = launch_for(tmp_path)
+    titles = []
+
+    def locked(self, session_id, status="completed"):
+        raise sqlite3.OperationalError("database is locked")
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-END")
+        with monkeypatch.context() as patched:
+            patched.setattr(Store, "finish", locked)
+            for _ in range(8):  # two pages, five items, the last page
+                await pilot.press("enter" if screen.phase == "page" else "1")
+            titles.append(str(app.screen.query_one("#dialog-title").render()))
+            titles.append(dialog_text(app))
+        await pilot.press("escape")
+        await begin(screen, pilot, "P-END", key="ctrl+r")
+        await through_pages(screen, pilot)  # the last page again, then the end is recorded
+        assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
+
+    run(launch, steps)
+    assert titles[0] == "The end of the session could not be saved"
+    assert "Every answer given is saved (5 of 5)" in titles[1] and "resume with the code P-END" in titles[1]
+    assert sessions_of(launch.store) == [("P-END", "completed")]
