@@ -274,8 +274,13 @@ class StudyScreen(Screen):
             self._commit(answer_value(self.session.item, self.session.current, event.option_index))
 
     def action_pick(self, number: int) -> None:
-        if self._settled():
-            self._commit(answer_value(self.session.item, self.session.current, number - 1))
+        """A number key; one with no option is refused here, in the participant's words."""
+        if not self._settled():
+            return
+        if number > self.query_one(StepView).option_count:
+            self.query_one(StepView).show_refused()
+            return
+        self._commit(answer_value(self.session.item, self.session.current, number - 1))
 
     def _settled(self) -> bool:
         """Whether the step has been shown long enough for a key or click to be meant for it."""
@@ -291,14 +296,15 @@ class StudyScreen(Screen):
                 f"{describe(error)}\n\nThe session of '{code}' has stopped here. Continue in the other "
                 f"window, or close it and resume here with the code {code}."))
             return
-        except HltlError as error:
-            self.query_one(StepView).show_refused(describe(error))
+        except HltlError as error:  # not for the participant's eyes (item ids, form names)
+            self.log.warning(f"answer refused: {describe(error)}")
+            self.query_one(StepView).show_refused()
             return
         except sqlite3.Error as error:
             self._stop_on_store_failure(error)
             return
         if answer.timed_out:
-            self.notify("The time was up: recorded as timed out.", title=answer.item)
+            self.notify("The time for that question was up.")  # no item id: a participant reads it
         self._show_current()
 
     def _tick(self) -> None:

@@ -104,10 +104,14 @@ class StepView(Vertical):
         if remaining_ms is not None:
             countdown.update(f"Time left: {math.ceil(remaining_ms / 1000)} s")
 
-    def show_refused(self, reason: str) -> None:
-        """An answer the engine refused, under the options, in its words; the item stays."""
-        count = self.query_one(OptionList).option_count
-        self._show_error(f"Choose one of the options 1-{count}. (Not recorded: {reason})")
+    @property
+    def option_count(self) -> int:
+        return self.query_one(OptionList).option_count
+
+    def show_refused(self) -> None:
+        """An answer not taken, under the options; the item stays.  Only what to do: the
+        engine's reasons name items and forms, which a participant must not see."""
+        self._show_error(f"Choose one of the options 1-{self.option_count}.")
 
     def _show_error(self, text: str) -> None:
         error = self.query_one("#study-error", Static)

@@ -219,10 +219,16 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
 def test_a_key_answers_one_item_only_and_a_key_with_no_option_is_refused_inline(tmp_path):
     launch = launch_for(tmp_path)
 
+    refusals = []
+
     async def steps(app, screen, pilot):
+        screen.settle_seconds = 0  # to the first item at once; then the real wait
         await begin(screen, pilot, "P-KEYS")
         await through_pages(screen, pilot)
+        screen.settle_seconds = StudyScreen.settle_seconds
         await pilot.pause(screen.settle_seconds)  # the participant has read the first item
+        await pilot.press("3")  # pref has two formulas to prefer
+        refusals.append(text_of(screen, "#study-error"))
         for _ in range(2):  # two presses that arrive together, as a quick double press does
             app.post_message(events.Key("1", "1"))
         await pilot.pause()
@@ -233,13 +239,14 @@ def test_a_key_answers_one_item_only_and_a_key_with_no_option_is_refused_inline(
         screen.settle_seconds = 0
         await pilot.press("7")  # obj.standard has two options
         assert screen.session.item.id == "obj.standard"
-        assert "Choose one of the options 1-2" in text_of(screen, "#study-error")
-        assert "option index 0..1" in text_of(screen, "#study-error")  # the engine refused it
+        refusals.append(text_of(screen, "#study-error"))
         assert screen.query_one("#study-error").display
         await pilot.press("1")
         assert screen.session.item.id == "obj.hierarchical" and not screen.query_one("#study-error").display
 
     run(launch, steps, settle=None)
+    # what the participant reads: no item ids, no form names, no engine words
+    assert refusals == ["Choose one of the options 1-2."] * 2
     assert StudyScreen.settle_seconds == 0.3
     assert {item: row["answer"] for item, row in stored(launch.store).items()} == \
         {"pref": "standard", "obj.standard": "0"}
@@ -329,6 +336,8 @@ def test_a_timed_item_times_out_through_the_engine(tmp_path):
         clock.now += 17_500
         await until(pilot, lambda: screen.session.item.id == "obj.standard")
         assert not screen.query_one("#study-countdown").display  # the next item has no limit
+        (notice,) = app._notifications
+        assert "pref" not in f"{notice.title} {notice.message}"  # no item id for the participant
 
     run(launch, steps)
     (row,) = stored(launch.store).values()
