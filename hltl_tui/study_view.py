@@ -9,7 +9,8 @@ No Textual and no console output here; each front end lays the pieces out.
 from __future__ import annotations
 
 __all__ = ["FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
-           "readable", "shown_forms", "example_rows", "trace_text", "show", "participants_line",
+           "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
+           "participants_line",
            "overview_rows", "task_rows"]
 
 FORMS = ("standard", "hierarchical")
@@ -45,6 +46,14 @@ def example_rows(page) -> list[tuple[str, str]]:
 def trace_text(trace) -> str:
     """A trace item's run, one line per step with its true propositions."""
     return "\n".join(f"step {k}: {', '.join(sorted(s)) or '(nothing)'}" for k, s in enumerate(trace, 1))
+
+
+def declined_line(code: str, answered: int) -> str:
+    """The end of a declined session: what stays recorded (consent may follow some items)."""
+    if not answered:
+        return f"Participant {code} declined to take part; no answers were recorded."
+    return (f"Participant {code} declined to take part; the {answered} answers given before stay in "
+            "the database, in a declined session (the analysis leaves them out).")
 
 
 # --- what a researcher reads --------------------------------------------------------------------

@@ -271,7 +271,12 @@ def _interview(store, record, session) -> int:
         console.print(f"\nstopped; your answers are saved. Continue with --resume {record.participant}")
         return 130
     runner.finish_if_done(store, record, session)
-    console.print("declined: nothing was recorded" if session.state == "declined" else "done, thank you")
+    if session.state == "declined":
+        from hltl_tui.study_view import declined_line
+
+        console.print(Text(declined_line(record.participant, len(session.answered))))
+    else:
+        console.print("done, thank you")
     return EXIT_OK
 
 

@@ -26,6 +26,7 @@ from textual.worker import Worker, WorkerState, get_current_worker
 from grammar.errors import HltlError
 from hltl_tui.keymap import STUDY, bindings
 from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.study_view import declined_line
 from hltl_tui.widgets.study_results import ResultsPanel, load_report
 from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
 from hltl_tui.widgets.study_step import StepView, answer_value
@@ -349,8 +350,7 @@ class StudyScreen(Screen):
                 f"the database works again, resume with the code {code} to record it."))
             return
         self.query_one("#study-finish-text", Static).update(
-            f"Participant {self.record.participant} declined to take part; no answers were recorded."
-            if declined else
+            declined_line(self.record.participant, answered) if declined else
             f"Done, thank you! Participant {self.record.participant}: all {answered} of {total} "
             "answers are saved.")
         self._close_store()

@@ -634,3 +634,22 @@ def test_a_session_end_the_store_cannot_take_is_its_own_message_and_resume_recor
     assert titles[0] == "The end of the session could not be saved"
     assert "Every answer given is saved (5 of 5)" in titles[1] and "resume with the code P-END" in titles[1]
     assert sessions_of(launch.store) == [("P-END", "completed")]
+
+
+def test_declining_after_some_answers_says_how_many_stay_recorded(tmp_path):
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(  # consent after the items
+        STUDY, ("flow: [consent, intro, g, bye]", "flow: [intro, g, consent, bye]"))))
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-LATE")
+        await pilot.press("enter")  # intro
+        for item_id in ORDER:
+            await pilot.press(RIGHT[item_id][0])
+        await pilot.click("#study-decline")
+        assert screen.phase == "finish"
+        finish = text_of(screen, "#study-finish-text")
+        assert "declined" in finish and "no answers were recorded" not in finish
+        assert "5 answers given before stay in the database" in finish
+
+    run(launch, steps)
+    assert sessions_of(launch.store) == [("P-LATE", "declined")] and len(stored(launch.store)) == 5

@@ -11,7 +11,7 @@ import pytest
 
 from studies.model import bundled_path
 
-from tests.studies.conftest import hltl, hltl_command
+from tests.studies.conftest import ENV, hltl, hltl_command
 
 BROKEN_FORMULA = """\
 study: {id: s, title: T, version: 1}
@@ -219,3 +219,12 @@ def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
     assert "tr[/]" in hltl("study", "items", study_path).stdout
     report = hltl("study", "analyze", "--db", db)
     assert "tr[/]" in report.stdout and "obj[/]" in report.stdout
+
+
+def test_declining_after_some_answers_says_they_stay_recorded(tmp_path):
+    study_path, db = tmp_path / "late.yaml", tmp_path / "s.db"
+    study_path.write_text(MARKUP_STUDY.replace("flow: [consent, intro, g]", "flow: [intro, g, consent]"))
+    result = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "L1"),
+                            input="\n1\n1\nn\n", capture_output=True, text=True, timeout=60, env=ENV)
+    assert result.returncode == 0, result.stderr
+    assert "declined" in result.stdout and "the 2 answers given before stay in the database" in result.stdout
