@@ -25,7 +25,7 @@ from textual.worker import Worker, WorkerState, get_current_worker
 
 from grammar.errors import HltlError
 from hltl_tui.keymap import STUDY, bindings
-from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.screens.message import report_error
 from hltl_tui.study_view import declined_line
 from hltl_tui.widgets.study_results import ResultsPanel, load_report
 from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
@@ -156,7 +156,7 @@ class StudyScreen(Screen):
         self.query_one(StartPanel).show_unavailable(
             "No study to run: fix the study file, then reload it (Ctrl+L).")
         self.refresh_bindings()
-        self.app.push_screen(ErrorDialog("Cannot use this study file", message.problem))
+        report_error(self, "Cannot use this study file", message.problem)
 
     def action_reload(self) -> None:
         self.study = None
@@ -192,7 +192,7 @@ class StudyScreen(Screen):
         except (HltlError, sqlite3.Error) as error:
             if store is not None:
                 store.close()
-            self.app.push_screen(ErrorDialog(f"Cannot run participant '{code}'", describe(error)))
+            report_error(self, f"Cannot run participant '{code}'", describe(error))
             return
         self.store, self.record, self.session = store, record, session
         self._show_current()
@@ -335,7 +335,7 @@ class StudyScreen(Screen):
         self._close_store()
         self.record = self.session = None
         self._show_start()
-        self.app.push_screen(ErrorDialog(title, text))
+        report_error(self, title, text)
 
     def _finish(self) -> None:
         declined = self.session.state == "declined"
@@ -428,7 +428,7 @@ class StudyScreen(Screen):
             outcome = load_report(self.launch.store)
         except (HltlError, sqlite3.Error) as error:
             outcome = f"Cannot read the results: {describe(error)}"
-            self.post_message(self.WorkFailed("Cannot read the results", describe(error)))
+            self._post_unless_replaced(self.WorkFailed("Cannot read the results", describe(error)))
         self._post_unless_replaced(self.ResultsReady(outcome))
 
     def on_study_screen_results_ready(self, message: ResultsReady) -> None:
@@ -440,10 +440,19 @@ class StudyScreen(Screen):
 
     # --- problems -------------------------------------------------------------------------
     def on_study_screen_work_failed(self, message: WorkFailed) -> None:
-        self.app.push_screen(ErrorDialog(message.title, message.text))
+        report_error(self, message.title, message.text)
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
-        """A bug in a worker is a message to read, not a crash of the app."""
-        if event.state == WorkerState.ERROR:
-            error = event.worker.error
-            self.post_message(self.WorkFailed("Unexpected error", f"{type(error).__name__}: {error}"))
+        """A bug in a worker is a message to read, not a crash of the app, and the panel it was
+        working for says so instead of 'Loading...' (a replaced worker's bug is nobody's news)."""
+        if event.state != WorkerState.ERROR or event.worker.is_cancelled:
+            return
+        if event.worker.group == "study-load":
+            self.query_one(StartPanel).show_unavailable(
+                "The study could not be loaded (an unexpected error): reload it with Ctrl+L.")
+            self.refresh_bindings()
+        elif event.worker.group == "study-results":
+            self.query_one(ResultsPanel).show_note("The results could not be computed (an unexpected "
+                                                   "error); F5 tries again.")
+        error = event.worker.error
+        report_error(self, "Unexpected error", f"{type(error).__name__}: {error}")

@@ -653,3 +653,51 @@ def test_declining_after_some_answers_says_how_many_stay_recorded(tmp_path):
 
     run(launch, steps)
     assert sessions_of(launch.store) == [("P-LATE", "declined")] and len(stored(launch.store)) == 5
+
+
+def test_a_results_worker_replaced_by_a_newer_one_reports_nothing(tmp_path, monkeypatch):
+    import time
+
+    from grammar.errors import Diagnostic
+    from studies.model import StudyError
+
+    def slow_failure(store_path):
+        time.sleep(0.2)
+        raise StudyError(Diagnostic("not a study database: file is not a database", store_path))
+
+    monkeypatch.setattr("hltl_tui.screens.study.load_report", slow_failure)
+    dialogs = []
+
+    async def steps(app, screen, pilot):
+        await pilot.press("f5", "f5")  # the second refresh replaces the first
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        await pilot.pause()
+        dialogs.extend(s for s in app.screen_stack if isinstance(s, ErrorDialog))
+
+    run(launch_for(tmp_path), steps)
+    assert len(dialogs) == 1
+
+
+def test_a_study_loader_that_crashes_leaves_no_loading_note_and_reload_works(tmp_path, monkeypatch):
+    from hltl_tui.screens import study as study_module
+
+    real = study_module.read_study
+
+    def crash(path):
+        raise RuntimeError("bug")
+
+    monkeypatch.setattr(study_module, "read_study", crash)
+
+    async def steps(app, screen, pilot):
+        await until(pilot, lambda: isinstance(app.screen, ErrorDialog))
+        assert "RuntimeError: bug" in dialog_text(app)
+        await pilot.press("escape")
+        assert "Loading" not in text_of(screen, "#study-which") and "Ctrl+L" in text_of(screen, "#study-which")
+        monkeypatch.setattr(study_module, "read_study", real)
+        await pilot.press("ctrl+l")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert "Tiny study" in text_of(screen, "#study-which")
+
+    run(launch_for(tmp_path), steps)
