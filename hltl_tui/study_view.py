@@ -1,5 +1,6 @@
 """What a study shows, as plain strings and rows: formulas in Unicode, pages' examples,
-a run's steps, the order of a preference item's forms, the analysis tables.
+a run's steps, the order of a preference item's forms, the analysis tables (and how a
+study file is read).
 
 Shared by ``hltl study`` (rich prompts and tables) and the app's study widgets, so
 a participant reads the same formulas and a researcher the same numbers in both.
@@ -8,7 +9,7 @@ No Textual and no console output here; each front end lays the pieces out.
 
 from __future__ import annotations
 
-__all__ = ["FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
+__all__ = ["read_study", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
            "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
            "overview_rows", "task_rows"]
@@ -18,6 +19,15 @@ PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
 OVERVIEW_TITLE = "Over all answers of valid participants"
 TASKS_TITLE = "Per task"
 TASK_COLUMNS = ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H")
+
+
+def read_study(path: str | None):
+    """The checked study in ``path``, or the bundled paper study (None); HltlError says what is
+    wrong.  How ``hltl study`` and the app's study screen both load a study."""
+    from hltl_tui.cli.common import read_text
+    from studies.model import bundled_study, load_study
+
+    return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
 
 # --- what a participant reads -------------------------------------------------------------------

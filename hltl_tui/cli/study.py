@@ -11,6 +11,7 @@ import argparse
 import sys
 
 from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json, read_text
+from hltl_tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]
 
@@ -94,19 +95,11 @@ def _reporting(handler):
     return wrapped
 
 
-def _load(path: str | None):
-    from studies.model import bundled_study, load_study
-
-    if path is None:
-        return bundled_study()
-    return load_study(read_text(path), filename=path)
-
-
 @_reporting
 def _check(args) -> int:
     from collections import Counter
 
-    study = _load(args.file)
+    study = read_study(args.file)
     kinds = Counter(item.kind for item in study.items)
     summary = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
     print(f"{study.filename}: ok - {len(study.items)} items ({summary}), {len(study.pages)} pages, "
@@ -116,7 +109,7 @@ def _check(args) -> int:
 
 @_reporting
 def _items(args) -> int:
-    study = _load(args.file)
+    study = read_study(args.file)
     if args.json:
         print_json([item.as_dict() for item in study.items])
         return EXIT_OK
@@ -145,7 +138,7 @@ def _run(args) -> int:
     if args.pace < 0:
         print("hltl study run: error: --pace must be >= 0", file=sys.stderr)
         return EXIT_USAGE
-    study = _load(args.file)
+    study = read_study(args.file)
     script = None
     if args.answers:
         script = runner.load_script(read_text(args.answers), study, filename=args.answers)

@@ -26,7 +26,7 @@ from textual.worker import Worker, WorkerState, get_current_worker
 from grammar.errors import HltlError
 from hltl_tui.keymap import STUDY, bindings
 from hltl_tui.screens.message import report_error
-from hltl_tui.study_view import declined_line
+from hltl_tui.study_view import declined_line, read_study
 from hltl_tui.widgets.study_results import ResultsPanel, load_report
 from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
 from hltl_tui.widgets.study_step import StepView, answer_value
@@ -52,14 +52,6 @@ def describe(error: Exception) -> str:
         return f"database error: {error}"
     return "\n".join(d.message if d.file.startswith("<") else d.render()
                      for d in error.diagnostics)
-
-
-def read_study(path: str | None):
-    """The study to run: the file given at launch, or the bundled paper study."""
-    from hltl_tui.cli.common import read_text
-    from studies.model import bundled_study, load_study
-
-    return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
 
 class StudyScreen(Screen):
