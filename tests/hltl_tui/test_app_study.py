@@ -11,8 +11,7 @@ from hltl_tui.screens.study import StudyScreen
 from studies import runner
 from studies.model import load_study
 from studies.store import Store
-from tests.studies.test_engine import FakeClock
-from tests.studies.test_model import MINIMAL
+from tests.studies.fixtures import MINIMAL, FakeClock
 from textual import events
 from textual.widgets import DataTable, Input, Static
 

@@ -11,6 +11,8 @@ from studies.model import Group, Item, Study, StudyError
 from studies.randomise import spaced_order, adjacent_clashes, realise
 from studies.session import Session
 
+from tests.studies.fixtures import FakeClock
+
 
 # --- randomise -----------------------------------------------------------------------------------
 
@@ -59,14 +61,6 @@ def test_spacing_holds_whenever_it_is_possible(tasks, seed):
 
 
 # --- session -------------------------------------------------------------------------------------
-
-
-class FakeClock:
-    def __init__(self):
-        self.now = 1_000
-
-    def __call__(self) -> int:
-        return self.now
 
 
 def _tiny_study(limit=None) -> Study:

@@ -12,6 +12,8 @@ from grammar.formula import atoms
 from grammar.semantics import StateSpec, holds, satisfies
 from studies.model import StudyError, load_study
 
+from tests.studies.fixtures import MINIMAL
+
 PAPER_TASK5_STANDARD = (
     "F(s_cc & F t_cc) & F(s_dm & F t_dm) & F(s_st & F t_st) & F(s_ht & F t_ht) & (!s_dm U t_cc) "
     "& (!s_st U t_cc) & (!s_ht U t_dm) & (!s_ht U t_st)")
@@ -105,31 +107,6 @@ def test_both_forms_of_a_task_accept_its_intended_orders(study, index):
 
 
 # --- errors -------------------------------------------------------------------------------------
-
-MINIMAL = """\
-study: {id: s, title: T, version: 1}
-propositions: [p, q]
-pages:
-  - {id: consent, kind: consent, title: Hello, text: Do you agree}
-items:
-  - id: pref
-    kind: preference
-    prompt: Do p, then q.
-    forms:
-      standard: F (p & F q)
-      hierarchical: |
-        root = F (a & F b)
-        a = F p
-        b = F q
-  - id: obj
-    kind: choice
-    forms: {standard: F p, hierarchical: "root = F a\\na = F p"}
-    options: [p happens, q happens]
-    correct: 0
-groups:
-  - {id: g, items: [pref, obj]}
-flow: [consent, g]
-"""
 
 
 def _errors(text: str) -> list:

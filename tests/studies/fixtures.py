@@ -1,0 +1,42 @@
+"""Values the studies tests share with the app's study tests (plain imports, not pytest fixtures)."""
+
+from __future__ import annotations
+
+__all__ = ["FakeClock", "MINIMAL"]
+
+
+class FakeClock:
+    """A session clock (ms) that moves only when a test moves it."""
+
+    def __init__(self):
+        self.now = 1_000
+
+    def __call__(self) -> int:
+        return self.now
+
+
+# The smallest study with a consent page, a preference item and a choice item in both forms.
+MINIMAL = """\
+study: {id: s, title: T, version: 1}
+propositions: [p, q]
+pages:
+  - {id: consent, kind: consent, title: Hello, text: Do you agree}
+items:
+  - id: pref
+    kind: preference
+    prompt: Do p, then q.
+    forms:
+      standard: F (p & F q)
+      hierarchical: |
+        root = F (a & F b)
+        a = F p
+        b = F q
+  - id: obj
+    kind: choice
+    forms: {standard: F p, hierarchical: "root = F a\\na = F p"}
+    options: [p happens, q happens]
+    correct: 0
+groups:
+  - {id: g, items: [pref, obj]}
+flow: [consent, g]
+"""
