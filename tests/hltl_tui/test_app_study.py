@@ -71,6 +71,7 @@ def launch_for(tmp_path, **fields) -> Launch:
 def run(launch: Launch, steps, *, settle: float | None = 0.0):
     """Run ``steps`` in the app; answers count at once unless ``settle`` is None (the default wait)."""
     app = make_app(launch)
+    app.animation_level = "none"  # the tabs' underline would slide on every ctrl+t
 
     async def scenario():
         async with app.run_test(size=(160, 50)) as pilot:
@@ -446,7 +447,6 @@ def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
 
 def test_ctrl_t_shows_the_results_and_back_with_the_focus_in_the_pane_shown(tmp_path):
     launch = launch_for(tmp_path)
-    _complete_by_script(launch.store, STUDY, "P-DONE")
     seen = []
 
     async def steps(app, screen, pilot):
@@ -458,9 +458,7 @@ def test_ctrl_t_shows_the_results_and_back_with_the_focus_in_the_pane_shown(tmp_
             seen.append((phase, tabs.active, app.focused.id))
             if phase == "start":
                 await begin(screen, pilot, "P-TAB")
-                for _ in range(8):  # the pages and the five items
-                    await pilot.press("enter" if screen.phase == "page" else "1")
-                assert screen.phase == "finish"
+                await to_the_end(screen, pilot)
         await pilot.press("enter")  # the focus is on Next participant again
         assert screen.phase == "start"
 
