@@ -119,7 +119,7 @@ class StudyScreen(Screen):
         if not self.mid_session:
             return None
         code = self.record.participant
-        return f"A participant is mid-session (answers so far are saved; resume with the code {code}) - quit?"
+        return f"A participant is mid-session (answers so far are saved; resume with the code {code})."
 
     def allows_app_action(self, action: str) -> bool:
         """The app asks before running its own keys: none of the researcher's mid-session."""
