@@ -568,17 +568,20 @@ def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
         seen.append(screen.session.current.id)
         screen.settle_seconds = 0
         await to_the_end(screen, pilot)
+        screen.start_settle_seconds = 60  # however slow the machine, the next keys come "at once"
         await double(app, pilot, "enter")  # Next participant, and not Start at once
         seen.append(screen.phase)
         await begin(screen, pilot, "P-TWO")  # at once: still the double press
         seen.append(screen.phase)
-        await pilot.pause(StudyScreen.start_settle_seconds)
+        screen.start_settle_seconds = 0  # a while later
         await pilot.press("ctrl+n")
         await to_the_end(screen, pilot)
+        screen.start_settle_seconds = 60
         await double(app, pilot, "ctrl+n")
         seen.append(screen.phase)
 
     run(launch, steps, settle=None)
+    assert StudyScreen.start_settle_seconds == 0.5
     assert seen == [("consent", 1), "bye", "start", "start", "start"]
     assert [status for _, status in sessions_of(launch.store)] == ["completed", "completed"]
 
