@@ -89,7 +89,7 @@ def make_app(launch: Launch = Launch()):
             if not unsaved:
                 self.exit(0)
                 return
-            question = "Quit and lose this?\n\n" + "\n".join(unsaved)
+            question = "Quit now?\n\n" + "\n".join(unsaved)
             self.push_screen(ConfirmDialog(question, yes="Quit", no="Stay"),
                              lambda yes: self.exit(0) if yes else None)
 
