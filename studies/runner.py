@@ -2,8 +2,9 @@
 
 A front end asks :func:`start` or :func:`resume` for a (record, session) pair,
 shows steps, and passes each answer to :func:`give`, which records it before
-the session moves on: a failed write leaves the session at the same item.  :func:`load_script` reads an answers file for a scripted
-participant and :func:`run_script` plays it.
+the session moves on: a failed write leaves the session at the same item.
+:func:`load_script` reads an answers file for a scripted participant and
+:func:`run_script` plays it.
 """
 
 from __future__ import annotations

@@ -57,9 +57,9 @@ def vocabulary_of(args) -> frozenset[str] | None:
     if getattr(args, "vocabulary", None):
         return frozenset(p.strip() for p in args.vocabulary.split(",") if p.strip())
     if getattr(args, "world", None):
-        from planner.world import load_world
+        from hltl_tui.live import world_vocabulary
 
-        return frozenset(load_world(args.world).propositions)
+        return world_vocabulary(args.world)
     return None
 
 

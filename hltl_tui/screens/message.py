@@ -77,10 +77,13 @@ class PathDialog(ModalScreen[str | None]):
         self.dismiss(None)
 
 
-def report_error(screen, title: str, text: str) -> None:
+def report_error(screen, title: str, text: str, *, elsewhere: str | None = None) -> None:
     """A dialog if ``screen`` is in front; otherwise a short notice, so no dialog lands on
-    another screen (say, in front of a study participant)."""
+    another screen (say, in front of a study participant).  ``elsewhere`` replaces the
+    notice's text when the screen keeps the message itself."""
     if screen.is_current:
         screen.app.push_screen(ErrorDialog(title, text))
+    elif elsewhere is not None:
+        screen.app.notify(elsewhere, severity="warning", timeout=3, markup=False)
     else:
         screen.app.notify(f"{title}: {text}"[:300], severity="error", timeout=8, markup=False)

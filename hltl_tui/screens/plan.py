@@ -34,7 +34,7 @@ from hltl_tui import plan_view
 from hltl_tui.engine import ENGINE, Cancelled, engine_turn
 from hltl_tui.keymap import PLAN, bindings
 from hltl_tui.plan_form import DEFAULT_WORLD, EDITOR_SPEC, FIELDS, PLACEHOLDERS, PlanRequest, read_form
-from hltl_tui.screens.message import ErrorDialog
+from hltl_tui.screens.message import report_error
 
 __all__ = ["PlanScreen"]
 
@@ -296,11 +296,7 @@ class PlanScreen(Screen):
         """
         self._show(title, None, problem=text)
         self._status(status)
-        if self.is_current:
-            self.app.push_screen(ErrorDialog(title, text))
-        else:  # e.g. the study is showing: no dialog in front of a participant
-            self.notify(f"{title}: the message is on the plan screen", severity="warning", timeout=3,
-                        markup=False)
+        report_error(self, title, text, elsewhere=f"{title}: the message is on the plan screen")
 
     def on_planned(self, message: Planned) -> None:
         if message.run != self._run:

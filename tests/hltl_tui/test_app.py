@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 
+import pytest
+
 from hltl_tui.app import Launch, make_app, parse_args
 
 
@@ -60,38 +62,27 @@ def test_a_keys_file_remaps_a_binding(tmp_path):
     assert spec.read_text() == "root = F b\n"  # ctrl+s no longer saves
 
 
-def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys):
+BROKEN_KEYS = [
+    ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "did you mean 'editor.save'"]),
+    ("editor.save: [ctrl+w\n", ["not valid YAML"]),
+    ("editor.save: 'ctrl w'\n", ["needs keys such as"]),
+    (None, ["cannot read the keys file"]),  # no file at all
+    ("editor.save: ctrl+zz\n", ["needs keys such as"]),
+    ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["given twice"]),
+    ("app.quit: ctrl+s\n", ["would do both 'app.quit' and 'editor.save' on the editor screen"]),
+]
+
+
+@pytest.mark.parametrize("text, said", BROKEN_KEYS)
+def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys, text, said):
     from hltl_tui.app import main
 
     keys = tmp_path / "keys.yaml"
-    keys.write_text("editor.save: ctrl+w\neditor.sav: ctrl+e\n")
+    if text is not None:
+        keys.write_text(text)
     assert main(["--keys", str(keys)]) == 2
     err = capsys.readouterr().err
-    assert "keys.yaml:2:1" in err and "did you mean 'editor.save'" in err
-
-    keys.write_text("editor.save: [ctrl+w\n")
-    assert main(["--keys", str(keys)]) == 2
-    assert "not valid YAML" in capsys.readouterr().err
-
-    keys.write_text("editor.save: 'ctrl w'\n")
-    assert main(["--keys", str(keys)]) == 2
-    assert "needs keys such as" in capsys.readouterr().err
-
-    assert main(["--keys", str(tmp_path / "missing.yaml")]) == 2
-    assert "cannot read the keys file" in capsys.readouterr().err
-
-    keys.write_text("editor.save: ctrl+zz\n")
-    assert main(["--keys", str(keys)]) == 2
-    assert "needs keys such as" in capsys.readouterr().err
-
-    keys.write_text("editor.save: ctrl+w\neditor.save: ctrl+e\n")
-    assert main(["--keys", str(keys)]) == 2
-    assert "given twice" in capsys.readouterr().err
-
-    keys.write_text("app.quit: ctrl+s\n")
-    assert main(["--keys", str(keys)]) == 2
-    err = capsys.readouterr().err
-    assert "would do both 'app.quit' and 'editor.save' on the editor screen" in err
+    assert all(words in err for words in said), err
 
 
 def test_keys_textual_knows_are_accepted(tmp_path):

@@ -42,6 +42,12 @@ async def settled(app, pilot) -> None:
     await until(pilot, lambda: "up to date" in status(app) or "problem" in status(app), "live checking")
 
 
+async def show_broken(app, pilot, text: str) -> None:
+    """Put ``text`` in the editor and wait until its problems are shown."""
+    app.screen.query_one("#source").load_text(text)
+    await until(pilot, lambda: "problem" in status(app), "the problems of the new text")
+
+
 def table_rows(app) -> dict[str, list[str]]:
     table = app.screen.query_one("#sizes")
     return {str(table.get_row_at(i)[0]): [str(c) for c in table.get_row_at(i)] for i in range(table.row_count)}
@@ -116,8 +122,7 @@ def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
     async def steps(app, pilot):
         await settled(app, pilot)
         source = app.screen.query_one("#source")
-        source.load_text("root = F a & F b\na = F (x &\nb = G y\n")
-        await until(pilot, lambda: "problem" in status(app), "the problem")
+        await show_broken(app, pilot, "root = F a & F b\na = F (x &\nb = G y\n")
         seen["problems"] = panel(app, "#problems")
         seen["tree"] = str(app.screen.query_one("#hierarchy").root.label)
         seen["stale"] = app.screen.query_one("#sizes").has_class("-stale")
@@ -137,8 +142,7 @@ def test_an_unknown_proposition_is_named_when_a_world_is_given(tmp_path):
 
     async def steps(app, pilot):
         await settled(app, pilot)
-        app.screen.query_one("#source").load_text("root = F d5 & F kitchn\n")
-        await until(pilot, lambda: "problem" in status(app), "the problem")
+        await show_broken(app, pilot, "root = F d5 & F kitchn\n")
         seen["problems"] = panel(app, "#problems")
 
     drive(Launch(spec=str(tmp_path / "s.hltl"), world="office"), steps)
@@ -309,8 +313,7 @@ def test_f5_hands_a_valid_spec_to_the_plan_screen_and_refuses_a_broken_one(tmp_p
     async def steps(app, pilot):
         await settled(app, pilot)
         source = app.screen.query_one("#source")
-        source.load_text("root = F (a &\n")
-        await until(pilot, lambda: "problem" in status(app), "the problem")
+        await show_broken(app, pilot, "root = F (a &\n")
         await pilot.press("f5")
         seen["broken"] = app.current_mode
         source.load_text(SCENARIO1.read_text())
@@ -375,8 +378,7 @@ def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(
     async def steps(app, pilot):
         await settled(app, pilot)
         source = app.screen.query_one("#source")
-        source.load_text("root = F (d5 & kitchn)\n")
-        await until(pilot, lambda: "problem" in status(app), "the unknown proposition")
+        await show_broken(app, pilot, "root = F (d5 & kitchn)\n")
         seen["line0"] = sorted(source._highlights[0])
         source.insert(" ", (1, 0))
         await pilot.pause(0.05)  # the Changed message, well before the next check (0.3 s)
