@@ -7,6 +7,8 @@ one line at a time, so a character the language does not know is marked
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from lark.exceptions import UnexpectedCharacters
 
 __all__ = ["KINDS", "classify"]
@@ -18,8 +20,12 @@ CONSTANTS = frozenset({"true", "false", "⊤", "⊥", "last"})
 PUNCTUATION = frozenset({"(", ")", ":", "=", ":="})
 
 
-def classify(line: str) -> list[tuple[int, int, str]]:
+@lru_cache(maxsize=4096)
+def classify(line: str) -> tuple[tuple[int, int, str], ...]:
     """``(start, end, kind)`` per word of ``line`` (0-based character offsets), left to right.
+
+    Cached per line: an editor colours every line again after each key, and most lines
+    did not change.
 
     >>> [(line[s:e], k) for line in ["L2: a = F x # note"] for s, e, k in classify(line)]
     [('L2', 'level'), (':', 'punctuation'), ('a', 'definition'), ('=', 'punctuation'), \
@@ -40,7 +46,7 @@ def classify(line: str) -> list[tuple[int, int, str]]:
             bad = start + error.column - 1
             words.append((bad, bad + 1, "invalid"))
             start = bad + 1
-    return _mark_definition(words, line)
+    return tuple(_mark_definition(words, line))
 
 
 def _kind(token_type: str, text: str) -> str:

@@ -83,6 +83,11 @@ def _word_end(line: str, column: int) -> int:
     if column >= len(line):
         return len(line)
     end = column + 1
-    while end < len(line) and (line[end].isalnum() or line[end] == "_") and (line[column].isalnum() or line[column] == "_"):
-        end += 1
+    if _in_word(line[column]):
+        while end < len(line) and _in_word(line[end]):
+            end += 1
     return end
+
+
+def _in_word(ch: str) -> bool:
+    return ch.isalnum() or ch == "_"
