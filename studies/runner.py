@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 from grammar.errors import Diagnostic
 
+from studies.claims import SessionInUse
 from studies.model import Study, StudyError
 from studies.randomise import realise
 from studies.session import Answer, Session, monotonic_ms, normalise_answer
@@ -27,8 +28,8 @@ __all__ = ["start", "resume", "give", "AlreadyAnswered", "new_code", "Scripted",
            "run_script"]
 
 
-class AlreadyAnswered(StudyError):
-    """The store has an answer to this item already: the session is open twice."""
+class AlreadyAnswered(SessionInUse):
+    """The store has an answer to this item already: the session was open twice."""
 
 
 def new_code() -> str:
@@ -40,7 +41,8 @@ def new_code() -> str:
 def start(store: Store, study: Study, *, code: str | None = None,
           seed: int | None = None, clock: Callable[[], int] = monotonic_ms
           ) -> tuple[SessionRecord, Session]:
-    """A new session for ``code`` (default: a fresh one); ``clock`` times its answers (ms)."""
+    """A new session for ``code`` (default: a fresh one), held by ``store`` until it closes;
+    ``clock`` times its answers (ms)."""
     code = code or new_code()
     if not valid_code(code):
         raise StudyError(Diagnostic(f"'{code}' is not a participant code (letters, digits, '-', '_'; "
@@ -53,7 +55,8 @@ def start(store: Store, study: Study, *, code: str | None = None,
 
 def resume(store: Store, study: Study, code: str, *,
            clock: Callable[[], int] = monotonic_ms) -> tuple[SessionRecord, Session]:
-    """The running session of ``code``, at its first unanswered item; ``clock`` as in start."""
+    """The running session of ``code``, at its first unanswered item, held by ``store`` until it
+    closes (SessionInUse while another window holds it); ``clock`` as in start."""
     record = store.session(code)
     if record.status != "running":
         raise StudyError(Diagnostic(f"participant '{code}' has already {record.status} the study",
@@ -61,6 +64,7 @@ def resume(store: Store, study: Study, code: str, *,
     if record.study != study.sha256:
         raise StudyError(Diagnostic(f"participant '{code}' started a different version of this study "
                                     "file; resume with the file they started with", study.filename))
+    store.claim(record)
     return record, Session(study, record.steps, answered=store.answered_items(record.id), clock=clock)
 
 
@@ -87,7 +91,7 @@ def give(store: Store, record: SessionRecord, session: Session, value=None, *,
 
 def finish_if_done(store: Store, record: SessionRecord, session: Session) -> None:
     if session.state in ("done", "declined"):
-        store.finish(record.id, "completed" if session.state == "done" else "declined")
+        store.finish(record, "completed" if session.state == "done" else "declined")
 
 
 # --- scripted participants -------------------------------------------------------------------

@@ -2,7 +2,8 @@
 
 Every answer is one row, committed the moment it is given (autocommit, full
 sync), so killing the process loses no given answer.  ``UNIQUE(session, item)``
-makes a second answer to one item impossible, also after a resume.  Each process
+makes a second answer to one item impossible, also after a resume, and a claim
+(``studies.claims``) keeps a session to one window at a time.  Each process
 opens its own connection; WAL plus a busy timeout lets several participants run
 against one database at once.  Participants are pseudonymous codes only.
 """
@@ -18,13 +19,14 @@ from pathlib import Path
 
 from grammar.errors import Diagnostic
 
+from studies.claims import RENEW_SECONDS, STALE_SECONDS, Claim, Heartbeat, Holder, SessionInUse, now
 from studies.model import Study, StudyError
 from studies.randomise import Step
 from studies.session import Answer
 
 __all__ = ["Store", "SessionRecord", "ANSWER_COLUMNS", "valid_code"]
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2  # 2: claims
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS studies (
     sha256 TEXT PRIMARY KEY, id TEXT NOT NULL, title TEXT NOT NULL, version TEXT NOT NULL,
@@ -41,6 +43,9 @@ CREATE TABLE IF NOT EXISTS answers (
     participant TEXT NOT NULL, item TEXT NOT NULL, kind TEXT NOT NULL, task TEXT, form TEXT,
     first TEXT, position INTEGER NOT NULL, answer TEXT, correct INTEGER, seconds REAL NOT NULL,
     timed_out INTEGER NOT NULL, answered_at TEXT NOT NULL, UNIQUE (session, item));
+CREATE TABLE IF NOT EXISTS claims (
+    session INTEGER PRIMARY KEY REFERENCES sessions(id), token TEXT NOT NULL, host TEXT NOT NULL,
+    pid INTEGER NOT NULL, seen_at TEXT NOT NULL);
 """
 ANSWER_COLUMNS = ("participant", "item", "task", "kind", "form", "answer", "correct", "seconds",
                   "answered_at")
@@ -69,8 +74,13 @@ class SessionRecord:
 class Store:
     """One connection to a study database; ``create=False`` insists that it exists."""
 
+    renew_seconds = RENEW_SECONDS  # how often this store's claims are renewed
+    stale_seconds = STALE_SECONDS  # how long another window's claim may stay silent and live
+
     def __init__(self, path: str | Path, *, create: bool = True):
         self.path = str(path)
+        self.holder = Holder.here()
+        self._heartbeat: Heartbeat | None = None  # started by the first claim
         if not create and not Path(self.path).is_file():
             raise StudyError(Diagnostic("no such database (run a participant first)", self.path))
         try:
@@ -109,6 +119,14 @@ class Store:
         return _Immediate(self.db)
 
     def close(self) -> None:
+        """Let go of this store's claims (other windows may resume them at once), then close."""
+        if self._heartbeat is not None:
+            self._heartbeat.stop()
+            self._heartbeat = None
+            try:
+                self.db.execute("DELETE FROM claims WHERE token = ?", (self.holder.token,))
+            except sqlite3.Error:
+                pass  # the claims die of silence instead
         self.db.close()
 
     def __enter__(self) -> "Store":
@@ -132,7 +150,40 @@ class Store:
                 "INSERT INTO sessions (participant, study, seed, steps, status, started_at) "
                 "VALUES (?, ?, ?, ?, 'running', ?)",
                 (code, study.sha256, seed, json.dumps([s.as_dict() for s in steps]), _now()))
+            self._take(cursor.lastrowid, code)
+        self._keep_claims()
         return SessionRecord(cursor.lastrowid, code, study.sha256, seed, tuple(steps), "running")
+
+    def claim(self, record: SessionRecord) -> None:
+        """Hold ``record``'s session for this store; SessionInUse while another window holds it."""
+        with self._transaction():
+            self._take(record.id, record.participant)
+        self._keep_claims()
+
+    def _take(self, session_id: int, code: str) -> None:
+        row = self.db.execute("SELECT * FROM claims WHERE session = ?", (session_id,)).fetchone()
+        at = now()
+        if row is not None:
+            other = Claim.from_row(row)
+            if other.holder.token != self.holder.token and other.is_live(at, self.stale_seconds):
+                raise SessionInUse(Diagnostic(
+                    f"participant '{code}' is open in another window {other.holder.where()} (active "
+                    f"{other.silent_for(at):.0f} s ago): continue there, or close it and try again. "
+                    "A window that crashed frees the session within a few seconds.", self.path))
+        self.db.execute("INSERT OR REPLACE INTO claims VALUES (?, ?, ?, ?, ?)",
+                        (session_id, self.holder.token, self.holder.host, self.holder.pid, at.isoformat()))
+
+    def _keep_claims(self) -> None:
+        if self._heartbeat is None:
+            self._heartbeat = Heartbeat(self.path, self.holder, every=self.renew_seconds)
+
+    def _check_held(self, session_id: int, code: str) -> None:
+        """Inside a write: refuse it if another window has taken the session over."""
+        row = self.db.execute("SELECT * FROM claims WHERE session = ?", (session_id,)).fetchone()
+        if row is not None and row["token"] != self.holder.token:
+            raise SessionInUse(Diagnostic(
+                f"the session of '{code}' was taken over by another window "
+                f"{Claim.from_row(row).holder.where()}; this answer was not recorded", self.path))
 
     def session(self, code: str) -> SessionRecord:
         row = self.db.execute("SELECT * FROM sessions WHERE participant = ?", (code,)).fetchone()
@@ -144,14 +195,23 @@ class Store:
     def study_source(self, sha256: str) -> str:
         return self.db.execute("SELECT source FROM studies WHERE sha256 = ?", (sha256,)).fetchone()[0]
 
-    def finish(self, session_id: int, status: str = "completed") -> None:
-        self.db.execute("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
-                        (status, _now(), session_id))
+    def finish(self, record: SessionRecord, status: str = "completed") -> None:
+        """Mark the session ended; its claim goes with it."""
+        with self._transaction():
+            self._check_held(record.id, record.participant)
+            self.db.execute("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
+                            (status, _now(), record.id))
+            self.db.execute("DELETE FROM claims WHERE session = ?", (record.id,))
 
     # --- answers ------------------------------------------------------------------------
     def record(self, session: SessionRecord, answer: Answer) -> None:
-        """Store one answer now (its own committed transaction)."""
+        """Store one answer now (its own committed transaction), unless the session was taken over."""
         correct = None if answer.correct is None else int(answer.correct)
+        with self._transaction():
+            self._check_held(session.id, session.participant)
+            self._insert_answer(session, answer, correct)
+
+    def _insert_answer(self, session: SessionRecord, answer: Answer, correct: int | None) -> None:
         self.db.execute(
             "INSERT INTO answers (session, participant, item, kind, task, form, first, position, "
             "answer, correct, seconds, timed_out, answered_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)",

@@ -31,6 +31,7 @@ from hltl_tui.widgets.study_results import ResultsPanel, load_report
 from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
 from hltl_tui.widgets.study_step import StepView, answer_value
 from studies import runner
+from studies.claims import SessionInUse
 from studies.session import monotonic_ms
 
 __all__ = ["StudyScreen"]
@@ -283,11 +284,8 @@ class StudyScreen(Screen):
         """Record the answer through the engine, then show the next step; a refused answer stays."""
         try:
             answer = runner.give(self.store, self.record, self.session, value, timed_out=timed_out)
-        except runner.AlreadyAnswered as error:
-            code = self.record.participant
-            self._stop_session("This answer was not recorded", (
-                f"{describe(error)}\n\nThe session of '{code}' has stopped here. Continue in the other "
-                f"window, or close it and resume here with the code {code}."))
+        except SessionInUse as error:  # answered or taken over in another window
+            self._stop_elsewhere("This answer was not recorded", error)
             return
         except HltlError as error:  # not for the participant's eyes (item ids, form names)
             self.log.warning(f"answer refused: {describe(error)}")
@@ -313,6 +311,12 @@ class StudyScreen(Screen):
             self._countdown.stop()
             self._countdown = None
 
+    def _stop_elsewhere(self, title: str, error: SessionInUse) -> None:
+        code = self.record.participant
+        self._stop_session(title, (
+            f"{describe(error)}\n\nThe session of '{code}' has stopped here. Continue in the other "
+            f"window, or close it and resume here with the code {code}."))
+
     def _stop_on_store_failure(self, error: sqlite3.Error) -> None:
         """The answer is not in the store (the session is still at its item): stop, rather than
         let the participant go on into a failing database; resuming asks the item again."""
@@ -334,6 +338,9 @@ class StudyScreen(Screen):
         answered, total = self.session.progress()
         try:
             runner.finish_if_done(self.store, self.record, self.session)
+        except SessionInUse as error:
+            self._stop_elsewhere("The end of the session was not recorded", error)
+            return
         except sqlite3.Error as error:
             code = self.record.participant
             self._stop_session("The end of the session could not be saved", (

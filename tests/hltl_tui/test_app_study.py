@@ -11,7 +11,7 @@ from hltl_tui.screens.study import StudyScreen
 from studies import runner
 from studies.model import load_study
 from studies.store import Store
-from tests.studies.fixtures import MINIMAL, FakeClock
+from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
 from textual.widgets import DataTable, Input, Static
 
@@ -586,13 +586,48 @@ def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
     assert [status for _, status in sessions_of(launch.store)] == ["completed", "completed"]
 
 
+def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
+    launch = launch_for(tmp_path)
+    study = load_study(STUDY)
+    with Store(launch.store) as other:
+        runner.start(other, study, code="P-ELSEWHERE", seed=1)
+
+        async def steps(app, screen, pilot):
+            await begin(screen, pilot, "P-ELSEWHERE", key="ctrl+r")
+            assert "'P-ELSEWHERE' is open in another window on this computer" in dialog_text(app)
+            await pilot.press("escape")
+            assert screen.phase == "start" and screen.store is None
+
+        run(launch, steps)
+
+
+def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tmp_path):
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-FROZEN")
+        await through_pages(screen, pilot)
+        silence_claims(launch.store, 3600)  # this window looked frozen: another one took over
+        with Store(launch.store) as other:
+            runner.resume(other, load_study(STUDY), "P-FROZEN")
+            await pilot.press("2")
+            assert "taken over by another window on this computer" in dialog_text(app)
+            assert "resume here with the code P-FROZEN" in dialog_text(app)
+        await pilot.press("escape")
+        assert screen.phase == "start" and screen.store is None
+
+    run(launch, steps)
+    assert stored(launch.store) == {}
+
+
 def test_a_session_open_in_two_windows_stops_at_the_answer_the_other_window_gave(tmp_path):
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
         await begin(screen, pilot, "P-TWICE")
         await through_pages(screen, pilot)
-        with Store(launch.store) as other:  # the other window answers the same item first
+        silence_claims(launch.store, 3600)
+        with Store(launch.store) as other:  # took over, answered the same item first, and closed
             record, session = runner.resume(other, load_study(STUDY), "P-TWICE")
             session.continue_page()
             session.continue_page()

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-__all__ = ["FakeClock", "MINIMAL"]
+import sqlite3
+
+__all__ = ["FakeClock", "MINIMAL", "silence_claims"]
 
 
 class FakeClock:
@@ -40,3 +42,14 @@ groups:
   - {id: g, items: [pref, obj]}
 flow: [consent, g]
 """
+
+
+def silence_claims(db, seconds: float) -> None:
+    """Make every session claim look as if its window stopped renewing it ``seconds`` ago
+    (a frozen window, or a suspended laptop)."""
+    from datetime import timedelta
+
+    from studies.claims import now
+
+    with sqlite3.connect(db) as connection:
+        connection.execute("UPDATE claims SET seen_at = ?", ((now() - timedelta(seconds=seconds)).isoformat(),))

@@ -71,7 +71,7 @@ def dataset(tmp_path_factory, study):
                 store.record(record, Answer(item.id, item.kind, item.task, item.form, None, position,
                                             str(value), correct, float(seconds)))
             if code != "P5":
-                store.finish(record.id)
+                store.finish(record)
     return db
 
 

@@ -16,6 +16,7 @@ from studies import runner
 from studies.store import Store
 
 from tests.studies.conftest import hltl, hltl_command, script_for
+from tests.studies.fixtures import silence_claims
 
 
 def _rows(db) -> list[tuple]:
@@ -113,6 +114,7 @@ def test_killed_run_resumes_with_exactly_the_answers_given(tmp_path, study, answ
         process.wait()
     before = _rows(db)
     assert k <= len(before) < len(study.items)
+    assert len(_claims(db)) == 1  # the killed window's claim is still there, but its process is gone
 
     hltl("study", "run", "--db", db, "--resume", "K1", "--answers", answers_file)
     after = _rows(db)
@@ -159,23 +161,126 @@ def test_partial_script_leaves_the_session_open(tmp_path, study):
     assert [r[1] for r in _rows(db)] == ["task1", "task2"]
 
 
-def test_an_item_answered_in_another_window_is_a_study_error_and_not_recorded_twice(tmp_path, study):
-    from studies.model import StudyError
+def _past_pages(session) -> None:
+    while session.state == "page":
+        session.continue_page()
+
+
+def _claims(db) -> list[tuple]:
+    with sqlite3.connect(db) as connection:
+        return connection.execute("SELECT session, token, pid FROM claims ORDER BY session").fetchall()
+
+
+def test_a_session_open_in_one_window_is_refused_in_another_until_the_first_closes(tmp_path, study):
+    from studies.claims import SessionInUse
+
+    db = tmp_path / "s.db"
+    first, second = Store(db), Store(db)
+    try:
+        runner.start(first, study, code="P2", seed=1)
+        with pytest.raises(SessionInUse, match="'P2' is open in another window on this computer"):
+            runner.resume(second, study, "P2")
+        first.close()  # closing lets go at once: no waiting for the claim to go stale
+        record, session = runner.resume(second, study, "P2")
+        _past_pages(session)
+        runner.give(second, record, session, "standard", seconds=2)
+    finally:
+        second.close()
+    assert [row[1:4] for row in _rows(db)] == [("task1", "standard", 2.0)]
+    assert _claims(db) == []
+
+
+def test_a_silent_window_is_taken_over_and_its_later_answers_are_refused(tmp_path, study):
+    from studies.claims import STALE_SECONDS, SessionInUse
 
     db = tmp_path / "s.db"
     with Store(db) as first, Store(db) as second:
         record, mine = runner.start(first, study, code="P2", seed=1)
-        while mine.state == "page":
-            mine.continue_page()
-        _, theirs = runner.resume(second, study, "P2")  # the same session, open twice
-        while theirs.state == "page":
-            theirs.continue_page()
-        runner.give(first, record, mine, "standard", seconds=3)
-        before = (theirs.position, theirs.item.id)
+        _past_pages(mine)
+        silence_claims(db, STALE_SECONDS + 1)  # the first window froze (a suspended laptop)
+        _, theirs = runner.resume(second, study, "P2")
+        _past_pages(theirs)
+        before = (mine.position, mine.item.id)
+        with pytest.raises(SessionInUse, match="taken over by another window"):
+            runner.give(first, record, mine, "standard", seconds=3)
+        assert (mine.position, mine.item.id) == before
+        runner.give(second, record, theirs, "hierarchical", seconds=4)
+        with pytest.raises(SessionInUse, match="taken over"):  # nor may it end the session
+            first.finish(record)
+    assert [row[1:4] for row in _rows(db)] == [("task1", "hierarchical", 4.0)]
+
+
+def test_an_item_answered_in_another_window_is_a_study_error_and_not_recorded_twice(tmp_path, study):
+    from studies.model import StudyError
+
+    db = tmp_path / "s.db"
+    with Store(db) as first:
+        record, mine = runner.start(first, study, code="P2", seed=1)
+        _past_pages(mine)
+        silence_claims(db, 3600)
+        with Store(db) as second:  # takes over, answers, and closes (its claim goes with it)
+            _, theirs = runner.resume(second, study, "P2")
+            _past_pages(theirs)
+            runner.give(second, record, theirs, "standard", seconds=3)
+        before = (mine.position, mine.item.id)
         with pytest.raises(StudyError, match="already answered.*open in another window"):
-            runner.give(second, record, theirs, "hierarchical", seconds=4)
-        assert (theirs.position, theirs.item.id) == before
+            runner.give(first, record, mine, "hierarchical", seconds=4)
+        assert (mine.position, mine.item.id) == before
     assert [row[1:4] for row in _rows(db)] == [("task1", "standard", 3.0)]
+
+
+def test_claims_are_renewed_while_the_store_is_open_and_end_with_the_session(tmp_path, study,
+                                                                            monkeypatch):
+    monkeypatch.setattr(Store, "renew_seconds", 0.05)
+    db = tmp_path / "s.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code="P3", seed=1)
+        silence_claims(db, 3600)
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and not _fresh(db):
+            time.sleep(0.02)
+        assert _fresh(db), "the heartbeat did not renew the claim"
+        store.finish(record)
+        assert _claims(db) == []
+        assert store.session("P3").status == "completed"
+
+
+def _fresh(db) -> bool:
+    from studies.claims import Claim, now
+
+    with sqlite3.connect(db) as connection:
+        connection.row_factory = sqlite3.Row
+        rows = connection.execute("SELECT * FROM claims").fetchall()
+    return bool(rows) and all(Claim.from_row(row).silent_for(now()) < 60 for row in rows)
+
+
+def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study):
+    from studies import store as store_module
+
+    db = tmp_path / "old.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code="P4", seed=1)
+        _past_pages(session)
+        runner.give(store, record, session, "standard", seconds=1)
+    with sqlite3.connect(db) as connection:  # as version 1 left it
+        connection.execute("DROP TABLE claims")
+        connection.execute("PRAGMA user_version = 1")
+    with Store(db) as store:
+        assert store.db.execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION
+        record, session = runner.resume(store, study, "P4")
+        assert session.answered == {"task1"}
+        assert len(_claims(db)) == 1
+    assert [row[:4] for row in _rows(db)] == [("P4", "task1", "standard", 1.0)]
+
+
+def test_the_cli_refuses_a_session_open_elsewhere_with_exit_1(tmp_path, study, answers_file):
+    db = tmp_path / "s.db"
+    with Store(db) as store:
+        runner.start(store, study, code="P5", seed=1)
+        result = hltl("study", "run", "--db", db, "--resume", "P5", "--answers", answers_file, check_rc=1)
+    assert "'P5' is open in another window" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert _rows(db) == []
 
 
 def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_database(tmp_path,

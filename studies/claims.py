@@ -1,0 +1,115 @@
+"""Who has a session open: one window per participant session, never two.
+
+Starting or resuming a session claims it in the store; a heartbeat thread renews
+the claim every few seconds while the store is open, and closing the store lets
+it go.  A second window asking for a claimed session is refused while the claim
+is live.  A claim is dead once its process is gone (same computer) or its
+heartbeat has been silent for ``STALE_SECONDS``, so a crash never locks a
+participant out for long; the window that lost its claim that way has every
+further answer refused instead of mixed with the new window's.
+"""
+
+from __future__ import annotations
+
+import os
+import secrets
+import socket
+import sqlite3
+import threading
+from dataclasses import dataclass
+from datetime import datetime, timezone
+
+from studies.model import StudyError
+
+__all__ = ["Holder", "Claim", "SessionInUse", "Heartbeat", "RENEW_SECONDS", "STALE_SECONDS", "now"]
+
+RENEW_SECONDS = 5.0
+STALE_SECONDS = 20.0
+
+
+def now() -> datetime:
+    return datetime.now(timezone.utc)
+
+
+class SessionInUse(StudyError):
+    """The session is open in another window (or was taken over by one)."""
+
+
+@dataclass(frozen=True)
+class Holder:
+    """One open store: a random token, and where it runs (to tell a crash from a busy window)."""
+
+    token: str
+    host: str
+    pid: int
+
+    @classmethod
+    def here(cls) -> "Holder":
+        return cls(secrets.token_hex(8), socket.gethostname(), os.getpid())
+
+    def where(self) -> str:
+        return "on this computer" if self.host == socket.gethostname() else f"on {self.host}"
+
+
+@dataclass(frozen=True)
+class Claim:
+    session: int
+    holder: Holder
+    seen_at: datetime
+
+    @classmethod
+    def from_row(cls, row) -> "Claim":
+        return cls(row["session"], Holder(row["token"], row["host"], row["pid"]),
+                   datetime.fromisoformat(row["seen_at"]))
+
+    def silent_for(self, at: datetime) -> float:
+        return max(0.0, (at - self.seen_at).total_seconds())
+
+    def is_live(self, at: datetime, stale_seconds: float = STALE_SECONDS) -> bool:
+        """Renewed lately by a process that still exists (as far as this computer can tell)."""
+        if self.holder.host == socket.gethostname() and not _process_exists(self.holder.pid):
+            return False
+        return self.silent_for(at) < stale_seconds
+
+
+def _process_exists(pid: int) -> bool:
+    if os.name != "posix":
+        return True  # no cheap check: the heartbeat's silence decides
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # somebody else's process
+        return True
+    return True
+
+
+class Heartbeat:
+    """Renews every claim of one holder each ``every`` seconds, on its own connection, until
+    stopped; a renewal that meets a busy database tries again next time (a claim only dies
+    after ``STALE_SECONDS`` of silence)."""
+
+    def __init__(self, path: str, holder: Holder, *, every: float = RENEW_SECONDS):
+        self.path, self.holder, self.every = path, holder, every
+        self._stopped = threading.Event()
+        self._thread = threading.Thread(target=self._run, name=f"claims-{holder.token}", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        try:
+            db = sqlite3.connect(self.path, timeout=min(self.every, 5.0), isolation_level=None)
+        except sqlite3.Error:
+            return
+        try:
+            while not self._stopped.wait(self.every):
+                try:
+                    db.execute("UPDATE claims SET seen_at = ? WHERE token = ?",
+                               (now().isoformat(), self.holder.token))
+                except sqlite3.Error:
+                    continue
+        finally:
+            db.close()
+
+    def stop(self) -> None:
+        self._stopped.set()
+        self._thread.join(timeout=10.0)
