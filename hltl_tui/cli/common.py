@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -43,13 +44,24 @@ def print_error(error: HltlError) -> None:
 def print_json(data) -> None:
     """JSON on stdout; a reader that stops early (``| head``) is not an error."""
     try:
-        json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
+        json.dump(_finite(data), sys.stdout, indent=2, ensure_ascii=False)
         sys.stdout.write("\n")
         sys.stdout.flush()
     except BrokenPipeError:
         import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+
+
+def _finite(data):
+    """``data`` with NaN and infinities as None: json would print NaN, which is not JSON."""
+    if isinstance(data, float):
+        return data if math.isfinite(data) else None
+    if isinstance(data, dict):
+        return {key: _finite(value) for key, value in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [_finite(value) for value in data]
+    return data
 
 
 def vocabulary_of(args) -> frozenset[str] | None:
