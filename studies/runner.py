@@ -10,12 +10,15 @@ the session moves on: a failed write leaves the session at the same item.
 from __future__ import annotations
 
 import json
+import math
+import re
 import secrets
 import sqlite3
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from grammar.check import did_you_mean
 from grammar.errors import Diagnostic
 
 from studies.claims import SessionInUse
@@ -106,42 +109,90 @@ class Scripted:
 
 
 def load_script(text: str, study: Study, *, filename: str = "<answers>") -> Scripted:
-    """Read ``{item id: {"answer": ..., "seconds": ...}}``; every problem is reported at once."""
-    import difflib
+    """Read ``{item id: {"answer": ..., "seconds": ...}}``; every problem is reported at once,
+    before anything is recorded (a half-played script would leave the session running)."""
+    data = _answers_json(text, filename)
+    problems, answers = [], {}
+    for key, entry in data.items():
+        found = _entry_problems(key, entry, study)
+        line, column = _key_position(text, key) if found else (0, 0)
+        problems += [Diagnostic(p, filename, line, column, _source_line(text, line)) for p in found]
+        if not found:
+            answers[key] = (entry["answer"], float(entry["seconds"]))
+    if problems:
+        raise StudyError(problems)
+    return Scripted(answers, filename)
 
+
+_ENTRY_KEYS = ("answer", "seconds")
+_ENTRY_SHAPE = '{"answer": ..., "seconds": ...}'
+
+
+def _answers_json(text: str, filename: str) -> dict:
+    """The file's object; NaN and Infinity are let through, to be refused with their entry."""
     try:
         data = json.loads(text)
     except json.JSONDecodeError as error:
-        lines = text.splitlines()
-        source = lines[error.lineno - 1] if 0 < error.lineno <= len(lines) else ""
         raise StudyError(Diagnostic(f"not valid JSON: {error.msg}", filename, error.lineno,
-                                    error.colno, source)) from None
+                                    error.colno, _source_line(text, error.lineno))) from None
     if not isinstance(data, dict):
-        raise StudyError(Diagnostic("an answers file is a JSON object: item id -> "
-                                    '{"answer": ..., "seconds": ...}', filename))
+        raise StudyError(Diagnostic(f"an answers file is a JSON object: item id -> {_ENTRY_SHAPE}",
+                                    filename))
+    return data
+
+
+def _entry_problems(key: str, entry, study: Study) -> list[str]:
+    """Everything wrong with one entry; none: it can be played."""
     ids = [item.id for item in study.items]
-    problems, answers = [], {}
-    for key, entry in data.items():
-        if key not in ids:
-            hint = difflib.get_close_matches(key, ids, n=1)
-            problems.append(f"unknown item id '{key}'" + (f"; did you mean '{hint[0]}'?" if hint else ""))
-            continue
-        if not isinstance(entry, dict) or "answer" not in entry:
-            problems.append(f"'{key}': expected {{\"answer\": ..., \"seconds\": ...}}")
-            continue
-        seconds = entry.get("seconds", 0.0)
-        if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or seconds < 0:
-            problems.append(f"'{key}': seconds must be a number >= 0, not {seconds!r}")
-            continue
+    if key not in ids:
+        return [f"unknown item id '{key}'" + did_you_mean(key, ids)]
+    if not isinstance(entry, dict):
+        return [f"'{key}': expected {_ENTRY_SHAPE}"]
+    problems = [f"'{key}': unknown key '{name}'" + (did_you_mean(name, _ENTRY_KEYS)
+                                                    or f" (expected {_ENTRY_SHAPE})")
+                for name in entry if name not in _ENTRY_KEYS]
+    problems += [f"'{key}': \"{name}\" is missing (expected {_ENTRY_SHAPE})" for name in _ENTRY_KEYS
+                 if name not in entry]
+    if "seconds" in entry and not _valid_seconds(entry["seconds"]):
+        problems.append(f"'{key}': seconds must be a finite number >= 0, not {_shown(entry['seconds'])}")
+    if "answer" in entry:
         try:
-            normalise_answer(study.item(key), entry["answer"], source=filename)
+            normalise_answer(study.item(key), entry["answer"])
         except StudyError as error:
             problems.append(error.diagnostics[0].message)
-            continue
-        answers[key] = (entry["answer"], float(seconds))
-    if problems:
-        raise StudyError([Diagnostic(p, filename) for p in problems])
-    return Scripted(answers, filename)
+    return problems
+
+
+def _valid_seconds(value) -> bool:
+    """A time the analysis can average: NaN, Infinity and negatives are not."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value)) and value >= 0
+    except OverflowError:  # an integer too large to store as a float
+        return False
+
+
+def _shown(value) -> str:
+    """A value as the file spells it (NaN, Infinity), cut short to keep the message one line."""
+    text = json.dumps(value, ensure_ascii=False)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _key_position(text: str, key: str) -> tuple[int, int]:
+    """Line and column of ``"key":`` in the text (json gives none); (0, 0) unless found once."""
+    pattern = r'(?<!\\)' + re.escape(json.dumps(key, ensure_ascii=False)) + r"\s*:"
+    found = list(re.finditer(pattern, text))
+    if len(found) != 1:
+        return 0, 0
+    start = found[0].start()
+    line_start = text.rfind("\n", 0, start) + 1
+    return text.count("\n", 0, start) + 1, start - line_start + 1
+
+
+def _source_line(text: str, line: int) -> str:
+    lines = text.splitlines()
+    return lines[line - 1] if 0 < line <= len(lines) else ""
 
 
 def run_script(store: Store, record: SessionRecord, session: Session, script: Scripted, *,

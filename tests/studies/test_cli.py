@@ -90,9 +90,15 @@ def test_bad_answers_files_are_refused_before_anything_is_recorded(tmp_path, ans
         "value.json": {**script, "obj1.standard": {"answer": 7, "seconds": 1}},
         "pref.json": {**script, "task1": {"answer": 1, "seconds": 1}},
         "seconds.json": {**script, "task2": {"answer": "standard", "seconds": -3}},
+        "nan.json": {**script, "trace3": {**script["trace3"], "seconds": float("nan")}},
+        "inf.json": {**script, "task2": {"answer": "standard", "seconds": float("inf")}},
+        "missing.json": {**script, "task2": {"answer": "standard"}},
+        "typo.json": {**script, "task2": {"answer": "standard", "secs": 4}},
     }
     messages = {"unknown.json": "unknown item id 'task55'", "value.json": "option index 0..3",
-                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "seconds must be"}
+                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "seconds must be",
+                "nan.json": "not NaN", "inf.json": "not Infinity", "missing.json": '"seconds" is missing',
+                "typo.json": "unknown key 'secs'; did you mean 'seconds'?"}
     for name, data in cases.items():
         path = tmp_path / name
         path.write_text(json.dumps(data))
@@ -139,6 +145,17 @@ def test_analyze_an_empty_database(tmp_path, study, answers_file):
     assert report["preference"] == {"standard": None, "hierarchical": None}
     hltl("study", "analyze", "--db", db, "--figures", tmp_path / "figs")
     assert (tmp_path / "figs" / "objective.png").stat().st_size > 0
+
+
+def test_analyze_json_stays_json_with_an_infinite_time(tmp_path, answers_file):
+    """A database written before answers files were checked may hold Infinity seconds."""
+    db = tmp_path / "s.db"
+    hltl("study", "run", "--db", db, "--participant", "S1", "--answers", answers_file)
+    with sqlite3.connect(db) as connection:
+        connection.execute("UPDATE answers SET seconds = ? WHERE form = 'standard'", (float("inf"),))
+    out = hltl("study", "analyze", "--db", db, "--json").stdout
+    report = json.loads(out, parse_constant=lambda name: pytest.fail(f"{name} in the JSON"))
+    assert report["mean_seconds"] == {"standard": None, "hierarchical": 5.0}
 
 
 def test_interactive_run_with_typed_answers(tmp_path, study):

@@ -1,0 +1,55 @@
+"""Answers files for scripted participants: every bad entry is refused, with its line, up front."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from studies.model import StudyError
+from studies.runner import load_script
+
+from tests.studies.conftest import script_for
+
+
+def _problems(study, text: str) -> list[str]:
+    with pytest.raises(StudyError) as info:
+        load_script(text, study, filename="a.json")
+    return [d.render().split("\n")[0] for d in info.value.diagnostics]
+
+
+def test_seconds_must_be_present_finite_and_spelt_right(study):
+    text = ('{\n'
+            '  "task1": {"answer": "standard", "seconds": NaN},\n'
+            '  "task2": {"answer": "standard", "seconds": Infinity},\n'
+            '  "task3": {"answer": "standard"},\n'
+            '  "task4": {"answer": "standard", "secs": 3},\n'
+            '  "task5": {"answer": 7, "seconds": 1e999}\n'
+            '}\n')
+    assert _problems(study, text) == [
+        "a.json:2:3: error: 'task1': seconds must be a finite number >= 0, not NaN",
+        "a.json:3:3: error: 'task2': seconds must be a finite number >= 0, not Infinity",
+        """a.json:4:3: error: 'task3': "seconds" is missing (expected {"answer": ..., "seconds": ...})""",
+        "a.json:5:3: error: 'task4': unknown key 'secs'; did you mean 'seconds'?",
+        """a.json:5:3: error: 'task4': "seconds" is missing (expected {"answer": ..., "seconds": ...})""",
+        "a.json:6:3: error: 'task5': seconds must be a finite number >= 0, not Infinity",
+        "a.json:6:3: error: item 'task5': a preference answer is 'standard' or 'hierarchical', not 7",
+    ]
+
+
+def test_an_entry_whose_id_is_written_twice_has_no_line(study):
+    text = '{"task1": {"answer": "standard", "seconds": -1}, "task1": {"answer": "standard", "seconds": -1}}'
+    assert _problems(study, text) == ["a.json: error: 'task1': seconds must be a finite number >= 0, not -1"]
+
+
+def test_huge_numbers_and_strings_are_not_seconds(study):
+    text = json.dumps({"task1": {"answer": "standard", "seconds": 10 ** 400},
+                       "task2": {"answer": "standard", "seconds": "5"}})
+    problems = _problems(study, text)
+    assert "not 10000" in problems[0] and problems[0].endswith("...")
+    assert problems[1].endswith('not "5"')
+
+
+def test_a_good_file_keeps_answers_and_seconds(study):
+    script = load_script(json.dumps(script_for(study, seconds=2)), study)
+    assert script.answers["task1"] == ("hierarchical", 2.0) and len(script.answers) == len(study.items)
