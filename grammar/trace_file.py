@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from grammar.check import did_you_mean
 from grammar.errors import Diagnostic, HltlError
 from grammar.semantics import StateSpec
 
@@ -46,6 +47,10 @@ def read_trace(text: str, filename: str, leaves: tuple[str, ...]) -> TraceInput:
         raise HltlError(Diagnostic(f"not valid YAML: {problem}", filename, line, column,
                                    _line(text, line))) from None
     where = _Locator(text, filename, node)
+    if isinstance(data, dict):
+        _known_keys(data, where, ("trace", "steps"))
+        if "trace" in data and "steps" in data:
+            raise where.key("trace").error("give 'trace' or 'steps', not both")
     if isinstance(data, dict) and "steps" in data:
         steps = _steps(data["steps"], where.child("steps"), leaves)
         if not steps:
@@ -81,12 +86,21 @@ def _steps(raw, where: "_Locator", leaves: tuple[str, ...]) -> tuple[tuple[State
             there = here.child(r)
             if not isinstance(entry, dict):
                 raise there.error("a robot entry is a mapping {labels: [...], leaf: NAME or null}")
+            _known_keys(entry, there, ("labels", "leaf", "spec"))
             leaf = entry.get("leaf", entry.get("spec"))
             if leaf is not None and leaf not in leaves:
                 raise there.error(f"'{leaf}' is not a leaf specification (leaves: {', '.join(leaves)})")
             pairs.append(StateSpec(_labels(entry.get("labels", []), there.child("labels")), leaf))
         steps.append(tuple(pairs))
     return tuple(steps)
+
+
+def _known_keys(mapping: dict, where: "_Locator", known: tuple[str, ...]) -> None:
+    """Refuse a key none of ``known``: a misspelt ``leaf`` would run as a robot with no leaf."""
+    for key in mapping:
+        if key not in known:
+            hint = did_you_mean(str(key), known) or f" (expected {', '.join(known)})"
+            raise where.key(key).error(f"unknown key '{key}'{hint}")
 
 
 def _labels(raw, where: "_Locator") -> frozenset[str]:
@@ -119,6 +133,15 @@ class _Locator:
         elif isinstance(self.node, yaml.SequenceNode) and isinstance(key, int) and key < len(self.node.value):
             found = self.node.value[key]
         return _Locator(self.text, self.filename, found or self.node, self.path + (key,))
+
+    def key(self, key) -> "_Locator":
+        """The place of the key itself (``child`` is its value's)."""
+        import yaml
+
+        found = None
+        if isinstance(self.node, yaml.MappingNode):
+            found = next((k for k, _ in self.node.value if k.value == str(key)), None)
+        return _Locator(self.text, self.filename, found or self.node, self.path)
 
     def error(self, message: str) -> HltlError:
         mark = getattr(self.node, "start_mark", None)

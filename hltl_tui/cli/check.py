@@ -20,10 +20,25 @@ def register(subparsers) -> None:
 
 def add_vocabulary_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--vocabulary", metavar="P,Q,...",
+    group.add_argument("--vocabulary", metavar="P,Q,...", type=_vocabulary,
                        help="the known atomic propositions; others are errors")
-    group.add_argument("--world", metavar="WORLD.yaml",
+    group.add_argument("--world", metavar="WORLD.yaml", type=_world,
                        help="take the known atomic propositions from a world file")
+
+
+def _vocabulary(value: str) -> str:
+    """The option's text, refused when it names nothing: that would turn the check off."""
+    if not any(name.strip() for name in value.split(",")):
+        raise argparse.ArgumentTypeError("names no propositions, which would turn the check off; "
+                                         "give them as P,Q,... or leave the option out")
+    return value
+
+
+def _world(value: str) -> str:
+    """The option's text, refused when empty: that too would turn the check off."""
+    if not value.strip():
+        raise argparse.ArgumentTypeError("is empty; give a world file or a bundled world's name")
+    return value
 
 
 def run(args) -> int:

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from hltl_tui.cli.common import print_json
+from tests.hltl_tui.test_cli_language import hltl
 
 
 def _strict(text: str):
@@ -18,3 +21,19 @@ def _strict(text: str):
 def test_print_json_writes_nan_and_infinities_as_null(capsys):
     print_json({"mean": float("nan"), "standard": float("inf"), "rows": [1.5, (float("-inf"),)]})
     assert _strict(capsys.readouterr().out) == {"mean": None, "standard": None, "rows": [1.5, [None]]}
+
+
+@pytest.mark.parametrize("option, value", [("--vocabulary", ""), ("--vocabulary", " , "), ("--world", "")])
+def test_an_empty_vocabulary_is_a_usage_error_not_the_check_turned_off(option, value):
+    result = hltl("check", "samples/specs/scenario1.hltl", option, value)
+    assert result.returncode == 2 and f"argument {option}:" in result.stderr
+    assert "names no propositions" in result.stderr or "is empty" in result.stderr
+
+
+def test_a_misspelt_key_in_a_trace_file_is_refused_not_run_without_it(tmp_path):
+    trace = tmp_path / "t.yaml"
+    trace.write_text("steps:\n  - [{labels: a, lef: phi2_1}]\n")
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
+    assert result.returncode == 1 and "not satisfied" not in result.stdout
+    assert "t.yaml:2:18: error: unknown key 'lef'; did you mean 'leaf'?" in result.stderr
+    assert "Traceback" not in result.stderr
