@@ -283,17 +283,17 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
             line, column = unclosed
             message = "this '(' is never closed"
         else:
-            message = f"expected {_describe_expected(expected)}"
+            message = f"expected {_describe_expected(expected - {'RPAR'})}"
             message += f" after '{previous}'" if previous else ""
     elif isinstance(error, UnexpectedToken):
         token = error.token
         line, column = token.line, token.column
         previous = _previous_token(text, line, column)
         found = str(token)
-        if found == ")" and _balance_before(text, token) < 0:
+        if found == ")" and _open_before(text, token.start_pos + 1) < 0:
             message = "this ')' has no matching '('"
         else:
-            message = f"expected {_describe_expected(set(error.expected))}"
+            message = f"expected {_describe_expected(_possible(set(error.expected), text, token))}"
             message += f" after '{previous}'" if previous else ""
             message += f", found '{found}'"
             if found in OPERATOR_WORDS and "NAME" in error.expected:
@@ -304,6 +304,12 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
     return Diagnostic(message, filename, line + first_line - 1, column, source_line)
 
 
-def _balance_before(text: str, token: Token) -> int:
-    code = _strip_comments(text[: token.start_pos + 1])
+def _possible(expected: set[str], text: str, token: Token) -> set[str]:
+    """What could come at ``token``: lark's LALR tables offer ')' even where none is open."""
+    return expected if _open_before(text, token.start_pos) > 0 else expected - {"RPAR"}
+
+
+def _open_before(text: str, end: int) -> int:
+    """The '(' still open in ``text[:end]`` (negative: a ')' too many)."""
+    code = _strip_comments(text[:end])
     return code.count("(") - code.count(")")

@@ -91,6 +91,15 @@ def test_syntax_errors_name_line_column_and_say_what_was_expected(text, line, co
     assert f":{line}:{column}:" in rendered and "^" in rendered
 
 
+def test_a_closing_parenthesis_is_expected_only_while_one_is_open():
+    with pytest.raises(FormulaSyntaxError) as info:
+        parse_statement("a = F p\nq", filename="s.hltl")
+    assert info.value.diagnostics[0].render().startswith(
+        "s.hltl:2:1: error: expected an operator after 'p', found 'q'")
+    assert _error("F (a) b").message == "expected an operator after ')', found 'b'"
+    assert _error("(a b").message == "expected ')' or an operator after 'a', found 'b'"
+
+
 def test_statement_positions_are_file_positions():
     statement = parse_statement("L2: phi = F (x &\n    y)", filename="s.hltl", first_line=7)
     assert (statement.name, statement.level, statement.line, statement.column) == ("phi", 2, 7, 5)
