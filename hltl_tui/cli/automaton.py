@@ -8,7 +8,8 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, load_spec_file, print_json
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, load_spec_file, positive_int,
+                                 positive_seconds, print_json)
 
 
 def register(subparsers) -> None:
@@ -24,8 +25,8 @@ def register(subparsers) -> None:
     out.add_argument("--json", action="store_true", help="the complete DFA as JSON")
     out.add_argument("--dot", action="store_true", help="Graphviz DOT (sink left out)")
     out.add_argument("--hoa", action="store_true", help="HOA v1 (sink left out)")
-    parser.add_argument("--max-states", type=int, metavar="N", help="stop above N states")
-    parser.add_argument("--timeout", type=float, metavar="S", help="stop after S seconds")
+    parser.add_argument("--max-states", type=positive_int, metavar="N", help="stop above N states")
+    parser.add_argument("--timeout", type=positive_seconds, metavar="S", help="stop after S seconds")
     parser.set_defaults(handler=run, _parser=parser)
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_json
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, positive_int, positive_seconds, print_json
 
 
 def _automata(args):
@@ -54,10 +54,10 @@ def register(subparsers) -> None:
         description="Run a benchmark and compare medians with the targets. Exit 1 when a target "
         "is missed.")
     parser.add_argument("kind", choices=sorted(KINDS), help="what to measure")
-    parser.add_argument("--repeat", type=int, default=5, metavar="N", help="repeats of small builds")
-    parser.add_argument("--big-repeat", type=int, default=3, metavar="N",
+    parser.add_argument("--repeat", type=positive_int, default=5, metavar="N", help="repeats of small builds")
+    parser.add_argument("--big-repeat", type=positive_int, default=3, metavar="N",
                         help="repeats of the big flat builds (1∧2, 1∧3, 2∧3)")
-    parser.add_argument("--limit", type=float, default=120.0, metavar="S",
+    parser.add_argument("--limit", type=positive_seconds, default=120.0, metavar="S",
                         help="time limit for flat scenario 1∧2∧3")
     parser.add_argument("--quick", action="store_true", help="skip the flat formulas")
     parser.add_argument("--json", action="store_true", help="print results as JSON")

@@ -7,7 +7,7 @@ over the limit shows as "> N states" with the time spent.
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, load_spec_file, print_json
+from hltl_tui.cli.common import EXIT_OK, load_spec_file, positive_int, positive_seconds, print_json
 
 
 def register(subparsers) -> None:
@@ -17,9 +17,9 @@ def register(subparsers) -> None:
         "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
         "its flattened standard formula.")
     parser.add_argument("file", metavar="FILE")
-    parser.add_argument("--max-states", type=int, default=100_000, metavar="N",
+    parser.add_argument("--max-states", type=positive_int, default=100_000, metavar="N",
                         help="stop the flat automaton above N states (default 100000)")
-    parser.add_argument("--timeout", type=float, default=120.0, metavar="S",
+    parser.add_argument("--timeout", type=positive_seconds, default=120.0, metavar="S",
                         help="stop the flat automaton after S seconds (default 120)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
     parser.set_defaults(handler=run)

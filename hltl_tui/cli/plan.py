@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_json
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds,
+                                 print_json)
 
 EXIT_NO_PLAN = 3
 SHOW = ("map", "gantt")
@@ -29,7 +30,7 @@ def register(subparsers) -> None:
     parser.add_argument("file", metavar="SCENARIO.yaml|SPEC.hltl",
                         help="a scenario file, or a spec file together with --world")
     parser.add_argument("--world", metavar="WORLD.yaml", help="world file (with a spec file)")
-    parser.add_argument("--robots", type=int, metavar="N", help="number of robots (sampled starts)")
+    parser.add_argument("--robots", type=positive_int, metavar="N", help="number of robots (sampled starts)")
     parser.add_argument("--seed", type=int, metavar="S", help="seed for sampling start cells")
     parser.add_argument("--starts", metavar='"x,y x,y ..."', help="explicit start cells")
     parser.add_argument("--heuristics", metavar="all|none|order,switch,automaton,distance|bound",
@@ -38,7 +39,7 @@ def register(subparsers) -> None:
     parser.add_argument("--weight", type=float, metavar="W", help="automaton guidance weight")
     parser.add_argument("--objective", choices=("sum", "minmax"), help="cost to minimise")
     parser.add_argument("--omega", type=float, metavar="W", help="min-max mix (default 0.9)")
-    parser.add_argument("--timeout", type=float, metavar="SEC",
+    parser.add_argument("--timeout", type=positive_seconds, metavar="SEC",
                         help=f"time budget for automata and search (default {DEFAULT_TIMEOUT:g} s)")
     parser.add_argument("--json", action="store_true", help="write the result as JSON")
     parser.add_argument("--show", default="map,gantt", metavar="map,gantt",
@@ -116,14 +117,10 @@ def _problem(args):
 
 def _check_numbers(args) -> None:
     """Option values that make no sense are usage errors, not silently used."""
-    if args.robots is not None and args.robots < 1:
-        raise ValueError(f"--robots must be at least 1, not {args.robots}")
     if args.omega is not None and not 0 <= args.omega <= 1:
         raise ValueError(f"--omega must lie between 0 and 1, not {args.omega:g}")
     if args.weight is not None and args.weight < 0:
         raise ValueError(f"--weight must not be negative, not {args.weight:g}")
-    if args.timeout is not None and args.timeout <= 0:
-        raise ValueError(f"--timeout must be positive, not {args.timeout:g}")
 
 
 def _bundled_scenario(name: str) -> str:
