@@ -15,8 +15,8 @@ from planner.planning import PlanOptions, parse_heuristics, plan
 from planner.problem import make_problem
 from planner.scenario import bundled_scenarios, load_scenario
 
-__all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "summarise", "target_results", "REFERENCE",
-           "DEFAULT_SCENARIOS"]
+__all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "run_scenario", "summarise", "target_results",
+           "REFERENCE", "DEFAULT_SCENARIOS"]
 
 DEFAULT_SCENARIOS = ("scenario1", "scenario2", "scenario3", "scenario12", "scenario13", "scenario23",
                      "scenario123", "scenario1or2and3")
@@ -77,7 +77,6 @@ def run_plan_benchmark(names=None, *, seeds=range(5), robots: int = 6, heuristic
     """Plan every scenario in ``names`` (default: ``DEFAULT_SCENARIOS``) for every seed.
 
     ``progress(scenario, seed, run)`` is called after each run (for a bar).
-    Scenario files and automata are loaded once per scenario, outside the timing.
     """
     files = bundled_scenarios()
     options = PlanOptions(heuristics=parse_heuristics(heuristics), objective=objective, omega=omega,
@@ -86,21 +85,29 @@ def run_plan_benchmark(names=None, *, seeds=range(5), robots: int = 6, heuristic
     for name in names or DEFAULT_SCENARIOS:
         if name not in files:
             raise ValueError(f"no bundled scenario '{name}' (have: {', '.join(files)})")
-        scenario = load_scenario(files[name])
-        warm = make_problem(scenario.world, scenario.spec, scenario.team(count=1, seed=0))
-        plan(warm, PlanOptions(timeout=0.0))  # compile the automata once, outside the timing
-        for seed in seeds:
-            problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed))
-            started = time.perf_counter()
-            result = plan(problem, options)
-            elapsed = time.perf_counter() - started
-            p = result.plan
-            run = BenchRun(name, seed, robots, result.status, result.verified, elapsed,
-                           None if p is None else p.total_cost, result.cost,
-                           None if p is None else p.horizon, result.expanded, result.generated)
-            runs.append(run)
-            if progress is not None:
-                progress(name, seed, run)
+        runs += run_scenario(name, load_scenario(files[name]), seeds=seeds, robots=robots,
+                             options=options, progress=progress)
+    return runs
+
+
+def run_scenario(name: str, scenario, *, seeds, robots: int, options: PlanOptions,
+                 progress=None) -> list[BenchRun]:
+    """Plan ``scenario`` once per seed; its automata are compiled once, outside the timing."""
+    warm = make_problem(scenario.world, scenario.spec, scenario.team(count=1, seed=0))
+    plan(warm, PlanOptions(timeout=0.0))
+    runs = []
+    for seed in seeds:
+        problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed))
+        started = time.perf_counter()
+        result = plan(problem, options)
+        elapsed = time.perf_counter() - started
+        p = result.plan
+        run = BenchRun(name, seed, robots, result.status, result.verified, elapsed,
+                       None if p is None else p.total_cost, result.cost,
+                       None if p is None else p.horizon, result.expanded, result.generated)
+        runs.append(run)
+        if progress is not None:
+            progress(name, seed, run)
     return runs
 
 

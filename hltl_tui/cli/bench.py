@@ -2,9 +2,10 @@
 
 Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
 --quick skips 30 robots), ``optimum`` (scenario 1's optimal costs against the planner's;
-seeds = --repeat).  Each kind is a function
-returning results with ``name``, ``median_s``, ``target_s``, ``ok``; add one
-to ``KINDS`` to extend.
+seeds = --repeat), ``paper`` (planner.paper_tables: the paper's tables measured again,
+--table picks one).  Each kind is a function returning results with ``as_dict`` and
+``ok``: target rows (``name``, ``median_s``, ``target_s``) or paper tables; add one to
+``KINDS`` to extend.
 """
 
 from __future__ import annotations
@@ -13,64 +14,93 @@ import sys
 
 from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, positive_int, positive_seconds, print_json
 
+PAPER_TABLES = ("heuristics", "comparison", "granularity", "scalability")
+DEFAULT_REPEAT = {"paper": 3}  # seeds; 5 for the other kinds
+
+
+def _progress(args):
+    """Progress lines on stderr (so --json output stays clean)."""
+    def progress(message: str) -> None:
+        if not args.json:
+            print(f"… {message}", file=sys.stderr, flush=True)
+    return progress
+
 
 def _automata(args):
     from planner.automata import bench
 
-    def progress(message: str) -> None:
-        if not args.json:
-            print(f"… {message}", file=sys.stderr, flush=True)
-
     return bench.run(repeat=args.repeat, big_repeat=args.big_repeat, flat=not args.quick,
-                     limit_s=args.limit, progress=progress)
+                     limit_s=args.limit, progress=_progress(args))
 
 
 def _plan(args):
     from planner import bench
 
-    def progress(message: str) -> None:
-        if not args.json:
-            print(f"… {message}", file=sys.stderr, flush=True)
-
-    return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=progress)
+    return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=_progress(args))
 
 
 def _optimum(args):
     from planner import bench
 
-    def progress(message: str) -> None:
-        if not args.json:
-            print(f"… {message}", file=sys.stderr, flush=True)
-
-    return bench.optimum_results(seeds=range(args.repeat), progress=progress)
+    return bench.optimum_results(seeds=range(args.repeat), progress=_progress(args))
 
 
-KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum}
+def _paper(args):
+    from planner.paper_tables import TABLES
+
+    names = PAPER_TABLES if args.table == "all" else (args.table,)
+    return [TABLES[name](seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
+            for name in names]
+
+
+KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum, "paper": _paper}
 
 
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "bench", help="speed benchmarks (medians over repeats)",
-        description="Run a benchmark and compare medians with the targets. Exit 1 when a target "
-        "is missed.")
+        description="Run a benchmark and compare medians with the targets; 'paper' measures the "
+        "paper's tables again, our figures beside the paper's. Exit 1 when a target is missed or "
+        "a plan fails verification.")
     parser.add_argument("kind", choices=sorted(KINDS), help="what to measure")
-    parser.add_argument("--repeat", type=positive_int, default=5, metavar="N", help="repeats of small builds")
+    parser.add_argument("--repeat", type=positive_int, default=None, metavar="N",
+                        help="repeats of small builds; seeds for plan, optimum (5) and paper (3)")
     parser.add_argument("--big-repeat", type=positive_int, default=3, metavar="N",
                         help="repeats of the big flat builds (1∧2, 1∧3, 2∧3)")
     parser.add_argument("--limit", type=positive_seconds, default=120.0, metavar="S",
                         help="time limit for flat scenario 1∧2∧3")
     parser.add_argument("--quick", action="store_true", help="skip the flat formulas")
+    parser.add_argument("--table", choices=(*PAPER_TABLES, "all"), default="all",
+                        help="paper: which of the paper's tables (default: all; heuristics takes longest)")
+    parser.add_argument("--timeout", type=positive_seconds, default=20.0, metavar="S",
+                        help="paper: time limit per plan (default 20 s)")
     parser.add_argument("--json", action="store_true", help="print results as JSON")
     parser.set_defaults(handler=run)
 
 
 def run(args) -> int:
+    if args.repeat is None:
+        args.repeat = DEFAULT_REPEAT.get(args.kind, 5)
     results = KINDS[args.kind](args)
     if args.json:
         print_json([r.as_dict() for r in results])
+    elif args.kind == "paper":
+        _paper_tables(results)
     else:
         _table(results)
     return EXIT_OK if all(r.ok for r in results) else EXIT_INPUT
+
+
+def _paper_tables(tables) -> None:
+    from rich.console import Console
+
+    from hltl_tui.paper_view import paper_table
+
+    console = Console(highlight=False)
+    for table in tables:
+        console.print(paper_table(table))
+        if not table.ok:
+            console.print("[red]a plan behind this table failed verification[/]")
 
 
 def _table(results) -> None:

@@ -1,0 +1,103 @@
+"""The paper's tables measured again: each cell is our measurement beside the paper's figure."""
+
+from __future__ import annotations
+
+import pytest
+
+from planner import paper_tables as pt
+from planner.planning import PlanOptions, plan
+from planner.problem import make_problem
+from planner.scenario import bundled_scenarios, load_scenario
+
+
+def _column(table, label: str, column: str) -> pt.Figure:
+    row = dict(table.rows)[label]
+    return row[table.columns.index(column)]
+
+
+def _planned_cost(name: str, robots: int, seed: int, heuristics=None) -> int:
+    scenario = load_scenario(bundled_scenarios()[name])
+    options = PlanOptions() if heuristics is None else PlanOptions(heuristics=heuristics)
+    result = plan(make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed)), options)
+    assert result.verified
+    return result.plan.total_cost
+
+
+def test_the_heuristics_table_measures_each_setting_and_sets_the_papers_means_beside_them():
+    table = pt.heuristics(names=("scenario1",), seeds=[0], timeout=0.5)
+    assert [label for label, _ in table.rows] == ["1"]
+    assert table.columns[:2] == ("t none", "t all") and table.columns[-1] == "c optimum"
+    t_all, c_all = _column(table, "1", "t all"), _column(table, "1", "c all")
+    assert (t_all.paper, c_all.paper) == (2.5, 77.4)
+    assert c_all.ours == _planned_cost("scenario1", 2, 0)  # the same plan as `hltl plan`
+    assert t_all.ours is not None and 0 < t_all.ours < 0.5 and t_all.note == ""
+    none = _column(table, "1", "c none")  # Dijkstra cannot finish 2 robots in half a second
+    assert none.ours is None and none.note == "1/1 timeout" and none.paper == 63.7
+    assert table.verified and table.ok
+
+
+def test_the_granularity_table_plans_every_flattening_and_sizes_grow_as_the_paper_says():
+    table = pt.granularity(seeds=[0], timeout=20.0)
+    labels = [label for label, _ in table.rows]
+    assert labels == ["none", "phi3_6", "phi3_6, phi2_1", "phi3_6, phi2_1, phi2_2",
+                      "phi3_6, phi2_1, phi2_2, phi2_3"]
+    sizes = [_column(table, label, "A hier").ours for label in labels]
+    assert sizes[0] == (78, 167)  # the hierarchical totals `hltl compare` reports
+    assert sizes[-1][1] > 10 * sizes[0][1]  # one flat leaf per scenario: many more transitions
+    assert _column(table, labels[-1], "t hier").paper == "timeout"  # where the paper gave up
+    assert all(_column(table, label, "c hier").ours is not None for label in labels)
+    assert _column(table, "none", "c hier").ours == _planned_cost("scenario123", 6, 0)
+    assert table.verified
+
+
+def test_the_comparison_table_has_the_flat_and_hierarchical_sizes_and_plans():
+    table = pt.comparison(names=("scenario1",), seeds=[0], timeout=20.0)
+    row = dict(table.rows)["1"]
+    assert [f.ours for f in row[:4]] == [21, 23, (20, 97), (15, 28)]
+    assert [f.paper for f in row[:4]] == [18, 19, (17, 39), (12, 13)]
+    assert _column(table, "1", "c std").ours == _planned_cost("flat1", 6, 0)
+    assert _column(table, "1", "c hier").ours == _planned_cost("scenario1", 6, 0)
+    assert table.verified
+
+
+def test_the_scalability_table_has_one_column_per_team_size():
+    table = pt.scalability(names=("scenario123",), team_sizes=(10, 30), seeds=[0], timeout=20.0)
+    assert table.columns == ("t x10", "t x30", "c x10", "c x30")
+    assert _column(table, "1∧2∧3", "t x30").paper == 200.0  # the one figure the paper states
+    assert _column(table, "1∧2∧3", "c x30").ours == _planned_cost("scenario123", 30, 0)
+
+
+@pytest.mark.parametrize("figure, text", [
+    (pt.Figure("s", 0.0123, 2.5), "12.3 ms (2.5 s)"),
+    (pt.Figure("s", None, "timeout", "3/3 timeout"), "3/3 timeout (timeout)"),
+    (pt.Figure("cost", 81.25, None, "1/3 timeout"), "81.2, 1/3 timeout"),
+    (pt.Figure("size", (15, 28), (12, 13)), "15/28 (12/13)"),
+    (pt.Figure("count", 21, 18), "21 (18)"),
+])
+def test_figures_read_ours_first_and_the_papers_in_parentheses(figure, text):
+    from hltl_tui.paper_view import figure_text
+
+    assert figure_text(figure).plain == text
+
+
+def test_hltl_bench_paper_writes_the_table_as_json(capsys):
+    import json
+
+    from hltl_tui.cli import main
+
+    code = main(["bench", "paper", "--table", "scalability", "--repeat", "1", "--json"])
+    out = capsys.readouterr().out
+    assert code == 0
+    (table,) = json.loads(out)
+    assert table["key"] == "scalability" and table["verified"] is True
+    assert [row[0] for row in table["rows"]] == ["1", "2", "3", "1∧2", "1∧3", "2∧3", "1∧2∧3"]
+    assert all(figure["ours"] is not None for _, figures in table["rows"] for figure in figures)
+
+
+def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
+    from hltl_tui.cli import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["bench", "paper", "--table", "tab:heur"])
+    assert stop.value.code == 2
+    assert "invalid choice: 'tab:heur'" in capsys.readouterr().err
