@@ -32,6 +32,7 @@ __all__ = ["ltlf_to_dfa", "clear_cache"]
 _CACHE: "OrderedDict[f.Formula, DFA]" = OrderedDict()
 _PARTS: "OrderedDict[t.Term, Raw]" = OrderedDict()
 _CACHE_SIZE = 512
+_MANY_YOUNG = 100_000  # objects allocated and kept since the last collection
 _LOCK = threading.RLock()
 
 
@@ -52,7 +53,8 @@ def ltlf_to_dfa(
         Stop when a construction step (progression or one product) reaches
         more states than this, before minimisation.
     timeout : float, optional
-        Seconds; checked while states are created.
+        Seconds; checked while states are created and every few thousand
+        diagram nodes of each minimisation pass.
     progress : callable, optional
         Called now and then with the number of states of the current step.
     cancel : callable, optional
@@ -97,7 +99,16 @@ def _no_gc():
         yield
     finally:
         if enabled:
+            _age_young_objects()
             gc.enable()
+
+
+def _age_young_objects() -> None:
+    """After a big construction, count its survivors as old: the first collection would
+    otherwise scan them all (half a second past a time limit on flat 1∧2∧3)."""
+    if gc.get_count()[0] > _MANY_YOUNG:
+        gc.freeze()  # every tracked object to the permanent generation, then to the oldest
+        gc.unfreeze()
 
 
 def clear_cache() -> None:

@@ -94,9 +94,13 @@ class DFA:
     # --- structure --------------------------------------------------------------------
     def targets(self, state: int) -> list[int]:
         """Distinct successors of ``state``, SINK included when some letter leads there."""
+        return list(self._all_targets()[state])
+
+    def _all_targets(self, tick: mtbdd.Tick = None) -> tuple[frozenset[int], ...]:
+        """Every state's targets, found once: a pass over all diagrams (``tick`` as in mtbdd)."""
         if self._targets is None:
-            object.__setattr__(self, "_targets", tuple(mtbdd.leaf_sets(list(self._trans))))
-        return list(self._targets[state])
+            object.__setattr__(self, "_targets", tuple(mtbdd.leaf_sets(list(self._trans), tick=tick)))
+        return self._targets
 
     def edges(self) -> Iterator[tuple[int, int, f.Formula]]:
         """Every (source, target, guard) with a non-empty guard; target SINK included."""
@@ -110,11 +114,15 @@ class DFA:
         """Whether some letter leads to the rejecting sink (or the language is empty)."""
         return self.initial == SINK or any(SINK in self.targets(q) for q in range(self.num_states))
 
-    def sizes(self) -> Sizes:
-        """States, transitions and transitions without self-loops, sink not counted."""
+    def sizes(self, tick: mtbdd.Tick = None) -> Sizes:
+        """States, transitions and transitions without self-loops, sink not counted.
+
+        The first call takes a pass over the diagrams (a second on big automata): a caller
+        with a time limit passes a ``tick`` that raises at it, as in ``mtbdd.slices``.
+        """
         pairs = loops = 0
-        for q in range(self.num_states):
-            targets = [s for s in self.targets(q) if s != SINK]
+        for q, found in enumerate(self._all_targets(tick)):
+            targets = [s for s in found if s != SINK]
             pairs += len(targets)
             loops += q in targets
         return Sizes(self.num_states, pairs, pairs - loops)

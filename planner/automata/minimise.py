@@ -12,46 +12,48 @@ The result is numbered breadth-first from the initial state, which gets 0.
 
 from __future__ import annotations
 
-from collections import deque
+from functools import partial
 
 from planner.automata import mtbdd
 from planner.automata.limits import Budget
+from planner.automata.mtbdd import Tick
 from planner.automata.raw import SINK, Raw
 
 __all__ = ["minimise", "successors"]
 
 
-def successors(raw: Raw, order: list[int] | None = None) -> list[list[int]]:
+def successors(raw: Raw, order: list[int] | None = None, tick: Tick = None) -> list[list[int]]:
     """Per state, the distinct successor states (SINK excluded)."""
-    return [[s for s in targets if s != SINK] for targets in mtbdd.leaf_sets(raw.trans, order)]
+    sets = mtbdd.leaf_sets(raw.trans, order, tick)
+    return [[s for s in targets if s != SINK] for part in mtbdd.slices(sets, tick) for targets in part]
 
 
-def _live(raw: Raw, succ: list[list[int]]) -> list[bool]:
+def _live(raw: Raw, succ: list[list[int]], tick: Tick) -> list[bool]:
+    """Which states can reach acceptance: a backward search from the accepting ones."""
     preds: list[list[int]] = [[] for _ in raw.trans]
-    for q, targets in enumerate(succ):
-        for s in targets:
-            preds[s].append(q)
+    for qs in mtbdd.slices(range(raw.size), tick):
+        for q in qs:
+            for s in succ[q]:
+                preds[s].append(q)
     live = list(raw.accepting)
-    queue = deque(q for q, acc in enumerate(live) if acc)
-    while queue:
-        for p in preds[queue.popleft()]:
-            if not live[p]:
-                live[p] = True
-                queue.append(p)
+    queue = [q for q, acc in enumerate(live) if acc]
+    for part in mtbdd.slices(queue, tick):  # ``queue`` grows as it is read
+        for q in part:
+            for p in preds[q]:
+                if not live[p]:
+                    live[p] = True
+                    queue.append(p)
     return live
 
 
-def _refine(trans: list[int], accepting: list[bool], states: list[int], order, budget) -> dict[int, int]:
+def _refine(trans: list[int], accepting: list[bool], states: list[int], order, tick: Tick) -> dict[int, int]:
     """Class of each state in ``states`` (the live ones) under language equivalence."""
     roots = [trans[q] for q in states]
     cls = {q: int(accepting[q]) for q in states}
     count = len(set(cls.values()))
     dead = dict.fromkeys(range(-1, len(trans)), SINK)  # SINK and states outside ``states``
     while True:
-        if budget is not None:
-            budget.check(len(trans))
-        mapping = dead | cls
-        relabelled = mtbdd.relabel_all(order, mapping)
+        relabelled = mtbdd.relabel_all(order, dead | cls, tick)
         keys: dict[tuple[int, int], int] = {}
         new = {q: keys.setdefault((cls[q], relabelled[root]), len(keys)) for q, root in zip(states, roots)}
         if len(keys) == count:
@@ -59,32 +61,43 @@ def _refine(trans: list[int], accepting: list[bool], states: list[int], order, b
         cls, count = new, len(keys)
 
 
+def _numbering(start: int, succ, live, cls, rep, tick: Tick) -> dict[int, int]:
+    """Class -> state number, breadth-first from ``start`` (the initial state's class)."""
+    classes, number = [start], {start: 0}
+    for part in mtbdd.slices(classes, tick):  # ``classes`` grows as it is read
+        for c in part:
+            for s in succ[rep[c]]:
+                if live[s] and cls[s] not in number:
+                    number[cls[s]] = len(classes)
+                    classes.append(cls[s])
+    return number
+
+
 def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
-    """The minimal trimmed DFA of the same language (initial SINK when it is empty)."""
+    """The minimal trimmed DFA of the same language (initial SINK when it is empty).
+
+    Every pass checks ``budget`` every ``mtbdd.TICK_EVERY`` items: one pass over a big
+    product takes seconds, and a time limit must stop it within milliseconds.
+    """
     if raw.initial == SINK:
         return Raw([], [], SINK)
-    check = budget.check if budget is not None else (lambda states: None)
-    order = mtbdd.post_order(raw.trans)
-    check(raw.size)  # between passes, so a time limit stops within one pass
-    succ = successors(raw, order)
-    check(raw.size)
-    live = _live(raw, succ)
+    tick = None if budget is None else partial(budget.check, raw.size)
+    order = mtbdd.post_order(raw.trans, tick)
+    if max(len(order), raw.size) <= mtbdd.TICK_EVERY:
+        tick = None  # every pass takes one slice: ``tick`` would never be called
+    succ = successors(raw, order, tick)
+    live = _live(raw, succ, tick)
     if not live[raw.initial]:
         return Raw([], [], SINK)
     states = [q for q in range(raw.size) if live[q]]
-    cls = _refine(raw.trans, raw.accepting, states, order, budget)
+    cls = _refine(raw.trans, raw.accepting, states, order, tick)
     rep: dict[int, int] = {}
     for q in states:
         rep.setdefault(cls[q], q)
-    # breadth-first numbering of the classes from the initial state
-    number = {cls[raw.initial]: 0}
-    classes = [cls[raw.initial]]
-    for c in classes:
-        for s in succ[rep[c]]:
-            if live[s] and cls[s] not in number:
-                number[cls[s]] = len(classes)
-                classes.append(cls[s])
+    number = _numbering(cls[raw.initial], succ, live, cls, rep, tick)
+    classes = list(number)
     relabel = lambda s: SINK if s == SINK or not live[s] else number[cls[s]]  # noqa: E731
     memo: dict = {}
-    trans = [mtbdd.map_leaves(raw.trans[rep[c]], relabel, memo) for c in classes]
+    trans = [mtbdd.map_leaves(raw.trans[rep[c]], relabel, memo)
+             for part in mtbdd.slices(classes, tick) for c in part]
     return Raw(trans, [raw.accepting[rep[c]] for c in classes])

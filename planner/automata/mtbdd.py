@@ -19,12 +19,18 @@ are compared by equality, so never mix ``True``/``1`` in one diagram.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Hashable
+from collections.abc import Callable, Collection, Hashable, Iterable, Iterator, Sequence
 
 __all__ = [
     "leaf", "node", "is_leaf", "value", "var", "low", "high", "literal",
     "apply", "map_leaves", "leaf_sets", "post_order", "relabel_all", "evaluate", "node_count",
+    "slices", "Tick", "TICK_EVERY",
 ]
+
+Tick = Callable[[], None] | None  # called now and then by a long pass; raises to stop it
+# Items (nodes, roots, states) a long pass handles between two calls of its ``tick``: a few
+# milliseconds of work on the largest builds, one call per slice costs nothing measurable.
+TICK_EVERY = 4096
 
 _VAR: list[str | None] = []  # None for a terminal
 _LO: list[int] = []
@@ -124,19 +130,49 @@ def map_leaves(n: int, fn: Callable[[Hashable], Hashable], memo: dict) -> int:
     return result
 
 
-def leaf_sets(roots: list[int], order: list[int] | None = None) -> list[frozenset]:
-    """The terminal values below each root; ``order`` (from ``post_order``) may be reused."""
+def slices(items: Sequence, tick: Tick) -> Iterable[Sequence]:
+    """``items`` (a list may grow meanwhile) in slices of TICK_EVERY, ``tick()`` between two.
+
+    Long passes go through this, so a limit checked by ``tick`` stops them within one slice;
+    short ones take one slice and never call it.  Without a ``tick``: all at once, at no cost.
+    """
+    return (items,) if tick is None else _ticking(items, tick)
+
+
+def _ticking(items: Sequence, tick: Callable[[], None]) -> Iterator[Sequence]:
+    done = 0
+    while done < len(items):
+        if done:
+            tick()
+        part = items[done:done + TICK_EVERY]
+        done += len(part)
+        yield part
+
+
+def leaf_sets(roots: list[int], order: list[int] | None = None, tick: Tick = None) -> list[frozenset]:
+    """The terminal values below each root; ``order`` (from ``post_order``) may be reused.
+
+    ``tick`` as in :func:`slices`; so for the other passes below.
+    """
     below: dict[int, frozenset] = {}
     var_, lo_, hi_, val_ = _VAR, _LO, _HI, _VAL
-    for n in post_order(roots) if order is None else order:
-        below[n] = frozenset((val_[n],)) if var_[n] is None else below[lo_[n]] | below[hi_[n]]
+    for part in slices(post_order(roots, tick) if order is None else order, tick):
+        for n in part:
+            below[n] = frozenset((val_[n],)) if var_[n] is None else below[lo_[n]] | below[hi_[n]]
     return [below[r] for r in roots]
 
 
-def post_order(roots: list[int]) -> list[int]:
+def post_order(roots: list[int], tick: Tick = None) -> list[int]:
     """Every node below ``roots`` once, children before parents."""
     seen: set[int] = set()
     order: list[int] = []
+    for part in slices(roots, tick):
+        _post_order_below(part, seen, order)
+    return order
+
+
+def _post_order_below(roots: Sequence[int], seen: set[int], order: list[int]) -> None:
+    """Appends the nodes below ``roots`` not ``seen`` yet (an explicit stack: diagrams run deep)."""
     for root in roots:
         if root in seen:
             continue
@@ -151,17 +187,22 @@ def post_order(roots: list[int]) -> list[int]:
                 if _VAR[n] is not None:
                     stack.append((_HI[n], False))
                     stack.append((_LO[n], False))
-    return order
 
 
-def relabel_all(order: list[int], mapping: dict) -> dict[int, int]:
+def relabel_all(order: list[int], mapping: dict, tick: Tick = None) -> dict[int, int]:
     """Node -> node with terminal values ``v`` replaced by ``mapping[v]``, for nodes in ``order``.
 
     ``order`` comes from ``post_order``; one flat pass, for minimisation rounds.
     """
     result: dict[int, int] = {}
+    for part in slices(order, tick):
+        _relabel_part(part, mapping, result)
+    return result
+
+
+def _relabel_part(part: Sequence[int], mapping: dict, result: dict[int, int]) -> None:
     unique, var_, lo_, hi_, val_ = _UNIQUE, _VAR, _LO, _HI, _VAL
-    for n in order:
+    for n in part:
         name = var_[n]
         if name is None:
             result[n] = leaf(mapping[val_[n]])
@@ -173,7 +214,6 @@ def relabel_all(order: list[int], mapping: dict) -> dict[int, int]:
         key = (name, lo, hi)
         found = unique.get(key)
         result[n] = found if found is not None else node(name, lo, hi)
-    return result
 
 
 def evaluate(n: int, letter: Collection[str]) -> Hashable:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from functools import partial
 
 from grammar import formula as f
 from planner.automata.compile import clear_cache, ltlf_to_dfa
 from planner.automata.dfa import Sizes
-from planner.automata.limits import AutomatonTooLarge
+from planner.automata.limits import AutomatonTooLarge, Budget
+from planner.automata.mtbdd import Tick
 
 __all__ = ["Build", "build", "spec_builds", "total", "Comparison", "compare"]
 
@@ -31,18 +33,28 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
           cancel=None) -> Build:
     """Compile ``formula`` and measure it; a limit gives a stopped Build instead of raising.
 
+    The limits cover counting the transitions too; ``seconds`` is the build's time.
+
     A ``cancel`` hook that fires raises :class:`AutomatonTooLarge` (``cancelled``): the
     caller asked to stop, so there is no measurement to report.
     """
     started = time.perf_counter()
     try:
         dfa = ltlf_to_dfa(formula, max_states=max_states, timeout=timeout, cancel=cancel)
+        seconds = time.perf_counter() - started
+        sizes = dfa.sizes(_rest_of_limits(timeout, seconds, cancel, dfa.num_states))
     except AutomatonTooLarge as error:
         if error.cancelled:
             raise
         return Build(formula, None, time.perf_counter() - started, error.states_reached)
-    seconds = time.perf_counter() - started
-    return Build(formula, dfa.sizes(), seconds)
+    return Build(formula, sizes, seconds)
+
+
+def _rest_of_limits(timeout: float | None, spent: float, cancel, states: int) -> Tick:
+    """A ``tick`` holding the sizing to what the build left of its limits: counting the
+    transitions of a big automaton is one more pass over its diagrams (about a second)."""
+    budget = Budget(timeout=None if timeout is None else timeout - spent, cancel=cancel)
+    return partial(budget.check, states)
 
 
 def spec_builds(spec, **limits) -> dict[str, Build]:

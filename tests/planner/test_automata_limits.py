@@ -1,0 +1,78 @@
+"""Time limits reach into minimisation and sizing: a build stops within one slice of its deadline.
+
+The clock is fake (one second passes at every reading, the budget reads it once a slice), so
+"seconds" here count slices of work, whatever the machine's speed.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from grammar.flatten import flatten
+from planner.automata import AutomatonTooLarge, clear_cache, limits, ltlf_to_dfa, mtbdd
+from planner.automata import terms as t
+from planner.automata.limits import Budget
+from planner.automata.minimise import minimise
+from planner.automata.progression import explore
+from planner.automata.sizes import build
+from tests.planner.test_automata_samples import spec
+
+SLICE = 8  # items per slice: the small samples then take many slices, as the big ones do
+
+
+class Clock:
+    """Stands in for ``time`` in ``limits``: a second passes at every reading."""
+
+    def __init__(self):
+        self.now = 0.0
+
+    def perf_counter(self) -> float:
+        self.now += 1.0
+        return self.now
+
+
+@pytest.fixture
+def clock(monkeypatch) -> Clock:
+    monkeypatch.setattr(mtbdd, "TICK_EVERY", SLICE)
+    fake = Clock()
+    monkeypatch.setattr(limits, "time", fake)
+    return fake
+
+
+def _flat(name: str):
+    clear_cache()
+    return flatten(spec(name)).formula
+
+
+def test_every_pass_of_a_minimisation_consults_the_budget_every_slice(monkeypatch):
+    monkeypatch.setattr(mtbdd, "TICK_EVERY", SLICE)
+    raw = explore(t.nnf(_flat("scenario2")), Budget())  # 72 states, 53 once minimised
+    checks = []
+    assert minimise(raw, Budget(cancel=lambda: checks.append(1))).size == 53
+    nodes = len(mtbdd.post_order(raw.trans))
+    assert len(checks) >= 2 * nodes / SLICE  # leaf sets, then at least one relabelling round
+
+
+def test_a_build_stops_within_a_slice_of_its_deadline_during_minimisation(clock):
+    formula = _flat("scenario2")
+    slices = []
+    ltlf_to_dfa(formula, cancel=lambda: slices.append(1))
+    assert len(slices) > 200  # without a limit the build would take that many "seconds"
+    clear_cache()
+    with pytest.raises(AutomatonTooLarge) as stop:
+        ltlf_to_dfa(formula, timeout=10)
+    assert "stopped at the limit" in str(stop.value) and not stop.value.cancelled
+    assert 10 < stop.value.seconds <= 12
+    assert any(entry.name == "minimise" for entry in stop.traceback)
+
+
+def test_a_far_deadline_changes_nothing(clock):
+    assert ltlf_to_dfa(_flat("scenario2"), timeout=10_000).num_states == 53
+
+
+def test_sizing_is_held_to_the_build_limits(clock):
+    formula = _flat("scenario3")
+    ltlf_to_dfa(formula)  # cached: the builds below only count its transitions
+    stopped = build(formula, timeout=5)
+    assert stopped.stopped and stopped.states_reached == 200
+    assert build(formula).sizes.states == 200
