@@ -183,11 +183,11 @@ def comparison(*, seeds=range(3), timeout: float = 20.0, robots: int = 6, names=
             flat_runs = _sample(_scenario(flat_name), flat_name, seeds=seeds, robots=robots,
                                 heuristics="all", timeout=timeout, progress=progress)
         verified &= hier_runs.verified and (flat_runs is None or flat_runs.verified)
-        flat_why = ("no flat scenario" if flat_name is None else
-                    f"no automaton within {timeout:g} s / {max_states} states")
+        no_automaton = _stopped(sizes.standard)
+        flat_why = "no flat scenario" if flat_name is None else no_automaton
         rows.append((LABELS.get(name, name), (
             Figure("count", sizes.l_std, paper[0]), Figure("count", sizes.l_hier, paper[1]),
-            _size(sizes.standard, paper[2], flat_why), _size(sizes.hierarchical, paper[3], "stopped"),
+            _size(sizes.standard, paper[2], no_automaton), _size(sizes.hierarchical, paper[3], "stopped"),
             flat_runs.time(paper[4]) if flat_runs else Figure("s", None, paper[4], flat_why),
             hier_runs.time(paper[5]),
             flat_runs.cost(paper[6]) if flat_runs else Figure("cost", None, paper[6], flat_why),
@@ -197,10 +197,18 @@ def comparison(*, seeds=range(3), timeout: float = 20.0, robots: int = 6, names=
              "parentheses.",
              "A: minimal DFA states / transitions without self-loops (the paper: ltl2ba automata, nodes / "
              "edges). l: operators of our formulas (the paper counts its own spellings).",
-             "t std, c std: our planner on the flat spec (the paper: its implementation of Schillinger "
-             "et al.).")
+             f"A flat automaton stops at {timeout:g} s or {max_states} states ('> N states': how far "
+             "it got). t std, c std: our planner on the flat spec (the paper: its implementation of "
+             "Schillinger et al.); flat 1∧2, 1∧3, 2∧3 cut their decomposition sets short at 5 s.")
     return PaperTable("comparison", "Hierarchical against flat (the paper's Table tab:result)", columns,
                       tuple(rows), notes, verified)
+
+
+def _stopped(build) -> str:
+    """Why a build has no sizes: the limit, and how far it got."""
+    if build.sizes is not None:
+        return ""
+    return f"> {build.states_reached} states" if build.states_reached else "stopped at the limit"
 
 
 def _size(build, paper: PaperValue, why: str) -> Figure:

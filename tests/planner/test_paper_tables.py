@@ -60,6 +60,14 @@ def test_the_comparison_table_has_the_flat_and_hierarchical_sizes_and_plans():
     assert table.verified
 
 
+def test_a_flat_automaton_past_its_limit_says_how_far_it_got_and_is_not_planned():
+    table = pt.comparison(names=("scenario123",), seeds=[0], timeout=20.0, max_states=100)
+    a_std, t_std = _column(table, "1∧2∧3", "A std"), _column(table, "1∧2∧3", "t std")
+    assert a_std.ours is None and a_std.note.startswith("> ") and a_std.note.endswith(" states")
+    assert t_std.ours is None and t_std.note == a_std.note
+    assert _column(table, "1∧2∧3", "c hier").ours == _planned_cost("scenario123", 6, 0)
+
+
 def test_the_scalability_table_has_one_column_per_team_size():
     table = pt.scalability(names=("scenario123",), team_sizes=(10, 30), seeds=[0], timeout=20.0)
     assert table.columns == ("t x10", "t x30", "c x10", "c x30")
