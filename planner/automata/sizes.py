@@ -33,7 +33,9 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
           cancel=None) -> Build:
     """Compile ``formula`` and measure it; a limit gives a stopped Build instead of raising.
 
-    The limits cover counting the transitions too; ``seconds`` is the build's time.
+    A finished automaton is always counted in full (a second at most, on the biggest): its
+    sizes are exact or absent, never "> N" for an automaton that exists.  Counting still
+    stops when ``cancel`` fires.  ``seconds`` is the build's time.
 
     A ``cancel`` hook that fires raises :class:`AutomatonTooLarge` (``cancelled``): the
     caller asked to stop, so there is no measurement to report.
@@ -42,7 +44,7 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
     try:
         dfa = ltlf_to_dfa(formula, max_states=max_states, timeout=timeout, cancel=cancel)
         seconds = time.perf_counter() - started
-        sizes = dfa.sizes(_rest_of_limits(timeout, seconds, cancel, dfa.num_states))
+        sizes = dfa.sizes(_cancellable(cancel, dfa.num_states))
     except AutomatonTooLarge as error:
         if error.cancelled:
             raise
@@ -50,11 +52,10 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
     return Build(formula, sizes, seconds)
 
 
-def _rest_of_limits(timeout: float | None, spent: float, cancel, states: int) -> Tick:
-    """A ``tick`` holding the sizing to what the build left of its limits: counting the
-    transitions of a big automaton is one more pass over its diagrams (about a second)."""
-    budget = Budget(timeout=None if timeout is None else timeout - spent, cancel=cancel)
-    return partial(budget.check, states)
+def _cancellable(cancel, states: int) -> Tick:
+    """A ``tick`` that lets a caller who no longer wants the answer stop the counting (one
+    more pass over a big automaton's diagrams)."""
+    return partial(Budget(cancel=cancel).check, states)
 
 
 def spec_builds(spec, **limits) -> dict[str, Build]:

@@ -70,9 +70,13 @@ def test_a_far_deadline_changes_nothing(clock):
     assert ltlf_to_dfa(_flat("scenario2"), timeout=10_000).num_states == 53
 
 
-def test_sizing_is_held_to_the_build_limits(clock):
+def test_a_finished_automaton_is_counted_in_full_however_late_and_stops_when_cancelled(clock):
     formula = _flat("scenario3")
-    ltlf_to_dfa(formula)  # cached: the builds below only count its transitions
-    stopped = build(formula, timeout=5)
-    assert stopped.stopped and stopped.states_reached == 200
-    assert build(formula).sizes.states == 200
+    clear_cache()
+    ltlf_to_dfa(formula)  # cached, not yet counted: the builds below only count its transitions
+    with pytest.raises(AutomatonTooLarge) as stop:  # the caller stopped wanting the answer
+        build(formula, cancel=lambda: True)
+    assert stop.value.cancelled
+    late = build(formula, timeout=5)  # the fake clock passes 5 s long before counting ends
+    assert not late.stopped and late.sizes.states == 200
+    assert late.sizes == build(formula).sizes
