@@ -7,14 +7,28 @@ from rich.text import Text
 
 from planner.paper_tables import Figure, PaperTable
 
-__all__ = ["paper_table", "figure_text"]
+__all__ = ["paper_table", "paper_tables", "figure_text"]
+
+COLUMN_WIDTH = 20  # about what "12.3 ms (242.0 s)" needs
 
 
-def paper_table(table: PaperTable) -> Table:
-    out = Table("", *table.columns, title=Text(table.title), caption=Text("\n".join(table.notes)),
-                caption_justify="left")
+def paper_tables(table: PaperTable, width: int) -> list[Table]:
+    """The table in as many parts as ``width`` columns need (the label repeated in each);
+    the notes go under the last part."""
+    per_part = max(2, (width - 12) // COLUMN_WIDTH)
+    parts = [range(start, min(start + per_part, len(table.columns)))
+             for start in range(0, len(table.columns), per_part)]
+    return [paper_table(table, columns, notes=index == len(parts) - 1)
+            for index, columns in enumerate(parts)]
+
+
+def paper_table(table: PaperTable, columns=None, *, notes: bool = True) -> Table:
+    """One rich table of ``columns`` (indices; default all)."""
+    columns = range(len(table.columns)) if columns is None else columns
+    out = Table("", *(table.columns[i] for i in columns), title=Text(table.title),
+                caption=Text("\n".join(table.notes)) if notes else None, caption_justify="left")
     for label, figures in table.rows:
-        out.add_row(Text(label), *(figure_text(f) for f in figures))
+        out.add_row(Text(label), *(figure_text(figures[i]) for i in columns))
     return out
 
 

@@ -94,11 +94,12 @@ def run(args) -> int:
 def _paper_tables(tables) -> None:
     from rich.console import Console
 
-    from hltl_tui.paper_view import paper_table
+    from hltl_tui.paper_view import paper_tables
 
     console = Console(highlight=False)
     for table in tables:
-        console.print(paper_table(table))
+        for part in paper_tables(table, console.width):
+            console.print(part)
         if not table.ok:
             console.print("[red]a plan behind this table failed verification[/]")
 

@@ -109,3 +109,24 @@ def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
         main(["bench", "paper", "--table", "tab:heur"])
     assert stop.value.code == 2
     assert "invalid choice: 'tab:heur'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("width, parts", [(80, 4), (200, 2)])
+def test_a_wide_table_is_printed_in_parts_that_fit_the_terminal(width, parts):
+    from rich.console import Console
+
+    from hltl_tui.paper_view import paper_tables
+
+    figure = pt.Figure("s", 0.0123, 242.0)
+    columns = tuple(f"t {n}" for n in range(11))
+    table = pt.PaperTable("t", "T", columns, (("1'", (figure,) * 11),), ("a note",), True)
+    printed = paper_tables(table, width)
+    assert len(printed) == parts
+    assert [c.header for part in printed for c in part.columns[1:]] == list(columns)  # each once, in order
+    console = Console(width=width, record=True)
+    for part in printed:
+        console.print(part)
+    lines = console.export_text().splitlines()
+    assert max(len(line) for line in lines) <= width
+    assert sum(line.count("12.3 ms (242.0 s)") for line in lines) == 11  # no cell wrapped
+    assert printed[-1].caption is not None and all(p.caption is None for p in printed[:-1])
