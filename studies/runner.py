@@ -129,12 +129,25 @@ _ENTRY_SHAPE = '{"answer": ..., "seconds": ...}'
 
 
 def _answers_json(text: str, filename: str) -> dict:
-    """The file's object; NaN and Infinity are let through, to be refused with their entry."""
+    """The file's object; NaN and Infinity are let through, to be refused with their entry.
+    A key given twice is refused: JSON would keep the last one without a word."""
+    repeated: list[tuple[str, dict]] = []  # (key, the object it is repeated in)
+
+    def pairs(items: list[tuple[str, object]]) -> dict:
+        made, seen = dict(items), set()
+        for key, _ in items:
+            if key in seen:
+                repeated.append((key, made))
+            seen.add(key)
+        return made
+
     try:
-        data = json.loads(text)
+        data = json.loads(text, object_pairs_hook=pairs)
     except json.JSONDecodeError as error:
         raise StudyError(Diagnostic(f"not valid JSON: {error.msg}", filename, error.lineno,
                                     error.colno, _source_line(text, error.lineno))) from None
+    if repeated:
+        raise StudyError([_given_twice(text, filename, data, key, where) for key, where in repeated])
     if not isinstance(data, dict):
         raise StudyError(Diagnostic(f"an answers file is a JSON object: item id -> {_ENTRY_SHAPE}",
                                     filename))
@@ -181,13 +194,33 @@ def _shown(value) -> str:
 
 def _key_position(text: str, key: str) -> tuple[int, int]:
     """Line and column of ``"key":`` in the text (json gives none); (0, 0) unless found once."""
+    found = _key_matches(text, key)
+    return _position(text, found[0].start()) if len(found) == 1 else (0, 0)
+
+
+def _given_twice(text: str, filename: str, data, key: str, where: dict) -> Diagnostic:
+    """An item id at its last spelling (the one JSON would have kept, silently); a key inside
+    an entry at that entry's item id."""
+    if where is data:
+        found = _key_matches(text, key)
+        line, column = _position(text, found[-1].start()) if found else (0, 0)
+        message = f"'{key}' is given twice; keep one of them"
+    else:
+        item = next((name for name, entry in data.items() if entry is where), "?") \
+            if isinstance(data, dict) else "?"
+        line, column = _key_position(text, item)
+        message = f"'{item}': '{key}' is given twice; keep one of them"
+    return Diagnostic(message, filename, line, column, _source_line(text, line))
+
+
+def _key_matches(text: str, key: str) -> list[re.Match]:
     pattern = r'(?<!\\)' + re.escape(json.dumps(key, ensure_ascii=False)) + r"\s*:"
-    found = list(re.finditer(pattern, text))
-    if len(found) != 1:
-        return 0, 0
-    start = found[0].start()
-    line_start = text.rfind("\n", 0, start) + 1
-    return text.count("\n", 0, start) + 1, start - line_start + 1
+    return list(re.finditer(pattern, text))
+
+
+def _position(text: str, offset: int) -> tuple[int, int]:
+    line_start = text.rfind("\n", 0, offset) + 1
+    return text.count("\n", 0, offset) + 1, offset - line_start + 1
 
 
 def _source_line(text: str, line: int) -> str:

@@ -37,9 +37,9 @@ def test_seconds_must_be_present_finite_and_spelt_right(study):
     ]
 
 
-def test_an_entry_whose_id_is_written_twice_has_no_line(study):
-    text = '{"task1": {"answer": "standard", "seconds": -1}, "task1": {"answer": "standard", "seconds": -1}}'
-    assert _problems(study, text) == ["a.json: error: 'task1': seconds must be a finite number >= 0, not -1"]
+def test_a_problem_in_an_entry_whose_id_is_written_twice_elsewhere_has_no_line(study):
+    text = '{"task1": {"answer": "standard", "seconds": -1}, "x": {"task1": 1}}'
+    assert _problems(study, text)[0] == "a.json: error: 'task1': seconds must be a finite number >= 0, not -1"
 
 
 def test_huge_numbers_and_strings_are_not_seconds(study):
@@ -53,3 +53,14 @@ def test_huge_numbers_and_strings_are_not_seconds(study):
 def test_a_good_file_keeps_answers_and_seconds(study):
     script = load_script(json.dumps(script_for(study, seconds=2)), study)
     assert script.answers["task1"] == ("hierarchical", 2.0) and len(script.answers) == len(study.items)
+
+
+def test_an_item_or_key_given_twice_is_refused_at_its_second_spelling(study):
+    text = ('{\n'
+            '  "task1": {"answer": "standard", "seconds": 2},\n'
+            '  "task2": {"answer": "standard", "answer": "hierarchical", "seconds": 2},\n'
+            '  "task1": {"answer": "hierarchical", "seconds": 3}\n'
+            '}\n')
+    assert _problems(study, text) == [
+        "a.json:3:3: error: 'task2': 'answer' is given twice; keep one of them",
+        "a.json:4:3: error: 'task1' is given twice; keep one of them"]
