@@ -1,4 +1,4 @@
-"""The paper's tables as rich tables: our figure, then the paper's in parentheses (``hltl bench paper``)."""
+"""The paper's tables as rich tables: our figure, the paper's under it in parentheses (``hltl bench paper``)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from planner.paper_tables import Figure, PaperTable
 
 __all__ = ["paper_table", "paper_tables", "figure_text"]
 
-COLUMN_WIDTH = 20  # about what "12.3 ms (242.0 s)" needs
+COLUMN_WIDTH = 16  # about what "4000/583634" or "(1036.7 s)" needs, with the borders
 
 
 def paper_tables(table: PaperTable, width: int) -> list[Table]:
@@ -25,15 +25,19 @@ def paper_tables(table: PaperTable, width: int) -> list[Table]:
 def paper_table(table: PaperTable, columns=None, *, notes: bool = True) -> Table:
     """One rich table of ``columns`` (indices; default all)."""
     columns = range(len(table.columns)) if columns is None else columns
-    out = Table("", *(table.columns[i] for i in columns), title=Text(table.title),
-                caption=Text("\n".join(table.notes)) if notes else None, caption_justify="left")
+    out = Table(title=Text(table.title), caption=Text("\n".join(table.notes)) if notes else None,
+                caption_justify="left")
+    out.add_column("", no_wrap=True)
+    for i in columns:
+        out.add_column(table.columns[i], overflow="fold")
     for label, figures in table.rows:
-        out.add_row(Text(label), *(figure_text(figures[i]) for i in columns))
+        out.add_row(Text(label), *(figure_text(figures[i], between="\n") for i in columns))
     return out
 
 
-def figure_text(figure: Figure) -> Text:
-    """``0.27 s (11.1 s)``; a missing value says why (``1/3 timeout``), a partial one too."""
+def figure_text(figure: Figure, *, between: str = " ") -> Text:
+    """``0.27 s (11.1 s)``; a missing value says why (``1/3 timeout``), a partial one too.
+    ``between`` goes between ours and the paper's (a table puts the paper's on a line of its own)."""
     text = Text()
     if figure.ours is None:
         text.append(figure.note or "-", style="yellow")
@@ -42,7 +46,7 @@ def figure_text(figure: Figure) -> Text:
         if figure.note:
             text.append(f", {figure.note}", style="yellow")
     if figure.paper is not None:
-        text.append(f" ({_value(figure.kind, figure.paper)})", style="dim")
+        text.append(f"{between}({_value(figure.kind, figure.paper)})", style="dim")
     return text
 
 

@@ -223,7 +223,7 @@ GRANULARITY = (  # specs flattened (ours: phiL_i is the paper's phi_i^L), the pa
     ((), (70, 112), 89.6, 246.6),
     (("phi3_6",), (64, 109), 98.4, 245.4),
     (("phi3_6", "phi2_1"), (69, 135), 173.5, 247.9),
-    (("phi3_6", "phi2_1", "phi2_2"), (105, 430), 309.4, 237.6),
+    (("phi3_6", "phi2_1", "phi2_2"), (105, 430), "309.4 s, 7/20 timeout", 237.6),
     (("phi3_6", "phi2_1", "phi2_2", "phi2_3"), (261, 2133), "timeout", None),
 )
 
@@ -274,7 +274,7 @@ def scalability(*, seeds=range(3), timeout: float = 20.0, names=SCALABILITY_NAME
         samples = [_sample(scenario, name, seeds=seeds, robots=n, heuristics="all", timeout=timeout,
                            progress=progress) for n in team_sizes]
         verified &= all(s.verified for s in samples)
-        paper_t = [200.0 if (name, n) == ("scenario123", 30) else None for n in team_sizes]
+        paper_t = ["about 200 s" if (name, n) == ("scenario123", 30) else None for n in team_sizes]
         rows.append((LABELS.get(name, name), (*(s.time(p) for s, p in zip(samples, paper_t)),
                                               *(s.cost() for s in samples))))
     columns = (*(f"t x{n}" for n in team_sizes), *(f"c x{n}" for n in team_sizes))

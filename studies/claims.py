@@ -56,23 +56,29 @@ class Claim:
     session: int
     holder: Holder
     seen_at: datetime
+    released: bool = False  # its window let go (closed, or the session ended)
 
     @classmethod
     def from_row(cls, row) -> "Claim":
         return cls(row["session"], Holder(row["token"], row["host"], row["pid"]),
-                   datetime.fromisoformat(row["seen_at"]))
+                   datetime.fromisoformat(row["seen_at"]), bool(row["released"]))
 
     def silent_for(self, at: datetime) -> float:
-        return max(0.0, (at - self.seen_at).total_seconds())
+        """Seconds since the last renewal; a renewal "from the future" (a host whose clock runs
+        ahead) counts by its distance too, so a wrong clock cannot hold a session for ever."""
+        return abs((at - self.seen_at).total_seconds())
 
     def is_live(self, at: datetime, stale_seconds: float = STALE_SECONDS) -> bool:
-        """Renewed lately by a process that still exists (as far as this computer can tell)."""
-        if self.holder.host == socket.gethostname() and not _process_exists(self.holder.pid):
+        """Held, and renewed lately by a process that still runs (as far as this computer can tell)."""
+        if self.released:
+            return False
+        if self.holder.host == socket.gethostname() and not _process_runs(self.holder.pid):
             return False
         return self.silent_for(at) < stale_seconds
 
 
-def _process_exists(pid: int) -> bool:
+def _process_runs(pid: int) -> bool:
+    """Whether ``pid`` is a running process: not gone, and not a zombie (killed, not yet reaped)."""
     if os.name != "posix":
         return True  # no cheap check: the heartbeat's silence decides
     try:
@@ -81,7 +87,16 @@ def _process_exists(pid: int) -> bool:
         return False
     except PermissionError:  # somebody else's process
         return True
-    return True
+    return not _is_zombie(pid)
+
+
+def _is_zombie(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii", errors="replace") as file:
+            stat = file.read()
+    except OSError:  # no /proc (macOS): kill(pid, 0) has to do
+        return False
+    return stat.rpartition(")")[2].split()[:1] == ["Z"]  # the state follows "(command)"
 
 
 class Heartbeat:

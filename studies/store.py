@@ -45,7 +45,7 @@ CREATE TABLE IF NOT EXISTS answers (
     timed_out INTEGER NOT NULL, answered_at TEXT NOT NULL, UNIQUE (session, item));
 CREATE TABLE IF NOT EXISTS claims (
     session INTEGER PRIMARY KEY REFERENCES sessions(id), token TEXT NOT NULL, host TEXT NOT NULL,
-    pid INTEGER NOT NULL, seen_at TEXT NOT NULL);
+    pid INTEGER NOT NULL, seen_at TEXT NOT NULL, released INTEGER NOT NULL DEFAULT 0);
 """
 ANSWER_COLUMNS = ("participant", "item", "task", "kind", "form", "answer", "correct", "seconds",
                   "answered_at")
@@ -72,7 +72,11 @@ class SessionRecord:
 
 
 class Store:
-    """One connection to a study database; ``create=False`` insists that it exists."""
+    """One connection to a study database.
+
+    ``create=False`` is for readers (analysis, export): the database must exist, and an
+    older schema is read as it is rather than upgraded, so a read-only file stays readable.
+    """
 
     renew_seconds = RENEW_SECONDS  # how often this store's claims are renewed
     stale_seconds = STALE_SECONDS  # how long another window's claim may stay silent and live
@@ -93,7 +97,7 @@ class Store:
             self.db.execute("PRAGMA journal_mode = WAL")
             self.db.execute("PRAGMA synchronous = FULL")
             self.db.execute("PRAGMA foreign_keys = ON")
-            self._migrate()
+            self._migrate(upgrade=create)
         except sqlite3.OperationalError as error:  # read-only, locked, no room: not a wrong file
             self.db.close()
             raise StudyError(Diagnostic(f"cannot open or write the database: {error}", self.path)) from None
@@ -104,11 +108,11 @@ class Store:
             self.db.close()
             raise
 
-    def _migrate(self) -> None:
+    def _migrate(self, *, upgrade: bool) -> None:
         version = self.db.execute("PRAGMA user_version").fetchone()[0]
         if version > SCHEMA_VERSION:
             raise StudyError(Diagnostic(f"written by a newer version (schema {version})", self.path))
-        if version < SCHEMA_VERSION:
+        if version < SCHEMA_VERSION and (upgrade or version == 0):  # later schemas only add tables
             with self._transaction():
                 for statement in _SCHEMA.split(";"):
                     if statement.strip():
@@ -124,7 +128,7 @@ class Store:
             self._heartbeat.stop()
             self._heartbeat = None
             try:
-                self.db.execute("DELETE FROM claims WHERE token = ?", (self.holder.token,))
+                self.db.execute("UPDATE claims SET released = 1 WHERE token = ?", (self.holder.token,))
             except sqlite3.Error:
                 pass  # the claims die of silence instead
         self.db.close()
@@ -168,9 +172,10 @@ class Store:
             if other.holder.token != self.holder.token and other.is_live(at, self.stale_seconds):
                 raise SessionInUse(Diagnostic(
                     f"participant '{code}' is open in another window {other.holder.where()} (active "
-                    f"{other.silent_for(at):.0f} s ago): continue there, or close it and try again. "
-                    "A window that crashed frees the session within a few seconds.", self.path))
-        self.db.execute("INSERT OR REPLACE INTO claims VALUES (?, ?, ?, ?, ?)",
+                    f"{other.silent_for(at):.0f} s ago): continue there, or close it and try again. A "
+                    f"window that crashed frees it at once on its own computer, elsewhere after "
+                    f"{self.stale_seconds:.0f} s.", self.path))
+        self.db.execute("INSERT OR REPLACE INTO claims VALUES (?, ?, ?, ?, ?, 0)",
                         (session_id, self.holder.token, self.holder.host, self.holder.pid, at.isoformat()))
 
     def _keep_claims(self) -> None:
@@ -178,12 +183,21 @@ class Store:
             self._heartbeat = Heartbeat(self.path, self.holder, every=self.renew_seconds)
 
     def _check_held(self, session_id: int, code: str) -> None:
-        """Inside a write: refuse it if another window has taken the session over."""
+        """Inside a write: refuse it unless this store holds the session and it is still running.
+
+        A claim row stays when its window lets go (``released``), so a window whose session
+        was taken over stays refused after the other window has finished or closed."""
         row = self.db.execute("SELECT * FROM claims WHERE session = ?", (session_id,)).fetchone()
-        if row is not None and row["token"] != self.holder.token:
+        if row is None or row["token"] != self.holder.token:
+            where = "" if row is None else f" {Claim.from_row(row).holder.where()}"
             raise SessionInUse(Diagnostic(
-                f"the session of '{code}' was taken over by another window "
-                f"{Claim.from_row(row).holder.where()}; this answer was not recorded", self.path))
+                f"the session of '{code}' was taken over by another window{where}; this was not "
+                "recorded", self.path))
+        status = self.db.execute("SELECT status FROM sessions WHERE id = ?", (session_id,)).fetchone()[0]
+        if status != "running":
+            raise SessionInUse(Diagnostic(
+                f"the session of '{code}' has ended ({status}) in another window; this was not recorded",
+                self.path))
 
     def session(self, code: str) -> SessionRecord:
         row = self.db.execute("SELECT * FROM sessions WHERE participant = ?", (code,)).fetchone()
@@ -196,12 +210,12 @@ class Store:
         return self.db.execute("SELECT source FROM studies WHERE sha256 = ?", (sha256,)).fetchone()[0]
 
     def finish(self, record: SessionRecord, status: str = "completed") -> None:
-        """Mark the session ended; its claim goes with it."""
+        """Mark the session ended and let its claim go."""
         with self._transaction():
             self._check_held(record.id, record.participant)
             self.db.execute("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
                             (status, _now(), record.id))
-            self.db.execute("DELETE FROM claims WHERE session = ?", (record.id,))
+            self.db.execute("UPDATE claims SET released = 1 WHERE session = ?", (record.id,))
 
     # --- answers ------------------------------------------------------------------------
     def record(self, session: SessionRecord, answer: Answer) -> None:

@@ -156,7 +156,12 @@ def _scripted(store, record, session, script, args) -> int:
     from studies import runner
 
     before = len(session.answered)
-    stopped = runner.run_script(store, record, session, script, pace=args.pace)
+    try:
+        stopped = runner.run_script(store, record, session, script, pace=args.pace)
+    except KeyboardInterrupt:
+        print(f"stopped after {len(session.answered) - before} answers; they are saved. Continue "
+              f"with --resume {record.participant}", file=sys.stderr)
+        return 130
     given = len(session.answered) - before
     answered, total = session.progress()
     if stopped is None:

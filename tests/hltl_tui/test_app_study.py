@@ -620,7 +620,7 @@ def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tm
     assert stored(launch.store) == {}
 
 
-def test_a_session_open_in_two_windows_stops_at_the_answer_the_other_window_gave(tmp_path):
+def test_a_taken_over_session_stays_stopped_here_after_the_other_window_answered_and_closed(tmp_path):
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
@@ -633,8 +633,8 @@ def test_a_session_open_in_two_windows_stops_at_the_answer_the_other_window_gave
             session.continue_page()
             runner.give(other, record, session, "standard", seconds=2)
         await pilot.press("2")
-        assert "already answered - is this participant's session open in another window?" in dialog_text(app)
-        assert "UNIQUE" not in dialog_text(app) and "resume here with the code P-TWICE" in dialog_text(app)
+        assert "taken over by another window" in dialog_text(app)
+        assert "resume here with the code P-TWICE" in dialog_text(app)
         await pilot.press("escape")
         assert screen.phase == "start" and screen.store is None
 

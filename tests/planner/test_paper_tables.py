@@ -71,7 +71,7 @@ def test_a_flat_automaton_past_its_limit_says_how_far_it_got_and_is_not_planned(
 def test_the_scalability_table_has_one_column_per_team_size():
     table = pt.scalability(names=("scenario123",), team_sizes=(10, 30), seeds=[0], timeout=20.0)
     assert table.columns == ("t x10", "t x30", "c x10", "c x30")
-    assert _column(table, "1∧2∧3", "t x30").paper == 200.0  # the one figure the paper states
+    assert _column(table, "1∧2∧3", "t x30").paper == "about 200 s"  # the one figure the paper states
     assert _column(table, "1∧2∧3", "c x30").ours == _planned_cost("scenario123", 30, 0)
 
 
@@ -111,7 +111,7 @@ def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
     assert "invalid choice: 'tab:heur'" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("width, parts", [(80, 4), (200, 2)])
+@pytest.mark.parametrize("width, parts", [(80, 3), (200, 1)])
 def test_a_wide_table_is_printed_in_parts_that_fit_the_terminal(width, parts):
     from rich.console import Console
 
@@ -128,5 +128,7 @@ def test_a_wide_table_is_printed_in_parts_that_fit_the_terminal(width, parts):
         console.print(part)
     lines = console.export_text().splitlines()
     assert max(len(line) for line in lines) <= width
-    assert sum(line.count("12.3 ms (242.0 s)") for line in lines) == 11  # no cell wrapped
+    assert sum(line.count("12.3 ms") for line in lines) == 11  # no cell cut or folded
+    assert sum(line.count("(242.0 s)") for line in lines) == 11  # the paper's under ours
+    assert "…" not in console.export_text()
     assert printed[-1].caption is not None and all(p.caption is None for p in printed[:-1])

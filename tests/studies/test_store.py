@@ -130,6 +130,22 @@ def test_killed_run_resumes_with_exactly_the_answers_given(tmp_path, study, answ
         assert items == [s.id for s in record.steps if s.kind == "item"]  # the recorded order
 
 
+def test_ctrl_c_in_a_scripted_run_says_how_to_resume_and_lets_the_session_go(tmp_path, study,
+                                                                              answers_file):
+    db = tmp_path / "s.db"
+    process = subprocess.Popen(
+        hltl_command("study", "run", "--db", db, "--participant", "K2", "--answers", answers_file,
+                     "--pace", 0.1), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        _wait_for_answers(db, 2, process)
+    finally:
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=30)
+    assert process.returncode == 130
+    assert "they are saved. Continue with --resume K2" in err and "Traceback" not in err
+    assert _claims(db) == []  # another window may resume at once
+
+
 def test_several_participants_at_once_against_one_database(tmp_path, study, answers_file):
     db = tmp_path / "s.db"
     codes = [f"C{n}" for n in range(5)]
@@ -167,8 +183,10 @@ def _past_pages(session) -> None:
 
 
 def _claims(db) -> list[tuple]:
+    """The claims still held (a window that let go leaves its row, released)."""
     with sqlite3.connect(db) as connection:
-        return connection.execute("SELECT session, token, pid FROM claims ORDER BY session").fetchall()
+        return connection.execute("SELECT session, token, pid FROM claims WHERE NOT released "
+                                  "ORDER BY session").fetchall()
 
 
 def test_a_session_open_in_one_window_is_refused_in_another_until_the_first_closes(tmp_path, study):
@@ -210,21 +228,73 @@ def test_a_silent_window_is_taken_over_and_its_later_answers_are_refused(tmp_pat
     assert [row[1:4] for row in _rows(db)] == [("task1", "hierarchical", 4.0)]
 
 
-def test_an_item_answered_in_another_window_is_a_study_error_and_not_recorded_twice(tmp_path, study):
-    from studies.model import StudyError
+@pytest.mark.parametrize("then", ["closes", "declines"])
+def test_a_taken_over_window_stays_refused_after_the_other_window_lets_go(tmp_path, study, then):
+    from studies.claims import SessionInUse
 
     db = tmp_path / "s.db"
     with Store(db) as first:
-        record, mine = runner.start(first, study, code="P2", seed=1)
+        record, mine = runner.start(first, study, code="P6", seed=1)
         _past_pages(mine)
         silence_claims(db, 3600)
-        with Store(db) as second:  # takes over, answers, and closes (its claim goes with it)
-            _, theirs = runner.resume(second, study, "P2")
-            _past_pages(theirs)
-            runner.give(second, record, theirs, "standard", seconds=3)
+        with Store(db) as second:
+            theirs_record, theirs = runner.resume(second, study, "P6")
+            if then == "declines":
+                second.finish(theirs_record, "declined")
+        with pytest.raises(SessionInUse, match="taken over by another window"):
+            runner.give(first, record, mine, "standard", seconds=3)
+        with pytest.raises(SessionInUse):
+            first.finish(record)  # a declined session is never flipped to completed
+        assert first.session("P6").status == ("declined" if then == "declines" else "running")
+    assert _rows(db) == []
+
+
+def test_a_killed_process_not_yet_reaped_does_not_hold_its_claim():
+    from studies.claims import _process_runs
+
+    process = subprocess.Popen(["sleep", "30"])
+    try:
+        assert _process_runs(process.pid)
+        process.kill()  # a zombie until waited for: kill(pid, 0) still succeeds
+        deadline = time.monotonic() + 10
+        while _process_runs(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert not _process_runs(process.pid)
+    finally:
+        process.wait()
+
+
+def test_a_claim_from_a_clock_running_ahead_does_not_hold_the_session_for_ever(tmp_path, study):
+    from datetime import timedelta
+
+    from studies.claims import now
+
+    db = tmp_path / "s.db"
+    with Store(db) as first:
+        runner.start(first, study, code="P7", seed=1)
+        with sqlite3.connect(db) as connection:  # written by host lab-2, its clock 10 min ahead
+            connection.execute("UPDATE claims SET host = 'lab-2', seen_at = ?",
+                               ((now() + timedelta(minutes=10)).isoformat(),))
+        with Store(db) as second:
+            runner.resume(second, study, "P7")
+            assert len(_claims(db)) == 1 and _claims(db)[0][1] == second.holder.token
+
+
+def test_an_item_answered_twice_through_one_store_is_a_study_error_and_not_recorded_twice(tmp_path, study):
+    """The last guard, under the claims: two sessions over one store (one process) still give
+    each item one answer."""
+    from studies.model import StudyError
+
+    db = tmp_path / "s.db"
+    with Store(db) as store:
+        record, mine = runner.start(store, study, code="P2", seed=1)
+        _past_pages(mine)
+        _, again = runner.resume(store, study, "P2")  # the same holder: the claim lets it through
+        _past_pages(again)
+        runner.give(store, record, again, "standard", seconds=3)
         before = (mine.position, mine.item.id)
         with pytest.raises(StudyError, match="already answered.*open in another window"):
-            runner.give(first, record, mine, "hierarchical", seconds=4)
+            runner.give(store, record, mine, "hierarchical", seconds=4)
         assert (mine.position, mine.item.id) == before
     assert [row[1:4] for row in _rows(db)] == [("task1", "standard", 3.0)]
 
@@ -273,6 +343,23 @@ def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study
     assert [row[:4] for row in _rows(db)] == [("P4", "task1", "standard", 1.0)]
 
 
+def test_readers_take_a_version_1_database_as_it_is_without_writing_to_it(tmp_path, study):
+    db = tmp_path / "old.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code="P8", seed=1)
+        _past_pages(session)
+        runner.give(store, record, session, "standard", seconds=1)
+    with sqlite3.connect(db) as connection:  # as version 1 left it
+        connection.execute("DROP TABLE claims")
+        connection.execute("PRAGMA user_version = 1")
+    with Store(db, create=False) as reader:  # analysis and export only read (a read-only file works)
+        assert [row["item"] for row in reader.answers()] == ["task1"]
+        assert [row["participant"] for row in reader.sessions()] == ["P8"]
+    with sqlite3.connect(db) as connection:
+        assert connection.execute("PRAGMA user_version").fetchone()[0] == 1
+        assert connection.execute("SELECT name FROM sqlite_master WHERE name = 'claims'").fetchall() == []
+
+
 def test_the_cli_refuses_a_session_open_elsewhere_with_exit_1(tmp_path, study, answers_file):
     db = tmp_path / "s.db"
     with Store(db) as store:
@@ -287,7 +374,7 @@ def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_da
                                                                                        monkeypatch):
     from studies.model import StudyError
 
-    def read_only(self):
+    def read_only(self, **_):
         raise sqlite3.OperationalError("attempt to write a readonly database")
 
     monkeypatch.setattr(Store, "_migrate", read_only)
