@@ -324,17 +324,23 @@ def _fresh(db) -> bool:
     return bool(rows) and all(Claim.from_row(row).silent_for(now()) < 60 for row in rows)
 
 
+def _version_1_database(tmp_path, study, code: str):
+    """A database as version 1 left it: one running session with one answer, no claims."""
+    db = tmp_path / "old.db"
+    with Store(db) as store:
+        record, session = runner.start(store, study, code=code, seed=1)
+        _past_pages(session)
+        runner.give(store, record, session, "standard", seconds=1)
+    with sqlite3.connect(db) as connection:
+        connection.execute("DROP TABLE claims")
+        connection.execute("PRAGMA user_version = 1")
+    return db
+
+
 def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study):
     from studies import store as store_module
 
-    db = tmp_path / "old.db"
-    with Store(db) as store:
-        record, session = runner.start(store, study, code="P4", seed=1)
-        _past_pages(session)
-        runner.give(store, record, session, "standard", seconds=1)
-    with sqlite3.connect(db) as connection:  # as version 1 left it
-        connection.execute("DROP TABLE claims")
-        connection.execute("PRAGMA user_version = 1")
+    db = _version_1_database(tmp_path, study, "P4")
     with Store(db) as store:
         assert store.db.execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION
         record, session = runner.resume(store, study, "P4")
@@ -344,14 +350,7 @@ def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study
 
 
 def test_readers_take_a_version_1_database_as_it_is_without_writing_to_it(tmp_path, study):
-    db = tmp_path / "old.db"
-    with Store(db) as store:
-        record, session = runner.start(store, study, code="P8", seed=1)
-        _past_pages(session)
-        runner.give(store, record, session, "standard", seconds=1)
-    with sqlite3.connect(db) as connection:  # as version 1 left it
-        connection.execute("DROP TABLE claims")
-        connection.execute("PRAGMA user_version = 1")
+    db = _version_1_database(tmp_path, study, "P8")
     with Store(db, create=False) as reader:  # analysis and export only read (a read-only file works)
         assert [row["item"] for row in reader.answers()] == ["task1"]
         assert [row["participant"] for row in reader.sessions()] == ["P8"]
