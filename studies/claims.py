@@ -1,12 +1,13 @@
 """Who has a session open: one window per participant session, never two.
 
 Starting or resuming a session claims it in the store; a heartbeat thread renews
-the claim every few seconds while the store is open, and closing the store lets
-it go.  A second window asking for a claimed session is refused while the claim
-is live.  A claim is dead once its process is gone (same computer) or its
-heartbeat has been silent for ``STALE_SECONDS``, so a crash never locks a
-participant out for long; the window that lost its claim that way has every
-further answer refused instead of mixed with the new window's.
+the claim every few seconds while the store is open, and closing the store (or
+ending the session) releases it.  A second window asking for a claimed session is
+refused while the claim is live.  A claim is dead once released, once its process
+is gone (same computer), or when its heartbeat has been silent for
+``STALE_SECONDS``, so a crash never locks a participant out for long.  A released
+claim keeps its row and holder: the window that lost its claim to another one
+stays refused, also after that one has let go, instead of mixing its answers in.
 """
 
 from __future__ import annotations
@@ -118,7 +119,7 @@ class Heartbeat:
         try:
             while not self._stopped.wait(self.every):
                 try:
-                    db.execute("UPDATE claims SET seen_at = ? WHERE token = ?",
+                    db.execute("UPDATE claims SET seen_at = ? WHERE token = ? AND NOT released",
                                (now().isoformat(), self.holder.token))
                 except sqlite3.Error:
                     continue
