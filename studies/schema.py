@@ -35,8 +35,8 @@ def build_study(doc, data) -> Study | None:
     header = _header(doc, data.get("study"))
     propositions = _propositions(doc, data.get("propositions"))
     pages = _pages(doc, data.get("pages"))
-    items = _items(doc, data.get("items"), propositions, header.get("time_limit"))
-    groups = _groups(doc, data.get("groups"), items)
+    items, item_paths = _items(doc, data.get("items"), propositions, header.get("time_limit"))
+    groups = _groups(doc, data.get("groups"), items, item_paths)
     flow = _flow(doc, data.get("flow"), pages, groups)
     _ids_unique(doc, pages, items, groups)
     return Study(
@@ -156,8 +156,9 @@ def _pages(doc, value) -> list[Page]:
     return pages
 
 
-def _items(doc, value, propositions, default_limit) -> list[Item]:
-    items = []
+def _items(doc, value, propositions, default_limit) -> tuple[list[Item], dict[str, tuple]]:
+    """The items, and where each was written (a choice entry makes one item per form)."""
+    items, written_at = [], {}
     for _, entry, path in _entries(doc, value, ("items",), "an item"):
         kind = entry.get("kind")
         if kind not in KINDS:
@@ -170,8 +171,10 @@ def _items(doc, value, propositions, default_limit) -> list[Item]:
                   "task": None if kind == "attention" else str(entry.get("task", entry["id"])),
                   "prompt": _text(doc, entry, path, "prompt", required=kind != "choice"),
                   "time_limit": _seconds(doc, entry, path, default_limit)}
-        items.extend(reader(doc, entry, path, propositions, common))
-    return items
+        made = reader(doc, entry, path, propositions, common)
+        items.extend(made)
+        written_at.update((item.id, path) for item in made)
+    return items, written_at
 
 
 def _forms(doc, entry, path, propositions, need_both: bool) -> list[tuple[str, str]]:
@@ -289,7 +292,7 @@ def _check_hierarchical(doc, path, text, propositions):
         return None
 
 
-def _groups(doc, value, items) -> list[Group]:
+def _groups(doc, value, items, item_paths) -> list[Group]:
     by_id = {item.id: item for item in items}
     choice_bases = {}
     for item in items:
@@ -319,7 +322,8 @@ def _groups(doc, value, items) -> list[Group]:
         groups.append(group)
     for item in items:
         if item.id not in used:
-            doc.error(("items",), f"item '{item.id}' is in no group, so nobody would see it")
+            doc.error(item_paths.get(item.id, ("items",)), f"item '{item.id}' is in no group, so nobody "
+                      "would see it")
     return groups
 
 

@@ -157,12 +157,19 @@ def test_unknown_proposition_in_standard_form():
     (("items: [pref, obj]", "items: [pref, obj, nope]"), "groups[0].items[2]", "no item 'nope'"),
     (("flow: [consent, g]", "flow: [consent]"), "flow", "group 'g' is not in the flow"),
     (("kind: consent", "kind: welcome"), "pages[0].kind", "page kind"),
-    (("{id: g, items: [pref, obj]}", "{id: g, items: [pref]}"), "items", "'obj.standard' is in no group"),
+    (("{id: g, items: [pref, obj]}", "{id: g, items: [pref]}"), "items[1]", "'obj.standard' is in no group"),
 ])
 def test_schema_errors_name_the_path(change, path, words):
     errors = _errors(MINIMAL.replace(*change))
     assert any(e.message.startswith(path + ":") and words in e.message and e.line > 0 for e in errors), \
         [e.render() for e in errors]
+
+
+def test_an_item_in_no_group_is_reported_at_its_own_entry():
+    errors = _errors(MINIMAL.replace("{id: g, items: [pref, obj]}", "{id: g, items: [pref]}"))
+    lost = [e for e in errors if "in no group" in e.message]  # obj.standard and obj.hierarchical
+    assert len(lost) == 2
+    assert {e.source_line.strip() for e in lost} == {"- id: obj"}  # not the first item's line
 
 
 def test_all_problems_are_reported_at_once():
