@@ -246,6 +246,15 @@ class Store:
             f"FROM answers a JOIN sessions s ON s.id = a.session {where} ORDER BY a.id")
         return [dict(r) for r in rows]
 
+    def held_elsewhere(self) -> set[str]:
+        """Participants whose session another window holds now (their Resume would be refused)."""
+        if not self.db.execute("SELECT 1 FROM sqlite_master WHERE name = 'claims'").fetchone():
+            return set()  # an older database, read as it is: nobody claims there
+        rows = self.db.execute("SELECT c.*, s.participant FROM claims c JOIN sessions s ON s.id = c.session "
+                               "WHERE NOT c.released AND c.token != ?", (self.holder.token,))
+        at = now()
+        return {row["participant"] for row in rows if Claim.from_row(row).is_live(at, self.stale_seconds)}
+
     def sessions(self) -> list[dict]:
         rows = self.db.execute("SELECT participant, study, seed, status, started_at, finished_at "
                                "FROM sessions ORDER BY id")

@@ -15,7 +15,8 @@ RESUME_NOTE = ("Every answer is saved the moment it is given. Quitting or a cras
 
 
 def unfinished_codes(store_path: str, study) -> list[str]:
-    """Codes of this study's running sessions in the store (none when there is no store yet).
+    """Codes of this study's running sessions in the store (none when there is no store yet),
+    each open in another window marked so.
 
     A store that cannot be read lists nothing here: Start and Resume report it properly.
     """
@@ -28,8 +29,9 @@ def unfinished_codes(store_path: str, study) -> list[str]:
 
     try:
         with Store(store_path, create=False) as store:
-            return [s["participant"] for s in store.sessions()
-                    if s["status"] == "running" and s["study"] == study.sha256]
+            elsewhere = store.held_elsewhere()
+            return [s["participant"] + (" (open in another window)" if s["participant"] in elsewhere else "")
+                    for s in store.sessions() if s["status"] == "running" and s["study"] == study.sha256]
     except (HltlError, sqlite3.Error):
         return []
 

@@ -336,6 +336,7 @@ def test_a_timed_item_times_out_through_the_engine(tmp_path):
         clock.now += 17_500
         await until(pilot, lambda: screen.session.item.id == "obj.standard")
         assert not screen.query_one("#study-countdown").display  # the next item has no limit
+        await until(pilot, lambda: len(app._notifications) > 0)  # a notice is a message: it may lag
         (notice,) = app._notifications
         assert "pref" not in f"{notice.title} {notice.message}"  # no item id for the participant
 
@@ -593,6 +594,7 @@ def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
         runner.start(other, study, code="P-ELSEWHERE", seed=1)
 
         async def steps(app, screen, pilot):
+            assert "P-ELSEWHERE (open in another window)" in text_of(screen, "#study-unfinished")
             await begin(screen, pilot, "P-ELSEWHERE", key="ctrl+r")
             assert "'P-ELSEWHERE' is open in another window on this computer" in dialog_text(app)
             await pilot.press("escape")

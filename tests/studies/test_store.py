@@ -196,9 +196,11 @@ def test_a_session_open_in_one_window_is_refused_in_another_until_the_first_clos
     first, second = Store(db), Store(db)
     try:
         runner.start(first, study, code="P2", seed=1)
+        assert (first.held_elsewhere(), second.held_elsewhere()) == (set(), {"P2"})
         with pytest.raises(SessionInUse, match="'P2' is open in another window on this computer"):
             runner.resume(second, study, "P2")
         first.close()  # closing lets go at once: no waiting for the claim to go stale
+        assert second.held_elsewhere() == set()
         record, session = runner.resume(second, study, "P2")
         _past_pages(session)
         runner.give(second, record, session, "standard", seconds=2)
