@@ -14,7 +14,6 @@ import json
 import re
 import sqlite3
 from dataclasses import dataclass
-from datetime import datetime, timezone
 from pathlib import Path
 
 from grammar.errors import Diagnostic
@@ -58,7 +57,7 @@ def valid_code(code: str) -> bool:
 
 
 def _now() -> str:
-    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    return now().isoformat(timespec="milliseconds")
 
 
 @dataclass(frozen=True)
@@ -165,7 +164,7 @@ class Store:
         self._keep_claims()
 
     def _take(self, session_id: int, code: str) -> None:
-        row = self.db.execute("SELECT * FROM claims WHERE session = ?", (session_id,)).fetchone()
+        row = self._claim_row(session_id)
         at = now()
         if row is not None:
             other = Claim.from_row(row)
@@ -187,17 +186,21 @@ class Store:
 
         A claim row stays when its window lets go (``released``), so a window whose session
         was taken over stays refused after the other window has finished or closed."""
-        row = self.db.execute("SELECT * FROM claims WHERE session = ?", (session_id,)).fetchone()
+        row = self._claim_row(session_id)
         if row is None or row["token"] != self.holder.token:
             where = "" if row is None else f" {Claim.from_row(row).holder.where()}"
             raise SessionInUse(Diagnostic(
                 f"the session of '{code}' was taken over by another window{where}; this was not "
                 "recorded", self.path))
-        status = self.db.execute("SELECT status FROM sessions WHERE id = ?", (session_id,)).fetchone()[0]
-        if status != "running":
+        if row["status"] != "running":
             raise SessionInUse(Diagnostic(
-                f"the session of '{code}' has ended ({status}) in another window; this was not recorded",
-                self.path))
+                f"the session of '{code}' has ended ({row['status']}) in another window; this was not "
+                "recorded", self.path))
+
+    def _claim_row(self, session_id: int):
+        """The session's claim with the session's status, or None while nobody has claimed it."""
+        return self.db.execute("SELECT c.*, s.status FROM claims c JOIN sessions s ON s.id = c.session "
+                               "WHERE c.session = ?", (session_id,)).fetchone()
 
     def session(self, code: str) -> SessionRecord:
         row = self.db.execute("SELECT * FROM sessions WHERE participant = ?", (code,)).fetchone()
