@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import os
 import shutil
+from pathlib import Path
 
 from hltl_tui.app import Launch, make_app
 from tests.conftest import ROOT
@@ -46,6 +47,13 @@ async def show_broken(app, pilot, text: str) -> None:
     """Put ``text`` in the editor and wait until its problems are shown."""
     app.screen.query_one("#source").load_text(text)
     await until(pilot, lambda: "problem" in status(app), "the problems of the new text")
+
+
+def scenario1_copy(tmp_path) -> Path:
+    """A copy of scenario 1 the test may edit and save."""
+    path = tmp_path / "s1.hltl"
+    shutil.copy(SCENARIO1, path)
+    return path
 
 
 def table_rows(app) -> dict[str, list[str]]:
@@ -262,8 +270,7 @@ def test_save_writes_the_file_and_a_new_spec_asks_for_a_path(tmp_path, monkeypat
 
 
 def test_quitting_with_unsaved_changes_asks_and_staying_keeps_the_text(tmp_path):
-    path = tmp_path / "s1.hltl"
-    shutil.copy(SCENARIO1, path)
+    path = scenario1_copy(tmp_path)
     seen = {}
 
     async def steps(app, pilot):
@@ -286,8 +293,7 @@ def test_quitting_with_unsaved_changes_asks_and_staying_keeps_the_text(tmp_path)
 
 
 def test_save_asks_before_overwriting_a_file_changed_on_disk(tmp_path):
-    path = tmp_path / "s1.hltl"
-    shutil.copy(SCENARIO1, path)
+    path = scenario1_copy(tmp_path)
     seen = {}
 
     async def steps(app, pilot):
@@ -347,8 +353,7 @@ def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path
     from planner.automata import ltlf_to_dfa
     from planner.automata.export import to_dot
 
-    path = tmp_path / "s1.hltl"
-    shutil.copy(SCENARIO1, path)
+    path = scenario1_copy(tmp_path)
     seen = {}
 
     async def steps(app, pilot):

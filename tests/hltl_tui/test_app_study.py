@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import asyncio
 
+import pytest
+
 from hltl_tui.app import Launch, make_app
 from hltl_tui.screens.message import ConfirmDialog, ErrorDialog
 from hltl_tui.screens.study import StudyScreen
@@ -603,45 +605,35 @@ def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
         run(launch, steps)
 
 
-def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tmp_path):
+@pytest.mark.parametrize("other_answered_and_closed", [False, True], ids=["other-open", "other-closed"])
+def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tmp_path,
+                                                                             other_answered_and_closed):
+    """Also once the window that took over has answered the same item and closed."""
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
         await begin(screen, pilot, "P-FROZEN")
         await through_pages(screen, pilot)
         silence_claims(launch.store, 3600)  # this window looked frozen: another one took over
-        with Store(launch.store) as other:
-            runner.resume(other, load_study(STUDY), "P-FROZEN")
+        other = Store(launch.store)
+        try:
+            record, session = runner.resume(other, load_study(STUDY), "P-FROZEN")
+            if other_answered_and_closed:
+                session.continue_page()
+                session.continue_page()
+                runner.give(other, record, session, "standard", seconds=2)
+                other.close()
             await pilot.press("2")
             assert "taken over by another window on this computer" in dialog_text(app)
             assert "resume here with the code P-FROZEN" in dialog_text(app)
+        finally:
+            other.close()
         await pilot.press("escape")
         assert screen.phase == "start" and screen.store is None
 
     run(launch, steps)
-    assert stored(launch.store) == {}
-
-
-def test_a_taken_over_session_stays_stopped_here_after_the_other_window_answered_and_closed(tmp_path):
-    launch = launch_for(tmp_path)
-
-    async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-TWICE")
-        await through_pages(screen, pilot)
-        silence_claims(launch.store, 3600)
-        with Store(launch.store) as other:  # took over, answered the same item first, and closed
-            record, session = runner.resume(other, load_study(STUDY), "P-TWICE")
-            session.continue_page()
-            session.continue_page()
-            runner.give(other, record, session, "standard", seconds=2)
-        await pilot.press("2")
-        assert "taken over by another window" in dialog_text(app)
-        assert "resume here with the code P-TWICE" in dialog_text(app)
-        await pilot.press("escape")
-        assert screen.phase == "start" and screen.store is None
-
-    run(launch, steps)
-    assert {item: row["answer"] for item, row in stored(launch.store).items()} == {"pref": "standard"}
+    expected = {"pref": "standard"} if other_answered_and_closed else {}
+    assert {item: row["answer"] for item, row in stored(launch.store).items()} == expected
 
 
 def test_a_session_end_the_store_cannot_take_is_its_own_message_and_resume_records_it(tmp_path,
