@@ -17,10 +17,9 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 
 from grammar import formula as f
 from grammar.errors import Diagnostic, FormulaSyntaxError
+from grammar.operators import word_spellings
 
-__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text"]
-
-OPERATOR_WORDS = frozenset({"F", "G", "X", "N", "WX", "U", "R", "W", "true", "false", "last"})
+__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text", "lark_parser"]
 
 
 @dataclass(frozen=True)
@@ -51,7 +50,8 @@ def grammar_text() -> str:
 
 
 @lru_cache(maxsize=1)
-def _lark() -> Lark:
+def lark_parser() -> Lark:
+    """The grammar's LALR parser, built once; its lexer is what the editor colours with."""
     return Lark(
         grammar_text(),
         parser="lalr",
@@ -156,7 +156,7 @@ def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     'p & (carry U d10)'
     """
     try:
-        tree = _lark().parse(text, start="formula_only")
+        tree = lark_parser().parse(text, start="formula_only")
         return _to_formula(text, tree)
     except UnexpectedInput as error:
         raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line=1)) from None
@@ -180,7 +180,7 @@ def _too_deep(text: str, filename: str, first_line: int) -> Diagnostic:
 
 def _statement(text: str, filename: str, first_line: int) -> Statement:
     try:
-        tree = _lark().parse(text, start="start")
+        tree = lark_parser().parse(text, start="start")
     except UnexpectedInput as error:
         raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line)) from None
     definition = tree.children[0]
@@ -191,7 +191,7 @@ def _statement(text: str, filename: str, first_line: int) -> Statement:
         token = children.pop(0).children[0]
         level, level_column = int(token[1:]), token.column
     name_token, body = children
-    if str(name_token) in OPERATOR_WORDS:
+    if str(name_token) in word_spellings():
         lines = text.split("\n")
         raise FormulaSyntaxError(Diagnostic(
             f"'{name_token}' is an operator and cannot name a definition", filename,
@@ -208,7 +208,7 @@ def _statement(text: str, filename: str, first_line: int) -> Statement:
 # --- error messages -------------------------------------------------------------------
 
 def _describe_expected(expected: set[str]) -> str:
-    lark = _lark()
+    lark = lark_parser()
     words: list[str] = []
     patterns = {}
     for name in expected:
@@ -238,7 +238,7 @@ def _previous_token(text: str, line: int, column: int) -> str | None:
     offset = sum(len(l) + 1 for l in lines[: max(line - 1, 0)]) + max(column - 1, 0)
     before = text[:offset]
     try:
-        tokens = list(_lark().lex(before, dont_ignore=False))
+        tokens = list(lark_parser().lex(before, dont_ignore=False))
     except UnexpectedInput:
         return None
     return str(tokens[-1]) if tokens else None
@@ -296,7 +296,7 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
             message = f"expected {_describe_expected(_possible(set(error.expected), text, token))}"
             message += f" after '{previous}'" if previous else ""
             message += f", found '{found}'"
-            if found in OPERATOR_WORDS and "NAME" in error.expected:
+            if found in word_spellings() and "NAME" in error.expected:
                 message += f" ('{found}' is an operator, not a name)"
     else:  # pragma: no cover - lark has no other kinds
         line, column, message = error.line, error.column, str(error)

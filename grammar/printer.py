@@ -6,9 +6,10 @@ same way everywhere: only where the grammar's precedence needs them.
 
 from __future__ import annotations
 
-from functools import singledispatch
+from functools import lru_cache, singledispatch
 
 from grammar import formula as f
+from grammar.operators import operators
 
 __all__ = ["to_ascii", "to_unicode", "to_latex", "length", "NOTATIONS"]
 
@@ -20,27 +21,42 @@ _PRECEDENCE = {
 _TEMPORAL = 5
 _ATOMIC = 7  # atoms, constants and unary operators never need parentheses around them
 
-NOTATIONS: dict[str, dict[type, str]] = {
-    "ascii": {
-        f.TrueF: "true", f.FalseF: "false", f.Last: "last", f.Not: "!", f.Next: "X ",
-        f.WeakNext: "N ", f.Eventually: "F ", f.Always: "G ", f.Until: " U ",
-        f.Release: " R ", f.WeakUntil: " W ", f.Implies: " -> ", f.Equiv: " <-> ",
-        f.And: " & ", f.Or: " | ",
-    },
-    "unicode": {
-        f.TrueF: "⊤", f.FalseF: "⊥", f.Last: "last", f.Not: "¬", f.Next: "○ ",
-        f.WeakNext: "N ", f.Eventually: "◇ ", f.Always: "□ ", f.Until: " 𝒰 ",
-        f.Release: " R ", f.WeakUntil: " W ", f.Implies: " → ", f.Equiv: " ↔ ",
-        f.And: " ∧ ", f.Or: " ∨ ",
-    },
-    "latex": {
-        f.TrueF: r"\top", f.FalseF: r"\bot", f.Last: r"\mathsf{last}", f.Not: r"\neg ",
-        f.Next: r"\bigcirc ", f.WeakNext: r"\mathsf{N}\, ", f.Eventually: r"\Diamond ",
-        f.Always: r"\Box ", f.Until: r" \mathcal{U} ", f.Release: r" \mathcal{R} ",
-        f.WeakUntil: r" \mathcal{W} ", f.Implies: r" \Rightarrow ", f.Equiv: r" \Leftrightarrow ",
-        f.And: r" \wedge ", f.Or: r" \vee ",
-    },
+NOTATIONS = ("ascii", "unicode", "latex")
+
+# Node class -> the grammar's alias for it; ASCII and Unicode spellings come from the grammar.
+_ALIAS = {
+    f.TrueF: "true", f.FalseF: "false", f.Last: "last", f.Not: "not_", f.Next: "next",
+    f.WeakNext: "weak_next", f.Eventually: "eventually", f.Always: "always", f.Until: "until",
+    f.Release: "release", f.WeakUntil: "weak_until", f.Implies: "implies", f.Equiv: "equiv",
+    f.And: "and_", f.Or: "or_",
 }
+
+_LATEX = {
+    f.TrueF: r"\top", f.FalseF: r"\bot", f.Last: r"\mathsf{last}", f.Not: r"\neg ",
+    f.Next: r"\bigcirc ", f.WeakNext: r"\mathsf{N}\, ", f.Eventually: r"\Diamond ",
+    f.Always: r"\Box ", f.Until: r" \mathcal{U} ", f.Release: r" \mathcal{R} ",
+    f.WeakUntil: r" \mathcal{W} ", f.Implies: r" \Rightarrow ", f.Equiv: r" \Leftrightarrow ",
+    f.And: r" \wedge ", f.Or: r" \vee ",
+}
+
+
+@lru_cache(maxsize=None)
+def _symbols(notation: str) -> dict[type, str]:
+    """What each node kind prints as: the operator with the spaces around it."""
+    if notation == "latex":
+        return _LATEX
+    if notation not in NOTATIONS:
+        raise ValueError(f"no notation {notation!r} (known: {', '.join(NOTATIONS)})")
+    table = {}
+    for node, alias in _ALIAS.items():
+        operator = operators()[alias]
+        text = operator.ascii if notation == "ascii" else operator.unicode
+        if operator.arity == 2:
+            text = f" {text} "
+        elif operator.arity == 1 and alias != "not_":
+            text += " "
+        table[node] = text
+    return table
 
 
 def _precedence(node: f.Formula) -> int:
@@ -58,7 +74,7 @@ def _atom_text(name: str, notation: str) -> str:
 
 def render(node: f.Formula, notation: str = "ascii") -> str:
     """``node`` in one of :data:`NOTATIONS`, with the fewest parentheses."""
-    symbols = NOTATIONS[notation]
+    symbols = _symbols(notation)
     open_, close = ("\\left(", "\\right)") if notation == "latex" else ("(", ")")
 
     def wrap(child: f.Formula, needed: bool) -> str:

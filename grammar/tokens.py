@@ -11,13 +11,12 @@ from functools import lru_cache
 
 from lark.exceptions import UnexpectedCharacters
 
+from grammar.operators import PUNCTUATION, by_spelling
+
 __all__ = ["KINDS", "classify"]
 
 KINDS = ("temporal", "boolean", "name", "definition", "level", "constant", "comment", "punctuation", "invalid")
 
-TEMPORAL = frozenset({"F", "<>", "◇", "◊", "G", "[]", "□", "X", "○", "N", "WX", "U", "𝒰", "R", "W"})
-CONSTANTS = frozenset({"true", "false", "⊤", "⊥", "last"})
-PUNCTUATION = frozenset({"(", ")", ":", "=", ":="})
 
 
 @lru_cache(maxsize=4096)
@@ -31,13 +30,13 @@ def classify(line: str) -> tuple[tuple[int, int, str], ...]:
     [('L2', 'level'), (':', 'punctuation'), ('a', 'definition'), ('=', 'punctuation'), \
 ('F', 'temporal'), ('x', 'name'), ('# note', 'comment')]
     """
-    from grammar.parser import _lark
+    from grammar.parser import lark_parser
 
     words: list[tuple[int, int, str]] = []
     start = 0
     while start < len(line):
         try:
-            for token in _lark().lex(line[start:], dont_ignore=True):
+            for token in lark_parser().lex(line[start:], dont_ignore=True):
                 if token.type != "WS":
                     begin = start + token.column - 1
                     words.append((begin, begin + len(token), _kind(token.type, str(token))))
@@ -56,11 +55,10 @@ def _kind(token_type: str, text: str) -> str:
         return "level"
     if token_type == "COMMENT":
         return "comment"
-    if text in CONSTANTS:
-        return "constant"
     if text in PUNCTUATION:
         return "punctuation"
-    return "temporal" if text in TEMPORAL else "boolean"
+    operator = by_spelling(text)
+    return operator.kind if operator else "invalid"
 
 
 def _mark_definition(words, line: str):

@@ -45,9 +45,9 @@ def grammar_strings(start: str = "formula_only", max_depth: int = 8):
     ``max_depth``, takes only the alternatives that end soonest.  Every token is
     written with spaces around it, so ``X X true`` does not lex as the name ``XX``.
     """
-    from grammar.parser import _lark
+    from grammar.parser import lark_parser
 
-    lark = _lark()
+    lark = lark_parser()
     alternatives: dict[str, list] = {}
     for rule in lark.rules:
         alternatives.setdefault(rule.origin.name, []).append(rule.expansion)
