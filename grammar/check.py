@@ -27,7 +27,7 @@ from grammar.parser import Occurrence, Statement, parse_statement
 from grammar.source import split_statements
 from grammar.spec import Definition, Spec
 
-__all__ = ["Analysis", "analyse", "load_spec", "did_you_mean"]
+__all__ = ["Analysis", "analyse", "load_spec", "load_spec_file", "did_you_mean"]
 
 
 def did_you_mean(name: str, known) -> str:
@@ -59,6 +59,13 @@ def load_spec(text: str, filename: str = "<string>", vocabulary: Collection[str]
     if not analysis.ok:
         raise SpecError(analysis.diagnostics or (Diagnostic("no specification", filename),))
     return analysis.spec
+
+
+def load_spec_file(path, vocabulary: Collection[str] | None = None) -> Spec:
+    """The checked spec in the file ``path``; raises :class:`HltlError` for a file that cannot be read."""
+    from grammar.textfile import read_text
+
+    return load_spec(read_text(path), str(path), vocabulary)
 
 
 def analyse(text: str, filename: str = "<string>", vocabulary: Collection[str] | None = None) -> Analysis:

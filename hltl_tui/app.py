@@ -115,7 +115,7 @@ def parse_args(argv=None) -> Launch:
     if args.spec is not None and Path(args.spec).is_dir():
         parser.error(f"{args.spec} is a directory, not a spec file")
     if args.world is not None:
-        from planner.world import find_world
+        from planner.world_format import find_world
 
         find_world(args.world)  # a broken world stops here, with its place, not inside the app
     return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store,

@@ -71,7 +71,7 @@ class Measured:
 
 def world_vocabulary(name: str) -> frozenset[str]:
     """The propositions of a bundled world (``office``) or a world file."""
-    from planner.world import find_world
+    from planner.world_format import find_world
 
     return frozenset(find_world(name).propositions)
 

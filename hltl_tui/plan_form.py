@@ -147,7 +147,7 @@ class PlanRequest:
         """World, spec, team and the scenario's option defaults (weight, omega)."""
         from grammar import load_spec
         from planner import bundled_scenarios, load_scenario, robots_at
-        from planner.world import find_world
+        from planner.world_format import find_world
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])

@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from grammar.errors import HltlError
+from grammar.textfile import read_text
 from hltl_tui.files import write_whole
 
 __all__ = ["SpecFile", "FileProblem"]
@@ -38,10 +40,11 @@ class SpecFile:
         if path.is_dir():
             raise FileProblem(f"{path} is a folder, not a spec file")
         try:
-            return cls(path, path.read_text(encoding="utf-8"), path.stat().st_mtime)
-        except UnicodeDecodeError as error:
-            raise FileProblem(f"{path} is not a UTF-8 text file ({error.reason} at byte {error.start}); "
-                              "it was not opened, so nothing of it can be lost") from None
+            return cls(path, read_text(path), path.stat().st_mtime)
+        except HltlError as error:
+            where = error.diagnostics[0]
+            raise FileProblem(f"{where.location()}: {where.message}; it was not opened, "
+                              "so nothing of it can be lost") from None
         except OSError as error:
             raise FileProblem(f"cannot read {path}: {error.strerror or error}") from None
 

@@ -24,8 +24,8 @@ TASK_COLUMNS = ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H"
 def read_study(path: str | None):
     """The checked study in ``path``, or the bundled paper study (None); HltlError says what is
     wrong.  How ``hltl study`` and the app's study screen both load a study."""
-    from hltl_tui.cli.common import read_text
-    from studies.model import bundled_study, load_study
+    from grammar.textfile import read_text
+    from studies.schema import bundled_study, load_study
 
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
 

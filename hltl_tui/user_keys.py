@@ -52,16 +52,10 @@ def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
     """The (binding id, keys) pairs of a keys file; raises ``HltlError`` at the first mistake."""
     from grammar.check import did_you_mean
     from grammar.errors import HltlError
-    from planner.yamldoc import load_yaml
+    from grammar.textfile import read_text
+    from grammar.yamldoc import load_yaml
 
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        from grammar.errors import Diagnostic
-
-        raise HltlError(Diagnostic(f"cannot read the keys file: {error}", str(path))) from None
-    doc = load_yaml(text, str(path), HltlError)
+    doc = load_yaml(read_text(path), str(path), HltlError)
     if doc.data is None:
         return ()
     if not isinstance(doc.data, dict):
@@ -69,7 +63,8 @@ def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
     known = known_ids()
     for name, keys in doc.data.items():
         if name not in known:
-            raise doc.error(HltlError, (name,), f"no binding '{name}'{did_you_mean(str(name), known)}")
+            raise doc.error(HltlError, (name,), f"no binding '{name}'{did_you_mean(str(name), known)}",
+                            key=True)
         if not isinstance(keys, str) or not keys.strip() or not all(
                 valid_key(k.strip()) for k in keys.split(",")):
             raise doc.error(HltlError, (name,), f"'{name}' needs keys such as 'ctrl+w', 'f5' or 'f5,ctrl+g', "

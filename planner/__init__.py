@@ -20,7 +20,8 @@ from planner.problem import Problem, Robot, make_problem, robots_at
 from planner.scenario import Scenario, bundled_scenarios, load_scenario
 from planner.team import HEURISTICS
 from planner.verify import verify_plan
-from planner.world import World, bundled_world, load_world, parse_world
+from planner.world import World
+from planner.world_format import bundled_world, load_world, parse_world
 
 __all__ = [
     "PlanningError", "ScenarioError", "WorldError", "Plan", "PlanResult", "RobotStep",

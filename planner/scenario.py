@@ -19,13 +19,15 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from grammar.errors import Diagnostic, HltlError
+from grammar.check import load_spec_file
+from grammar.textfile import read_text
+from grammar.yamldoc import YamlDoc, load_yaml
 from planner.errors import ScenarioError
 from planner.problem import Robot, robots_at
-from planner.world import Cell, World, load_world
-from planner.yamldoc import YamlDoc, load_yaml
+from planner.world import Cell, World
+from planner.world_format import load_world
 
-__all__ = ["Scenario", "load_scenario", "bundled_scenarios", "load_spec_file"]
+__all__ = ["Scenario", "load_scenario", "bundled_scenarios"]
 
 _KEYS = {"name", "description", "world", "spec", "robots", "planner"}
 _ROBOT_KEYS = {"count", "seed", "group", "starts"}
@@ -53,18 +55,6 @@ class Scenario:
         return robots_at(self.world, starts, self.group)
 
 
-def load_spec_file(path: str | Path):
-    """A spec file through the language core; its errors pass through unchanged."""
-    from grammar import load_spec
-
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise HltlError(Diagnostic(error.strerror or str(error), str(path))) from None
-    return load_spec(text, filename=str(path))
-
-
 def bundled_scenarios() -> dict[str, Path]:
     """Name -> path of every scenario shipped in ``samples/scenarios``."""
     folder = resources.files("samples").joinpath("scenarios")
@@ -75,11 +65,7 @@ def bundled_scenarios() -> dict[str, Path]:
 def load_scenario(path: str | Path) -> Scenario:
     """Read a scenario file and what it names; errors point at the offending line."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise ScenarioError(Diagnostic(error.strerror or str(error), str(path))) from None
-    doc = load_yaml(text, str(path), ScenarioError)
+    doc = load_yaml(read_text(path, ScenarioError), str(path), ScenarioError)
     data = doc.data
     if not isinstance(data, dict):
         raise doc.error(ScenarioError, (), "a scenario file must be a mapping (world, spec, robots)")

@@ -3,7 +3,8 @@
 A world is pure data, checked once on load; the per-robot transition systems
 the search runs on are built from it in ``planner.transition``.  Cells are
 ``(x, y)`` with x = 1 at the left and y = 1 at the bottom, as in the paper's
-office figure.  The YAML format is described in ``docs/planner.md``.
+office figure.  The YAML format and its loaders are in
+``planner.world_format`` (described in ``docs/planner.md``).
 """
 
 from __future__ import annotations
@@ -11,14 +12,10 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 from functools import cached_property
-from importlib import resources
-from pathlib import Path
 
 from planner.errors import WorldError
-from planner.yamldoc import YamlDoc, load_yaml
 
-__all__ = ["Cell", "ActionModel", "RobotGroup", "World", "load_world", "find_world", "parse_world",
-           "bundled_world", "OBSTACLE", "FREE"]
+__all__ = ["Cell", "ActionModel", "RobotGroup", "World", "OBSTACLE", "FREE"]
 
 Cell = tuple[int, int]
 OBSTACLE, FREE = "#", "."
@@ -151,47 +148,3 @@ def _diag(world: World, message: str):
     from grammar.errors import Diagnostic
 
     return Diagnostic(message, world.source)
-
-
-# --- loading -------------------------------------------------------------------------
-
-def load_world(path: str | Path) -> World:
-    """Read and check a world file; problems raise ``WorldError`` at their line."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        from grammar.errors import Diagnostic
-
-        raise WorldError(Diagnostic(error.strerror or str(error), str(path))) from None
-    except UnicodeDecodeError as error:
-        from grammar.errors import Diagnostic
-
-        raise WorldError(Diagnostic(f"not a UTF-8 text file ({error.reason} at byte {error.start})",
-                                    str(path))) from None
-    return parse_world(text, filename=str(path))
-
-
-def find_world(name: str | Path) -> World:
-    """A world file, or a bundled world by its bare name (``office``)."""
-    if not Path(name).exists() and not Path(name).suffix:
-        return bundled_world(str(name))
-    return load_world(name)
-
-
-def bundled_world(name: str) -> World:
-    """A world shipped in ``samples/worlds`` (e.g. ``"office"``)."""
-    resource = resources.files("samples").joinpath("worlds", f"{name}.yaml")
-    if not resource.is_file():
-        from grammar.errors import Diagnostic
-
-        raise WorldError(Diagnostic(f"no bundled world '{name}'", f"samples/worlds/{name}.yaml"))
-    return parse_world(resource.read_text(encoding="utf-8"), filename=f"samples/worlds/{name}.yaml")
-
-
-def parse_world(text: str, *, filename: str = "<world>") -> World:
-    """Build a ``World`` from YAML text (see ``docs/planner.md`` for the format)."""
-    from planner.world_format import read_world
-
-    doc: YamlDoc = load_yaml(text, filename, WorldError)
-    return read_world(doc)

@@ -1,4 +1,4 @@
-"""Reading the world YAML format into a checked ``World``.
+"""The world YAML format: reading a file (or a bundled world) into a checked ``World``.
 
 Every rule of the format is checked here, and each violation is reported at
 the line and column of the value that breaks it.  Keys::
@@ -19,15 +19,45 @@ from __future__ import annotations
 
 import re
 
+from importlib import resources
+from pathlib import Path
+
+from grammar.errors import Diagnostic
+from grammar.textfile import read_text
+from grammar.yamldoc import YamlDoc, load_yaml
 from planner.errors import WorldError
 from planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
-from planner.yamldoc import YamlDoc
 
-__all__ = ["read_world"]
+__all__ = ["load_world", "find_world", "bundled_world", "parse_world", "read_world"]
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _KEYS = {"name", "description", "grid", "regions", "actions", "groups"}
 _ACTION_KEYS = {"initial_mode", "default", "default_mode", "no_default_from", "transitions", "only_in"}
+
+
+def load_world(path: str | Path) -> World:
+    """Read and check a world file; problems raise ``WorldError`` at their line."""
+    return parse_world(read_text(path, WorldError), filename=str(path))
+
+
+def find_world(name: str | Path) -> World:
+    """A world file, or a bundled world by its bare name (``office``)."""
+    if not Path(name).exists() and not Path(name).suffix:
+        return bundled_world(str(name))
+    return load_world(name)
+
+
+def bundled_world(name: str) -> World:
+    """A world shipped in ``samples/worlds`` (e.g. ``"office"``)."""
+    resource = resources.files("samples").joinpath("worlds", f"{name}.yaml")
+    if not resource.is_file():
+        raise WorldError(Diagnostic(f"no bundled world '{name}'", f"samples/worlds/{name}.yaml"))
+    return parse_world(resource.read_text(encoding="utf-8"), filename=f"samples/worlds/{name}.yaml")
+
+
+def parse_world(text: str, *, filename: str = "<world>") -> World:
+    """Build a ``World`` from YAML text (see ``docs/planner.md`` for the format)."""
+    return read_world(load_yaml(text, filename, WorldError))
 
 
 def read_world(doc: YamlDoc) -> World:

@@ -10,6 +10,7 @@ matplotlib are imported only by :mod:`studies.analysis` and :mod:`studies.figure
 7
 """
 
-from studies.model import Item, Page, Study, StudyError, bundled_study, load_study
+from studies.model import Item, Page, Study, StudyError
+from studies.schema import bundled_study, load_study
 
 __all__ = ["Item", "Page", "Study", "StudyError", "bundled_study", "load_study"]

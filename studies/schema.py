@@ -1,4 +1,4 @@
-"""The checks a study definition must pass, turning plain YAML data into :class:`Study`.
+"""The study file format: reading a file, and the checks it must pass to become a :class:`Study`.
 
 Each ``_section`` function reads one part of the document, reports what is
 wrong through ``doc.error(path, message)`` and returns what it could build, so
@@ -8,12 +8,18 @@ a file with several mistakes gets all of them in one run.
 from __future__ import annotations
 
 import difflib
+from dataclasses import replace
+from importlib import resources
 
-from grammar.errors import HltlError
-
+from grammar.errors import Diagnostic, HltlError
+from grammar.yamldoc import YamlDoc, load_yaml, render_path
 from studies.model import (
-    FORMS, KINDS, PAGE_KINDS, TRACE_OPTIONS, Example, Group, Item, Page, Study,
+    FORMS, KINDS, PAGE_KINDS, TRACE_OPTIONS, Example, Group, Item, Page, Study, StudyError,
 )
+
+__all__ = ["load_study", "bundled_study", "bundled_path"]
+
+BUNDLED = "paper.yaml"
 
 _TOP = ("study", "propositions", "pages", "items", "groups", "flow")
 _ITEM_KEYS = {
@@ -22,6 +28,41 @@ _ITEM_KEYS = {
     "trace": ("id", "kind", "task", "prompt", "formula", "trace", "satisfies", "time_limit"),
     "attention": ("id", "kind", "prompt", "options", "correct", "time_limit"),
 }
+
+
+def bundled_path() -> str:
+    """Path of the bundled study (a replication of the paper's user study)."""
+    return str(resources.files("studies").joinpath("data", BUNDLED))
+
+
+def bundled_study() -> Study:
+    text = resources.files("studies").joinpath("data", BUNDLED).read_text(encoding="utf-8")
+    return load_study(text, filename=f"studies/data/{BUNDLED}")
+
+
+def load_study(text: str, *, filename: str = "<study>") -> Study:
+    """Parse and validate a study definition; raise :class:`StudyError` with every problem."""
+    report = _Report(load_yaml(text, filename, StudyError), text)
+    study = build_study(report, report.doc.data)
+    if report.diagnostics:
+        raise StudyError(report.diagnostics)
+    return study
+
+
+class _Report:
+    """The study document and every problem found in it so far, each named by its path."""
+
+    def __init__(self, doc: YamlDoc, text: str):
+        self.doc, self.text, self.filename = doc, text, doc.filename
+        self.diagnostics: list[Diagnostic] = []
+
+    def error(self, path, message: str) -> None:
+        self.diagnostics.append(self.doc.diagnostic(path, f"{render_path(path)}: {message}"))
+
+    def formula_error(self, path, diagnostic: Diagnostic) -> None:
+        """A diagnostic from the language core, moved from the formula text into the file."""
+        moved = self.doc.inner_diagnostic(path, diagnostic)
+        self.diagnostics.append(replace(moved, message=f"{render_path(path)}: {diagnostic.message}"))
 
 
 def build_study(doc, data) -> Study | None:

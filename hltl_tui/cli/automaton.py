@@ -8,7 +8,8 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, load_spec_file, positive_int,
+from grammar.check import load_spec_file
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, positive_int,
                                  positive_seconds, print_json)
 
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, read_text, vocabulary_of
+from grammar.textfile import read_text
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, vocabulary_of
 
 
 def register(subparsers) -> None:

@@ -8,7 +8,7 @@ import math
 import sys
 from pathlib import Path
 
-from grammar.errors import Diagnostic, HltlError
+from grammar.errors import HltlError
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 
@@ -33,20 +33,6 @@ def positive_seconds(text: str) -> float:
     if not (math.isfinite(value) and value > 0):
         raise argparse.ArgumentTypeError(f"must be a positive number of seconds, not {text}")
     return value
-
-
-def read_text(path: str) -> str:
-    """The file's text; a missing or unreadable file becomes an HltlError."""
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise HltlError(Diagnostic("no such file", path)) from None
-    except IsADirectoryError:
-        raise HltlError(Diagnostic("is a directory, not a file", path)) from None
-    except UnicodeDecodeError as error:
-        raise HltlError(Diagnostic(f"not UTF-8 text ({error.reason} at byte {error.start})", path)) from None
-    except OSError as error:
-        raise HltlError(Diagnostic(error.strerror or str(error), path)) from None
 
 
 def print_error(error: HltlError) -> None:
@@ -96,10 +82,3 @@ def vocabulary_of(args) -> frozenset[str] | None:
 
         return world_vocabulary(args.world)
     return None
-
-
-def load_spec_file(path: str, vocabulary=None):
-    """The checked spec in ``path``; raises HltlError with every problem found."""
-    from grammar import load_spec
-
-    return load_spec(read_text(path), path, vocabulary)

@@ -7,7 +7,8 @@ over the limit shows as "> N states" with the time spent.
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, load_spec_file, positive_int, positive_seconds, print_json
+from grammar.check import load_spec_file
+from hltl_tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
 
 
 def register(subparsers) -> None:

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, load_spec_file, print_json, read_text
+from grammar.check import load_spec_file
+from grammar.textfile import read_text
+from hltl_tui.cli.common import EXIT_OK, print_json
 
 
 def register(subparsers) -> None:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, load_spec_file
+from grammar.check import load_spec_file
+from hltl_tui.cli.common import EXIT_OK
 
 
 def register(subparsers) -> None:

@@ -76,8 +76,9 @@ def _shows(text: str) -> set[str]:
 
 def _problem(args):
     from planner import PlanOptions, make_problem, parse_heuristics
-    from planner.scenario import load_scenario, load_spec_file
-    from planner.world import find_world
+    from grammar.check import load_spec_file
+    from planner.scenario import load_scenario
+    from planner.world_format import find_world
 
     _shows(args.show)
     _check_numbers(args)

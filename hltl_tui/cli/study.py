@@ -10,7 +10,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json, read_text
+from grammar.textfile import read_text
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json
 from hltl_tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]

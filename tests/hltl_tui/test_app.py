@@ -66,7 +66,7 @@ BROKEN_KEYS = [
     ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "did you mean 'editor.save'"]),
     ("editor.save: [ctrl+w\n", ["not valid YAML"]),
     ("editor.save: 'ctrl w'\n", ["needs keys such as"]),
-    (None, ["cannot read the keys file"]),  # no file at all
+    (None, ["keys.yaml: error: no such file"]),  # no file at all
     ("editor.save: ctrl+zz\n", ["needs keys such as"]),
     ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["given twice"]),
     ("app.quit: ctrl+s\n", ["would do both 'app.quit' and 'editor.save' on the editor screen"]),

@@ -11,7 +11,7 @@ from hltl_tui.app import Launch, make_app
 from hltl_tui.screens.message import ConfirmDialog, ErrorDialog
 from hltl_tui.screens.study import StudyScreen
 from studies import runner
-from studies.model import load_study
+from studies.schema import load_study
 from studies.store import Store
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events

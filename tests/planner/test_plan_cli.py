@@ -99,3 +99,28 @@ def test_bundled_scenarios_and_worlds_by_name(tmp_path):
     spec = str(ROOT / "samples/specs/scenario2.hltl")
     with_world = hltl("plan", "--world", "office", spec, "--robots", "2", "--json", cwd=tmp_path)
     assert with_world.returncode == 0 and json.loads(with_world.stdout)["status"] == "solved"
+
+
+def test_a_scenario_file_with_latin1_bytes_names_the_file_and_the_byte(tmp_path):
+    scenario = tmp_path / "büro.yaml"
+    text = (ROOT / "samples/scenarios/scenario1.yaml").read_text().replace("../", f"{ROOT}/samples/")
+    scenario.write_bytes(("# Büro: the office\n" + text).encode("latin-1"))
+    done = hltl("plan", str(scenario))
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert f"{scenario}:1:4" in done.stderr and "byte 0xfc (at byte 3)" in done.stderr
+
+
+LOOPED = {
+    "world": ("samples/worlds/office.yaml", "grid: &g [*g]\n"),
+    "scenario": ("samples/scenarios/scenario1.yaml", "robots: &r {count: *r}\n"),
+}
+
+
+def test_world_and_scenario_files_refuse_cyclic_aliases(tmp_path):
+    for kind, (_, text) in LOOPED.items():
+        path = tmp_path / f"{kind}.yaml"
+        path.write_text(text)
+        args = ("plan", str(path)) if kind == "scenario" else ("plan", "--world", str(path),
+                                                               "samples/specs/scenario1.hltl")
+        done = hltl(*args)
+        assert done.returncode == 1 and f"{path}:1:" in done.stderr and "cycle" in done.stderr, done.stderr

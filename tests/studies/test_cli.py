@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from studies.model import bundled_path
+from studies.schema import bundled_path
 
 from tests.studies.conftest import ENV, hltl, hltl_command
 

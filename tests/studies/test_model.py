@@ -10,7 +10,8 @@ import pytest
 from grammar import load_spec, parse_formula
 from grammar.formula import atoms
 from grammar.semantics import StateSpec, holds, satisfies
-from studies.model import StudyError, load_study
+from studies.model import StudyError
+from studies.schema import load_study
 
 from tests.studies.fixtures import MINIMAL
 
