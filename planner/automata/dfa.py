@@ -4,14 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Collection, Iterator, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 from grammar import formula as f
 from planner.automata import guards, mtbdd
+from planner.automata.letters import LetterDFA, restrict
 from planner.automata.raw import SINK, Raw
 
-if TYPE_CHECKING:
-    from planner.automata.letters import LetterDFA
 
 __all__ = ["DFA", "Sizes", "SINK"]
 
@@ -144,8 +142,6 @@ class DFA:
         Letters are projected on ``atoms`` first; results are cached per
         sequence of projections, so repeated calls are free.
         """
-        from planner.automata.letters import restrict
-
         projected = tuple(self.project(letter) for letter in letters)
         found = self._letter_cache.get(projected)
         if found is None:

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
 
+from planner.automata.decompose import decomposition_set, decomposition_subset, longest_progress
 from planner.automata.raw import SINK
 
 if TYPE_CHECKING:
@@ -68,8 +69,6 @@ class LetterDFA:
         second product search).  Initial and accepting states always belong;
         the sink never does.  Cost: two searches over state pairs per state.
         """
-        from planner.automata.decompose import decomposition_set
-
         return decomposition_set(self)
 
     def decomposition_within(self, check, seconds: float | None = None) -> tuple[frozenset[int], bool]:
@@ -81,8 +80,6 @@ class LetterDFA:
         if "decomposition" in self.__dict__:
             return self.__dict__["decomposition"], True
         import time
-
-        from planner.automata.decompose import decomposition_subset
 
         deadline = None if seconds is None else time.perf_counter() + seconds
         found, exact = decomposition_subset(self, check, deadline)
@@ -103,8 +100,6 @@ class LetterDFA:
         Automaton States"); unlike the longest simple path in general it is
         polynomial and never decreases along a transition.  The sink gets 0.
         """
-        from planner.automata.decompose import longest_progress
-
         return longest_progress(self)
 
 
