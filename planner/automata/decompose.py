@@ -12,8 +12,12 @@ if TYPE_CHECKING:
 __all__ = ["decomposition_set", "decomposition_subset", "longest_progress"]
 
 
-def _pairs_from(table, starts, sink, check):
-    """All pairs (x, y) reachable from ``starts`` by reading the same word in both."""
+def _pairs_from(table, starts, dead, check):
+    """All pairs (x, y) reachable from ``starts`` by reading the same word in both.
+
+    With ``dead`` (the sink), pairs whose second state is dead are not followed:
+    nothing the callers look for lies beyond them.  The first state may be dead.
+    """
     seen = set(starts)
     queue = deque(seen)
     popped = 0
@@ -23,7 +27,7 @@ def _pairs_from(table, starts, sink, check):
             check()
         x, y = queue.popleft()
         for s, t in zip(table[x], table[y]):
-            if s == sink or t == sink:  # nothing beyond a sink matters to the callers
+            if t == dead:
                 continue
             if (s, t) not in seen:
                 seen.add((s, t))

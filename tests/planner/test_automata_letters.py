@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from grammar.parser import parse_formula
@@ -96,8 +96,32 @@ def brute_force_decomposition(ldfa, max_len: int = 4) -> set[int]:
 @given(formulas(atoms=("a", "b"), max_leaves=6), st.lists(st.sampled_from(ALL), min_size=1, max_size=4))
 def test_decomposition_matches_bounded_brute_force(formula, letters):
     ldfa = ltlf_to_dfa(formula).over_letters(letters)
-    if ldfa.num_states <= 5:  # words of 4 letters reach and leave every state of these
-        assert ldfa.decomposition == brute_force_decomposition(ldfa)
+    assume(ldfa.num_states <= 5)  # words of 4 letters reach and leave every state of these
+    assert ldfa.decomposition == brute_force_decomposition(ldfa)
+
+
+# Random formulas mostly give sets of just {initial} ∪ accepting; missions made of the
+# office's shapes (orders, sequences, responses) have many live states and richer sets.
+MISSION_PARTS = ("F a", "F b", "F c", "F (a & F b)", "F (b & F c)", "!b U a", "G (a -> F c)", "F (c & X b)")
+MISSIONS = ([f"{p} & {q}" for p, q in itertools.combinations(MISSION_PARTS, 2)]
+            + [" & ".join(parts) for parts in itertools.combinations(MISSION_PARTS[:5], 3)])
+MISSION_LETTERS = [NONE, A, B, frozenset("c"), AB]
+
+
+def test_decomposition_matches_brute_force_on_missions_with_many_live_states():
+    richer = 0
+    for text in MISSIONS:
+        ldfa = letter_dfa(text, MISSION_LETTERS)
+        assert ldfa.decomposition == brute_force_decomposition(ldfa, max_len=3), text
+        richer += ldfa.decomposition != {ldfa.initial, *ldfa.accepting}
+    assert richer >= len(MISSIONS) // 3  # the sets compared are not only initial ∪ accepting
+
+
+def test_a_state_whose_swapped_word_leads_to_the_sink_is_no_decomposition_state():
+    # "F b & !b U a": after a, b is still needed; but b before a is rejected, so
+    # the task cannot be split at "a seen" (the first search once skipped the sink).
+    ldfa = letter_dfa("F b & (!b U a)")
+    assert state_after(ldfa, ALL, [A]) not in ldfa.decomposition
 
 
 @settings(max_examples=150, deadline=None, derandomize=True)
