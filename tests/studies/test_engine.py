@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections import Counter
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 
 from studies.model import Group, Item, Study, StudyError
 from studies.randomise import spaced_order, adjacent_clashes, realise
@@ -52,9 +52,7 @@ def test_spacing_holds_whenever_it_is_possible(tasks, seed):
 
     ids = [f"i{k}" for k in range(len(tasks))]
     task_of = dict(zip(ids, tasks))
-    most = max(Counter(tasks).values())
-    if most > (len(tasks) + 1) // 2:
-        return
+    assume(max(Counter(tasks).values()) <= (len(tasks) + 1) // 2)  # else no spacing exists
     order = spaced_order(ids, task_of, random.Random(seed))
     assert sorted(order) == sorted(ids)
     assert all(task_of[a] != task_of[b] for a, b in zip(order, order[1:]))
