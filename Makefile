@@ -20,7 +20,7 @@ run: $(STAMP)  ## the main job: check the bundled specs, compare automata, plan 
 app: $(STAMP)  ## the terminal app
 	$(BIN)/hltl-tui
 
-test: $(STAMP)  ## the whole test suite (the few long oracle runs are in test-slow)
+test: $(STAMP)  ## the whole test suite and the docstrings' examples (the long oracle runs are in test-slow)
 	$(BIN)/python -m pytest -m "not slow"
 
 test-slow: $(STAMP)  ## long runs: big flat automata sizes, MONA on big formulas
