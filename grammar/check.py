@@ -13,6 +13,11 @@ The rules (Def. of H-LTL_f, plus what a file format needs):
 4. no cycles; each name defined once; macros defined before use; an ``Lk:``
    label, when given, equals the depth;
 5. with a vocabulary (a world's propositions), no unknown atomic proposition.
+
+Directive lines (``@world office``) are checked here too: a known directive,
+given once, with a value.  What a world directive names is the planner's to
+resolve (``planner.vocabulary``).  Problems with an obvious repair carry it
+(``Diagnostic.fixes``, made by :mod:`grammar.authoring.fixes`).
 """
 
 from __future__ import annotations
@@ -22,18 +27,31 @@ from collections.abc import Collection
 from dataclasses import dataclass
 
 from grammar import formula as f
-from grammar.errors import Diagnostic, FormulaSyntaxError, SpecError
+from grammar.authoring import fixes
+from grammar.errors import Diagnostic, Fix, FormulaSyntaxError, SpecError
 from grammar.parser import Occurrence, Statement, parse_statement
-from grammar.source import split_statements
+from grammar.source import DIRECTIVE_NAMES, Chunk, Directive, directives, split_statements
 from grammar.spec import Definition, Spec
+from grammar.vocabulary import of_names
 
-__all__ = ["Analysis", "analyse", "load_spec", "did_you_mean"]
+__all__ = ["Analysis", "analyse", "load_spec", "did_you_mean", "closest", "world_directive"]
+
+
+def closest(name: str, known) -> str | None:
+    """The known name closest to ``name`` (difflib's judgement), or None."""
+    hint = difflib.get_close_matches(name, sorted(known), n=1)
+    return hint[0] if hint else None
 
 
 def did_you_mean(name: str, known) -> str:
     """``"; did you mean 'x'?"`` for the closest known name, or nothing."""
-    hint = difflib.get_close_matches(name, sorted(known), n=1)
-    return f"; did you mean '{hint[0]}'?" if hint else ""
+    hint = closest(name, known)
+    return f"; did you mean '{hint}'?" if hint else ""
+
+
+def world_directive(text: str) -> Directive | None:
+    """The first ``@world`` line of ``text`` with a value, or None."""
+    return next((d for d in directives(text) if d.name == "world" and d.value), None)
 
 
 @dataclass(frozen=True)
@@ -65,6 +83,7 @@ def analyse(text: str, filename: str = "<string>", vocabulary: Collection[str] |
     """Parse and check ``text`` without raising; the app's live checking uses this."""
     lines = text.splitlines()
     checker = _Checker(filename, lines)
+    checker.check_directives(directives(text))
     statements = checker.parse_all(text)
     definitions, macros = checker.check_names(statements)
     if not definitions and not checker.diagnostics and not checker.broken:
@@ -73,10 +92,12 @@ def analyse(text: str, filename: str = "<string>", vocabulary: Collection[str] |
         expanded = checker.check_macros(definitions, macros)
         checker.check_tree(definitions, expanded)
         if vocabulary is not None:
-            checker.check_vocabulary(definitions, macros, expanded, vocabulary)
+            checker.check_vocabulary(definitions, macros, of_names(vocabulary))
     if checker.diagnostics or checker.broken:
         return Analysis(None, tuple(sorted(checker.diagnostics, key=lambda d: (d.line, d.column))))
-    spec = Spec(tuple(_definition(s) for s in definitions), tuple(_definition(m) for m in macros), filename)
+    world = world_directive(text)
+    spec = Spec(tuple(_definition(s) for s in definitions), tuple(_definition(m) for m in macros), filename,
+                world.value if world else None)
     label_errors = _check_levels(spec, definitions, checker)
     return Analysis(None if label_errors else spec, tuple(checker.diagnostics))
 
@@ -94,36 +115,82 @@ class _Checker:
         self.lines = lines
         self.diagnostics: list[Diagnostic] = []
         self.broken: set[str] = set()  # names whose definition failed to parse
+        self.chunks: dict[int, Chunk] = {}  # a statement's name line -> its text
+        self.taken: set[str] = set()  # every name written in the file (fresh names avoid them)
+        self.macro_bodies: dict[str, f.Formula] = {}
 
-    def report(self, message: str, line: int, column: int) -> None:
+    def report(self, message: str, line: int, column: int, code: str = "",
+               fix: "Fix | tuple[Fix, ...] | None" = None) -> None:
         source = self.lines[line - 1] if 0 < line <= len(self.lines) else ""
-        self.diagnostics.append(Diagnostic(message, self.filename, line, column, source))
+        found = (fix,) if isinstance(fix, Fix) else tuple(fix or ())
+        self.diagnostics.append(Diagnostic(message, self.filename, line, column, source, code=code,
+                                           fixes=found))
+
+    def check_directives(self, found: tuple[Directive, ...]) -> None:
+        """Known directives, each with a value, each given once."""
+        seen: dict[str, Directive] = {}
+        for directive in found:
+            if directive.name not in DIRECTIVE_NAMES:
+                hint = closest(directive.name, DIRECTIVE_NAMES) if directive.name else "world"
+                fix = hint and fixes.replace_word(directive.line, directive.column + 1, directive.name, hint)
+                self.report(f"unknown directive '@{directive.name}'" + (f"; did you mean '@{hint}'?" if hint else "")
+                            + f" (directives: {', '.join('@' + n for n in DIRECTIVE_NAMES)})",
+                            directive.line, directive.column, "unknown-directive", fix)
+            elif not directive.value:
+                self.report(f"'@{directive.name}' needs a value: a bundled world (@world office), a world "
+                            "file (@world ../worlds/office.yaml) or @world none", directive.line,
+                            directive.column, "directive-value")
+            elif directive.name in seen:
+                self.report(f"'@{directive.name}' is already given on line {seen[directive.name].line}",
+                            directive.line, directive.column, "directive-twice")
+            else:
+                seen[directive.name] = directive
 
     def parse_all(self, text: str) -> list[Statement]:
         statements = []
         for chunk in split_statements(text):
             try:
-                statements.append(parse_statement(chunk.text, filename=self.filename,
-                                                  first_line=chunk.first_line))
+                statement = parse_statement(chunk.text, filename=self.filename, first_line=chunk.first_line)
             except FormulaSyntaxError as error:
-                self.diagnostics.extend(error.diagnostics)
+                self.diagnostics.extend(_with_syntax_fixes(error.diagnostics, chunk))
                 name = _defined_name(chunk.text)
                 if name:
                     self.broken.add(name)
+                    self.taken.add(name)
+                continue
+            statements.append(statement)
+            self.chunks[statement.line] = chunk
+            self.taken.update({statement.name, *(u.name for u in statement.uses)})
         return statements
 
     def check_names(self, statements: list[Statement]) -> tuple[list[Statement], list[Statement]]:
         """Rule 4: every name defined once (specs and macros share one namespace)."""
         seen: dict[str, Statement] = {}
         definitions, macros = [], []
+        twice = []
         for st in statements:
             if st.name in seen:
-                first = seen[st.name]
-                self.report(f"'{st.name}' is already defined on line {first.line}", st.line, st.column)
+                twice.append(st)
                 continue
             seen[st.name] = st
             (definitions if st.kind == "spec" else macros).append(st)
+        for st in twice:
+            new = fixes.fresh_name(f"{st.name}_2", self.taken)
+            self.report(f"'{st.name}' is already defined on line {seen[st.name].line}", st.line, st.column,
+                        "duplicate", fixes.rename(st.line, st.column, st.name, new, self._root_to_wire(
+                            definitions, st)))
         return definitions, macros
+
+    def _root_to_wire(self, definitions: list[Statement], renamed: Statement):
+        """(root, its text) when a renamed spec should join the root: the one root, a non-leaf."""
+        if renamed.kind != "spec":
+            return None
+        names = {st.name for st in definitions}
+        used = {u.name for st in definitions for u in st.uses if u.name in names and u.name != st.name}
+        roots = [st for st in definitions if st.name not in used]
+        if len(roots) != 1 or not any(u.name in names for u in roots[0].uses):
+            return None
+        return roots[0].name, self.chunks[roots[0].line]
 
     def check_macros(self, definitions, macros) -> dict[str, f.Formula]:
         """Rule 4: macros defined before use, no recursion; returns expanded spec formulas."""
@@ -137,6 +204,7 @@ class _Checker:
                     self.report(f"macro '{use.name}' is used before it is defined "
                                 f"(on line {macro_line[use.name]})", use.line, use.column)
             bodies[macro.name] = f.substitute(macro.formula, bodies)
+        self.macro_bodies = bodies
         for st in definitions:
             for use in st.uses:
                 if use.name in macro_line and macro_line[use.name] > st.line:
@@ -155,7 +223,8 @@ class _Checker:
             if composite and atomic:
                 self.report(
                     f"'{st.name}' mixes atomic propositions ({_list(atomic)}) with specifications "
-                    f"({_list(composite)}); a specification uses only one kind", st.line, st.column)
+                    f"({_list(composite)}); a specification uses only one kind", st.line, st.column,
+                    "mixed", self._split_fix(st, names))
             counted: set[str] = set()
             for use in composite:
                 if use.name == st.name:
@@ -192,17 +261,40 @@ class _Checker:
             self.report("there is no root: every specification is used by another", first.line, first.column)
         for extra in roots[1:]:
             self.report(f"'{extra.name}' is a second root besides '{roots[0].name}' (line {roots[0].line}); "
-                        "exactly one specification may be unused by the others", extra.line, extra.column)
+                        "exactly one specification may be unused by the others", extra.line, extra.column,
+                        "second-root", self._root_fix(roots[0], extra, definitions))
 
-    def check_vocabulary(self, definitions, macros, expanded, vocabulary: Collection[str]) -> None:
+    def _root_fix(self, root: Statement, extra: Statement, definitions: list[Statement]) -> Fix:
+        """Wire ``extra`` into a non-leaf root; over a leaf root, a new root over both."""
+        names = {st.name for st in definitions}
+        if any(u.name in names for u in root.uses):
+            return fixes.wire_into(root.name, self.chunks[root.line], extra.name)
+        labels = [(st.line, st.level_column, st.level) for st in definitions if st.level is not None]
+        return fixes.new_root_over((root.name, extra.name), min(c.first_line for c in self.chunks.values()),
+                                   labels, self.taken)
+
+    def _split_fix(self, st: Statement, names: set[str]) -> Fix | None:
+        """Move the atomic conjuncts of ``st`` into a new leaf, when each conjunct is of one kind."""
+        from grammar.printer import to_ascii
+
+        parts = f.conjuncts(st.formula)
+        kinds = [bool(f.atoms(f.substitute(p, self.macro_bodies)) & names) for p in parts]
+        if any(bool(f.atoms(f.substitute(p, self.macro_bodies)) - names) and k for p, k in zip(parts, kinds)):
+            return None  # a conjunct mixing both kinds has no obvious split
+        composite = [_operand_text(to_ascii(p)) for p, k in zip(parts, kinds) if k]
+        atomic = [_operand_text(to_ascii(p)) for p, k in zip(parts, kinds) if not k]
+        return fixes.split_leaf(st.name, self.chunks[st.line], composite, atomic, st.column, self.taken)
+
+    def check_vocabulary(self, definitions, macros, vocabulary) -> None:
         """Rule 5: atomic propositions must be known to the world."""
-        known = set(vocabulary)
         names = {st.name for st in definitions} | {m.name for m in macros} | self.broken
         for st in [*macros, *definitions]:
             for use in st.uses:
-                if use.name not in names and use.name not in known:
-                    self.report(f"unknown proposition '{use.name}'{did_you_mean(use.name, known)}",
-                                use.line, use.column)
+                if use.name not in names and use.name not in vocabulary:
+                    hint = closest(use.name, vocabulary.names)
+                    self.report(vocabulary.unknown_message(use.name) + (f"; did you mean '{hint}'?" if hint else ""),
+                                use.line, use.column, "unknown-proposition",
+                                hint and fixes.replace_word(use.line, use.column, use.name, hint))
 
 
 def _check_levels(spec: Spec, definitions: list[Statement], checker: _Checker) -> bool:
@@ -211,9 +303,31 @@ def _check_levels(spec: Spec, definitions: list[Statement], checker: _Checker) -
     for st in definitions:
         if st.level is not None and st.level != spec.level(st.name):
             checker.report(f"'{st.name}' is labelled L{st.level} but sits at level "
-                           f"L{spec.level(st.name)} of the hierarchy", st.line, st.level_column)
+                           f"L{spec.level(st.name)} of the hierarchy", st.line, st.level_column, "label",
+                           fixes.relabel(st.line, st.level_column, st.level, spec.level(st.name)))
             wrong = True
     return wrong
+
+
+def _with_syntax_fixes(diagnostics, chunk: Chunk):
+    """Parenthesis problems with their repair, when the repaired statement parses."""
+    from dataclasses import replace
+
+    for diagnostic in diagnostics:
+        fix = None
+        if diagnostic.code == "unclosed-paren":
+            fix = fixes.close_parentheses(chunk)
+        elif diagnostic.code == "unmatched-paren":
+            fix = fixes.drop_parenthesis(chunk, diagnostic.line, diagnostic.column)
+        yield replace(diagnostic, fixes=(fix,)) if fix else diagnostic
+
+
+def _operand_text(text: str) -> str:
+    """``text`` in parentheses when it would not stand as one conjunct (a disjunction, an implication)."""
+    from grammar.parser import parse_formula
+
+    formula = parse_formula(text)
+    return f"({text})" if isinstance(formula, (f.Or, f.Implies, f.Equiv)) else text
 
 
 def _uses_after_expansion(st: Statement, expanded: f.Formula, names: set[str]) -> list[Occurrence]:

@@ -7,12 +7,45 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Diagnostic", "HltlError", "SpecError", "FormulaSyntaxError"]
+__all__ = ["Edit", "Fix", "Diagnostic", "HltlError", "SpecError", "FormulaSyntaxError"]
+
+
+@dataclass(frozen=True)
+class Edit:
+    """Replace the text from (line, column) up to, not including, (end_line, end_column) by ``text``.
+
+    Lines and columns are 1-based, columns count characters; an empty range inserts.
+    """
+
+    line: int
+    column: int
+    end_line: int
+    end_column: int
+    text: str
+
+    def as_dict(self) -> dict:
+        return {"line": self.line, "column": self.column, "end_line": self.end_line,
+                "end_column": self.end_column, "text": self.text}
+
+
+@dataclass(frozen=True)
+class Fix:
+    """A repair a person may apply to a problem: a title and the edits (which never overlap)."""
+
+    title: str
+    edits: tuple[Edit, ...]
+
+    def as_dict(self) -> dict:
+        return {"title": self.title, "edits": [e.as_dict() for e in self.edits]}
 
 
 @dataclass(frozen=True)
 class Diagnostic:
-    """One problem in a source text; ``line`` and ``column`` are 1-based (0: unknown)."""
+    """One problem in a source text; ``line`` and ``column`` are 1-based (0: unknown).
+
+    ``code`` names the kind of problem (``unknown-proposition``, ``second-root``...;
+    empty for the rest) and ``fixes`` are the repairs that problem has, best first.
+    """
 
     message: str
     file: str = "<string>"
@@ -20,6 +53,8 @@ class Diagnostic:
     column: int = 0
     source_line: str = ""
     severity: str = "error"
+    code: str = ""
+    fixes: tuple[Fix, ...] = ()
 
     def location(self) -> str:
         if self.line <= 0:
@@ -35,7 +70,8 @@ class Diagnostic:
         return text
 
     def as_dict(self) -> dict:
-        return {"line": self.line, "column": self.column, "message": self.message}
+        return {"line": self.line, "column": self.column, "message": self.message,
+                "fixes": [fix.as_dict() for fix in self.fixes]}
 
 
 class HltlError(Exception):

@@ -104,7 +104,7 @@ def flatten(spec: Spec, nodes: Iterable[str] | None = None) -> FlattenResult:
         replace(d, formula=written.get(d.name, d.formula), level_label=None)
         for d in spec.definitions if d.name not in removed
     )
-    return FlattenResult(Spec(definitions, spec.macros, spec.filename), tuple(notes))
+    return FlattenResult(Spec(definitions, spec.macros, spec.filename, spec.world), tuple(notes))
 
 
 def _without_repeats(parts: list[f.Formula]) -> tuple[f.Formula, ...]:

@@ -269,6 +269,7 @@ def _unclosed_paren(text: str) -> tuple[int, int] | None:
 
 def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: int) -> Diagnostic:
     lines = text.split("\n")
+    code = ""
     if isinstance(error, UnexpectedCharacters):
         line, column = error.line, error.column
         char = text[error.pos_in_stream] if error.pos_in_stream < len(text) else "?"
@@ -281,7 +282,7 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
         unclosed = _unclosed_paren(text)
         if unclosed and ("RPAR" in expected or not expected):
             line, column = unclosed
-            message = "this '(' is never closed"
+            message, code = "this '(' is never closed", "unclosed-paren"
         else:
             message = f"expected {_describe_expected(expected - {'RPAR'})}"
             message += f" after '{previous}'" if previous else ""
@@ -291,7 +292,7 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
         previous = _previous_token(text, line, column)
         found = str(token)
         if found == ")" and _open_before(text, token.start_pos + 1) < 0:
-            message = "this ')' has no matching '('"
+            message, code = "this ')' has no matching '('", "unmatched-paren"
         else:
             message = f"expected {_describe_expected(_possible(set(error.expected), text, token))}"
             message += f" after '{previous}'" if previous else ""
@@ -301,7 +302,7 @@ def _diagnostic(error: UnexpectedInput, text: str, filename: str, first_line: in
     else:  # pragma: no cover - lark has no other kinds
         line, column, message = error.line, error.column, str(error)
     source_line = lines[line - 1] if 0 < line <= len(lines) else ""
-    return Diagnostic(message, filename, line + first_line - 1, column, source_line)
+    return Diagnostic(message, filename, line + first_line - 1, column, source_line, code=code)
 
 
 def _possible(expected: set[str], text: str, token: Token) -> set[str]:

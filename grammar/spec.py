@@ -31,11 +31,16 @@ class Definition:
 
 @dataclass(frozen=True)
 class Spec:
-    """Specifications (in file order) and the macros they may use."""
+    """Specifications (in file order), the macros they may use, and the world the file names.
+
+    ``world`` is the value of the file's ``@world`` directive as written (a bundled
+    world's name, a path, or ``none``), None without one.
+    """
 
     definitions: tuple[Definition, ...]
     macros: tuple[Definition, ...] = ()
     filename: str = "<string>"
+    world: str | None = None
 
     # --- lookup ---------------------------------------------------------------------
 
@@ -175,8 +180,9 @@ class Spec:
         """The spec in the .hltl format (macros first, then specs by level)."""
         from grammar.printer import render
 
-        lines = [f"{m.name} := {render(m.formula, notation)}" for m in self.used_macros()]
-        if lines:
+        lines = [f"@world {self.world}", ""] if self.world else []
+        lines += [f"{m.name} := {render(m.formula, notation)}" for m in self.used_macros()]
+        if self.used_macros():
             lines.append("")
         by_level = sorted(self.names, key=lambda n: (self.level(n), self.names.index(n)))
         previous = 0

@@ -21,7 +21,7 @@ class Launch:
     """What the app opens with; every field has a default a newcomer can live with."""
 
     spec: str | None = None  # the .hltl file the editor opens (created on first save)
-    world: str | None = None  # check propositions against this world's (name or path)
+    world: str | None = None  # the app's world (name or path) for files without an @world line
     mode: str = "editor"
     study: str | None = None  # study file for the study runner (default: the bundled paper study)
     store: str = "study-results.sqlite"  # where the study runner records answers
@@ -61,10 +61,10 @@ def make_app(launch: Launch = Launch()):
                 self.set_keymap(dict(launch.keys))
             self.switch_mode(launch.mode)
 
-        def plan_spec(self, text: str, filename: str) -> None:
-            """Hand the editor's spec to the plan screen and show it."""
+        def plan_spec(self, text: str, filename: str, world: str | None) -> None:
+            """Hand the editor's spec (and its world when the text names none) to the plan screen."""
             self.switch_mode("plan")
-            self.screen.use_spec(text, filename)
+            self.screen.use_spec(text, filename, world)
 
         def check_action(self, action: str, parameters: tuple) -> bool | None:
             """App keys (mode switches, the palette) are the screens' to refuse: a study
@@ -104,7 +104,8 @@ def parse_args(argv=None) -> Launch:
     parser.add_argument("spec", nargs="?", metavar="FILE.hltl",
                         help="spec to edit (a new file is created on first save)")
     parser.add_argument("--world", metavar="WORLD",
-                        help="check propositions against a world (bundled name such as 'office', or a path)")
+                        help="the world (bundled name such as 'office', or a path) for a file without "
+                             "an @world line (default: office for a new file)")
     parser.add_argument("--mode", choices=MODES, default="editor", help="the screen to start on")
     parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
     parser.add_argument("--store", metavar="RESULTS.sqlite", default=Launch.store,

@@ -14,7 +14,9 @@ import time
 from dataclasses import dataclass
 
 __all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
-           "hierarchy_rows", "world_vocabulary", "STARTER"]
+           "hierarchy_rows", "app_world", "STARTER", "DEFAULT_WORLD"]
+
+DEFAULT_WORLD = "office"  # the world of a new file when the app was given none
 
 STARTER = """\
 # A hierarchical H-LTL_f spec: named LTL_f formulas in levels; a parent names its children.
@@ -69,18 +71,23 @@ class Measured:
         return total(self.builds.values())
 
 
-def world_vocabulary(name: str) -> frozenset[str]:
-    """The propositions of a bundled world (``office``) or a world file."""
-    from planner.world import find_world
+def app_world(chosen: str | None, new_file: bool) -> str | None:
+    """The world the app checks a file against when the file has no ``@world`` line:
+    the one chosen (``hltl-tui --world``, the palette), else the office for a new file."""
+    if chosen is not None:
+        return chosen
+    return DEFAULT_WORLD if new_file else None
 
-    return frozenset(find_world(name).propositions)
 
+def check(text: str, filename: str, world: str | None = None):
+    """``text`` checked against its ``@world``, else ``world`` (``planner.vocabulary.Checked``).
 
-def check(text: str, filename: str, vocabulary=None):
-    """The analysis of ``text`` (the spec when valid, and every diagnostic)."""
-    from grammar import analyse
+    The plan screen checks the text it is handed with the same call, so what the
+    editor accepts can be planned, and the other way round.
+    """
+    from planner.vocabulary import check_spec_text
 
-    return analyse(text, filename, vocabulary)
+    return check_spec_text(text, filename, fallback=world)
 
 
 def hierarchy_rows(spec) -> tuple[Row, ...]:

@@ -12,10 +12,9 @@ from dataclasses import dataclass
 
 from planner.planning import PlanOptions
 
-__all__ = ["EDITOR_SPEC", "DEFAULT_WORLD", "FIELDS", "PLACEHOLDERS", "read_form", "PlanRequest"]
+__all__ = ["EDITOR_SPEC", "FIELDS", "PLACEHOLDERS", "read_form", "PlanRequest"]
 
 EDITOR_SPEC = "<editor>"  # the source value meaning "the spec the editor handed over"
-DEFAULT_WORLD = "office"  # what the editor's spec is planned on without --world
 
 
 # --- the form: text in, checked values (or a message per field) out ------------------
@@ -124,10 +123,10 @@ class PlanRequest:
     omega: float | None = None
     spec_text: str | None = None
     spec_file: str = "<editor>"
-    world: str = DEFAULT_WORLD
+    world: str | None = None  # the editor's world for a spec without an @world line
 
     def describe(self) -> str:
-        task = f"{self.spec_file} on {self.world}" if self.source == EDITOR_SPEC else self.source
+        task = f"{self.spec_file} on {self._world_name()}" if self.source == EDITOR_SPEC else self.source
         team = (f"{len(self.starts)} robots at given cells" if self.starts
                 else f"{self.robots} robots (seed {self.seed})")
         return f"{task} · {team} · {self.objective}"
@@ -143,17 +142,28 @@ class PlanRequest:
                               weight=float(weight), omega=float(omega))
         return make_problem(world, spec, robots), options
 
+    def _world_name(self) -> str:
+        from grammar.check import world_directive
+
+        directive = world_directive(self.spec_text or "")
+        return directive.value if directive else (self.world or "no world")
+
     def _task(self):
         """World, spec, team and the scenario's option defaults (weight, omega)."""
-        from grammar import load_spec
-        from planner import bundled_scenarios, load_scenario, robots_at
-        from planner.world import find_world
+        from grammar.errors import Diagnostic, SpecError
+        from planner import PlanningError, bundled_scenarios, load_scenario, robots_at
+        from planner.vocabulary import check_spec_text
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])
             team = scenario.team(count=self.robots, seed=self.seed, starts=self.starts)
             return scenario.world, scenario.spec, team, scenario.planner
-        world = find_world(self.world)
-        spec = load_spec(self.spec_text or "", self.spec_file)
+        checked = check_spec_text(self.spec_text or "", self.spec_file, fallback=self.world)  # as the editor
+        if not checked.ok:
+            raise SpecError(checked.analysis.diagnostics)
+        world, spec = checked.choice.world, checked.analysis.spec
+        if world is None:
+            raise PlanningError(Diagnostic("this spec names no world to plan on: add an '@world' line "
+                                           "(@world office) or choose a world in the editor", self.spec_file))
         starts = self.starts or world.sample_starts(self.robots, self.seed)
         return world, spec, robots_at(world, starts), {}

@@ -77,14 +77,18 @@ def reachable_propositions(world: World, robots: tuple[Robot, ...]) -> frozenset
 
 
 def make_problem(world: World, spec, robots: tuple[Robot, ...]) -> Problem:
-    """A checked problem; raises ``PlanningError`` naming the first bad proposition."""
-    unknown = sorted(spec.atoms - world.propositions)
-    if unknown:
-        from grammar.check import did_you_mean
+    """A checked problem; raises ``PlanningError`` naming the first bad proposition.
 
-        raise PlanningError(tuple(_at_use(spec, p, f"the world '{world.name}' has no proposition "
-                                                 f"'{p}' (not a region or action)"
-                                                 f"{did_you_mean(p, world.propositions)}")
+    Unknown propositions are told as the checker tells them (one vocabulary decides,
+    ``planner.vocabulary``), for specs that were not checked against this world.
+    """
+    from grammar.check import did_you_mean
+    from planner.vocabulary import vocabulary
+
+    words = vocabulary(world)
+    unknown = words.unknown(spec.atoms)
+    if unknown:
+        raise PlanningError(tuple(_at_use(spec, p, words.unknown_message(p) + did_you_mean(p, words.names))
                                   for p in unknown))
     makeable = reachable_propositions(world, robots)
     unreachable = sorted(spec.atoms - makeable)

@@ -1,10 +1,20 @@
-"""``hltl check FILE...``: validate specs; report levels, leaves and lengths."""
+"""``hltl check FILE...``: validate specs; report levels, leaves and lengths; apply quick fixes.
+
+A file is checked against the world ``--world`` gives, else the one its ``@world``
+line names (``planner.vocabulary`` decides, as for the editor and ``hltl plan``).
+``--fix`` prints, per file, the unified diff of the first fix of each problem (fixes
+that overlap are applied one at a time, checking again in between); ``--write``
+writes the fixed text.  Exit 0 when every (fixed) text checks, 1 otherwise.
+"""
 
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, read_text, vocabulary_of
+from grammar.errors import Diagnostic
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json, read_text, vocabulary_of
 
 
 def register(subparsers) -> None:
@@ -15,6 +25,9 @@ def register(subparsers) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help=".hltl spec files")
     add_vocabulary_options(parser)
     parser.add_argument("--json", action="store_true", help="machine-readable output")
+    parser.add_argument("--fix", action="store_true",
+                        help="print the diff of the quick fixes (the first fix of each problem)")
+    parser.add_argument("--write", action="store_true", help="with --fix: write the fixed files")
     parser.set_defaults(handler=run)
 
 
@@ -22,8 +35,9 @@ def add_vocabulary_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--vocabulary", metavar="P,Q,...", type=_vocabulary,
                        help="the known atomic propositions; others are errors")
-    group.add_argument("--world", metavar="WORLD.yaml", type=_world,
-                       help="take the known atomic propositions from a world file")
+    group.add_argument("--world", metavar="WORLD", type=_world,
+                       help="take the known atomic propositions from a world (a bundled name such as "
+                            "office, or a file); overrides the file's @world line")
 
 
 def _vocabulary(value: str) -> str:
@@ -42,32 +56,82 @@ def _world(value: str) -> str:
 
 
 def run(args) -> int:
-    vocabulary = vocabulary_of(args)
-    reports = [_check_file(path, vocabulary, show=not args.json) for path in args.files]
+    if args.write and not args.fix:
+        print("hltl check: --write goes with --fix", file=sys.stderr)
+        return EXIT_USAGE
+    reports = [_check_file(path, args, show=not args.json) for path in args.files]
     if args.json:
         print_json(reports[0] if len(reports) == 1 else reports)
     return EXIT_OK if all(r["ok"] for r in reports) else EXIT_INPUT
 
 
-def _check_file(path: str, vocabulary, show: bool) -> dict:
-    from grammar import HltlError, analyse
+def _checker(path: str, args):
+    """``text -> Checked`` for one file, with the world the command line gives (if any)."""
+    from planner.vocabulary import check_spec_text
 
+    names = vocabulary_of(args)
+    return lambda text: check_spec_text(text, path, world=getattr(args, "world", None), names=names)
+
+
+def _check_file(path: str, args, show: bool) -> dict:
+    from grammar import HltlError
+
+    check = _checker(path, args)
     try:
-        analysis = analyse(read_text(path), path, vocabulary)
+        text = read_text(path)
+        checked = check(text)
     except HltlError as error:
-        analysis_errors = error.diagnostics
-        spec = None
-    else:
-        analysis_errors, spec = analysis.diagnostics, analysis.spec
-    if show and analysis_errors:
-        print_error(HltlError(analysis_errors))
+        if show:
+            print_error(error)
+        return summary(path, None, error.diagnostics)
+    analysis = checked.analysis
+    if args.fix:
+        return _fix_file(path, text, check, args, show)
+    if show and analysis.diagnostics:
+        print_error(HltlError(analysis.diagnostics))
     elif show:
-        _print_tree(path, spec)
-    return summary(path, spec, analysis_errors)
+        _print_tree(path, analysis.spec, checked.choice)
+    return summary(path, analysis.spec, analysis.diagnostics, checked.choice)
 
 
-def summary(path: str, spec, diagnostics) -> dict:
-    """The ``--json`` record of one file."""
+def _fix_file(path: str, text: str, check, args, show: bool) -> dict:
+    """Fix, print the diff (and what is left), write when asked; the record says what was done."""
+    from grammar import HltlError
+    from grammar.authoring.fixes import fix_text
+
+    outcome = fix_text(text, lambda t: check(t).analysis)
+    diff = unified_diff(path, text, outcome.text)
+    left = outcome.analysis.diagnostics
+    written = False
+    if args.write and outcome.text != text:
+        from hltl_tui.files import write_whole
+
+        try:
+            write_whole(Path(path), outcome.text)
+            written = True
+        except OSError as error:
+            left = (*left, Diagnostic(f"not written: {error.strerror or error}", path))
+    if show:
+        sys.stdout.write(diff)
+        if left:
+            print_error(HltlError(left))
+    record = summary(path, outcome.analysis.spec, left, check(outcome.text).choice)
+    record["fixed"] = {"applied": [fix.as_dict() for fix in outcome.applied], "diff": diff,
+                       "written": written}
+    return record
+
+
+def unified_diff(path: str, before: str, after: str) -> str:
+    """The change from ``before`` to ``after`` as a unified diff (empty when there is none)."""
+    import difflib
+
+    lines = difflib.unified_diff(before.splitlines(keepends=True), after.splitlines(keepends=True),
+                                 fromfile=path, tofile=f"{path} (fixed)")
+    return "".join(line if line.endswith("\n") else line + "\n" for line in lines)
+
+
+def summary(path: str, spec, diagnostics, choice=None) -> dict:
+    """The ``--json`` record of one file (``world``: the name checked against, or null)."""
     from grammar import length
     from grammar.printer import to_ascii
 
@@ -89,10 +153,11 @@ def summary(path: str, spec, diagnostics) -> dict:
         "root": spec.root if spec is not None else None,
         "specs": specs,
         "errors": [d.as_dict() for d in diagnostics],
+        "world": choice.world.name if choice is not None and choice.world is not None else None,
     }
 
 
-def _print_tree(path: str, spec) -> None:
+def _print_tree(path: str, spec, choice) -> None:
     from rich.console import Console
     from rich.markup import escape
     from rich.tree import Tree
@@ -112,6 +177,7 @@ def _print_tree(path: str, spec) -> None:
 
     total = sum(length(spec.formula(n)) for n in spec.names)
     tree = Tree(f"[green]✓[/] {escape(path)}  [dim]{len(spec.names)} specs, {len(spec.leaves)} leaves, "
-                f"{spec.depth} levels, total length {total}[/]")
+                f"{spec.depth} levels, total length {total}" + (f" · {escape(choice.describe())}" if choice.origin
+                                                                    else "") + "[/]")
     grow(tree.add(label(spec.root)), spec.root)
     Console(highlight=False).print(tree)

@@ -88,13 +88,9 @@ def _finite(data):
 
 
 def vocabulary_of(args) -> frozenset[str] | None:
-    """The known atomic propositions from ``--vocabulary`` or ``--world`` (None: any)."""
+    """The atomic propositions ``--vocabulary P,Q,...`` names (None without the option)."""
     if getattr(args, "vocabulary", None):
         return frozenset(p.strip() for p in args.vocabulary.split(",") if p.strip())
-    if getattr(args, "world", None):
-        from hltl_tui.live import world_vocabulary
-
-        return world_vocabulary(args.world)
     return None
 
 

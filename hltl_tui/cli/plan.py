@@ -1,7 +1,7 @@
 """``hltl plan``: task allocation and planning for a team of robots on a world.
 
     hltl plan SCENARIO.yaml [options]
-    hltl plan --world WORLD.yaml SPEC.hltl [options]
+    hltl plan [--world WORLD] SPEC.hltl [options]    (the world: --world, else the spec's @world line)
 
 Exit codes: 0 a verified plan, 1 errors in the input (or a plan that failed
 verification), 2 usage errors, 3 no plan (infeasible or out of time).
@@ -29,7 +29,8 @@ def register(subparsers) -> None:
         epilog="exit codes: 0 verified plan, 1 input errors, 2 usage, 3 no plan found")
     parser.add_argument("file", metavar="SCENARIO.yaml|SPEC.hltl",
                         help="a scenario file, or a spec file together with --world")
-    parser.add_argument("--world", metavar="WORLD.yaml", help="world file (with a spec file)")
+    parser.add_argument("--world", metavar="WORLD",
+                        help="world file or bundled world (with a spec file; overrides its @world line)")
     parser.add_argument("--robots", type=positive_int, metavar="N", help="number of robots (sampled starts)")
     parser.add_argument("--seed", type=int, metavar="S", help="seed for sampling start cells")
     parser.add_argument("--starts", metavar='"x,y x,y ..."', help="explicit start cells")
@@ -76,8 +77,7 @@ def _shows(text: str) -> set[str]:
 
 def _problem(args):
     from planner import PlanOptions, make_problem, parse_heuristics
-    from planner.scenario import load_scenario, load_spec_file
-    from planner.world import find_world
+    from planner.scenario import load_scenario
 
     _shows(args.show)
     _check_numbers(args)
@@ -89,9 +89,7 @@ def _problem(args):
         world, spec, defaults = scenario.world, scenario.spec, scenario.planner
         robots = scenario.team(count=args.robots, seed=args.seed, starts=_starts(args.starts))
     else:
-        if not args.world:
-            raise ValueError("a spec file needs --world WORLD.yaml (or give a scenario file)")
-        world, spec, defaults = find_world(args.world), load_spec_file(args.file), {}
+        (world, spec), defaults = _spec_on_world(args.file, args.world), {}
         from planner.problem import robots_at
 
         starts = _starts(args.starts) or world.sample_starts(args.robots or 1, args.seed or 0)
@@ -113,6 +111,21 @@ def _problem(args):
     if options.objective not in ("sum", "minmax"):
         raise ValueError(f"objective must be sum or minmax, not {options.objective!r}")
     return make_problem(world, spec, robots), options
+
+
+def _spec_on_world(path: str, given: str | None):
+    """The world and the spec checked against it, as the editor and the plan screen decide."""
+    from grammar.errors import SpecError
+    from hltl_tui.cli.common import read_text
+    from planner.vocabulary import check_spec_text
+
+    checked = check_spec_text(read_text(path), path, world=given)
+    if not checked.ok:
+        raise SpecError(checked.analysis.diagnostics)
+    if checked.choice.world is None:
+        said = " (it says @world none)" if checked.choice.origin == "@world" else ""
+        raise ValueError(f"{path} names no world to plan on{said}: give --world WORLD, or an @world line")
+    return checked.choice.world, checked.analysis.spec
 
 
 def _check_numbers(args) -> None:

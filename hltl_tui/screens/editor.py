@@ -37,12 +37,16 @@ MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
 class TextChecked(Message):
-    """The analysis of the text of ``generation`` (and the text itself)."""
+    """The check of the text of ``generation`` (``planner.vocabulary.Checked``) and the text itself."""
 
-    def __init__(self, generation: int, text: str, analysis, rows, seconds: float):
+    def __init__(self, generation: int, text: str, checked, rows, seconds: float):
         super().__init__()
-        self.generation, self.text, self.analysis, self.rows, self.seconds = (
-            generation, text, analysis, rows, seconds)
+        self.generation, self.text, self.checked, self.rows, self.seconds = (
+            generation, text, checked, rows, seconds)
+
+    @property
+    def analysis(self):
+        return self.checked.analysis
 
 
 class SizesReady(Message):
@@ -82,7 +86,8 @@ class EditorScreen(Screen):
         self.analysis = None
         self.analysed_text: str | None = None
         self.rows = ()
-        self.vocabulary = None
+        self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
+        self.choice = None  # the world the shown check used (planner.vocabulary.WorldChoice)
         self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
@@ -100,25 +105,21 @@ class EditorScreen(Screen):
                 yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
                 yield ComparisonPanel("", id="comparison")
         yield Static("", id="problems", markup=False)
-        yield Static("", id="status", markup=False)
+        with Horizontal(id="status-line"):
+            yield Static("", id="status", markup=False)
+            yield Static("", id="world", markup=False)
         yield Footer()
 
     def on_mount(self) -> None:
         self.query_one("#hierarchy").border_title = "hierarchy"
         self.query_one("#sizes").border_title = "automata (Enter: show one)"
         self.query_one("#comparison").border_title = "hierarchical vs flat"
-        self._load_vocabulary()
         self._open(Path(self.launch.spec) if self.launch.spec else None)
 
-    def _load_vocabulary(self) -> None:
-        if not self.launch.world:
-            return
-        from grammar import HltlError
-
-        try:
-            self.vocabulary = live.world_vocabulary(self.launch.world)
-        except HltlError as error:
-            report_error(self, "The world could not be read; propositions are not checked", str(error))
+    @property
+    def fallback_world(self) -> str | None:
+        """The world for a text without an ``@world`` line (see ``live.app_world``)."""
+        return live.app_world(self.chosen_world, self.file.mtime is None)
 
     @property
     def source(self) -> SpecTextArea:
@@ -215,7 +216,8 @@ class EditorScreen(Screen):
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")
-        self._live_worker = self._live(self.source.text, self.file.name, self.generation, limits)
+        self._live_worker = self._live(self.source.text, self.file.name, self.fallback_world, self.generation,
+                                       limits)
 
     def action_compare(self) -> None:
         """Rebuild with the long limits, for an automaton the live limits stopped."""
@@ -227,7 +229,7 @@ class EditorScreen(Screen):
         self.notify(f"building with the long limits (at most {seconds / 60:.0f} min); typing stops it")
 
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
-    def _live(self, text: str, filename: str, generation: int, limits: live.Limits) -> None:
+    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits) -> None:
         from planner.automata import AutomatonTooLarge
 
         worker = get_current_worker()
@@ -239,9 +241,10 @@ class EditorScreen(Screen):
             self.app.call_from_thread(self._status, "checked · waiting for the engine (a plan is running)…")
 
         started = time.perf_counter()
-        analysis = live.check(text, filename, self.vocabulary)
+        checked = live.check(text, filename, world)
+        analysis = checked.analysis
         rows = live.hierarchy_rows(analysis.spec) if analysis.ok else ()
-        self.post_message(TextChecked(generation, text, analysis, rows, time.perf_counter() - started))
+        self.post_message(TextChecked(generation, text, checked, rows, time.perf_counter() - started))
         if not analysis.ok or cancelled():
             return
         try:
@@ -265,6 +268,8 @@ class EditorScreen(Screen):
         if message.generation != self.generation:
             return
         self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
+        self.choice = message.checked.choice
+        self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
         self._problem_index = -1
         self._show_problems(message.analysis.diagnostics)
         if message.text == self.source.text:  # places in an older text would point at the wrong words
@@ -373,11 +378,12 @@ class EditorScreen(Screen):
     def action_plan(self) -> None:
         """Hand the text on screen to the plan screen, checked now if typing outran the worker."""
         text = self.source.text
-        analysis = self.analysis if text == self.analysed_text else live.check(text, self.file.name, self.vocabulary)
+        analysis = (self.analysis if text == self.analysed_text
+                    else live.check(text, self.file.name, self.fallback_world).analysis)
         if analysis is None or not analysis.ok:
             self.notify("fix the problems first: only a valid spec can be planned", severity="warning")
             return
-        self.app.plan_spec(text, self.file.name)
+        self.app.plan_spec(text, self.file.name, self.fallback_world)
 
     def _status(self, text: str) -> None:
         self.query_one("#status", Static).update(text)

@@ -33,7 +33,7 @@ from grammar.errors import HltlError
 from hltl_tui import plan_view
 from hltl_tui.engine import ENGINE, Cancelled, engine_turn
 from hltl_tui.keymap import PLAN, bindings
-from hltl_tui.plan_form import DEFAULT_WORLD, EDITOR_SPEC, FIELDS, PLACEHOLDERS, PlanRequest, read_form
+from hltl_tui.plan_form import EDITOR_SPEC, FIELDS, PLACEHOLDERS, PlanRequest, read_form
 from hltl_tui.screens.message import report_error
 
 __all__ = ["PlanScreen"]
@@ -85,6 +85,7 @@ class PlanScreen(Screen):
         self.launch = launch
         self.spec_text: str | None = None
         self.spec_file: str | None = None
+        self.spec_world: str | None = None  # the editor's world for a spec without an @world line
         self._run = 0                 # the newest run; older runs' messages are stale
         self._running: PlanRequest | None = None
         self._started: float | None = None  # when the newest run got the engine (None: not yet)
@@ -132,9 +133,10 @@ class PlanScreen(Screen):
         if self.spec_text is not None:
             self._offer_editor_spec()
 
-    def use_spec(self, text: str, filename: str) -> None:
-        """Plan the editor's spec (on the launch world) now; it stays a choice of the form."""
-        self.spec_text, self.spec_file = text, filename
+    def use_spec(self, text: str, filename: str, world: str | None) -> None:
+        """Plan the editor's spec now, on the world the editor checked it against (its @world,
+        else ``world``); it stays a choice of the form."""
+        self.spec_text, self.spec_file, self.spec_world = text, filename, world
         if self.is_mounted:
             self._offer_editor_spec()
 
@@ -198,7 +200,7 @@ class PlanScreen(Screen):
         objective = self.query_one("#plan-objective", Select).value
         return PlanRequest(str(source), objective=str(objective), spec_text=self.spec_text,
                            spec_file=self.spec_file or "<editor>",
-                           world=self.launch.world or DEFAULT_WORLD, **values)
+                           world=self.spec_world, **values)
 
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def _plan(self, request: PlanRequest, run: int) -> None:

@@ -152,7 +152,7 @@ def test_editor_spec_naming_an_unknown_proposition_is_reported_and_the_app_goes_
 
     async def steps(app, pilot):
         await pilot.pause()
-        app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl")
+        app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl", "office")
         await until(pilot, lambda: isinstance(app.screen, ErrorDialog) and app.screen.query("#dialog-text"))
         found["dialog"] = text(app.screen.query_one("#dialog-text"))
         await pilot.press("escape")
@@ -173,7 +173,7 @@ def test_infeasible_spec_says_so_in_the_panel():
     async def steps(app, pilot):
         await pilot.pause()
         fill(app, robots="1", heuristics="none")
-        app.plan_spec("root = F a\na = F (d5 & d7)\n", "never.hltl")
+        app.plan_spec("root = F a\na = F (d5 & d7)\n", "never.hltl", "office")
         await until(pilot, lambda: results(seen, Planned))
         found["panel"], found["status"] = text(app.screen.query_one("#plan-problem")), status(app)
 
@@ -311,7 +311,7 @@ def test_names_are_shown_as_written_not_as_markup():
     async def steps(app, pilot):
         await pilot.pause()
         fill(app, robots="1")
-        app.plan_spec("root = F a\na = F (d5 & default)\n", "notes/[bold]spec.hltl")
+        app.plan_spec("root = F a\na = F (d5 & default)\n", "notes/[bold]spec.hltl", "office")
         await pilot.pause()
         found["source"] = app.screen.query_one("#plan-source").query_one(SelectCurrent).query_one("#label")
         found["source"] = found["source"].render().plain
@@ -381,7 +381,7 @@ def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dial
         notify = app.notify
         app.notify = lambda message, **how: (notices.append(message), notify(message, **how))
         with engine_busy():
-            app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl")
+            app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl", "office")
             await until(pilot, lambda: planning(app))
             app.switch_mode("study")  # in front of a participant, say
             await pilot.pause()

@@ -28,8 +28,9 @@ def test_check_every_sample():
 def test_check_json_schema():
     result = hltl("check", "--json", "samples/specs/scenario3.hltl")
     report = json.loads(result.stdout)
-    assert set(report) == {"file", "ok", "root", "specs", "errors"}
+    assert set(report) == {"file", "ok", "root", "specs", "errors", "world"}
     assert report["ok"] and report["root"] == "phi1_1" and report["errors"] == []
+    assert report["world"] == "office"  # the file's @world line
     assert report["specs"]["phi2_1"] == {
         "level": 2, "leaf": False, "children": ["phi3_1", "phi3_2", "phi3_3"], "length": 5,
         "formula": "F phi3_1 & F phi3_2 & F phi3_3"}

@@ -80,8 +80,10 @@ def test_broken_scenario_reports_line(tmp_path):
     assert "s.yaml:1" in done.stderr and "no such file" in done.stderr
 
 
-def test_usage_errors():
-    assert hltl("plan", "samples/specs/scenario1.hltl").returncode == 2          # no --world
+def test_usage_errors(tmp_path):
+    spec = tmp_path / "no_world.hltl"
+    spec.write_text("root = F a\na = F d5\n")
+    assert hltl("plan", str(spec)).returncode == 2          # no --world and no @world line
     assert hltl("plan", "samples/scenarios/scenario1.yaml", "--heuristics", "magic").returncode == 2
 
 

@@ -1,0 +1,11 @@
+"""Aids for writing specs without a language model: completion, mission patterns,
+English readings and quick fixes.
+
+One module per aid, each a pure function of (text or ``Spec``, cursor, vocabulary),
+so the editor, the command line and the tests call the same code:
+
+- :mod:`grammar.authoring.completion` -- what may be typed at the cursor;
+- :mod:`grammar.authoring.patterns` -- the mission-pattern library (``patterns.yaml``);
+- :mod:`grammar.authoring.english` -- every spec read in plain English;
+- :mod:`grammar.authoring.fixes` -- the repairs attached to the checker's problems.
+"""

@@ -1,0 +1,254 @@
+"""Quick fixes: the repairs the checker attaches to its problems, and applying them.
+
+A fix is data (:class:`grammar.errors.Fix`: a title and edits), made here from
+what the checker knows when it reports a problem: apply a did-you-mean, close a
+parenthesis, wire a second root into the root (or put a new root over both),
+rename a duplicate, correct an ``Lk:`` label, move the atomic part of a mixed
+spec into a new leaf.  A fix is only offered when it is sure to repair what it
+names (a parenthesis fix re-parses the statement first).
+
+Fixes of different problems may touch the same text; :func:`fix_text` applies
+the first fix of each problem, skipping one that overlaps a fix already chosen,
+checks again and repeats, so overlapping fixes are applied one at a time.
+
+>>> from grammar.errors import Edit, Fix
+>>> apply("root = F a\\n", Fix("wire", (Edit(1, 11, 1, 11, " & F b"),)))
+'root = F a & F b\\n'
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Collection, Iterable, Sequence
+from dataclasses import dataclass
+
+from grammar.errors import Edit, Fix, FormulaSyntaxError
+from grammar.source import Chunk, strip_comment
+
+__all__ = ["fresh_name", "replace_word", "close_parentheses", "drop_parenthesis", "wire_into",
+           "new_root_over", "rename", "relabel", "split_leaf", "apply", "apply_all", "first_fixes",
+           "FixOutcome", "fix_text", "code_end", "body_start"]
+
+MAX_ROUNDS = 8  # fix_text stops after this many check-and-fix rounds
+
+
+def fresh_name(base: str, taken: Collection[str]) -> str:
+    """``base`` if free, else ``base_2``, ``base_3``, ...
+
+    >>> fresh_name("task", {"task", "task_2"})
+    'task_3'
+    """
+    if base not in taken:
+        return base
+    stem = re.sub(r"_[0-9]+$", "", base)
+    number = 2
+    while f"{stem}_{number}" in taken:
+        number += 1
+    return f"{stem}_{number}"
+
+
+# --- places in a statement ------------------------------------------------------------
+
+def code_end(chunk: Chunk) -> tuple[int, int]:
+    """(line, column) just after the last code character of ``chunk`` (comments excluded)."""
+    lines = chunk.text.split("\n")
+    for index in range(len(lines) - 1, -1, -1):
+        code = strip_comment(lines[index]).rstrip()
+        if code:
+            return chunk.first_line + index, len(code) + 1
+    return chunk.first_line, 1
+
+
+def body_start(chunk: Chunk) -> tuple[int, int]:
+    """(line, column) of the first character after ``=`` or ``:=``."""
+    first = chunk.text.split("\n", 1)[0]
+    match = re.match(r"\s*(?:L[0-9]+\s*:)?\s*[A-Za-z_][A-Za-z0-9_]*\s*:?=", first)
+    return chunk.first_line, (match.end() if match else 0) + 1
+
+
+def _parses(text: str) -> bool:
+    from grammar.parser import parse_statement
+
+    try:
+        parse_statement(text)
+    except FormulaSyntaxError:
+        return False
+    return True
+
+
+# --- the fixes ------------------------------------------------------------------------
+
+def replace_word(line: int, column: int, old: str, new: str) -> Fix:
+    """Change the word ``old`` at (line, column) to ``new`` (a did-you-mean)."""
+    return Fix(f"Change '{old}' to '{new}'", (Edit(line, column, line, column + len(old), new),))
+
+
+def close_parentheses(chunk: Chunk) -> Fix | None:
+    """Add the missing ``)`` at the end of the statement, when the statement then parses."""
+    code = "\n".join(strip_comment(line) for line in chunk.text.split("\n"))
+    missing = code.count("(") - code.count(")")
+    line, column = code_end(chunk)
+    closed = _insert(chunk.text, line - chunk.first_line + 1, column, ")" * missing)
+    if missing < 1 or not _parses(closed):
+        return None
+    what = "')'" if missing == 1 else f"{missing} ')'"
+    return Fix(f"Close the parenthesis: add {what} at the end of the definition",
+               (Edit(line, column, line, column, ")" * missing),))
+
+
+def drop_parenthesis(chunk: Chunk, line: int, column: int) -> Fix | None:
+    """Delete a ``)`` that has no ``(``, when the statement then parses."""
+    row = line - chunk.first_line + 1
+    if not _parses(_replace(chunk.text, row, column, row, column + 1, "")):
+        return None
+    return Fix("Delete this ')'", (Edit(line, column, line, column + 1, ""),))
+
+
+def wire_into(parent: str, parent_chunk: Chunk, name: str) -> Fix:
+    """Append ``& F name`` to the definition of ``parent``."""
+    line, column = code_end(parent_chunk)
+    return Fix(f"Add '{name}' to '{parent}' as '& F {name}'", (Edit(line, column, line, column, f" & F {name}"),))
+
+
+def new_root_over(names: Sequence[str], first_line: int, labels: Iterable[tuple[int, int, int]],
+                  taken: Collection[str]) -> Fix:
+    """A new root ``root = F a & F b`` above the first definition, every ``Lk:`` label one deeper.
+
+    ``labels`` are (line, column, k) of the labels written in the file.
+    """
+    labels = tuple(labels)
+    root = fresh_name("root", taken)
+    label = "L1: " if labels else ""
+    line_text = f"{label}{root} = " + " & ".join(f"F {n}" for n in names) + "\n"
+    edits = [Edit(line, column, line, column + len(f"L{k}"), f"L{k + 1}") for line, column, k in labels]
+    edits.append(Edit(first_line, 1, first_line, 1, line_text))
+    return Fix(f"Add a new root '{root}' over " + " and ".join(f"'{n}'" for n in names), tuple(edits))
+
+
+def rename(line: int, column: int, old: str, new: str, wire: tuple[str, Chunk] | None = None) -> Fix:
+    """Rename the definition of ``old`` at (line, column); ``wire``: also add it to that parent."""
+    edits = [Edit(line, column, line, column + len(old), new)]
+    title = f"Rename this '{old}' to '{new}'"
+    if wire is not None:
+        parent, chunk = wire
+        edits += wire_into(parent, chunk, new).edits
+        title += f" and add it to '{parent}'"
+    return Fix(title, tuple(sorted(edits, key=lambda e: (e.line, e.column))))
+
+
+def relabel(line: int, column: int, written: int, level: int) -> Fix:
+    """Correct ``L{written}:`` at (line, column) to ``L{level}:``."""
+    old = f"L{written}"
+    return Fix(f"Change the label to L{level}", (Edit(line, column, line, column + len(old), f"L{level}"),))
+
+
+def split_leaf(name: str, chunk: Chunk, composite: Sequence[str], atomic: Sequence[str],
+               indent: int, taken: Collection[str]) -> Fix:
+    """Move the atomic conjuncts of ``name`` into a new leaf, used as ``F leaf``.
+
+    ``composite`` and ``atomic`` are the conjuncts' texts; ``indent`` the column of the name.
+    """
+    leaf = fresh_name(f"{name}_leaf", taken)
+    line, column = body_start(chunk)
+    end_line, end_column = code_end(chunk)
+    body = " " + " & ".join([*composite, f"F {leaf}"])
+    new_line = "\n" + " " * (indent - 1) + f"{leaf} = " + " & ".join(atomic)
+    last_line = chunk.first_line + len(chunk.text.split("\n")) - 1
+    last_end = len(chunk.text.split("\n")[-1]) + 1
+    edits = [Edit(line, column, end_line, end_column, body)]
+    edits.append(Edit(last_line, last_end, last_line, last_end, new_line))
+    return Fix(f"Move {', '.join(atomic)} into a new leaf '{leaf}'", tuple(edits))
+
+
+# --- applying fixes -------------------------------------------------------------------
+
+def _offsets(text: str) -> list[int]:
+    """The offset of each line's first character (lines 1, 2, ... at indexes 0, 1, ...)."""
+    starts = [0]
+    for index, char in enumerate(text):
+        if char == "\n":
+            starts.append(index + 1)
+    return starts
+
+
+def _offset(starts: list[int], text: str, line: int, column: int) -> int:
+    if line > len(starts):
+        return len(text)
+    return min(starts[line - 1] + column - 1, len(text))
+
+
+def _replace(text: str, line: int, column: int, end_line: int, end_column: int, new: str) -> str:
+    starts = _offsets(text)
+    begin, end = _offset(starts, text, line, column), _offset(starts, text, end_line, end_column)
+    return text[:begin] + new + text[end:]
+
+
+def _insert(text: str, line: int, column: int, new: str) -> str:
+    return _replace(text, line, column, line, column, new)
+
+
+def apply_all(text: str, fixes: Iterable[Fix]) -> str:
+    """``text`` with the edits of ``fixes`` made (they must not overlap: see :func:`first_fixes`)."""
+    starts = _offsets(text)
+    edits = sorted((e for fix in fixes for e in fix.edits),
+                   key=lambda e: (e.line, e.column, e.end_line, e.end_column), reverse=True)
+    for edit in edits:
+        begin = _offset(starts, text, edit.line, edit.column)
+        end = _offset(starts, text, edit.end_line, edit.end_column)
+        text = text[:begin] + edit.text + text[end:]
+    return text
+
+
+def apply(text: str, fix: Fix) -> str:
+    """``text`` with one fix applied."""
+    return apply_all(text, (fix,))
+
+
+def _span(edit: Edit) -> tuple[tuple[int, int], tuple[int, int]]:
+    return (edit.line, edit.column), (edit.end_line, edit.end_column)
+
+
+def _overlap(a: Fix, b: Fix) -> bool:
+    """Edits overlap, or insert at one place (their order would matter)."""
+    for x in a.edits:
+        for y in b.edits:
+            (xs, xe), (ys, ye) = _span(x), _span(y)
+            if (xs < ye and ys < xe) or xs == ys or (xs == xe and ys <= xs <= ye) or (ys == ye and xs <= ys <= xe):
+                return True
+    return False
+
+
+def first_fixes(diagnostics) -> tuple[Fix, ...]:
+    """The first fix of each problem, leaving out those that overlap one chosen before."""
+    chosen: list[Fix] = []
+    for diagnostic in diagnostics:
+        if diagnostic.fixes and not any(_overlap(diagnostic.fixes[0], other) for other in chosen):
+            chosen.append(diagnostic.fixes[0])
+    return tuple(chosen)
+
+
+@dataclass(frozen=True)
+class FixOutcome:
+    """The text after fixing, the fixes applied (in order) and the last check of it."""
+
+    text: str
+    applied: tuple[Fix, ...]
+    analysis: object
+
+
+def fix_text(text: str, check: Callable[[str], object], rounds: int = MAX_ROUNDS) -> FixOutcome:
+    """Apply first fixes, check again, and repeat while a round still finds fixes.
+
+    ``check`` maps a text to an analysis with ``diagnostics`` (``grammar.analyse`` or the
+    planner's world-aware check).
+    """
+    applied: list[Fix] = []
+    analysis = check(text)
+    for _ in range(rounds):
+        chosen = first_fixes(analysis.diagnostics)
+        if not chosen:
+            break
+        text = apply_all(text, chosen)
+        applied.extend(chosen)
+        analysis = check(text)
+    return FixOutcome(text, tuple(applied), analysis)
