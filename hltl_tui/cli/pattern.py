@@ -1,0 +1,52 @@
+"""``hltl pattern NAME HOLE=VALUE ...``: one pattern filled in, printed as a formula on one line.
+
+    hltl pattern deliver from=p to=d10 action=carry --world office
+    hltl pattern visit l=d5,d7
+
+A list hole takes names separated by commas.  With ``--world`` every name must be
+the world's, of the hole's kind.  Exit 1 (with a did-you-mean) on an unknown
+pattern, hole or proposition, or when a hole is not given; 2 on a malformed argument.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "pattern", help="fill a mission pattern's holes and print the formula",
+        description="Print the formula of pattern NAME with its holes filled (HOLE=VALUE, a list "
+        "as l=d5,d7), on one line, in the syntax every command reads.")
+    parser.add_argument("name", metavar="NAME", help="a pattern (hltl patterns lists them)")
+    parser.add_argument("holes", nargs="*", metavar="HOLE=VALUE")
+    parser.add_argument("--world", metavar="WORLD", help="check the names against a world (name or file)")
+    parser.set_defaults(handler=run)
+
+
+def run(args) -> int:
+    from grammar.authoring.patterns import fill, find_pattern, instantiate
+    from grammar.printer import to_ascii
+
+    given = {}
+    for text in args.holes:
+        hole, sign, value = text.partition("=")
+        if not sign or not hole.strip() or not value.strip():
+            print(f"hltl pattern: holes are given as HOLE=VALUE, not {text!r}", file=sys.stderr)
+            return EXIT_USAGE
+        given[hole.strip()] = value
+    chosen = find_pattern(args.name)  # bad input raises HltlError: main() prints it and exits 1
+    values = fill(chosen, given, _vocabulary(args.world))
+    print(to_ascii(instantiate(chosen, values)))
+    return EXIT_OK
+
+
+def _vocabulary(world: str | None):
+    if world is None:
+        return None
+    from planner.vocabulary import vocabulary
+    from planner.world import find_world
+
+    return vocabulary(find_world(world))

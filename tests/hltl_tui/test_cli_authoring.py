@@ -1,0 +1,119 @@
+"""The authoring commands as a user runs them: patterns, pattern, explain, check --fix/--write."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tests.hltl_tui.test_cli_language import hltl
+
+
+def test_patterns_json_lists_every_pattern_with_the_issues_keys():
+    from grammar.authoring.patterns import patterns
+
+    result = hltl("patterns", "--json")
+    assert result.returncode == 0, result.stderr
+    listed = json.loads(result.stdout)
+    assert [entry["name"] for entry in listed] == list(patterns())
+    assert all({"name", "category", "description", "holes", "template"} <= set(e) for e in listed)
+    deliver = next(e for e in listed if e["name"] == "deliver")
+    assert deliver["holes"] == [{"name": "from", "kind": "region"}, {"name": "to", "kind": "region"},
+                                {"name": "action", "kind": "action"}]
+
+
+def test_patterns_table_names_the_patterns_without_a_finite_trace_meaning():
+    result = hltl("patterns")
+    assert result.returncode == 0 and "strict_ordered_visit" in result.stdout and "patrolling" in result.stdout
+
+
+def test_pattern_prints_a_formula_every_command_reads(tmp_path):
+    result = hltl("pattern", "deliver", "from=p", "to=d10", "action=carry", "--world", "office")
+    assert result.returncode == 0, result.stderr
+    formula = result.stdout.strip()
+    assert "\n" not in formula
+    spec = tmp_path / "d.hltl"
+    spec.write_text(f"@world office\nroot = F task\ntask = {formula}\n")
+    assert hltl("check", str(spec)).returncode == 0
+    assert hltl("pattern", "visit", "l=d5,d7").stdout.strip() == "F d5 & F d7"
+
+
+@pytest.mark.parametrize("args, words", [
+    (("delivr",), "did you mean 'deliver'?"),
+    (("deliver", "frm=p", "to=d10", "action=carry"), "did you mean 'from'?"),
+    (("deliver", "from=p"), "missing holes: to, action"),
+    (("deliver", "from=p", "to=d1O", "action=carry", "--world", "office"), "no proposition 'd1O'"),
+])
+def test_pattern_refuses_bad_input_with_exit_1(args, words):
+    result = hltl("pattern", *args)
+    assert result.returncode == 1 and words in result.stderr and "Traceback" not in result.stderr
+
+
+def test_pattern_with_a_malformed_hole_is_a_usage_error():
+    assert hltl("pattern", "visit", "l").returncode == 2
+
+
+def test_explain_reads_the_hierarchy_top_down():
+    result = hltl("explain", "samples/specs/scenario2.hltl")
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0] == "phi1_1: Do *phi2_1*, *phi2_2* and *phi2_3*, in any order."
+    assert lines[1].startswith("phi2_1: Deliver from p to d10 with carry")
+
+
+def test_explain_json_and_a_formula():
+    one = json.loads(hltl("explain", "samples/specs/scenario1.hltl", "--spec", "phi1_1", "--json").stdout)
+    assert one == [{"spec": "phi1_1", "english": "Do *phi2_1* and *phi2_2*, in any order."}]
+    alone = json.loads(hltl("explain", "--formula", "G (a -> F b)", "--json").stdout)
+    assert alone == [{"spec": None, "english": "Whenever a holds, b holds then or later."}]
+    wrong = hltl("explain", "samples/specs/scenario1.hltl", "--spec", "phi2_3")
+    assert wrong.returncode == 1 and "did you mean" in wrong.stderr
+
+
+BROKEN = "@world office\nroot = F a & F b\na = F (d5 & X dispse\nb = F g\nc = F d7\n"
+FIXED = "@world office\nroot = F a & F b & F c\na = F (d5 & X dispose)\nb = F g\nc = F d7\n"
+
+
+def test_check_fix_prints_the_diff_and_write_applies_it(tmp_path):
+    path = tmp_path / "broken.hltl"
+    path.write_text(BROKEN)
+    shown = hltl("check", str(path), "--fix")
+    assert shown.returncode == 0, shown.stderr
+    assert "-a = F (d5 & X dispse" in shown.stdout and "+a = F (d5 & X dispose)" in shown.stdout
+    assert path.read_text() == BROKEN  # --fix alone writes nothing
+    written = hltl("check", str(path), "--fix", "--write")
+    assert written.returncode == 0 and path.read_text() == FIXED
+    assert hltl("check", str(path)).returncode == 0
+
+
+def test_check_fix_exits_1_when_the_fixed_text_still_has_problems(tmp_path):
+    path = tmp_path / "hopeless.hltl"
+    path.write_text("root = F (a &\n")
+    result = hltl("check", str(path), "--fix", "--json")
+    record = json.loads(result.stdout)
+    assert result.returncode == 1 and not record["ok"] and record["fixed"]["applied"] == []
+
+
+def test_check_fix_json_gives_the_fixes_as_data(tmp_path):
+    path = tmp_path / "broken.hltl"
+    path.write_text(BROKEN)
+    record = json.loads(hltl("check", str(path), "--fix", "--json").stdout)
+    assert record["ok"] and record["fixed"]["written"] is False
+    titles = [fix["title"] for fix in record["fixed"]["applied"]]
+    assert titles[0].startswith("Close the parenthesis") and "Change 'dispse' to 'dispose'" in titles
+    plain = json.loads(hltl("check", str(path), "--json").stdout)
+    assert plain["errors"][0]["fixes"][0]["edits"][0]["text"] == ")"
+
+
+def test_write_without_fix_is_a_usage_error(tmp_path):
+    path = tmp_path / "a.hltl"
+    path.write_text("root = F a\na = F x\n")
+    assert hltl("check", str(path), "--write").returncode == 2
+
+
+def test_check_honours_the_world_directive(tmp_path):
+    path = tmp_path / "w.hltl"
+    path.write_text("@world office\nroot = F a\na = F kitchn\n")
+    result = hltl("check", str(path))
+    assert result.returncode == 1 and "the world 'office' has no proposition 'kitchn'" in result.stderr
+    assert hltl("check", str(path), "--vocabulary", "kitchn").returncode == 0  # the command line first
