@@ -1,0 +1,84 @@
+"""Completion candidates as a function of (text, cursor, vocabulary)."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from grammar.authoring.completion import complete
+from grammar.operators import operators
+from grammar.vocabulary import Proposition, Vocabulary
+
+OFFICE = Vocabulary("office", tuple(Proposition(f"d{i}", "region", cells=((i, 1),)) for i in range(1, 15)) + (
+    Proposition("carry", "action", modes=(("x", "c"), ("c", "c"))), Proposition("carrybin", "action"),
+    Proposition("default", "action")))
+
+
+def texts(found):
+    return [c.text for c in found.candidates]
+
+
+def test_a_region_prefix_offers_the_regions_in_natural_order_with_their_cells():
+    found = complete("root = F (d1", (0, 12), OFFICE)
+    assert texts(found) == ["d1", "d10", "d11", "d12", "d13", "d14"]
+    assert (found.start, found.end, found.prefix) == (10, 12, "d1")
+    assert found.candidates[0].detail == "region · cell (1, 1)" and found.candidates[0].kind == "region"
+
+
+def test_actions_come_with_the_mode_change_they_make():
+    found = complete("a = F (carr", (0, 11), OFFICE)
+    assert texts(found) == ["carry", "carrybin"]
+    assert found.candidates[0].detail == "action · x → c, c → c"
+
+
+def test_specs_and_macros_of_the_buffer_but_not_the_one_being_defined():
+    text = "safe := G !d1\nroot = F task1 & F t\ntask1 = F (d2 & s"
+    assert texts(complete(text, (1, 20), OFFICE)) == ["task1", "true"]
+    assert texts(complete(text, (2, 17), OFFICE)) == ["safe"]
+    assert complete(text, (2, 17), OFFICE).candidates[0].kind == "macro"
+
+
+def test_operators_with_their_unicode_spelling_and_meaning():
+    found = complete("a = F b ", (0, 8), OFFICE, explicit=True)
+    until = next(c for c in found.candidates if c.text == "U")
+    assert until.kind == "operator" and until.detail.startswith("U 𝒰 — until: the left side holds until")
+    assert {c.text for c in found.candidates if c.kind == "operator"} == {op.ascii for op in operators().values()}
+    assert texts(complete("a = F b & l", (0, 11), OFFICE)) == ["last"]
+
+
+@pytest.mark.parametrize("text, cursor", [
+    ("root = F a\nta", (1, 2)),                 # a new definition's name
+    ("root = F a\n  tas = F x", (1, 5)),        # a name before '='
+    ("root = F a # d1", (0, 15)),               # a comment
+    ("root = F d14", (0, 12)),                  # the word is whole and nothing else starts so
+    ("root = F a ", (0, 11)),                   # no word, not asked
+])
+def test_nothing_is_offered_where_nothing_fits(text, cursor):
+    assert texts(complete(text, cursor, OFFICE)) == []
+
+
+def test_a_formula_continued_on_the_next_line_is_completed():
+    assert texts(complete("root = F (d2 &\n    d1", (1, 6), OFFICE))[:2] == ["d1", "d10"]
+    assert texts(complete("root = F d2 &\n    d1", (1, 6), OFFICE))[:2] == ["d1", "d10"]
+
+
+def test_the_world_directive_completes_worlds_and_none():
+    assert texts(complete("@world o", (0, 8), worlds=("office",))) == ["office"]
+    assert texts(complete("@world n", (0, 8), worlds=("office",))) == ["none"]
+    assert texts(complete("@w", (0, 2))) == ["world"]
+
+
+def test_a_word_after_the_cursor_is_replaced_whole():
+    found = complete("root = F (d1x & d2)", (0, 12), OFFICE)
+    assert (found.start, found.end) == (10, 13)
+
+
+@given(st.text(alphabet="ab d1(&)\n=F#@:L", max_size=30), st.data())
+def test_completion_never_fails_and_offers_only_what_starts_with_the_word(text, data):
+    lines = text.split("\n")
+    row = data.draw(st.integers(0, len(lines) - 1))
+    column = data.draw(st.integers(0, len(lines[row])))
+    found = complete(text, (row, column), OFFICE, explicit=data.draw(st.booleans()))
+    assert all(c.text.startswith(found.prefix) for c in found.candidates)
+    assert found.start <= column <= found.end
