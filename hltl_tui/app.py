@@ -66,6 +66,11 @@ def make_app(launch: Launch = Launch()):
             self.switch_mode("plan")
             self.screen.use_spec(text, filename, world)
 
+        def get_system_commands(self, screen):
+            """The palette: Textual's commands and the screen's own (the editor's authoring aids)."""
+            yield from super().get_system_commands(screen)
+            yield from getattr(screen, "palette_commands", lambda: ())()
+
         def check_action(self, action: str, parameters: tuple) -> bool | None:
             """App keys (mode switches, the palette) are the screens' to refuse: a study
             participant mid-session must not reach the researcher's screens."""

@@ -34,6 +34,10 @@ EDITOR = (
     Key("editor.next_problem", "f8", "next_problem", "Next problem"),
     Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", priority=True),
     Key("editor.plan", "f5", "plan", "Plan this spec"),
+    Key("editor.quick_fix", "f4", "quick_fix", "Quick fix"),  # f5-f7 are the text area's selection keys
+    Key("editor.insert_pattern", "ctrl+t", "insert_pattern", "Insert pattern", priority=True),
+    Key("editor.new_task", "ctrl+n", "new_task", "New task from pattern", priority=True),
+    Key("editor.complete", "ctrl+space,ctrl+@", "complete", "Complete", show=False, priority=True),
 )
 
 PLAN = (

@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass
 
 __all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
-           "hierarchy_rows", "app_world", "STARTER", "DEFAULT_WORLD"]
+           "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD"]
 
 DEFAULT_WORLD = "office"  # the world of a new file when the app was given none
 
@@ -88,6 +88,15 @@ def check(text: str, filename: str, world: str | None = None):
     from planner.vocabulary import check_spec_text
 
     return check_spec_text(text, filename, fallback=world)
+
+
+def readings(checked) -> dict[str, str]:
+    """The English of every spec of a text that checks (name -> reading), names read in its world."""
+    if not checked.ok:
+        return {}
+    from grammar.authoring.english import read_spec
+
+    return {r.spec: r.english for r in read_spec(checked.analysis.spec, checked.choice.vocabulary)}
 
 
 def hierarchy_rows(spec) -> tuple[Row, ...]:

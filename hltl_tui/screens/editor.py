@@ -5,6 +5,12 @@ text, then sizes every formula's automaton, then compares with the flattened
 standard formula, posting each result as soon as it has it.  Results of an older
 text are dropped by their generation number, and panels still showing an older
 text's figures are dimmed.  The disk is touched only through ``SpecFile``.
+
+The authoring aids are the core's (``grammar.authoring``): completion under the
+cursor as a word is typed, the English reading of the spec under the cursor, quick
+fixes of the problem at the cursor, and mission patterns inserted at the cursor or
+added as a new task.  Every change they make is one edit of the text area, so one
+undo reverts it.
 """
 
 from __future__ import annotations
@@ -25,6 +31,7 @@ from hltl_tui.engine import Cancelled, engine_turn
 from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile
+from hltl_tui.widgets.completion import CompletionPopup
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
 from hltl_tui.widgets.spec_text import SpecTextArea
 
@@ -37,12 +44,14 @@ MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
 class TextChecked(Message):
-    """The check of the text of ``generation`` (``planner.vocabulary.Checked``) and the text itself."""
+    """The check of the text of ``generation`` (``planner.vocabulary.Checked``), the text itself,
+    and the English reading of each spec (name -> text) when it checks."""
 
-    def __init__(self, generation: int, text: str, checked, rows, seconds: float):
+    def __init__(self, generation: int, text: str, checked, rows, seconds: float, readings=None):
         super().__init__()
         self.generation, self.text, self.checked, self.rows, self.seconds = (
             generation, text, checked, rows, seconds)
+        self.readings = readings or {}
 
     @property
     def analysis(self):
@@ -88,6 +97,7 @@ class EditorScreen(Screen):
         self.rows = ()
         self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
         self.choice = None  # the world the shown check used (planner.vocabulary.WorldChoice)
+        self.readings: dict[str, str] = {}  # spec -> English, for the text last checked
         self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
@@ -102,6 +112,7 @@ class EditorScreen(Screen):
             yield SpecTextArea(id="source")
             with Vertical(id="insight"):
                 yield HierarchyTree("spec", id="hierarchy")
+                yield Static("", id="reading", markup=False)
                 yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
                 yield ComparisonPanel("", id="comparison")
         yield Static("", id="problems", markup=False)
@@ -109,11 +120,14 @@ class EditorScreen(Screen):
             yield Static("", id="status", markup=False)
             yield Static("", id="world", markup=False)
         yield Footer()
+        yield CompletionPopup(id="completion")
 
     def on_mount(self) -> None:
         self.query_one("#hierarchy").border_title = "hierarchy"
         self.query_one("#sizes").border_title = "automata (Enter: show one)"
         self.query_one("#comparison").border_title = "hierarchical vs flat"
+        self.query_one("#reading").border_title = "in English"
+        self.source.popup = self.query_one(CompletionPopup)
         self._open(Path(self.launch.spec) if self.launch.spec else None)
 
     @property
@@ -244,7 +258,8 @@ class EditorScreen(Screen):
         checked = live.check(text, filename, world)
         analysis = checked.analysis
         rows = live.hierarchy_rows(analysis.spec) if analysis.ok else ()
-        self.post_message(TextChecked(generation, text, checked, rows, time.perf_counter() - started))
+        readings = live.readings(checked)
+        self.post_message(TextChecked(generation, text, checked, rows, time.perf_counter() - started, readings))
         if not analysis.ok or cancelled():
             return
         try:
@@ -269,7 +284,9 @@ class EditorScreen(Screen):
             return
         self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
         self.choice = message.checked.choice
+        self.readings = message.readings
         self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
+        self._show_reading()
         self._problem_index = -1
         self._show_problems(message.analysis.diagnostics)
         if message.text == self.source.text:  # places in an older text would point at the wrong words
@@ -387,3 +404,188 @@ class EditorScreen(Screen):
 
     def _status(self, text: str) -> None:
         self.query_one("#status", Static).update(text)
+
+    # --- authoring aids: completion, reading, quick fixes, patterns ------------
+
+    @property
+    def vocabulary(self):
+        """The vocabulary of the world the last check used (None: no world)."""
+        return self.choice.vocabulary if self.choice is not None else None
+
+    @property
+    def popup(self) -> CompletionPopup:
+        return self.query_one(CompletionPopup)
+
+    def _completions(self, explicit: bool = False):
+        from grammar.authoring.completion import complete
+        from planner.vocabulary import bundled_world_names
+
+        return complete(self.source.text, self.source.cursor_location, self.vocabulary, explicit=explicit,
+                        worlds=bundled_world_names())
+
+    @on(SpecTextArea.CompletionWanted)
+    def _offer_completions(self) -> None:
+        self._show_completions(self._completions())
+
+    def action_complete(self) -> None:
+        """Complete the word at the cursor even before a letter is typed (everything when empty)."""
+        self.source.focus()
+        self._show_completions(self._completions(explicit=True))
+
+    def _show_completions(self, found) -> None:
+        if found.candidates:
+            self.popup.show(found, self.source.cursor_screen_offset)
+        else:
+            self.popup.hide()
+
+    @on(SpecTextArea.CompletionChosen)
+    def _take_completion(self) -> None:
+        chosen = self.popup.chosen()
+        self.popup.hide()
+        if chosen is None:
+            return
+        found = self._completions(explicit=True)  # the word as it is now
+        row = self.source.cursor_location[0]
+        self.source.replace(chosen.text, (row, found.start), (row, found.end))
+
+    @on(TextArea.SelectionChanged, "#source")
+    def _cursor_moved(self) -> None:
+        self._show_reading()
+
+    def _show_reading(self) -> None:
+        """The English of the spec under the cursor (the root's when the cursor is elsewhere)."""
+        from grammar.authoring.edits import definition_at
+
+        panel = self.query_one("#reading", Static)
+        if not self.readings:
+            panel.update("(a reading needs a text that checks)")
+            return
+        name = definition_at(self.source.text, self.source.cursor_location[0])
+        spec = self.analysis.spec if self.analysis is not None else None
+        if name not in self.readings and spec is not None:
+            name = spec.root
+        panel.update(f"{name}: {self.readings.get(name, '')}")
+
+    def _problem_here(self):
+        """The problem with fixes nearest the cursor (on its line first), or None."""
+        row, column = self.source.cursor_location
+        fixable = [d for d in (self.analysis.diagnostics if self.analysis else ()) if d.fixes]
+        if not fixable:
+            return None
+        return min(fixable, key=lambda d: (d.line - 1 != row, abs(d.line - 1 - row), abs(d.column - 1 - column)))
+
+    def action_quick_fix(self) -> None:
+        from hltl_tui.screens.fixes import FixDialog
+
+        if self.source.text != self.analysed_text:
+            self.notify("checking the latest change; ask again in a moment")
+            return
+        problem = self._problem_here()
+        if problem is None:
+            self.notify("no problem here has a quick fix")
+            return
+        self.app.push_screen(FixDialog(problem), self._apply_fix)
+
+    def _apply_fix(self, fix) -> None:
+        """Make ``fix`` as one edit of the text area (so one undo takes it back)."""
+        from grammar.authoring.fixes import apply
+
+        if fix is None:
+            return
+        before = self.source.text
+        after = apply(before, fix)
+        start, end, inserted = _changed_span(before, after)
+        self.source.replace(inserted, _location(before, start), _location(before, end))
+        self.notify(fix.title, markup=False)
+
+    def action_insert_pattern(self) -> None:
+        """A pattern, its holes filled, inserted at the cursor."""
+        self._pick_pattern("Insert pattern at the cursor", self._insert_formula)
+
+    def action_new_task(self) -> None:
+        """A pattern as a new leaf, wired into the parent of the spec under the cursor."""
+        if self.analysis is None or not self.analysis.ok or self.source.text != self.analysed_text:
+            self.notify("a new task goes into a spec that checks: fix the problems first", severity="warning")
+            return
+        self._pick_pattern("New task from pattern", self._add_task)
+
+    def _pick_pattern(self, title: str, then) -> None:
+        from grammar.authoring.patterns import instantiate, pattern
+        from hltl_tui.screens.patterns import HoleForm, PatternPicker
+
+        specs = self.analysis.spec.names if self.analysis is not None and self.analysis.ok else ()
+
+        def picked(name: str | None) -> None:
+            if name is not None:
+                chosen = pattern(name)
+                self.app.push_screen(HoleForm(chosen, self.vocabulary, self.source.text, specs),
+                                     lambda values: then(instantiate(chosen, values)) if values else None)
+
+        self.app.push_screen(PatternPicker(title), picked)
+
+    def _insert_formula(self, formula) -> None:
+        from grammar.authoring.edits import insertion
+
+        cursor = self.source.cursor_location
+        self.source.replace(insertion(self.source.text, cursor, formula), cursor, cursor)
+        self.source.focus()
+
+    def _add_task(self, formula) -> None:
+        from grammar.authoring.edits import new_task
+
+        fix, _ = new_task(self.source.text, self.analysis.spec, self.source.cursor_location[0], formula)
+        self._apply_fix(fix)
+        self.source.focus()
+
+    def action_choose_world(self) -> None:
+        """The app's world, for texts without an @world line (a bundled name, a world file, or none)."""
+        current = self.chosen_world or (self.choice.value if self.choice and self.choice.value else "office")
+        self.app.push_screen(PathDialog("World for files without an @world line (office, a .yaml file, "
+                                        "or none):", current), self._world_chosen)
+
+    def _world_chosen(self, answer: str | None) -> None:
+        from grammar import HltlError
+        from planner.vocabulary import choose_world
+
+        if not answer:
+            return
+        try:
+            choose_world("", self.file.name, world=answer)
+        except HltlError as error:
+            report_error(self, "That world cannot be used", error.render())
+            return
+        self.chosen_world = answer
+        if self.choice is not None and self.choice.origin == "@world":
+            self.notify("this file's @world line decides its world; yours applies to files without one")
+        self._recheck_now()
+
+    def palette_commands(self):
+        """The editor's commands in the command palette (``StudioApp.get_system_commands``)."""
+        from textual.app import SystemCommand
+
+        yield SystemCommand("Insert pattern…", "a mission pattern, its holes filled, at the cursor",
+                            self.action_insert_pattern)
+        yield SystemCommand("New task from pattern…", "a pattern as a new leaf under the spec at the cursor",
+                            self.action_new_task)
+        yield SystemCommand("Quick fix…", "the repairs of the problem at the cursor", self.action_quick_fix)
+        yield SystemCommand("Complete word", "what may be typed at the cursor", self.action_complete)
+        yield SystemCommand("Choose world…", "the world a file without an @world line is checked against",
+                            self.action_choose_world)
+
+
+def _changed_span(before: str, after: str) -> tuple[int, int, str]:
+    """The smallest (start, end) of ``before`` that, replaced by the returned text, gives ``after``."""
+    start = 0
+    while start < min(len(before), len(after)) and before[start] == after[start]:
+        start += 1
+    end_before, end_after = len(before), len(after)
+    while end_before > start and end_after > start and before[end_before - 1] == after[end_after - 1]:
+        end_before -= 1
+        end_after -= 1
+    return start, end_before, after[start:end_after]
+
+
+def _location(text: str, offset: int) -> tuple[int, int]:
+    """The (row, column) of a character offset."""
+    row = text.count("\n", 0, offset)
+    return row, offset - (text.rfind("\n", 0, offset) + 1)

@@ -4,6 +4,10 @@ Textual colours text from tree-sitter captures; there is no tree-sitter grammar
 for H-LTL_f, so this fills the same highlight map from ``grammar.tokens``
 instead (byte offsets per line, as Textual expects) and adds one more style,
 ``hltl.error``, for the place of each problem the checker reported.
+
+While the completion popup (``popup``) is open, the keys it needs (up, down, Tab,
+Enter, Escape) go to it; every other key closes it.  Typing a letter of a word
+asks the screen for completions (``CompletionWanted``).
 """
 
 from __future__ import annotations
@@ -11,7 +15,9 @@ from __future__ import annotations
 import dataclasses
 
 from rich.style import Style
+from textual import events
 from textual._text_area_theme import TextAreaTheme
+from textual.message import Message
 from textual.widgets import TextArea
 
 __all__ = ["SpecTextArea", "STYLE_OF_KIND"]
@@ -41,11 +47,41 @@ class SpecTextArea(TextArea):
 
     _problems: tuple[tuple[int, int], ...] = ()  # (row, column), 0-based; TextArea colours during __init__
 
+    class CompletionWanted(Message):
+        """A word is being typed (or the popup's word changed): complete it."""
+
+    class CompletionChosen(Message):
+        """Tab or Enter took the popup's highlighted candidate."""
+
     def __init__(self, text: str = "", **kwargs):
         super().__init__(text, soft_wrap=False, tab_behavior="indent", show_line_numbers=True,
                          highlight_cursor_line=True, **kwargs)
         self.register_theme(_theme())
         self.theme = "hltl"
+        self.popup = None  # the screen's CompletionPopup
+
+    async def _on_key(self, event: events.Key) -> None:
+        popup = self.popup
+        if popup is not None and popup.is_open and event.key in ("up", "down", "tab", "enter", "escape"):
+            event.stop()
+            event.prevent_default()
+            if event.key in ("up", "down"):
+                popup.move(-1 if event.key == "up" else 1)
+            elif event.key == "escape":
+                popup.hide()
+            else:
+                self.post_message(self.CompletionChosen())
+            return
+        await super()._on_key(event)
+        typed = event.character is not None and (event.character.isalnum() or event.character in "_@")
+        if typed or (event.key == "backspace" and popup is not None and popup.is_open):
+            self.post_message(self.CompletionWanted())
+        elif popup is not None and popup.is_open:
+            popup.hide()
+
+    def on_mouse_down(self) -> None:
+        if self.popup is not None:
+            self.popup.hide()
 
     def show_problems(self, places) -> None:
         """Underline the word at each ``(line, column)`` (1-based, as diagnostics give them)."""

@@ -1,0 +1,150 @@
+"""Choosing a mission pattern and filling its holes: two small dialogs the editor chains.
+
+``PatternPicker`` lists the library with each pattern's description, holes, template and
+an example reading; its result is a pattern's name.  ``HoleForm`` asks for the holes,
+with the editor's completion under each field; its result is the checked values.
+"""
+
+from __future__ import annotations
+
+from textual.app import ComposeResult
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.screen import ModalScreen
+from textual.widgets import Button, Input, Label, OptionList, Static
+from textual.widgets.option_list import Option
+
+__all__ = ["PatternPicker", "HoleForm", "about"]
+
+HINTS = 6  # candidates shown under a hole's field
+
+
+def about(chosen) -> str:
+    """What the picker shows of a pattern: description, holes, template, an example and its reading."""
+    from grammar.authoring.english import read_formula
+    from grammar.authoring.patterns import instantiate
+    from grammar.printer import to_ascii
+
+    holes = ", ".join(f"{h.name} ({h.describe})" for h in chosen.holes)
+    lines = [chosen.description, "", f"holes: {holes}", f"template: {chosen.template}"]
+    if chosen.example is not None:
+        example = instantiate(chosen, dict(chosen.example.holes))
+        lines += ["", f"for example: {to_ascii(example)}", f"reads: {read_formula(example)}"]
+    if chosen.source:
+        lines += ["", f"from: {chosen.source}"]
+    return "\n".join(lines)
+
+
+class PatternPicker(ModalScreen):
+    """The pattern library; Enter picks the highlighted pattern, Escape closes."""
+
+    BINDINGS = [Binding("escape", "dismiss_none", "Close")]
+
+    def __init__(self, title: str):
+        super().__init__(classes="dialog")
+        self._title = title
+
+    def compose(self) -> ComposeResult:
+        from grammar.authoring.patterns import patterns
+
+        with Vertical(id="dialog", classes="wide"):
+            yield Label(self._title, id="dialog-title", markup=False)
+            with Horizontal(id="pattern-body"):
+                yield OptionList(*(Option(f"{p.name}  ({p.category})", id=p.name) for p in patterns().values()),
+                                 id="pattern-list")
+                yield Static("", id="pattern-about", markup=False)
+
+    def on_mount(self) -> None:
+        self.query_one("#pattern-list", OptionList).focus()
+        self.query_one("#pattern-list", OptionList).highlighted = 0
+
+    def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
+        from grammar.authoring.patterns import pattern
+
+        self.query_one("#pattern-about", Static).update(about(pattern(event.option.id)))
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        self.dismiss(event.option.id)
+
+    def action_dismiss_none(self) -> None:
+        self.dismiss(None)
+
+
+class HoleForm(ModalScreen):
+    """One field per hole of ``chosen``; Enter in the last field (or Insert) checks and returns the values.
+
+    ``context`` is the editor's text: its specs are offered as names, as the editor offers them.
+    """
+
+    BINDINGS = [Binding("escape", "dismiss_none", "Cancel")]
+
+    def __init__(self, chosen, vocabulary, context: str, specs=()):
+        super().__init__(classes="dialog")
+        self.chosen, self.vocabulary, self.context, self.specs = chosen, vocabulary, context, tuple(specs)
+
+    def compose(self) -> ComposeResult:
+        with Vertical(id="dialog", classes="wide"):
+            yield Label(f"{self.chosen.name}: {self.chosen.description}", id="dialog-title", markup=False)
+            with VerticalScroll(id="hole-fields"):
+                for hole in self.chosen.holes:
+                    example = "d5,d7" if hole.is_list else "d5"
+                    yield Label(f"{hole.name} — {hole.describe}" + (" (names separated by commas)"
+                                                                   if hole.is_list else ""), markup=False)
+                    yield Input(id=f"hole-{hole.name}", placeholder=example)
+                    yield Static("", id=f"hint-{hole.name}", classes="hole-hint", markup=False)
+            yield Static("", id="hole-errors", markup=False)
+            with Horizontal(id="dialog-buttons"):
+                yield Button("Insert", id="insert", variant="primary")
+                yield Button("Cancel", id="cancel")
+
+    def on_mount(self) -> None:
+        self.query(Input).first().focus()
+
+    def candidates(self, value: str) -> list:
+        """Names that may complete the last item of ``value`` (the editor's completion)."""
+        from grammar.authoring.completion import complete
+
+        line = f"_ = {value}"
+        text = f"{self.context}\n{line}"
+        found = complete(text, (text.count("\n"), len(line)), self.vocabulary)
+        return [c for c in found.candidates if c.kind != "operator"]
+
+    def on_input_changed(self, event: Input.Changed) -> None:
+        hole = event.input.id.removeprefix("hole-")
+        shown = self.candidates(event.value)[:HINTS]
+        self.query_one(f"#hint-{hole}", Static).update("  ".join(f"{c.text} ({c.detail})" for c in shown))
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        found = self.candidates(event.value)
+        if found and found[0].text != event.value.rsplit(",", 1)[-1].strip():
+            head = event.value.rsplit(",", 1)[0] + "," if "," in event.value else ""
+            event.input.value = head + found[0].text  # Enter first takes the first candidate
+            return
+        fields = list(self.query(Input))
+        index = fields.index(event.input)
+        if index + 1 < len(fields):
+            fields[index + 1].focus()
+        else:
+            self._done()
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        if event.button.id == "insert":
+            self._done()
+        else:
+            self.dismiss(None)
+
+    def _done(self) -> None:
+        from grammar.authoring.patterns import fill
+        from grammar.errors import HltlError
+
+        given = {h.name: self.query_one(f"#hole-{h.name}", Input).value for h in self.chosen.holes
+                 if self.query_one(f"#hole-{h.name}", Input).value.strip()}
+        try:
+            values = fill(self.chosen, given, self.vocabulary, self.specs)
+        except HltlError as error:
+            self.query_one("#hole-errors", Static).update("\n".join(d.message for d in error.diagnostics))
+            return
+        self.dismiss(values)
+
+    def action_dismiss_none(self) -> None:
+        self.dismiss(None)

@@ -1,0 +1,64 @@
+"""The completion popup: an option list that floats under the editor's cursor.
+
+It never takes focus; the text area hands it the keys it wants (up, down, Tab,
+Enter, Escape) only while it is open, so typing is never held up when nothing
+matches.  What it lists comes from ``grammar.authoring.completion``.
+"""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual.geometry import Offset
+from textual.widgets import OptionList
+from textual.widgets.option_list import Option
+
+__all__ = ["CompletionPopup", "SHOWN"]
+
+SHOWN = 8  # rows before the list scrolls
+
+_KIND_STYLE = {"region": "green", "action": "magenta", "spec": "bold cyan", "macro": "cyan",
+               "operator": "yellow", "world": "green", "directive": "yellow", "proposition": ""}
+
+
+class CompletionPopup(OptionList, can_focus=False):
+    """Candidates for the word at the cursor; ``completions`` is what it shows (or None)."""
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.completions = None
+        self.display = False
+
+    @property
+    def is_open(self) -> bool:
+        return self.display and self.completions is not None
+
+    def show(self, completions, at: Offset) -> None:
+        """List ``completions`` with its first candidate highlighted, below ``at`` (screen cells)."""
+        self.completions = completions
+        self.clear_options()
+        self.add_options([Option(_label(c), id=str(i)) for i, c in enumerate(completions.candidates)])
+        self.highlighted = 0
+        self.styles.height = min(len(completions.candidates), SHOWN) + 2
+        self.styles.offset = (max(at.x - len(completions.prefix), 0), at.y + 1)
+        self.display = True
+
+    def hide(self) -> None:
+        self.display = False
+        self.completions = None
+
+    def chosen(self):
+        """The highlighted candidate (None when closed)."""
+        if not self.is_open or self.highlighted is None:
+            return None
+        return self.completions.candidates[self.highlighted]
+
+    def move(self, step: int) -> None:
+        if self.is_open:
+            count = len(self.completions.candidates)
+            self.highlighted = ((self.highlighted or 0) + step) % count
+
+
+def _label(candidate) -> Text:
+    label = Text(candidate.text, style=_KIND_STYLE.get(candidate.kind, ""))
+    label.append(f"  {candidate.detail}", style="dim")
+    return label
