@@ -2,7 +2,9 @@
 
 Read with the grammar's own lexer (``hltl.lark`` stays the one source of syntax),
 one line at a time, so a character the language does not know is marked
-``invalid`` and the rest of the line is still read.
+``invalid`` and the rest of the line is still read.  A directive line
+(``@world office``) is not a formula: its ``@world`` is a ``directive`` word and
+its value a ``name``.
 """
 
 from __future__ import annotations
@@ -15,7 +17,8 @@ from grammar.operators import PUNCTUATION, by_spelling
 
 __all__ = ["KINDS", "classify"]
 
-KINDS = ("temporal", "boolean", "name", "definition", "level", "constant", "comment", "punctuation", "invalid")
+KINDS = ("temporal", "boolean", "name", "definition", "level", "constant", "comment", "punctuation", "invalid",
+         "directive")
 
 
 
@@ -31,7 +34,10 @@ def classify(line: str) -> tuple[tuple[int, int, str], ...]:
 ('F', 'temporal'), ('x', 'name'), ('# note', 'comment')]
     """
     from grammar.parser import lark_parser
+    from grammar.source import is_directive
 
+    if is_directive(line):
+        return _directive(line)
     words: list[tuple[int, int, str]] = []
     start = 0
     while start < len(line):
@@ -46,6 +52,19 @@ def classify(line: str) -> tuple[tuple[int, int, str], ...]:
             words.append((bad, bad + 1, "invalid"))
             start = bad + 1
     return tuple(_mark_definition(words, line))
+
+
+def _directive(line: str) -> tuple[tuple[int, int, str], ...]:
+    """``@name`` as a directive word, each word of the value as a name, then the comment."""
+    import re
+
+    comment = line.find("#")
+    code = line if comment < 0 else line[:comment]
+    words = [(m.start(), m.end(), "directive" if i == 0 else "name")
+             for i, m in enumerate(re.finditer(r"\S+", code))]
+    if comment >= 0:
+        words.append((comment, len(line), "comment"))
+    return tuple(words)
 
 
 def _kind(token_type: str, text: str) -> str:

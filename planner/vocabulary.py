@@ -75,6 +75,8 @@ class WorldChoice:
             return f"{len(self.names)} given propositions ({self.origin})"
         if self.value == NO_WORLD:
             return f"no world ({self.origin} none): propositions are not checked"
+        if self.value:
+            return f"world {self.value} ({self.origin}), which cannot be read"
         return "no world: propositions are not checked"
 
 

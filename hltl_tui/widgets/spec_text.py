@@ -32,6 +32,7 @@ STYLE_OF_KIND = {
     "comment": "comment",
     "punctuation": "punctuation.bracket",
     "invalid": "hltl.error",
+    "directive": "keyword",
 }
 ERROR = "hltl.error"
 

@@ -60,3 +60,11 @@ def test_every_bundled_spec_names_its_world():
         "example1", "example1_fine", "example1_standard", "expressiveness",
         "study_task4", "study_task4_standard", "study_task5", "study_task5_standard"}
     assert all(world == "office" for stem, world in named.items() if stem.startswith(("scenario", "flat")))
+
+
+def test_a_directive_line_is_coloured_as_a_directive_not_as_invalid():
+    from grammar.tokens import classify
+
+    line = "@world ../worlds/office.yaml  # ours"
+    assert [(line[s:e], kind) for s, e, kind in classify(line)] == [
+        ("@world", "directive"), ("../worlds/office.yaml", "name"), ("# ours", "comment")]

@@ -117,3 +117,15 @@ def test_check_honours_the_world_directive(tmp_path):
     result = hltl("check", str(path))
     assert result.returncode == 1 and "the world 'office' has no proposition 'kitchn'" in result.stderr
     assert hltl("check", str(path), "--vocabulary", "kitchn").returncode == 0  # the command line first
+
+
+def test_the_other_commands_read_files_with_the_directive(tmp_path):
+    flat = hltl("flatten", "samples/specs/scenario1.hltl")
+    assert flat.returncode == 0 and "@world office" in flat.stdout
+    again = tmp_path / "flat.hltl"
+    again.write_text(flat.stdout)
+    assert hltl("check", str(again)).returncode == 0
+    for args in (("automaton", "samples/specs/scenario1.hltl"), ("compare", "samples/specs/scenario1.hltl"),
+                 ("explain", "samples/specs/study_task5.hltl")):
+        result = hltl(*args)
+        assert result.returncode == 0, (args, result.stderr)

@@ -46,6 +46,8 @@ def test_a_misspelt_world_is_a_problem_at_the_directive_with_a_fix():
     assert (first.line, first.column, first.code) == (1, 8, "unknown-world")
     assert "did you mean 'office'?" in first.message
     assert first.fixes[0].edits[0].text == "office"
+    assert checked.choice.describe() == "world ofice (@world), which cannot be read"
+    assert check_spec_text("@world none\n" + SPEC, "s.hltl").choice.describe().startswith("no world (@world none)")
 
 
 def test_a_world_given_on_the_command_line_that_cannot_be_read_raises():
