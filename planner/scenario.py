@@ -75,9 +75,7 @@ def load_scenario(path: str | Path) -> Scenario:
     world = load_world(_named_file(doc, path, "world"))
     spec = load_spec_file(_named_file(doc, path, "spec"))
     count, seed, starts, group = _robots(doc, data.get("robots") or {})
-    planner = data.get("planner") or {}
-    if not isinstance(planner, dict):
-        raise doc.error(ScenarioError, ("planner",), "'planner' must be a mapping of option defaults")
+    planner = _planner(doc, data.get("planner") or {})
     scenario = Scenario(str(data.get("name", path.stem)), world, spec, count, seed, starts, group,
                         dict(planner), str(data.get("description", "")))
     if starts is not None:
@@ -93,6 +91,43 @@ def _named_file(doc: YamlDoc, path: Path, key: str) -> Path:
     if not target.is_file():
         raise doc.error(ScenarioError, (key,), f"no such file: {value} (looked in {path.parent})")
     return target
+
+
+def _planner(doc: YamlDoc, planner) -> dict:
+    """The ``planner:`` defaults, each checked at its line (a bad one would fail every run later)."""
+    from planner.settings import PLANNER_KEYS
+
+    if not isinstance(planner, dict):
+        raise doc.error(ScenarioError, ("planner",), "'planner' must be a mapping of option defaults")
+    for key, value in planner.items():
+        if key not in PLANNER_KEYS:
+            raise doc.error(ScenarioError, ("planner", key), f"unknown key '{key}' "
+                            f"(expected: {', '.join(PLANNER_KEYS)})")
+        problem = _planner_value(key, value)
+        if problem:
+            raise doc.error(ScenarioError, ("planner", key), f"'{key}' {problem}, not {value!r}")
+    return dict(planner)
+
+
+def _planner_value(key: str, value) -> str | None:
+    """Why ``value`` cannot be the default of ``key``, or None."""
+    from planner.planning import parse_heuristics
+
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if key == "heuristics":
+        try:
+            parse_heuristics(str(value))
+        except ValueError as error:
+            return f"must be all, none or a list of heuristics ({error})"
+    elif key == "objective" and value not in ("sum", "minmax"):
+        return "must be sum or minmax"
+    elif key == "weight" and not (number and value >= 0):
+        return "must be a number of at least 0"
+    elif key == "omega" and not (number and 0 <= value <= 1):
+        return "must be a number between 0 and 1"
+    elif key == "timeout" and not (number and value > 0):
+        return "must be a positive number of seconds"
+    return None
 
 
 def _robots(doc: YamlDoc, robots):

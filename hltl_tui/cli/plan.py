@@ -1,7 +1,9 @@
 """``hltl plan``: task allocation and planning for a team of robots on a world.
 
     hltl plan SCENARIO.yaml [options]
-    hltl plan --world WORLD.yaml SPEC.hltl [options]
+    hltl plan --world WORLD SPEC.hltl [options]
+
+Defaults come from ``planner.settings``, the same the app's plan form starts from.
 
 Exit codes: 0 a verified plan, 1 errors in the input (or a plan that failed
 verification), 2 usage errors, 3 no plan (infeasible or out of time).
@@ -14,11 +16,11 @@ import sys
 from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds,
                                  print_json)
 
+# Shown in --help without importing the planner (slow); a test holds them to planner.settings.
+DEFAULTS_SAID = {"robots": 6, "seed": 0, "timeout": 120, "omega": 0.9}
+
 EXIT_NO_PLAN = 3
 SHOW = ("map", "gantt")
-
-
-DEFAULT_TIMEOUT = 120.0  # a plan command never hangs: without --timeout it stops after this
 
 
 def register(subparsers) -> None:
@@ -29,18 +31,23 @@ def register(subparsers) -> None:
         epilog="exit codes: 0 verified plan, 1 input errors, 2 usage, 3 no plan found")
     parser.add_argument("file", metavar="SCENARIO.yaml|SPEC.hltl",
                         help="a scenario file, or a spec file together with --world")
-    parser.add_argument("--world", metavar="WORLD.yaml", help="world file (with a spec file)")
-    parser.add_argument("--robots", type=positive_int, metavar="N", help="number of robots (sampled starts)")
-    parser.add_argument("--seed", type=int, metavar="S", help="seed for sampling start cells")
+    parser.add_argument("--world", metavar="WORLD",
+                        help="with a spec file: a bundled world (office) or a world file")
+    parser.add_argument("--robots", type=positive_int, metavar="N",
+                        help=f"number of robots, sampled with --seed (default: the scenario's, else "
+                             f"{DEFAULTS_SAID['robots']})")
+    parser.add_argument("--seed", type=int, metavar="S",
+                        help=f"seed for sampling start cells (default: the scenario's, else {DEFAULTS_SAID['seed']})")
     parser.add_argument("--starts", metavar='"x,y x,y ..."', help="explicit start cells")
     parser.add_argument("--heuristics", metavar="all|none|order,switch,automaton,distance|bound",
                         help="heuristics to use (default: all); 'bound' alone (or with order, "
                              "switch) is an admissible A* estimate: optimal like 'none', faster")
     parser.add_argument("--weight", type=float, metavar="W", help="automaton guidance weight")
     parser.add_argument("--objective", choices=("sum", "minmax"), help="cost to minimise")
-    parser.add_argument("--omega", type=float, metavar="W", help="min-max mix (default 0.9)")
+    parser.add_argument("--omega", type=float, metavar="W", help=f"min-max mix (default: the scenario's, else {DEFAULTS_SAID['omega']})")
     parser.add_argument("--timeout", type=positive_seconds, metavar="SEC",
-                        help=f"time budget for automata and search (default {DEFAULT_TIMEOUT:g} s)")
+                        help=f"time budget for automata and search (default: the scenario's, else "
+                             f"{DEFAULTS_SAID['timeout']} s)")
     parser.add_argument("--json", action="store_true", help="write the result as JSON")
     parser.add_argument("--show", default="map,gantt", metavar="map,gantt",
                         help="what to draw besides the summary (default: map,gantt; 'none')")
@@ -75,9 +82,11 @@ def _shows(text: str) -> set[str]:
 
 
 def _problem(args):
-    from planner import PlanOptions, make_problem, parse_heuristics
+    """The problem and options: the shared defaults, the scenario's, then the options given."""
+    from planner import make_problem, parse_heuristics
     from grammar.check import load_spec_file
     from planner.scenario import load_scenario
+    from planner.settings import settings_for
     from planner.world_format import find_world
 
     _shows(args.show)
@@ -87,33 +96,19 @@ def _problem(args):
         if args.world:
             raise ValueError("--world goes with a spec file, not a scenario")
         scenario = load_scenario(args.file)
-        world, spec, defaults = scenario.world, scenario.spec, scenario.planner
-        robots = scenario.team(count=args.robots, seed=args.seed, starts=_starts(args.starts))
+        world, spec, base = scenario.world, scenario.spec, settings_for(scenario)
     else:
         if not args.world:
-            raise ValueError("a spec file needs --world WORLD.yaml (or give a scenario file)")
-        world, spec, defaults = find_world(args.world), load_spec_file(args.file), {}
-        from planner.problem import robots_at
-
-        starts = _starts(args.starts) or world.sample_starts(args.robots or 1, args.seed or 0)
-        robots = robots_at(world, starts)
-    if args.starts and args.robots and args.robots != len(robots):
-        raise ValueError(f"--robots {args.robots} but --starts gives {len(robots)} cells")
-
-    def pick(name, default):
-        value = getattr(args, name)
-        return value if value is not None else defaults.get(name, default)
-
-    options = PlanOptions(
-        heuristics=parse_heuristics(str(pick("heuristics", "all"))),
-        weight=float(pick("weight", PlanOptions().weight)),
-        objective=str(pick("objective", "sum")),
-        omega=float(pick("omega", 0.9)),
-        timeout=pick("timeout", DEFAULT_TIMEOUT),
-    )
-    if options.objective not in ("sum", "minmax"):
-        raise ValueError(f"objective must be sum or minmax, not {options.objective!r}")
-    return make_problem(world, spec, robots), options
+            raise ValueError("a spec file needs --world WORLD (or give a scenario file)")
+        world, spec, base = find_world(args.world), load_spec_file(args.file), settings_for(None)
+    starts = _starts(args.starts)
+    if starts and args.robots and args.robots != len(starts):
+        raise ValueError(f"--robots {args.robots} but --starts gives {len(starts)} cells")
+    heuristics = parse_heuristics(args.heuristics) if args.heuristics is not None else None
+    settings = base.override(robots=args.robots, seed=args.seed, starts=starts, heuristics=heuristics,
+                             objective=args.objective, weight=args.weight, omega=args.omega,
+                             timeout=args.timeout)
+    return make_problem(world, spec, settings.team(world)), settings.options()
 
 
 def _check_numbers(args) -> None:
