@@ -50,11 +50,15 @@ def print_error(error: HltlError) -> None:
         console.print(f"... and {len(error.diagnostics) - 20} more")
 
 
+def json_text(data) -> str:
+    """``data`` as the JSON the CLI prints (and the app saves): indented, NaN as null."""
+    return json.dumps(_finite(data), indent=2, ensure_ascii=False) + "\n"
+
+
 def print_json(data) -> None:
     """JSON on stdout; a reader that stops early (``| head``) is not an error."""
     try:
-        json.dump(_finite(data), sys.stdout, indent=2, ensure_ascii=False)
-        sys.stdout.write("\n")
+        sys.stdout.write(json_text(data))
         sys.stdout.flush()
     except BrokenPipeError:
         import os

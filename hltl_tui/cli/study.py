@@ -180,10 +180,9 @@ def _scripted(store, record, session, script, args) -> int:
 @_reporting
 def _analyze(args) -> int:
     from studies.analysis import DEFAULT_MIN_ACCURACY, analyze, frame
-    from studies.store import Store
+    from studies.export import recorded_answers
 
-    with Store(args.db, create=False) as store:
-        rows = store.answers()
+    rows = recorded_answers(args.db)
     minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
     report = analyze(frame(rows), min_accuracy=minimum, max_attention_failures=args.max_attention_failures)
     written = []
@@ -220,27 +219,21 @@ def _print_report(report: dict, written) -> None:
 
 @_reporting
 def _export(args) -> int:
-    import csv
+    from studies.export import answers_csv, recorded_answers
 
-    from studies.store import ANSWER_COLUMNS, Store
-
-    with Store(args.db, create=False) as store:
-        rows = store.answers()
+    rows = recorded_answers(args.db)
+    text = answers_csv(rows)
+    if args.csv == "-":
+        sys.stdout.write(text)
+        return EXIT_OK
     try:
-        out = sys.stdout if args.csv == "-" else open(args.csv, "w", newline="", encoding="utf-8")
+        with open(args.csv, "w", newline="", encoding="utf-8") as out:
+            out.write(text)
     except OSError as error:
         from grammar.errors import Diagnostic, HltlError
 
         raise HltlError(Diagnostic(error.strerror or str(error), args.csv)) from None
-    try:
-        writer = csv.DictWriter(out, fieldnames=ANSWER_COLUMNS, extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(rows)
-    finally:
-        if out is not sys.stdout:
-            out.close()
-    if out is not sys.stdout:
-        print(f"wrote {len(rows)} answers to {args.csv}")
+    print(f"wrote {len(rows)} answers to {args.csv}")
     return EXIT_OK
 
 
