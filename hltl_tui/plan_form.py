@@ -10,9 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from planner.planning import PlanOptions
+from planner.settings import Settings, heuristics_text, settings_for
 
-__all__ = ["EDITOR_SPEC", "DEFAULT_WORLD", "FIELDS", "PLACEHOLDERS", "read_form", "PlanRequest"]
+__all__ = ["EDITOR_SPEC", "DEFAULT_WORLD", "FIELDS", "PLACEHOLDERS", "task_defaults", "form_texts", "read_form",
+           "PlanRequest"]
 
 EDITOR_SPEC = "<editor>"  # the source value meaning "the spec the editor handed over"
 DEFAULT_WORLD = "office"  # what the editor's spec is planned on without --world
@@ -51,11 +52,9 @@ def _timeout(text: str) -> float:
 
 
 def _starts(text: str):
-    """Start cells, or None to sample them with the seed."""
+    """Start cells (an empty field samples them with the seed)."""
     from planner.problem import parse_cells
 
-    if not text.strip():
-        return None
     try:
         cells = parse_cells(text)
     except ValueError as error:
@@ -63,11 +62,9 @@ def _starts(text: str):
     return cells or None
 
 
-def _optional_number(name: str, low: float, high: float | None = None):
-    """A reader for a number field that may stay empty (then the scenario's value is used)."""
-    def read(text: str) -> float | None:
-        if not text.strip():
-            return None
+def _number(name: str, low: float, high: float | None = None):
+    """A reader for a number field between ``low`` and ``high``."""
+    def read(text: str) -> float:
         try:
             value = float(text.strip())
         except ValueError:
@@ -79,31 +76,48 @@ def _optional_number(name: str, low: float, high: float | None = None):
     return read
 
 
-# id, label, default, reader: the text fields, in the order the form shows them
+# id, label, reader: the text fields, in the order the form shows them.  Each is filled with
+# the task's own setting (planner.settings); an emptied field means that setting again.
 FIELDS = (
-    ("robots", "Robots", "6", _robots),
-    ("seed", "Seed", "1", lambda text: _integer(text, "seed")),
-    ("starts", "Start cells (x,y x,y …)", "", _starts),
-    ("heuristics", "Heuristics (all, none, bound, list)", "all", _heuristics),
-    ("weight", "Automaton guide weight w", "", _optional_number("weight", 0.0)),
-    ("omega", "ω of min-max", "", _optional_number("omega", 0.0, 1.0)),
-    ("timeout", "Timeout (s)", "120", _timeout),
+    ("robots", "Robots", _robots),
+    ("seed", "Seed", lambda text: _integer(text, "seed")),
+    ("starts", "Start cells (x,y x,y …)", _starts),
+    ("heuristics", "Heuristics (all, none, bound, list)", _heuristics),
+    ("weight", "Automaton guide weight w", _number("weight", 0.0)),
+    ("omega", "ω of min-max", _number("omega", 0.0, 1.0)),
+    ("timeout", "Timeout (s)", _timeout),
 )
 
+PLACEHOLDERS = {"starts": "empty: by the seed"}
 
-# what an empty optional field means, shown inside it
-PLACEHOLDERS = {"starts": "empty: sampled by the seed",
-                "weight": f"empty: the scenario's or {PlanOptions.weight:g}",
-                "omega": f"empty: the scenario's or {PlanOptions.omega:g}"}
+
+def task_defaults(source: str, world: str = DEFAULT_WORLD) -> tuple[Settings, str]:
+    """What a task plans with unless the form says otherwise, and its description: a scenario's
+    settings and words, or the shared defaults for the editor's spec (``hltl plan``'s too)."""
+    from planner import bundled_scenarios, load_scenario
+
+    if source == EDITOR_SPEC:
+        return settings_for(None), f"The editor's spec on the {world} world."
+    scenario = load_scenario(bundled_scenarios()[source])
+    return settings_for(scenario), scenario.description
+
+
+def form_texts(settings: Settings) -> dict[str, str]:
+    """What each field shows for ``settings``."""
+    starts = " ".join(f"{x},{y}" for x, y in settings.starts) if settings.starts else ""
+    return {"robots": str(settings.robots), "seed": "" if settings.seed is None else str(settings.seed),
+            "starts": starts, "heuristics": heuristics_text(settings.heuristics),
+            "weight": f"{settings.weight:g}", "omega": f"{settings.omega:g}", "timeout": f"{settings.timeout:g}"}
 
 
 def read_form(texts: dict[str, str]) -> tuple[dict, dict[str, str]]:
-    """The form's values by field id, and a message for each field that is wrong (a field not
-    given reads as its default)."""
+    """The form's values by field id (None: empty, the task's own), and a message for each
+    field that is wrong."""
     values, errors = {}, {}
-    for name, _, default, reader in FIELDS:
+    for name, _, reader in FIELDS:
+        text = texts.get(name, "")
         try:
-            values[name] = reader(texts.get(name, default))
+            values[name] = reader(text) if text.strip() else None
         except ValueError as error:
             errors[name] = str(error)
     return values, errors
@@ -114,46 +128,44 @@ class PlanRequest:
     """One run's inputs, fixed when the user asks, so the worker reads no widgets."""
 
     source: str                 # a bundled scenario's name, or EDITOR_SPEC
-    robots: int
-    seed: int
-    heuristics: frozenset[str]
-    objective: str
-    timeout: float
-    starts: tuple | None = None  # given cells (then they set the team's size), or sampled by seed
-    weight: float | None = None  # None: the scenario's, else the planner's default
-    omega: float | None = None
+    settings: Settings = Settings()
     spec_text: str | None = None
     spec_file: str = "<editor>"
     world: str = DEFAULT_WORLD
 
+    @property
+    def timeout(self) -> float:
+        return self.settings.timeout
+
+    @property
+    def objective(self) -> str:
+        return self.settings.objective
+
+    @property
+    def stem(self) -> str:
+        """A short name for files made from this run (``scenario1``, ``myspec``)."""
+        from pathlib import Path
+
+        return Path(self.spec_file).stem if self.source == EDITOR_SPEC else self.source
+
     def describe(self) -> str:
         task = f"{self.spec_file} on {self.world}" if self.source == EDITOR_SPEC else self.source
-        team = (f"{len(self.starts)} robots at given cells" if self.starts
-                else f"{self.robots} robots (seed {self.seed})")
-        return f"{task} · {team} · {self.objective}"
+        return f"{task} · {self.settings.describe_team()} · {self.settings.objective}"
 
     def build(self):
         """The checked problem and the options; input errors raise HltlError."""
-        from planner import PlanOptions, make_problem
+        from planner import make_problem
 
-        world, spec, robots, defaults = self._task()
-        weight = self.weight if self.weight is not None else defaults.get("weight", PlanOptions.weight)
-        omega = self.omega if self.omega is not None else defaults.get("omega", PlanOptions.omega)
-        options = PlanOptions(heuristics=self.heuristics, objective=self.objective, timeout=self.timeout,
-                              weight=float(weight), omega=float(omega))
-        return make_problem(world, spec, robots), options
+        world, spec = self._task()
+        return make_problem(world, spec, self.settings.team(world)), self.settings.options()
 
     def _task(self):
-        """World, spec, team and the scenario's option defaults (weight, omega)."""
+        """The world and the spec to plan."""
         from grammar import load_spec
-        from planner import bundled_scenarios, load_scenario, robots_at
+        from planner import bundled_scenarios, load_scenario
         from planner.world_format import find_world
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])
-            team = scenario.team(count=self.robots, seed=self.seed, starts=self.starts)
-            return scenario.world, scenario.spec, team, scenario.planner
-        world = find_world(self.world)
-        spec = load_spec(self.spec_text or "", self.spec_file)
-        starts = self.starts or world.sample_starts(self.robots, self.seed)
-        return world, spec, robots_at(world, starts), {}
+            return scenario.world, scenario.spec
+        return find_world(self.world), load_spec(self.spec_text or "", self.spec_file)

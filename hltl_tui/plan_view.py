@@ -10,15 +10,30 @@ from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
-__all__ = ["COLOURS", "LEAF_MARKS", "summary", "grid_map", "timeline", "instant"]
+from hltl_tui import durations
+
+__all__ = ["COLOURS", "LEAF_MARKS", "ROBOT_MARKS", "robot_mark", "summary", "grid_map", "legend", "timeline",
+           "instant"]
 
 COLOURS = ("red", "green", "blue", "magenta", "cyan", "yellow", "bright_red", "bright_green",
            "bright_blue", "bright_magenta")
 LEAF_MARKS = "abcdefghijklmnopqrstuvwxyz"
+# One character per robot on the map (drawn in reverse video): digits, then capitals, so r10
+# and r1 never look alike; past 35 robots they share '+'.
+ROBOT_MARKS = "123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ"
 
 
 def colour(robot: int) -> str:
     return COLOURS[robot % len(COLOURS)]
+
+
+def robot_mark(robot: int) -> str:
+    """The map's character for the robot at index ``robot`` (0 is r1).
+
+    >>> robot_mark(0), robot_mark(9), robot_mark(10)
+    ('1', 'A', 'B')
+    """
+    return ROBOT_MARKS[robot] if robot < len(ROBOT_MARKS) else "+"
 
 
 def summary(result) -> Table:
@@ -34,7 +49,7 @@ def summary(result) -> Table:
         table.add_row("horizon / makespan", f"{plan.horizon} / {plan.makespan}  ({plan.schedule} layout)")
         verdict = "[green]verified[/]" if result.verified else "[red]FAILED[/] " + escape("; ".join(result.problems))
         table.add_row("verification", verdict)
-    table.add_row("runtime", f"{result.runtime_s:.3f} s")
+    table.add_row("runtime", durations.seconds(result.runtime_s, 3))
     table.add_row("search", f"{result.expanded} expanded, {result.generated} generated")
     if result.message:
         table.add_row("note", escape(result.message))
@@ -70,11 +85,47 @@ def _cell(world, cell, marked: dict, owner: dict) -> tuple[str, str]:
     if ch == "#":
         return "█", "grey37"
     if cell in marked:
-        return str(marked[cell] + 1)[-1], f"bold reverse {colour(marked[cell])}"
+        return robot_mark(marked[cell]), f"bold reverse {colour(marked[cell])}"
     if cell in owner:
         region = sorted(world.regions_at(cell))
         return (region[0][0] if region else "·"), colour(owner[cell])
     return (ch if ch != "." else " "), "dim"
+
+
+def legend(plan, world, at: int | None = None) -> Text:
+    """What the map's characters mean: walls, the world's own marks, paths and robots."""
+    text = Text()
+
+    def entry(mark: str, style: str, words: str) -> None:
+        if text:
+            text.append("  ")
+        text.append(mark, style=style)
+        text.append(f" {words}")
+
+    entry("█", "grey37", "wall")
+    for ch, names in _marked_regions(world):
+        shown = ", ".join(names[:3]) + (f" … ({len(names)})" if len(names) > 3 else "")
+        entry(ch, "dim", shown)
+    entry("·", "default", "path (or the initial of a region on it)")
+    if text:
+        text.append("  ")
+    for r in range(len(plan.robots)):
+        text.append(robot_mark(r), style=f"bold reverse {colour(r)}")
+    names = plan.robots[0].name + (f"…{plan.robots[-1].name}" if len(plan.robots) > 1 else "")
+    text.append(f" {names} {'at t' if at is not None else 'at the start'}")
+    return text
+
+
+def _marked_regions(world) -> list[tuple[str, list[str]]]:
+    """Each character of the world's grid that is not wall or floor, with the regions on it."""
+    found: dict[str, list[str]] = {}
+    for y in range(world.height, 0, -1):
+        for x in range(1, world.width + 1):
+            ch = world.char((x, y))
+            if ch not in "#.":
+                names = found.setdefault(ch, [])
+                names.extend(n for n in sorted(world.regions_at((x, y))) if n not in names)
+    return sorted(found.items())
 
 
 def timeline(plan, spec, at: int | None = None) -> Table:
@@ -82,9 +133,9 @@ def timeline(plan, spec, at: int | None = None) -> Table:
     leaves = list(spec.leaves)
     marks = {leaf: LEAF_MARKS[i % len(LEAF_MARKS)] for i, leaf in enumerate(leaves)}
     table = Table(title="timeline (instants left to right)", show_lines=False, box=None)
-    table.add_column("robot")
-    table.add_column("work")
-    table.add_column("cost", justify="right")
+    table.add_column("robot", no_wrap=True)
+    table.add_column("work", overflow="fold")  # a long plan folds onto more lines, never cut
+    table.add_column("cost", justify="right", no_wrap=True)
     for r, robot in enumerate(plan.robots):
         row = Text()
         for t, leaf in enumerate(plan.leaf_timeline(r)):
@@ -96,13 +147,16 @@ def timeline(plan, spec, at: int | None = None) -> Table:
 
 
 def instant(plan, at: int) -> Table:
-    """What every robot is doing at instant ``at``: cell, mode, last action, leaf, labels."""
-    table = Table(title=f"t = {at} of {plan.horizon}", box=None, padding=(0, 1))
-    for name in ("robot", "cell", "mode", "action", "leaf", "labels"):
-        table.add_column(name)
+    """What every robot is doing at instant ``at``: cell, mode, last action, leaf, and the regions
+    it is in (its labels are those regions and the action)."""
+    table = Table(title=f"t = {at} of {plan.horizon}", box=None, padding=(0, 1, 0, 0))
+    for name in ("robot", "cell", "mode", "action", "leaf"):  # short words: never cut
+        table.add_column(name, no_wrap=True)
+    table.add_column("regions", min_width=7)  # wraps between names
     for r, (robot, step) in enumerate(zip(plan.robots, plan.steps[at])):
         x, y = step.cell
-        labels = " ".join(sorted(step.labels))
-        table.add_row(Text(robot.name, style=f"bold {colour(r)}"), f"{x},{y}", escape(step.mode),
-                      escape(step.action), escape(step.spec or "· idle"), escape(labels))
+        labels = " ".join(sorted(step.labels - {step.action}))
+        name = Text.assemble((robot_mark(r), f"bold reverse {colour(r)}"), " ", (robot.name, f"bold {colour(r)}"))
+        table.add_row(name, f"{x},{y}", escape(step.mode), escape(step.action), escape(step.spec or "· idle"),
+                      escape(labels))
     return table

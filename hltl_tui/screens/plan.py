@@ -23,22 +23,24 @@ from pathlib import Path
 from rich.text import Text
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, VerticalScroll
+from textual.containers import Horizontal
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Button, Footer, Header, Input, Label, Select, Static
+from textual.widgets import Button, Footer, Header, Input, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from grammar.errors import HltlError
-from hltl_tui import plan_view
+from hltl_tui import durations
 from hltl_tui.engine import ENGINE, Cancelled, engine_turn
 from hltl_tui.keymap import PLAN, bindings
-from hltl_tui.plan_form import DEFAULT_WORLD, EDITOR_SPEC, FIELDS, PLACEHOLDERS, PlanRequest, read_form
+from hltl_tui.plan_form import DEFAULT_WORLD, EDITOR_SPEC, PlanRequest, read_form, task_defaults
 from hltl_tui.screens.message import report_error
+from hltl_tui.widgets.plan_panels import PlanForm, ResultPane
 
 __all__ = ["PlanScreen"]
 
 PROGRESS_EVERY = 0.1      # seconds between progress reports from the worker
+PLAY_STEP = 0.4           # seconds per instant while the plan plays
 
 
 # --- messages from the worker --------------------------------------------------------
@@ -67,14 +69,6 @@ class Refused(Message):
         self.run, self.error = run, error
 
 
-class MapView(Static, can_focus=True):
-    """The map at instant t; focused after a plan so the step keys reach the screen."""
-
-
-class ResultPane(VerticalScroll, can_focus=False):
-    """Scrolls with the mouse but takes no focus, so ←/→ step through time, not sideways."""
-
-
 # --- the screen ----------------------------------------------------------------------
 
 class PlanScreen(Screen):
@@ -86,51 +80,53 @@ class PlanScreen(Screen):
         self.spec_text: str | None = None
         self.spec_file: str | None = None
         self._run = 0                 # the newest run; older runs' messages are stale
-        self._running: PlanRequest | None = None
+        self._active: PlanRequest | None = None
         self._started: float | None = None  # when the newest run got the engine (None: not yet)
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
         self._shown = None            # (problem, result) on display
         self._worker: Worker | None = None
         self._t = 0
+        self._defaults = None         # the chosen task's settings (Settings), once read
+        self._shown_stem = "plan"     # a name for files saved from the result on display
+        self._playing = False
+        self._description = ""
 
     def compose(self) -> ComposeResult:
         from planner import bundled_scenarios
 
+        names = list(bundled_scenarios())
+        if "scenario1" in names:  # the paper's first scenario opens the list
+            names.insert(0, names.pop(names.index("scenario1")))
         yield Header()
         with Horizontal(id="plan-body"):
-            with VerticalScroll(id="plan-form", can_focus=False):
-                with Horizontal(id="plan-buttons"):
-                    yield Button("Plan", id="plan-run", variant="primary")
-                    yield Button("Cancel", id="plan-cancel", disabled=True)
-                yield Static("", id="plan-form-errors", markup=False)
-                yield Label("Task")
-                names = list(bundled_scenarios())
-                yield Select([(n, n) for n in names], value="scenario1" if "scenario1" in names else names[0],
-                             allow_blank=False, id="plan-source")
-                for name, label, default, _ in FIELDS:
-                    yield Label(label)
-                    yield Input(default, id=f"plan-{name}", placeholder=PLACEHOLDERS.get(name, ""))
-                yield Label("Objective")
-                yield Select([("sum", "sum"), ("minmax", "minmax")], value="sum", allow_blank=False,
-                             id="plan-objective")
-            with ResultPane(id="plan-result"):
-                yield Static("", id="plan-title", markup=False)
-                yield Static("", id="plan-summary")
-                yield Static("", id="plan-problem", markup=False)
-                with Horizontal(id="plan-now"):
-                    yield MapView("", id="plan-map")
-                    yield Static("", id="plan-instant")
-                yield Static("", id="plan-timeline")
+            yield PlanForm(names, id="plan-form")
+            yield ResultPane(id="plan-result")
         yield Static("", id="plan-status", markup=False)
-        yield Footer()
+        yield Footer(compact=True)
 
     def on_mount(self) -> None:
-        self.query_one("#plan-problem").display = False
-        self.query_one("#plan-now").display = False
         self._ticker = self.set_interval(0.25, self._show_running, pause=True)  # elapsed time while running
+        self._player = self.set_interval(PLAY_STEP, self._play_step, pause=True)  # play: one instant a tick
         self._status(f"{self._key('plan.run')} or Plan runs the search")
+        self._choose_task(str(self.query_one("#plan-source", Select).value))
         if self.spec_text is not None:
             self._offer_editor_spec()
+
+    @on(Select.Changed, "#plan-source")
+    def _task_changed(self, event: Select.Changed) -> None:
+        self._choose_task(str(event.value))
+
+    def _choose_task(self, source: str) -> None:
+        """Fill the form with the task's own settings (those ``hltl plan`` would use) and words."""
+        try:
+            defaults, self._description = task_defaults(source, self.launch.world or DEFAULT_WORLD)
+        except HltlError as error:  # a broken bundled scenario is a bug, but say it, don't crash
+            report_error(self, f"Cannot read {source}", error.render())
+            return
+        self.query_one(PlanForm).fill(defaults, previous=self._defaults)
+        self._defaults = defaults
+        if self._shown is None:
+            self.query_one("#plan-description", Static).update(self._description)
 
     def use_spec(self, text: str, filename: str) -> None:
         """Plan the editor's spec (on the launch world) now; it stays a choice of the form."""
@@ -145,6 +141,7 @@ class PlanScreen(Screen):
         editor = Text(f"editor's spec: {Path(self.spec_file).name}")  # Text: a name is not markup
         source.set_options([(editor, EDITOR_SPEC), *((n, n) for n in bundled_scenarios())])
         source.value = EDITOR_SPEC
+        self._choose_task(EDITOR_SPEC)  # Select.Changed comes later; the run reads the form now
         self.action_run()
 
     # --- running -------------------------------------------------------------------
@@ -154,7 +151,7 @@ class PlanScreen(Screen):
         if request is None:
             return
         self._run += 1
-        self._running, self._started, self._counts = request, None, (0, 0)
+        self._active, self._started, self._counts = request, None, (0, 0)
         self._stop_live_checks()
         self.query_one("#plan-cancel", Button).disabled = False
         if self._shown is None:
@@ -179,26 +176,27 @@ class PlanScreen(Screen):
 
     @on(Button.Pressed, "#plan-cancel")
     def action_cancel(self) -> None:
-        if self._running is None:
+        if self._active is None:
             return
         self.workers.cancel_group(self, "plan")
-        self._status(f"cancelling {self._running.describe()} …")
+        self._status(f"cancelling {self._active.describe()} …")
 
     def _request(self) -> PlanRequest | None:
         """The form as a request, or None after marking what is wrong."""
-        texts = {name: self.query_one(f"#plan-{name}", Input).value for name, *_ in FIELDS}
-        values, errors = read_form(texts)
-        for name, *_ in FIELDS:
-            self.query_one(f"#plan-{name}", Input).set_class(name in errors, "-invalid")
-        self.query_one("#plan-form-errors", Static).update("\n".join(errors.values()))
+        form = self.query_one(PlanForm)
+        values, errors = read_form(form.texts())
+        form.mark(errors)
         if errors:
             self._status("fix the form first: " + "; ".join(errors))
             return None
+        if self._defaults is None:
+            self._status("the task could not be read: choose another")
+            return None
         source = self.query_one("#plan-source", Select).value
         objective = self.query_one("#plan-objective", Select).value
-        return PlanRequest(str(source), objective=str(objective), spec_text=self.spec_text,
-                           spec_file=self.spec_file or "<editor>",
-                           world=self.launch.world or DEFAULT_WORLD, **values)
+        settings = self._defaults.override(objective=str(objective), **values)
+        return PlanRequest(str(source), settings, spec_text=self.spec_text, spec_file=self.spec_file or "<editor>",
+                           world=self.launch.world or DEFAULT_WORLD)
 
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def _plan(self, request: PlanRequest, run: int) -> None:
@@ -243,32 +241,32 @@ class PlanScreen(Screen):
         return report
 
     def _progress(self, run: int, expanded: int, generated: int) -> None:
-        if run == self._run and self._running is not None:
+        if run == self._run and self._active is not None:
             self._counts = (expanded, generated)
             self._show_running()
 
     def on_engine_held(self, message: EngineHeld) -> None:
-        if message.run == self._run and self._running is not None:
+        if message.run == self._run and self._active is not None:
             self._started = message.at
             self._show_running()
 
     def _show_running(self) -> None:
         """The status while a run is on: waiting for the engine, or its clock and progress."""
-        if self._running is None:
+        if self._active is None:
             return
-        run, cancels = self._running, f"{self._key('plan.cancel')} cancels"
+        run, cancels = self._active, f"{self._key('plan.cancel')} cancels"
         if self._started is None and ENGINE.locked():  # held by someone else (or just now by this run)
             self._status(f"waiting for the engine (another build is running)… · {run.describe()} · "
                          f"{cancels}")
             return
         expanded, generated = self._counts
         elapsed = 0.0 if self._started is None else time.monotonic() - self._started
-        self._status(f"planning {run.describe()} · {elapsed:.1f} s of {run.timeout:g} s · {expanded:,} "
+        self._status(f"planning {run.describe()} · {durations.seconds(elapsed, 1)} of {run.timeout:g} s · {expanded:,} "
                      f"expanded, {generated:,} generated · {cancels}")
 
     def _finish(self) -> PlanRequest:
         """The run is over (whatever came of it): stop the clock, give back its request."""
-        request, self._running = self._running, None
+        request, self._active = self._active, None
         self._ticker.pause()
         self.query_one("#plan-cancel", Button).disabled = True
         self.refresh_bindings()
@@ -305,6 +303,7 @@ class PlanScreen(Screen):
         if result.status == "cancelled" and self._shown is not None:
             self._keep_previous(result)
             return
+        self._shown_stem = request.stem
         self._show(request.describe(), (message.problem, result), problem=_why_no_plan(result))
         self._status(_outcome(result) + (f" · {self._steps_hint()}" if result.plan else ""))
         if result.plan is not None:
@@ -320,40 +319,69 @@ class PlanScreen(Screen):
     def _show(self, title: str, shown, problem: str | None) -> None:
         """A finished run: title, summary, the problem panel if any, map and timeline if a plan."""
         self._shown, self._t = shown, 0
+        self._pause()
         result = None if shown is None else shown[1]
-        self.query_one("#plan-result").remove_class("-stale")
-        self.query_one("#plan-title", Static).update(title)
-        summary = self.query_one("#plan-summary", Static)
-        summary.display = result is not None
-        summary.update("" if result is None else plan_view.summary(result))
-        panel = self.query_one("#plan-problem", Static)
-        panel.display = problem is not None
-        panel.update(problem or "")
-        has_plan = result is not None and result.plan is not None
-        self.query_one("#plan-now").display = has_plan
-        self.query_one("#plan-timeline").display = has_plan
-        if has_plan:
+        self.query_one(ResultPane).show(title, self._description, result, problem)
+        if result is not None and result.plan is not None:
             self._draw_instant()
         self.refresh_bindings()
 
     def _draw_instant(self) -> None:
         problem, result = self._shown
-        plan = result.plan
-        grid = plan_view.grid_map(plan, problem.world, at=self._t)
-        grid.rstrip()  # the CLI's trailing blank line would pad the map's frame
-        self.query_one("#plan-map", Static).update(grid)
-        self.query_one("#plan-instant", Static).update(plan_view.instant(plan, self._t))
-        self.query_one("#plan-timeline", Static).update(plan_view.timeline(plan, problem.spec, at=self._t))
+        self.query_one(ResultPane).draw(problem, result.plan, self._t)
 
     # --- the time scrubber ---------------------------------------------------------
 
     def check_action(self, action: str, parameters) -> bool | None:
-        """Step keys need a plan and Cancel a run; otherwise they show dimmed (None)."""
-        if action in ("step", "step_to"):
-            return self._plan_shown() is not None or None
+        """Keys that need a plan, or a run, are off (and out of the footer) without one."""
+        if action in ("step", "step_to", "play", "save_plan"):
+            return self._plan_shown() is not None
         if action == "cancel":
-            return self._running is not None or None
+            return self._active is not None
         return True
+
+    def action_play(self) -> None:
+        """Play the plan one instant every PLAY_STEP seconds, or pause it; at the end it starts over."""
+        plan = self._plan_shown()
+        if plan is None:
+            return
+        if self._playing:
+            self._pause()
+            self._status(f"paused at t = {self._t} · {self._key('plan.play')} plays on")
+            return
+        if self._t >= plan.horizon:
+            self._go_to(0)
+        self._playing = True
+        self._player.resume()
+        self._status(f"playing from t = {self._t} · {self._key('plan.play')} pauses")
+
+    def _play_step(self) -> None:
+        plan = self._plan_shown()
+        if plan is None or self._t >= plan.horizon:
+            self._pause()
+            return
+        self._go_to(self._t + 1)
+
+    def _pause(self) -> None:
+        self._playing = False
+        self._player.pause()
+
+    def action_save_plan(self) -> None:
+        """The plan on display as ``hltl plan --json`` writes it."""
+        from hltl_tui.cli.common import json_text
+        from hltl_tui.screens.export import save_as, text_writer
+        from planner.plan import result_json
+
+        if self._shown is None or self._plan_shown() is None:
+            return
+        problem, result = self._shown
+        save_as(self, "Save the plan as JSON (as hltl plan --json writes it):", f"{self._shown_stem}.plan.json",
+                text_writer(lambda: json_text(result_json(result, problem.robots))))
+
+    def action_toggle_form(self) -> None:
+        """Fold the form away for a wider result (a small terminal), or bring it back."""
+        form = self.query_one(PlanForm)
+        form.display = not form.display
 
     def action_step(self, delta: int) -> None:
         self._go_to(self._t + delta)
@@ -397,7 +425,7 @@ class PlanScreen(Screen):
 
 def _outcome(result) -> str:
     """One status line for a finished run."""
-    seconds = f"{result.runtime_s:.2f} s"
+    seconds = durations.seconds(result.runtime_s)
     if result.status == "solved":
         verdict = "verified" if result.verified else "FAILED verification"
         return f"solved in {seconds} · cost {result.cost:g} · {verdict}"

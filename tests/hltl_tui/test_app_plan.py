@@ -19,7 +19,7 @@ from textual.worker import get_current_worker
 from hltl_tui.app import Launch, make_app
 from hltl_tui.engine import ENGINE, engine_turn
 from hltl_tui.screens.message import ErrorDialog
-from hltl_tui.plan_form import PlanRequest, read_form
+from hltl_tui.plan_form import PlanRequest, read_form, task_defaults
 from hltl_tui.screens.plan import PlanScreen, Planned, Refused
 from hltl_tui.screens.study import StudyScreen
 
@@ -234,8 +234,10 @@ def test_read_form_accepts_what_the_cli_accepts():
 
 
 def test_given_start_cells_and_weight_reach_the_planner():
-    request = PlanRequest("scenario1", robots=6, seed=1, heuristics=frozenset({"all"}), objective="minmax",
-                          timeout=10.0, starts=((3, 2), (20, 2)), weight=1.5, omega=0.25)
+    base = task_defaults("scenario1")[0]
+    settings = base.override(robots=6, seed=1, objective="minmax", timeout=10.0, starts=((3, 2), (20, 2)),
+                             weight=1.5, omega=0.25)
+    request = PlanRequest("scenario1", settings)
     problem, options = request.build()
     assert [r.start for r in problem.robots] == [(3, 2), (20, 2)]
     assert (options.weight, options.omega, options.objective) == (1.5, 0.25, "minmax")
