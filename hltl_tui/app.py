@@ -68,7 +68,10 @@ def make_app(launch: Launch = Launch()):
 
         def check_action(self, action: str, parameters: tuple) -> bool | None:
             """App keys (mode switches, the palette) are the screens' to refuse: a study
-            participant mid-session must not reach the researcher's screens."""
+            participant mid-session must not reach the researcher's screens.  The key of the
+            screen in front is left out (of the footer too)."""
+            if action == "switch_mode" and parameters and parameters[0] == self.current_mode:
+                return False
             return all(getattr(screen, "allows_app_action", lambda a: True)(action)
                        for screen in self.screen_stack)
 
@@ -81,6 +84,31 @@ def make_app(launch: Launch = Launch()):
                 if line:
                     found.append(line)
             return found
+
+        def action_help(self) -> None:
+            """F1: help for the screen in front (a second F1 closes it)."""
+            from hltl_tui.screens.help import HelpScreen
+
+            if isinstance(self.screen, HelpScreen):
+                self.screen.dismiss(None)
+                return
+            mode = next((m for m, s in self.mode_screens.items() if s is self.screen), None)
+            self.push_screen(HelpScreen(mode, self.screen))
+
+        def action_toggle_maximize(self) -> None:
+            """Fill the screen with the focused panel, or give the others their room back."""
+            screen = self.screen
+            if screen.maximized is not None:
+                screen.minimize()
+            elif screen.focused is None or not screen.maximize(screen.focused):
+                self.notify("this panel cannot be maximised; focus another (Tab)", severity="warning")
+
+        def get_system_commands(self, screen):
+            """The palette: every key of the app and of the screen in front (with its key), our
+            quit (which asks about unsaved work), the exports, and Textual's theme and screenshot."""
+            from hltl_tui.palette import commands
+
+            yield from commands(self, screen)
 
         def action_request_quit(self) -> None:
             if isinstance(self.screen, ConfirmDialog):

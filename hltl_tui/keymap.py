@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "bindings"]
+__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "SCREEN_KEYS", "bindings"]
 
 
 @dataclass(frozen=True)
@@ -17,36 +17,45 @@ class Key:
     keys: str
     action: str
     description: str
-    show: bool = True
+    show: bool = True  # in the footer (every key is in the help and the command palette)
     priority: bool = False
+    group: str | None = None  # keys of one group share one footer entry
 
 
+# F1 is help, as in most terminal apps; the screens follow on F2-F4, F10 maximises (Harlequin's).
 APP = (
-    Key("app.editor", "f1", "app.switch_mode('editor')", "Editor"),
-    Key("app.plan", "f2", "app.switch_mode('plan')", "Plan"),
-    Key("app.study", "f3", "app.switch_mode('study')", "Study"),
+    Key("app.help", "f1", "app.help", "Help"),
+    Key("app.editor", "f2", "app.switch_mode('editor')", "Editor"),
+    Key("app.plan", "f3", "app.switch_mode('plan')", "Plan"),
+    Key("app.study", "f4", "app.switch_mode('study')", "Study"),
+    Key("app.maximize", "f10", "app.toggle_maximize", "Maximise panel", show=False),
     Key("app.quit", "ctrl+q", "app.request_quit", "Quit", priority=True),
 )
 
 EDITOR = (
     Key("editor.save", "ctrl+s", "save", "Save", priority=True),
     Key("editor.open", "ctrl+o", "open", "Open", priority=True),
+    Key("editor.save_as", "f12", "save_as", "Save as", show=False),  # F12: Save As in office suites
     Key("editor.next_problem", "f8", "next_problem", "Next problem"),
     Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", priority=True),
     Key("editor.plan", "f5", "plan", "Plan this spec"),
 )
 
+STEP = "t∓1"
+# [ and ] step through the plan from anywhere (no form field needs brackets); the arrows
+# and home/end do too unless a text field wants them for its cursor.
 PLAN = (
     Key("plan.run", "ctrl+g", "run", "Plan", priority=True),
     Key("plan.cancel", "escape", "cancel", "Cancel"),
-    # [ and ] step through the plan from anywhere (no form field needs brackets);
-    # the arrows and home/end do too unless a text field wants them for its cursor.
-    Key("plan.earlier", "[", "step(-1)", "t-1", priority=True),
-    Key("plan.later", "]", "step(1)", "t+1", priority=True),
-    Key("plan.earlier_arrow", "left", "step(-1)", "t-1", show=False),
-    Key("plan.later_arrow", "right", "step(1)", "t+1", show=False),
-    Key("plan.first", "home", "step_to(0)", "t=0", show=False),
-    Key("plan.last", "end", "step_to(-1)", "last t", show=False),
+    Key("plan.earlier", "[", "step(-1)", "t-1", priority=True, group=STEP),
+    Key("plan.later", "]", "step(1)", "t+1", priority=True, group=STEP),
+    Key("plan.earlier_arrow", "left", "step(-1)", "t-1", show=False, group=STEP),
+    Key("plan.later_arrow", "right", "step(1)", "t+1", show=False, group=STEP),
+    Key("plan.first", "home", "step_to(0)", "t=0", show=False, group="first / last instant"),
+    Key("plan.last", "end", "step_to(-1)", "last t", show=False, group="first / last instant"),
+    Key("plan.play", "space", "play", "Play"),
+    Key("plan.save", "ctrl+s", "save_plan", "Save", priority=True),
+    Key("plan.form", "f9", "toggle_form", "Form (show/hide)", show=False),
 )
 
 STUDY = (
@@ -54,7 +63,8 @@ STUDY = (
     Key("study.resume", "ctrl+r", "resume", "Resume code", priority=True),
     Key("study.reload", "ctrl+l", "reload", "Reload study file", priority=True),
     Key("study.next_participant", "ctrl+n", "next_participant", "Next participant", priority=True),
-    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False) for n in range(1, 10)),
+    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False, group="answer by number")
+      for n in range(1, 10)),
     Key("study.results", "ctrl+t", "toggle_results", "Run / Results", priority=True),
     Key("study.refresh", "f5", "refresh_results", "Refresh results"),
 )
@@ -64,5 +74,9 @@ def bindings(keys) -> list:
     """Textual ``Binding`` objects for ``keys`` (imported here so the CLI never loads Textual)."""
     from textual.binding import Binding
 
-    return [Binding(k.keys, k.action, k.description, show=k.show, priority=k.priority, id=k.id)
-            for k in keys]
+    groups = {name: Binding.Group(name, compact=True) for name in {k.group for k in keys} if name}
+    return [Binding(k.keys, k.action, k.description, show=k.show, priority=k.priority, id=k.id,
+                    group=groups.get(k.group)) for k in keys]
+
+
+SCREEN_KEYS = {"editor": EDITOR, "plan": PLAN, "study": STUDY}  # each mode's own keys

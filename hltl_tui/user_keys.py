@@ -26,10 +26,9 @@ def default_path() -> Path:
 
 def _scopes():
     """Keys that are live together: the app's with each screen's."""
-    from hltl_tui import keymap
+    from hltl_tui.keymap import APP, SCREEN_KEYS
 
-    return {"editor": keymap.APP + keymap.EDITOR, "plan": keymap.APP + keymap.PLAN,
-            "study": keymap.APP + keymap.STUDY}
+    return {mode: APP + keys for mode, keys in SCREEN_KEYS.items()}
 
 
 def known_ids() -> frozenset[str]:

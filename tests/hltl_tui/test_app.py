@@ -22,11 +22,11 @@ def test_modes_switch_by_key_and_ctrl_q_quits():
 
     async def steps(app, pilot):
         seen.append(app.current_mode)
-        await pilot.press("f2")
-        seen.append(app.current_mode)
         await pilot.press("f3")
         seen.append(app.current_mode)
-        await pilot.press("f1")
+        await pilot.press("f4")
+        seen.append(app.current_mode)
+        await pilot.press("f2")
         seen.append(app.current_mode)
         await pilot.press("ctrl+q")
 
@@ -101,3 +101,100 @@ def test_a_broken_world_stops_before_the_app(tmp_path, capsys):
     binary.write_bytes(b"\xff\xfe\x00grid")
     assert main(["--world", str(binary)]) == 2
     assert "not a UTF-8 text file" in capsys.readouterr().err
+
+
+# --- conventions: F1 help, the command palette, quitting from it, exports ---------------
+
+def help_text(app) -> str:
+    from tests.hltl_tui.snapshots import screen_text
+
+    body = app.screen.query_one("#help-body")
+    body.scroll_end(animate=False)
+    return screen_text(app)
+
+
+def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
+    from hltl_tui.screens.help import HelpScreen, key_rows
+    from hltl_tui.keymap import PLAN
+
+    found = {}
+
+    async def steps(app, pilot):
+        await pilot.press("f3")
+        await pilot.press("f1")
+        found["screen"] = app.screen
+        found["rows"] = key_rows(app, PLAN, app.mode_screens["plan"])
+        found["text"] = str(app.screen.query_one("#help-text").render())
+        await pilot.press("f1")
+        found["closed"] = app.screen
+
+    app = run(make_app(Launch(store=str(tmp_path / "r.sqlite"))), steps)
+    assert isinstance(found["screen"], HelpScreen) and found["screen"].mode == "plan"
+    assert found["closed"] is app.mode_screens["plan"]
+    assert ("^g", "Plan") in found["rows"] and not any("t∓1" in d for _, d in found["rows"])  # no plan yet
+
+
+def test_the_editors_help_has_every_operator_in_every_spelling_the_grammar_accepts():
+    from hltl_tui.help_text import language_reference
+    from grammar.operators import operators
+    from rich.console import Console
+    import io
+
+    shown = Console(width=150, file=io.StringIO(), record=True)
+    shown.print(language_reference())
+    text = shown.export_text()
+    for op in operators().values():
+        row = next(line for line in text.splitlines() if op.meaning in line)
+        assert all(spelling in row for spelling in op.spellings), (op.name, row)
+    assert "𝒰" in text and "<>" in text and "□" in text
+
+
+def test_the_palette_lists_every_key_of_the_screen_with_its_key_and_quit_asks_first(tmp_path):
+    from hltl_tui.keymap import APP, EDITOR
+    from hltl_tui.screens.message import ConfirmDialog
+
+    spec = tmp_path / "s.hltl"
+    spec.write_text("root = F a\n")
+    found = {}
+
+    async def steps(app, pilot):
+        await pilot.pause(0.2)
+        titles = {c.title: c for c in app.get_system_commands(app.screen)}
+        found["titles"] = titles
+        app.screen.query_one("#source").load_text("root = F b\n")
+        await pilot.pause()
+        await titles["Quit  (^q)"].callback()  # what picking Quit in the palette runs
+        await pilot.pause()
+        found["asked"] = app.screen
+
+    app = run(make_app(Launch(spec=str(spec))), steps)
+    titles = found["titles"]
+    for key in (*EDITOR, *APP):
+        if key.id != "app.editor":  # the screen in front has no key to itself
+            assert any(t.startswith(key.description + "  (") for t in titles), key.id
+    assert "Save  (^s)" in titles and "Help  (f1)" in titles
+    assert "Export study answers as CSV" in titles and "Quit the application" not in str(titles)
+    assert isinstance(found["asked"], ConfirmDialog) and app.return_code is None
+
+
+def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_them(tmp_path):
+    from hltl_tui.cli import main
+    from tests.hltl_tui.test_app_study import STUDY, _complete_by_script
+    from hltl_tui.screens.message import PathDialog
+
+    db, ours, theirs = tmp_path / "a.sqlite", tmp_path / "ours.csv", tmp_path / "theirs.csv"
+    _complete_by_script(db, STUDY, "P-1")
+
+    async def steps(app, pilot):
+        await pilot.pause()
+        titles = {c.title: c for c in app.get_system_commands(app.screen)}
+        titles["Export study answers as CSV"].callback()
+        await pilot.pause()
+        assert isinstance(app.screen, PathDialog)
+        app.screen.query_one("#path").value = str(ours)
+        await pilot.press("enter")
+        await pilot.pause()
+
+    run(make_app(Launch(store=str(db))), steps)
+    assert main(["study", "export", "--db", str(db), "--csv", str(theirs)]) == 0
+    assert ours.read_text() == theirs.read_text() and ours.read_text().count("P-1") == 5

@@ -416,8 +416,8 @@ def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
             await until(pilot, lambda: "sizing stopped" in status(app), "the stop note")
         finally:
             ENGINE.release()
+        await pilot.press("f3")  # to the plan screen and back
         await pilot.press("f2")
-        await pilot.press("f1")
         await until(pilot, lambda: "up to date" in status(app), "sizes again")
         seen["rows"] = set(table_rows(app))
 

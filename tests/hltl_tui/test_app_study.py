@@ -479,13 +479,13 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_
         await _show_results(app, pilot, "ctrl+t")
         await begin(screen, pilot, "P-MID")  # from the Results tab: the participant sees the Run tab
         assert tabs.active == "study-run" and not tabs.query_one("ContentTabs").display
-        for key in ("ctrl+t", "f5", "f1", "f2"):  # at the consent page
+        for key in ("ctrl+t", "f5", "f2", "f3"):  # at the consent page
             await pilot.press(key)
         await pilot.press("enter")  # agrees: the focus stayed on I agree
         assert app.screen is screen and screen.session.current.id == "intro"
         await through_pages(screen, pilot)
         clock.now += 2_000
-        for key in ("f1", "f2", "ctrl+t", "f5", "ctrl+p"):
+        for key in ("f2", "f3", "ctrl+t", "f5", "ctrl+p"):
             await pilot.press(key)
             await pilot.pause()
             assert app.screen is screen and tabs.active == "study-run", key
@@ -500,7 +500,7 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_
             await pilot.press(RIGHT[item_id][0])
         await through_pages(screen, pilot)
         assert screen.phase == "finish" and screen.unsaved() is None and tabs.query_one("ContentTabs").display
-        await pilot.press("f1")  # the researcher's keys are back
+        await pilot.press("f2")  # the researcher's keys are back
         assert app.screen is not screen
 
     run(launch, steps)
