@@ -15,7 +15,9 @@ from grammar.errors import HltlError
 from grammar.textfile import read_text
 from hltl_tui.files import write_whole
 
-__all__ = ["SpecFile", "FileProblem"]
+__all__ = ["SpecFile", "FileProblem", "save_as_path", "missing_file_question", "SUFFIX"]
+
+SUFFIX = ".hltl"
 
 
 class FileProblem(Exception):
@@ -71,3 +73,29 @@ class SpecFile:
         except OSError as error:
             raise FileProblem(f"could not save {target}: {error.strerror or error}") from None
         return SpecFile(target, text, target.stat().st_mtime)
+
+
+def save_as_path(answer: str) -> Path:
+    """Where a save-as answer means: ``~`` expanded and ``.hltl`` added to a bare name; another
+    suffix is refused (``spec.txt`` would not be found as a spec later)."""
+    path = Path(answer.strip()).expanduser()
+    if not path.suffix:
+        return path.with_name(path.name + SUFFIX)
+    if path.suffix != SUFFIX:
+        raise FileProblem(f"{path}: a spec file's name ends in {SUFFIX} (give {path.stem}{SUFFIX}, or no ending)")
+    return path
+
+
+def missing_file_question(path: Path) -> str | None:
+    """None if ``path`` exists; else the question to ask before starting a new file there, with
+    the names in that folder it may have been meant to be."""
+    if path.exists():
+        return None
+    from difflib import get_close_matches
+
+    folder = path.parent if str(path.parent) else Path(".")
+    names = sorted(p.name for p in folder.glob(f"*{SUFFIX}")) if folder.is_dir() else []
+    close = get_close_matches(path.name, names, n=3, cutoff=0.6)
+    meant = f"\n\nDid you mean {' or '.join(close)}?" if close else ""
+    return f"There is no file {path}.{meant}\n\nStart a new file there (it is written on the first save)?"
+

@@ -24,7 +24,7 @@ from hltl_tui import live
 from hltl_tui.engine import Cancelled, engine_turn
 from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
-from hltl_tui.spec_file import FileProblem, SpecFile
+from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
 from hltl_tui.widgets.spec_text import SpecTextArea
 
@@ -152,14 +152,21 @@ class EditorScreen(Screen):
 
     def action_save(self) -> None:
         if self.file.path is None:
-            suggestion = self.launch.spec or "spec.hltl"
-            self.app.push_screen(PathDialog("Save as (path of a .hltl file):", suggestion), self._save_as)
+            self.action_save_as()
         else:
             self._save(self.file.path)
 
+    def action_save_as(self) -> None:
+        suggestion = str(self.file.path or self.launch.spec or "spec.hltl")
+        self.app.push_screen(PathDialog("Save as (path of a .hltl file):", suggestion), self._save_as)
+
     def _save_as(self, answer: str | None) -> None:
-        if answer:
-            self._save(Path(answer).expanduser())
+        if not answer:
+            return
+        try:
+            self._save(save_as_path(answer))
+        except FileProblem as error:
+            report_error(self, "Not saved", str(error))
 
     def _save(self, target: Path) -> None:
         try:
@@ -191,8 +198,13 @@ class EditorScreen(Screen):
                 self.app.push_screen(PathDialog("Open (path of a .hltl file):", self.file.name), opened)
 
         def opened(answer: str | None) -> None:
-            if answer:
-                self._open(Path(answer).expanduser())
+            path = Path(answer).expanduser() if answer else None
+            question = path and missing_file_question(path)  # a mistyped name is not a new file
+            if question:
+                self.app.push_screen(ConfirmDialog(question, yes="New file", no="Cancel"),
+                                     lambda yes: self._open(path) if yes else None)
+            elif path:
+                self._open(path)
 
         if self.unsaved():
             self.app.push_screen(ConfirmDialog(f"Discard {self.unsaved()}?", yes="Discard", no="Keep"), ask_path)

@@ -423,3 +423,50 @@ def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
 
     drive(Launch(spec=str(SCENARIO1)), steps)
     assert seen["rows"] == {"root", "a", "b", "total"}
+
+
+def test_ctrl_o_with_a_mistyped_path_asks_instead_of_opening_a_starter(tmp_path):
+    """A mistyped path silently opened the starter template."""
+    from hltl_tui.screens.message import ConfirmDialog, PathDialog
+
+    mine = scenario1_copy(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        await pilot.press("ctrl+o")
+        await until(pilot, lambda: isinstance(app.screen, PathDialog), "the open dialog")
+        app.screen.query_one("#path").value = str(tmp_path / "s1.hlt")
+        await pilot.press("enter")
+        await until(pilot, lambda: isinstance(app.screen, ConfirmDialog), "the question")
+        seen["question"] = str(app.screen.query_one("#dialog-text").render())
+        await pilot.press("n")
+        seen["text"], seen["title"] = app.screen.query_one("#source").text, app.screen.sub_title
+
+    drive(Launch(spec=str(mine)), steps)
+    assert "no file" in seen["question"] and "Did you mean s1.hltl?" in seen["question"]
+    assert seen["text"] == mine.read_text() and seen["title"].endswith("s1.hltl")
+
+
+def test_f12_saves_a_named_file_under_another_name_with_the_suffix(tmp_path):
+    """A named file had no Save As, and save-as took a name without .hltl as it was."""
+    from hltl_tui.screens.message import PathDialog
+
+    mine = scenario1_copy(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        app.screen.query_one("#source").load_text("root = F b\n")
+        await pilot.press("f12")
+        await until(pilot, lambda: isinstance(app.screen, PathDialog), "the save-as dialog")
+        seen["suggested"] = app.screen.query_one("#path").value
+        app.screen.query_one("#path").value = str(tmp_path / "copy")
+        await pilot.press("enter")
+        await until(pilot, lambda: (tmp_path / "copy.hltl").exists(), "the copy")
+        seen["title"] = app.screen.sub_title
+
+    drive(Launch(spec=str(mine)), steps)
+    assert seen["suggested"] == str(mine)
+    assert (tmp_path / "copy.hltl").read_text() == "root = F b\n" and not (tmp_path / "copy").exists()
+    assert mine.read_text() == SCENARIO1.read_text() and seen["title"].endswith("copy.hltl")

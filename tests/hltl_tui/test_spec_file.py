@@ -65,3 +65,22 @@ def test_saved_as_records_what_the_disk_now_holds(tmp_path):
     saved = SpecFile(None, "starter").saved_as(target, "root = F a\n")
     assert (saved.path, saved.text) == (target, "root = F a\n")
     assert saved.question_before_saving(target) is None
+
+
+def test_save_as_adds_the_suffix_to_a_bare_name_and_refuses_another(tmp_path):
+    from hltl_tui.spec_file import save_as_path
+
+    assert save_as_path(f"{tmp_path}/mine") == tmp_path / "mine.hltl"
+    assert save_as_path(f"{tmp_path}/mine.hltl") == tmp_path / "mine.hltl"
+    with pytest.raises(FileProblem, match=r"ends in \.hltl \(give mine\.hltl"):
+        save_as_path(f"{tmp_path}/mine.txt")
+
+
+def test_a_missing_file_is_a_question_with_the_names_it_may_have_meant(tmp_path):
+    from hltl_tui.spec_file import missing_file_question
+
+    (tmp_path / "scenario1.hltl").write_text("root = F a\n")
+    assert missing_file_question(tmp_path / "scenario1.hltl") is None
+    asked = missing_file_question(tmp_path / "scenari1.hltl")
+    assert "no file" in asked and "Did you mean scenario1.hltl?" in asked
+    assert "Did you mean" not in missing_file_question(tmp_path / "other.hltl")
