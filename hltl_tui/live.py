@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass
 
 __all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
-           "hierarchy_rows", "world_vocabulary", "STARTER"]
+           "hierarchy_rows", "world_vocabulary", "STARTER", "describe_build", "comparison_status"]
 
 STARTER = """\
 # A hierarchical H-LTL_f spec: named LTL_f formulas in levels; a parent names its children.
@@ -132,10 +132,30 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
                    builds=measured.builds)
 
 
+LIMIT_WORDS = {"time": "time limit", "states": "state limit", "memory": "memory limit"}
+
+
 def describe_build(build) -> str:
-    """``15 / 43`` states / transitions, or ``> 1200 states (2.0 s)`` when it stopped."""
+    """``15 / 43`` states / transitions; a build that stopped says which limit stopped it and
+    gives how far it got as a lower bound: ``≥ 5,915 states (time limit)``.
+
+    A time limit stops at a different count on each run (the machine's load decides how
+    far it gets), so only the bound is a fact, never the number.
+    """
     if build is None:
         return "— (a formula stopped at its limit)"
     if build.stopped:
-        return f"> {build.states_reached} states ({build.seconds:.1f} s, stopped)"
+        bound = ">" if build.stopped_by == "states" else "≥"
+        return f"{bound} {build.states_reached:,} states ({LIMIT_WORDS.get(build.stopped_by, 'limit')})"
     return f"{build.sizes.states} / {build.sizes.transitions}"
+
+
+def comparison_status(found) -> str:
+    """The editor's status once the flat comparison is in: up to date, or what stopped where."""
+    if found.hierarchical is None:
+        return "ok · up to date · a formula stopped at its live limit, so no exact sizes (ctrl+r: long limits)"
+    if not found.standard.stopped:
+        return "ok · sizes and flat comparison up to date"
+    limit = LIMIT_WORDS.get(found.standard.stopped_by, "limit")
+    return (f"ok · sizes up to date · the flat automaton stopped at its {limit}: "
+            f"{describe_build(found.standard).split(' (')[0]} is a lower bound (ctrl+r: long limits)")

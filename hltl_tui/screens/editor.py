@@ -298,7 +298,7 @@ class EditorScreen(Screen):
         if message.generation != self.generation:
             return
         self.query_one(ComparisonPanel).show(message.comparison)
-        self._status("ok · sizes and flat comparison up to date")
+        self._status(live.comparison_status(message.comparison))
 
     def on_screen_resume(self) -> None:
         if self._size_again:

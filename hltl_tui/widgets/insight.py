@@ -93,5 +93,7 @@ def comparison_table(found):
     if not found.flat_exact:
         notes.append(Text("the flat formula is not equivalent here (a child was substituted)", style="yellow"))
     if found.standard.stopped or found.hierarchical is None:
-        notes.append(Text("a build stopped at the live limit; ctrl+r builds again with long limits", style="dim"))
+        notes.append(Text("≥ and > are lower bounds: a build stopped at a live limit (a time limit stops at a "
+                          "count that depends on the machine's load); ctrl+r builds again with long limits",
+                          style="dim"))
     return Group(table, *notes)

@@ -17,13 +17,16 @@ MAX_NEW_NODES = 12_000_000
 class AutomatonTooLarge(Exception):
     """A construction stopped at its limit: more than ``states_reached`` states, ``seconds`` spent.
 
-    Also raised when the ``cancel`` hook asks to stop (then ``cancelled`` is true).
+    Also raised when the ``cancel`` hook asks to stop (then ``cancelled`` is true).  ``reason``
+    says which limit: ``"time"``, ``"states"`` (more than ``max_states``), ``"memory"`` (the
+    decision diagrams grew too big) or ``"cancelled"``.
     """
 
-    def __init__(self, states_reached: int, seconds: float, cancelled: bool = False):
+    def __init__(self, states_reached: int, seconds: float, cancelled: bool = False, reason: str = "time"):
         self.states_reached = states_reached
         self.seconds = seconds
         self.cancelled = cancelled
+        self.reason = "cancelled" if cancelled else reason
         why = "cancelled" if cancelled else "stopped at the limit"
         super().__init__(f"> {states_reached} states ({why} after {seconds:.2f} s)")
 
@@ -53,7 +56,7 @@ class Budget:
     def charge(self, states: int) -> None:
         """Raise AutomatonTooLarge when ``states`` (reached so far in this step) is over a limit."""
         if self.max_states is not None and states > self.max_states:
-            raise AutomatonTooLarge(self.max_states, self.elapsed())
+            raise AutomatonTooLarge(self.max_states, self.elapsed(), reason="states")
         self._ticks += 1
         if not self._ticks & 255:
             self.check(states)
@@ -61,7 +64,7 @@ class Budget:
     def check(self, states: int) -> None:
         """Raise AutomatonTooLarge when out of time or memory, or cancelled; report progress."""
         if mtbdd.node_count() - self._nodes > MAX_NEW_NODES:
-            raise AutomatonTooLarge(states, self.elapsed())
+            raise AutomatonTooLarge(states, self.elapsed(), reason="memory")
         if self.deadline is not None and time.perf_counter() > self.deadline:
             raise AutomatonTooLarge(states, self.elapsed())
         if self.cancel is not None and self.cancel():

@@ -22,7 +22,8 @@ class Build:
     formula: f.Formula
     sizes: Sizes | None
     seconds: float
-    states_reached: int = 0  # at the limit, how far it got
+    states_reached: int = 0  # at the limit, how far it got (a lower bound of the size)
+    stopped_by: str | None = None  # which limit: "time", "states" or "memory" (AutomatonTooLarge.reason)
 
     @property
     def stopped(self) -> bool:
@@ -48,7 +49,7 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
     except AutomatonTooLarge as error:
         if error.cancelled:
             raise
-        return Build(formula, None, time.perf_counter() - started, error.states_reached)
+        return Build(formula, None, time.perf_counter() - started, error.states_reached, error.reason)
     return Build(formula, sizes, seconds)
 
 

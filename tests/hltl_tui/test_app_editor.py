@@ -120,8 +120,28 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
     quick = live.Limits(seconds_per_formula=2.0, flat_seconds=0.5, flat_states=2_000)
     found = live.compare_flat(spec, quick)
     assert found.standard.stopped
-    assert live.describe_build(found.standard).startswith("> ")
+    assert live.describe_build(found.standard).startswith(("> ", "≥ "))
     assert found.hierarchical is not None and found.hierarchical.sizes.states == 78
+
+
+def test_a_stopped_build_says_which_limit_stopped_it_and_that_its_count_is_a_lower_bound():
+    """The flat size read "> 5915", "> 27 (3.0 s, stopped)" or "> 3355" on three runs while the
+    status said "sizes and flat comparison up to date"."""
+    from grammar import load_spec
+    from hltl_tui import live
+
+    path = ROOT / "samples" / "specs" / "scenario123.hltl"
+    spec = load_spec(path.read_text(), str(path))
+    by_states = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=60.0, flat_states=300))
+    by_time = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=0.3, flat_states=10**9))
+    assert by_states.standard.stopped_by == "states" and by_time.standard.stopped_by == "time"
+    assert live.describe_build(by_states.standard) == "> 300 states (state limit)"
+    reached = by_time.standard.states_reached
+    assert live.describe_build(by_time.standard) == f"≥ {reached:,} states (time limit)"
+    said = live.comparison_status(by_time)
+    assert "stopped at its time limit" in said and "is a lower bound" in said and "up to date" in said
+    assert live.comparison_status(live.compare_flat(load_spec(SCENARIO1.read_text()))) == \
+        "ok · sizes and flat comparison up to date"
 
 
 def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
