@@ -14,7 +14,7 @@ from rich.style import Style
 from textual._text_area_theme import TextAreaTheme
 from textual.widgets import TextArea
 
-__all__ = ["SpecTextArea", "STYLE_OF_KIND"]
+__all__ = ["SpecTextArea", "STYLE_OF_KIND", "theme_for", "editor_theme"]
 
 STYLE_OF_KIND = {
     "temporal": "keyword",
@@ -30,10 +30,20 @@ STYLE_OF_KIND = {
 ERROR = "hltl.error"
 
 
-def _theme() -> TextAreaTheme:
-    base = TextAreaTheme.get_builtin_theme("monokai")
-    styles = {**base.syntax_styles, ERROR: Style(color="bright_red", underline=True, bold=True)}
-    return dataclasses.replace(base, name="hltl", syntax_styles=styles)
+# The text's colours follow the app's theme: a light app gets a light editor.
+BASES = {"hltl-dark": ("monokai", "bright_red"), "hltl-light": ("github_light", "red3")}
+
+
+def editor_theme(name: str) -> TextAreaTheme:
+    base_name, error_colour = BASES[name]
+    base = TextAreaTheme.get_builtin_theme(base_name)
+    styles = {**base.syntax_styles, ERROR: Style(color=error_colour, underline=True, bold=True)}
+    return dataclasses.replace(base, name=name, syntax_styles=styles)
+
+
+def theme_for(app_theme) -> str:
+    """The editor's theme for a Textual app theme (``Theme.dark``)."""
+    return "hltl-dark" if app_theme.dark else "hltl-light"
 
 
 class SpecTextArea(TextArea):
@@ -44,8 +54,16 @@ class SpecTextArea(TextArea):
     def __init__(self, text: str = "", **kwargs):
         super().__init__(text, soft_wrap=False, tab_behavior="indent", show_line_numbers=True,
                          highlight_cursor_line=True, **kwargs)
-        self.register_theme(_theme())
-        self.theme = "hltl"
+        for name in BASES:
+            self.register_theme(editor_theme(name))
+        self.theme = "hltl-dark"
+
+    def on_mount(self) -> None:
+        self._follow(self.app.current_theme)
+        self.app.theme_changed_signal.subscribe(self, self._follow)
+
+    def _follow(self, app_theme) -> None:
+        self.theme = theme_for(app_theme)
 
     def show_problems(self, places) -> None:
         """Underline the word at each ``(line, column)`` (1-based, as diagnostics give them)."""

@@ -490,3 +490,24 @@ def test_f12_saves_a_named_file_under_another_name_with_the_suffix(tmp_path):
     assert seen["suggested"] == str(mine)
     assert (tmp_path / "copy.hltl").read_text() == "root = F b\n" and not (tmp_path / "copy").exists()
     assert mine.read_text() == SCENARIO1.read_text() and seen["title"].endswith("copy.hltl")
+
+
+def test_the_editor_follows_a_light_theme():
+    """The editor stayed dark (monokai) under a light app theme."""
+    from hltl_tui.widgets.spec_text import editor_theme
+
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        seen["dark"] = source.theme
+        app.theme = "textual-light"
+        await pilot.pause()
+        seen["light"] = source.theme
+
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    seen = {k: (name, editor_theme(name).base_style.bgcolor) for k, name in seen.items()}
+    assert seen["dark"][0] == "hltl-dark" and seen["light"][0] == "hltl-light"
+    dark, light = seen["dark"][1].get_truecolor(), seen["light"][1].get_truecolor()
+    assert sum(light) > 600 > sum(dark)  # a light background, then a dark one
