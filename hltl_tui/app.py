@@ -24,7 +24,7 @@ class Launch:
     world: str | None = None  # check propositions against this world's (name or path)
     mode: str = "editor"
     study: str | None = None  # study file for the study runner (default: the bundled paper study)
-    store: str = "study-results.sqlite"  # where the study runner records answers
+    store: str = "study-results.sqlite"  # the study database (--db) the study runner records answers in
     keys: tuple[tuple[str, str], ...] = ()  # (binding id, keys) the user chose over the defaults
 
 
@@ -126,6 +126,8 @@ def make_app(launch: Launch = Launch()):
 
 def parse_args(argv=None) -> Launch:
     """The Launch a command line asks for; bad files raise HltlError (printed by ``main``)."""
+    from hltl_tui.cli.common import add_version
+
     parser = argparse.ArgumentParser(
         prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
         "automaton sizes and the flat comparison; preview plans; run comprehension studies.")
@@ -135,8 +137,10 @@ def parse_args(argv=None) -> Launch:
                         help="check propositions against a world (bundled name such as 'office', or a path)")
     parser.add_argument("--mode", choices=MODES, default="editor", help="the screen to start on")
     parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
-    parser.add_argument("--store", metavar="RESULTS.sqlite", default=Launch.store,
-                        help=f"where answers are recorded (default {Launch.store})")
+    parser.add_argument("--db", dest="store", metavar="RESULTS.sqlite", default=Launch.store,
+                        help=f"the study's SQLite database, as in hltl study (default {Launch.store})")
+    parser.add_argument("--store", dest="store", help=argparse.SUPPRESS)  # its name before --db
+    add_version(parser)
     parser.add_argument("--keys", metavar="KEYS.yaml",
                         help="your own keys: binding id -> keys (default: ~/.config/hltl/keys.yaml if present)")
     args = parser.parse_args(argv)

@@ -27,6 +27,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="H-LTL_f Studio: check, flatten, evaluate, compile and plan hierarchical "
         "LTL_f specifications.",
     )
+    from hltl_tui.cli.common import add_version
+
+    add_version(parser)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         try:

@@ -23,8 +23,8 @@ def add_vocabulary_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--vocabulary", metavar="P,Q,...", type=_vocabulary,
                        help="the known atomic propositions; others are errors")
-    group.add_argument("--world", metavar="WORLD.yaml", type=_world,
-                       help="take the known atomic propositions from a world file")
+    group.add_argument("--world", metavar="WORLD", type=_world,
+                       help="take the known atomic propositions from a world: a bundled name (office) or a file")
 
 
 def _vocabulary(value: str) -> str:
@@ -102,7 +102,7 @@ def _print_tree(path: str, spec) -> None:
     from grammar.printer import to_unicode
 
     def label(name: str) -> str:
-        kind = "leaf" if spec.is_leaf(name) else "non-leaf"
+        kind = "leaf" if spec.is_leaf(name) else "composite"  # the app's word too
         formula = escape(to_unicode(spec.definition(name).formula))
         return (f"[bold]{name}[/]  [dim]L{spec.level(name)} · {kind} · length "
                 f"{length(spec.formula(name))}[/]\n{formula}")

@@ -13,6 +13,26 @@ from grammar.errors import HltlError
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 
 
+def version_text(prog: str) -> str:
+    """``hltl 0.1.0``: what ``--version`` prints (the installed distribution's version)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return f"{prog} {version('hltl-tui')}"
+    except PackageNotFoundError:  # run from a checkout that was never installed
+        return f"{prog} (not installed)"
+
+
+def add_version(parser: argparse.ArgumentParser) -> None:
+    """``--version``, looked up only when asked (reading the metadata costs every start ~70 ms)."""
+    class Version(argparse.Action):
+        def __call__(self, parser, namespace, values, option_string=None):
+            print(version_text(parser.prog))
+            parser.exit()
+
+    parser.add_argument("--version", action=Version, nargs=0, help="print the version and exit")
+
+
 def positive_int(text: str) -> int:
     """``type=`` for counts and limits (states, repeats): 0 or -3 of them means nothing."""
     try:

@@ -1,6 +1,7 @@
 """``hltl study check|items|run|analyze|export``: comprehension studies from the command line.
 
-FILE may be left out to use the bundled study (the paper's user study).
+``--study FILE`` (or the file first) names the study; without it the bundled study
+(the paper's user study) is used.
 Errors in the input (study file, answers file, database) print one screen and
 exit 1; usage errors exit 2.
 """
@@ -21,24 +22,22 @@ def register(subparsers) -> None:
     study = subparsers.add_parser(
         "study", help="define, run and analyse comprehension studies",
         description="Comprehension studies: check a study file, list its items, run participants "
-        "(interactive or scripted), analyse the answers and export them. FILE may be left out to "
-        "use the bundled study, a replication of the paper's user study.")
+        "(interactive or scripted), analyse the answers and export them. Without --study the bundled "
+        "study is used, a replication of the paper's user study.")
     commands = study.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
     study.set_defaults(handler=lambda args: (study.print_help(), 2)[1])
-    file_help = "study definition (YAML); default: the bundled study"
-
     check = commands.add_parser("check", help="validate a study file")
-    check.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    _study_options(check)
     check.set_defaults(handler=_check)
 
     items = commands.add_parser("items", help="list a study's items")
-    items.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    _study_options(items)
     items.add_argument("--json", action="store_true", help="print JSON")
     items.set_defaults(handler=_items)
 
     run = commands.add_parser("run", help="administer the study to one participant")
-    run.add_argument("file", nargs="?", metavar="FILE", help=file_help)
-    run.add_argument("--db", required=True, metavar="DB", help="SQLite database (created if missing)")
+    _study_options(run)
+    run.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="SQLite database (created if missing)")
     who = run.add_mutually_exclusive_group()
     who.add_argument("--participant", metavar="CODE", help="pseudonymous code (default: a new one)")
     who.add_argument("--resume", metavar="CODE", help="continue the unfinished session of CODE")
@@ -50,7 +49,7 @@ def register(subparsers) -> None:
     run.set_defaults(handler=_run)
 
     analyze = commands.add_parser("analyze", help="tables and figures from recorded answers")
-    analyze.add_argument("--db", required=True, metavar="DB")
+    analyze.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="the study's SQLite database")
     analyze.add_argument("--min-accuracy", type=_fraction, default=None, metavar="X",
                          help="exclude participants whose objective accuracy is below X (0-1; default 0.5)")
     analyze.add_argument("--max-attention-failures", type=int, default=None, metavar="N",
@@ -60,9 +59,24 @@ def register(subparsers) -> None:
     analyze.set_defaults(handler=_analyze)
 
     export = commands.add_parser("export", help="long-format CSV, one row per answer")
-    export.add_argument("--db", required=True, metavar="DB")
+    export.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="the study's SQLite database")
     export.add_argument("--csv", required=True, metavar="FILE", help="output file ('-': stdout)")
     export.set_defaults(handler=_export)
+
+
+def _study_options(parser) -> None:
+    """``--study STUDY.yaml``, as ``hltl-tui`` says it; a study file given first (``hltl study
+    check FILE``) is still read."""
+    parser.add_argument("--study", metavar="STUDY.yaml", help="study definition (default: the bundled study)")
+    parser.add_argument("file", nargs="?", help=argparse.SUPPRESS)
+
+
+def _study_path(args) -> str | None:
+    """The study file the command line names (None: the bundled study)."""
+    if args.study and args.file and args.study != args.file:
+        print(f"hltl study: error: two study files given ({args.file} and --study {args.study})", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
+    return args.study or args.file
 
 
 def _fraction(text: str) -> float:
@@ -100,7 +114,7 @@ def _reporting(handler):
 def _check(args) -> int:
     from collections import Counter
 
-    study = read_study(args.file)
+    study = read_study(_study_path(args))
     kinds = Counter(item.kind for item in study.items)
     summary = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
     print(f"{study.filename}: ok - {len(study.items)} items ({summary}), {len(study.pages)} pages, "
@@ -110,7 +124,7 @@ def _check(args) -> int:
 
 @_reporting
 def _items(args) -> int:
-    study = read_study(args.file)
+    study = read_study(_study_path(args))
     if args.json:
         print_json([item.as_dict() for item in study.items])
         return EXIT_OK
@@ -139,7 +153,7 @@ def _run(args) -> int:
     if args.pace < 0:
         print("hltl study run: error: --pace must be >= 0", file=sys.stderr)
         return EXIT_USAGE
-    study = read_study(args.file)
+    study = read_study(_study_path(args))
     script = None
     if args.answers:
         script = runner.load_script(read_text(args.answers), study, filename=args.answers)
