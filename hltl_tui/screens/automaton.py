@@ -10,14 +10,13 @@ from textual.containers import Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Footer, Label, Static
 
-from hltl_tui.files import write_whole
-from hltl_tui.screens.message import ConfirmDialog
+from hltl_tui.screens.export import save_as, text_writer
 
 __all__ = ["AutomatonDialog"]
 
 
 class AutomatonDialog(ModalScreen[None]):
-    """States and guarded edges of one DFA; ``d`` writes its DOT next to the spec.
+    """States and guarded edges of one DFA; ``d`` saves its DOT (next to the spec unless told).
 
     The drawing and the DOT text are made by the worker that built the automaton
     (they read the engine's tables); ``dot`` is None when it is too big to offer.
@@ -30,7 +29,7 @@ class AutomatonDialog(ModalScreen[None]):
         self._title, self._drawing, self._dot, self.dot_path = title, drawing, dot, dot_path
 
     def compose(self) -> ComposeResult:
-        hint = (f"d: save as {self.dot_path}   Esc: close" if self._dot is not None else
+        hint = (f"d: save as DOT ({self.dot_path.name} next to the spec)   Esc: close" if self._dot is not None else
                 "too big to save from here: use hltl automaton FILE --spec NAME --dot   Esc: close")
         with Vertical(id="automaton-dialog"):
             yield Label(self._title, id="dialog-title", markup=False)
@@ -40,20 +39,8 @@ class AutomatonDialog(ModalScreen[None]):
         yield Footer()
 
     def action_save_dot(self) -> None:
+        """Ask where (next to the spec, by default), then write the DOT whole."""
         if self._dot is None:
             self.notify("too big to save from the app; use hltl automaton --dot", severity="warning")
             return
-        if self.dot_path.exists():
-            self.app.push_screen(ConfirmDialog(f"{self.dot_path} already exists. Replace it?",
-                                               yes="Replace", no="Keep"),
-                                 lambda yes: self._write() if yes else None)
-            return
-        self._write()
-
-    def _write(self) -> None:
-        try:
-            write_whole(self.dot_path, self._dot)
-        except OSError as error:
-            self.notify(f"could not save {self.dot_path}: {error}", severity="error", markup=False)
-            return
-        self.notify(f"saved {self.dot_path}", markup=False)
+        save_as(self, "Save the automaton as Graphviz DOT:", str(self.dot_path), text_writer(lambda: self._dot))

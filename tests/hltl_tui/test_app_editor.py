@@ -384,7 +384,9 @@ def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path
         await pilot.press("enter")
         await until(pilot, lambda: type(app.screen).__name__ == "AutomatonDialog", "the automaton dialog")
         await pilot.press("d")
-        await pilot.pause(0.1)
+        await until(pilot, lambda: type(app.screen).__name__ == "PathDialog", "where to save")
+        await pilot.press("enter")  # the suggested place: next to the spec
+        await until(pilot, lambda: type(app.screen).__name__ == "AutomatonDialog", "the dialog again")
         await pilot.press("escape")
         await pilot.pause(0.05)
         seen["back"] = type(app.screen).__name__
