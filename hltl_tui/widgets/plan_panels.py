@@ -21,6 +21,7 @@ __all__ = ["PlanForm", "ResultPane", "MapView", "SIDE_BY_SIDE"]
 LABELS = {"robots": "Robots", "seed": "Seed", "starts": "Starts", "heuristics": "Heuristics",
           "weight": "Weight w", "omega": "ω min-max", "timeout": "Timeout s"}
 SIDE_BY_SIDE = 78  # columns the result pane needs to put the instant table beside the map
+WIDE = 150  # ... and to put the summary beside the timeline
 
 
 class PlanForm(VerticalScroll, can_focus=False):
@@ -94,16 +95,19 @@ class ResultPane(VerticalScroll, can_focus=False, inherit_bindings=False):
             yield MapView("", id="plan-map")
             yield Static("", id="plan-instant")
         yield Static("", id="plan-legend")
-        yield Static("", id="plan-timeline")
-        yield Static("", id="plan-summary")
+        with Horizontal(id="plan-more"):
+            yield Static("", id="plan-timeline")
+            yield Static("", id="plan-summary")
 
     def on_mount(self) -> None:
         for part in ("#plan-problem", "#plan-now", "#plan-legend", "#plan-timeline", "#plan-summary"):
             self.query_one(part).display = False
 
     def on_resize(self) -> None:
-        """The instant table goes under the map when both do not fit side by side."""
+        """The instant table goes under the map, and the summary under the timeline, when
+        they do not fit side by side (a big terminal shows each pair in one row)."""
         self.query_one("#plan-now").set_class(self.size.width < SIDE_BY_SIDE, "-stacked")
+        self.query_one("#plan-more").set_class(self.size.width < WIDE, "-stacked")
 
     def show(self, title: str, description: str, result, problem: str | None) -> None:
         """A finished run (``result`` None: refused before planning) and what went wrong, if anything."""

@@ -137,6 +137,18 @@ def test_at_120_columns_the_instant_table_has_every_column_whole():
     assert "…" not in header and "█ wall" in found["text"] and "Scenario 1: empty" in found["text"]
 
 
+def test_a_big_terminal_shows_the_summary_beside_the_timeline():
+    found = {}
+
+    async def steps(app, pilot, seen):
+        await planned(app, pilot, seen)
+        found["text"] = screen_text(app)
+
+    drive(steps, (200, 50))
+    assert any("timeline" in line and "status" in line for line in found["text"].splitlines())
+    assert any("t = 0 of" in line and "╭" in line for line in found["text"].splitlines())  # table beside map
+
+
 def test_home_and_end_move_in_time_even_when_the_pane_scrolls():
     """At 80x24 the result pane scrolls, and Home/End scrolled it instead of moving t."""
     found = {}
