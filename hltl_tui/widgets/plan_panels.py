@@ -20,7 +20,7 @@ __all__ = ["PlanForm", "ResultPane", "MapView", "SIDE_BY_SIDE"]
 # Short labels for the form's fields (the form is narrow); the long hint is the tooltip.
 LABELS = {"robots": "Robots", "seed": "Seed", "starts": "Starts", "heuristics": "Heuristics",
           "weight": "Weight w", "omega": "ω min-max", "timeout": "Timeout s"}
-SIDE_BY_SIDE = 78  # columns the result pane needs to put the instant table beside the map
+SIDE_BY_SIDE = 82  # columns the result pane needs to put the instant table beside the map
 WIDE = 150  # ... and to put the summary beside the timeline
 
 

@@ -113,8 +113,14 @@ def test_at_80x24_the_map_the_instant_table_and_the_timeline_are_whole():
         pane.scroll_end(animate=False)
         await pilot.pause()
         found["bottom"] = screen_text(app)
+        await pilot.press("f9")  # the form folds away: the result has the whole width
+        pane.scroll_home(animate=False)
+        await pilot.pause()
+        found["folded"] = screen_text(app)
 
     drive(steps, (80, 24))
+    header = next(line for line in found["folded"].splitlines() if "cell" in line and "mode" in line)
+    assert header.split()[-1] == "regions" and "Robots" not in found["folded"]
     map_rows = re.findall(r"│ +(\d) █.{29} │", found["top"])  # a row of the office: 30 cells, framed
     assert map_rows == list("7654321")
     assert "╰" in found["top"] and "robot cell mode action" in found["top"] + found["bottom"]
