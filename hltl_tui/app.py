@@ -24,7 +24,7 @@ class Launch:
     world: str | None = None  # the app's world (name or path) for files without an @world line
     mode: str = "editor"
     study: str | None = None  # study file for the study runner (default: the bundled paper study)
-    store: str = "study-results.sqlite"  # where the study runner records answers
+    store: str = "study-results.sqlite"  # the study database (--db) the study runner records answers in
     keys: tuple[tuple[str, str], ...] = ()  # (binding id, keys) the user chose over the defaults
 
 
@@ -66,14 +66,12 @@ def make_app(launch: Launch = Launch()):
             self.switch_mode("plan")
             self.screen.use_spec(text, filename, world)
 
-        def get_system_commands(self, screen):
-            """The palette: Textual's commands and the screen's own (the editor's authoring aids)."""
-            yield from super().get_system_commands(screen)
-            yield from getattr(screen, "palette_commands", lambda: ())()
-
         def check_action(self, action: str, parameters: tuple) -> bool | None:
             """App keys (mode switches, the palette) are the screens' to refuse: a study
-            participant mid-session must not reach the researcher's screens."""
+            participant mid-session must not reach the researcher's screens.  The key of the
+            screen in front is left out (of the footer too)."""
+            if action == "switch_mode" and parameters and parameters[0] == self.current_mode:
+                return False
             return all(getattr(screen, "allows_app_action", lambda a: True)(action)
                        for screen in self.screen_stack)
 
@@ -86,6 +84,32 @@ def make_app(launch: Launch = Launch()):
                 if line:
                     found.append(line)
             return found
+
+        def action_help(self) -> None:
+            """F1: help for the screen in front (a second F1 closes it)."""
+            from hltl_tui.screens.help import HelpScreen
+
+            if isinstance(self.screen, HelpScreen):
+                self.screen.dismiss(None)
+                return
+            mode = next((m for m, s in self.mode_screens.items() if s is self.screen), None)
+            self.push_screen(HelpScreen(mode, self.screen))
+
+        def action_toggle_maximize(self) -> None:
+            """Fill the screen with the focused panel, or give the others their room back."""
+            screen = self.screen
+            if screen.maximized is not None:
+                screen.minimize()
+            elif screen.focused is None or not screen.maximize(screen.focused):
+                self.notify("this panel cannot be maximised; focus another (Tab)", severity="warning")
+
+        def get_system_commands(self, screen):
+            """The palette: every key of the app and of the screen in front (with its key), the
+            screen's commands without a key, our quit (which asks about unsaved work), the
+            exports, and Textual's theme and screenshot."""
+            from hltl_tui.palette import commands
+
+            yield from commands(self, screen)
 
         def action_request_quit(self) -> None:
             if isinstance(self.screen, ConfirmDialog):
@@ -103,6 +127,8 @@ def make_app(launch: Launch = Launch()):
 
 def parse_args(argv=None) -> Launch:
     """The Launch a command line asks for; bad files raise HltlError (printed by ``main``)."""
+    from hltl_tui.cli.common import add_version
+
     parser = argparse.ArgumentParser(
         prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
         "automaton sizes and the flat comparison; preview plans; run comprehension studies.")
@@ -113,8 +139,10 @@ def parse_args(argv=None) -> Launch:
                              "an @world line (default: office for a new file)")
     parser.add_argument("--mode", choices=MODES, default="editor", help="the screen to start on")
     parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
-    parser.add_argument("--store", metavar="RESULTS.sqlite", default=Launch.store,
-                        help=f"where answers are recorded (default {Launch.store})")
+    parser.add_argument("--db", dest="store", metavar="RESULTS.sqlite", default=Launch.store,
+                        help=f"the study's SQLite database, as in hltl study (default {Launch.store})")
+    parser.add_argument("--store", dest="store", help=argparse.SUPPRESS)  # its name before --db
+    add_version(parser)
     parser.add_argument("--keys", metavar="KEYS.yaml",
                         help="your own keys: binding id -> keys (default: ~/.config/hltl/keys.yaml if present)")
     args = parser.parse_args(argv)

@@ -167,7 +167,7 @@ def _print_tree(path: str, spec, choice) -> None:
     from grammar.printer import to_unicode
 
     def label(name: str) -> str:
-        kind = "leaf" if spec.is_leaf(name) else "non-leaf"
+        kind = "leaf" if spec.is_leaf(name) else "composite"  # the app's word too
         formula = escape(to_unicode(spec.definition(name).formula))
         return (f"[bold]{name}[/]  [dim]L{spec.level(name)} · {kind} · length "
                 f"{length(spec.formula(name))}[/]\n{formula}")

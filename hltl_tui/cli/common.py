@@ -13,6 +13,26 @@ from grammar.errors import HltlError
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 
 
+def version_text(prog: str) -> str:
+    """``hltl 0.1.0``: what ``--version`` prints (the installed distribution's version)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return f"{prog} {version('hltl-tui')}"
+    except PackageNotFoundError:  # run from a checkout that was never installed
+        return f"{prog} (not installed)"
+
+
+def add_version(parser: argparse.ArgumentParser) -> None:
+    """``--version``, looked up only when asked (reading the metadata costs every start ~70 ms)."""
+    class Version(argparse.Action):
+        def __call__(self, parser, namespace, values, option_string=None):
+            print(version_text(parser.prog))
+            parser.exit()
+
+    parser.add_argument("--version", action=Version, nargs=0, help="print the version and exit")
+
+
 def positive_int(text: str) -> int:
     """``type=`` for counts and limits (states, repeats): 0 or -3 of them means nothing."""
     try:
@@ -50,11 +70,15 @@ def print_error(error: HltlError) -> None:
         console.print(f"... and {len(error.diagnostics) - 20} more")
 
 
+def json_text(data) -> str:
+    """``data`` as the JSON the CLI prints (and the app saves): indented, NaN as null."""
+    return json.dumps(_finite(data), indent=2, ensure_ascii=False) + "\n"
+
+
 def print_json(data) -> None:
     """JSON on stdout; a reader that stops early (``| head``) is not an error."""
     try:
-        json.dump(_finite(data), sys.stdout, indent=2, ensure_ascii=False)
-        sys.stdout.write("\n")
+        sys.stdout.write(json_text(data))
         sys.stdout.flush()
     except BrokenPipeError:
         import os

@@ -128,7 +128,7 @@ def test_a_misspelt_proposition_is_fixed_with_the_quick_fix_key_and_undo_reverts
         await settled(app, pilot)
         await checked(app, pilot, broken, (1, 3))
         seen["problems"] = panel(app, "#problems")
-        await pilot.press("f4")
+        await pilot.press("f6")
         await until(pilot, lambda: isinstance(app.screen, FixDialog), "the quick-fix dialog")
         await pilot.press("enter")
         await until(pilot, lambda: "up to date" in status(app), "the fixed text's check")
@@ -197,4 +197,5 @@ def test_the_palette_offers_the_editors_commands(tmp_path):
         seen["titles"] = [c.title for c in app.get_system_commands(app.screen)]
 
     drive(Launch(spec=str(tmp_path / "new.hltl")), steps)
-    assert {"Insert pattern…", "New task from pattern…", "Quick fix…", "Choose world…"} <= set(seen["titles"])
+    assert {"Insert pattern  (^t)", "New task from pattern  (^n)", "Quick fix  (f6)",
+            "Complete  (^space, ^@)", "Choose world…"} <= set(seen["titles"])

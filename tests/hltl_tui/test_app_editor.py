@@ -120,8 +120,28 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
     quick = live.Limits(seconds_per_formula=2.0, flat_seconds=0.5, flat_states=2_000)
     found = live.compare_flat(spec, quick)
     assert found.standard.stopped
-    assert live.describe_build(found.standard).startswith("> ")
+    assert live.describe_build(found.standard).startswith(("> ", "≥ "))
     assert found.hierarchical is not None and found.hierarchical.sizes.states == 78
+
+
+def test_a_stopped_build_says_which_limit_stopped_it_and_that_its_count_is_a_lower_bound():
+    """The flat size read "> 5915", "> 27 (3.0 s, stopped)" or "> 3355" on three runs while the
+    status said "sizes and flat comparison up to date"."""
+    from grammar import load_spec
+    from hltl_tui import live
+
+    path = ROOT / "samples" / "specs" / "scenario123.hltl"
+    spec = load_spec(path.read_text(), str(path))
+    by_states = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=60.0, flat_states=300))
+    by_time = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=0.3, flat_states=10**9))
+    assert by_states.standard.stopped_by == "states" and by_time.standard.stopped_by == "time"
+    assert live.describe_build(by_states.standard) == "> 300 states (state limit)"
+    reached = by_time.standard.states_reached
+    assert live.describe_build(by_time.standard) == f"≥ {reached:,} states (time limit)"
+    said = live.comparison_status(by_time)
+    assert "stopped at its time limit" in said and "is a lower bound" in said and "up to date" in said
+    assert live.comparison_status(live.compare_flat(load_spec(SCENARIO1.read_text()))) == \
+        "ok · sizes and flat comparison up to date"
 
 
 def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
@@ -364,7 +384,9 @@ def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path
         await pilot.press("enter")
         await until(pilot, lambda: type(app.screen).__name__ == "AutomatonDialog", "the automaton dialog")
         await pilot.press("d")
-        await pilot.pause(0.1)
+        await until(pilot, lambda: type(app.screen).__name__ == "PathDialog", "where to save")
+        await pilot.press("enter")  # the suggested place: next to the spec
+        await until(pilot, lambda: type(app.screen).__name__ == "AutomatonDialog", "the dialog again")
         await pilot.press("escape")
         await pilot.pause(0.05)
         seen["back"] = type(app.screen).__name__
@@ -416,10 +438,78 @@ def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
             await until(pilot, lambda: "sizing stopped" in status(app), "the stop note")
         finally:
             ENGINE.release()
+        await pilot.press("f3")  # to the plan screen and back
         await pilot.press("f2")
-        await pilot.press("f1")
         await until(pilot, lambda: "up to date" in status(app), "sizes again")
         seen["rows"] = set(table_rows(app))
 
     drive(Launch(spec=str(SCENARIO1)), steps)
     assert seen["rows"] == {"root", "a", "b", "total"}
+
+
+def test_ctrl_o_with_a_mistyped_path_asks_instead_of_opening_a_starter(tmp_path):
+    """A mistyped path silently opened the starter template."""
+    from hltl_tui.screens.message import ConfirmDialog, PathDialog
+
+    mine = scenario1_copy(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        await pilot.press("ctrl+o")
+        await until(pilot, lambda: isinstance(app.screen, PathDialog), "the open dialog")
+        app.screen.query_one("#path").value = str(tmp_path / "s1.hlt")
+        await pilot.press("enter")
+        await until(pilot, lambda: isinstance(app.screen, ConfirmDialog), "the question")
+        seen["question"] = str(app.screen.query_one("#dialog-text").render())
+        await pilot.press("n")
+        seen["text"], seen["title"] = app.screen.query_one("#source").text, app.screen.sub_title
+
+    drive(Launch(spec=str(mine)), steps)
+    assert "no file" in seen["question"] and "Did you mean s1.hltl?" in seen["question"]
+    assert seen["text"] == mine.read_text() and seen["title"].endswith("s1.hltl")
+
+
+def test_f12_saves_a_named_file_under_another_name_with_the_suffix(tmp_path):
+    """A named file had no Save As, and save-as took a name without .hltl as it was."""
+    from hltl_tui.screens.message import PathDialog
+
+    mine = scenario1_copy(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        app.screen.query_one("#source").load_text("root = F b\n")
+        await pilot.press("f12")
+        await until(pilot, lambda: isinstance(app.screen, PathDialog), "the save-as dialog")
+        seen["suggested"] = app.screen.query_one("#path").value
+        app.screen.query_one("#path").value = str(tmp_path / "copy")
+        await pilot.press("enter")
+        await until(pilot, lambda: (tmp_path / "copy.hltl").exists(), "the copy")
+        seen["title"] = app.screen.sub_title
+
+    drive(Launch(spec=str(mine)), steps)
+    assert seen["suggested"] == str(mine)
+    assert (tmp_path / "copy.hltl").read_text() == "root = F b\n" and not (tmp_path / "copy").exists()
+    assert mine.read_text() == SCENARIO1.read_text() and seen["title"].endswith("copy.hltl")
+
+
+def test_the_editor_follows_a_light_theme():
+    """The editor stayed dark (monokai) under a light app theme."""
+    from hltl_tui.widgets.spec_text import editor_theme
+
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        seen["dark"] = source.theme
+        app.theme = "textual-light"
+        await pilot.pause()
+        seen["light"] = source.theme
+
+    drive(Launch(spec=str(SCENARIO1)), steps)
+    seen = {k: (name, editor_theme(name).base_style.bgcolor) for k, name in seen.items()}
+    assert seen["dark"][0] == "hltl-dark" and seen["light"][0] == "hltl-light"
+    dark, light = seen["dark"][1].get_truecolor(), seen["light"][1].get_truecolor()
+    assert sum(light) > 600 > sum(dark)  # a light background, then a dark one

@@ -66,10 +66,11 @@ def test_what_the_editor_accepts_the_plan_screen_accepts(tmp_path):
     from grammar.errors import SpecError
     from hltl_tui import live
     from hltl_tui.plan_form import EDITOR_SPEC, PlanRequest
+    from planner.settings import Settings
 
     def plan_request(text):
-        return PlanRequest(EDITOR_SPEC, robots=1, seed=0, heuristics=frozenset(), objective="sum",
-                           timeout=5, spec_text=text, spec_file="s.hltl", world="office")
+        settings = Settings(robots=1, seed=0, heuristics=frozenset(), timeout=5)
+        return PlanRequest(EDITOR_SPEC, settings, spec_text=text, spec_file="s.hltl", world="office")
 
     for text in (SPEC, SPEC.replace("dispse", "dispose"), "@world none\n" + SPEC, "@world office\n" + SPEC):
         editor_ok = live.check(text, "s.hltl", "office").ok
