@@ -90,7 +90,7 @@ def analyse(text: str, filename: str = "<string>", vocabulary: Collection[str] |
 
 def _definition(statement: Statement) -> Definition:
     return Definition(statement.name, statement.formula, statement.line, statement.column,
-                      statement.level, statement.uses)
+                      statement.level, statement.uses, statement.conjuncts)
 
 
 class _Checker:

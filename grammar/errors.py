@@ -20,6 +20,8 @@ class Diagnostic:
     column: int = 0
     source_line: str = ""
     severity: str = "error"
+    spec: str | None = None  # warnings: the specification concerned
+    kind: str | None = None  # warnings: what was found ("unsatisfiable", "redundant-conjunct", ...)
 
     def location(self) -> str:
         if self.line <= 0:
@@ -35,7 +37,11 @@ class Diagnostic:
         return text
 
     def as_dict(self) -> dict:
-        return {"line": self.line, "column": self.column, "message": self.message}
+        """``line``, ``column``, ``message``; a warning adds ``spec`` and ``kind``."""
+        found = {"line": self.line, "column": self.column, "message": self.message}
+        if self.kind is not None:
+            found.update(spec=self.spec, kind=self.kind)
+        return found
 
 
 class HltlError(Exception):

@@ -101,7 +101,8 @@ def flatten(spec: Spec, nodes: Iterable[str] | None = None) -> FlattenResult:
         collapse(target)
         removed.update(_descendants(spec, target))
     definitions = tuple(
-        replace(d, formula=written.get(d.name, d.formula), level_label=None)
+        replace(d, formula=written[d.name], level_label=None, conjuncts=()) if d.name in written
+        else replace(d, level_label=None)
         for d in spec.definitions if d.name not in removed
     )
     return FlattenResult(Spec(definitions, spec.macros, spec.filename), tuple(notes))

@@ -43,6 +43,7 @@ class Statement:
     level: int | None = None
     level_column: int = 0
     uses: tuple[Occurrence, ...] = ()
+    conjuncts: tuple[tuple[int, int], ...] = ()  # (line, column) of each of f.conjuncts(formula)
 
 
 def grammar_text() -> str:
@@ -201,8 +202,19 @@ def _statement(text: str, filename: str, first_line: int) -> Statement:
         for tok in body.scan_values(lambda v: isinstance(v, Token) and v.type == "NAME")
     )
     formula = _to_formula(text, body)
+    conjuncts = tuple((line + first_line - 1, column) for line, column in _conjunct_positions(body))
     return Statement(kind, str(name_token), formula, name_token.line + first_line - 1,
-                     name_token.column, level, level_column, uses)
+                     name_token.column, level, level_column, uses, conjuncts)
+
+
+def _conjunct_positions(tree: Tree):
+    """Where each top-level conjunct starts, in the order of ``formula.conjuncts`` (which also
+    opens parenthesised conjunctions); warnings about one conjunct point there."""
+    if isinstance(tree, Tree) and tree.data == "and_":
+        for child in tree.children:
+            yield from _conjunct_positions(child)
+    else:
+        yield tree.meta.line, tree.meta.column
 
 
 # --- error messages -------------------------------------------------------------------

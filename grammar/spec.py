@@ -27,6 +27,13 @@ class Definition:
     column: int = 0
     level_label: int | None = None
     uses: tuple[Occurrence, ...] = ()
+    conjuncts: tuple[tuple[int, int], ...] = ()  # (line, column) of each top-level conjunct
+
+    def conjunct_position(self, index: int) -> tuple[int, int]:
+        """Where the ``index``-th of ``formula.conjuncts(self.formula)`` starts (else the name)."""
+        if index < len(self.conjuncts):
+            return self.conjuncts[index]
+        return self.line, self.column
 
 
 @dataclass(frozen=True)

@@ -106,6 +106,13 @@ def test_statement_positions_are_file_positions():
     assert [(u.name, u.line, u.column) for u in statement.uses] == [("x", 7, 14), ("y", 8, 5)]
 
 
+def test_top_level_conjuncts_keep_their_file_positions():
+    statement = parse_statement("r = F x & (G y & z)\n  & X (a | b) & true", first_line=3)
+    assert [to_ascii(c) for c in f.conjuncts(statement.formula)] == ["F x", "G y", "z", "X (a | b)", "true"]
+    assert statement.conjuncts == ((3, 5), (3, 12), (3, 18), (4, 5), (4, 17))
+    assert parse_statement("r = F x | y").conjuncts == ((1, 5),)
+
+
 def test_an_operator_cannot_name_a_definition():
     with pytest.raises(FormulaSyntaxError, match="'F' is an operator"):
         parse_statement("F = G a")
