@@ -90,6 +90,14 @@ class DFA:
         return state in self.accepting
 
     # --- structure --------------------------------------------------------------------
+    def diagram(self, state: int) -> int:
+        """The transition diagram of ``state``: an ``mtbdd`` node, letter -> state (or SINK).
+
+        Read it with ``mtbdd.var/low/high/value`` only: building diagrams belongs to the
+        engine, under its lock.
+        """
+        return self._trans[state]
+
     def targets(self, state: int) -> list[int]:
         """Distinct successors of ``state``, SINK included when some letter leads there."""
         return list(self._all_targets()[state])

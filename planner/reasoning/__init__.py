@@ -1,0 +1,23 @@
+"""Answers from automata that a person can check by eye: examples, warnings, equivalence, hierarchies.
+
+One module per aid, each a pure function returning frozen dataclasses, never printing, every
+check under a budget (:class:`Limits`: seconds, states, a cancel hook) so that the editor can
+ask from a worker thread while a person types:
+
+``examples``      the shortest trace satisfying (violating) a formula;
+``runs``          an example run of a whole hierarchy (a state-specification sequence);
+``lint``          semantic warnings: unsatisfiable, valid, redundant conjuncts, vacuity, ...;
+``equivalence``   equivalence decided exactly, with the shortest distinguishing trace;
+``hierarchize``   a hierarchical spec proposed for a flat formula.
+
+Shared pieces: ``limits`` (budgets, :class:`Undecided`, :class:`Cancelled`), ``alphabet``
+(letter order, letters of a world), ``traces`` (searching products of automata on the fly).
+"""
+
+from planner.reasoning.equivalence import Equivalence, equivalence
+from planner.reasoning.examples import Example, Step, example
+from planner.reasoning.limits import Cancelled, Limits, Undecided
+from planner.reasoning.runs import hierarchy_example, subtree
+
+__all__ = ["Limits", "Undecided", "Cancelled", "Example", "Step", "example", "hierarchy_example",
+           "subtree", "Equivalence", "equivalence"]

@@ -1,0 +1,71 @@
+"""Equivalence of two formulas, decided exactly, with the shortest trace that tells them apart.
+
+``A`` and ``B`` are equivalent when they agree on every non-empty trace (over all letters,
+or the world's).  Decided on their minimal DFAs: the product with one part negated has an
+accepted trace exactly when one formula accepts what the other rejects, so the shortest of
+the traces of ``A and not B`` and ``not A and B`` is the shortest witness, and the formula
+that accepts it is named.  Two conjunctions of the same conjuncts (in any order, repeated or
+not) are equivalent without any automaton: that decides flat specs whose automata are out
+of reach.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from grammar import formula as f
+from planner.reasoning.alphabet import Trace, team_letters, trace_key
+from planner.reasoning.limits import Check, Limits, Undecided
+from planner.reasoning.traces import Part, shortest_trace
+from planner.world import World
+
+__all__ = ["Equivalence", "equivalence"]
+
+
+@dataclass(frozen=True)
+class Equivalence:
+    """The verdict: ``equivalent`` True/False, or None when undecided (``limit`` says why).
+
+    When they differ, ``witness`` is the shortest distinguishing trace and ``satisfied_by``
+    "first" or "second" the formula that accepts it.
+    """
+
+    equivalent: bool | None
+    witness: Trace | None = None
+    satisfied_by: str | None = None
+    limit: str | None = None
+    seconds: float = field(default=0.0, compare=False)
+
+
+def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = None,
+                limits: Limits = Limits()) -> Equivalence:
+    """Whether ``first`` and ``second`` agree on every non-empty trace, with a witness if not.
+
+    >>> from grammar.parser import parse_formula
+    >>> found = equivalence(parse_formula("F (a & F b)"), parse_formula("F a & F b"))
+    >>> found.equivalent, [sorted(x) for x in found.witness], found.satisfied_by
+    (False, [['b'], ['a']], 'second')
+    >>> equivalence(parse_formula("G a & F b"), parse_formula("F b & G a & G a")).equivalent
+    True
+    """
+    started = time.perf_counter()
+    if _same_conjuncts(first, second):
+        return Equivalence(True, seconds=time.perf_counter() - started)
+    check = Check(limits)
+    letters = None if world is None else team_letters(world)
+    try:
+        a, b = check.dfa(first), check.dfa(second)
+        only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, check)
+        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, check)
+    except Undecided as stop:
+        return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
+    found = [(t, side) for t, side in ((only_first, "first"), (only_second, "second")) if t is not None]
+    if not found:
+        return Equivalence(True, seconds=time.perf_counter() - started)
+    witness, side = min(found, key=lambda pair: trace_key(pair[0]))
+    return Equivalence(False, witness, side, seconds=time.perf_counter() - started)
+
+
+def _same_conjuncts(first: f.Formula, second: f.Formula) -> bool:
+    return frozenset(f.conjuncts(first)) == frozenset(f.conjuncts(second))

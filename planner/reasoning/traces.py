@@ -1,0 +1,208 @@
+"""Traces accepted by every automaton of a product, found on the fly.
+
+The product of minimal DFAs is never built: its states (one state per part) are made as a
+search reaches them, and a state where some part can no longer accept is dropped.  A part
+may be negated (its complement: the sink accepts, and states from which every continuation
+is accepted are dead), so "A and not B" needs no new automaton.  Two searches:
+
+* :func:`shortest_trace` — breadth first, letters in :func:`~alphabet.letter_key` order, so
+  the first trace found is the shortest and, among those, the least letter by letter;
+* :func:`any_trace` — greedy best first on the summed distances of the parts to acceptance:
+  any accepted trace, found fast when the parts are many (a flat spec's conjuncts).
+
+Both return None when no non-empty trace exists (they searched everything), and raise
+``Undecided`` at the check's limits.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from grammar import formula as f
+from planner.automata import DFA, SINK
+from planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters
+from planner.reasoning.limits import Check
+
+__all__ = ["Part", "shortest_trace", "any_trace", "satisfiable"]
+
+INF = float("inf")
+
+
+@dataclass(frozen=True)
+class Part:
+    """One automaton of a product: its language, or with ``negated`` its complement."""
+
+    dfa: DFA
+    negated: bool = False
+
+
+class _View:
+    """A part as tables: states 0..n-1 (the sink included), acceptance, distance to it."""
+
+    def __init__(self, accepting: list[bool], succ: list[Sequence[int]], negated: bool):
+        self.accepting = [acc != negated for acc in accepting]
+        self.dist = _distances(self.accepting, succ)
+
+
+class _Symbolic(_View):
+    """A part over all letters: successors read off its decision diagrams."""
+
+    def __init__(self, part: Part):
+        dfa = part.dfa
+        self.sink = n = dfa.num_states
+        self.initial = n if dfa.initial == SINK else dfa.initial
+        self.cursors = [dfa.diagram(q) for q in range(n)] + [FIXED_SINK]
+        succ = [[n if s == SINK else s for s in dfa.targets(q)] for q in range(n)] + [[n]]
+        super().__init__([q in dfa.accepting for q in range(n)] + [False], succ, part.negated)
+
+    def state(self, value: int) -> int:
+        return self.sink if value == SINK else value
+
+
+class _Explicit(_View):
+    """A part over a given list of letters: one table lookup per letter."""
+
+    def __init__(self, part: Part, letters: tuple[Letter, ...]):
+        ldfa = part.dfa.over_letters(letters)
+        self.initial, self.delta = ldfa.initial, ldfa.delta
+        super().__init__([q in ldfa.accepting for q in range(ldfa.num_states)], ldfa.delta, part.negated)
+
+
+def _distances(accepting: list[bool], succ: list[Sequence[int]]) -> list[float]:
+    """Fewest letters from each state to an accepting one (INF: never)."""
+    preds: list[list[int]] = [[] for _ in accepting]
+    for q, targets in enumerate(succ):
+        for s in set(targets):
+            preds[s].append(q)
+    dist = [0 if acc else INF for acc in accepting]
+    queue = deque(q for q, acc in enumerate(accepting) if acc)
+    while queue:
+        s = queue.popleft()
+        for q in preds[s]:
+            if dist[q] == INF:
+                dist[q] = dist[s] + 1
+                queue.append(q)
+    return dist
+
+
+class _Space:
+    """The product of the parts, explored on demand; each state's moves are cached."""
+
+    def __init__(self, parts: Sequence[Part], letters: tuple[Letter, ...] | None):
+        self.letters = letters
+        self.views = [(_Symbolic(p) if letters is None else _Explicit(p, letters)) for p in parts]
+        self.initial = tuple(v.initial for v in self.views)
+        self._moves: dict[tuple, tuple] = {}
+        self._memo: dict = {}
+
+    def accepting(self, states: tuple) -> bool:
+        return all(v.accepting[q] for v, q in zip(self.views, states))
+
+    def distance(self, states: tuple) -> float:
+        """Summed distances of the parts to acceptance (a guide, not a bound)."""
+        return sum(v.dist[q] for v, q in zip(self.views, states))
+
+    def moves(self, states: tuple) -> tuple[tuple[Letter, tuple], ...]:
+        """(cheapest letter, successor) for each live successor, cheapest letter first."""
+        found = self._moves.get(states)
+        if found is None:
+            found = self._moves[states] = tuple(
+                (letter, nxt) for letter, nxt in (self._symbolic(states) if self.letters is None
+                                                   else self._explicit(states))
+                if all(v.dist[q] < INF for v, q in zip(self.views, nxt)))
+        return found
+
+    def _symbolic(self, states: tuple):
+        cursors = tuple(v.cursors[q] for v, q in zip(self.views, states))
+        reached = cheapest_letters(cursors, self._memo)
+        for values, (_, names) in sorted(reached.items(), key=lambda item: item[1]):
+            yield frozenset(names), tuple(v.state(x) for v, x in zip(self.views, values))
+
+    def _explicit(self, states: tuple):
+        seen: set[tuple] = set()
+        for i, letter in enumerate(self.letters):
+            nxt = tuple(v.delta[q][i] for v, q in zip(self.views, states))
+            if nxt not in seen:
+                seen.add(nxt)
+                yield letter, nxt
+
+
+@dataclass(frozen=True)
+class _Node:
+    states: tuple
+    letter: Letter | None
+    parent: "_Node | None"
+
+    def trace(self) -> Trace:
+        letters, node = [], self
+        while node.parent is not None:
+            letters.append(node.letter)
+            node = node.parent
+        return tuple(reversed(letters))
+
+
+def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
+    """The shortest non-empty trace all ``parts`` accept, least letter by letter among those.
+
+    ``letters`` None: any set of the parts' atoms; else exactly these, in ``letter_key``
+    order.  Breadth first with each layer in the order of its traces, so the first accepting
+    state met ends the least trace; the initial state is not one (traces are non-empty).
+
+    >>> from grammar.parser import parse_formula
+    >>> from planner.automata import ltlf_to_dfa
+    >>> from planner.reasoning.limits import Check
+    >>> a, b = ltlf_to_dfa(parse_formula("X a")), ltlf_to_dfa(parse_formula("G !b"))
+    >>> [sorted(x) for x in shortest_trace([Part(a), Part(b)], None, Check())]
+    [[], ['a']]
+    >>> shortest_trace([Part(a), Part(a, negated=True)], None, Check()) is None
+    True
+    """
+    space = _Space(parts, letters)
+    layer, seen = [_Node(space.initial, None, None)], set()
+    while layer:
+        following = []
+        for node in layer:
+            for child in _unseen_children(space, node, seen, check):
+                if space.accepting(child.states):
+                    return child.trace()
+                following.append(child)
+        layer = following
+    return None
+
+
+def any_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
+    """Some non-empty trace all ``parts`` accept (greedy: states nearest acceptance first)."""
+    space = _Space(parts, letters)
+    order = itertools.count()
+    heap = [(0.0, next(order), _Node(space.initial, None, None))]
+    seen: set[tuple] = set()
+    while heap:
+        node = heapq.heappop(heap)[2]
+        for child in _unseen_children(space, node, seen, check):
+            if space.accepting(child.states):
+                return child.trace()
+            heapq.heappush(heap, (space.distance(child.states), next(order), child))
+    return None
+
+
+def _unseen_children(space: _Space, node: _Node, seen: set, check: Check):
+    """The successors of ``node`` not met before (now marked met), counted against the budget."""
+    for letter, states in space.moves(node.states):
+        if states not in seen:
+            seen.add(states)
+            check.charge(len(seen))
+            yield _Node(states, letter, node)
+
+
+def satisfiable(formula: f.Formula, letters: tuple[Letter, ...] | None, check: Check) -> bool:
+    """Whether a non-empty trace over ``letters`` satisfies ``formula``.
+
+    Its top-level conjuncts are compiled apart and searched as a product: deciding this for
+    a flat spec needs no automaton of the whole formula, only a trace.
+    """
+    parts = [Part(check.dfa(c)) for c in f.conjuncts(formula)]
+    return any_trace(parts, letters, check) is not None

@@ -1,0 +1,155 @@
+"""Example runs and counter-examples: checked against grammar.semantics, shortest by brute force."""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+
+import pytest
+from hypothesis import given, settings
+
+from grammar import formula as f
+from grammar import load_spec
+from grammar.parser import parse_formula
+from grammar.semantics import holds
+from planner import bundled_world
+from planner.reasoning.alphabet import team_letters
+from planner.reasoning.examples import example
+from planner.reasoning.limits import Cancelled, Limits
+from planner.reasoning.runs import hierarchy_example, subtree
+from tests.planner.formulas import formulas
+from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, least_satisfying,
+                                              run_satisfies, sample)
+
+OFFICE = bundled_world("office")
+
+
+@pytest.mark.parametrize("module", ["alphabet", "examples", "equivalence", "traces", "runs"])
+def test_doctests(module):
+    found = doctest.testmod(importlib.import_module(f"planner.reasoning.{module}"))
+    assert found.failed == 0 and found.attempted > 0
+
+
+@settings(max_examples=250)
+@given(formulas(max_leaves=6))
+def test_examples_are_the_least_traces_brute_force_finds(formula):
+    letters = all_letters(f.atoms(formula))
+    for violating in (False, True):
+        found = example(formula, violating=violating)
+        expected = least_satisfying(formula, letters, max_length=3, violating=violating)
+        if found.trace is not None:
+            assert holds(formula, found.trace) != violating
+            assert len(found.trace) >= 1 and found.satisfies is (not violating)
+            assert all(letter <= f.atoms(formula) for letter in found.trace)
+        if expected is not None:
+            assert found.trace == expected
+        elif found.trace is not None:
+            assert len(found.trace) > 3
+        else:
+            assert found.reason == ("valid" if violating else "unsatisfiable")
+
+
+@pytest.mark.parametrize("text", [
+    "F (d5 & default & X ((carrybin U dispose) & F default))",
+    "F (p & (carry U (d10 & X !carry))) & G (carry -> !public)",
+    "F (m1 & photo) & G (!(m1 | m2) -> !camera)",
+    "F (g & X (g & emptybin) & F (d5 & X (d5 & default)))",
+])
+def test_world_examples_use_world_letters_and_hold(text):
+    formula = parse_formula(text)
+    letters = team_letters(OFFICE)
+    for violating in (False, True):
+        found = example(formula, violating=violating, world=OFFICE)
+        assert found.trace is not None and holds(formula, found.trace) != violating
+        assert all(letter in letters for letter in found.trace)
+
+
+@pytest.mark.parametrize("text", ["F (dispose & g)", "F (d1 & X d2)", "G default & F g", "d1 U (g & dispose)"])
+def test_world_examples_are_least_over_the_world_letters(text):
+    world, formula = lab_world(), parse_formula(text)
+    expected = least_satisfying(formula, team_letters(world), max_length=3)
+    assert example(formula, world=world).trace == expected
+
+
+@pytest.mark.parametrize("text, world, reason", [
+    ("F (a & !a)", None, "unsatisfiable"),
+    ("F (a & !a)", OFFICE, "unsatisfiable"),
+    ("F (d5 & d7)", OFFICE, "unsatisfiable-in-world"),  # one robot is never at two desks
+    ("F (dispose & k)", OFFICE, "unsatisfiable-in-world"),  # dispose starts in g; k is not next to g
+    ("G false", None, "unsatisfiable"),  # only the empty trace, and traces are non-empty
+])
+def test_no_example_says_why(text, world, reason):
+    found = example(parse_formula(text), world=world)
+    assert (found.satisfies, found.trace, found.reason) == (None, None, reason)
+
+
+@pytest.mark.parametrize("text", ["G (a | !a)", "last | X true", "F true"])
+def test_a_valid_formula_has_no_counter_example(text):
+    found = example(parse_formula(text), violating=True)
+    assert (found.trace, found.reason) == (None, "valid")
+
+
+def test_counter_example_of_a_conjunction_is_the_least_of_its_conjuncts():
+    formula = parse_formula("G (a | b) & X X c & F d")
+    found = example(formula, violating=True)
+    assert found.trace == (frozenset(),)  # G (a | b) fails at once
+    assert example(parse_formula("X X c & G true"), violating=True).trace == (frozenset(),)
+
+
+def test_a_big_conjunction_past_the_limit_gets_a_greedy_example():
+    formula = sample("flat2").formula("phi1_1")
+    found = example(formula, limits=Limits(max_states=30))  # the whole automaton has 53 states
+    assert found.trace is not None and not found.shortest
+    assert holds(formula, found.trace)
+
+
+def test_limits_and_cancel():
+    formula = sample("flat3").formula("phi1_1")
+    stopped = example(formula, limits=Limits(max_states=2))
+    assert (stopped.reason, stopped.limit) == ("undecided", "the state limit (2 states)")
+    with pytest.raises(Cancelled):
+        example(parse_formula("F (x & X y) & G !zz & F (q U r)"), limits=Limits(cancel=lambda: True))
+
+
+HIERARCHIES = [p.stem for p in sorted(SPECS.glob("*.hltl")) if len(sample(p.stem).names) > 1]
+
+
+@pytest.mark.parametrize("name", HIERARCHIES)
+def test_hierarchy_runs_satisfy_the_root_under_the_output_word_semantics(name):
+    spec = sample(name)
+    worlds = [None] + ([OFFICE] if spec.atoms <= OFFICE.propositions else [])
+    for world in worlds:
+        found = hierarchy_example(spec, world=world)
+        assert found.satisfies and run_satisfies(spec, found.steps)
+        assert found.trace == tuple(step.letter for step in found.steps)
+        assert {step.spec for step in found.steps} <= set(spec.leaves) | {None}
+        if world is not None:
+            letters = team_letters(world)
+            assert all(step.letter in letters for step in found.steps if step.spec is not None)
+        counter = hierarchy_example(spec, world=world, violating=True)
+        assert counter.satisfies is False and len(counter.steps) == 1
+        assert not run_satisfies(spec, counter.steps)
+
+
+def test_a_sub_hierarchy_runs_on_its_own():
+    spec = sample("scenario3")
+    part = subtree(spec, "phi2_1")
+    assert (part.root, set(part.leaves)) == ("phi2_1", {"phi3_1", "phi3_2", "phi3_3"})
+    found = hierarchy_example(part, world=OFFICE)
+    assert run_satisfies(spec, found.steps, root="phi2_1")
+
+
+def test_a_parent_needing_children_on_neighbouring_instants_is_found_instant_by_instant():
+    # b must complete right after a, and each needs two instants of work: the work interleaves
+    spec = load_spec("r = F (a & X b)\na = F (x & X F y)\nb = F (z & X F w)")
+    found = hierarchy_example(spec)
+    assert found.satisfies and run_satisfies(spec, found.steps)
+    worked = [s.spec for s in found.steps]
+    assert len(worked) == 4 and worked[-2:] == ["a", "b"] and "b" in worked[:2]
+
+
+def test_a_hierarchy_no_single_robot_run_satisfies():
+    spec = load_spec("r = F (a & b)\na = F x\nb = F y")  # a and b would have to finish together
+    assert hierarchy_example(spec).reason == "unsatisfiable"
+    spec = load_spec("r = F a & F b\na = F (d5 & d7)\nb = F d5")
+    assert hierarchy_example(spec, world=OFFICE).reason == "unsatisfiable-in-world"
