@@ -1,11 +1,13 @@
-"""``hltl check FILE...``: validate specs; report levels, leaves and lengths."""
+"""``hltl check FILE...``: validate specs; report levels, leaves and lengths, and semantic warnings."""
 
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 
 from grammar.textfile import read_text
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, print_error, print_json, vocabulary_of
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, positive_seconds, print_error, print_json,
+                                 print_warnings, vocabulary_of)
 
 
 def register(subparsers) -> None:
@@ -16,6 +18,8 @@ def register(subparsers) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help=".hltl spec files")
     add_vocabulary_options(parser)
     parser.add_argument("--json", action="store_true", help="machine-readable output")
+    parser.add_argument("--lint-timeout", type=positive_seconds, default=1.0, metavar="S",
+                        help="seconds each semantic check may take before it is skipped (default 1)")
     parser.set_defaults(handler=run)
 
 
@@ -44,30 +48,46 @@ def _world(value: str) -> str:
 
 def run(args) -> int:
     vocabulary = vocabulary_of(args)
-    reports = [_check_file(path, vocabulary, show=not args.json) for path in args.files]
+    lint = _linter(args)
+    reports = [_check_file(path, vocabulary, lint, show=not args.json) for path in args.files]
     if args.json:
         print_json(reports[0] if len(reports) == 1 else reports)
     return EXIT_OK if all(r["ok"] for r in reports) else EXIT_INPUT
 
 
-def _check_file(path: str, vocabulary, show: bool) -> dict:
+def _linter(args):
+    """``(spec, text) -> warnings`` under the options' world and time limit."""
+    from planner.reasoning.lint import LINT_LIMITS, lint
+    from planner.world_format import find_world
+
+    world = find_world(args.world) if args.world else None
+    limits = replace(LINT_LIMITS, seconds=args.lint_timeout)
+    return lambda spec, text: lint(spec, world=world, limits=limits, source=text)
+
+
+def _check_file(path: str, vocabulary, lint, show: bool) -> dict:
     from grammar import HltlError, analyse
 
+    warnings = ()
     try:
-        analysis = analyse(read_text(path), path, vocabulary)
+        text = read_text(path)
+        analysis = analyse(text, path, vocabulary)
     except HltlError as error:
         analysis_errors = error.diagnostics
         spec = None
     else:
         analysis_errors, spec = analysis.diagnostics, analysis.spec
+        if analysis.ok:
+            warnings = lint(spec, text)
     if show and analysis_errors:
         print_error(HltlError(analysis_errors))
     elif show:
         _print_tree(path, spec)
-    return summary(path, spec, analysis_errors)
+        print_warnings(warnings)
+    return summary(path, spec, analysis_errors, warnings)
 
 
-def summary(path: str, spec, diagnostics) -> dict:
+def summary(path: str, spec, diagnostics, warnings=()) -> dict:
     """The ``--json`` record of one file."""
     from grammar import length
     from grammar.printer import to_ascii
@@ -90,6 +110,7 @@ def summary(path: str, spec, diagnostics) -> dict:
         "root": spec.root if spec is not None else None,
         "specs": specs,
         "errors": [d.as_dict() for d in diagnostics],
+        "warnings": [w.as_dict() for w in warnings],
     }
 
 

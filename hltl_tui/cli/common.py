@@ -37,17 +37,26 @@ def positive_seconds(text: str) -> float:
 
 def print_error(error: HltlError) -> None:
     """One-screen message on stderr: each diagnostic with its line and caret."""
+    _print_diagnostics(error.diagnostics, "bold red")
+
+
+def print_warnings(warnings) -> None:
+    """Warnings on stderr as errors are printed, in yellow."""
+    _print_diagnostics(warnings, "bold yellow")
+
+
+def _print_diagnostics(diagnostics, style: str) -> None:
     from rich.console import Console
     from rich.markup import escape
 
     console = Console(stderr=True, highlight=False, soft_wrap=True)
-    for diagnostic in error.diagnostics[:20]:
+    for diagnostic in diagnostics[:20]:
         head, _, rest = diagnostic.render().partition("\n")
-        console.print(f"[bold red]{escape(head)}[/]")
+        console.print(f"[{style}]{escape(head)}[/]")
         if rest:
             console.print(escape(rest))
-    if len(error.diagnostics) > 20:
-        console.print(f"... and {len(error.diagnostics) - 20} more")
+    if len(diagnostics) > 20:
+        console.print(f"... and {len(diagnostics) - 20} more")
 
 
 def print_json(data) -> None:

@@ -12,12 +12,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
-from planner.automata import mtbdd
+from planner.automata import DFA, mtbdd
 from planner.transition import world_letters
 from planner.world import RobotGroup, World
 
-__all__ = ["Letter", "Trace", "letter_key", "trace_key", "cheapest_letters", "team_letters",
-           "physical_letters", "sorted_letters", "FIXED_SINK"]
+__all__ = ["Letter", "Trace", "letter_key", "trace_key", "cheapest_letters", "own_letters",
+           "team_letters", "physical_letters", "sorted_letters", "FIXED_SINK"]
 
 Letter = frozenset[str]
 Trace = tuple[Letter, ...]
@@ -70,6 +70,17 @@ def cheapest_letters(cursors: tuple[int, ...], memo: dict) -> dict[tuple, Key]:
                 found[values] = key
     memo[cursors] = found
     return found
+
+
+def own_letters(dfas: Iterable[DFA]) -> tuple[Letter, ...]:
+    """The empty letter and, for each state of each automaton alone, its cheapest letter to
+    each successor: few letters that still make every single move of every automaton."""
+    found: set[Letter] = {frozenset()}
+    memo: dict = {}
+    for dfa in dfas:
+        for q in range(dfa.num_states):
+            found.update(frozenset(names) for _, names in cheapest_letters((dfa.diagram(q),), memo).values())
+    return sorted_letters(found)
 
 
 def _branch(cursor: int, atom: str, side) -> int:

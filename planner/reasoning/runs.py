@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 from grammar.spec import Spec
 from planner.hierarchy import Hierarchy, compile_hierarchy
-from planner.reasoning.alphabet import Letter, cheapest_letters, letter_key
+from planner.reasoning.alphabet import letter_key, own_letters
 from planner.reasoning.examples import Example, Step
 from planner.reasoning.limits import Check, Limits, Undecided
 from planner.transition import Letters, world_letters
@@ -230,11 +230,5 @@ def _path_back(parents: dict, start: int, p: int, last: int) -> tuple[int, ...]:
 
 
 def _formula_letters(spec: Spec, check: Check) -> Letters:
-    """The empty letter, then the least letter to each successor of each leaf state."""
-    found: set[Letter] = set()
-    memo: dict = {}
-    for name in spec.leaves:
-        dfa = check.dfa(spec.formula(name))
-        for q in range(dfa.num_states):
-            found.update(frozenset(names) for _, names in cheapest_letters((dfa.diagram(q),), memo).values())
-    return Letters((frozenset(),) + tuple(sorted(found - {frozenset()}, key=letter_key)))
+    """The empty letter first (idle leaves read it), then each leaf state's cheapest letters."""
+    return Letters(own_letters(check.dfa(spec.formula(name)) for name in spec.leaves))

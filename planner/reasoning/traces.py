@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 from grammar import formula as f
 from planner.automata import DFA, SINK
-from planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters
+from planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters, own_letters
 from planner.reasoning.limits import Check
 
 __all__ = ["Part", "shortest_trace", "any_trace", "satisfiable"]
@@ -175,7 +175,21 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, ch
 
 
 def any_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
-    """Some non-empty trace all ``parts`` accept (greedy: states nearest acceptance first)."""
+    """Some non-empty trace all ``parts`` accept (greedy: states nearest acceptance first).
+
+    Over all letters (``letters`` None) the parts' own cheapest letters are tried first: a
+    product of many parts has thousands of successors per state over all letters, and a
+    trace over a few letters is as good a proof that one exists.  Only when those letters
+    give none is the search run again over all letters, to the end.
+    """
+    if letters is None and len(parts) > 1:
+        found = _greedy(parts, own_letters(p.dfa for p in parts), check)
+        if found is not None:
+            return found
+    return _greedy(parts, letters, check)
+
+
+def _greedy(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
     space = _Space(parts, letters)
     order = itertools.count()
     heap = [(0.0, next(order), _Node(space.initial, None, None))]

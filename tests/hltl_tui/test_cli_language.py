@@ -28,12 +28,30 @@ def test_check_every_sample():
 def test_check_json_schema():
     result = hltl("check", "--json", "samples/specs/scenario3.hltl")
     report = json.loads(result.stdout)
-    assert set(report) == {"file", "ok", "root", "specs", "errors"}
-    assert report["ok"] and report["root"] == "phi1_1" and report["errors"] == []
+    assert set(report) == {"file", "ok", "root", "specs", "errors", "warnings"}
+    assert report["ok"] and report["root"] == "phi1_1" and report["errors"] == report["warnings"] == []
     assert report["specs"]["phi2_1"] == {
         "level": 2, "leaf": False, "children": ["phi3_1", "phi3_2", "phi3_3"], "length": 5,
         "formula": "F phi3_1 & F phi3_2 & F phi3_3"}
     assert report["specs"]["phi2_2"]["formula"] == "F (d5 & (carry U (d3 & X !carry))) & notpublic"
+
+
+def test_check_shows_semantic_warnings_without_changing_ok_or_the_exit_code(tmp_path):
+    path = tmp_path / "w.hltl"
+    path.write_text("r = F a & F b\na = F x & G !y & F (x & X z)\nb = F (d5 & d7)\n")
+    result = hltl("check", "--world", "office", "--json", str(path))
+    assert result.returncode == 1  # x, y, z are not the office's propositions: an error, no lint
+    result = hltl("check", "--json", str(path))
+    report = json.loads(result.stdout)
+    assert result.returncode == 0 and report["ok"]
+    assert [(w["spec"], w["kind"], w["line"], w["column"]) for w in report["warnings"]] == [
+        ("a", "redundant-conjunct", 2, 5)]
+    assert set(report["warnings"][0]) == {"line", "column", "message", "spec", "kind"}
+    path.write_text("r = F a & F b\na = F (d5 & X d7)\nb = F (d5 & d7)\n")
+    shown = hltl("check", "--world", "office", str(path))
+    assert shown.returncode == 0 and "✓" in shown.stdout
+    assert f"{path}:3:1: warning: no trace the world 'office' can produce satisfies 'b'" in shown.stderr
+    assert "    b = F (d5 & d7)\n    ^" in shown.stderr
 
 
 BROKEN = {

@@ -16,11 +16,12 @@ COMMANDS = {  # a command line each option is given to
     "compare": ["compare", SPEC],
     "plan": ["plan", "samples/scenarios/scenario1.yaml"],
     "bench": ["bench", "automata", "--quick"],
+    "check": ["check", SPEC],
 }
 COUNTS = [("automaton", "--max-states"), ("compare", "--max-states"), ("plan", "--robots"),
           ("bench", "--repeat"), ("bench", "--big-repeat")]
 SECONDS = [("automaton", "--timeout"), ("compare", "--timeout"), ("plan", "--timeout"),
-           ("bench", "--limit")]
+           ("bench", "--limit"), ("check", "--lint-timeout")]
 
 
 def _usage_error(capsys, argv: list[str]) -> str:

@@ -1,0 +1,78 @@
+"""Semantic warnings: every kind on a fixture, the most basic kind only, none on the samples."""
+
+from __future__ import annotations
+
+import pytest
+
+from grammar import load_spec
+from planner import bundled_world
+from planner.reasoning.limits import Cancelled, Limits
+from planner.reasoning.lint import KINDS, lint
+from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
+
+OFFICE = bundled_world("office")
+
+
+def kinds(text: str, world=None, **options) -> list[tuple[str, str, int, int]]:
+    spec = load_spec(text, "t.hltl")
+    return [(w.spec, w.kind, w.line, w.column) for w in lint(spec, world=world, source=text, **options)]
+
+
+@pytest.mark.parametrize("text, world, expected", [
+    ("s = F (y & !y)", None, [("s", "unsatisfiable", 1, 1)]),
+    ("s = F (y & !y)", OFFICE, [("s", "unsatisfiable", 1, 1)]),  # the most basic kind only
+    ("s = F (d5 & d7)", OFFICE, [("s", "unsatisfiable-in-world", 1, 1)]),
+    ("s = F (dispose & k)", OFFICE, [("s", "unsatisfiable-in-world", 1, 1)]),
+    ("s = F (d1 & carry & X (d2 & carry))", lab_world(), [("s", "unreachable-by-team", 1, 1)]),
+    ("s = G (x | !x)", None, [("s", "valid", 1, 1)]),
+    ("s = F (x & X y) & F x", None, [("s", "redundant-conjunct", 1, 19)]),
+    ("s = G !a & F b\n  & G !a", None, [("s", "redundant-conjunct", 2, 5)]),  # the repeat, not both
+    ("s = F (g & dispose) & G (carry -> !d2)", lab_world(), [("s", "vacuous", 1, 23)]),
+    ("s = F (x & ((y & !y) -> z))", None, [("s", "vacuous", 1, 5)]),
+])
+def test_every_kind_on_a_fixture(text, world, expected):
+    assert kinds(text, world) == expected
+
+
+def test_warnings_say_what_and_where():
+    text = "r = F a & F b\na = F x & G !y & F (x & X z)\nb = F q\n  & G !y & F x"
+    found = lint(load_spec(text, "t.hltl"), source=text)
+    (warning,) = found
+    assert (warning.severity, warning.spec, warning.kind) == ("warning", "a", "redundant-conjunct")
+    assert warning.message == ("conjunct 1 'F x' is implied by conjunct 3 'F (x & X z)'; "
+                               "without it 'a' means the same")
+    assert warning.as_dict() == {"line": 2, "column": 5, "message": warning.message,
+                                 "spec": "a", "kind": "redundant-conjunct"}
+    assert warning.render().splitlines()[1:] == ["    a = F x & G !y & F (x & X z)", "        ^"]
+
+
+def test_a_redundant_conjunct_names_only_the_conjuncts_it_needs():
+    found = lint(load_spec("s = F a & G b & F c & F (a & X c)"))
+    assert [w.column for w in found] == [5, 17]
+    assert all("implied by conjunct 4 'F (a & X c)';" in w.message for w in found)
+
+
+def test_world_kinds_are_for_leaves_and_vacuity_uses_the_team():
+    text = "r = F a & F b\na = F (d1 & X d2)\nb = F (g & dispose) & G (carry -> !d2)"
+    assert kinds(text, lab_world()) == [("b", "vacuous", 3, 23)]
+    assert kinds(text, lab_world("movers: all")) == []
+
+
+def test_a_check_past_its_limit_is_skipped_and_says_which_limit():
+    (warning,) = lint(load_spec("s = F (x & X y) & G (z -> X w)"), limits=Limits(max_states=1))
+    assert warning.kind == "skipped" and "the state limit (1 states)" in warning.message
+    with pytest.raises(Cancelled):
+        lint(load_spec("s = F x"), limits=Limits(cancel=lambda: True))
+
+
+def test_kinds_are_the_issues_list():
+    assert KINDS == ("unsatisfiable", "unsatisfiable-in-world", "unreachable-by-team", "valid",
+                     "redundant-conjunct", "vacuous", "skipped")
+
+
+@pytest.mark.parametrize("name", [p.stem for p in sorted(SPECS.glob("*.hltl"))])
+def test_no_bundled_sample_gets_a_warning(name):
+    spec = sample(name)
+    assert lint(spec) == ()
+    if spec.atoms <= OFFICE.propositions:
+        assert lint(spec, world=OFFICE) == ()
