@@ -9,7 +9,7 @@
 from __future__ import annotations
 
 from grammar.check import load_spec_file
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, positive_int,
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, file_or_formula, positive_int,
                                  positive_seconds, print_json)
 
 
@@ -32,10 +32,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    if (args.file is None) == (args.formula is None):
-        args._parser.error("give either FILE or --formula TEXT")
-    if args.formula is not None and args.spec:
-        args._parser.error("--spec needs FILE, not --formula")
+    file_or_formula(args)
     targets = _targets(args)  # bad input raises HltlError; main() prints it and exits 1
     if args.file is not None and not args.spec and not _exporting(args):
         return _size_table(targets, args)

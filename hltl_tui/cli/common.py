@@ -35,6 +35,14 @@ def positive_seconds(text: str) -> float:
     return value
 
 
+def file_or_formula(args) -> None:
+    """Usage errors for a command taking ``FILE [--spec NAME]`` or ``--formula TEXT``."""
+    if (args.file is None) == (args.formula is None):
+        args._parser.error("give either FILE or --formula TEXT")
+    if args.formula is not None and getattr(args, "spec", None):
+        args._parser.error("--spec needs FILE, not --formula")
+
+
 def print_error(error: HltlError) -> None:
     """One-screen message on stderr: each diagnostic with its line and caret."""
     _print_diagnostics(error.diagnostics, "bold red")

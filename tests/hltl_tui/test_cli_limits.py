@@ -17,11 +17,15 @@ COMMANDS = {  # a command line each option is given to
     "plan": ["plan", "samples/scenarios/scenario1.yaml"],
     "bench": ["bench", "automata", "--quick"],
     "check": ["check", SPEC],
+    "example": ["example", SPEC],
+    "equiv": ["equiv", SPEC, SPEC],
 }
 COUNTS = [("automaton", "--max-states"), ("compare", "--max-states"), ("plan", "--robots"),
-          ("bench", "--repeat"), ("bench", "--big-repeat")]
+          ("bench", "--repeat"), ("bench", "--big-repeat"), ("example", "--max-states"),
+          ("equiv", "--max-states")]
 SECONDS = [("automaton", "--timeout"), ("compare", "--timeout"), ("plan", "--timeout"),
-           ("bench", "--limit"), ("check", "--lint-timeout")]
+           ("bench", "--limit"), ("check", "--lint-timeout"), ("example", "--timeout"),
+           ("equiv", "--timeout")]
 
 
 def _usage_error(capsys, argv: list[str]) -> str:

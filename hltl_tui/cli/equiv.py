@@ -1,0 +1,90 @@
+"""``hltl equiv A B``: are two formulas or specs equivalent? If not, the shortest witness.
+
+    hltl equiv A.hltl B.hltl            specs are compared by their flattening
+    hltl equiv --formula F A.hltl       formulas and files mixed, in the order given
+    hltl equiv ... [--world W] [--json]
+
+Exit 0 equivalent, 4 not equivalent, 3 undecided within the limits (1 bad input, 2 usage).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from hltl_tui.cli.common import EXIT_OK, print_json
+from hltl_tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
+                                   read_formula, read_spec, trace_data, world_of)
+
+EXIT_DIFFERENT = 4
+
+
+class _Operand(argparse.Action):
+    """Files and ``--formula`` texts go to one list, in the order they are written."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        found = list(getattr(namespace, "operands", None) or [])
+        if option_string is None:
+            found.extend(("file", value) for value in values)
+        else:
+            found.append(("formula", values))
+        namespace.operands = found
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "equiv", help="decide whether two formulas or specs are equivalent, with a witness",
+        description="Decide exactly, through minimal DFAs, whether A and B (formulas given with "
+        "--formula, or spec files compared by their flattening, in the order given) agree on "
+        "every non-empty trace; when they differ, print the shortest trace one satisfies and "
+        "the other does not. Exit 0 equivalent, 4 not, 3 undecided within the limits.")
+    parser.add_argument("files", nargs="*", metavar="FILE", action=_Operand, help=".hltl spec files")
+    parser.add_argument("--formula", metavar="TEXT", action=_Operand, dest="files",
+                        help="a formula operand (may be given twice)")
+    parser.add_argument("--json", action="store_true", help="machine-readable output")
+    add_world_and_limits(parser, timeout=10.0)
+    parser.set_defaults(handler=run, _parser=parser, operands=[])
+
+
+def run(args) -> int:
+    if len(args.operands) != 2:
+        args._parser.error(f"give two operands (files or --formula TEXT), not {len(args.operands)}")
+    from planner.reasoning import equivalence
+
+    world = world_of(args)
+    (label_a, a), (label_b, b) = (_formula(kind, value, world) for kind, value in args.operands)
+    found = equivalence(a, b, world=world, limits=limits_of(args))
+    if args.json:
+        print_json({"equivalent": found.equivalent, "witness": trace_data(found.witness),
+                    "satisfied_by": found.satisfied_by} | ({"limit": found.limit} if found.limit else {}))
+    else:
+        _print(label_a, label_b, found, world)
+    if found.equivalent is None:
+        return EXIT_NONE
+    return EXIT_OK if found.equivalent else EXIT_DIFFERENT
+
+
+def _formula(kind: str, value: str, world):
+    if kind == "formula":
+        return value, read_formula(value, world)
+    from grammar.flatten import flatten
+
+    return value, flatten(read_spec(value, world)).formula
+
+
+def _print(label_a: str, label_b: str, found, world) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+
+    console = Console(highlight=False, soft_wrap=True)
+    seconds = f"({found.seconds * 1000:.0f} ms)"
+    traces = "non-empty trace" if world is None else f"non-empty trace of world '{world.name}'"
+    if found.equivalent is None:
+        console.print(f"undecided: the limits were met first ({found.limit}) {seconds}")
+    elif found.equivalent:
+        console.print(f"equivalent: every {traces} satisfies both or neither {seconds}")
+    else:
+        first, second = (label_a, label_b) if found.satisfied_by == "first" else (label_b, label_a)
+        console.print(f"not equivalent {seconds}: this trace satisfies {escape(first)} but not "
+                      f"{escape(second)}:")
+        for t, letter in enumerate(found.witness):
+            console.print(f"  {t}  {escape(letter_text(letter))}")

@@ -1,0 +1,106 @@
+"""``hltl example``: the shortest run that satisfies a formula or spec, or a counter-example.
+
+    hltl example FILE [--spec NAME] [--violating] [--world W] [--json]
+    hltl example --formula F [--violating] [--world W] [--json]
+
+A leaf (or a formula) gets the shortest non-empty trace; a non-leaf spec (the root by
+default) gets a run of its whole hierarchy, one leaf worked on per instant.  Exit 3 when
+there is none (JSON ``reason``: unsatisfiable, valid, unsatisfiable-in-world, or undecided
+when the limits were met first).
+"""
+
+from __future__ import annotations
+
+from hltl_tui.cli.common import EXIT_OK, file_or_formula, print_json
+from hltl_tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
+                                   read_formula, read_spec, spec_named, trace_data, world_of)
+
+WHY = {
+    "unsatisfiable": "nothing satisfies it",
+    "unsatisfiable-in-world": "no trace the world can produce satisfies it (some other trace does)",
+    "valid": "every trace satisfies it",
+    "undecided": "undecided",
+}
+WHY_RUN = {  # the same for a hierarchy's runs
+    "unsatisfiable": "no run with one leaf worked on per instant satisfies it",
+    "unsatisfiable-in-world": "no such run the world can produce satisfies it (some other run does)",
+    "valid": "every run satisfies it (its root completes at once)",
+    "undecided": "undecided",
+}
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "example", help="the shortest run satisfying (or violating) a formula or spec",
+        description="Find the shortest non-empty trace that satisfies a formula or a leaf spec "
+        "(with --violating: that does not), letters with fewer propositions first, then "
+        "alphabetical; for a non-leaf spec (default: the root) a run of its whole hierarchy, one "
+        "leaf worked on per instant, whose output word satisfies it. Exit 3 when none exists.")
+    parser.add_argument("file", metavar="FILE", nargs="?", help="a .hltl spec")
+    parser.add_argument("--formula", metavar="TEXT", help="a formula instead of a file")
+    parser.add_argument("--spec", metavar="NAME", help="the spec of FILE (default: the root)")
+    parser.add_argument("--violating", action="store_true", help="a counter-example instead")
+    parser.add_argument("--json", action="store_true", help="machine-readable output")
+    add_world_and_limits(parser, timeout=5.0)
+    parser.set_defaults(handler=run, _parser=parser)
+
+
+def run(args) -> int:
+    file_or_formula(args)
+    world = world_of(args)
+    label, found, runs = _find(args, world)
+    if args.json:
+        print_json(_as_data(found))
+    else:
+        _print(label, found, args.violating, world, runs)
+    return EXIT_OK if found.found else EXIT_NONE
+
+
+def _find(args, world):
+    from planner.reasoning import example, hierarchy_example, subtree
+
+    options = dict(violating=args.violating, world=world, limits=limits_of(args))
+    if args.formula is not None:
+        return args.formula, example(read_formula(args.formula, world), **options), False
+    spec = read_spec(args.file, world)
+    name = spec_named(spec, args.spec, args.file)
+    label = f"{name} ({args.file})"
+    if spec.is_leaf(name):
+        return label, example(spec.formula(name), **options), False
+    return label, hierarchy_example(subtree(spec, name), **options), True
+
+
+def _as_data(found) -> dict:
+    data = {"satisfies": found.satisfies, "trace": trace_data(found.trace)}
+    if found.steps is not None:
+        data["steps"] = [{"spec": s.spec, "letter": sorted(s.letter)} for s in found.steps]
+    if found.found:
+        data["shortest"] = found.shortest
+    else:
+        data["reason"] = found.reason
+        if found.limit:
+            data["limit"] = found.limit
+    return data
+
+
+def _print(label: str, found, violating: bool, world, runs: bool) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    console = Console(highlight=False, soft_wrap=True)
+    seconds = f"{found.seconds * 1000:.0f} ms"
+    if not found.found:
+        why = (WHY_RUN if runs else WHY)[found.reason] + (f" within {found.limit}" if found.limit else "")
+        console.print(f"{escape(label)}: no {'counter-example' if violating else 'example'}: {why} ({seconds})")
+        return
+    kind = ("a shortest run" if found.shortest else "a run") if runs else \
+        ("the shortest trace" if found.shortest else "a trace (found greedily, maybe not the shortest)")
+    where = f" in world '{world.name}'" if world is not None else ""
+    table = Table("t", "leaf", "letter") if runs else Table("t", "letter")
+    for t, letter in enumerate(found.trace):
+        cells = [str(t), found.steps[t].spec or "(none)"] if runs else [str(t)]
+        table.add_row(*cells, escape(letter_text(letter)))
+    console.print(f"{escape(label)}: {kind} that {'violates' if violating else 'satisfies'} it{where}, "
+                  f"{len(found.trace)} instant{'s' * (len(found.trace) != 1)} ({seconds})")
+    console.print(table)

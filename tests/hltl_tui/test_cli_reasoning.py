@@ -1,0 +1,115 @@
+"""hltl example, equiv and hierarchize as a user runs them: JSON shapes, exit codes, messages."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from grammar import load_spec
+from grammar.parser import parse_formula
+from grammar.semantics import holds
+from hltl_tui.cli import main
+from tests.planner.reasoning_fixtures import run_satisfies, sample
+
+
+def run_json(capsys, *argv: str) -> tuple[int, dict]:
+    code = main([*argv, "--json"])
+    return code, json.loads(capsys.readouterr().out)
+
+
+def test_example_of_a_formula(capsys):
+    code, data = run_json(capsys, "example", "--formula", "F (a & X b)")
+    assert code == 0 and data == {"satisfies": True, "trace": [["a"], ["b"]], "shortest": True}
+    code, data = run_json(capsys, "example", "--formula", "F (a & X b)", "--violating")
+    assert code == 0 and data["satisfies"] is False and not holds(parse_formula("F (a & X b)"), [set()])
+
+
+def test_example_of_a_hierarchy_has_steps_that_satisfy_it(capsys):
+    code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--world", "office")
+    spec = sample("scenario1")
+    assert code == 0 and data["satisfies"] is True and set(data) == {"satisfies", "trace", "steps", "shortest"}
+    assert [step["letter"] for step in data["steps"]] == data["trace"]
+    from planner.reasoning import Step
+    assert run_satisfies(spec, [Step(s["spec"], frozenset(s["letter"])) for s in data["steps"]])
+
+
+def test_example_of_a_leaf_spec_is_its_formulas(capsys):
+    code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--spec", "phi2_1")
+    assert code == 0 and "steps" not in data
+    assert holds(sample("scenario1").formula("phi2_1"), [frozenset(x) for x in data["trace"]])
+
+
+@pytest.mark.parametrize("argv, reason", [
+    (["--formula", "F (a & !a)"], "unsatisfiable"),
+    (["--formula", "G (a | !a)", "--violating"], "valid"),
+    (["--formula", "F (d5 & d7)", "--world", "office"], "unsatisfiable-in-world"),
+    (["--formula", "F (x & X y) & G (z -> X w)", "--max-states", "1"], "undecided"),
+])
+def test_no_example_exits_3_with_the_reason(capsys, argv, reason):
+    code, data = run_json(capsys, "example", *argv)
+    assert code == 3 and data["satisfies"] is None and data["trace"] is None and data["reason"] == reason
+    assert main(["example", *argv]) == 3
+    out = capsys.readouterr().out
+    assert "no counter-example" in out if "--violating" in argv else "no example" in out
+
+
+def test_example_human_output_is_a_timeline(capsys):
+    assert main(["example", "samples/specs/scenario1.hltl"]) == 0
+    out = capsys.readouterr().out
+    assert "phi1_1 (samples/specs/scenario1.hltl): a run that satisfies it, 4 instants" in out
+    assert "phi2_1" in out and "{d5, default}" in out
+
+
+def test_example_bad_input(capsys, tmp_path):
+    assert main(["example", "--formula", "F (d5 & dd7)", "--world", "office"]) == 1
+    assert "unknown proposition 'dd7' in world 'office'; did you mean 'd7'?" in capsys.readouterr().err
+    assert main(["example", "samples/specs/scenario1.hltl", "--spec", "nope"]) == 1
+    assert "no spec named 'nope'" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as stop:
+        main(["example", "samples/specs/scenario1.hltl", "--formula", "F a"])
+    assert stop.value.code == 2
+
+
+@pytest.mark.parametrize("argv, expected, code", [
+    (["--formula", "F (a & F b)", "--formula", "F a & F b"],
+     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "second"}, 4),
+    (["--formula", "F a & F b", "--formula", "F (a & F b)"],
+     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "first"}, 4),
+    (["samples/specs/scenario2.hltl", "samples/specs/flat2.hltl"],
+     {"equivalent": True, "witness": None, "satisfied_by": None}, 0),
+    (["--formula", "G a -> F b", "samples/specs/flat1.hltl"], None, 4),
+    (["--formula", "F (d5 & d7)", "--formula", "false", "--world", "office"],
+     {"equivalent": True, "witness": None, "satisfied_by": None}, 0),
+])
+def test_equiv_verdicts_and_exit_codes(capsys, argv, expected, code):
+    found, data = run_json(capsys, "equiv", *argv)
+    assert found == code
+    if expected is not None:
+        assert data == expected
+    if data["witness"] is not None and argv[0] == "--formula" and argv[2] == "--formula":
+        a, b = parse_formula(argv[1]), parse_formula(argv[3])
+        trace = [frozenset(x) for x in data["witness"]]
+        assert holds(a, trace) != holds(b, trace)
+
+
+def test_equiv_mixed_operands_keep_their_order(capsys):
+    found, data = run_json(capsys, "equiv", "samples/specs/flat1.hltl", "--formula", "F d5")
+    assert found == 4 and data["satisfied_by"] == "second"
+    flat1 = sample("flat1").formula("phi1_1")
+    assert not holds(flat1, [frozenset(x) for x in data["witness"]])
+
+
+def test_equiv_undecided_exits_3(capsys):
+    found, data = run_json(capsys, "equiv", "--formula", "F (a & X b) & G (c -> X d)",
+                           "--formula", "F a", "--max-states", "1")
+    assert found == 3 and data["equivalent"] is None and "state limit" in data["limit"]
+
+
+def test_equiv_usage_and_human_output(capsys):
+    with pytest.raises(SystemExit) as stop:
+        main(["equiv", "--formula", "F a"])
+    assert stop.value.code == 2
+    assert main(["equiv", "--formula", "F (a & F b)", "--formula", "F a & F b"]) == 4
+    out = capsys.readouterr().out
+    assert "this trace satisfies F a & F b but not F (a & F b)" in out and "0  {b}" in out
