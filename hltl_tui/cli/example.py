@@ -12,7 +12,7 @@ when the limits were met first).
 from __future__ import annotations
 
 from hltl_tui.cli.common import EXIT_OK, file_or_formula, print_json
-from hltl_tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
+from hltl_tui.cli.operands import (EXIT_NONE, add_file_or_formula, add_world_and_limits, letter_text, limits_of,
                                    read_formula, read_spec, spec_named, trace_data, world_of)
 
 WHY = {
@@ -36,11 +36,9 @@ def register(subparsers) -> None:
         "(with --violating: that does not), letters with fewer propositions first, then "
         "alphabetical; for a non-leaf spec (default: the root) a run of its whole hierarchy, one "
         "leaf worked on per instant, whose output word satisfies it. Exit 3 when none exists.")
-    parser.add_argument("file", metavar="FILE", nargs="?", help="a .hltl spec")
-    parser.add_argument("--formula", metavar="TEXT", help="a formula instead of a file")
+    add_file_or_formula(parser, "a .hltl spec")
     parser.add_argument("--spec", metavar="NAME", help="the spec of FILE (default: the root)")
     parser.add_argument("--violating", action="store_true", help="a counter-example instead")
-    parser.add_argument("--json", action="store_true", help="machine-readable output")
     add_world_and_limits(parser, timeout=5.0)
     parser.set_defaults(handler=run, _parser=parser)
 

@@ -14,6 +14,13 @@ from hltl_tui.cli.common import positive_int, positive_seconds
 EXIT_NONE = 3  # no answer: no example exists, or the limits were met before deciding
 
 
+def add_file_or_formula(parser: argparse.ArgumentParser, file_help: str) -> None:
+    """``FILE`` or ``--formula TEXT`` (checked by ``common.file_or_formula``), and ``--json``."""
+    parser.add_argument("file", metavar="FILE", nargs="?", help=file_help)
+    parser.add_argument("--formula", metavar="TEXT", help="a formula instead of a file")
+    parser.add_argument("--json", action="store_true", help="machine-readable output")
+
+
 def add_world_and_limits(parser: argparse.ArgumentParser, timeout: float) -> None:
     parser.add_argument("--world", metavar="WORLD", type=_non_empty,
                         help="a world file or bundled world (office): letters are what one robot's "

@@ -19,13 +19,14 @@ COMMANDS = {  # a command line each option is given to
     "check": ["check", SPEC],
     "example": ["example", SPEC],
     "equiv": ["equiv", SPEC, SPEC],
+    "hierarchize": ["hierarchize", SPEC],
 }
 COUNTS = [("automaton", "--max-states"), ("compare", "--max-states"), ("plan", "--robots"),
           ("bench", "--repeat"), ("bench", "--big-repeat"), ("example", "--max-states"),
-          ("equiv", "--max-states")]
+          ("equiv", "--max-states"), ("hierarchize", "--max-states")]
 SECONDS = [("automaton", "--timeout"), ("compare", "--timeout"), ("plan", "--timeout"),
            ("bench", "--limit"), ("check", "--lint-timeout"), ("example", "--timeout"),
-           ("equiv", "--timeout")]
+           ("equiv", "--timeout"), ("hierarchize", "--timeout")]
 
 
 def _usage_error(capsys, argv: list[str]) -> str:

@@ -10,6 +10,7 @@ from grammar import load_spec
 from grammar.parser import parse_formula
 from grammar.semantics import holds
 from hltl_tui.cli import main
+from planner.automata import clear_cache
 from tests.planner.reasoning_fixtures import run_satisfies, sample
 
 
@@ -47,6 +48,7 @@ def test_example_of_a_leaf_spec_is_its_formulas(capsys):
     (["--formula", "F (x & X y) & G (z -> X w)", "--max-states", "1"], "undecided"),
 ])
 def test_no_example_exits_3_with_the_reason(capsys, argv, reason):
+    clear_cache()  # built automata are reused whatever the limits
     code, data = run_json(capsys, "example", *argv)
     assert code == 3 and data["satisfies"] is None and data["trace"] is None and data["reason"] == reason
     assert main(["example", *argv]) == 3
@@ -101,6 +103,7 @@ def test_equiv_mixed_operands_keep_their_order(capsys):
 
 
 def test_equiv_undecided_exits_3(capsys):
+    clear_cache()
     found, data = run_json(capsys, "equiv", "--formula", "F (a & X b) & G (c -> X d)",
                            "--formula", "F a", "--max-states", "1")
     assert found == 3 and data["equivalent"] is None and "state limit" in data["limit"]
@@ -113,3 +116,29 @@ def test_equiv_usage_and_human_output(capsys):
     assert main(["equiv", "--formula", "F (a & F b)", "--formula", "F a & F b"]) == 4
     out = capsys.readouterr().out
     assert "this trace satisfies F a & F b but not F (a & F b)" in out and "0  {b}" in out
+
+
+def test_hierarchize_prints_a_spec_that_checks(capsys, tmp_path):
+    assert main(["hierarchize", "samples/specs/flat2.hltl"]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("# Proposed by hltl hierarchize for samples/specs/flat2.hltl.\n"
+                           "# automaton states: input 53; proposal 23 (summed over its 4 formulas)\n"
+                           "# flattening equivalent to the input: yes\n")
+    path = tmp_path / "proposal.hltl"
+    path.write_text(text)
+    assert main(["check", str(path)]) == 0
+    assert main(["equiv", str(path), "samples/specs/flat2.hltl"]) == 0
+    capsys.readouterr()
+
+
+def test_hierarchize_json_and_a_hierarchy_input(capsys):
+    code, data = run_json(capsys, "hierarchize", "samples/specs/scenario1.hltl", "--world", "office")
+    assert code == 0 and data["verdict"] == "yes" and data["equivalent"] is True and data["witness"] is None
+    assert (data["states_before"], data["states_after"]) == (20, 15)
+    assert data["specs"][data["root"]]["children"] == ["d5_default_carrybin", "g_emptybin_d5"]
+    assert load_spec(data["text"]).root == data["root"]
+    code, data = run_json(capsys, "hierarchize", "--formula", "F a & F (b & X c)")
+    assert code == 0 and set(data["specs"]) == {"mission", "a_task", "b_c"}
+    with pytest.raises(SystemExit) as stop:
+        main(["hierarchize"])
+    assert stop.value.code == 2

@@ -13,6 +13,7 @@ from grammar import load_spec
 from grammar.parser import parse_formula
 from grammar.semantics import holds
 from planner import bundled_world
+from planner.automata import clear_cache
 from planner.reasoning.alphabet import team_letters
 from planner.reasoning.examples import example
 from planner.reasoning.limits import Cancelled, Limits
@@ -97,6 +98,7 @@ def test_counter_example_of_a_conjunction_is_the_least_of_its_conjuncts():
 
 
 def test_a_big_conjunction_past_the_limit_gets_a_greedy_example():
+    clear_cache()
     formula = sample("flat2").formula("phi1_1")
     found = example(formula, limits=Limits(max_states=30))  # the whole automaton has 53 states
     assert found.trace is not None and not found.shortest
@@ -104,6 +106,7 @@ def test_a_big_conjunction_past_the_limit_gets_a_greedy_example():
 
 
 def test_limits_and_cancel():
+    clear_cache()  # built automata are reused whatever the limits
     formula = sample("flat3").formula("phi1_1")
     stopped = example(formula, limits=Limits(max_states=2))
     assert (stopped.reason, stopped.limit) == ("undecided", "the state limit (2 states)")

@@ -6,6 +6,7 @@ import pytest
 
 from grammar import load_spec
 from planner import bundled_world
+from planner.automata import clear_cache
 from planner.reasoning.limits import Cancelled, Limits
 from planner.reasoning.lint import KINDS, lint
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
@@ -59,6 +60,7 @@ def test_world_kinds_are_for_leaves_and_vacuity_uses_the_team():
 
 
 def test_a_check_past_its_limit_is_skipped_and_says_which_limit():
+    clear_cache()  # built automata are reused whatever the limits
     (warning,) = lint(load_spec("s = F (x & X y) & G (z -> X w)"), limits=Limits(max_states=1))
     assert warning.kind == "skipped" and "the state limit (1 states)" in warning.message
     with pytest.raises(Cancelled):

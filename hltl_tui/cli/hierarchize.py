@@ -1,0 +1,76 @@
+"""``hltl hierarchize``: propose a hierarchical spec for a standard formula.
+
+    hltl hierarchize FILE [--world W] [--json]        a flat spec (a hierarchy: its flattening)
+    hltl hierarchize --formula F [--world W] [--json]
+
+Prints a valid .hltl file whose comment header gives the automaton sizes before and after and
+whether its flattening is equivalent to the input (yes, no or undecided).  Exit 0 whenever a
+proposal is printed.
+"""
+
+from __future__ import annotations
+
+from hltl_tui.cli.common import EXIT_OK, file_or_formula, print_json
+from hltl_tui.cli.operands import (add_file_or_formula, add_world_and_limits, limits_of, read_formula,
+                                   read_spec, trace_data, world_of)
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "hierarchize", help="propose a hierarchical spec for a standard formula",
+        description="Propose an H-LTL_f spec for a standard formula: eventualities become leaves "
+        "under a root F a & F b & ..., safety constraints go with the leaves that use their "
+        "propositions, orderings become sequencing where the flattening stays equivalent. The "
+        "header gives automaton sizes before and after and whether the proposal's flattening is "
+        "equivalent to the input (yes, no or undecided).")
+    add_file_or_formula(parser, "a .hltl spec (flat, or flattened first)")
+    add_world_and_limits(parser, timeout=10.0)
+    parser.set_defaults(handler=run, _parser=parser)
+
+
+def run(args) -> int:
+    from planner.reasoning.hierarchize import hierarchize
+
+    file_or_formula(args)
+    world = world_of(args)
+    formula, macros, source = _input(args, world)
+    found = hierarchize(formula, macros=macros, world=world, limits=limits_of(args), source=source)
+    if args.json:
+        print_json(_as_data(found))
+    else:
+        print(found.text, end="")
+    return EXIT_OK
+
+
+def _input(args, world):
+    """(formula as written, macros, its name in the header)."""
+    if args.formula is not None:
+        return read_formula(args.formula, world), (), f"the formula '{args.formula}'"
+    from grammar.flatten import flatten
+
+    spec = read_spec(args.file, world)
+    flat = flatten(spec).spec if not spec.is_leaf(spec.root) else spec
+    return flat.definition(flat.root).formula, spec.macros, args.file
+
+
+def _as_data(found) -> dict:
+    spec = found.spec
+    return {
+        "text": found.text,
+        "root": spec.root,
+        "specs": {name: {"level": spec.level(name), "leaf": spec.is_leaf(name),
+                         "children": list(spec.children(name)), "formula": _ascii(spec, name)}
+                  for name in spec.names},
+        "states_before": found.states_before,
+        "states_after": found.states_after,
+        "equivalent": found.equivalence.equivalent,
+        "verdict": found.verdict,
+        "witness": trace_data(found.equivalence.witness),
+        "notes": list(found.notes),
+    }
+
+
+def _ascii(spec, name: str) -> str:
+    from grammar.printer import to_ascii
+
+    return to_ascii(spec.definition(name).formula)
