@@ -54,13 +54,22 @@ def run(args) -> int:
     (label_a, a), (label_b, b) = (_formula(kind, value, world) for kind, value in args.operands)
     found = equivalence(a, b, world=world, limits=limits_of(args))
     if args.json:
-        print_json({"equivalent": found.equivalent, "witness": trace_data(found.witness),
-                    "satisfied_by": found.satisfied_by} | ({"limit": found.limit} if found.limit else {}))
+        print_json(_as_data(found))
     else:
         _print(label_a, label_b, found, world)
     if found.equivalent is None:
         return EXIT_NONE
     return EXIT_OK if found.equivalent else EXIT_DIFFERENT
+
+
+def _as_data(found) -> dict:
+    data = {"equivalent": found.equivalent, "witness": trace_data(found.witness),
+            "satisfied_by": found.satisfied_by}
+    if found.witness is not None:
+        data["shortest"] = found.shortest
+    if found.equivalent is None:
+        data["limit"] = found.limit
+    return data
 
 
 def _formula(kind: str, value: str, world):
@@ -84,7 +93,8 @@ def _print(label_a: str, label_b: str, found, world) -> None:
         console.print(f"equivalent: every {traces} satisfies both or neither {seconds}")
     else:
         first, second = (label_a, label_b) if found.satisfied_by == "first" else (label_b, label_a)
-        console.print(f"not equivalent {seconds}: this trace satisfies {escape(first)} but not "
+        which = "this trace" if found.shortest else "this trace (found greedily, maybe not the shortest)"
+        console.print(f"not equivalent {seconds}: {which} satisfies {escape(first)} but not "
                       f"{escape(second)}:")
         for t, letter in enumerate(found.witness):
             console.print(f"  {t}  {escape(letter_text(letter))}")

@@ -6,7 +6,9 @@ accepted trace exactly when one formula accepts what the other rejects, so the s
 the traces of ``A and not B`` and ``not A and B`` is the shortest witness, and the formula
 that accepts it is named.  Two conjunctions of the same conjuncts (in any order, repeated or
 not) are equivalent without any automaton: that decides flat specs whose automata are out
-of reach.
+of reach.  When the automata are out of reach otherwise, a witness is still searched over
+the conjuncts' small automata (``A`` and the negation of one conjunct of ``B``, and the other
+way round), greedily: it proves the difference, but is not claimed shortest.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from dataclasses import dataclass, field
 from grammar import formula as f
 from planner.reasoning.alphabet import Trace, team_letters, trace_key
 from planner.reasoning.limits import Check, Limits, Undecided
-from planner.reasoning.traces import Part, shortest_trace
+from planner.reasoning.traces import Part, any_trace, shortest_trace
 from planner.world import World
 
 __all__ = ["Equivalence", "equivalence"]
@@ -35,6 +37,7 @@ class Equivalence:
     witness: Trace | None = None
     satisfied_by: str | None = None
     limit: str | None = None
+    shortest: bool = True
     seconds: float = field(default=0.0, compare=False)
 
 
@@ -59,7 +62,10 @@ def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = No
         only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, check)
         only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, check)
     except Undecided as stop:
-        return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
+        found = _greedy_witness(first, second, letters, limits)
+        if found is None:
+            return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
+        return Equivalence(False, *found, shortest=False, seconds=time.perf_counter() - started)
     found = [(t, side) for t, side in ((only_first, "first"), (only_second, "second")) if t is not None]
     if not found:
         return Equivalence(True, seconds=time.perf_counter() - started)
@@ -69,3 +75,19 @@ def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = No
 
 def _same_conjuncts(first: f.Formula, second: f.Formula) -> bool:
     return frozenset(f.conjuncts(first)) == frozenset(f.conjuncts(second))
+
+
+def _greedy_witness(first: f.Formula, second: f.Formula, letters, limits: Limits):
+    """(trace, side) satisfying one formula and falsifying a conjunct of the other, or None."""
+    check = Check(limits)
+    try:
+        for this, other, side in ((first, second, "first"), (second, first, "second")):
+            mine = f.conjuncts(this)
+            parts = [Part(check.dfa(c)) for c in mine]
+            for conjunct in (c for c in f.conjuncts(other) if c not in mine):  # those cannot fail
+                trace = any_trace(parts + [Part(check.dfa(conjunct), negated=True)], letters, check)
+                if trace is not None:
+                    return trace, side
+    except Undecided:
+        pass
+    return None

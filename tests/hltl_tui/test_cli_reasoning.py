@@ -75,9 +75,9 @@ def test_example_bad_input(capsys, tmp_path):
 
 @pytest.mark.parametrize("argv, expected, code", [
     (["--formula", "F (a & F b)", "--formula", "F a & F b"],
-     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "second"}, 4),
+     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "second", "shortest": True}, 4),
     (["--formula", "F a & F b", "--formula", "F (a & F b)"],
-     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "first"}, 4),
+     {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "first", "shortest": True}, 4),
     (["samples/specs/scenario2.hltl", "samples/specs/flat2.hltl"],
      {"equivalent": True, "witness": None, "satisfied_by": None}, 0),
     (["--formula", "G a -> F b", "samples/specs/flat1.hltl"], None, 4),
@@ -105,8 +105,17 @@ def test_equiv_mixed_operands_keep_their_order(capsys):
 def test_equiv_undecided_exits_3(capsys):
     clear_cache()
     found, data = run_json(capsys, "equiv", "--formula", "F (a & X b) & G (c -> X d)",
-                           "--formula", "F a", "--max-states", "1")
+                           "--formula", "F (a & X b) & G (c -> X d) & G true", "--max-states", "1")
     assert found == 3 and data["equivalent"] is None and "state limit" in data["limit"]
+
+
+def test_equiv_past_the_limits_still_finds_a_difference(capsys):
+    found, data = run_json(capsys, "equiv", "samples/specs/flat123.hltl", "samples/specs/flat12.hltl",
+                           "--timeout", "1")
+    assert found == 4 and data["satisfied_by"] == "second" and data["shortest"] is False
+    trace = [frozenset(x) for x in data["witness"]]
+    assert holds(sample("flat12").formula("phi1_1"), trace)
+    assert not holds(sample("flat123").formula("phi1_1"), trace)
 
 
 def test_equiv_usage_and_human_output(capsys):
