@@ -23,8 +23,10 @@ import itertools
 import time
 from dataclasses import dataclass
 
+from grammar.errors import Diagnostic
 from grammar.spec import Spec
-from planner.hierarchy import Hierarchy, compile_hierarchy
+from planner.errors import PlanningError
+from planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
 from planner.reasoning.alphabet import letter_key, own_letters
 from planner.reasoning.examples import Example, Step
 from planner.reasoning.limits import Check, Limits, Undecided
@@ -106,6 +108,7 @@ class _Runs:
     """The hierarchy's tables, the letters a worked-on leaf may take, and the two searches."""
 
     def __init__(self, spec: Spec, world: World | None, check: Check):
+        _refuse_wide_parents(spec)
         self.check = check
         self.letters = world_letters(world) if world is not None else _formula_letters(spec, check)
         self.h: Hierarchy = compile_hierarchy(spec, self.letters, check.dfa, check=check.tick,
@@ -201,6 +204,16 @@ class _Runs:
                         following.append(child)
             layer = following
         return None
+
+
+def _refuse_wide_parents(spec: Spec) -> None:
+    """A parent's letters are sets of its children: more than MAX_CHILDREN of them is refused."""
+    for name in spec.non_leaves:
+        if len(spec.children(name)) > MAX_CHILDREN:
+            d = spec.definition(name)
+            raise PlanningError(Diagnostic(f"'{name}' has {len(spec.children(name))} children; runs of "
+                                           f"hierarchies allow at most {MAX_CHILDREN} per parent",
+                                           spec.filename, d.line, d.column))
 
 
 def _least_path(table, q: int, letters: tuple[int, ...]) -> tuple[int, ...] | None:

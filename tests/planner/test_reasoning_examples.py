@@ -12,15 +12,16 @@ from grammar import formula as f
 from grammar import load_spec
 from grammar.parser import parse_formula
 from grammar.semantics import holds
-from planner import bundled_world
+from planner import PlanningError, bundled_world
 from planner.automata import clear_cache
 from planner.reasoning.alphabet import team_letters
+from planner.reasoning.equivalence import equivalence
 from planner.reasoning.examples import example
 from planner.reasoning.limits import Cancelled, Limits
 from planner.reasoning.runs import hierarchy_example, subtree
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, least_satisfying,
-                                              run_satisfies, sample)
+                                              least_trace, run_satisfies, sample)
 
 OFFICE = bundled_world("office")
 
@@ -156,3 +157,24 @@ def test_a_hierarchy_no_single_robot_run_satisfies():
     assert hierarchy_example(spec).reason == "unsatisfiable"
     spec = load_spec("r = F a & F b\na = F (d5 & d7)\nb = F d5")
     assert hierarchy_example(spec, world=OFFICE).reason == "unsatisfiable-in-world"
+
+
+def test_a_parent_with_too_many_children_is_refused_at_its_line():
+    kids = [f"k{i}" for i in range(13)]
+    text = "r = " + " & ".join(f"F {k}" for k in kids) + "\n" + "\n".join(f"{k} = F x{k}" for k in kids)
+    with pytest.raises(PlanningError) as caught:
+        hierarchy_example(load_spec(text, "wide.hltl"))
+    assert caught.value.diagnostics[0].location() == "wide.hltl:1:1"
+    assert "13 children" in str(caught.value)
+
+
+@settings(max_examples=200)
+@given(formulas(max_leaves=4), formulas(max_leaves=4))
+def test_equivalence_witnesses_distinguish_and_equivalence_survives_brute_force(first, second):
+    found = equivalence(first, second)
+    if found.equivalent:
+        letters = all_letters(f.atoms(first) | f.atoms(second))
+        assert least_trace(lambda t: holds(first, t) != holds(second, t), letters, 3) is None
+    else:
+        assert holds(first, found.witness) != holds(second, found.witness)
+        assert holds(first if found.satisfied_by == "first" else second, found.witness)

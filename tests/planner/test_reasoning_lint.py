@@ -4,11 +4,15 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import load_spec
+from hypothesis import given, settings
+
+from grammar import Definition, Spec, load_spec
 from planner import bundled_world
 from planner.automata import clear_cache
 from planner.reasoning.limits import Cancelled, Limits
+from planner.reasoning.examples import example
 from planner.reasoning.lint import KINDS, lint
+from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
 
 OFFICE = bundled_world("office")
@@ -78,3 +82,13 @@ def test_no_bundled_sample_gets_a_warning(name):
     assert lint(spec) == ()
     if spec.atoms <= OFFICE.propositions:
         assert lint(spec, world=OFFICE) == ()
+
+
+@settings(max_examples=150)
+@given(formulas(max_leaves=6))
+def test_the_spec_kinds_agree_with_examples(formula):
+    found = {w.kind for w in lint(Spec((Definition("s", formula, 1, 1),)))}
+    assert ("unsatisfiable" in found) == (example(formula).reason == "unsatisfiable")
+    if "unsatisfiable" not in found:
+        assert ("valid" in found) == (example(formula, violating=True).reason == "valid")
+    assert found <= set(KINDS) - {"unsatisfiable-in-world", "unreachable-by-team", "skipped"}
