@@ -11,7 +11,8 @@ ask from a worker thread while a person types:
 ``hierarchize``   a hierarchical spec proposed for a flat formula.
 
 Shared pieces: ``limits`` (budgets, :class:`Undecided`, :class:`Cancelled`), ``alphabet``
-(letter order, letters of a world), ``traces`` (searching products of automata on the fly).
+(letter order, letters of a world), ``traces`` (searching products of automata on the fly),
+``bound`` (how many instants a hierarchy's root still needs, to guide runs).
 """
 
 from planner.reasoning.equivalence import Equivalence, equivalence

@@ -5,8 +5,9 @@ would carry it) and every other leaf reads the empty letter, as in the paper's o
 (Alg. 1).  The search plays instants on the hierarchy's tables (``planner.hierarchy``):
 
 1. *whole leaves*: a move works on one leaf along its own least example until it completes
-   (or idles one instant); least steps first.  Runs of hierarchies whose parents order or
-   combine complete children are found here at once;
+   (or idles one instant); A* on the instants, guided by a lower bound on the leaf work the
+   root still needs (``bound``).  Runs of hierarchies whose parents order or combine complete
+   children are found here at once;
 2. *single instants*, breadth first, when whole leaves do not reach the root (a parent that
    needs two children to finish on neighbouring instants, say).  This search is complete:
    when it ends without a run, no run with one leaf per instant satisfies the hierarchy.
@@ -28,6 +29,7 @@ from grammar.spec import Spec
 from planner.errors import PlanningError
 from planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
 from planner.reasoning.alphabet import letter_key, own_letters
+from planner.reasoning.bound import INF, RootBound
 from planner.reasoning.examples import Example, Step
 from planner.reasoning.limits import Check, Limits, Undecided
 from planner.transition import Letters, world_letters
@@ -117,6 +119,7 @@ class _Runs:
         self.worked = tuple(i for i in ids if i or world is None)  # a robot's step has an action
         self.root_bit = 1 << self.h.root
         self._paths: dict[tuple[int, int], tuple[int, ...] | None] = {}
+        self.bound = RootBound(self.h, {i: self._leaf_costs(i) for i in self.h.leaves})
 
     def step(self, move: Move) -> Step:
         leaf, letter = move
@@ -148,22 +151,24 @@ class _Runs:
 
     # --- whole leaves -----------------------------------------------------------------
     def _whole_leaves(self) -> list[Move] | None:
+        """A* over whole-leaf moves, guided by the root's bound; the least run found wins."""
         order = itertools.count()
-        heap = [(0, next(order), _Node(self.start(), (), None))]
+        heap = [(0.0, 0, next(order), _Node(self.start(), (), None))]  # ties: the most done first
         best: tuple[int, _Node] | None = None
         seen: set[tuple[int, ...]] = set()
         while heap and (best is None or heap[0][0] < best[0]):
-            cost, _, node = heapq.heappop(heap)
+            _, minus_cost, _, node = heapq.heappop(heap)
+            cost = -minus_cost
             if node.states in seen:
                 continue
             seen.add(node.states)
             self.check.charge(len(seen))
             for moves, states, done in self._leaf_moves(node.states):
-                child = _Node(states, moves, node)
-                if done and (best is None or cost + len(moves) < best[0]):
-                    best = (cost + len(moves), child)
-                elif not done:
-                    heapq.heappush(heap, (cost + len(moves), next(order), child))
+                child, total = _Node(states, moves, node), cost + len(moves)
+                if done and (best is None or total < best[0]):
+                    best = (total, child)
+                elif not done and (guess := total + self.bound(states)) < INF:
+                    heapq.heappush(heap, (guess, -total, next(order), child))
         return None if best is None else best[1].run()
 
     def _leaf_moves(self, states):
@@ -180,6 +185,20 @@ class _Runs:
             if fired & self.root_bit:
                 return tuple(moves[:k + 1]), states, True
         return tuple(moves), states, False
+
+    def _leaf_costs(self, leaf: int) -> list[float]:
+        """Per state, the fewest instants a whole-leaf move needs to complete ``leaf``: the
+        least completion from any state the empty letters lead to, 0 if they complete it."""
+        table = self.h.specs[leaf]
+        length = [INF if p is None else len(p) for p in (self._path(leaf, q) for q in range(len(table.step)))]
+        costs = []
+        for q in range(len(table.step)):
+            best, seen = length[q], {q}
+            while (q := table.step[q][0]) not in seen and best:
+                best = 0 if table.accepting[q] else min(best, length[q])
+                seen.add(q)
+            costs.append(best)
+        return costs
 
     def _path(self, leaf: int, q: int) -> tuple[int, ...] | None:
         """The least letters that take ``leaf`` from ``q`` to completion (breadth first)."""
@@ -198,7 +217,7 @@ class _Runs:
                     child = _Node(states, (move,), node)
                     if fired & self.root_bit:
                         return child.run()
-                    if states not in seen:
+                    if states not in seen and self.bound(states) < INF:
                         seen.add(states)
                         self.check.charge(len(seen))
                         following.append(child)

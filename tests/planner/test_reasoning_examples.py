@@ -178,3 +178,23 @@ def test_equivalence_witnesses_distinguish_and_equivalence_survives_brute_force(
     else:
         assert holds(first, found.witness) != holds(second, found.witness)
         assert holds(first if found.satisfied_by == "first" else second, found.witness)
+
+
+@pytest.mark.parametrize("name", HIERARCHIES)
+def test_the_root_bound_never_exceeds_a_run_found(name):
+    from planner.reasoning.limits import Check
+    from planner.reasoning.runs import _Runs
+
+    spec = sample(name)
+    runs = _Runs(spec, None, Check())
+    assert 1 <= runs.bound(runs.start()) <= len(hierarchy_example(spec).steps)
+
+
+def test_the_root_bound_drops_a_hierarchy_that_cannot_complete():
+    from planner.reasoning.bound import INF
+    from planner.reasoning.limits import Check
+    from planner.reasoning.runs import _Runs
+
+    runs = _Runs(load_spec("r = F a & F b\na = F x\nb = G false"), None, Check())
+    assert runs.bound(runs.start()) == INF
+    assert hierarchy_example(load_spec("r = F a & F b\na = F x\nb = G false")).reason == "unsatisfiable"
