@@ -111,7 +111,7 @@ def test_equiv_undecided_exits_3(capsys):
 
 def test_equiv_past_the_limits_still_finds_a_difference(capsys):
     found, data = run_json(capsys, "equiv", "samples/specs/flat123.hltl", "samples/specs/flat12.hltl",
-                           "--timeout", "1")
+                           "--max-states", "5000")  # flat 1∧2∧3 has no automaton within that
     assert found == 4 and data["satisfied_by"] == "second" and data["shortest"] is False
     trace = [frozenset(x) for x in data["witness"]]
     assert holds(sample("flat12").formula("phi1_1"), trace)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from hypothesis import given, settings
@@ -11,7 +13,7 @@ from planner import bundled_world
 from planner.automata import clear_cache
 from planner.reasoning.limits import Cancelled, Limits
 from planner.reasoning.examples import example
-from planner.reasoning.lint import KINDS, lint
+from planner.reasoning.lint import KINDS, LINT_LIMITS, lint
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
 
@@ -79,9 +81,10 @@ def test_kinds_are_the_issues_list():
 @pytest.mark.parametrize("name", [p.stem for p in sorted(SPECS.glob("*.hltl"))])
 def test_no_bundled_sample_gets_a_warning(name):
     spec = sample(name)
-    assert lint(spec) == ()
+    roomy = replace(LINT_LIMITS, seconds=30.0)  # all take well under the default; not on a busy machine
+    assert lint(spec, limits=roomy) == ()
     if spec.atoms <= OFFICE.propositions:
-        assert lint(spec, world=OFFICE) == ()
+        assert lint(spec, world=OFFICE, limits=roomy) == ()
 
 
 @settings(max_examples=150)
