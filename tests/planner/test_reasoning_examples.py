@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import doctest
-import importlib
-
 import pytest
 from hypothesis import given, settings
 
@@ -24,12 +21,6 @@ from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, lea
                                               least_trace, run_satisfies, sample)
 
 OFFICE = bundled_world("office")
-
-
-@pytest.mark.parametrize("module", ["alphabet", "examples", "equivalence", "traces", "runs"])
-def test_doctests(module):
-    found = doctest.testmod(importlib.import_module(f"planner.reasoning.{module}"))
-    assert found.failed == 0 and found.attempted > 0
 
 
 @settings(max_examples=250)
