@@ -72,6 +72,8 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     shape = _Shape(formula, expand)
     spec, notes = _propose(shape, macros, world, limits)
     verdict = equivalence(flatten(spec).formula, expand(formula), world=world, limits=limits)
+    if world is not None:
+        notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
     before, before_limit = _states([expand(formula)], limits)
     after, _ = _states([spec.formula(n) for n in spec.names], limits)
     text = _text(spec, source, before, before_limit, after, verdict, notes)

@@ -5,7 +5,7 @@ would carry it) and every other leaf reads the empty letter, as in the paper's o
 (Alg. 1).  The search plays instants on the hierarchy's tables (``planner.hierarchy``):
 
 1. *whole leaves*: a move works on one leaf along its own least example until it completes
-   (or idles one instant); A* on the instants, guided by a lower bound on the leaf work the
+   (or idles one instant); A* on the instants, guided by a lower bound on the instants the
    root still needs (``bound``).  Runs of hierarchies whose parents order or combine complete
    children are found here at once;
 2. *single instants*, breadth first, when whole leaves do not reach the root (a parent that
@@ -79,14 +79,16 @@ def hierarchy_example(spec: Spec, *, violating: bool = False, world: World | Non
 
 
 def _why_none(spec: Spec, violating: bool, world, limits: Limits) -> str:
+    """No run over the letters searched: is it the hierarchy, or the world's letters?
+
+    Undecided without the world, it is at least unsatisfiable in the world.
+    """
     if violating:
         return "valid"
     if world is None:
         return "unsatisfiable"
-    try:
-        return "unsatisfiable-in-world" if hierarchy_example(spec, limits=limits).found else "unsatisfiable"
-    except Undecided:
-        return "unsatisfiable-in-world"
+    anywhere = hierarchy_example(spec, limits=limits)
+    return "unsatisfiable" if anywhere.reason == "unsatisfiable" else "unsatisfiable-in-world"
 
 
 Move = tuple[int | None, int]  # (leaf index or IDLE, letter id)
