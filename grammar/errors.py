@@ -55,6 +55,8 @@ class Diagnostic:
     severity: str = "error"
     code: str = ""
     fixes: tuple[Fix, ...] = ()
+    spec: str | None = None  # warnings: the specification concerned
+    kind: str | None = None  # warnings: what was found ("unsatisfiable", "redundant-conjunct", ...)
 
     def location(self) -> str:
         if self.line <= 0:
@@ -70,8 +72,12 @@ class Diagnostic:
         return text
 
     def as_dict(self) -> dict:
-        return {"line": self.line, "column": self.column, "message": self.message,
-                "fixes": [fix.as_dict() for fix in self.fixes]}
+        """``line``, ``column``, ``message`` and ``fixes``; a warning adds ``spec`` and ``kind``."""
+        found = {"line": self.line, "column": self.column, "message": self.message,
+                 "fixes": [fix.as_dict() for fix in self.fixes]}
+        if self.kind is not None:
+            found.update(spec=self.spec, kind=self.kind)
+        return found
 
 
 class HltlError(Exception):

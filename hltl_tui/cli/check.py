@@ -1,4 +1,4 @@
-"""``hltl check FILE...``: validate specs; report levels, leaves and lengths; apply quick fixes.
+"""``hltl check FILE...``: validate specs; report levels, leaves and lengths; semantic warnings; apply quick fixes.
 
 A file is checked against the world ``--world`` gives, else the one its ``@world``
 line names (``planner.vocabulary`` decides, as for the editor and ``hltl plan``).
@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from grammar.errors import Diagnostic
 from grammar.textfile import read_text
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json, vocabulary_of
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_seconds, print_error, print_json,
+                                 print_warnings, vocabulary_of)
 
 
 def register(subparsers) -> None:
@@ -29,6 +31,8 @@ def register(subparsers) -> None:
     parser.add_argument("--fix", action="store_true",
                         help="print the diff of the quick fixes (the first fix of each problem)")
     parser.add_argument("--write", action="store_true", help="with --fix: write the fixed files")
+    parser.add_argument("--lint-timeout", type=positive_seconds, default=1.0, metavar="S",
+                        help="seconds each semantic check may take before it is skipped (default 1)")
     parser.set_defaults(handler=run)
 
 
@@ -60,7 +64,8 @@ def run(args) -> int:
     if args.write and not args.fix:
         print("hltl check: --write goes with --fix", file=sys.stderr)
         return EXIT_USAGE
-    reports = [_check_file(path, args, show=not args.json) for path in args.files]
+    lint = _linter(args)
+    reports = [_check_file(path, args, lint, show=not args.json) for path in args.files]
     if args.json:
         print_json(reports[0] if len(reports) == 1 else reports)
     return EXIT_OK if all(r["ok"] for r in reports) else EXIT_INPUT
@@ -74,7 +79,15 @@ def _checker(path: str, args):
     return lambda text: check_spec_text(text, path, world=getattr(args, "world", None), names=names)
 
 
-def _check_file(path: str, args, show: bool) -> dict:
+def _linter(args):
+    """``(spec, text, world) -> warnings`` under the options' time limit."""
+    from planner.reasoning.lint import LINT_LIMITS, lint
+
+    limits = replace(LINT_LIMITS, seconds=args.lint_timeout)
+    return lambda spec, text, world: lint(spec, world=world, limits=limits, source=text)
+
+
+def _check_file(path: str, args, lint, show: bool) -> dict:
     from grammar import HltlError
 
     check = _checker(path, args)
@@ -88,11 +101,13 @@ def _check_file(path: str, args, show: bool) -> dict:
     analysis = checked.analysis
     if args.fix:
         return _fix_file(path, text, check, args, show)
+    warnings = lint(analysis.spec, text, checked.choice.world) if analysis.ok else ()
     if show and analysis.diagnostics:
         print_error(HltlError(analysis.diagnostics))
     elif show:
         _print_tree(path, analysis.spec, checked.choice)
-    return summary(path, analysis.spec, analysis.diagnostics, checked.choice)
+        print_warnings(warnings)
+    return summary(path, analysis.spec, analysis.diagnostics, checked.choice, warnings)
 
 
 def _fix_file(path: str, text: str, check, args, show: bool) -> dict:
@@ -131,7 +146,7 @@ def unified_diff(path: str, before: str, after: str) -> str:
     return "".join(line if line.endswith("\n") else line + "\n" for line in lines)
 
 
-def summary(path: str, spec, diagnostics, choice=None) -> dict:
+def summary(path: str, spec, diagnostics, choice=None, warnings=()) -> dict:
     """The ``--json`` record of one file (``world``: the name checked against, or null)."""
     from grammar import length
     from grammar.printer import to_ascii
@@ -155,6 +170,7 @@ def summary(path: str, spec, diagnostics, choice=None) -> dict:
         "specs": specs,
         "errors": [d.as_dict() for d in diagnostics],
         "world": choice.world.name if choice is not None and choice.world is not None else None,
+        "warnings": [w.as_dict() for w in warnings],
     }
 
 
