@@ -3,23 +3,26 @@
 ``realise(study, seed)`` is a pure function of the study and the seed, so the
 order can be recorded (as the seed and as the list itself) and rebuilt.
 
-- ``shuffle``: the group's items in random order;
+- ``shuffle``: the group's items in random order, every order equally likely;
 - ``no_adjacent_same_task``: in that random order no two neighbours share a task
-  (items without a task, such as attention checks, never clash);
+  (items without a task, such as attention checks, never clash), every order the
+  rule allows equally likely (drawn by exact counting, not by a search that
+  prefers some orders);
 - ``counterbalance_forms``: each preference item shows one of its two forms
   first; half the group's preference items start with the standard form and half
-  with the hierarchical one (which half is random).
+  with the hierarchical one (which items, and which form gets the odd one out, is
+  random), so across participants each item leads with each form equally often.
 """
 
 from __future__ import annotations
 
 import random
-from collections import Counter
 from dataclasses import dataclass
+from functools import lru_cache
 
 from studies.model import FORMS, Study
 
-__all__ = ["Step", "realise", "adjacent_clashes", "spaced_order"]
+__all__ = ["Step", "realise", "adjacent_clashes", "spaced_order", "count_spaced_orders"]
 
 
 @dataclass(frozen=True)
@@ -69,36 +72,84 @@ def _first_forms(study: Study, order: list[str], rng: random.Random, balance: bo
     preference = [i for i in order if study.item(i).kind == "preference"]
     if not balance:
         return {i: FORMS[0] for i in preference}
-    firsts = [FORMS[k % 2] for k in range(len(preference))]
+    lead = rng.randrange(2)  # which form gets the odd item out: a coin, not always the standard one
+    firsts = [FORMS[(k + lead) % 2] for k in range(len(preference))]
     rng.shuffle(firsts)
     return dict(zip(preference, firsts))
 
 
 def spaced_order(order: list[str], tasks: dict[str, str | None], rng: random.Random) -> list[str]:
-    """A random order in which no two neighbours share a task: depth-first search over a
-    shuffled pool, pruned by counting (the schema checked that such an order exists)."""
-    pool = rng.sample(order, len(order))
-    result: list[str] = []
+    """A uniformly random order of ``order`` in which no two neighbours share a task.
 
-    def feasible(rest: list[str], last: str | None) -> bool:
-        counts = Counter(tasks[i] for i in rest if tasks[i] is not None)
-        n = len(rest)
-        return all(c <= (n // 2 if t == last else (n + 1) // 2) for t, c in counts.items())
-
-    def extend(remaining: list[str]) -> bool:
-        if not remaining:
-            return True
-        last = tasks[result[-1]] if result else None
-        for index, item in enumerate(remaining):
-            rest = remaining[:index] + remaining[index + 1:]
-            if (last is not None and tasks[item] == last) or not feasible(rest, tasks[item]):
-                continue
-            result.append(item)
-            if extend(rest):
-                return True
-            result.pop()
-        return False
-
-    if not extend(pool):  # pragma: no cover - the schema rejects impossible groups
+    Items of one task are interchangeable for the rule, so the order is drawn in two
+    uniform steps: a sequence of tasks, each picked with weight equal to the number of
+    ways to finish from there (:func:`count_spaced_orders`), then the items of each task
+    shuffled into that task's places.  Raises ValueError when no such order exists (the
+    schema refuses such groups).
+    """
+    slots = _task_slots(order, tasks)
+    names = sorted(slots)
+    counts = tuple(len(slots[name]) for name in names)
+    if _count(counts, -1) == 0:
         raise ValueError("no order keeps items of one task apart")
-    return result
+    sequence, last = [], -1
+    while any(counts):
+        choices = [k for k, c in enumerate(counts) if c and k != last]
+        weights = [_count(_minus(counts, k), k) for k in choices]
+        last = rng.choices(choices, weights=weights)[0]
+        counts = _minus(counts, last)
+        sequence.append(last)
+    pools = {name: rng.sample(slots[name], len(slots[name])) for name in names}
+    return [pools[names[k]].pop() for k in sequence]
+
+
+def count_spaced_orders(order: list[str], tasks: dict[str, str | None]) -> int:
+    """How many orders of ``order`` keep items of one task apart (what :func:`spaced_order`
+    draws from, each equally likely).
+
+    >>> count_spaced_orders(["a1", "a2", "b"], {"a1": "a", "a2": "a", "b": None})
+    2
+    """
+    slots = _task_slots(order, tasks)
+    ways = _count(tuple(len(items) for _, items in sorted(slots.items())), -1)
+    for items in slots.values():
+        for k in range(2, len(items) + 1):
+            ways *= k
+    return ways
+
+
+def _task_slots(order: list[str], tasks: dict[str, str | None]) -> dict[str, list[str]]:
+    """Items by task; an item without a task is a task of its own (it clashes with nothing)."""
+    slots: dict[str, list[str]] = {}
+    for index, item in enumerate(order):
+        key = f"t:{tasks[item]}" if tasks[item] is not None else f"i:{index}"
+        slots.setdefault(key, []).append(item)
+    return slots
+
+
+def _minus(counts: tuple[int, ...], k: int) -> tuple[int, ...]:
+    return counts[:k] + (counts[k] - 1,) + counts[k + 1:]
+
+
+def _count(counts: tuple[int, ...], last: int) -> int:
+    """Task sequences using ``counts[k]`` of task k whose first task is not ``last`` (-1: any)
+    and in which no task follows itself."""
+    held = counts[last] if last >= 0 else 0
+    others = counts[:last] + counts[last + 1:] if last >= 0 else counts
+    return _ways(tuple(sorted(c for c in others if c)), held)
+
+
+@lru_cache(maxsize=65536)
+def _ways(others: tuple[int, ...], held: int) -> int:
+    """:func:`_count` on a canonical state: the other tasks' counts (sorted, only which counts
+    occur matters) and the count of the task just used, which may not come next."""
+    if not others:
+        return 1 if held == 0 else 0
+    total = 0
+    for c in set(others):
+        rest = list(others)
+        rest.remove(c)
+        if held:
+            rest.append(held)
+        total += others.count(c) * _ways(tuple(sorted(rest)), c - 1)
+    return total

@@ -8,6 +8,7 @@ a file with several mistakes gets all of them in one run.
 from __future__ import annotations
 
 import difflib
+import math
 from dataclasses import replace
 from importlib import resources
 
@@ -79,7 +80,7 @@ def build_study(doc, data) -> Study | None:
     items, item_paths = _items(doc, data.get("items"), propositions, header.get("time_limit"))
     groups = _groups(doc, data.get("groups"), items, item_paths)
     flow = _flow(doc, data.get("flow"), pages, groups)
-    _ids_unique(doc, pages, items, groups)
+    _ids_unique(doc, data)
     return Study(
         id=str(header.get("id", "")), title=str(header.get("title", "")),
         version=str(header.get("version", "")), propositions=tuple(propositions),
@@ -123,10 +124,19 @@ def _seconds(doc, mapping: dict, path, default=None) -> float | None:
     value = mapping.get("time_limit", default)
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0:
-        doc.error(path + ("time_limit",), "'time_limit' must be a positive number of seconds (or null)")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not _finite(value) or value <= 0:
+        doc.error(path + ("time_limit",), "'time_limit' must be a positive, finite number of seconds "
+                  "(or null)")
         return None
     return float(value)
+
+
+def _finite(value: int | float) -> bool:
+    """Not NaN or infinite, and small enough to be a float (YAML reads ``.nan`` and ``.inf``)."""
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 def _list(doc, value, path, what) -> list:
@@ -397,10 +407,30 @@ def _flow(doc, value, pages, groups) -> list[str]:
     return flow
 
 
-def _ids_unique(doc, pages, items, groups) -> None:
-    seen: dict[str, str] = {}
-    for section, things in (("pages", pages), ("items", items), ("groups", groups)):
-        for thing in things:
-            if thing.id in seen:
-                doc.error((section,), f"id '{thing.id}' is used twice (also in {seen[thing.id]})")
-            seen[thing.id] = section
+def _ids_unique(doc, data) -> None:
+    """Each id names one page, item or group: a repeat is reported at the repeated entry."""
+    seen: dict[str, tuple] = {}
+    for thing_id, path in _written_ids(data):
+        if thing_id in seen:
+            line, _ = doc.doc.position(seen[thing_id])
+            doc.error(path, f"id '{thing_id}' is used twice (also {render_path(seen[thing_id][:2])}, "
+                      f"line {line})")
+        else:
+            seen[thing_id] = path
+
+
+def _written_ids(data):
+    """(id, path of the entry's 'id') of every page, item and group as written; a choice item
+    stands for one id per form."""
+    for section in ("pages", "items", "groups"):
+        entries = data.get(section)
+        for index, entry in enumerate(entries if isinstance(entries, list) else ()):
+            if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
+                continue
+            path = (section, index, "id")
+            forms = entry.get("forms") if section == "items" and entry.get("kind") == "choice" else None
+            if isinstance(forms, dict):
+                for form in (f for f in FORMS if f in forms):
+                    yield f"{entry['id']}.{form}", path
+            else:
+                yield entry["id"], path

@@ -68,7 +68,11 @@ BROKEN_KEYS = [
     ("editor.save: 'ctrl w'\n", ["needs keys such as"]),
     (None, ["keys.yaml: error: no such file"]),  # no file at all
     ("editor.save: ctrl+zz\n", ["needs keys such as"]),
-    ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["given twice"]),
+    ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["keys.yaml:2:1", "given twice"]),
+    ("editor.save: &a [*a]\n", ["keys.yaml:1:", "cycle"]),
+    ('l0: &l0 ["k", "k", "k", "k", "k", "k", "k", "k", "k", "k"]\n'
+     + "".join(f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]\n" for i in range(1, 9)),
+     ["keys.yaml:", "more than 100,000 values"]),
     ("app.quit: ctrl+s\n", ["would do both 'app.quit' and 'editor.save' on the editor screen"]),
 ]
 

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, strategies as st
 
 from studies.model import Group, Item, Study, StudyError
-from studies.randomise import spaced_order, adjacent_clashes, realise
+from studies.randomise import adjacent_clashes, count_spaced_orders, realise, spaced_order
 from studies.session import Session
 
 from tests.studies.fixtures import FakeClock
@@ -58,6 +58,59 @@ def test_spacing_holds_whenever_it_is_possible(tasks, seed):
     order = spaced_order(ids, task_of, random.Random(seed))
     assert sorted(order) == sorted(ids)
     assert all(task_of[a] != task_of[b] for a, b in zip(order, order[1:]))
+
+
+def _valid_orders(items, tasks) -> list[tuple[str, ...]]:
+    """Every order of ``items`` with no two neighbours of one task, counted by brute force."""
+    import itertools
+
+    return [order for order in itertools.permutations(items)
+            if not any(tasks[a] is not None and tasks[a] == tasks[b] for a, b in zip(order, order[1:]))]
+
+
+def test_spaced_orders_are_drawn_uniformly_among_the_orders_the_rule_allows():
+    """Chi-square against the exhaustive count: 2 tasks x 2 forms and an attention check."""
+    import random
+
+    from scipy.stats import chisquare
+
+    items = ["a.s", "a.h", "b.s", "b.h", "att"]
+    tasks = {"a.s": "a", "a.h": "a", "b.s": "b", "b.h": "b", "att": None}
+    valid = _valid_orders(items, tasks)
+    assert count_spaced_orders(items, tasks) == len(valid) == 48
+    draws = Counter(tuple(spaced_order(items, tasks, random.Random(seed))) for seed in range(9_600))
+    assert set(draws) <= set(valid)
+    observed = [draws[order] for order in valid]
+    assert chisquare(observed).pvalue > 0.001, sorted(observed)
+
+
+def test_the_bundled_objective_part_keeps_the_forms_of_a_task_apart_as_often_as_chance_does(study):
+    """How often the two forms of a task sit one item apart: the exhaustive share over the
+    140,160 valid orders is 25.4 %; the drawn orders must match it (the old search gave 41 %)."""
+    group = study.group("objective")
+    tasks = {i: study.item(i).task for i in group.items}
+    assert count_spaced_orders(list(group.items), tasks) == 140_160
+    pairs = apart = 0
+    for seed in range(4_000):
+        position = {s.id: k for k, s in enumerate(realise(study, seed)) if s.group == "objective"}
+        for task in {t for t in tasks.values() if t}:
+            pairs += 1
+            apart += abs(position[f"{task}.standard"] - position[f"{task}.hierarchical"]) == 2
+    assert abs(apart / pairs - 0.2541) < 0.015, apart / pairs
+
+
+def test_which_form_leads_is_counterbalanced_across_participants(study):
+    """Within a participant the 7 preference items split 4/3; which form gets 4 is a coin,
+    and each item leads with each form about half the time."""
+    splits, leads = Counter(), Counter()
+    seeds = range(2_000)
+    for seed in seeds:
+        firsts = {s.id: s.first for s in realise(study, seed) if s.first}
+        splits[sum(f == "standard" for f in firsts.values())] += 1
+        leads.update(item for item, first in firsts.items() if first == "hierarchical")
+    assert set(splits) == {3, 4} and abs(splits[3] - splits[4]) < 0.1 * len(seeds)
+    assert all(abs(leads[item] / len(seeds) - 0.5) < 0.05 for item in study.group("subjective").items
+               if study.item(item).kind == "preference")
 
 
 # --- session -------------------------------------------------------------------------------------

@@ -216,3 +216,58 @@ def test_the_example_in_the_docs_is_a_valid_study():
     example = text.split("```yaml\n", 1)[1].split("```", 1)[0]
     study = load_study(example, filename="docs/studies.md")
     assert [i.kind for i in study.items] == ["preference", "choice", "choice", "trace", "attention"]
+
+
+# --- what a study file must not get past (issue 17) ---------------------------------------------
+
+
+@pytest.mark.parametrize("limit", [".nan", ".inf", "-.inf", "0", "-3", "1e400"])
+def test_a_time_limit_is_positive_and_finite_and_refused_at_its_line(limit):
+    text = MINIMAL.replace("kind: preference\n", f"kind: preference\n    time_limit: {limit}\n")
+    (error,) = _errors(text)
+    assert error.message.startswith("items[0].time_limit:") and "finite" in error.message
+    assert error.line == 8 and error.source_line.strip() == f"time_limit: {limit}"
+
+
+def test_a_study_wide_time_limit_of_nan_is_refused_too():
+    (error,) = _errors(MINIMAL.replace("version: 1}", "version: 1, time_limit: .nan}"))
+    assert error.message.startswith("study.time_limit:") and error.line == 1
+
+
+def test_a_key_given_twice_in_an_item_is_refused_at_the_second_one():
+    """A second 'correct' would silently change the scoring key."""
+    text = MINIMAL.replace("    correct: 0\n", "    correct: 0\n    correct: 1\n")
+    (error,) = _errors(text)
+    assert "'correct' is given twice" in error.message and "first on line 19" in error.message
+    assert (error.line, error.source_line.strip()) == (20, "correct: 1")
+
+
+def test_an_alias_inside_its_own_value_is_a_located_error():
+    (error,) = _errors(MINIMAL.replace("flow: [consent, g]", "flow: [consent, g]\nextra: &a [*a]"))
+    assert "cycle" in error.message and error.line == 23
+
+
+def test_a_billion_laughs_study_is_refused_at_once_at_its_line():
+    import time
+
+    laughs = "".join(f"l{i}: &l{i} [" + ", ".join([f"*l{i - 1}"] * 10) + "]\n" for i in range(1, 9))
+    text = MINIMAL + 'l0: &l0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]\n' + laughs
+    started = time.perf_counter()
+    (error,) = _errors(text)
+    assert time.perf_counter() - started < 5
+    assert "more than 100,000 values" in error.message and 23 < error.line <= 31
+
+
+def test_an_id_used_twice_is_reported_at_the_second_entry_not_the_section():
+    text = MINIMAL.replace("groups:", "  - {id: pref, kind: attention, prompt: Pick one, options: [a, b], "
+                           "correct: 0}\ngroups:")
+    errors = [e for e in _errors(text) if "used twice" in e.message]
+    assert [(e.line, e.message) for e in errors] == [
+        (20, "items[2].id: id 'pref' is used twice (also items[0], line 6)")]
+
+
+def test_a_choice_form_id_used_twice_points_at_the_second_entry():
+    text = MINIMAL.replace("groups:", "  - {id: obj.standard, kind: attention, prompt: P, options: [a, b], "
+                           "correct: 0}\ngroups:")
+    errors = [e for e in _errors(text) if "used twice" in e.message]
+    assert [e.line for e in errors] == [20] and "'obj.standard'" in errors[0].message
