@@ -1,4 +1,5 @@
-"""Reading a user's file: a path becomes its text, or an error that says where and why.
+"""Reading and writing a user's file: a path becomes its text, or an error that says where and why;
+a file is written whole or not at all.
 
 Every file a person hands the tool (specs, worlds, scenarios, studies, answers,
 traces, keys) is read here, so each gets the same treatment: a missing file, a
@@ -9,11 +10,13 @@ column and byte offset of the first one.
 
 from __future__ import annotations
 
+import os
+import stat
 from pathlib import Path
 
 from grammar.errors import Diagnostic, HltlError
 
-__all__ = ["read_text", "decode"]
+__all__ = ["read_text", "decode", "write_whole"]
 
 
 def read_text(path: str | Path, kind: type[HltlError] = HltlError) -> str:
@@ -55,3 +58,41 @@ def _not_utf8(data: bytes, filename: str, offset: int) -> Diagnostic:
     return Diagnostic(f"not a UTF-8 text file: byte 0x{data[offset]:02x} (at byte {offset}) is not UTF-8; "
                       "save the file as UTF-8", filename, line, len(prefix) + 1,
                       raw.decode("utf-8", errors="replace"))
+
+
+def write_whole(path: str | Path, data: str | bytes) -> None:
+    """Write beside ``path``, flush to disk, then rename over it; raises OSError (naming ``path``),
+    leaving nothing behind, so a crash leaves the old version or the new, never half of one.
+
+    A symbolic link is followed (the file it points to is replaced, the link stays) and the old
+    file's permissions are kept, so saving never makes a private file readable by others.
+    """
+    target = Path(os.path.realpath(path))
+    partial = target.with_name(f".{target.name}.saving")
+    try:
+        with open(partial, "wb") as out:
+            out.write(data.encode("utf-8") if isinstance(data, str) else data)
+            out.flush()
+            os.fsync(out.fileno())
+        if target.exists():
+            os.chmod(partial, stat.S_IMODE(target.stat().st_mode))
+        partial.replace(target)
+        _sync_folder(target.parent)
+    except OSError as error:
+        partial.unlink(missing_ok=True)
+        error.filename = str(path)  # the user's name, not the partial file's
+        raise
+
+
+def _sync_folder(folder: Path) -> None:
+    """Make the rename itself durable (where the platform allows opening a folder)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)

@@ -85,6 +85,11 @@ def make_app(launch: Launch = Launch()):
         def action_request_quit(self) -> None:
             if isinstance(self.screen, ConfirmDialog):
                 return  # the question is already asked
+            participant = next((s for s in reversed(self.screen_stack) if hasattr(s, "request_quit")), None)
+            if participant is not None:  # a participant has the screen: theirs to say what quitting is
+                if participant is self.screen:
+                    participant.request_quit()
+                return
             unsaved = self.unsaved_work()
             if not unsaved:
                 self.exit(0)

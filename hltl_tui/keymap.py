@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "bindings"]
+__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "PARTICIPANT", "bindings"]
 
 
 @dataclass(frozen=True)
@@ -49,14 +49,17 @@ PLAN = (
     Key("plan.last", "end", "step_to(-1)", "last t", show=False),
 )
 
-STUDY = (
+STUDY = (  # the researcher's start panel and results
     Key("study.start", "ctrl+n", "start", "Start participant", priority=True),
     Key("study.resume", "ctrl+r", "resume", "Resume code", priority=True),
     Key("study.reload", "ctrl+l", "reload", "Reload study file", priority=True),
-    Key("study.next_participant", "ctrl+n", "next_participant", "Next participant", priority=True),
-    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False) for n in range(1, 10)),
     Key("study.results", "ctrl+t", "toggle_results", "Run / Results", priority=True),
     Key("study.refresh", "f5", "refresh_results", "Refresh results"),
+)
+
+PARTICIPANT = (  # what a participant can press: answers, and (at the terminal) the researcher's lock
+    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False) for n in range(1, 10)),
+    Key("study.researcher", "ctrl+u", "unlock", "Researcher", priority=True),
 )
 
 

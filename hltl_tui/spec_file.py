@@ -13,7 +13,7 @@ from pathlib import Path
 
 from grammar.errors import HltlError
 from grammar.textfile import read_text
-from hltl_tui.files import write_whole
+from grammar.textfile import write_whole
 
 __all__ = ["SpecFile", "FileProblem"]
 

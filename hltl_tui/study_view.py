@@ -9,7 +9,9 @@ No Textual and no console output here; each front end lays the pieces out.
 
 from __future__ import annotations
 
-__all__ = ["read_study", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
+from grammar.errors import HltlError
+
+__all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
            "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
            "overview_rows", "task_rows"]
@@ -28,6 +30,13 @@ def read_study(path: str | None):
     from studies.schema import bundled_study, load_study
 
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
+
+
+def describe(error: Exception) -> str:
+    """A user's error as text to read: diagnostics with their place, or the database's words."""
+    if isinstance(error, HltlError):
+        return "\n".join(d.message if d.file.startswith("<") else d.render() for d in error.diagnostics)
+    return f"database error: {error}"
 
 
 # --- what a participant reads -------------------------------------------------------------------

@@ -29,7 +29,7 @@ def _scopes():
     from hltl_tui import keymap
 
     return {"editor": keymap.APP + keymap.EDITOR, "plan": keymap.APP + keymap.PLAN,
-            "study": keymap.APP + keymap.STUDY}
+            "study": keymap.APP + keymap.STUDY, "participant": keymap.APP + keymap.PARTICIPANT}
 
 
 def known_ids() -> frozenset[str]:

@@ -3,14 +3,20 @@
 - ``preferences.png``: the count of preferences per task (standard vs hierarchical);
 - ``objective.png``: accuracy and mean response time per task, by formalism.
 
-matplotlib is imported inside the functions, so importing this module is cheap.
+matplotlib is imported inside the functions, so importing this module is cheap.  Each file
+is written whole (beside its place, then renamed), so a crash never leaves half a figure.
 """
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
-__all__ = ["write_figures", "preference_figure", "objective_figure"]
+from grammar.textfile import write_whole
+
+__all__ = ["write_figures", "figure_paths", "preference_figure", "objective_figure"]
+
+NAMES = ("preferences.png", "objective.png")
 
 COLOURS = {"standard": "#8c8c8c", "hierarchical": "#1f77b4"}
 LABELS = {"standard": "standard LTL$_f$", "hierarchical": "H-LTL$_f$"}
@@ -25,12 +31,24 @@ def _pyplot():
     return plt
 
 
+def figure_paths(directory: str | Path) -> tuple[Path, Path]:
+    """Where :func:`write_figures` writes: ``preferences.png`` and ``objective.png``."""
+    return tuple(Path(directory) / name for name in NAMES)
+
+
 def write_figures(report: dict, directory: str | Path) -> list[Path]:
     """Write both figures into ``directory`` (created if needed); returns the paths written."""
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    return [preference_figure(report, directory / "preferences.png"),
-            objective_figure(report, directory / "objective.png")]
+    Path(directory).mkdir(parents=True, exist_ok=True)
+    preferences, objective = figure_paths(directory)
+    return [preference_figure(report, preferences), objective_figure(report, objective)]
+
+
+def _save(plt, figure, path: str | Path) -> Path:
+    out = io.BytesIO()
+    figure.savefig(out, dpi=150, format="png")
+    plt.close(figure)
+    write_whole(path, out.getvalue())
+    return Path(path)
 
 
 def _bars(axis, tasks: list[str], values: dict[str, list[float]], ylabel: str, fmt: str) -> None:
@@ -66,9 +84,7 @@ def preference_figure(report: dict, path: str | Path) -> Path:
     axis.set_title(f"Preferences per task ({report['valid_participants']} valid participants)", fontsize=10)
     axis.yaxis.get_major_locator().set_params(integer=True)
     _legend(figure, axis)
-    figure.savefig(path, dpi=150)
-    plt.close(figure)
-    return Path(path)
+    return _save(plt, figure, path)
 
 
 def objective_figure(report: dict, path: str | Path) -> Path:
@@ -88,6 +104,4 @@ def objective_figure(report: dict, path: str | Path) -> Path:
           "mean response time (s)", "{:.1f}")
     right.set_title("Response time per task", fontsize=10)
     _legend(figure, left)
-    figure.savefig(path, dpi=150)
-    plt.close(figure)
-    return Path(path)
+    return _save(plt, figure, path)

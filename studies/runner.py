@@ -80,20 +80,23 @@ def give(store: Store, record: SessionRecord, session: Session, value=None, *,
     the store has already (the session open twice) is :class:`AlreadyAnswered`.
     """
     answer = session.judge_time_out() if timed_out else session.judge(value, seconds=seconds)
+    completes = session.last_answer_due()
     try:
-        store.record(record, answer)
+        store.record(record, answer, completes=completes)
     except sqlite3.IntegrityError as error:
         if "UNIQUE" not in str(error):
             raise
         raise AlreadyAnswered(Diagnostic(
             "this item was already answered - is this participant's session open in another window?",
             store.path)) from None
-    session.accept(answer)
+    session.accept(answer, completed=completes)
     return answer
 
 
 def finish_if_done(store: Store, record: SessionRecord, session: Session) -> None:
-    if session.state in ("done", "declined"):
+    """Record the end of a session that has ended, unless its last answer did already (closing
+    the store then lets its claim go)."""
+    if session.state == "declined" or (session.state == "done" and not session.completed_by_answer):
         store.finish(record, "completed" if session.state == "done" else "declined")
 
 
@@ -146,6 +149,9 @@ def _answers_json(text: str, filename: str) -> dict:
     except json.JSONDecodeError as error:
         raise StudyError(Diagnostic(f"not valid JSON: {error.msg}", filename, error.lineno,
                                     error.colno, _source_line(text, error.lineno))) from None
+    except RecursionError:
+        raise StudyError(Diagnostic("the JSON nests too deeply to read (an answers file is "
+                                    f"{_ENTRY_SHAPE} per item, two levels)", filename)) from None
     if repeated:
         raise StudyError([_given_twice(text, filename, data, key, where) for key, where in repeated])
     if not isinstance(data, dict):

@@ -65,6 +65,7 @@ class Session:
         self.position = given[-1] + 1 if given else 0
         self.answered = done
         self.declined = False
+        self.completed_by_answer = False  # the store completed the session with its last answer
         self._shown_ms: int | None = None
 
     # --- where we are ------------------------------------------------------------------
@@ -89,6 +90,13 @@ class Session:
         """(items answered, items in the study)."""
         total = sum(1 for s in self.steps if s.kind == "item")
         return len(self.answered), total
+
+    def last_answer_due(self) -> bool:
+        """Whether the current item's answer completes the study: no item and no consent page
+        follow it, only pages to read (a "thank you" page may be closed unread)."""
+        rest = self.steps[self.position + 1:]
+        return self.state == "item" and not any(
+            step.kind == "item" or self.study.page(step.id).kind == "consent" for step in rest)
 
     def present(self) -> int:
         """The front end shows the current step now; returns the clock reading (ms)."""
@@ -121,7 +129,7 @@ class Session:
         self._expect("item")
         item = self.item
         text = normalise_answer(item, value)
-        if seconds is None:
+        if seconds is None:  # the clock counts whole milliseconds; a given time is kept as given
             seconds = (self.clock() - self._started()) / 1000.0
         if item.time_limit is not None and seconds > item.time_limit:
             return self._judged(item, None, item.time_limit, timed_out=True)
@@ -134,13 +142,15 @@ class Session:
         limit = item.time_limit if item.time_limit is not None else (self.clock() - self._started()) / 1000
         return self._judged(item, None, float(limit), timed_out=True)
 
-    def accept(self, answer: Answer) -> None:
-        """Move on past the item ``answer`` (from :meth:`judge`) is for, once it is recorded."""
+    def accept(self, answer: Answer, *, completed: bool = False) -> None:
+        """Move on past the item ``answer`` (from :meth:`judge`) is for, once it is recorded
+        (``completed``: and the store completed the session with it)."""
         self._expect("item")
         if (answer.item, answer.position) != (self.item.id, self.position):
             raise RuntimeError(f"the answer is for '{answer.item}' at {answer.position}, "
                                f"the session is at '{self.item.id}' at {self.position}")
         self.answered.add(answer.item)
+        self.completed_by_answer = completed
         self._advance()
 
     def answer(self, value, *, seconds: float | None = None) -> Answer:
@@ -162,7 +172,7 @@ class Session:
         if item.correct is not None:
             correct = text is not None and int(text) == item.correct
         return Answer(item.id, item.kind, item.task, item.form, step.first, self.position,
-                      text, correct, round(seconds, 3), timed_out)
+                      text, correct, seconds, timed_out)
 
     def _started(self) -> int:
         if self._shown_ms is None:

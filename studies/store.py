@@ -11,6 +11,7 @@ against one database at once.  Participants are pseudonymous codes only.
 from __future__ import annotations
 
 import json
+import os
 import re
 import sqlite3
 from dataclasses import dataclass
@@ -46,8 +47,8 @@ CREATE TABLE IF NOT EXISTS claims (
     session INTEGER PRIMARY KEY REFERENCES sessions(id), token TEXT NOT NULL, host TEXT NOT NULL,
     pid INTEGER NOT NULL, seen_at TEXT NOT NULL, released INTEGER NOT NULL DEFAULT 0);
 """
-ANSWER_COLUMNS = ("participant", "item", "task", "kind", "form", "answer", "correct", "seconds",
-                  "answered_at")
+ANSWER_COLUMNS = ("participant", "status", "item", "task", "kind", "form", "answer", "correct",
+                  "seconds", "answered_at")  # status: the session's (running, completed, declined)
 _CODE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,39}$")
 
 
@@ -73,8 +74,9 @@ class SessionRecord:
 class Store:
     """One connection to a study database.
 
-    ``create=False`` is for readers (analysis, export): the database must exist, and an
-    older schema is read as it is rather than upgraded, so a read-only file stays readable.
+    ``create=False`` is for readers (analysis, export, status, the results screen): the
+    database must exist and is opened read-only; an older schema is read as it is, and a
+    file that is not a study database is refused without being touched.
     """
 
     renew_seconds = RENEW_SECONDS  # how often this store's claims are renewed
@@ -84,39 +86,13 @@ class Store:
         self.path = str(path)
         self.holder = Holder.here()
         self._heartbeat: Heartbeat | None = None  # started by the first claim
-        if not create and not Path(self.path).is_file():
-            raise StudyError(Diagnostic("no such database (run a participant first)", self.path))
-        try:
-            self.db = sqlite3.connect(self.path, timeout=30.0, isolation_level=None)
-        except sqlite3.Error as error:
-            raise StudyError(Diagnostic(f"cannot open the database: {error}", self.path)) from None
-        try:
-            self.db.row_factory = sqlite3.Row
-            self.db.execute("PRAGMA busy_timeout = 30000")
-            self.db.execute("PRAGMA journal_mode = WAL")
-            self.db.execute("PRAGMA synchronous = FULL")
-            self.db.execute("PRAGMA foreign_keys = ON")
-            self._migrate(upgrade=create)
-        except sqlite3.OperationalError as error:  # read-only, locked, no room: not a wrong file
-            self.db.close()
-            raise StudyError(Diagnostic(f"cannot open or write the database: {error}", self.path)) from None
-        except sqlite3.DatabaseError as error:
-            self.db.close()
-            raise StudyError(Diagnostic(f"not a study database: {error}", self.path)) from None
-        except StudyError:  # written by a newer version
-            self.db.close()
-            raise
+        self.db = _open_writer(self.path) if create else _open_reader(self.path)
+        self.db.row_factory = sqlite3.Row
 
-    def _migrate(self, *, upgrade: bool) -> None:
-        version = self.db.execute("PRAGMA user_version").fetchone()[0]
-        if version > SCHEMA_VERSION:
-            raise StudyError(Diagnostic(f"written by a newer version (schema {version})", self.path))
-        if version < SCHEMA_VERSION and (upgrade or version == 0):  # later schemas only add tables
-            with self._transaction():
-                for statement in _SCHEMA.split(";"):
-                    if statement.strip():
-                        self.db.execute(statement)
-                self.db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+    def files(self) -> tuple[Path, ...]:
+        """The database's files: itself and SQLite's write-ahead log and index beside it."""
+        main = Path(self.path).resolve()
+        return (main, main.with_name(main.name + "-wal"), main.with_name(main.name + "-shm"))
 
     def _transaction(self):
         return _Immediate(self.db)
@@ -181,8 +157,9 @@ class Store:
         if self._heartbeat is None:
             self._heartbeat = Heartbeat(self.path, self.holder, every=self.renew_seconds)
 
-    def _check_held(self, session_id: int, code: str) -> None:
-        """Inside a write: refuse it unless this store holds the session and it is still running.
+    def _check_held(self, session_id: int, code: str, *, ended: str | None = None) -> None:
+        """Inside a write: refuse it unless this store holds the session and it is still running
+        (or, when ending it as ``ended``, has been ended so by this store's last answer).
 
         A claim row stays when its window lets go (``released``), so a window whose session
         was taken over stays refused after the other window has finished or closed."""
@@ -192,7 +169,7 @@ class Store:
             raise SessionInUse(Diagnostic(
                 f"the session of '{code}' was taken over by another window{where}; this was not "
                 "recorded", self.path))
-        if row["status"] != "running":
+        if row["status"] not in ("running", ended):
             raise SessionInUse(Diagnostic(
                 f"the session of '{code}' has ended ({row['status']}) in another window; this was not "
                 "recorded", self.path))
@@ -213,20 +190,26 @@ class Store:
         return self.db.execute("SELECT source FROM studies WHERE sha256 = ?", (sha256,)).fetchone()[0]
 
     def finish(self, record: SessionRecord, status: str = "completed") -> None:
-        """Mark the session ended and let its claim go."""
+        """Mark the session ended (if its last answer did not already) and let its claim go."""
         with self._transaction():
-            self._check_held(record.id, record.participant)
-            self.db.execute("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
-                            (status, _now(), record.id))
+            self._check_held(record.id, record.participant, ended=status)
+            self.db.execute("UPDATE sessions SET status = ?, finished_at = COALESCE(finished_at, ?) "
+                            "WHERE id = ?", (status, _now(), record.id))
             self.db.execute("UPDATE claims SET released = 1 WHERE session = ?", (record.id,))
 
     # --- answers ------------------------------------------------------------------------
-    def record(self, session: SessionRecord, answer: Answer) -> None:
-        """Store one answer now (its own committed transaction), unless the session was taken over."""
+    def record(self, session: SessionRecord, answer: Answer, *, completes: bool = False) -> None:
+        """Store one answer now (its own committed transaction), unless the session was taken over.
+
+        ``completes``: it is the session's last answer, so the session is completed with it (in
+        the same transaction): a participant who closes the window on the last page counts."""
         correct = None if answer.correct is None else int(answer.correct)
         with self._transaction():
             self._check_held(session.id, session.participant)
             self._insert_answer(session, answer, correct)
+            if completes:
+                self.db.execute("UPDATE sessions SET status = 'completed', finished_at = ? WHERE id = ?",
+                                (_now(), session.id))
 
     def _insert_answer(self, session: SessionRecord, answer: Answer, correct: int | None) -> None:
         self.db.execute(
@@ -262,6 +245,84 @@ class Store:
         rows = self.db.execute("SELECT participant, study, seed, status, started_at, finished_at "
                                "FROM sessions ORDER BY id")
         return [dict(r) for r in rows]
+
+
+# --- opening ----------------------------------------------------------------------------------
+
+_TABLES = {"studies", "participants", "sessions", "answers"}  # claims came with schema 2
+
+
+def _failed(path: str, error: sqlite3.Error) -> StudyError:
+    """A database problem in the user's words: a wrong file, or one that cannot be used now."""
+    if isinstance(error, sqlite3.OperationalError):  # read-only, locked, no room: not a wrong file
+        return StudyError(Diagnostic(f"cannot open or write the database: {error}", path))
+    return StudyError(Diagnostic(f"not a study database: {error}", path))
+
+
+def _open_writer(path: str) -> sqlite3.Connection:
+    """A connection that records: WAL, full sync, the schema created or upgraded.
+
+    A file another program made (tables, but none of ours) is refused, never extended."""
+    try:
+        db = sqlite3.connect(path, timeout=30.0, isolation_level=None)
+    except sqlite3.Error as error:
+        raise StudyError(Diagnostic(f"cannot open the database: {error}", path)) from None
+    try:
+        db.execute("PRAGMA busy_timeout = 30000")
+        version, tables = _schema_of(db, path)
+        if version == 0 and tables:
+            raise StudyError(Diagnostic("not a study database (it holds another program's tables: "
+                                        f"{', '.join(sorted(tables)[:5])}); give a new file", path))
+        db.execute("PRAGMA journal_mode = WAL")
+        db.execute("PRAGMA synchronous = FULL")
+        db.execute("PRAGMA foreign_keys = ON")
+        if version < SCHEMA_VERSION:  # later schemas only add tables
+            with _Immediate(db):
+                for statement in _SCHEMA.split(";"):
+                    if statement.strip():
+                        db.execute(statement)
+                db.execute(f"PRAGMA user_version = {SCHEMA_VERSION}")
+    except (sqlite3.Error, StudyError) as error:
+        db.close()
+        raise _failed(path, error) if isinstance(error, sqlite3.Error) else error from None
+    return db
+
+
+def _open_reader(path: str) -> sqlite3.Connection:
+    """A connection that only reads: opened read-only; nothing created, upgraded or switched.
+
+    A copy in a folder this user cannot write leaves SQLite no room for its shared-memory
+    index; with no write-ahead log beside it nothing can be writing to it, so it is opened
+    immutable.
+    """
+    file = Path(path)
+    if not file.is_file():
+        raise StudyError(Diagnostic("no such database (run a participant first)", path))
+    wal = file.with_name(file.name + "-wal")
+    quiet = not os.access(file.resolve().parent, os.W_OK) and not (wal.exists() and wal.stat().st_size)
+    uri = f"{file.resolve().as_uri()}?mode=ro" + ("&immutable=1" if quiet else "")
+    try:
+        db = sqlite3.connect(uri, uri=True, timeout=30.0, isolation_level=None)
+    except sqlite3.Error as error:
+        raise StudyError(Diagnostic(f"cannot open the database: {error}", path)) from None
+    try:
+        db.execute("PRAGMA busy_timeout = 30000")
+        version, tables = _schema_of(db, path)
+        if version == 0 or not _TABLES <= tables:
+            raise StudyError(Diagnostic("not a study database (it has no study tables)", path))
+    except (sqlite3.Error, StudyError) as error:
+        db.close()
+        raise _failed(path, error) if isinstance(error, sqlite3.Error) else error from None
+    return db
+
+
+def _schema_of(db: sqlite3.Connection, path: str) -> tuple[int, set[str]]:
+    """The schema version and table names; StudyError for a version newer than this one."""
+    version = db.execute("PRAGMA user_version").fetchone()[0]
+    if version > SCHEMA_VERSION:
+        raise StudyError(Diagnostic(f"written by a newer version (schema {version})", path))
+    tables = {row[0] for row in db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+    return version, tables
 
 
 class _Immediate:

@@ -13,26 +13,44 @@ from grammar.errors import HltlError
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 
 
-def positive_int(text: str) -> int:
-    """``type=`` for counts and limits (states, repeats): 0 or -3 of them means nothing."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
-    return value
+def whole_number(minimum: int, maximum: int | None = None):
+    """An argparse ``type=`` for a whole number in ``minimum..maximum``: a count of 0 or -3,
+    or a seed too large for the database, is a usage error, not a traceback later."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be at least {minimum}, not {value}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"must be at most {maximum}, not {value}")
+        return value
+    return parse
 
 
-def positive_seconds(text: str) -> float:
-    """``type=`` for time limits: 0, -1 or nan seconds would stop at once or never."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, not {text}")
-    return value
+positive_int = whole_number(1)  # counts and limits (states, repeats)
+non_negative_int = whole_number(0)  # "at most N" allowances
+seed_number = whole_number(0, 2**63 - 1)  # a random seed the study database can store
+
+
+def seconds(*, zero: bool = False):
+    """An argparse ``type=`` for seconds: finite and positive (or >= 0 with ``zero``); nan or
+    -1 seconds would stop at once, never, or with a traceback."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+        if not (math.isfinite(value) and (value > 0 or (zero and value == 0))):
+            kind = "a number of seconds >= 0" if zero else "a positive number of seconds"
+            raise argparse.ArgumentTypeError(f"must be {kind}, not {text}")
+        return value
+    return parse
+
+
+positive_seconds = seconds()  # time limits
+non_negative_seconds = seconds(zero=True)  # waits
 
 
 def print_error(error: HltlError) -> None:

@@ -11,7 +11,8 @@ import argparse
 import sys
 
 from grammar.textfile import read_text
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
+                                 print_error, print_json, seed_number)
 from hltl_tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]
@@ -44,8 +45,8 @@ def register(subparsers) -> None:
     who.add_argument("--resume", metavar="CODE", help="continue the unfinished session of CODE")
     run.add_argument("--answers", metavar="ANSWERS.json",
                      help='scripted participant: {item id: {"answer": ..., "seconds": ...}}')
-    run.add_argument("--seed", type=int, metavar="N", help="seed of the randomised order")
-    run.add_argument("--pace", type=float, default=0.0, metavar="SECONDS",
+    run.add_argument("--seed", type=seed_number, metavar="N", help="seed of the randomised order")
+    run.add_argument("--pace", type=non_negative_seconds, default=0.0, metavar="SECONDS",
                      help="with --answers: wait this long before each answer (demos, crash tests)")
     run.set_defaults(handler=_run)
 
@@ -53,15 +54,17 @@ def register(subparsers) -> None:
     analyze.add_argument("--db", required=True, metavar="DB")
     analyze.add_argument("--min-accuracy", type=_fraction, default=None, metavar="X",
                          help="exclude participants whose objective accuracy is below X (0-1; default 0.5)")
-    analyze.add_argument("--max-attention-failures", type=int, default=None, metavar="N",
+    analyze.add_argument("--max-attention-failures", type=non_negative_int, default=None, metavar="N",
                          help="also exclude participants failing more than N attention checks")
     analyze.add_argument("--figures", metavar="DIR", help="write preferences.png and objective.png here")
     analyze.add_argument("--json", action="store_true", help="print the report as JSON")
+    analyze.add_argument("--force", action="store_true", help="replace figures that exist already")
     analyze.set_defaults(handler=_analyze)
 
     export = commands.add_parser("export", help="long-format CSV, one row per answer")
     export.add_argument("--db", required=True, metavar="DB")
     export.add_argument("--csv", required=True, metavar="FILE", help="output file ('-': stdout)")
+    export.add_argument("--force", action="store_true", help="replace FILE if it exists")
     export.set_defaults(handler=_export)
 
 
@@ -136,9 +139,6 @@ def _run(args) -> int:
         print("hltl study run: error: --seed cannot be used with --resume (the order was recorded "
               "when the session began)", file=sys.stderr)
         return EXIT_USAGE
-    if args.pace < 0:
-        print("hltl study run: error: --pace must be >= 0", file=sys.stderr)
-        return EXIT_USAGE
     study = read_study(args.file)
     script = None
     if args.answers:
@@ -183,6 +183,10 @@ def _analyze(args) -> int:
     from studies.store import Store
 
     with Store(args.db, create=False) as store:
+        if args.figures:
+            from studies.figures import figure_paths
+
+            _may_write(figure_paths(args.figures), store, args.force)
         rows = store.answers()
     minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
     report = analyze(frame(rows), min_accuracy=minimum, max_attention_failures=args.max_attention_failures)
@@ -196,6 +200,27 @@ def _analyze(args) -> int:
     else:
         _print_report(report, written)
     return EXIT_OK
+
+
+def _may_write(paths, store, force: bool) -> None:
+    """Refuse outputs that would overwrite the database (or its -wal and -shm files, however the
+    path is spelt), and existing files unless ``force``: a reader never destroys data."""
+    import os
+    from pathlib import Path
+
+    from grammar.errors import Diagnostic
+    from studies.model import StudyError
+
+    protected = [path for path in store.files() if path.exists()]
+    for path in map(Path, paths):
+        if path.is_dir():
+            raise StudyError(Diagnostic("is a folder; name a file", str(path)))
+        if Path(os.path.realpath(path)) in store.files() or (
+                path.exists() and any(os.path.samefile(path, p) for p in protected)):
+            raise StudyError(Diagnostic(f"is the study database {store.path} (or one of its files); "
+                                        "writing there would destroy it: name another file", str(path)))
+        if path.exists() and not force:
+            raise StudyError(Diagnostic("exists already; give --force to replace it", str(path)))
 
 
 def _print_report(report: dict, written) -> None:
@@ -221,25 +246,21 @@ def _print_report(report: dict, written) -> None:
 @_reporting
 def _export(args) -> int:
     import csv
+    import io
 
+    from grammar.textfile import write_whole
     from studies.store import ANSWER_COLUMNS, Store
 
     with Store(args.db, create=False) as store:
+        if args.csv != "-":
+            _may_write([args.csv], store, args.force)
         rows = store.answers()
-    try:
-        out = sys.stdout if args.csv == "-" else open(args.csv, "w", newline="", encoding="utf-8")
-    except OSError as error:
-        from grammar.errors import Diagnostic, HltlError
-
-        raise HltlError(Diagnostic(error.strerror or str(error), args.csv)) from None
-    try:
-        writer = csv.DictWriter(out, fieldnames=ANSWER_COLUMNS, extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(rows)
-    finally:
-        if out is not sys.stdout:
-            out.close()
+    out = sys.stdout if args.csv == "-" else io.StringIO(newline="")
+    writer = csv.DictWriter(out, fieldnames=ANSWER_COLUMNS, extrasaction="ignore")
+    writer.writeheader()
+    writer.writerows(rows)
     if out is not sys.stdout:
+        write_whole(args.csv, out.getvalue())  # beside it, then renamed: never half a file
         print(f"wrote {len(rows)} answers to {args.csv}")
     return EXIT_OK
 

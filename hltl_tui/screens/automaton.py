@@ -10,7 +10,7 @@ from textual.containers import Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Footer, Label, Static
 
-from hltl_tui.files import write_whole
+from grammar.textfile import write_whole
 from hltl_tui.screens.message import ConfirmDialog
 
 __all__ = ["AutomatonDialog"]

@@ -8,7 +8,7 @@ from textual.containers import Horizontal, Vertical
 from textual.screen import ModalScreen
 from textual.widgets import Button, Input, Label, Static
 
-__all__ = ["ErrorDialog", "ConfirmDialog", "PathDialog", "report_error"]
+__all__ = ["ErrorDialog", "ConfirmDialog", "PathDialog", "PassphraseDialog", "report_error"]
 
 
 class ErrorDialog(ModalScreen[None]):
@@ -60,6 +60,7 @@ class PathDialog(ModalScreen[str | None]):
     """Ask for a file path; Escape gives None."""
 
     BINDINGS = [Binding("escape", "dismiss_none", "Cancel")]
+    password = False  # the typed text shown as dots
 
     def __init__(self, prompt: str, value: str = ""):
         super().__init__(classes="dialog")
@@ -68,13 +69,19 @@ class PathDialog(ModalScreen[str | None]):
     def compose(self) -> ComposeResult:
         with Vertical(id="dialog"):
             yield Label(self._prompt, id="dialog-title", markup=False)
-            yield Input(self._value, id="path")
+            yield Input(self._value, id="path", password=self.password)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         self.dismiss(event.value.strip() or None)
 
     def action_dismiss_none(self) -> None:
         self.dismiss(None)
+
+
+class PassphraseDialog(PathDialog):
+    """Ask for a passphrase (shown as dots); Escape gives None."""
+
+    password = True
 
 
 def report_error(screen, title: str, text: str, *, elsewhere: str | None = None) -> None:

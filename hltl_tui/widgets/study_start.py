@@ -12,6 +12,9 @@ __all__ = ["StartPanel", "unfinished_codes"]
 
 RESUME_NOTE = ("Every answer is saved the moment it is given. Quitting or a crash loses nothing: "
                "type the participant's code and press Resume to continue where they stopped.")
+LOCK_NOTE = ("Start and Resume hand the screen to the participant. It comes back only with your "
+             "passphrase (ctrl+u on their screen), so set one before the first participant.")
+LOCK_SET = "Passphrase set: ctrl+u and the passphrase take the participant's screen back."
 
 
 def unfinished_codes(store_path: str, study) -> list[str]:
@@ -51,12 +54,25 @@ class StartPanel(Vertical):
             yield Input(new_code(), id="study-code", placeholder="letters, digits, - and _")
             yield Button("Start", id="study-start", variant="primary", disabled=True)
             yield Button("Resume", id="study-resume", disabled=True)
+        with Horizontal(id="study-lock-row"):
+            yield Label("Researcher passphrase ")
+            yield Input(id="study-passphrase", password=True, placeholder="set once, kept while the app runs")
+        yield Static(LOCK_NOTE, id="study-lock-note", markup=False)
         yield Static("", id="study-unfinished", markup=False)
         yield Static(RESUME_NOTE, id="study-note", markup=False)
 
     @property
     def code(self) -> str:
         return self.query_one("#study-code", Input).value.strip()
+
+    @property
+    def passphrase(self) -> str:
+        return self.query_one("#study-passphrase", Input).value
+
+    def passphrase_taken(self) -> None:
+        """The typed passphrase is the lock now: the field empties (nobody reads it later)."""
+        self.query_one("#study-passphrase", Input).value = ""
+        self.query_one("#study-lock-note", Static).update(LOCK_SET)
 
     def show_study(self, study, unfinished: list[str]) -> None:
         """The loaded study; Start and Resume work from now on."""

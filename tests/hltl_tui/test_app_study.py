@@ -1,5 +1,6 @@
-"""The study screen: a participant from start to finish, refused answers, resume, time-outs,
-results and broken inputs, all through the UI and checked in the SQLite store."""
+"""The study screens: a participant from start to finish on their own screen, refused answers,
+resume, time-outs, results and broken inputs, all through the UI and checked in the SQLite store;
+and what a participant cannot reach."""
 
 from __future__ import annotations
 
@@ -8,7 +9,8 @@ import asyncio
 import pytest
 
 from hltl_tui.app import Launch, make_app
-from hltl_tui.screens.message import ConfirmDialog, ErrorDialog
+from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PassphraseDialog
+from hltl_tui.screens.participant import ParticipantScreen
 from hltl_tui.screens.study import StudyScreen
 from studies import runner
 from studies.schema import load_study
@@ -70,8 +72,12 @@ def launch_for(tmp_path, **fields) -> Launch:
     return Launch(mode="study", store=str(tmp_path / "answers.sqlite"), **fields)
 
 
-def run(launch: Launch, steps, *, settle: float | None = 0.0):
-    """Run ``steps`` in the app; answers count at once unless ``settle`` is None (the default wait)."""
+PASSPHRASE = "heron 42"  # the researcher's, typed on the start panel before the first participant
+
+
+def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | None = PASSPHRASE):
+    """Run ``steps`` in the app with the researcher's passphrase typed in; answers count at once
+    unless ``settle`` is None (the default wait)."""
     app = make_app(launch)
     app.animation_level = "none"  # the tabs' underline would slide on every ctrl+t
 
@@ -82,6 +88,8 @@ def run(launch: Launch, steps, *, settle: float | None = 0.0):
             screen = study_screen(app)
             if settle is not None:
                 screen.settle_seconds = screen.start_settle_seconds = settle
+            if passphrase is not None:
+                screen.query_one("#study-passphrase", Input).value = passphrase
             await steps(app, screen, pilot)
     asyncio.run(scenario())
     return app
@@ -100,9 +108,21 @@ async def until(pilot, condition, *, tries: int = 100) -> None:
     raise AssertionError("the app never got there")
 
 
-async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> None:
+async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> ParticipantScreen | None:
+    """Start (or with ctrl+r resume) ``code``: the participant's screen, once it is in front."""
     screen.query_one("#study-code", Input).value = code
     await pilot.press(key)
+    await pilot.pause()
+    return screen.app.screen if isinstance(screen.app.screen, ParticipantScreen) else None
+
+
+async def hand_back(app, pilot, passphrase: str = PASSPHRASE) -> None:
+    """The researcher takes the screen back: ctrl+u and the passphrase."""
+    await pilot.press("ctrl+u")
+    assert isinstance(app.screen, PassphraseDialog), app.screen
+    app.screen.query_one(Input).value = passphrase
+    await pilot.press("enter")
+    await pilot.pause()
 
 
 async def through_pages(screen, pilot) -> None:
@@ -119,11 +139,12 @@ async def through_pages(screen, pilot) -> None:
 TIMED = edited(STUDY, ("kind: preference\n", "kind: preference\n    time_limit: 30\n"))
 
 
-async def at_first_item(screen, pilot, code: str, clock) -> None:
+async def at_first_item(screen, pilot, code: str, clock) -> ParticipantScreen:
     """Start ``code`` with ``clock`` timing the answers, through the pages to the first item."""
     screen.clock = clock
-    await begin(screen, pilot, code)
-    await through_pages(screen, pilot)
+    participant = await begin(screen, pilot, code)
+    await through_pages(participant, pilot)
+    return participant
 
 
 def stored(store_path, code: str | None = None) -> dict[str, dict]:
@@ -169,6 +190,33 @@ def dialog_text(app) -> str:
     return str(app.screen.query_one("#dialog-text", Static).render())
 
 
+def screen_lines(app) -> str:
+    """What the terminal shows now, as text."""
+    return "\n".join(strip.text for strip in app.screen._compositor.render_strips())
+
+
+async def to_the_end(screen, pilot) -> None:
+    """Read every page and answer every item with 1, to the finish (bounded)."""
+    for _ in range(20):
+        if screen.phase == "finish":
+            return
+        await pilot.press("enter" if screen.phase == "page" else "1")
+    raise AssertionError(f"not at the end: {screen.phase}")
+
+
+def sessions_of(store_path) -> list[tuple[str, str]]:
+    with Store(store_path, create=False) as store:
+        return [(s["participant"], s["status"]) for s in store.sessions()]
+
+
+async def double(app, pilot, key: str) -> None:
+    """Two presses of ``key`` that arrive together, as a quick double press (or a held key) does."""
+    for _ in range(2):
+        app.post_message(events.Key(key, None))
+    await pilot.pause()
+    await pilot.pause()
+
+
 # --- tests -----------------------------------------------------------------------------------
 
 
@@ -184,16 +232,18 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         assert "No answers yet" in text_of(screen, "#results-summary")
         assert not screen.query_one("#results-tasks").display
         await pilot.press("ctrl+t")  # back to the Run tab
-        await at_first_item(screen, pilot, "P-ONE", clock)
-        seen.append(text_of(screen, "#study-progress").split("  ")[0])
+        participant = await at_first_item(screen, pilot, "P-ONE", clock)
+        seen.append(text_of(participant, "#study-progress").split("  ")[0])
         clock.now += 4_321
         await pilot.click("#study-options", offset=(4, 2))  # below the border: Formula B
         for item_id in ORDER[1:]:
-            await through_pages(screen, pilot)
-            seen.append(text_of(screen, "#study-progress").split("  ")[0])
+            await through_pages(participant, pilot)
+            seen.append(text_of(participant, "#study-progress").split("  ")[0])
             await pilot.press(RIGHT[item_id][0])
-        await through_pages(screen, pilot)
-        assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
+        await through_pages(participant, pilot)
+        assert participant.phase == "finish" and "All 5 of 5" in text_of(participant, "#study-finish-text")
+        await hand_back(app, pilot)
+        assert app.screen is screen
         await _show_results(app, pilot, "ctrl+t")
         assert screen.query_one("#study-tabs").active == "study-results"
         assert text_of(screen, "#results-summary").startswith("participants: 1, valid: 1")
@@ -225,31 +275,32 @@ def test_a_key_answers_one_item_only_and_a_key_with_no_option_is_refused_inline(
 
     async def steps(app, screen, pilot):
         screen.settle_seconds = 0  # to the first item at once; then the real wait
-        await begin(screen, pilot, "P-KEYS")
-        await through_pages(screen, pilot)
-        screen.settle_seconds = StudyScreen.settle_seconds
-        await pilot.pause(screen.settle_seconds)  # the participant has read the first item
+        participant = await begin(screen, pilot, "P-KEYS")
+        await through_pages(participant, pilot)
+        participant.settle_seconds = StudyScreen.settle_seconds
+        await pilot.pause(participant.settle_seconds)  # the participant has read the first item
         await pilot.press("3")  # pref has two formulas to prefer
-        refusals.append(text_of(screen, "#study-error"))
+        refusals.append(text_of(participant, "#study-error"))
         for _ in range(2):  # two presses that arrive together, as a quick double press does
             app.post_message(events.Key("1", "1"))
         await pilot.pause()
-        assert screen.session.item.id == "obj.standard" and not screen.query_one("#study-error").display
-        screen.settle_seconds = 60  # a click this soon after the item appeared is ignored too
+        assert participant.session.item.id == "obj.standard" and not participant.query_one("#study-error").display
+        participant.settle_seconds = 60  # a click this soon after the item appeared is ignored too
         await pilot.click("#study-options", offset=(4, 2))
-        assert screen.session.item.id == "obj.standard"
-        screen.settle_seconds = 0
+        assert participant.session.item.id == "obj.standard"
+        participant.settle_seconds = 0
         await pilot.press("7")  # obj.standard has two options
-        assert screen.session.item.id == "obj.standard"
-        refusals.append(text_of(screen, "#study-error"))
-        assert screen.query_one("#study-error").display
+        assert participant.session.item.id == "obj.standard"
+        refusals.append(text_of(participant, "#study-error"))
+        assert participant.query_one("#study-error").display
         await pilot.press("1")
-        assert screen.session.item.id == "obj.hierarchical" and not screen.query_one("#study-error").display
+        assert participant.session.item.id == "obj.hierarchical"
+        assert not participant.query_one("#study-error").display
 
     run(launch, steps, settle=None)
     # what the participant reads: no item ids, no form names, no engine words
     assert refusals == ["Choose one of the options 1-2."] * 2
-    assert StudyScreen.settle_seconds == 0.3
+    assert StudyScreen.settle_seconds == ParticipantScreen.settle_seconds == 0.3
     assert {item: row["answer"] for item, row in stored(launch.store).items()} == \
         {"pref": "standard", "obj.standard": "0"}
 
@@ -258,27 +309,31 @@ def test_declining_consent_ends_the_session_with_nothing_recorded(tmp_path):
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-NO")
+        participant = await begin(screen, pilot, "P-NO")
         await pilot.click("#study-decline")
-        assert screen.phase == "finish" and "declined" in text_of(screen, "#study-finish-text")
-        await pilot.press("ctrl+n")  # the next participant gets a fresh code
-        assert screen.phase == "start" and screen.query_one("#study-code", Input).value != "P-NO"
+        assert participant.phase == "finish" and "declined" in text_of(participant, "#study-finish-text")
+        await hand_back(app, pilot)  # the next participant gets a fresh code
+        assert app.screen is screen and screen.query_one("#study-code", Input).value != "P-NO"
 
     run(launch, steps)
     with Store(launch.store, create=False) as store:
         assert [s["status"] for s in store.sessions()] == ["declined"] and store.answers() == []
 
 
-def test_resume_after_quitting_mid_study_continues_at_the_next_unanswered_item(tmp_path):
+def test_resume_after_leaving_mid_study_continues_at_the_next_unanswered_item(tmp_path):
     launch = launch_for(tmp_path)
 
     async def first_visit(app, screen, pilot):
-        await begin(screen, pilot, "P-BACK")
-        await through_pages(screen, pilot)
+        participant = await begin(screen, pilot, "P-BACK")
+        await through_pages(participant, pilot)
         await pilot.press("2")
-        await pilot.press("ctrl+q")  # nothing is lost, but the app asks: a participant is mid-session
-        assert "P-BACK" in dialog_question(app)
-        await pilot.press("y")
+        await pilot.press("ctrl+q")  # the participant's quit is the researcher's: the passphrase
+        assert isinstance(app.screen, PassphraseDialog)
+        app.screen.query_one(Input).value = PASSPHRASE
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.screen is screen
+        await pilot.press("ctrl+q")  # nobody is mid-session now: the researcher quits
 
     assert run(launch, first_visit).return_code == 0
     assert set(stored(launch.store)) == {"pref"}
@@ -286,13 +341,13 @@ def test_resume_after_quitting_mid_study_continues_at_the_next_unanswered_item(t
 
     async def second_visit(app, screen, pilot):
         assert "P-BACK" in text_of(screen, "#study-unfinished")
-        await begin(screen, pilot, "P-BACK", key="ctrl+r")
-        seen.append(screen.session.item.id)
-        seen.append(text_of(screen, "#study-progress").split("  ")[0])
+        participant = await begin(screen, pilot, "P-BACK", key="ctrl+r")
+        seen.append(participant.session.item.id)
+        seen.append(text_of(participant, "#study-progress").split("  ")[0])
         for item_id in ORDER[1:]:
             await pilot.press(RIGHT[item_id][0])
-        await through_pages(screen, pilot)
-        assert screen.phase == "finish"
+        await through_pages(participant, pilot)
+        assert participant.phase == "finish"
 
     run(launch, second_visit)
     assert seen == ["obj.standard", "Question 2 of 5"]
@@ -305,39 +360,44 @@ def test_an_answer_the_store_cannot_take_stops_the_session_and_resume_asks_it_ag
     import sqlite3
 
     launch = launch_for(tmp_path)
+    said = []
 
-    def full_disk(self, session, answer):
+    def full_disk(self, session, answer, **_):
         raise sqlite3.OperationalError("database or disk is full")
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-FULL")
-        await through_pages(screen, pilot)
+        participant = await begin(screen, pilot, "P-FULL")
+        await through_pages(participant, pilot)
         with monkeypatch.context() as patched:
             patched.setattr(Store, "record", full_disk)
             await pilot.press("2")
+        assert participant.phase == "stopped"
+        said.append(text_of(participant, "#study-finish-text"))
+        await hand_back(app, pilot)  # the researcher reads what happened
         assert "disk is full" in dialog_text(app) and "resume with the code P-FULL" in dialog_text(app)
         await pilot.press("escape")
-        assert screen.phase == "start" and screen.session is None
-        await begin(screen, pilot, "P-FULL", key="ctrl+r")
-        await through_pages(screen, pilot)  # nothing was saved, so the session starts over
-        assert screen.session.item.id == "pref"
+        assert app.screen is screen
+        participant = await begin(screen, pilot, "P-FULL", key="ctrl+r")
+        await through_pages(participant, pilot)  # nothing was saved, so the session starts over
+        assert participant.session.item.id == "pref"
         await pilot.press("2")
 
     run(launch, steps)
     assert set(stored(launch.store)) == {"pref"}
+    assert "could not be saved" in said[0] and "disk" not in said[0] and "sqlite" not in said[0]
 
 
 def test_a_timed_item_times_out_through_the_engine(tmp_path):
     launch, clock = launch_for(tmp_path, study=study_file(tmp_path, TIMED)), FakeClock()
 
     async def steps(app, screen, pilot):
-        await at_first_item(screen, pilot, "P-SLOW", clock)
-        assert text_of(screen, "#study-countdown") == "Time left: 30 s"
+        participant = await at_first_item(screen, pilot, "P-SLOW", clock)
+        assert text_of(participant, "#study-countdown") == "Time left: 30 s"
         clock.now += 12_500
-        await until(pilot, lambda: text_of(screen, "#study-countdown") == "Time left: 18 s")
+        await until(pilot, lambda: text_of(participant, "#study-countdown") == "Time left: 18 s")
         clock.now += 17_500
-        await until(pilot, lambda: screen.session.item.id == "obj.standard")
-        assert not screen.query_one("#study-countdown").display  # the next item has no limit
+        await until(pilot, lambda: participant.session.item.id == "obj.standard")
+        assert not participant.query_one("#study-countdown").display  # the next item has no limit
         await until(pilot, lambda: len(app._notifications) > 0)  # a notice is a message: it may lag
         (notice,) = app._notifications
         assert "pref" not in f"{notice.title} {notice.message}"  # no item id for the participant
@@ -357,7 +417,7 @@ def test_a_broken_study_file_shows_the_error_and_the_app_stays_up(tmp_path):
         await pilot.press("escape")
         assert app.screen is screen and screen.study is None
         await pilot.press("ctrl+n")  # nothing to start
-        assert screen.phase == "start" and not (tmp_path / "answers.sqlite").exists()
+        assert app.screen is screen and not (tmp_path / "answers.sqlite").exists()
         (tmp_path / "study.yaml").write_text(STUDY, encoding="utf-8")
         await pilot.press("ctrl+l")
         await app.workers.wait_for_complete()
@@ -380,7 +440,7 @@ def test_refusals_of_the_engine_are_messages_and_the_start_panel_stays(tmp_path)
             await begin(screen, pilot, code, key)
             messages.append(dialog_text(app))
             await pilot.press("escape")
-            assert screen.phase == "start" and app.screen is screen
+            assert app.screen is screen
 
     run(launch, steps)
     assert "already exists; the study was completed" in messages[0]
@@ -409,11 +469,6 @@ def test_a_broken_database_is_a_message_for_running_and_for_results(tmp_path):
     assert all("not a study database" in m for m in messages), messages
 
 
-def screen_lines(app) -> str:
-    """What the terminal shows now, as text."""
-    return "\n".join(strip.text for strip in app.screen._compositor.render_strips())
-
-
 # Strings a study may contain that Rich or Textual would read as markup: shown as written.
 MARKUP = edited(STUDY, ("options: [p happens, q happens]", 'options: ["[/]", "press [Enter]"]'),
                 ("explanation: p at some point}", 'explanation: "p at [/] some [Enter] point"}'),
@@ -426,17 +481,18 @@ def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
     seen = {}
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-MARK")
+        participant = await begin(screen, pilot, "P-MARK")
         await pilot.press("enter")  # consent
         await pilot.pause()
         seen["example"] = screen_lines(app)
-        await through_pages(screen, pilot)
+        await through_pages(participant, pilot)
         await pilot.press("1")  # pref
         await pilot.pause()
         seen["options"] = screen_lines(app)
         for _ in range(5):  # the four items left, then the last page
-            await pilot.press("enter" if screen.phase == "page" else "1")
-        assert screen.phase == "finish"
+            await pilot.press("enter" if participant.phase == "page" else "1")
+        assert participant.phase == "finish"
+        await hand_back(app, pilot)
         await _show_results(app, pilot, "ctrl+t")
         tasks = screen.query_one("#results-tasks", DataTable)
         seen["tasks"] = [row_text(tasks, k)[0] for k in range(tasks.row_count)]
@@ -454,101 +510,148 @@ def test_ctrl_t_shows_the_results_and_back_with_the_focus_in_the_pane_shown(tmp_
 
     async def steps(app, screen, pilot):
         tabs = screen.query_one("#study-tabs")
-        for phase in ("start", "finish"):
+        for turn in ("before", "after"):
             await _show_results(app, pilot, "ctrl+t")
-            seen.append((phase, tabs.active, screen.query_one("#study-results").has_focus_within))
+            seen.append((turn, tabs.active, screen.query_one("#study-results").has_focus_within))
             await _show_results(app, pilot, "ctrl+t")
-            seen.append((phase, tabs.active, app.focused.id))
-            if phase == "start":
-                await begin(screen, pilot, "P-TAB")
-                await to_the_end(screen, pilot)
-        await pilot.press("enter")  # the focus is on Next participant again
-        assert screen.phase == "start"
+            seen.append((turn, tabs.active, app.focused.id))
+            if turn == "before":
+                participant = await begin(screen, pilot, "P-TAB")
+                await to_the_end(participant, pilot)
+                await hand_back(app, pilot)
 
     run(launch, steps)
-    assert seen == [("start", "study-results", True), ("start", "study-run", "study-code"),
-                    ("finish", "study-results", True), ("finish", "study-run", "study-next")]
+    assert seen == [("before", "study-results", True), ("before", "study-run", "study-code"),
+                    ("after", "study-results", True), ("after", "study-run", "study-code")]
 
 
-def test_mid_session_the_researcher_keys_do_nothing_and_quitting_asks_first(tmp_path):
+RESEARCHER_KEYS = ("f1", "f2", "f3", "ctrl+t", "f5", "ctrl+p", "ctrl+n", "ctrl+r", "ctrl+l")
+
+
+def test_mid_session_the_researcher_keys_do_nothing_and_quitting_needs_the_passphrase(tmp_path):
     launch, clock = launch_for(tmp_path), FakeClock()
 
     async def steps(app, screen, pilot):
-        tabs = screen.query_one("#study-tabs")
         screen.clock = clock
         await _show_results(app, pilot, "ctrl+t")
-        await begin(screen, pilot, "P-MID")  # from the Results tab: the participant sees the Run tab
-        assert tabs.active == "study-run" and not tabs.query_one("ContentTabs").display
-        for key in ("ctrl+t", "f5", "f1", "f2"):  # at the consent page
+        participant = await begin(screen, pilot, "P-MID")  # from the Results tab: their own screen
+        for key in RESEARCHER_KEYS:  # at the consent page
             await pilot.press(key)
         await pilot.press("enter")  # agrees: the focus stayed on I agree
-        assert app.screen is screen and screen.session.current.id == "intro"
-        await through_pages(screen, pilot)
+        assert app.screen is participant and participant.session.current.id == "intro"
+        await through_pages(participant, pilot)
         clock.now += 2_000
-        for key in ("f1", "f2", "ctrl+t", "f5", "ctrl+p"):
+        for key in RESEARCHER_KEYS:
             await pilot.press(key)
             await pilot.pause()
-            assert app.screen is screen and tabs.active == "study-run", key
-        shown = {active.binding.action for active in screen.active_bindings.values()}
-        assert not shown & {"app.switch_mode('editor')", "toggle_results", "refresh_results"}, shown
+            assert app.screen is participant, key
+        shown = {active.binding.action for active in participant.active_bindings.values()}
+        assert not shown & {"app.switch_mode('editor')", "toggle_results", "refresh_results", "start"}, shown
         await pilot.press("2")
         await pilot.press("ctrl+q")
-        assert "resume with the code P-MID" in dialog_question(app)
-        await pilot.press("enter")  # the dialog's default is to stay
-        assert app.screen is screen and app.return_code is None and screen.session.item.id == "obj.standard"
+        assert isinstance(app.screen, PassphraseDialog)
+        await pilot.press("escape")  # not the researcher: back to the item
+        assert app.screen is participant and app.return_code is None
+        assert participant.session.item.id == "obj.standard"
         for item_id in ORDER[1:]:
             await pilot.press(RIGHT[item_id][0])
-        await through_pages(screen, pilot)
-        assert screen.phase == "finish" and screen.unsaved() is None and tabs.query_one("ContentTabs").display
+        await through_pages(participant, pilot)
+        assert participant.phase == "finish"
+        for key in RESEARCHER_KEYS:  # the finish page is the participant's too
+            await pilot.press(key)
+            await pilot.pause()
+            assert app.screen is participant, key
+        await hand_back(app, pilot)
         await pilot.press("f1")  # the researcher's keys are back
-        assert app.screen is not screen
+        assert app.screen is not screen and app.screen is not participant
 
     run(launch, steps)
     assert stored(launch.store)["pref"]["seconds"] == 2.0  # the keys did not touch the item's clock
+
+
+def test_after_declining_a_participant_reaches_no_results_and_no_other_code(tmp_path):
+    """Issue 17 item 10: after 'I do not agree' ctrl+t showed every result, F1/F2 worked, and
+    the start panel listed the other unfinished codes, one of which ctrl+r resumed."""
+    launch = launch_for(tmp_path)
+    study = load_study(STUDY)
+    with Store(launch.store) as store:
+        for code in ("PART0", "PART1"):
+            record, session = runner.start(store, study, code=code, seed=1)
+            session.continue_page()
+            session.continue_page()
+            runner.give(store, record, session, "standard", seconds=1)
+    _complete_by_script(launch.store, STUDY, "P-DONE")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        participant = await begin(screen, pilot, "P-NOPE")
+        await pilot.click("#study-decline")
+        assert participant.phase == "finish"
+        for key in RESEARCHER_KEYS:
+            await pilot.press(key)
+            await pilot.pause()
+            assert app.screen is participant, key
+        seen["screen"] = screen_lines(app)
+        await pilot.press("ctrl+u")
+        app.screen.query_one(Input).value = "wrong guess"
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.screen is participant  # the wrong passphrase opens nothing
+        await hand_back(app, pilot)
+        assert app.screen is screen
+        seen["start"] = text_of(screen, "#study-unfinished")
+
+    run(launch, steps)
+    for other in ("PART0", "PART1", "P-DONE", "answers.sqlite", "study.yaml", "Results"):
+        assert other not in seen["screen"], other
+    assert "PART0" in seen["start"] and "PART1" in seen["start"]  # the researcher sees them again
+    assert {code: len(stored(launch.store, code)) for code in ("PART0", "PART1")} == {"PART0": 1, "PART1": 1}
+
+
+def test_no_screen_is_handed_over_without_a_passphrase(tmp_path):
+    launch = launch_for(tmp_path)
+    messages = []
+
+    async def steps(app, screen, pilot):
+        for typed in ("", "abc"):
+            screen.query_one("#study-passphrase", Input).value = typed
+            await begin(screen, pilot, "P-LOCK")
+            messages.append(dialog_text(app))
+            await pilot.press("escape")
+            assert app.screen is screen
+        screen.query_one("#study-passphrase", Input).value = PASSPHRASE
+        participant = await begin(screen, pilot, "P-LOCK")
+        assert participant is not None and screen.query_one("#study-passphrase", Input).value == ""
+        await hand_back(app, pilot)
+        participant = await begin(screen, pilot, "P-LOCK2")  # the passphrase holds for the app's run
+        await hand_back(app, pilot)
+        assert app.screen is screen
+
+    run(launch, steps, passphrase=None)
+    assert "Type a passphrase" in messages[0] and "at least 4 characters" in messages[1]
+    assert [code for code, _ in sessions_of(launch.store)] == ["P-LOCK", "P-LOCK2"]
 
 
 def test_a_covered_item_does_not_time_out_and_its_clock_restarts_when_it_is_shown_again(tmp_path):
     launch, clock = launch_for(tmp_path, study=study_file(tmp_path, TIMED)), FakeClock()
 
     async def steps(app, screen, pilot):
-        await at_first_item(screen, pilot, "P-COVER", clock)
+        participant = await at_first_item(screen, pilot, "P-COVER", clock)
         clock.now += 10_000
-        await pilot.press("ctrl+q")  # the quit question covers the item
-        assert isinstance(app.screen, ConfirmDialog)
+        await pilot.press("ctrl+q")  # the passphrase question covers the item
+        assert isinstance(app.screen, PassphraseDialog)
         clock.now += 25_000  # past the limit, behind the dialog
         await pilot.pause(0.5)  # a couple of countdown ticks
-        assert screen.session.item.id == "pref"
-        await pilot.press("n")
-        assert app.screen is screen and text_of(screen, "#study-countdown") == "Time left: 30 s"
+        assert participant.session.item.id == "pref"
+        await pilot.press("escape")
+        assert app.screen is participant and text_of(participant, "#study-countdown") == "Time left: 30 s"
         clock.now += 4_000
         await pilot.press("2")
-        assert screen.session.item.id == "obj.standard"
+        assert participant.session.item.id == "obj.standard"
 
     run(launch, steps)
     (row,) = stored(launch.store).values()
     assert (row["item"], row["timed_out"], row["seconds"]) == ("pref", 0, 4.0)
-
-
-async def to_the_end(screen, pilot) -> None:
-    """Read every page and answer every item with 1, to the finish (bounded)."""
-    for _ in range(20):
-        if screen.phase == "finish":
-            return
-        await pilot.press("enter" if screen.phase == "page" else "1")
-    raise AssertionError(f"not at the end: {screen.phase}")
-
-
-def sessions_of(store_path) -> list[tuple[str, str]]:
-    with Store(store_path, create=False) as store:
-        return [(s["participant"], s["status"]) for s in store.sessions()]
-
-
-async def double(app, pilot, key: str) -> None:
-    """Two presses of ``key`` that arrive together, as a quick double press (or a held key) does."""
-    for _ in range(2):
-        app.post_message(events.Key(key, None))
-    await pilot.pause()
-    await pilot.pause()
 
 
 def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
@@ -560,32 +663,32 @@ def test_double_presses_start_one_session_and_skip_no_page(tmp_path):
         screen.query_one("#study-code", Input).value = ""  # a fresh code is made per start
         screen.set_focus(screen.query_one("#study-code", Input))
         await double(app, pilot, "enter")
-        seen.append((screen.session.current.id, len(sessions_of(launch.store))))
-        await pilot.pause(screen.settle_seconds)
+        participant = app.screen
+        seen.append((participant.session.current.id, len(sessions_of(launch.store))))
+        participant.settle_seconds = screen.settle_seconds = 0.3
+        await pilot.pause(participant.settle_seconds)
         await pilot.press("enter")  # agrees
-        await pilot.pause(screen.settle_seconds)
+        await pilot.pause(participant.settle_seconds)
         await pilot.press("enter")  # reads on to 'bye'
-        screen.settle_seconds = 60  # Enter held down: it repeats after the button's own 0.2 s guard
+        participant.settle_seconds = 60  # Enter held down: it repeats after the button's own 0.2 s guard
         await pilot.pause(0.25)
         await pilot.press("enter")
-        seen.append(screen.session.current.id)
-        screen.settle_seconds = 0
-        await to_the_end(screen, pilot)
+        seen.append(participant.session.current.id)
+        participant.settle_seconds = screen.settle_seconds = 0
+        await to_the_end(participant, pilot)
         screen.start_settle_seconds = 60  # however slow the machine, the next keys come "at once"
-        await double(app, pilot, "enter")  # Next participant, and not Start at once
-        seen.append(screen.phase)
-        await begin(screen, pilot, "P-TWO")  # at once: still the double press
-        seen.append(screen.phase)
+        await hand_back(app, pilot)  # its Enter, doubled, must not start the next participant
+        await double(app, pilot, "enter")
+        seen.append(app.screen is screen)
+        await begin(screen, pilot, "P-TWO")  # at once: still the same press
+        seen.append(app.screen is screen)
         screen.start_settle_seconds = 0  # a while later
-        await pilot.press("ctrl+n")
-        await to_the_end(screen, pilot)
-        screen.start_settle_seconds = 60
-        await double(app, pilot, "ctrl+n")
-        seen.append(screen.phase)
+        participant = await begin(screen, pilot, "P-TWO")
+        await to_the_end(participant, pilot)
 
     run(launch, steps, settle=None)
     assert StudyScreen.start_settle_seconds == 0.5
-    assert seen == [("consent", 1), "bye", "start", "start", "start"]
+    assert seen == [("consent", 1), "bye", True, True]
     assert [status for _, status in sessions_of(launch.store)] == ["completed", "completed"]
 
 
@@ -600,7 +703,7 @@ def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
             await begin(screen, pilot, "P-ELSEWHERE", key="ctrl+r")
             assert "'P-ELSEWHERE' is open in another window on this computer" in dialog_text(app)
             await pilot.press("escape")
-            assert screen.phase == "start" and screen.store is None
+            assert app.screen is screen and screen.participant is None
 
         run(launch, steps)
 
@@ -610,10 +713,11 @@ def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tm
                                                                              other_answered_and_closed):
     """Also once the window that took over has answered the same item and closed."""
     launch = launch_for(tmp_path)
+    said = []
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-FROZEN")
-        await through_pages(screen, pilot)
+        participant = await begin(screen, pilot, "P-FROZEN")
+        await through_pages(participant, pilot)
         silence_claims(launch.store, 3600)  # this window looked frozen: another one took over
         other = Store(launch.store)
         try:
@@ -624,40 +728,48 @@ def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tm
                 runner.give(other, record, session, "standard", seconds=2)
                 other.close()
             await pilot.press("2")
+            assert participant.phase == "stopped" and participant.store is None
+            said.append(text_of(participant, "#study-finish-text"))
+            await hand_back(app, pilot)
             assert "taken over by another window on this computer" in dialog_text(app)
             assert "resume here with the code P-FROZEN" in dialog_text(app)
         finally:
             other.close()
         await pilot.press("escape")
-        assert screen.phase == "start" and screen.store is None
+        assert app.screen is screen
 
     run(launch, steps)
     expected = {"pref": "standard"} if other_answered_and_closed else {}
     assert {item: row["answer"] for item, row in stored(launch.store).items()} == expected
+    assert "continued in another window" in said[0]
 
 
 def test_a_session_end_the_store_cannot_take_is_its_own_message_and_resume_records_it(tmp_path,
                                                                                     monkeypatch):
+    """Consent after the items: agreeing ends the session, and that write fails once."""
     import sqlite3
 
-    launch = launch_for(tmp_path)
+    launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
+        STUDY, ("flow: [consent, intro, g, bye]", "flow: [intro, g, consent, bye]"))))
     titles = []
 
     def locked(self, session_id, status="completed"):
         raise sqlite3.OperationalError("database is locked")
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-END")
+        participant = await begin(screen, pilot, "P-END")
         with monkeypatch.context() as patched:
             patched.setattr(Store, "finish", locked)
-            for _ in range(8):  # two pages, five items, the last page
-                await pilot.press("enter" if screen.phase == "page" else "1")
+            for _ in range(8):  # a page, five items, consent, the last page
+                await pilot.press("enter" if participant.phase == "page" else "1")
+            assert participant.phase == "stopped"
+            await hand_back(app, pilot)
             titles.append(str(app.screen.query_one("#dialog-title").render()))
             titles.append(dialog_text(app))
         await pilot.press("escape")
-        await begin(screen, pilot, "P-END", key="ctrl+r")
-        await through_pages(screen, pilot)  # the last page again, then the end is recorded
-        assert screen.phase == "finish" and "all 5 of 5" in text_of(screen, "#study-finish-text")
+        participant = await begin(screen, pilot, "P-END", key="ctrl+r")
+        await through_pages(participant, pilot)  # consent and the last page again: the end is recorded
+        assert participant.phase == "finish" and "All 5 of 5" in text_of(participant, "#study-finish-text")
 
     run(launch, steps)
     assert titles[0] == "The end of the session could not be saved"
@@ -670,18 +782,34 @@ def test_declining_after_some_answers_says_how_many_stay_recorded(tmp_path):
         STUDY, ("flow: [consent, intro, g, bye]", "flow: [intro, g, consent, bye]"))))
 
     async def steps(app, screen, pilot):
-        await begin(screen, pilot, "P-LATE")
+        participant = await begin(screen, pilot, "P-LATE")
         await pilot.press("enter")  # intro
         for item_id in ORDER:
             await pilot.press(RIGHT[item_id][0])
         await pilot.click("#study-decline")
-        assert screen.phase == "finish"
-        finish = text_of(screen, "#study-finish-text")
+        assert participant.phase == "finish"
+        finish = text_of(participant, "#study-finish-text")
         assert "declined" in finish and "no answers were recorded" not in finish
         assert "5 answers given before stay in the database" in finish
 
     run(launch, steps)
     assert sessions_of(launch.store) == [("P-LATE", "declined")] and len(stored(launch.store)) == 5
+
+
+def test_leaving_on_the_last_page_completes_the_session(tmp_path):
+    """Issue 17 item 6: the last answer completes the session; the last page may go unread."""
+    launch = launch_for(tmp_path)
+
+    async def steps(app, screen, pilot):
+        participant = await begin(screen, pilot, "P-BYE")
+        for _ in range(7):  # two pages, five items: the last page 'bye' is showing
+            await pilot.press("enter" if participant.phase == "page" else "1")
+        assert participant.session.current.id == "bye"
+        assert sessions_of(launch.store) == [("P-BYE", "completed")]
+        await hand_back(app, pilot)
+
+    run(launch, steps)
+    assert sessions_of(launch.store) == [("P-BYE", "completed")]
 
 
 def test_a_results_worker_replaced_by_a_newer_one_reports_nothing(tmp_path, monkeypatch):

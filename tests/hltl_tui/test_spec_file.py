@@ -7,7 +7,7 @@ import stat
 
 import pytest
 
-from hltl_tui.files import write_whole
+from grammar.textfile import write_whole
 from hltl_tui.spec_file import FileProblem, SpecFile
 
 

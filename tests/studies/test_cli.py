@@ -245,3 +245,63 @@ def test_declining_after_some_answers_says_they_stay_recorded(tmp_path):
                             input="\n1\n1\nn\n", capture_output=True, text=True, timeout=60, env=ENV)
     assert result.returncode == 0, result.stderr
     assert "declined" in result.stdout and "the 2 answers given before stay in the database" in result.stdout
+
+
+# --- command-line values and messages (issue 17) -----------------------------------------------
+
+
+@pytest.mark.parametrize("args, words", [
+    (("run", "--participant", "A", "--seed", "99999999999999999999999"), "--seed: must be at most"),
+    (("run", "--participant", "A", "--seed", "-1"), "--seed: must be at least 0"),
+    (("run", "--participant", "A", "--pace", "nan"), "--pace: must be a number of seconds >= 0"),
+    (("run", "--participant", "A", "--pace", "inf"), "--pace: must be a number of seconds >= 0"),
+    (("run", "--participant", "A", "--pace", "-1"), "--pace: must be a number of seconds >= 0"),
+    (("analyze", "--max-attention-failures", "-1"), "--max-attention-failures: must be at least 0"),
+])
+def test_bad_command_line_values_are_usage_errors_and_write_nothing(tmp_path, answers_file, args, words):
+    db = tmp_path / "s.db"
+    command = args[0]
+    extra = ("--answers", answers_file) if command == "run" else ()
+    result = hltl("study", command, "--db", db, *args[1:], *extra, check_rc=2)
+    assert words in result.stderr
+    _no_traceback(result)
+    assert not db.exists()  # no empty running session left behind
+
+
+def test_a_seed_as_large_as_the_database_holds_is_recorded(tmp_path, answers_file):
+    db = tmp_path / "s.db"
+    hltl("study", "run", "--db", db, "--participant", "A", "--answers", answers_file, "--seed", 2**63 - 1)
+    with sqlite3.connect(db) as connection:
+        assert connection.execute("SELECT seed FROM sessions").fetchall() == [(2**63 - 1,)]
+
+
+def test_an_answers_file_nested_too_deep_is_an_input_error(tmp_path):
+    deep = tmp_path / "deep.json"
+    deep.write_text('{"task1": ' + "[" * 100_000 + "]" * 100_000 + "}")
+    result = hltl("study", "run", "--db", tmp_path / "s.db", "--answers", deep, check_rc=1)
+    assert "nests too deeply" in result.stderr and "deep.json" in result.stderr
+    _no_traceback(result)
+
+
+def test_seconds_are_recorded_as_given(tmp_path, study):
+    answers = tmp_path / "a.json"
+    answers.write_text(json.dumps({i.id: {"answer": "standard" if i.kind == "preference" else 0,
+                                          "seconds": 12.3456789} for i in study.items}))
+    db = tmp_path / "s.db"
+    hltl("study", "run", "--db", db, "--participant", "A", "--answers", answers)
+    with sqlite3.connect(db) as connection:
+        assert {row[0] for row in connection.execute("SELECT seconds FROM answers")} == {12.3456789}
+
+
+@pytest.mark.parametrize("name, data", [
+    ("study.yaml", "study: {id: s, title: caf\xe9, version: 1}\n"),
+    ("answers.json", '{\n  "task1": {"answer": "caf\xe9", "seconds": 1}}\n'),
+])
+def test_bytes_that_are_not_utf8_are_reported_at_their_line_and_column(tmp_path, name, data):
+    path = tmp_path / name
+    path.write_bytes(data.encode("latin-1"))
+    args = ("check", path) if name == "study.yaml" else ("run", "--db", tmp_path / "s.db", "--answers", path)
+    result = hltl("study", *args, check_rc=1)
+    line = 1 if name == "study.yaml" else 2
+    assert f"{path}:{line}:" in result.stderr and "byte 0xe9" in result.stderr
+    _no_traceback(result)

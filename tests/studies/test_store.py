@@ -51,7 +51,7 @@ def test_a_failed_write_leaves_the_session_at_the_item_and_a_retry_records_it_on
             session.continue_page()
         before = (session.position, session.state, session.item.id, set(session.answered))
 
-        def full_disk(self, record, answer):
+        def full_disk(self, record, answer, **_):
             raise sqlite3.OperationalError("database or disk is full")
 
         with monkeypatch.context() as patched:
@@ -375,10 +375,10 @@ def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_da
                                                                                        monkeypatch):
     from studies.model import StudyError
 
-    def read_only(self, **_):
+    def read_only(self):
         raise sqlite3.OperationalError("attempt to write a readonly database")
 
-    monkeypatch.setattr(Store, "_migrate", read_only)
+    monkeypatch.setattr("studies.store._Immediate.__enter__", read_only)  # creating the tables fails
     with pytest.raises(StudyError) as caught:
         Store(tmp_path / "s.db")
     message = caught.value.diagnostics[0].message

@@ -1,0 +1,300 @@
+"""The participant's screen: one session, page by page and item by item, and nothing else.
+
+Both faces of a study show participants this screen and only this one: the terminal
+app pushes it when the researcher starts or resumes a participant (the researcher's
+passphrase alone takes it back), and the served app (``hltl serve study``) runs nothing
+else.  While it is on the stack the app refuses its own keys (other screens, the
+command palette) and quitting goes through :meth:`ParticipantScreen.request_quit`, so
+a participant reaches no results, no other participant's code and no researcher's file.
+
+It drives the engine as ``hltl study run`` does: ``session.present()`` when an item is
+on screen (the session's clock times the answer) and ``runner.give`` for every answer,
+which commits it before the next step is shown.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+import time
+from dataclasses import dataclass
+
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.screen import Screen
+from textual.widgets import Button, ContentSwitcher, Footer, Header, OptionList, Static
+
+from grammar.errors import HltlError
+from hltl_tui.keymap import PARTICIPANT, bindings
+from hltl_tui.study_view import declined_line, describe
+from hltl_tui.widgets.study_step import StepView, answer_value
+from studies import runner
+from studies.claims import SessionInUse
+
+__all__ = ["ParticipantScreen", "Left"]
+
+COUNTDOWN_TICK = 0.2  # seconds between countdown updates (and time-out checks)
+PANEL_OF_PHASE = {"page": "study-step", "item": "study-step", "finish": "study-finish",
+                  "stopped": "study-finish"}
+
+
+@dataclass(frozen=True)
+class Left:
+    """How the participant's screen ended, for the researcher who took it back."""
+
+    code: str
+    note: str  # one line: where the session stands
+    problem: tuple[str, str] | None = None  # (title, text) of what stopped it, with every detail
+
+
+class ParticipantScreen(Screen[Left]):
+    BINDINGS = bindings(PARTICIPANT)
+    # An answer this soon (s) after its item appeared is the second half of a double press
+    # meant for the item before: ignored.  Wall time, not the session's clock (tests fake it).
+    settle_seconds = 0.3
+
+    def __init__(self, store, record, session, *, lock=None):
+        """``lock``: the researcher's (:class:`hltl_tui.handover.ResearcherLock`); None in the
+        served app, where no researcher sits and leaving is the participant's own choice."""
+        super().__init__()
+        self.store, self.record, self.session, self.lock = store, record, session, lock
+        self.study = session.study
+        self.phase = "page"  # page | item | finish | stopped
+        self._problem: tuple[str, str] | None = None
+        self._countdown = None
+        self._step_shown_at = 0.0  # time.monotonic() when the current page or item appeared
+
+    def compose(self) -> ComposeResult:
+        yield Header()
+        with ContentSwitcher(initial="study-step", id="study-switcher"):
+            yield StepView(id="study-step")
+            with Vertical(id="study-finish"):
+                yield Static(id="study-finish-text", markup=False)
+        yield Footer()
+
+    def on_mount(self) -> None:
+        self.sub_title = self.study.title
+        self._show_current()
+
+    def on_unmount(self) -> None:
+        self._stop_countdown()
+        self._close_store()
+
+    @property
+    def code(self) -> str:
+        return self.record.participant
+
+    @property
+    def mid_session(self) -> bool:
+        return self.phase in ("page", "item")
+
+    # --- what the participant may reach ------------------------------------------------------
+    def allows_app_action(self, action: str) -> bool:
+        """None of the app's own keys (other screens, the palette); quitting asks this screen."""
+        return action == "request_quit"
+
+    def check_action(self, action: str, parameters: tuple) -> bool | None:
+        if action == "pick":
+            return self.phase == "item"
+        if action == "unlock":
+            return self.lock is not None
+        return True
+
+    def request_quit(self) -> None:
+        """ctrl+q: at the terminal the researcher's to give (the passphrase); served, the
+        participant may leave, and is told their answers are kept."""
+        if self.lock is not None:
+            self.action_unlock()
+            return
+        from hltl_tui.screens.message import ConfirmDialog
+
+        if not self.mid_session:
+            self.app.exit(0)
+            return
+        self.app.push_screen(ConfirmDialog(
+            "Leave the study now?\n\nYour answers so far are saved. Open your link again to continue "
+            "where you stopped.", yes="Leave", no="Stay"), lambda yes: self.app.exit(0) if yes else None)
+
+    def action_unlock(self) -> None:
+        """The researcher takes the screen back, with the passphrase set on the start panel."""
+        if self.lock is None:
+            return
+        from hltl_tui.screens.message import PassphraseDialog
+
+        def opened(attempt: str | None) -> None:
+            if attempt is not None and self.lock.opens(attempt):
+                self._hand_back()
+            elif attempt is not None:
+                self.notify("That is not the researcher's passphrase.", severity="warning", markup=False)
+
+        self.app.push_screen(PassphraseDialog("Researcher: your passphrase, to take the screen back"),
+                             opened)
+
+    def _hand_back(self) -> None:
+        answered, total = self.session.progress()
+        note = f"Participant {self.code}: {answered} of {total} answers saved; "
+        if self.mid_session:
+            note += f"the session is still open: resume it with the code {self.code}."
+        else:
+            note += {"done": "completed.", "declined": "declined."}.get(self.session.state, "stopped.")
+        self._stop_countdown()
+        self._close_store()
+        self.dismiss(Left(self.code, note, self._problem))
+
+    # --- administering -----------------------------------------------------------------------
+    def _show_current(self) -> None:
+        """Show where the session stands: a page, an item (its clock starts) or the end."""
+        self._stop_countdown()
+        state = self.session.state
+        if state == "page":
+            page = self.study.page(self.session.current.id)
+            self.query_one(StepView).show_page(page, self._whereabouts())
+            self._enter("page")
+            self._step_shown_at = time.monotonic()
+        elif state == "item":
+            self._show_item()
+        else:
+            self._finish()
+
+    def _show_item(self) -> None:
+        """Show the item; its clock (and countdown) start only while it is in front."""
+        self._stop_countdown()
+        item = self.session.item
+        self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
+        self._enter("item")
+        self._step_shown_at = time.monotonic()
+        if not self.is_current:
+            return  # covered: on_screen_resume presents it
+        self.session.present()
+        if item.time_limit is not None:
+            self._countdown = self.set_interval(COUNTDOWN_TICK, self._tick)
+            self._tick()
+
+    def on_screen_suspend(self) -> None:
+        """Covered (a dialog) or hidden: the participant cannot see the item, so it stops."""
+        self._stop_countdown()
+
+    def on_screen_resume(self) -> None:
+        """In front again: the item is shown anew and its clock restarts (the time behind a
+        dialog is not the participant's)."""
+        if self.phase == "item":
+            self._show_item()
+
+    def _whereabouts(self) -> str:
+        answered, total = self.session.progress()
+        where = f"Question {answered + 1} of {total}" if self.session.state == "item" \
+            else f"{answered} of {total} questions answered"
+        return f"{where}  ·  your code {self.code} (answers are saved as you give them)"
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        pressed = {"study-continue": True, "study-agree": True, "study-decline": False}.get(event.button.id)
+        if pressed is not None:
+            event.stop()
+            self._leave_page(agree=pressed)
+
+    def _leave_page(self, *, agree: bool) -> None:
+        if self.phase == "page" and self._settled():  # a held Enter must not skip pages
+            self.session.continue_page(agree=agree)
+            self._show_current()
+
+    def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
+        event.stop()
+        if self.phase == "item" and self._settled():
+            self._commit(answer_value(self.session.item, self.session.current, event.option_index))
+
+    def action_pick(self, number: int) -> None:
+        """A number key; one with no option is refused here, in the participant's words."""
+        if not self._settled():
+            return
+        if number > self.query_one(StepView).option_count:
+            self.query_one(StepView).show_refused()
+            return
+        self._commit(answer_value(self.session.item, self.session.current, number - 1))
+
+    def _settled(self) -> bool:
+        """Whether the step has been shown long enough for a key or click to be meant for it."""
+        return time.monotonic() - self._step_shown_at >= self.settle_seconds
+
+    def _commit(self, value=None, *, timed_out: bool = False) -> None:
+        """Record the answer through the engine, then show the next step; a refused answer stays."""
+        try:
+            answer = runner.give(self.store, self.record, self.session, value, timed_out=timed_out)
+        except SessionInUse as error:  # answered or taken over in another window
+            self._stop("This answer was not recorded", error, elsewhere=True)
+            return
+        except HltlError as error:  # not for the participant's eyes (item ids, form names)
+            self.log.warning(f"answer refused: {describe(error)}")
+            self.query_one(StepView).show_refused()
+            return
+        except sqlite3.Error as error:
+            self._stop("The answer could not be saved", error)
+            return
+        if answer.timed_out:
+            self.notify("The time for that question was up.")  # no item id: a participant reads it
+        self._show_current()
+
+    def _tick(self) -> None:
+        if self.phase != "item":
+            return
+        remaining = self.session.remaining_ms()
+        self.query_one(StepView).show_countdown(remaining)
+        if remaining == 0:
+            self._commit(timed_out=True)
+
+    def _stop_countdown(self) -> None:
+        if self._countdown is not None:
+            self._countdown.stop()
+            self._countdown = None
+
+    def _finish(self) -> None:
+        declined = self.session.state == "declined"
+        answered, total = self.session.progress()
+        try:
+            runner.finish_if_done(self.store, self.record, self.session)
+        except SessionInUse as error:
+            self._stop("The end of the session was not recorded", error, elsewhere=True)
+            return
+        except sqlite3.Error as error:
+            self._stop("The end of the session could not be saved", error, detail=(
+                f"Every answer given is saved ({answered} of {total}), but the session is not marked "
+                f"{'declined' if declined else 'completed'} yet: once the database works again, resume "
+                f"with the code {self.code} to record it."))
+            return
+        self._close_store()
+        text = declined_line(self.code, answered) if declined else \
+            f"Done, thank you! All {answered} of {total} answers are saved."
+        self._show_end("finish", text)
+
+    def _stop(self, title: str, error: Exception, *, elsewhere: bool = False, detail: str = "") -> None:
+        """End the session here (its answers stay in the store): the participant reads what
+        to do; the researcher gets every detail when they take the screen back."""
+        if elsewhere:
+            said = ("This session has been continued in another window, so it stops here. Your "
+                    "answers are saved.")
+            detail = detail or (f"The session of '{self.code}' has stopped here. Continue in the other "
+                                f"window, or close it and resume here with the code {self.code}.")
+        else:
+            said = "Your answer could not be saved, so the study stops here. Every earlier answer is saved."
+            detail = detail or (f"The session of '{self.code}' has stopped. Every earlier answer is saved: "
+                                f"once the database works again, resume with the code {self.code}.")
+        self._problem = (title, f"{describe(error)}\n\n{detail}")
+        self._stop_countdown()
+        self._close_store()
+        self._show_end("stopped", said)
+
+    def _show_end(self, phase: str, text: str) -> None:
+        if self.lock is not None:
+            text += "\n\nPlease tell the researcher."
+        self.query_one("#study-finish-text", Static).update(text)
+        self._enter(phase)
+
+    def _close_store(self) -> None:
+        if self.store is not None:
+            self.store.close()
+        self.store = None
+
+    def _enter(self, phase: str) -> None:
+        """Show the phase's panel; the footer's keys change with the phase only (it is slow)."""
+        self.query_one("#study-switcher", ContentSwitcher).current = PANEL_OF_PHASE[phase]
+        if phase != self.phase:
+            self.phase = phase
+            self.refresh_bindings()
