@@ -14,7 +14,7 @@ from grammar.errors import HltlError
 __all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
            "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
-           "overview_rows", "task_rows"]
+           "overview_rows", "task_rows", "status_lines"]
 
 FORMS = ("standard", "hierarchical")
 PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
@@ -102,3 +102,22 @@ def task_rows(report: dict) -> list[tuple[str, ...]]:
     return [(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
              show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
             for row in report["per_task"]]
+
+
+def status_lines(report: dict) -> list[str]:
+    """``hltl study status`` above its table (the app's results show them too): the counts,
+    and how often each order and each form-first arm was drawn."""
+    lines = [f"sessions: {report['running']} running, {report['completed']} completed, "
+             f"{report['declined']} declined"]
+    if report.get("other_study_files"):
+        lines.append(f"({report['other_study_files']} sessions of another version of the study file "
+                     "are not counted)")
+    orders, arms = report["orders"], report["arms"]
+    if orders:
+        counts = sorted((o["count"] for o in orders), reverse=True)
+        lines.append(f"item orders drawn: {len(orders)} different, each {counts[-1]}-{counts[0]} times")
+    if arms:
+        lines.append("form-first arms (hierarchical first): " + "; ".join(
+            f"{', '.join(a['hierarchical_first']) or 'none'}: {a['count']}" for a in arms[:8])
+            + ("; ..." if len(arms) > 8 else ""))
+    return lines

@@ -15,8 +15,8 @@ from __future__ import annotations
 import os
 import secrets
 import socket
-import sqlite3
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime, timezone
 
@@ -101,30 +101,26 @@ def _is_zombie(pid: int) -> bool:
 
 
 class Heartbeat:
-    """Renews every claim of one holder each ``every`` seconds, on its own connection, until
-    stopped; a renewal that meets a busy database tries again next time (a claim only dies
-    after ``STALE_SECONDS`` of silence)."""
+    """Calls ``renew`` (one renewal of a holder's claims, on a connection of its own) each
+    ``every`` seconds until stopped; a renewal that meets a busy or unreachable database
+    tries again next time (a claim only dies after ``STALE_SECONDS`` of silence)."""
 
-    def __init__(self, path: str, holder: Holder, *, every: float = RENEW_SECONDS):
-        self.path, self.holder, self.every = path, holder, every
+    def __init__(self, renew: Callable[[], None], *, every: float = RENEW_SECONDS,
+                 close: Callable[[], None] = lambda: None):
+        self.renew, self.every, self.close = renew, every, close
         self._stopped = threading.Event()
-        self._thread = threading.Thread(target=self._run, name=f"claims-{holder.token}", daemon=True)
+        self._thread = threading.Thread(target=self._run, name="claims-heartbeat", daemon=True)
         self._thread.start()
 
     def _run(self) -> None:
         try:
-            db = sqlite3.connect(self.path, timeout=min(self.every, 5.0), isolation_level=None)
-        except sqlite3.Error:
-            return
-        try:
             while not self._stopped.wait(self.every):
                 try:
-                    db.execute("UPDATE claims SET seen_at = ? WHERE token = ? AND NOT released",
-                               (now().isoformat(), self.holder.token))
-                except sqlite3.Error:
+                    self.renew()
+                except StudyError:
                     continue
         finally:
-            db.close()
+            self.close()
 
     def stop(self) -> None:
         self._stopped.set()

@@ -13,7 +13,6 @@ import json
 import math
 import re
 import secrets
-import sqlite3
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -25,7 +24,7 @@ from studies.claims import SessionInUse
 from studies.model import Study, StudyError
 from studies.randomise import realise
 from studies.session import Answer, Session, monotonic_ms, normalise_answer
-from studies.store import SessionRecord, Store, valid_code
+from studies.store import SessionRecord, Store, StoreConflict, valid_code
 
 __all__ = ["start", "resume", "give", "AlreadyAnswered", "new_code", "Scripted", "load_script",
            "run_script"]
@@ -83,12 +82,10 @@ def give(store: Store, record: SessionRecord, session: Session, value=None, *,
     completes = session.last_answer_due()
     try:
         store.record(record, answer, completes=completes)
-    except sqlite3.IntegrityError as error:
-        if "UNIQUE" not in str(error):
-            raise
+    except StoreConflict:
         raise AlreadyAnswered(Diagnostic(
             "this item was already answered - is this participant's session open in another window?",
-            store.path)) from None
+            store.where)) from None
     session.accept(answer, completed=completes)
     return answer
 

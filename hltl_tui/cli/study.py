@@ -17,6 +17,8 @@ from hltl_tui.study_view import read_study  # light: it imports what it needs wh
 
 __all__ = ["register"]
 
+DB_HELP = "SQLite file, or postgresql://user@host/dbname (needs hltl-tui[postgres])"
+
 
 def register(subparsers) -> None:
     study = subparsers.add_parser(
@@ -39,7 +41,7 @@ def register(subparsers) -> None:
 
     run = commands.add_parser("run", help="administer the study to one participant")
     run.add_argument("file", nargs="?", metavar="FILE", help=file_help)
-    run.add_argument("--db", required=True, metavar="DB", help="SQLite database (created if missing)")
+    run.add_argument("--db", required=True, metavar="DB", help=DB_HELP + " (created if missing)")
     who = run.add_mutually_exclusive_group()
     who.add_argument("--participant", metavar="CODE", help="pseudonymous code (default: a new one)")
     who.add_argument("--resume", metavar="CODE", help="continue the unfinished session of CODE")
@@ -51,7 +53,7 @@ def register(subparsers) -> None:
     run.set_defaults(handler=_run)
 
     analyze = commands.add_parser("analyze", help="tables and figures from recorded answers")
-    analyze.add_argument("--db", required=True, metavar="DB")
+    analyze.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
     analyze.add_argument("--min-accuracy", type=_fraction, default=None, metavar="X",
                          help="exclude participants whose objective accuracy is below X (0-1; default 0.5)")
     analyze.add_argument("--max-attention-failures", type=non_negative_int, default=None, metavar="N",
@@ -62,10 +64,22 @@ def register(subparsers) -> None:
     analyze.set_defaults(handler=_analyze)
 
     export = commands.add_parser("export", help="long-format CSV, one row per answer")
-    export.add_argument("--db", required=True, metavar="DB")
+    export.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
     export.add_argument("--csv", required=True, metavar="FILE", help="output file ('-': stdout)")
     export.add_argument("--force", action="store_true", help="replace FILE if it exists")
     export.set_defaults(handler=_export)
+
+    status = commands.add_parser("status", help="how a running study stands: sessions, orders, arms")
+    status.add_argument("file", nargs="?", metavar="FILE", help=file_help)
+    status.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
+    status.add_argument("--json", action="store_true", help="print JSON")
+    status.set_defaults(handler=_status)
+
+    copy = commands.add_parser("copy", help="move a study's data to another database, checked")
+    copy.add_argument("--from", dest="source", required=True, metavar="DB1", help=DB_HELP)
+    copy.add_argument("--to", dest="target", required=True, metavar="DB2",
+                      help="an empty database: SQLite file (created) or postgresql:// URL")
+    copy.set_defaults(handler=_copy)
 
 
 def _fraction(text: str) -> float:
@@ -80,7 +94,6 @@ def _fraction(text: str) -> float:
 
 def _reporting(handler):
     """Run a handler; a user's error becomes a one-screen message and exit code 1."""
-    import sqlite3
     from functools import wraps
 
     from grammar.errors import Diagnostic, HltlError
@@ -93,8 +106,6 @@ def _reporting(handler):
             print_error(error)
         except OSError as error:  # a figures directory that is a file, a full disk...
             print_error(HltlError(Diagnostic(error.strerror or str(error), str(error.filename or ""))))
-        except sqlite3.Error as error:  # e.g. the database stayed locked for 30 s
-            print_error(HltlError(Diagnostic(f"database error: {error}", getattr(args, "db", ""))))
         return EXIT_INPUT
     return wrapped
 
@@ -262,6 +273,48 @@ def _export(args) -> int:
     if out is not sys.stdout:
         write_whole(args.csv, out.getvalue())  # beside it, then renamed: never half a file
         print(f"wrote {len(rows)} answers to {args.csv}")
+    return EXIT_OK
+
+
+@_reporting
+def _status(args) -> int:
+    from studies.status import status_report
+    from studies.store import Store
+
+    study = read_study(args.file)
+    with Store(args.db, create=False) as store:
+        report = status_report(store.sessions(), study)
+    if args.json:
+        print_json(report)
+        return EXIT_OK
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    from hltl_tui.study_view import status_lines
+
+    console = Console(highlight=False)
+    for line in status_lines(report):
+        console.print(Text(line))
+    table = Table("code", "status", "answers", "timed out", "minutes", title="Participants")
+    for row in report["participants"]:
+        table.add_row(*map(Text, (row["code"], row["status"], str(row["answers"]), str(row["timed_out"]),
+                                  f"{row['minutes']:.1f}")))
+    console.print(table)
+    return EXIT_OK
+
+
+@_reporting
+def _copy(args) -> int:
+    from studies.copying import copy_study
+    from studies.store import Store
+
+    with Store(args.source, create=False) as source, Store(args.target) as target:
+        before, after = copy_study(source, target)
+    for mine, theirs in zip(before, after):
+        print(f"{mine.table}: {mine.rows} rows, sha256 {mine.sha256[:16]} -> {theirs.rows} rows, "
+              f"sha256 {theirs.sha256[:16]}")
+    print(f"copied {source.where} to {target.where}: every table's count and checksum match")
     return EXIT_OK
 
 

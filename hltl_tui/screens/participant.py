@@ -14,7 +14,6 @@ which commits it before the next step is shown.
 
 from __future__ import annotations
 
-import sqlite3
 import time
 from dataclasses import dataclass
 
@@ -29,6 +28,7 @@ from hltl_tui.study_view import declined_line, describe
 from hltl_tui.widgets.study_step import StepView, answer_value
 from studies import runner
 from studies.claims import SessionInUse
+from studies.store import StoreUnavailable
 
 __all__ = ["ParticipantScreen", "Left"]
 
@@ -221,12 +221,12 @@ class ParticipantScreen(Screen[Left]):
         except SessionInUse as error:  # answered or taken over in another window
             self._stop("This answer was not recorded", error, elsewhere=True)
             return
+        except StoreUnavailable as error:
+            self._stop("The answer could not be saved", error)
+            return
         except HltlError as error:  # not for the participant's eyes (item ids, form names)
             self.log.warning(f"answer refused: {describe(error)}")
             self.query_one(StepView).show_refused()
-            return
-        except sqlite3.Error as error:
-            self._stop("The answer could not be saved", error)
             return
         if answer.timed_out:
             self.notify("The time for that question was up.")  # no item id: a participant reads it
@@ -253,7 +253,7 @@ class ParticipantScreen(Screen[Left]):
         except SessionInUse as error:
             self._stop("The end of the session was not recorded", error, elsewhere=True)
             return
-        except sqlite3.Error as error:
+        except StoreUnavailable as error:
             self._stop("The end of the session could not be saved", error, detail=(
                 f"Every answer given is saved ({answered} of {total}), but the session is not marked "
                 f"{'declined' if declined else 'completed'} yet: once the database works again, resume "

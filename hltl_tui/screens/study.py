@@ -9,7 +9,6 @@ analysis run in thread workers.
 
 from __future__ import annotations
 
-import sqlite3
 import time
 
 from textual import work
@@ -133,7 +132,7 @@ class StudyScreen(Screen):
         try:
             store = Store(self.launch.store)
             record, session = open_with(store, code)
-        except (HltlError, sqlite3.Error) as error:
+        except HltlError as error:
             if store is not None:
                 store.close()
             report_error(self, f"Cannot run participant '{code}'", describe(error))
@@ -215,7 +214,7 @@ class StudyScreen(Screen):
     def compute_results(self) -> None:
         try:
             outcome = load_report(self.launch.store)
-        except (HltlError, sqlite3.Error) as error:
+        except HltlError as error:
             outcome = f"Cannot read the results: {describe(error)}"
             self._post_unless_replaced(self.WorkFailed("Cannot read the results", describe(error)))
         self._post_unless_replaced(self.ResultsReady(outcome))

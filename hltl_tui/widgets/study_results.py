@@ -23,7 +23,9 @@ NO_ANSWERS = "No answers yet"
 
 def load_report(store_path: str) -> dict | str:
     """The analysis report of the store, or a sentence saying why there is none yet."""
-    if not Path(store_path).is_file():
+    from studies.database import is_url
+
+    if not (is_url(store_path) or Path(store_path).is_file()):
         return f"{NO_ANSWERS}: {store_path} does not exist (it is made when the first participant starts)."
     from studies.store import Store
 

@@ -23,10 +23,10 @@ def unfinished_codes(store_path: str, study) -> list[str]:
 
     A store that cannot be read lists nothing here: Start and Resume report it properly.
     """
-    if not Path(store_path).is_file():
-        return []
-    import sqlite3
+    from studies.database import is_url
 
+    if not (is_url(store_path) or Path(store_path).is_file()):
+        return []
     from grammar.errors import HltlError
     from studies.store import Store
 
@@ -35,7 +35,7 @@ def unfinished_codes(store_path: str, study) -> list[str]:
             elsewhere = store.held_elsewhere()
             return [s["participant"] + (" (open in another window)" if s["participant"] in elsewhere else "")
                     for s in store.sessions() if s["status"] == "running" and s["study"] == study.sha256]
-    except (HltlError, sqlite3.Error):
+    except HltlError:
         return []
 
 

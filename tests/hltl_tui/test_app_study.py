@@ -14,7 +14,8 @@ from hltl_tui.screens.participant import ParticipantScreen
 from hltl_tui.screens.study import StudyScreen
 from studies import runner
 from studies.schema import load_study
-from studies.store import Store
+from grammar.errors import Diagnostic
+from studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
 from textual.widgets import DataTable, Input, Static
@@ -357,13 +358,12 @@ def test_resume_after_leaving_mid_study_continues_at_the_next_unanswered_item(tm
 
 
 def test_an_answer_the_store_cannot_take_stops_the_session_and_resume_asks_it_again(tmp_path, monkeypatch):
-    import sqlite3
 
     launch = launch_for(tmp_path)
     said = []
 
     def full_disk(self, session, answer, **_):
-        raise sqlite3.OperationalError("database or disk is full")
+        raise StoreUnavailable(Diagnostic("cannot write the database: database or disk is full", "x"))
 
     async def steps(app, screen, pilot):
         participant = await begin(screen, pilot, "P-FULL")
@@ -747,14 +747,13 @@ def test_a_session_taken_over_by_another_window_stops_here_at_the_next_answer(tm
 def test_a_session_end_the_store_cannot_take_is_its_own_message_and_resume_records_it(tmp_path,
                                                                                     monkeypatch):
     """Consent after the items: agreeing ends the session, and that write fails once."""
-    import sqlite3
 
     launch = launch_for(tmp_path, study=study_file(tmp_path, edited(
         STUDY, ("flow: [consent, intro, g, bye]", "flow: [intro, g, consent, bye]"))))
     titles = []
 
     def locked(self, session_id, status="completed"):
-        raise sqlite3.OperationalError("database is locked")
+        raise StoreUnavailable(Diagnostic("cannot write the database: database is locked", "x"))
 
     async def steps(app, screen, pilot):
         participant = await begin(screen, pilot, "P-END")

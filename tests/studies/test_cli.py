@@ -305,3 +305,38 @@ def test_bytes_that_are_not_utf8_are_reported_at_their_line_and_column(tmp_path,
     line = 1 if name == "study.yaml" else 2
     assert f"{path}:{line}:" in result.stderr and "byte 0xe9" in result.stderr
     _no_traceback(result)
+
+
+# --- status and copy (issue 13) -----------------------------------------------------------------
+
+
+def test_status_json_counts_sessions_and_participants(tmp_path, answers_file):
+    db = tmp_path / "s.db"
+    hltl("study", "run", "--db", db, "--participant", "A1", "--answers", answers_file, "--seed", 1)
+    half = tmp_path / "half.json"
+    half.write_text(json.dumps({"task1": {"answer": "standard", "seconds": 2}}))
+    hltl("study", "run", "--db", db, "--participant", "A2", "--answers", half, check_rc=1)
+    report = json.loads(hltl("study", "status", "--db", db, "--json").stdout)
+    assert {key: report[key] for key in ("running", "completed", "declined")} == \
+        {"running": 1, "completed": 1, "declined": 0}
+    assert [(p["code"], p["status"], p["answers"], p["timed_out"]) for p in report["participants"]] == [
+        ("A1", "completed", 20, 0), ("A2", "running", 1, 0)]
+    assert all(p["minutes"] >= 0 for p in report["participants"])
+    assert sum(order["count"] for order in report["orders"]) == 2
+    text = hltl("study", "status", "--db", db).stdout
+    assert "1 running, 1 completed, 0 declined" in text and "A2" in text
+
+
+def test_copy_between_sqlite_and_postgresql_prints_matching_counts_and_checksums(
+        tmp_path, answers_file, postgres_cluster):
+    db, url, back = tmp_path / "s.db", postgres_cluster.new_database(), tmp_path / "back.db"
+    for code in ("B1", "B2"):
+        hltl("study", "run", "--db", db, "--participant", code, "--answers", answers_file)
+    there = hltl("study", "copy", "--from", db, "--to", url)
+    assert "answers: 40 rows" in there.stdout and "every table's count and checksum match" in there.stdout
+    hltl("study", "copy", "--from", url, "--to", back)
+    assert json.loads(hltl("study", "analyze", "--db", back, "--json").stdout) == \
+        json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    again = hltl("study", "copy", "--from", db, "--to", url, check_rc=1)
+    assert "already holds sessions" in again.stderr
+    _no_traceback(again)

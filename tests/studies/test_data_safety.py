@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from studies import runner
-from studies.store import Store
+from studies.store import Store, StoreUnavailable
 
 from tests.studies.conftest import ENV, hltl, hltl_command
 
@@ -166,9 +166,9 @@ def test_a_reader_changes_neither_version_nor_journal_of_a_study_database(finish
     before = digest(finished_db)
     hltl("study", "analyze", "--db", finished_db, "--json")
     with Store(finished_db, create=False) as store:
-        assert store.db.execute("PRAGMA journal_mode").fetchone()[0] == "delete"
-        with pytest.raises(sqlite3.OperationalError, match="readonly"):
-            store.db.execute("CREATE TABLE x (y)")
+        assert store.db.one("PRAGMA journal_mode")["journal_mode"] == "delete"
+        with pytest.raises(StoreUnavailable, match="readonly"):
+            store.db.run("CREATE TABLE x (y)")
     assert digest(finished_db) == before
 
 
@@ -299,9 +299,9 @@ def test_the_docs_name_every_table_and_column_the_database_has(tmp_path):
     text = (ROOT / "docs" / "studies.md").read_text(encoding="utf-8")
     section = text.split("## The database", 1)[1].split("\n## ", 1)[0]
     with Store(tmp_path / "s.db") as store:
-        tables = [row[0] for row in store.db.execute(
+        tables = [row["name"] for row in store.db.all(
             "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name")]
-        columns = {table: [row[1] for row in store.db.execute(f"PRAGMA table_info({table})")]
+        columns = {table: [row["name"] for row in store.db.all(f"PRAGMA table_info({table})")]
                    for table in tables}
     words = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
     assert f"{words[len(tables)]} tables" in section

@@ -13,7 +13,8 @@ from dataclasses import replace
 import pytest
 
 from studies import runner
-from studies.store import Store
+from studies.database import SCHEMA_VERSION
+from studies.store import Store, StoreConflict
 
 from tests.studies.conftest import hltl, hltl_command, script_for
 from tests.studies.fixtures import silence_claims
@@ -35,9 +36,9 @@ def test_answers_are_committed_one_by_one_in_wal_mode(tmp_path, study):
         runner.give(store, record, session, "standard", seconds=3)
         # another connection sees the answer at once: it is committed
         assert _rows(db) == [("P1", "task1", "standard", 3.0, _rows(db)[0][4])]
-        assert store.db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+        assert store.db.one("PRAGMA journal_mode")["journal_mode"] == "wal"
         again = replace(session.answer("hierarchical", seconds=1), item="task1")
-        with pytest.raises(sqlite3.IntegrityError):  # never twice for one item
+        with pytest.raises(StoreConflict):  # never twice for one item
             store.record(record, again)
 
 
@@ -344,7 +345,7 @@ def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study
 
     db = _version_1_database(tmp_path, study, "P4")
     with Store(db) as store:
-        assert store.db.execute("PRAGMA user_version").fetchone()[0] == store_module.SCHEMA_VERSION
+        assert store.db.one("PRAGMA user_version")["user_version"] == SCHEMA_VERSION
         record, session = runner.resume(store, study, "P4")
         assert session.answered == {"task1"}
         assert len(_claims(db)) == 1
@@ -378,7 +379,7 @@ def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_da
     def read_only(self):
         raise sqlite3.OperationalError("attempt to write a readonly database")
 
-    monkeypatch.setattr("studies.store._Immediate.__enter__", read_only)  # creating the tables fails
+    monkeypatch.setattr("studies.db_sqlite.SqliteDatabase.begin", read_only)  # creating the tables fails
     with pytest.raises(StudyError) as caught:
         Store(tmp_path / "s.db")
     message = caught.value.diagnostics[0].message

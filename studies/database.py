@@ -1,0 +1,193 @@
+"""The store's two databases behind one small interface: SQLite (a file) or PostgreSQL (a URL).
+
+:class:`studies.store.Store` speaks SQL that both understand (``?`` placeholders,
+``ON CONFLICT``, ``RETURNING``) through a :class:`Database`; each kind says how it
+connects, how it lets one writer in at a time, where its schema version lives and
+how its errors read.  ``studies.db_sqlite`` is the default, embedded;
+``studies.db_postgres`` (psycopg 3, the optional extra ``hltl-tui[postgres]``) lets
+several serving machines share one database.
+
+Errors a database raises become ours: :class:`StoreUnavailable` (locked, full, gone:
+nothing was written, try again later), :class:`StoreConflict` (a unique key already
+there), and :class:`~studies.model.StudyError` for a target that is not a study
+database at all.
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+from grammar.errors import Diagnostic
+
+from studies.model import StudyError
+
+__all__ = ["Database", "StoreUnavailable", "StoreConflict", "open_database", "is_url", "SCHEMA",
+           "SCHEMA_VERSION", "TABLES", "shown_target"]
+
+SCHEMA_VERSION = 3  # 2: claims; 3: recruitment
+TABLES = ("studies", "participants", "sessions", "answers")  # every version has these
+# One schema for both kinds: {id} is each kind's auto-numbered key; BIGINT and DOUBLE
+# PRECISION read as SQLite's INTEGER and REAL.  Later versions only add tables.
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS studies (
+    sha256 TEXT PRIMARY KEY, id TEXT NOT NULL, title TEXT NOT NULL, version TEXT NOT NULL,
+    source TEXT NOT NULL, added_at TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS participants (
+    code TEXT PRIMARY KEY, created_at TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS sessions (
+    id {id}, participant TEXT NOT NULL UNIQUE REFERENCES participants(code),
+    study TEXT NOT NULL REFERENCES studies(sha256), seed BIGINT NOT NULL, steps TEXT NOT NULL,
+    status TEXT NOT NULL CHECK (status IN ('running', 'completed', 'declined')),
+    started_at TEXT NOT NULL, finished_at TEXT);
+CREATE TABLE IF NOT EXISTS answers (
+    id {id}, session BIGINT NOT NULL REFERENCES sessions(id),
+    participant TEXT NOT NULL, item TEXT NOT NULL, kind TEXT NOT NULL, task TEXT, form TEXT,
+    first TEXT, position BIGINT NOT NULL, answer TEXT, correct BIGINT,
+    seconds DOUBLE PRECISION NOT NULL, timed_out BIGINT NOT NULL, answered_at TEXT NOT NULL,
+    UNIQUE (session, item));
+CREATE TABLE IF NOT EXISTS claims (
+    session BIGINT PRIMARY KEY REFERENCES sessions(id), token TEXT NOT NULL, host TEXT NOT NULL,
+    pid BIGINT NOT NULL, seen_at TEXT NOT NULL, released BIGINT NOT NULL DEFAULT 0);
+CREATE TABLE IF NOT EXISTS recruitment (
+    participant TEXT PRIMARY KEY REFERENCES participants(code), panel_participant TEXT,
+    panel_study TEXT, panel_session TEXT, recorded_at TEXT NOT NULL);
+"""
+
+
+class StoreUnavailable(StudyError):
+    """The database could not do it now (locked, full, unreachable); nothing was written."""
+
+
+class StoreConflict(StudyError):
+    """A row with that unique key is there already (an item answered twice, a code taken)."""
+
+
+def is_url(target: str) -> bool:
+    return str(target).startswith(("postgresql://", "postgres://"))
+
+
+def shown_target(target: str) -> str:
+    """The target as messages show it: a URL without its password."""
+    if not is_url(target):
+        return str(target)
+    from urllib.parse import urlsplit, urlunsplit
+
+    parts = urlsplit(str(target))
+    if parts.password is None:
+        return str(target)
+    host = parts.hostname or ""
+    netloc = f"{parts.username}:***@{host}" + (f":{parts.port}" if parts.port else "")
+    return urlunsplit(parts._replace(netloc=netloc))
+
+
+class Database:
+    """One open connection; rows come back as dicts.  Subclasses connect and translate errors."""
+
+    kind = "database"
+
+    def __init__(self, target: str, *, create: bool):
+        self.target, self.create = str(target), create
+        self.connection = self.connect()
+        try:
+            self.prepare()
+        except BaseException:
+            self.close()
+            raise
+
+    # --- what each kind provides ---------------------------------------------------------
+    def connect(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def prepare(self) -> None:  # pragma: no cover - abstract
+        """Check the schema (readers) or create and upgrade it (writers)."""
+        raise NotImplementedError
+
+    def begin(self) -> None:  # pragma: no cover - abstract
+        """Start a write transaction that no other writer runs beside."""
+        raise NotImplementedError
+
+    def translate(self, error: Exception) -> Exception | None:  # pragma: no cover - abstract
+        """Our error for one of the driver's (None: not the driver's, a bug)."""
+        raise NotImplementedError
+
+    def files(self) -> tuple:
+        """Files on this machine the database lives in (none for a server)."""
+        return ()
+
+    def has_table(self, name: str) -> bool:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def after_copy(self) -> None:
+        """After rows were written with their keys: the next key follows the largest one."""
+
+    # --- shared ------------------------------------------------------------------------------
+    def all(self, sql: str, params=()) -> list[dict]:
+        with self.errors():
+            return [dict(row) for row in self._run(sql, params).fetchall()]
+
+    def one(self, sql: str, params=()) -> dict | None:
+        rows = self.all(sql, params)
+        return rows[0] if rows else None
+
+    def run(self, sql: str, params=()) -> None:
+        with self.errors():
+            self._run(sql, params)
+
+    def _run(self, sql: str, params):
+        return self.connection.execute(sql, tuple(params))
+
+    @contextmanager
+    def transaction(self):
+        """``BEGIN`` ... ``COMMIT`` (``ROLLBACK`` on any error), one writer at a time."""
+        with self.errors():
+            self.begin()
+            try:
+                yield self
+            except BaseException:
+                self._run("ROLLBACK", ())
+                raise
+            self._run("COMMIT", ())
+
+    @contextmanager
+    def errors(self):
+        try:
+            yield
+        except StudyError:
+            raise
+        except Exception as error:
+            ours = self.translate(error)
+            if ours is None:
+                raise
+            raise ours from None
+
+    def unavailable(self, error: Exception) -> StoreUnavailable:
+        return StoreUnavailable(Diagnostic(f"the database cannot do this now: {error}".strip(),
+                                           shown_target(self.target)))
+
+    def not_ours(self, why: str) -> StudyError:
+        return StudyError(Diagnostic(f"not a study database ({why})", shown_target(self.target)))
+
+    def check_version(self, version: int) -> None:
+        if version > SCHEMA_VERSION:
+            raise StudyError(Diagnostic(f"written by a newer version (schema {version})",
+                                        shown_target(self.target)))
+
+    def schema_statements(self, key: str) -> list[str]:
+        return [s.strip() for s in SCHEMA.replace("{id}", key).split(";") if s.strip()]
+
+    def close(self) -> None:
+        try:
+            self.connection.close()
+        except Exception:  # noqa: BLE001 - a broken connection is closed anyway
+            pass
+
+
+def open_database(target: str, *, create: bool = True) -> Database:
+    """The database at ``target``: a ``postgresql://`` URL, otherwise an SQLite file."""
+    if is_url(target):
+        from studies.db_postgres import PostgresDatabase
+
+        return PostgresDatabase(target, create=create)
+    from studies.db_sqlite import SqliteDatabase
+
+    return SqliteDatabase(target, create=create)

@@ -1,0 +1,89 @@
+"""The store in an SQLite file (stdlib ``sqlite3``): WAL journal, full sync, one writer at a time.
+
+A writer creates or upgrades the schema and refuses a file another program made.  A
+reader opens the file read-only and creates, upgrades and switches nothing: a copy in a
+folder the user cannot write has no room for SQLite's shared-memory index, and with no
+write-ahead log beside it nothing can be writing to it, so it is opened immutable.
+"""
+
+from __future__ import annotations
+
+import os
+import sqlite3
+from pathlib import Path
+
+from grammar.errors import Diagnostic
+
+from studies.database import SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable
+from studies.model import StudyError
+
+__all__ = ["SqliteDatabase"]
+
+BUSY_SECONDS = 30.0
+
+
+class SqliteDatabase(Database):
+    kind = "sqlite"
+
+    def connect(self) -> sqlite3.Connection:
+        if self.create:
+            target, uri = self.target, False
+        else:
+            target, uri = self._reader_uri(), True
+        try:  # the participant's screen writes from a worker thread, one write at a time
+            connection = sqlite3.connect(target, uri=uri, timeout=BUSY_SECONDS, isolation_level=None,
+                                         check_same_thread=False)
+        except sqlite3.Error as error:
+            raise StudyError(Diagnostic(f"cannot open the database: {error}", self.target)) from None
+        connection.row_factory = sqlite3.Row
+        return connection
+
+    def _reader_uri(self) -> str:
+        file = Path(self.target)
+        if not file.is_file():
+            raise StudyError(Diagnostic("no such database (run a participant first)", self.target))
+        wal = file.with_name(file.name + "-wal")
+        quiet = not os.access(file.resolve().parent, os.W_OK) and not (wal.exists() and wal.stat().st_size)
+        return f"{file.resolve().as_uri()}?mode=ro" + ("&immutable=1" if quiet else "")
+
+    def prepare(self) -> None:
+        self.run(f"PRAGMA busy_timeout = {int(BUSY_SECONDS * 1000)}")
+        version = self.one("PRAGMA user_version")["user_version"]
+        self.check_version(version)
+        tables = {row["name"] for row in self.all("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        if not self.create:
+            if version == 0 or not set(TABLES) <= tables:
+                raise self.not_ours("it has no study tables")
+            return
+        if version == 0 and tables:
+            raise self.not_ours(f"it holds another program's tables: {', '.join(sorted(tables)[:5])}; "
+                                "give a new file")
+        self.run("PRAGMA journal_mode = WAL")
+        self.run("PRAGMA synchronous = FULL")
+        self.run("PRAGMA foreign_keys = ON")
+        if version < SCHEMA_VERSION:
+            with self.transaction():
+                for statement in self.schema_statements("INTEGER PRIMARY KEY"):
+                    self.run(statement)
+                self.run(f"PRAGMA user_version = {SCHEMA_VERSION}")
+
+    def begin(self) -> None:
+        self._run("BEGIN IMMEDIATE", ())
+
+    def has_table(self, name: str) -> bool:
+        return self.one("SELECT 1 AS found FROM sqlite_master WHERE name = ?", (name,)) is not None
+
+    def files(self) -> tuple[Path, ...]:
+        main = Path(self.target).resolve()
+        return (main, main.with_name(main.name + "-wal"), main.with_name(main.name + "-shm"))
+
+    def translate(self, error: Exception) -> Exception | None:
+        if isinstance(error, sqlite3.IntegrityError):
+            return StoreConflict(Diagnostic(f"already recorded: {error}", self.target))
+        if isinstance(error, sqlite3.OperationalError):  # locked, read-only, no room: not a wrong file
+            return StoreUnavailable(Diagnostic(f"cannot open or write the database: {error}", self.target))
+        if isinstance(error, sqlite3.DatabaseError):
+            return self.not_ours(str(error))
+        if isinstance(error, sqlite3.Error):
+            return StoreUnavailable(Diagnostic(f"database error: {error}", self.target))
+        return None
