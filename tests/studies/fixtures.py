@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sqlite3
 
-__all__ = ["FakeClock", "MINIMAL", "silence_claims"]
+__all__ = ["FakeClock", "MINIMAL", "silence_claims", "answer_all"]
 
 
 class FakeClock:
@@ -53,3 +53,15 @@ def silence_claims(db, seconds: float) -> None:
 
     with sqlite3.connect(db) as connection:
         connection.execute("UPDATE claims SET seen_at = ?", ((now() - timedelta(seconds=seconds)).isoformat(),))
+
+
+def answer_all(store, record, session, *, seconds: float = 1.25) -> None:
+    """Read every page and answer every item (preference: 'standard', others: option 0)."""
+    from studies import runner
+
+    while session.state in ("page", "item"):
+        if session.state == "page":
+            session.continue_page()
+        else:
+            runner.give(store, record, session, "standard" if session.item.kind == "preference" else 0,
+                        seconds=seconds)

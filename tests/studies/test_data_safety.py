@@ -19,7 +19,8 @@ import pytest
 from studies import runner
 from studies.store import Store, StoreUnavailable
 
-from tests.studies.conftest import ENV, hltl, hltl_command
+from tests.studies.conftest import hltl, hltl_command
+from tests.studies.fixtures import answer_all
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -276,12 +277,7 @@ def test_ending_a_session_the_last_answer_completed_is_fine_and_lets_the_claim_g
     db = tmp_path / "s.db"
     with Store(db) as store:
         record, session = runner.start(store, study, code="E1", seed=1)
-        while session.state in ("page", "item"):
-            if session.state == "page":
-                session.continue_page()
-            else:
-                runner.give(store, record, session, "standard" if session.item.kind == "preference" else 0,
-                            seconds=1)
+        answer_all(store, record, session)
         assert store.session("E1").status == "completed"
         runner.finish_if_done(store, record, session)  # nothing left to record
         store.finish(record)  # and ending it again as completed is no mistake

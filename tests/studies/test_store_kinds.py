@@ -17,7 +17,7 @@ from studies.schema import load_study
 from studies.status import status_report
 from studies.store import Recruitment, Store, StoreConflict
 
-from tests.studies.fixtures import MINIMAL
+from tests.studies.fixtures import MINIMAL, answer_all
 
 
 def silence(target: str, seconds: float) -> None:
@@ -32,16 +32,6 @@ def silence(target: str, seconds: float) -> None:
 def past_pages(session) -> None:
     while session.state == "page":
         session.continue_page()
-
-
-def answer_all(store, record, session) -> None:
-    """Answer every item (the preference one with 'standard', the others with 0)."""
-    while session.state in ("page", "item"):
-        if session.state == "page":
-            session.continue_page()
-        else:
-            runner.give(store, record, session, "standard" if session.item.kind == "preference" else 0,
-                        seconds=1.25)
 
 
 @pytest.fixture
