@@ -12,7 +12,7 @@ from __future__ import annotations
 from grammar.errors import HltlError
 
 __all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
-           "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
+           "readable", "operator_rows", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
            "overview_rows", "task_rows", "status_lines"]
 
@@ -42,13 +42,45 @@ def describe(error: Exception) -> str:
 # --- what a participant reads -------------------------------------------------------------------
 
 
-def readable(text: str, form: str | None) -> str:
-    """A formula (or hierarchical spec) in Unicode notation, the way participants read it."""
-    from grammar import load_spec, parse_formula, to_unicode
+def readable(text: str, form: str | None, notation: str = "unicode") -> str:
+    """A formula (or hierarchical spec) in the study's notation (``unicode`` or ``ascii``), the
+    way participants read it."""
+    from grammar import load_spec, parse_formula
+    from grammar.printer import render
 
     if form == "hierarchical":
-        return load_spec(text).to_text("unicode").rstrip()
-    return to_unicode(parse_formula(text))
+        return load_spec(text).to_text(notation).rstrip()
+    return render(parse_formula(text), notation)
+
+
+def operator_rows(study) -> list[tuple[str, str]]:
+    """(example, meaning) for each operator the study's formulas use, spelt in its notation:
+    the table an instructions page with ``operators: true`` shows, so the intro explains the
+    symbols the items show."""
+    from grammar.operators import by_spelling, operators
+    from grammar.parser import lark_parser
+
+    used = set()
+    for text in _formula_texts(study):
+        for line in text.splitlines():
+            try:
+                used.update(op.name for token in lark_parser().lex(line) if (op := by_spelling(str(token))))
+            except Exception:  # noqa: BLE001 - the schema checked every formula; a lexer quirk hides a row only
+                continue
+    rows = []
+    for op in operators().values():
+        if op.name in used:
+            sign = op.unicode if study.notation == "unicode" else op.ascii
+            example = {0: sign, 1: f"{sign} p"}.get(op.arity, f"p {sign} q")
+            rows.append((example, op.meaning))
+    return rows
+
+
+def _formula_texts(study):
+    for item in study.items:
+        yield from (text for _, text in item.forms) if item.forms else ((item.formula or ""),)
+    for page in study.pages:
+        yield from (example.formula for example in page.examples)
 
 
 def shown_forms(step) -> tuple[str, str]:
@@ -57,9 +89,9 @@ def shown_forms(step) -> tuple[str, str]:
     return step.first, other
 
 
-def example_rows(page) -> list[tuple[str, str]]:
-    """A page's examples as (formula in Unicode, meaning)."""
-    return [(readable(example.formula, "standard"), example.explanation) for example in page.examples]
+def example_rows(page, notation: str = "unicode") -> list[tuple[str, str]]:
+    """A page's examples as (formula in the study's notation, meaning)."""
+    return [(readable(example.formula, "standard", notation), example.explanation) for example in page.examples]
 
 
 def trace_text(trace) -> str:

@@ -24,14 +24,15 @@ from dataclasses import dataclass, field
 from grammar.errors import HltlError
 
 __all__ = [
-    "StudyError", "Study", "Page", "Example", "Item", "Group", "KINDS", "FORMS", "PAGE_KINDS",
-    "TRACE_OPTIONS",
+    "StudyError", "Study", "Page", "Example", "Item", "Group", "Completion", "KINDS", "FORMS", "PAGE_KINDS",
+    "TRACE_OPTIONS", "NOTATIONS",
 ]
 
 KINDS = ("preference", "choice", "trace", "attention")
 FORMS = ("standard", "hierarchical")
 PAGE_KINDS = ("consent", "instructions")
 TRACE_OPTIONS = ("satisfies the formula", "does not satisfy the formula")
+NOTATIONS = ("unicode", "ascii")  # how formulas are shown to participants (the first: the default)
 
 
 class StudyError(HltlError):
@@ -46,11 +47,23 @@ class Example:
 
 @dataclass(frozen=True)
 class Page:
+    """A page to read; ``operators``: show the table of operators (in the study's notation)."""
+
     id: str
     kind: str
     title: str
     text: str
     examples: tuple[Example, ...] = ()
+    operators: bool = False
+
+
+@dataclass(frozen=True)
+class Completion:
+    """What the finish page gives a recruited participant: a code to enter on the recruitment
+    panel, and the panel's return address (either may be missing)."""
+
+    code: str | None = None
+    url: str | None = None
 
 
 @dataclass(frozen=True)
@@ -103,6 +116,8 @@ class Study:
     flow: tuple[str, ...]
     source: str = field(default="", repr=False, compare=False)
     filename: str = "<study>"
+    notation: str = NOTATIONS[0]
+    completion: Completion = Completion()
 
     @property
     def sha256(self) -> str:

@@ -24,25 +24,34 @@ from studies.claims import SessionInUse
 from studies.model import Study, StudyError
 from studies.randomise import realise
 from studies.session import Answer, Session, monotonic_ms, normalise_answer
-from studies.store import SessionRecord, Store, StoreConflict, valid_code
+from studies.store import Recruitment, SessionRecord, Store, StoreConflict, valid_code
 
-__all__ = ["start", "resume", "give", "AlreadyAnswered", "new_code", "Scripted", "load_script",
-           "run_script"]
+__all__ = ["start", "resume", "give", "enter", "resolve_code", "Entered", "AlreadyAnswered", "new_code",
+           "Scripted", "load_script", "run_script"]
 
 
 class AlreadyAnswered(SessionInUse):
     """The store has an answer to this item already: the session was open twice."""
 
 
+CODE_ALPHABET = "ABCDEFGHJKMNPQRSTVWXYZ23456789"  # no 0/O, 1/I/L, U: read aloud or typed, never mixed up
+CODE_LENGTH = 16  # 30^16 ~ 2^78: a code in a link cannot be guessed (see new_code)
+
+
 def new_code() -> str:
-    """A fresh pseudonymous participant code such as ``P-7K2QXM``."""
-    alphabet = "ABCDEFGHJKLMNPQRSTUVWXYZ23456789"
-    return "P-" + "".join(secrets.choice(alphabet) for _ in range(6))
+    """A fresh pseudonymous participant code such as ``P-7K2Q-XM4T-9HJW-R3CD``.
+
+    Codes travel in links, so a code is a credential: 16 characters drawn by ``secrets``
+    (the operating system's cryptographic generator) from 30 give about 78 bits, far too
+    many to find a running session by trying codes.
+    """
+    body = "".join(secrets.choice(CODE_ALPHABET) for _ in range(CODE_LENGTH))
+    return "P-" + "-".join(body[k:k + 4] for k in range(0, CODE_LENGTH, 4))
 
 
 def start(store: Store, study: Study, *, code: str | None = None,
-          seed: int | None = None, clock: Callable[[], int] = monotonic_ms
-          ) -> tuple[SessionRecord, Session]:
+          seed: int | None = None, clock: Callable[[], int] = monotonic_ms,
+          recruitment: Recruitment = Recruitment()) -> tuple[SessionRecord, Session]:
     """A new session for ``code`` (default: a fresh one), held by ``store`` until it closes;
     ``clock`` times its answers (ms)."""
     code = code or new_code()
@@ -51,14 +60,29 @@ def start(store: Store, study: Study, *, code: str | None = None,
                                     "no names or e-mail addresses)", "<participant code>"))
     seed = secrets.randbits(31) if seed is None else seed
     steps = realise(study, seed)
-    record = store.new_session(code, study, seed, steps)
+    record = store.new_session(code, study, seed, steps, recruitment=recruitment)
     return record, Session(study, steps, clock=clock)
+
+
+def resolve_code(store: Store, code: str, *, exact_wins: bool = True) -> str:
+    """The stored spelling of ``code``, compared case-insensitively.
+
+    A database that holds two codes differing only in case keeps both: the researcher's
+    exact spelling picks one (``exact_wins``); a participant's link is refused with both
+    named, for the researcher to say which is meant.  An unknown code is returned as given."""
+    found = store.codes_like(code)
+    if len(found) > 1 and not (exact_wins and code in found):
+        raise StudyError(Diagnostic(f"the codes {' and '.join(repr(c) for c in found)} differ only in "
+                                    "case; ask the researcher which one is yours", store.where))
+    return code if code in found or not found else found[0]
 
 
 def resume(store: Store, study: Study, code: str, *,
            clock: Callable[[], int] = monotonic_ms) -> tuple[SessionRecord, Session]:
-    """The running session of ``code``, at its first unanswered item, held by ``store`` until it
-    closes (SessionInUse while another window holds it); ``clock`` as in start."""
+    """The running session of ``code`` (whatever its letters' case), at its first unanswered
+    item, held by ``store`` until it closes (SessionInUse while another window holds it);
+    ``clock`` as in start."""
+    code = resolve_code(store, code)
     record = store.session(code)
     if record.status != "running":
         raise StudyError(Diagnostic(f"participant '{code}' has already {record.status} the study",
@@ -68,6 +92,34 @@ def resume(store: Store, study: Study, code: str, *,
                                     "file; resume with the file they started with", study.filename))
     store.claim(record)
     return record, Session(study, record.steps, answered=store.answered_items(record.id), clock=clock)
+
+
+@dataclass(frozen=True)
+class Entered:
+    """Where a link's code leads: its session (started or resumed) or, once it has ended,
+    only the record (the finish page is shown again)."""
+
+    record: SessionRecord
+    session: Session | None
+
+
+def enter(store: Store, study: Study, code: str, *, clock: Callable[[], int] = monotonic_ms) -> Entered:
+    """The door of a served study: ``code`` comes from a participant's link.
+
+    A code the server issued starts its session; a running one resumes (SessionInUse while
+    another window holds it); an ended one leads to its finish page.  A code the store does
+    not know, or one that differs only in case from two, is refused."""
+    if not valid_code(code):
+        raise StudyError(Diagnostic(f"'{code}' is not a participant code; check your link", "<link>"))
+    found = resolve_code(store, code, exact_wins=False)
+    if not store.codes_like(found):
+        raise StudyError(Diagnostic(f"no participant with the code '{code}'; check your link", "<link>"))
+    if not store.has_session(found):
+        return Entered(*start(store, study, code=found, clock=clock, recruitment=store.recruitment(found)))
+    record = store.session(found)
+    if record.status != "running":
+        return Entered(record, None)
+    return Entered(*resume(store, study, found, clock=clock))
 
 
 def give(store: Store, record: SessionRecord, session: Session, value=None, *,

@@ -15,7 +15,8 @@ from importlib import resources
 from grammar.errors import Diagnostic, HltlError
 from grammar.yamldoc import YamlDoc, load_yaml, render_path
 from studies.model import (
-    FORMS, KINDS, PAGE_KINDS, TRACE_OPTIONS, Example, Group, Item, Page, Study, StudyError,
+    FORMS, KINDS, NOTATIONS, PAGE_KINDS, TRACE_OPTIONS, Completion, Example, Group, Item, Page, Study,
+    StudyError,
 )
 
 __all__ = ["load_study", "bundled_study", "bundled_path"]
@@ -85,7 +86,8 @@ def build_study(doc, data) -> Study | None:
         id=str(header.get("id", "")), title=str(header.get("title", "")),
         version=str(header.get("version", "")), propositions=tuple(propositions),
         pages=tuple(pages), items=tuple(items), groups=tuple(groups), flow=tuple(flow),
-        source=doc.text, filename=doc.filename,
+        source=doc.text, filename=doc.filename, notation=header.get("notation", NOTATIONS[0]),
+        completion=header.get("completion", Completion()),
     )
 
 
@@ -169,10 +171,34 @@ def _header(doc, value) -> dict:
         if value is not None:
             doc.error(("study",), "'study' must be a mapping with id, title, version")
         return {}
-    _known_keys(doc, value, ("study",), ("id", "title", "version", "time_limit"))
+    _known_keys(doc, value, ("study",), ("id", "title", "version", "time_limit", "notation", "completion"))
     for key in ("id", "title"):
         _text(doc, value, ("study",), key)
-    return {**value, "time_limit": _seconds(doc, value, ("study",))}
+    notation = value.get("notation", NOTATIONS[0])
+    if notation not in NOTATIONS:
+        doc.error(("study", "notation"), f"'notation' is one of {', '.join(NOTATIONS)}")
+        notation = NOTATIONS[0]
+    return {**value, "time_limit": _seconds(doc, value, ("study",)), "notation": notation,
+            "completion": _completion(doc, value.get("completion"))}
+
+
+def _completion(doc, value) -> Completion:
+    """``completion: {code: ..., url: ...}``: what the finish page gives a recruited participant."""
+    path = ("study", "completion")
+    if value is None:
+        return Completion()
+    if not isinstance(value, dict):
+        doc.error(path, "'completion' is a mapping with 'code' and/or 'url'")
+        return Completion()
+    _known_keys(doc, value, path, ("code", "url"))
+    code = _text(doc, value, path, "code", required=False) or None
+    url = _text(doc, value, path, "url", required=False) or None
+    if url is not None and not url.startswith(("https://", "http://")):
+        doc.error(path + ("url",), "'url' must be a web address (https://...)")
+        url = None
+    if code is None and url is None:
+        doc.error(path, "'completion' needs a 'code', a 'url' or both")
+    return Completion(code, url)
 
 
 def _propositions(doc, value) -> list[str]:
@@ -188,7 +214,7 @@ def _propositions(doc, value) -> list[str]:
 def _pages(doc, value) -> list[Page]:
     pages = []
     for _, entry, path in _entries(doc, value, ("pages",), "a page"):
-        _known_keys(doc, entry, path, ("id", "kind", "title", "text", "examples"))
+        _known_keys(doc, entry, path, ("id", "kind", "title", "text", "examples", "operators"))
         kind = entry.get("kind")
         if kind not in PAGE_KINDS:
             doc.error(path + ("kind",), f"page kind must be one of {', '.join(PAGE_KINDS)}")
@@ -203,7 +229,8 @@ def _pages(doc, value) -> list[Page]:
             _check_standard(doc, here + ("formula",), formula, None)
             examples.append(Example(formula, _text(doc, example, here, "explanation")))
         pages.append(Page(entry["id"], str(kind), _text(doc, entry, path, "title"),
-                          _text(doc, entry, path, "text"), tuple(examples)))
+                          _text(doc, entry, path, "text"), tuple(examples),
+                          _flag(doc, entry, path, "operators")))
     return pages
 
 

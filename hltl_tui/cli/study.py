@@ -359,16 +359,19 @@ def _show_page(console, session) -> bool:
     from rich.table import Table
     from rich.text import Text
 
-    from hltl_tui.study_view import example_rows
+    from hltl_tui.study_view import example_rows, operator_rows
 
     # Every study text is Text: a study's '[' is a bracket, not Rich markup.
     page = session.study.page(session.current.id)
     console.print(Panel(Text(page.text.strip()), title=Text(page.title), expand=False))
-    if page.examples:
-        table = Table("formula", "meaning", show_lines=True)
-        for row in example_rows(page):
-            table.add_row(*map(Text, row))
-        console.print(table)
+    study = session.study
+    for show, columns, rows in ((page.operators, ("operator", "meaning"), lambda: operator_rows(study)),
+                                (page.examples, ("formula", "meaning"), lambda: example_rows(page, study.notation))):
+        if show:
+            table = Table(*columns, show_lines=True)
+            for row in rows():
+                table.add_row(*map(Text, row))
+            console.print(table)
     if page.kind == "consent":
         return Confirm.ask("Do you agree to take part?")
     Prompt.ask("[dim]press Enter to continue[/]", default="", show_default=False)
@@ -391,13 +394,13 @@ def _ask_item(console, session):
     if item.kind == "preference":
         order = shown_forms(step)
         for label, form in zip("AB", order):
-            console.print(Panel(Text(readable(item.formula_of(form), form)), title=f"formula {label}",
+            console.print(Panel(Text(readable(item.formula_of(form), form, session.study.notation)), title=f"formula {label}",
                                 expand=False))
         session.present()
         reply = Prompt.ask(PREFERENCE_QUESTION, choices=["A", "B"])
         return order["AB".index(reply)]
     if item.formula:
-        console.print(Panel(Text(readable(item.formula, item.form)), expand=False))
+        console.print(Panel(Text(readable(item.formula, item.form, session.study.notation)), expand=False))
     if item.trace:
         console.print(Panel(Text(trace_text(item.trace)), title="what the robot did", expand=False))
     for number, option in enumerate(item.options, 1):

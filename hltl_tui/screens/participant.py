@@ -147,7 +147,7 @@ class ParticipantScreen(Screen[Left]):
         state = self.session.state
         if state == "page":
             page = self.study.page(self.session.current.id)
-            self.query_one(StepView).show_page(page, self._whereabouts())
+            self.query_one(StepView).show_page(page, self.study, self._whereabouts())
             self._enter("page")
             self._step_shown_at = time.monotonic()
         elif state == "item":
@@ -159,7 +159,7 @@ class ParticipantScreen(Screen[Left]):
         """Show the item; its clock (and countdown) start only while it is in front."""
         self._stop_countdown()
         item = self.session.item
-        self.query_one(StepView).show_item(item, self.session.current, self._whereabouts())
+        self.query_one(StepView).show_item(item, self.session.current, self.study.notation, self._whereabouts())
         self._enter("item")
         self._step_shown_at = time.monotonic()
         if not self.is_current:

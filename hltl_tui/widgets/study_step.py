@@ -17,7 +17,8 @@ from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import Button, OptionList, Static
 
-from hltl_tui.study_view import PREFERENCE_QUESTION, example_rows, readable, shown_forms, trace_text
+from hltl_tui.study_view import (PREFERENCE_QUESTION, example_rows, operator_rows, readable, shown_forms,
+                                 trace_text)
 
 __all__ = ["StepView", "answer_value"]
 
@@ -40,24 +41,28 @@ def option_labels(item) -> list[str]:
     return [f"{number}. {label}" for number, label in enumerate(labels, 1)]
 
 
-def page_body(page) -> Group:
+def page_body(page, study) -> Group:
     parts = [Text(page.title, style="bold"), Text(""), Text(page.text.strip())]
-    if page.examples:
-        table = Table("formula", "meaning", show_lines=True, expand=False)
-        for row in example_rows(page):
-            table.add_row(*map(Text, row))  # Text: a study's '[' is a bracket, not markup
-        parts += [Text(""), table]
+    for show, columns, rows in ((page.operators, ("operator", "meaning"), lambda: operator_rows(study)),
+                                (page.examples, ("formula", "meaning"),
+                                 lambda: example_rows(page, study.notation))):
+        if show:
+            table = Table(*columns, show_lines=True, expand=False)
+            for row in rows():
+                table.add_row(*map(Text, row))  # Text: a study's '[' is a bracket, not markup
+            parts += [Text(""), table]
     return Group(*parts)
 
 
-def item_body(item, step) -> Group:
+def item_body(item, step, notation: str = "unicode") -> Group:
     parts = [Text(item.prompt, style="bold")]
     if item.kind == "preference":
         for label, form in zip(FORMULA_LABELS, shown_forms(step)):
-            parts.append(Panel(Text(readable(item.formula_of(form), form)), title=label, expand=False))
+            parts.append(Panel(Text(readable(item.formula_of(form), form, notation)), title=label,
+                               expand=False))
         parts.append(Text(PREFERENCE_QUESTION))
     elif item.formula:
-        parts.append(Panel(Text(readable(item.formula, item.form)), expand=False))
+        parts.append(Panel(Text(readable(item.formula, item.form, notation)), expand=False))
     if item.trace:
         parts.append(Panel(Text(trace_text(item.trace)), title="what the robot did", expand=False))
     return Group(*parts)
@@ -78,16 +83,16 @@ class StepView(Vertical):
             yield Button("I agree", id="study-agree", variant="primary")
             yield Button("I do not agree", id="study-decline", variant="error")
 
-    def show_page(self, page, progress: str) -> None:
+    def show_page(self, page, study, progress: str) -> None:
         consent = page.kind == "consent"
-        self._show(progress, page_body(page), options=None)
+        self._show(progress, page_body(page, study), options=None)
         self.query_one("#study-continue").display = not consent
         self.query_one("#study-agree").display = consent
         self.query_one("#study-decline").display = consent
         self.focus_target().focus()
 
-    def show_item(self, item, step, progress: str) -> None:
-        self._show(progress, item_body(item, step), options=option_labels(item))
+    def show_item(self, item, step, notation: str, progress: str) -> None:
+        self._show(progress, item_body(item, step, notation), options=option_labels(item))
         self.focus_target().focus()
 
     def focus_target(self):

@@ -5,8 +5,9 @@
 study:
   id: hltl-user-study
   title: Which is easier to read - standard or hierarchical LTL_f?
-  version: 1
+  version: 2
   time_limit: null            # seconds per item; null: no limit
+  notation: unicode           # formulas as participants read them: unicode (◇ □ 𝒰) or ascii (F G U)
 
 propositions: [s_cc, t_cc, s_dm, t_dm, s_st, t_st, s_ht, t_ht]
 
@@ -29,16 +30,15 @@ pages:
       likewise for the other shapes.
 
 
-      A formula describes which sequences of robot actions complete a task:
-        F p      p happens at some point (eventually)
-        G p      p holds at every point (always)
-        p & q    both;  p | q  either;  !p  not p
-        p U q    p holds until q happens, and q does happen
+      A formula describes which sequences of robot actions complete a task, with the
+      operators in the first table below (p and q stand for any formula).
 
 
       A hierarchical specification splits a task into named sub-tasks. The first line is the
       whole task, written over the names of its sub-tasks; each sub-task is a formula over the
-      propositions. "F (a & F b)" over sub-tasks a and b means: complete a, and later b.
+      propositions. "Eventually a, and after it eventually b" over sub-tasks a and b means:
+      complete a, and later b.
+    operators: true          # the operators the items use, in the study's notation
     examples:
       - formula: F (s_cc & F t_cc)
         explanation: Place the circle - pick it at its source, and later drop it at its target.

@@ -271,3 +271,49 @@ def test_a_choice_form_id_used_twice_points_at_the_second_entry():
                            "correct: 0}\ngroups:")
     errors = [e for e in _errors(text) if "used twice" in e.message]
     assert [e.line for e in errors] == [20] and "'obj.standard'" in errors[0].message
+
+
+# --- the study section's notation and completion (issue 13) ---------------------------------------
+
+
+def test_notation_and_completion_are_read_from_the_study_section():
+    text = MINIMAL.replace("version: 1}", "version: 1, notation: ascii,\n  completion: "
+                           "{code: C0DE42, url: 'https://panel.example/return?cc=C0DE42'}}")
+    study = load_study(text)
+    assert study.notation == "ascii"
+    assert (study.completion.code, study.completion.url) == ("C0DE42", "https://panel.example/return?cc=C0DE42")
+    assert load_study(MINIMAL).notation == "unicode" and load_study(MINIMAL).completion.code is None
+
+
+@pytest.mark.parametrize("change, words", [
+    ("notation: latex", "'notation' is one of unicode, ascii"),
+    ("completion: {url: 'panel.example/return'}", "'url' must be a web address"),
+    ("completion: {}", "needs a 'code', a 'url' or both"),
+    ("completion: {code: A, link: B}", "unknown key 'link'"),
+])
+def test_bad_notation_and_completion_are_refused_at_their_place(change, words):
+    errors = _errors(MINIMAL.replace("version: 1}", f"version: 1, {change}}}"))
+    assert any(words in e.message and e.line == 1 for e in errors), [e.render() for e in errors]
+
+
+def test_the_intro_explains_the_operators_in_the_notation_the_items_use(study):
+    """The bundled intro's operator table and its items are both in Unicode; a study in ASCII
+    shows both in ASCII (the intro once explained F, G, U while items showed ◇, □, 𝒰)."""
+    from dataclasses import replace
+
+    from hltl_tui.study_view import operator_rows, readable
+
+    intro = study.page("intro")
+    assert intro.operators and study.notation == "unicode"
+    signs = [example.split()[0] if example.split()[0] != "p" else example.split()[1]
+             for example, _ in operator_rows(study)]
+    assert signs == ["¬", "∧", "∨", "◇", "□", "𝒰"]
+    shown = readable(study.item("task5").formula_of("standard"), "standard", study.notation)
+    assert "◇" in shown and "𝒰" in shown and "F" not in shown
+    ascii_study = replace(study, notation="ascii")
+    assert [example for example, _ in operator_rows(ascii_study)] == ["! p", "p & q", "p | q", "F p", "G p",
+                                                                      "p U q"]
+    assert "F" in readable(study.item("task5").formula_of("standard"), "standard", "ascii")
+    assert "F (a & F (b & F c))" in readable(study.item("task5").formula_of("hierarchical"), "hierarchical",
+                                             "ascii")
+    assert "F p" not in intro.text  # no hand-written table in another spelling

@@ -204,3 +204,42 @@ def test_a_study_is_copied_without_loss_between_any_two_kinds(store_target, othe
         record, session = runner.start(copy, minimal, code="C5")
         answer_all(copy, record, session)
         assert len(copy.answers()) == 12 and checksums(copy)[3].rows == 12
+
+
+def test_the_door_of_a_served_study_starts_resumes_and_refuses_by_code(store_target, minimal):
+    with Store(store_target) as store:
+        store.issue("P-NEW1")
+        entered = runner.enter(store, minimal, "p-new1")  # case does not matter
+        assert entered.record.participant == "P-NEW1" and entered.session.state == "page"
+        answer_all(store, entered.record, entered.session)
+        finished = runner.enter(store, minimal, "P-NEW1")
+        assert finished.session is None and finished.record.status == "completed"
+        for code, words in (("P-NOBODY", "no participant with the code 'P-NOBODY'"),
+                            ("bad code!", "not a participant code")):
+            with pytest.raises(StudyError, match=words):
+                runner.enter(store, minimal, code)
+    with Store(store_target) as other:
+        store = Store(store_target)
+        try:
+            store.issue("P-RUN")
+            runner.enter(store, minimal, "P-RUN")
+            with pytest.raises(SessionInUse, match="open in another window"):
+                runner.enter(other, minimal, "P-RUN")
+        finally:
+            store.close()
+        assert runner.enter(other, minimal, "P-RUN").session is not None  # closed: resumed here
+
+
+def test_two_codes_differing_only_in_case_are_kept_and_a_link_asks_which(store_target, minimal):
+    db = open_database(store_target)  # as an older database may hold them
+    try:
+        for code in ("P-ab", "P-AB"):
+            db.run("INSERT INTO participants VALUES (?, ?)", (code, now().isoformat()))
+    finally:
+        db.close()
+    with Store(store_target) as store:
+        with pytest.raises(StudyError, match="'P-AB' and 'P-ab' differ only in case; ask the researcher"):
+            runner.enter(store, minimal, "p-ab")
+        assert runner.resolve_code(store, "P-ab") == "P-ab"  # the researcher's exact spelling
+        with pytest.raises(StudyError, match="differ only in case"):
+            runner.resolve_code(store, "p-AB")
