@@ -12,7 +12,7 @@ from __future__ import annotations
 from grammar.errors import HltlError
 
 __all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
-           "readable", "operator_rows", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
+           "readable", "operator_rows", "finish_lines", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
            "overview_rows", "task_rows", "status_lines"]
 
@@ -105,6 +105,20 @@ def declined_line(code: str, answered: int) -> str:
         return f"Participant {code} declined to take part; no answers were recorded."
     return (f"Participant {code} declined to take part; the {answered} answers given before stay in "
             "the database, in a declined session (the analysis leaves them out).")
+
+
+def finish_lines(status: str, counts: tuple[int, int] | None, completion) -> str:
+    """The finish page of a completed (or, come back to, ended) session: thanks, and for a
+    recruited participant the completion code and where to go back to."""
+    if status == "declined":
+        return "You declined to take part in this study; nothing more is asked of you."
+    lines = ["Done, thank you! " + (f"All {counts[0]} of {counts[1]} answers are saved." if counts
+                                    else "You have completed this study.")]
+    if completion is not None and completion.code:
+        lines.append(f"Your completion code: {completion.code}")
+    if completion is not None and completion.url:
+        lines.append(f"Return to the study's website to finish: {completion.url}")
+    return "\n\n".join(lines)
 
 
 # --- what a researcher reads --------------------------------------------------------------------

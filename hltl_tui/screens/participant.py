@@ -9,14 +9,18 @@ a participant reaches no results, no other participant's code and no researcher'
 
 It drives the engine as ``hltl study run`` does: ``session.present()`` when an item is
 on screen (the session's clock times the answer) and ``runner.give`` for every answer,
-which commits it before the next step is shown.
+which commits it before the next step is shown.  The writes run in a worker thread, so
+a database that is slow or locked by another process never freezes the screen: while an
+answer is being saved the item stays, and keys wait.
 """
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass
 
+from textual import work
 from textual.app import ComposeResult
 from textual.containers import Vertical
 from textual.screen import Screen
@@ -24,7 +28,7 @@ from textual.widgets import Button, ContentSwitcher, Footer, Header, OptionList,
 
 from grammar.errors import HltlError
 from hltl_tui.keymap import PARTICIPANT, bindings
-from hltl_tui.study_view import declined_line, describe
+from hltl_tui.study_view import declined_line, describe, finish_lines
 from hltl_tui.widgets.study_step import StepView, answer_value
 from studies import runner
 from studies.claims import SessionInUse
@@ -33,8 +37,8 @@ from studies.store import StoreUnavailable
 __all__ = ["ParticipantScreen", "Left"]
 
 COUNTDOWN_TICK = 0.2  # seconds between countdown updates (and time-out checks)
-PANEL_OF_PHASE = {"page": "study-step", "item": "study-step", "finish": "study-finish",
-                  "stopped": "study-finish"}
+PANEL_OF_PHASE = {"page": "study-step", "item": "study-step", "saving": "study-step",
+                  "finish": "study-finish", "stopped": "study-finish"}
 
 
 @dataclass(frozen=True)
@@ -52,13 +56,15 @@ class ParticipantScreen(Screen[Left]):
     # meant for the item before: ignored.  Wall time, not the session's clock (tests fake it).
     settle_seconds = 0.3
 
-    def __init__(self, store, record, session, *, lock=None):
-        """``lock``: the researcher's (:class:`hltl_tui.handover.ResearcherLock`); None in the
-        served app, where no researcher sits and leaving is the participant's own choice."""
+    def __init__(self, store, record, session, *, lock=None, completion=None):
+        """``session`` None: it ended before (the finish page again).  ``lock``: the researcher's
+        (:class:`hltl_tui.handover.ResearcherLock`); None in the served app, where no researcher
+        sits and leaving is the participant's own choice.  ``completion``: what the finish page
+        gives a recruited participant (``studies.model.Completion``)."""
         super().__init__()
         self.store, self.record, self.session, self.lock = store, record, session, lock
-        self.study = session.study
-        self.phase = "page"  # page | item | finish | stopped
+        self.completion = completion
+        self.phase = "page"  # page | item | saving | finish | stopped
         self._problem: tuple[str, str] | None = None
         self._countdown = None
         self._step_shown_at = 0.0  # time.monotonic() when the current page or item appeared
@@ -69,10 +75,17 @@ class ParticipantScreen(Screen[Left]):
             yield StepView(id="study-step")
             with Vertical(id="study-finish"):
                 yield Static(id="study-finish-text", markup=False)
+                yield Button("Return to the study's website", id="study-return", variant="primary")
         yield Footer()
 
     def on_mount(self) -> None:
-        self.sub_title = self.study.title
+        self.query_one("#study-return").display = False
+        if self.session is None:  # ended before: its end again
+            self._close_store()
+            self._show_end("finish", finish_lines(self.record.status, None, self.completion),
+                           completed=self.record.status == "completed")
+            return
+        self.sub_title = self.session.study.title
         self._show_current()
 
     def on_unmount(self) -> None:
@@ -80,12 +93,16 @@ class ParticipantScreen(Screen[Left]):
         self._close_store()
 
     @property
+    def study(self):
+        return self.session.study
+
+    @property
     def code(self) -> str:
         return self.record.participant
 
     @property
     def mid_session(self) -> bool:
-        return self.phase in ("page", "item")
+        return self.phase in ("page", "item", "saving")
 
     # --- what the participant may reach ------------------------------------------------------
     def allows_app_action(self, action: str) -> bool:
@@ -116,7 +133,7 @@ class ParticipantScreen(Screen[Left]):
 
     def action_unlock(self) -> None:
         """The researcher takes the screen back, with the passphrase set on the start panel."""
-        if self.lock is None:
+        if self.lock is None or self.phase == "saving":
             return
         from hltl_tui.screens.message import PassphraseDialog
 
@@ -159,13 +176,17 @@ class ParticipantScreen(Screen[Left]):
         """Show the item; its clock (and countdown) start only while it is in front."""
         self._stop_countdown()
         item = self.session.item
-        self.query_one(StepView).show_item(item, self.session.current, self.study.notation, self._whereabouts())
+        self.query_one(StepView).show_item(item, self.session.current, self.study.notation,
+                                           self._whereabouts())
         self._enter("item")
         self._step_shown_at = time.monotonic()
         if not self.is_current:
             return  # covered: on_screen_resume presents it
         self.session.present()
-        if item.time_limit is not None:
+        self._start_countdown()
+
+    def _start_countdown(self) -> None:
+        if self.session.item.time_limit is not None:
             self._countdown = self.set_interval(COUNTDOWN_TICK, self._tick)
             self._tick()
 
@@ -186,6 +207,10 @@ class ParticipantScreen(Screen[Left]):
         return f"{where}  ·  your code {self.code} (answers are saved as you give them)"
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
+        if event.button.id == "study-return":
+            event.stop()
+            self.app.open_url(self.completion.url)
+            return
         pressed = {"study-continue": True, "study-agree": True, "study-decline": False}.get(event.button.id)
         if pressed is not None:
             event.stop()
@@ -203,7 +228,7 @@ class ParticipantScreen(Screen[Left]):
 
     def action_pick(self, number: int) -> None:
         """A number key; one with no option is refused here, in the participant's words."""
-        if not self._settled():
+        if self.phase != "item" or not self._settled():
             return
         if number > self.query_one(StepView).option_count:
             self.query_one(StepView).show_refused()
@@ -213,24 +238,6 @@ class ParticipantScreen(Screen[Left]):
     def _settled(self) -> bool:
         """Whether the step has been shown long enough for a key or click to be meant for it."""
         return time.monotonic() - self._step_shown_at >= self.settle_seconds
-
-    def _commit(self, value=None, *, timed_out: bool = False) -> None:
-        """Record the answer through the engine, then show the next step; a refused answer stays."""
-        try:
-            answer = runner.give(self.store, self.record, self.session, value, timed_out=timed_out)
-        except SessionInUse as error:  # answered or taken over in another window
-            self._stop("This answer was not recorded", error, elsewhere=True)
-            return
-        except StoreUnavailable as error:
-            self._stop("The answer could not be saved", error)
-            return
-        except HltlError as error:  # not for the participant's eyes (item ids, form names)
-            self.log.warning(f"answer refused: {describe(error)}")
-            self.query_one(StepView).show_refused()
-            return
-        if answer.timed_out:
-            self.notify("The time for that question was up.")  # no item id: a participant reads it
-        self._show_current()
 
     def _tick(self) -> None:
         if self.phase != "item":
@@ -245,24 +252,67 @@ class ParticipantScreen(Screen[Left]):
             self._countdown.stop()
             self._countdown = None
 
+    # --- writing (in a worker thread: a slow database never freezes the screen) ---------------
+    def _commit(self, value=None, *, timed_out: bool = False) -> None:
+        """Record the answer through the engine, then show the next step; keys wait meanwhile."""
+        self._stop_countdown()
+        self._enter("saving")
+        self._write(lambda: runner.give(self.store, self.record, self.session, value, timed_out=timed_out))
+
+    @work(thread=True, group="participant-store", exit_on_error=False)
+    def _write(self, write) -> None:
+        try:
+            outcome = write()
+        except (HltlError, SessionInUse) as error:  # every refusal a store or engine makes
+            outcome = error
+        self.app.call_from_thread(self._written, outcome)
+
+    def _written(self, outcome) -> None:
+        if not self.is_attached or self.store is None:
+            return  # the screen was closed meanwhile
+        if isinstance(outcome, SessionInUse):  # answered or taken over in another window
+            self._stop("This answer was not recorded", outcome, elsewhere=True)
+        elif isinstance(outcome, StoreUnavailable):
+            self._stop("The answer could not be saved", outcome)
+        elif isinstance(outcome, HltlError):  # not for the participant's eyes (item ids, form names)
+            self.log.warning(f"answer refused: {describe(outcome)}")
+            self._enter("item")
+            self.query_one(StepView).show_refused()
+            self._start_countdown()
+        else:
+            if outcome.timed_out:
+                self.notify("The time for that question was up.")  # no item id: a participant reads it
+            self._show_current()
+
     def _finish(self) -> None:
-        declined = self.session.state == "declined"
-        answered, total = self.session.progress()
+        self._enter("saving")
+        self._end_session()
+
+    @work(thread=True, group="participant-store", exit_on_error=False)
+    def _end_session(self) -> None:
         try:
             runner.finish_if_done(self.store, self.record, self.session)
-        except SessionInUse as error:
-            self._stop("The end of the session was not recorded", error, elsewhere=True)
+            problem = None
+        except (HltlError, SessionInUse) as error:
+            problem = error
+        self.app.call_from_thread(self._ended, problem)
+
+    def _ended(self, problem) -> None:
+        if not self.is_attached or self.store is None:
             return
-        except StoreUnavailable as error:
-            self._stop("The end of the session could not be saved", error, detail=(
+        declined = self.session.state == "declined"
+        answered, total = self.session.progress()
+        if isinstance(problem, SessionInUse):
+            self._stop("The end of the session was not recorded", problem, elsewhere=True)
+        elif problem is not None:
+            self._stop("The end of the session could not be saved", problem, detail=(
                 f"Every answer given is saved ({answered} of {total}), but the session is not marked "
                 f"{'declined' if declined else 'completed'} yet: once the database works again, resume "
                 f"with the code {self.code} to record it."))
-            return
-        self._close_store()
-        text = declined_line(self.code, answered) if declined else \
-            f"Done, thank you! All {answered} of {total} answers are saved."
-        self._show_end("finish", text)
+        else:
+            self._close_store()
+            self._show_end("finish", declined_line(self.code, answered) if declined else
+                           finish_lines("completed", (answered, total), self.completion), completed=not declined)
 
     def _stop(self, title: str, error: Exception, *, elsewhere: bool = False, detail: str = "") -> None:
         """End the session here (its answers stay in the store): the participant reads what
@@ -276,20 +326,29 @@ class ParticipantScreen(Screen[Left]):
             said = "Your answer could not be saved, so the study stops here. Every earlier answer is saved."
             detail = detail or (f"The session of '{self.code}' has stopped. Every earlier answer is saved: "
                                 f"once the database works again, resume with the code {self.code}.")
+        if self.lock is None:
+            said += " Open your link again in a while to continue."
         self._problem = (title, f"{describe(error)}\n\n{detail}")
         self._stop_countdown()
         self._close_store()
         self._show_end("stopped", said)
 
-    def _show_end(self, phase: str, text: str) -> None:
+    def _show_end(self, phase: str, text: str, *, completed: bool = False) -> None:
+        """The last page: thanks (with the completion code and the way back to the recruitment
+        panel, once completed) or why the session stopped."""
         if self.lock is not None:
             text += "\n\nPlease tell the researcher."
         self.query_one("#study-finish-text", Static).update(text)
+        link = self.query_one("#study-return", Button)
+        link.display = completed and bool(self.completion and self.completion.url)
         self._enter(phase)
+        if link.display:
+            link.focus()
 
     def _close_store(self) -> None:
+        """Let the store go (its claims with it) in a thread of its own: closing writes."""
         if self.store is not None:
-            self.store.close()
+            threading.Thread(target=self.store.close, name="store-close").start()
         self.store = None
 
     def _enter(self, phase: str) -> None:

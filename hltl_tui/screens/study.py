@@ -139,7 +139,8 @@ class StudyScreen(Screen):
             return
         from hltl_tui.screens.participant import ParticipantScreen
 
-        self.participant = ParticipantScreen(store, record, session, lock=self.lock)
+        self.participant = ParticipantScreen(store, record, session, lock=self.lock,
+                                             completion=self.study.completion)
         self.participant.settle_seconds = self.settle_seconds
         self.app.push_screen(self.participant, self._taken_back)
 

@@ -91,9 +91,36 @@ def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | 
                 screen.settle_seconds = screen.start_settle_seconds = settle
             if passphrase is not None:
                 screen.query_one("#study-passphrase", Input).value = passphrase
+            wait_for_saving(app, pilot)
             await steps(app, screen, pilot)
     asyncio.run(scenario())
     return app
+
+
+def wait_for_saving(app, pilot) -> None:
+    """Each key and click waits until the participant's screen has saved what it started saving
+    (answers are written in a worker thread, off the screen's way), as a person would see it."""
+    press, click = pilot.press, pilot.click
+
+    async def pressed(*keys):
+        for key in keys:
+            await press(key)
+            await saved(app, pilot)
+
+    async def clicked(*args, **kwargs):
+        done = await click(*args, **kwargs)
+        await saved(app, pilot)
+        return done
+
+    pilot.press, pilot.click = pressed, clicked
+
+
+async def saved(app, pilot) -> None:
+    for _ in range(500):
+        if not any(isinstance(s, ParticipantScreen) and s.phase == "saving" for s in app.screen_stack):
+            break
+        await pilot.pause(0.01)
+    await pilot.pause()
 
 
 def study_screen(app) -> StudyScreen:
@@ -215,7 +242,7 @@ async def double(app, pilot, key: str) -> None:
     for _ in range(2):
         app.post_message(events.Key(key, None))
     await pilot.pause()
-    await pilot.pause()
+    await saved(app, pilot)
 
 
 # --- tests -----------------------------------------------------------------------------------
@@ -243,6 +270,7 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
             await pilot.press(RIGHT[item_id][0])
         await through_pages(participant, pilot)
         assert participant.phase == "finish" and "All 5 of 5" in text_of(participant, "#study-finish-text")
+        assert not participant.query_one("#study-return").display  # no completion link in this study
         await hand_back(app, pilot)
         assert app.screen is screen
         await _show_results(app, pilot, "ctrl+t")
@@ -285,6 +313,7 @@ def test_a_key_answers_one_item_only_and_a_key_with_no_option_is_refused_inline(
         for _ in range(2):  # two presses that arrive together, as a quick double press does
             app.post_message(events.Key("1", "1"))
         await pilot.pause()
+        await saved(app, pilot)
         assert participant.session.item.id == "obj.standard" and not participant.query_one("#study-error").display
         participant.settle_seconds = 60  # a click this soon after the item appeared is ignored too
         await pilot.click("#study-options", offset=(4, 2))
