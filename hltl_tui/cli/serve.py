@@ -1,0 +1,72 @@
+"""``hltl serve study``: participants take a study in their browser (textual-serve).
+
+Prints one line ``serving <URL>`` once it accepts connections and runs until Ctrl-C or
+SIGTERM.  A study file that does not check, or a database that cannot be opened, stops
+it before it listens (exit 1); a non-loopback ``--host`` must be asked for and is warned
+about.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error
+
+__all__ = ["register"]
+
+
+def register(subparsers) -> None:
+    serve = subparsers.add_parser("serve", help="serve a study to participants' browsers",
+                                  description="Serve the participant's screen of a study in browsers.")
+    commands = serve.add_subparsers(dest="serve_command", metavar="WHAT")
+    serve.set_defaults(handler=lambda args: (serve.print_help(), EXIT_USAGE)[1])
+    study = commands.add_parser(
+        "study", help="a study: links URL?participant=CODE, each visitor their own app",
+        description="Serve a study: URL/?participant=CODE starts or resumes that code; URL/ alone "
+        "issues a fresh code (recording PROLIFIC_PID, STUDY_ID and SESSION_ID if the link has them).")
+    study.add_argument("file", nargs="?", metavar="FILE", help="study definition (default: the bundled study)")
+    study.add_argument("--db", required=True, metavar="DB",
+                       help="SQLite file or postgresql://user@host/dbname (created if missing)")
+    study.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, "
+                       "this machine only)")
+    study.add_argument("--port", type=positive_int, default=8000, help="port (default 8000)")
+    study.add_argument("--public-url", metavar="URL",
+                       help="the address participants use, if not http://HOST:PORT (a proxy in front)")
+    study.add_argument("--max-sessions", type=positive_int, default=30, metavar="N",
+                       help="at most N participants' apps at once; more get 'try again in a minute' (default 30)")
+    study.set_defaults(handler=_serve)
+
+
+def _serve(args) -> int:
+    import asyncio
+
+    from grammar.errors import HltlError
+    from hltl_tui.study_view import read_study
+    from studies.store import Store
+
+    try:
+        import textual_serve  # noqa: F401
+    except ImportError:
+        print("hltl serve: error: serving needs textual-serve: pip install 'hltl-tui[serve]'", file=sys.stderr)
+        return EXIT_INPUT
+    from hltl_tui.serving import StudyServer, loopback
+
+    try:
+        study = read_study(args.file)
+        Store(args.db).close()  # reachable, and a study database (created if new)
+    except HltlError as error:
+        print_error(error)
+        return EXIT_INPUT
+    if not loopback(args.host):
+        print(f"hltl serve: warning: listening on {args.host}: other machines can reach this study. "
+              "Put an HTTPS proxy in front (links carry participant codes) and give --public-url.",
+              file=sys.stderr)
+    server = StudyServer(study, args.db, study_path=args.file, host=args.host, port=args.port,
+                         public_url=args.public_url, max_sessions=args.max_sessions)
+    try:
+        asyncio.run(server.serve(announce=lambda line: print(line, flush=True)))
+    except OSError as error:  # the port is taken, the address is not this machine's
+        print(f"hltl serve: error: cannot listen on {args.host}:{args.port}: {error.strerror or error}",
+              file=sys.stderr)
+        return EXIT_INPUT
+    return EXIT_OK
