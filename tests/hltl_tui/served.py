@@ -21,35 +21,19 @@ from pathlib import Path
 import aiohttp
 
 from tests.studies.conftest import ENV, hltl_command
+from tests.studies.fixtures import MINIMAL
 
 __all__ = ["Server", "Visitor", "free_port", "app_processes", "AnswerWatch", "SERVED_STUDY"]
 
-# The served tests' study: consent, then four items that option 1 answers, nothing after.
-SERVED_STUDY = """\
-study: {id: served, title: Served study, version: 1, completion: {code: C0MPL3TE, url: 'https://panel.example/done'}}
-propositions: [p, q]
-pages:
-  - {id: consent, kind: consent, title: Hello, text: "Do you agree to take part?"}
-items:
-  - id: pref
-    kind: preference
-    prompt: Do p, then q.
-    forms:
-      standard: F (p & F q)
-      hierarchical: |
-        root = F (a & F b)
-        a = F p
-        b = F q
-  - id: obj
-    kind: choice
-    forms: {standard: F p, hierarchical: "root = F a\\na = F p"}
-    options: [p happens, q happens]
-    correct: 0
-  - {id: att, kind: attention, prompt: Pick the first option., options: [first, second], correct: 0}
-groups:
-  - {id: g, items: [pref, obj, att]}
-flow: [consent, g]
-"""
+# The served tests' study: the studies tests' minimal one (consent, then items that option 1
+# answers, nothing after), with a completion code and an attention check.
+SERVED_STUDY = MINIMAL.replace(
+    "study: {id: s, title: T, version: 1}",
+    "study: {id: served, title: Served study, version: 1, completion: {code: C0MPL3TE, "
+    "url: 'https://panel.example/done'}}").replace(
+    "groups:\n  - {id: g, items: [pref, obj]}",
+    "  - {id: att, kind: attention, prompt: Pick the first option., options: [first, second], correct: 0}\n"
+    "groups:\n  - {id: g, items: [pref, obj, att]}")
 ITEMS = 4
 
 
