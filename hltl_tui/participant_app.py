@@ -83,7 +83,6 @@ def make_participant_app(visit: Visit):
             self.call_from_thread(self.entered, study, store, entered)
 
         def entered(self, study, store, entered) -> None:
-            self.title = study.title
             self.push_screen(ParticipantScreen(store, entered.record, entered.session,
                                                completion=study.completion))
 

@@ -172,14 +172,16 @@ class ParticipantScreen(Screen[Left]):
         else:
             self._finish()
 
-    def _show_item(self) -> None:
-        """Show the item; its clock (and countdown) start only while it is in front."""
+    def _show_item(self, *, again: bool = False) -> None:
+        """Show the item; its clock (and countdown) start only while it is in front.  Shown
+        ``again`` (uncovered), its clock restarts but a key is not taken as a double press."""
         self._stop_countdown()
         item = self.session.item
         self.query_one(StepView).show_item(item, self.session.current, self.study.notation,
                                            self._whereabouts())
         self._enter("item")
-        self._step_shown_at = time.monotonic()
+        if not again:
+            self._step_shown_at = time.monotonic()
         if not self.is_current:
             return  # covered: on_screen_resume presents it
         self.session.present()
@@ -198,7 +200,7 @@ class ParticipantScreen(Screen[Left]):
         """In front again: the item is shown anew and its clock restarts (the time behind a
         dialog is not the participant's)."""
         if self.phase == "item":
-            self._show_item()
+            self._show_item(again=True)
 
     def _whereabouts(self) -> str:
         answered, total = self.session.progress()
