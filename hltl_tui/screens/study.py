@@ -22,12 +22,14 @@ from grammar.errors import HltlError
 from hltl_tui.keymap import STUDY, bindings
 from hltl_tui.screens.message import report_error
 from hltl_tui.study_view import describe, read_study
-from hltl_tui.widgets.study_results import ResultsPanel, load_report
+from hltl_tui.widgets.study_results import ResultsPanel, load_report, load_status
 from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
 from studies import runner
 from studies.session import monotonic_ms
 
 __all__ = ["StudyScreen"]
+
+RESULTS_EVERY = 5.0  # seconds between refreshes of the Results tab while it shows
 
 
 class StudyScreen(Screen):
@@ -45,9 +47,10 @@ class StudyScreen(Screen):
             self.study, self.problem = study, problem  # study None: the problem says why
 
     class ResultsReady(Message):
-        def __init__(self, outcome: dict | str):
+        def __init__(self, outcome: dict | str, status: list[str] = ()):
             super().__init__()
             self.outcome = outcome  # a report, or a sentence saying why there is none
+            self.status = status  # how the study stands (hltl study status), line by line
 
     class WorkFailed(Message):
         def __init__(self, title: str, text: str):
@@ -61,6 +64,7 @@ class StudyScreen(Screen):
         self.study = None
         self.lock = None  # the researcher's passphrase (a ResearcherLock), set before the first start
         self.participant = None  # the ParticipantScreen while a participant has the screen
+        self._ticker = None  # refreshes the Results tab while it shows
         self._start_shown_at = 0.0  # time.monotonic() when the start panel came back
 
     def compose(self) -> ComposeResult:
@@ -204,24 +208,38 @@ class StudyScreen(Screen):
 
     def on_tabbed_content_tab_activated(self, event: TabbedContent.TabActivated) -> None:
         self.refresh_bindings()
+        if self._ticker is not None:
+            self._ticker.stop()
+            self._ticker = None
         if event.pane.id == "study-results":
             self.action_refresh_results()
+            self._ticker = self.set_interval(RESULTS_EVERY, self._refresh_quietly)
 
     def action_refresh_results(self) -> None:
         self.query_one(ResultsPanel).show_note("Computing the results...")
         self.compute_results()
 
+    def _refresh_quietly(self) -> None:
+        """While the Results tab shows and participants run (here or served), the figures follow."""
+        if self.app.screen is self:
+            self.compute_results(quiet=True)
+
     @work(thread=True, exclusive=True, group="study-results", exit_on_error=False)
-    def compute_results(self) -> None:
+    def compute_results(self, quiet: bool = False) -> None:
+        status = ()
         try:
             outcome = load_report(self.launch.store)
+            if self.study is not None:
+                status = load_status(self.launch.store, self.study)
         except HltlError as error:
             outcome = f"Cannot read the results: {describe(error)}"
-            self._post_unless_replaced(self.WorkFailed("Cannot read the results", describe(error)))
-        self._post_unless_replaced(self.ResultsReady(outcome))
+            if not quiet:
+                self._post_unless_replaced(self.WorkFailed("Cannot read the results", describe(error)))
+        self._post_unless_replaced(self.ResultsReady(outcome, status))
 
     def on_study_screen_results_ready(self, message: ResultsReady) -> None:
         panel = self.query_one(ResultsPanel)
+        panel.show_status(message.status)
         if isinstance(message.outcome, str):
             panel.show_note(message.outcome)
         else:

@@ -14,9 +14,9 @@ from textual.containers import VerticalScroll
 from textual.widgets import DataTable, Static
 
 from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
-                                 participants_line, show, task_rows)
+                                 participants_line, show, status_lines, task_rows)
 
-__all__ = ["ResultsPanel", "load_report", "NO_ANSWERS"]
+__all__ = ["ResultsPanel", "load_report", "load_status", "NO_ANSWERS"]
 
 NO_ANSWERS = "No answers yet"
 
@@ -41,6 +41,19 @@ def load_report(store_path: str) -> dict | str:
     return report
 
 
+def load_status(store_path: str, study) -> list[str]:
+    """How the study stands (``hltl study status``'s lines); none before the store exists."""
+    from studies.database import is_url
+
+    if not (is_url(store_path) or Path(store_path).is_file()):
+        return []
+    from studies.status import status_report
+    from studies.store import Store
+
+    with Store(store_path, create=False) as store:
+        return status_lines(status_report(store.sessions(), study))
+
+
 def summary_line(report: dict) -> str:
     """Who counts: the CLI's first line, with the excluded codes and the attention checks."""
     excluded = ", ".join(p["participant"] for p in report["excluded"])
@@ -51,6 +64,7 @@ def summary_line(report: dict) -> str:
 
 class ResultsPanel(VerticalScroll):
     def compose(self) -> ComposeResult:
+        yield Static("", id="results-status", markup=False)
         yield Static("Open this tab or press F5 to compute the results.", id="results-summary",
                      markup=False)
         overview = DataTable(id="results-overview", cursor_type="row", zebra_stripes=True)
@@ -61,6 +75,10 @@ class ResultsPanel(VerticalScroll):
         tasks.add_columns(*TASK_COLUMNS)
         tasks.border_title = TASKS_TITLE
         yield tasks
+
+    def show_status(self, lines) -> None:
+        """Sessions running, completed and declined; the orders and arms drawn so far."""
+        self.query_one("#results-status", Static).update("\n".join(lines))
 
     def show_note(self, text: str) -> None:
         """A sentence instead of tables: no answers yet, computing, or a problem."""

@@ -886,3 +886,25 @@ def test_a_study_loader_that_crashes_leaves_no_loading_note_and_reload_works(tmp
         assert "Tiny study" in text_of(screen, "#study-which")
 
     run(launch_for(tmp_path), steps)
+
+
+def test_the_results_tab_shows_how_the_study_stands_and_follows_it_while_it_runs(tmp_path, monkeypatch):
+    """Issue 13: the figures of hltl study status, refreshed while participants run elsewhere."""
+    from hltl_tui.screens import study as study_module
+
+    monkeypatch.setattr(study_module, "RESULTS_EVERY", 0.2)
+    launch = launch_for(tmp_path)
+    _complete_by_script(launch.store, STUDY, "P-A")
+    seen = []
+
+    async def steps(app, screen, pilot):
+        await _show_results(app, pilot, "ctrl+t")
+        seen.append(text_of(screen, "#results-status"))
+        _complete_by_script(launch.store, STUDY, "P-B")  # a participant served elsewhere
+        await until(pilot, lambda: "2 completed" in text_of(screen, "#results-status"))
+        seen.append(text_of(screen, "#results-summary"))
+
+    run(launch, steps)
+    assert seen[0].startswith("sessions: 0 running, 1 completed, 0 declined")
+    assert "item orders drawn" in seen[0] or "form-first arms" in seen[0]
+    assert seen[1].startswith("participants: 2, valid: 2")
