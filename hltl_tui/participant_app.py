@@ -8,8 +8,9 @@ screen, no results, no researcher's key and no file name on screen: the door
 (:func:`studies.runner.enter`) starts, resumes or ends the code's session, or says why
 it cannot.
 
-A process whose server died (its parent is gone) quits on its own within a second,
-letting its claim go, so no orphan holds a participant's session.
+A process whose server died ends with it (on Linux the kernel ends it at once; elsewhere a
+thread notices within a second), so no orphan holds a participant's session: a claim dies
+with its process.
 """
 
 from __future__ import annotations
@@ -108,21 +109,42 @@ def make_participant_app(visit: Visit):
 
 def watch_parent(app) -> None:
     """Quit when the process that started this one (the server) is gone: an orphan would keep
-    its claim on the participant's session alive through its heartbeat."""
+    its claim on the participant's session alive through its heartbeat.  The app is asked to
+    exit (its store lets the claim go); if it has not within a few seconds, the process ends
+    anyway: every answer is committed already, and a dead process holds no claim."""
+    from textual import messages
+
     parent = os.getppid()
+    _die_with_parent()
 
     def watch() -> None:
         stop = threading.Event()
         while not stop.wait(ORPHAN_CHECK_SECONDS):
             if os.getppid() != parent:
                 try:
-                    app.call_from_thread(app.exit, 0)
-                except Exception:  # noqa: BLE001 - the app is already going
+                    app.post_message(messages.ExitApp())  # thread-safe, and it never waits
+                except Exception:  # noqa: BLE001 - the app is going already
                     pass
-                if not stop.wait(3.0):  # a clean exit closes the store; past that, go at once
-                    os._exit(0)
+                stop.wait(3.0)
+                os._exit(0)
 
     threading.Thread(target=watch, name="orphan-watch", daemon=True).start()
+
+
+def _die_with_parent() -> None:
+    """On Linux, ask the kernel to end this process the moment its parent dies (at once, even
+    with every core busy); elsewhere the watching thread does it."""
+    import ctypes
+    import signal
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
 
 
 def main(argv=None) -> int:

@@ -138,8 +138,9 @@ class StudyServer:
 
     # --- the door ----------------------------------------------------------------------------
     async def door(self, request: web.Request) -> web.StreamResponse:
+        from studies.model import StudyError
         from studies.runner import new_code, resolve_code
-        from studies.store import Recruitment, valid_code
+        from studies.store import Recruitment, StoreUnavailable, valid_code
 
         panel = {key: request.query.get(key) for key in PANEL_KEYS}
         bad = [key for key, value in panel.items() if value is not None and not _PANEL_ID.match(value)]
@@ -147,27 +148,34 @@ class StudyServer:
             return self.notice(400, "This link is not valid", f"The link's {', '.join(bad)} is not valid: "
                                "check that you copied the whole link.")
         code = request.query.get("participant")
-        if code is None:
-            code = new_code()
-            recruitment = Recruitment(panel["PROLIFIC_PID"], panel["STUDY_ID"], panel["SESSION_ID"])
-            await self._with_store(lambda store: store.issue(code, recruitment))
-            raise web.HTTPSeeOther(f"/?participant={code}")
-        if not valid_code(code):
-            return self.notice(400, "This link is not valid", "The participant code in this link is not "
-                               "valid: check that you copied the whole link.")
         try:
+            if code is None:
+                code = new_code()
+                recruitment = Recruitment(panel["PROLIFIC_PID"], panel["STUDY_ID"], panel["SESSION_ID"])
+                await self._with_store(lambda store: store.issue(code, recruitment))
+                raise web.HTTPSeeOther(f"/?participant={code}")
+            if not valid_code(code):
+                return self.notice(400, "This link is not valid", "The participant code in this link is "
+                                   "not valid: check that you copied the whole link.")
             found = await self._with_store(lambda store: (resolve_code(store, code, exact_wins=False),
                                                          store.codes_like(code)))
-        except Exception as error:  # noqa: BLE001 - a code in two spellings, or a database problem
-            return self.notice(409, "This link needs the researcher", _words(error))
+        except StoreUnavailable:
+            return self.notice(503, "The study cannot be reached", "The study's database cannot be reached "
+                               "right now. Please try again in a minute: your link stays valid.",
+                               headers={"Retry-After": "60"})
+        except StudyError as error:  # a code in two spellings
+            return self.notice(409, "This link needs the researcher", "\n".join(
+                d.message for d in error.diagnostics))
         if not found[1]:
             return self.notice(404, "Unknown participant code", "There is no participant with the code in "
                                "this link. Check that you copied the whole link, or ask the researcher.")
         if self._full(found[0]):
             return self.notice(503, "The study is busy", "Many people are taking part right now. Please try "
                                "again in a minute: your link stays valid.", headers={"Retry-After": "60"})
+        now = asyncio.get_running_loop().time()
+        self.tickets = {t: kept for t, kept in self.tickets.items() if kept[1] > now}  # pages never opened
         ticket = secrets.token_urlsafe(16)
-        self.tickets[ticket] = (found[0], asyncio.get_running_loop().time() + TICKET_SECONDS)
+        self.tickets[ticket] = (found[0], now + TICKET_SECONDS)
         websocket = self.public_url.replace("http", "ws", 1) + f"/ws/{ticket}"
         font_size = request.query.get("fontsize", "16")
         page = PAGE.format(title=html.escape(self.study.title), websocket=html.escape(websocket),
@@ -253,8 +261,3 @@ def _bounded(value, default: int) -> int:
         return min(max(int(value), 10), 500)
     except (TypeError, ValueError):
         return default
-
-
-def _words(error: Exception) -> str:
-    diagnostics = getattr(error, "diagnostics", None)
-    return "\n".join(d.message for d in diagnostics) if diagnostics else "The study's database cannot be read now."

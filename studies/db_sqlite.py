@@ -48,9 +48,8 @@ class SqliteDatabase(Database):
 
     def prepare(self) -> None:
         self.run(f"PRAGMA busy_timeout = {int(BUSY_SECONDS * 1000)}")
-        version = self.one("PRAGMA user_version")["user_version"]
+        version, tables = self._schema()
         self.check_version(version)
-        tables = {row["name"] for row in self.all("SELECT name FROM sqlite_master WHERE type = 'table'")}
         if not self.create:
             if version == 0 or not set(TABLES) <= tables:
                 raise self.not_ours("it has no study tables")
@@ -63,9 +62,25 @@ class SqliteDatabase(Database):
         self.run("PRAGMA foreign_keys = ON")
         if version < SCHEMA_VERSION:
             with self.transaction():
-                for statement in self.schema_statements("INTEGER PRIMARY KEY"):
-                    self.run(statement)
-                self.run(f"PRAGMA user_version = {SCHEMA_VERSION}")
+                if self._version() < SCHEMA_VERSION:  # another process may have made it meanwhile
+                    for statement in self.schema_statements("INTEGER PRIMARY KEY"):
+                        self.run(statement)
+                    self.run(f"PRAGMA user_version = {SCHEMA_VERSION}")
+
+    def _schema(self) -> tuple[int, set[str]]:
+        """The schema version and the table names, read in one snapshot: a database another
+        process is creating right now is seen either empty or whole."""
+        with self.errors():
+            self._run("BEGIN", ())
+            try:
+                version = self._version()
+                tables = {row["name"] for row in self.all("SELECT name FROM sqlite_master WHERE type = 'table'")}
+            finally:
+                self._run("COMMIT", ())
+        return version, tables
+
+    def _version(self) -> int:
+        return self.one("PRAGMA user_version")["user_version"]
 
     def begin(self) -> None:
         self._run("BEGIN IMMEDIATE", ())

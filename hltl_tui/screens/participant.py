@@ -348,9 +348,10 @@ class ParticipantScreen(Screen[Left]):
             link.focus()
 
     def _close_store(self) -> None:
-        """Let the store go (its claims with it) in a thread of its own: closing writes."""
+        """Let the store go (its claims with it) in a thread of its own: closing writes.  A
+        process that ends meanwhile needs no release: a claim dies with its process."""
         if self.store is not None:
-            threading.Thread(target=self.store.close, name="store-close").start()
+            threading.Thread(target=self.store.close, name="store-close", daemon=True).start()
         self.store = None
 
     def _enter(self, phase: str) -> None:

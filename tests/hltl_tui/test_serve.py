@@ -194,6 +194,7 @@ def test_over_the_cap_a_visitor_is_asked_to_try_again_in_a_minute(served):
 
 
 PARTICIPANTS = 30
+ORPHANS_GO = 30.0  # s: the apps of a killed server quit by themselves (about 1-4 s; 2 cores, shared)
 
 
 def test_thirty_participants_at_once_lose_and_duplicate_nothing(served):
@@ -238,11 +239,11 @@ def test_a_server_killed_half_way_loses_nothing_and_everyone_resumes_from_their_
                 children = server.kill()
                 killed_at = time.monotonic()
                 seen["before"] = stored(db)
-                await asyncio.gather(*tasks, return_exceptions=True)  # their pages close
-                while any(alive(pid) for pid in children) and time.monotonic() - killed_at < 10:
+                while any(alive(pid) for pid in children) and time.monotonic() - killed_at < ORPHANS_GO:
                     await asyncio.sleep(0.05)
                 seen["orphans"] = [pid for pid in children if alive(pid)]
                 seen["orphans_gone_s"] = round(time.monotonic() - killed_at, 2)
+                await asyncio.gather(*tasks, return_exceptions=True)  # their pages have closed
                 with Store(db, create=False) as store:
                     seen["held"] = store.held_elsewhere()
                 server.start()  # on the same port: the links stay good
