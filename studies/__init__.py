@@ -1,8 +1,10 @@
-"""Comprehension studies: define (YAML), administer (a state machine), record (SQLite), analyse (pandas).
+"""Comprehension studies: define (YAML), administer (a state machine), record (SQLite or
+PostgreSQL), analyse (pandas).
 
 No UI code lives here: front ends (``hltl study``, the Textual app) drive
 :class:`studies.session.Session` and render the data it returns.  pandas and
-matplotlib are imported only by :mod:`studies.analysis` and :mod:`studies.figures`.
+matplotlib are imported only by :mod:`studies.analysis` and :mod:`studies.figures`, psycopg only
+by :mod:`studies.db_postgres`.
 
 >>> from studies import bundled_study
 >>> study = bundled_study()

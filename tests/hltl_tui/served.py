@@ -15,7 +15,6 @@ import socket
 import sqlite3
 import subprocess
 import time
-from datetime import datetime
 from pathlib import Path
 
 import aiohttp
@@ -23,7 +22,7 @@ import aiohttp
 from tests.studies.conftest import ENV, hltl_command
 from tests.studies.fixtures import MINIMAL
 
-__all__ = ["Server", "Visitor", "free_port", "app_processes", "AnswerWatch", "SERVED_STUDY"]
+__all__ = ["Server", "Visitor", "free_port", "app_processes", "alive", "AnswerWatch", "SERVED_STUDY", "ITEMS"]
 
 # The served tests' study: the studies tests' minimal one (consent, then items that option 1
 # answers, nothing after), with a completion code and an attention check.
@@ -212,6 +211,3 @@ class AnswerWatch:
     def count(self, code: str) -> int:
         return sum(1 for participant, _ in self.seen if participant == code)
 
-
-def stamp(text: str) -> float:
-    return datetime.fromisoformat(text).timestamp()

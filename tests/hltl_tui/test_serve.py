@@ -15,7 +15,7 @@ import pytest
 
 from studies.store import Store
 
-from tests.hltl_tui.served import ITEMS, SERVED_STUDY, AnswerWatch, Server, Visitor, alive, app_processes
+from tests.hltl_tui.served import ITEMS, AnswerWatch, Server, Visitor, alive, SERVED_STUDY
 from tests.studies.conftest import hltl
 
 SETTLE = 0.45  # a little over the participant screen's 0.3 s: keys sooner are taken as a double press

@@ -9,7 +9,6 @@ import os
 import re
 import shutil
 import sqlite3
-import stat
 import subprocess
 import tempfile
 from pathlib import Path
