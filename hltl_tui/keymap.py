@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "SCREEN_KEYS", "bindings"]
+__all__ = ["Key", "APP", "EDITOR", "PLAN", "STUDY", "PARTICIPANT", "SCREEN_KEYS", "bindings"]
 
 
 @dataclass(frozen=True)
@@ -62,15 +62,17 @@ PLAN = (
     Key("plan.form", "f9", "toggle_form", "Form (show/hide)", show=False),
 )
 
-STUDY = (
+STUDY = (  # the researcher's start panel and results
     Key("study.start", "ctrl+n", "start", "Start participant", priority=True),
     Key("study.resume", "ctrl+r", "resume", "Resume code", priority=True),
     Key("study.reload", "ctrl+l", "reload", "Reload study file", priority=True),
-    Key("study.next_participant", "ctrl+n", "next_participant", "Next participant", priority=True),
-    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False, group="answer by number")
-      for n in range(1, 10)),
     Key("study.results", "ctrl+t", "toggle_results", "Run / Results", priority=True),
     Key("study.refresh", "f5", "refresh_results", "Refresh results"),
+)
+
+PARTICIPANT = (  # what a participant can press: answers, and (at the terminal) the researcher's lock
+    *(Key(f"study.option_{n}", str(n), f"pick({n})", f"Answer {n}", show=False) for n in range(1, 10)),
+    Key("study.researcher", "ctrl+u", "unlock", "Researcher", priority=True),
 )
 
 
@@ -83,4 +85,4 @@ def bindings(keys) -> list:
                     group=groups.get(k.group)) for k in keys]
 
 
-SCREEN_KEYS = {"editor": EDITOR, "plan": PLAN, "study": STUDY}  # each mode's own keys
+SCREEN_KEYS = {"editor": EDITOR, "plan": PLAN, "study": STUDY, "participant": PARTICIPANT}  # each screen's own keys

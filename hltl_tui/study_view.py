@@ -9,10 +9,12 @@ No Textual and no console output here; each front end lays the pieces out.
 
 from __future__ import annotations
 
-__all__ = ["read_study", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
-           "readable", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
+from grammar.errors import HltlError
+
+__all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
+           "readable", "operator_rows", "finish_lines", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
            "participants_line",
-           "overview_rows", "task_rows"]
+           "overview_rows", "task_rows", "status_lines"]
 
 FORMS = ("standard", "hierarchical")
 PREFERENCE_QUESTION = "Which is easier to understand and clearer?"
@@ -30,16 +32,55 @@ def read_study(path: str | None):
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
 
+def describe(error: Exception) -> str:
+    """A user's error as text to read: diagnostics with their place, or the database's words."""
+    if isinstance(error, HltlError):
+        return "\n".join(d.message if d.file.startswith("<") else d.render() for d in error.diagnostics)
+    return f"database error: {error}"
+
+
 # --- what a participant reads -------------------------------------------------------------------
 
 
-def readable(text: str, form: str | None) -> str:
-    """A formula (or hierarchical spec) in Unicode notation, the way participants read it."""
-    from grammar import load_spec, parse_formula, to_unicode
+def readable(text: str, form: str | None, notation: str = "unicode") -> str:
+    """A formula (or hierarchical spec) in the study's notation (``unicode`` or ``ascii``), the
+    way participants read it."""
+    from grammar import load_spec, parse_formula
+    from grammar.printer import render
 
     if form == "hierarchical":
-        return load_spec(text).to_text("unicode").rstrip()
-    return to_unicode(parse_formula(text))
+        return load_spec(text).to_text(notation).rstrip()
+    return render(parse_formula(text), notation)
+
+
+def operator_rows(study) -> list[tuple[str, str]]:
+    """(example, meaning) for each operator the study's formulas use, spelt in its notation:
+    the table an instructions page with ``operators: true`` shows, so the intro explains the
+    symbols the items show."""
+    from grammar.operators import by_spelling, operators
+    from grammar.parser import lark_parser
+
+    used = set()
+    for text in _formula_texts(study):
+        for line in text.splitlines():
+            try:
+                used.update(op.name for token in lark_parser().lex(line) if (op := by_spelling(str(token))))
+            except Exception:  # noqa: BLE001 - the schema checked every formula; a lexer quirk hides a row only
+                continue
+    rows = []
+    for op in operators().values():
+        if op.name in used:
+            sign = op.unicode if study.notation == "unicode" else op.ascii
+            example = {0: sign, 1: f"{sign} p"}.get(op.arity, f"p {sign} q")
+            rows.append((example, op.meaning))
+    return rows
+
+
+def _formula_texts(study):
+    for item in study.items:
+        yield from (text for _, text in item.forms) if item.forms else ((item.formula or ""),)
+    for page in study.pages:
+        yield from (example.formula for example in page.examples)
 
 
 def shown_forms(step) -> tuple[str, str]:
@@ -48,9 +89,9 @@ def shown_forms(step) -> tuple[str, str]:
     return step.first, other
 
 
-def example_rows(page) -> list[tuple[str, str]]:
-    """A page's examples as (formula in Unicode, meaning)."""
-    return [(readable(example.formula, "standard"), example.explanation) for example in page.examples]
+def example_rows(page, notation: str = "unicode") -> list[tuple[str, str]]:
+    """A page's examples as (formula in the study's notation, meaning)."""
+    return [(readable(example.formula, "standard", notation), example.explanation) for example in page.examples]
 
 
 def trace_text(trace) -> str:
@@ -64,6 +105,20 @@ def declined_line(code: str, answered: int) -> str:
         return f"Participant {code} declined to take part; no answers were recorded."
     return (f"Participant {code} declined to take part; the {answered} answers given before stay in "
             "the database, in a declined session (the analysis leaves them out).")
+
+
+def finish_lines(status: str, counts: tuple[int, int] | None, completion) -> str:
+    """The finish page of a completed (or, come back to, ended) session: thanks, and for a
+    recruited participant the completion code and where to go back to."""
+    if status == "declined":
+        return "You declined to take part in this study; nothing more is asked of you."
+    lines = ["Done, thank you! " + (f"All {counts[0]} of {counts[1]} answers are saved." if counts
+                                    else "You have completed this study.")]
+    if completion is not None and completion.code:
+        lines.append(f"Your completion code: {completion.code}")
+    if completion is not None and completion.url:
+        lines.append(f"Return to the study's website to finish: {completion.url}")
+    return "\n\n".join(lines)
 
 
 # --- what a researcher reads --------------------------------------------------------------------
@@ -93,3 +148,22 @@ def task_rows(report: dict) -> list[tuple[str, ...]]:
     return [(row["task"], row["kind"], row["form"] or "", str(row["n"]), show(row["accuracy"], " %"),
              show(row["mean_seconds"], " s"), show(row["preference_hierarchical"], " %"))
             for row in report["per_task"]]
+
+
+def status_lines(report: dict) -> list[str]:
+    """``hltl study status`` above its table (the app's results show them too): the counts,
+    and how often each order and each form-first arm was drawn."""
+    lines = [f"sessions: {report['running']} running, {report['completed']} completed, "
+             f"{report['declined']} declined"]
+    if report.get("other_study_files"):
+        lines.append(f"({report['other_study_files']} sessions of another version of the study file "
+                     "are not counted)")
+    orders, arms = report["orders"], report["arms"]
+    if orders:
+        counts = sorted((o["count"] for o in orders), reverse=True)
+        lines.append(f"item orders drawn: {len(orders)} different, each {counts[-1]}-{counts[0]} times")
+    if arms:
+        lines.append("form-first arms (hierarchical first): " + "; ".join(
+            f"{', '.join(a['hierarchical_first']) or 'none'}: {a['count']}" for a in arms[:8])
+            + ("; ..." if len(arms) > 8 else ""))
+    return lines

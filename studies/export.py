@@ -8,11 +8,30 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 from pathlib import Path
 
+from grammar.errors import Diagnostic
+from grammar.textfile import write_whole
+from studies.model import StudyError
 from studies.store import ANSWER_COLUMNS, Store
 
-__all__ = ["recorded_answers", "answers_csv", "figures_from"]
+__all__ = ["recorded_answers", "answers_csv", "write_answers_csv", "figures_from", "refuse_overwriting"]
+
+
+def refuse_overwriting(paths, store: Store, force: bool) -> None:
+    """Refuse outputs that would overwrite the database (or its -wal and -shm files, however the
+    path is spelt), and existing files unless ``force``: a reader never destroys data."""
+    protected = [path for path in store.files() if path.exists()]
+    for path in map(Path, paths):
+        if path.is_dir():
+            raise StudyError(Diagnostic("is a folder; name a file", str(path)))
+        if Path(os.path.realpath(path)) in store.files() or (
+                path.exists() and any(os.path.samefile(path, p) for p in protected)):
+            raise StudyError(Diagnostic(f"is the study database {store.path} (or one of its files); "
+                                        "writing there would destroy it: name another file", str(path)))
+        if path.exists() and not force:
+            raise StudyError(Diagnostic("exists already; give --force to replace it", str(path)))
 
 
 def recorded_answers(db: str | Path) -> list[dict]:
@@ -30,10 +49,24 @@ def answers_csv(rows) -> str:
     return out.getvalue()
 
 
-def figures_from(db: str | Path, folder: str | Path, **criteria) -> list[Path]:
-    """Analyse the answers in ``db`` (``criteria``: those of ``analysis.analyze``) and write the
-    figures into ``folder``; the files written."""
-    from studies.analysis import analyze, frame
-    from studies.figures import write_figures
+def write_answers_csv(db: str | Path, target: str | Path, *, force: bool = False) -> int:
+    """Write the answers of ``db`` to ``target`` as CSV, whole (never half a file, never over the
+    database, over an existing file only with ``force``); how many answers were written."""
+    with Store(db, create=False) as store:
+        refuse_overwriting([target], store, force)
+        rows = store.answers()
+    write_whole(target, answers_csv(rows))
+    return len(rows)
 
-    return write_figures(analyze(frame(recorded_answers(db)), **criteria), folder)
+
+def figures_from(db: str | Path, folder: str | Path, *, force: bool = False, **criteria) -> list[Path]:
+    """Analyse the answers in ``db`` (``criteria``: those of ``analysis.analyze``) and write the
+    figures into ``folder`` (refused over the database, over existing figures unless ``force``);
+    the files written."""
+    from studies.analysis import analyze, frame
+    from studies.figures import figure_paths, write_figures
+
+    with Store(db, create=False) as store:
+        refuse_overwriting(figure_paths(folder), store, force)
+        rows = store.answers()
+    return write_figures(analyze(frame(rows), **criteria), folder)

@@ -8,13 +8,15 @@ a file with several mistakes gets all of them in one run.
 from __future__ import annotations
 
 import difflib
+import math
 from dataclasses import replace
 from importlib import resources
 
 from grammar.errors import Diagnostic, HltlError
 from grammar.yamldoc import YamlDoc, load_yaml, render_path
 from studies.model import (
-    FORMS, KINDS, PAGE_KINDS, TRACE_OPTIONS, Example, Group, Item, Page, Study, StudyError,
+    FORMS, KINDS, NOTATIONS, PAGE_KINDS, TRACE_OPTIONS, Completion, Example, Group, Item, Page, Study,
+    StudyError,
 )
 
 __all__ = ["load_study", "bundled_study", "bundled_path"]
@@ -79,12 +81,13 @@ def build_study(doc, data) -> Study | None:
     items, item_paths = _items(doc, data.get("items"), propositions, header.get("time_limit"))
     groups = _groups(doc, data.get("groups"), items, item_paths)
     flow = _flow(doc, data.get("flow"), pages, groups)
-    _ids_unique(doc, pages, items, groups)
+    _ids_unique(doc, data)
     return Study(
         id=str(header.get("id", "")), title=str(header.get("title", "")),
         version=str(header.get("version", "")), propositions=tuple(propositions),
         pages=tuple(pages), items=tuple(items), groups=tuple(groups), flow=tuple(flow),
-        source=doc.text, filename=doc.filename,
+        source=doc.text, filename=doc.filename, notation=header.get("notation", NOTATIONS[0]),
+        completion=header.get("completion", Completion()),
     )
 
 
@@ -123,10 +126,19 @@ def _seconds(doc, mapping: dict, path, default=None) -> float | None:
     value = mapping.get("time_limit", default)
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0:
-        doc.error(path + ("time_limit",), "'time_limit' must be a positive number of seconds (or null)")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not _finite(value) or value <= 0:
+        doc.error(path + ("time_limit",), "'time_limit' must be a positive, finite number of seconds "
+                  "(or null)")
         return None
     return float(value)
+
+
+def _finite(value: int | float) -> bool:
+    """Not NaN or infinite, and small enough to be a float (YAML reads ``.nan`` and ``.inf``)."""
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 def _list(doc, value, path, what) -> list:
@@ -159,10 +171,34 @@ def _header(doc, value) -> dict:
         if value is not None:
             doc.error(("study",), "'study' must be a mapping with id, title, version")
         return {}
-    _known_keys(doc, value, ("study",), ("id", "title", "version", "time_limit"))
+    _known_keys(doc, value, ("study",), ("id", "title", "version", "time_limit", "notation", "completion"))
     for key in ("id", "title"):
         _text(doc, value, ("study",), key)
-    return {**value, "time_limit": _seconds(doc, value, ("study",))}
+    notation = value.get("notation", NOTATIONS[0])
+    if notation not in NOTATIONS:
+        doc.error(("study", "notation"), f"'notation' is one of {', '.join(NOTATIONS)}")
+        notation = NOTATIONS[0]
+    return {**value, "time_limit": _seconds(doc, value, ("study",)), "notation": notation,
+            "completion": _completion(doc, value.get("completion"))}
+
+
+def _completion(doc, value) -> Completion:
+    """``completion: {code: ..., url: ...}``: what the finish page gives a recruited participant."""
+    path = ("study", "completion")
+    if value is None:
+        return Completion()
+    if not isinstance(value, dict):
+        doc.error(path, "'completion' is a mapping with 'code' and/or 'url'")
+        return Completion()
+    _known_keys(doc, value, path, ("code", "url"))
+    code = _text(doc, value, path, "code", required=False) or None
+    url = _text(doc, value, path, "url", required=False) or None
+    if url is not None and not url.startswith(("https://", "http://")):
+        doc.error(path + ("url",), "'url' must be a web address (https://...)")
+        url = None
+    if code is None and url is None:
+        doc.error(path, "'completion' needs a 'code', a 'url' or both")
+    return Completion(code, url)
 
 
 def _propositions(doc, value) -> list[str]:
@@ -178,7 +214,7 @@ def _propositions(doc, value) -> list[str]:
 def _pages(doc, value) -> list[Page]:
     pages = []
     for _, entry, path in _entries(doc, value, ("pages",), "a page"):
-        _known_keys(doc, entry, path, ("id", "kind", "title", "text", "examples"))
+        _known_keys(doc, entry, path, ("id", "kind", "title", "text", "examples", "operators"))
         kind = entry.get("kind")
         if kind not in PAGE_KINDS:
             doc.error(path + ("kind",), f"page kind must be one of {', '.join(PAGE_KINDS)}")
@@ -193,7 +229,8 @@ def _pages(doc, value) -> list[Page]:
             _check_standard(doc, here + ("formula",), formula, None)
             examples.append(Example(formula, _text(doc, example, here, "explanation")))
         pages.append(Page(entry["id"], str(kind), _text(doc, entry, path, "title"),
-                          _text(doc, entry, path, "text"), tuple(examples)))
+                          _text(doc, entry, path, "text"), tuple(examples),
+                          _flag(doc, entry, path, "operators")))
     return pages
 
 
@@ -397,10 +434,30 @@ def _flow(doc, value, pages, groups) -> list[str]:
     return flow
 
 
-def _ids_unique(doc, pages, items, groups) -> None:
-    seen: dict[str, str] = {}
-    for section, things in (("pages", pages), ("items", items), ("groups", groups)):
-        for thing in things:
-            if thing.id in seen:
-                doc.error((section,), f"id '{thing.id}' is used twice (also in {seen[thing.id]})")
-            seen[thing.id] = section
+def _ids_unique(doc, data) -> None:
+    """Each id names one page, item or group: a repeat is reported at the repeated entry."""
+    seen: dict[str, tuple] = {}
+    for thing_id, path in _written_ids(data):
+        if thing_id in seen:
+            line, _ = doc.doc.position(seen[thing_id])
+            doc.error(path, f"id '{thing_id}' is used twice (also {render_path(seen[thing_id][:2])}, "
+                      f"line {line})")
+        else:
+            seen[thing_id] = path
+
+
+def _written_ids(data):
+    """(id, path of the entry's 'id') of every page, item and group as written; a choice item
+    stands for one id per form."""
+    for section in ("pages", "items", "groups"):
+        entries = data.get(section)
+        for index, entry in enumerate(entries if isinstance(entries, list) else ()):
+            if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
+                continue
+            path = (section, index, "id")
+            forms = entry.get("forms") if section == "items" and entry.get("kind") == "choice" else None
+            if isinstance(forms, dict):
+                for form in (f for f in FORMS if f in forms):
+                    yield f"{entry['id']}.{form}", path
+            else:
+                yield entry["id"], path

@@ -17,7 +17,7 @@ __all__ = ["main", "build_parser", "COMMANDS"]
 
 # Module names under hltl_tui.cli, in the order `hltl --help` lists them.
 COMMANDS = ("check", "flatten", "eval", "explain", "patterns", "pattern", "automaton", "compare", "example",
-            "equiv", "hierarchize", "plan", "study", "bench")
+            "equiv", "hierarchize", "plan", "study", "serve", "bench")
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 

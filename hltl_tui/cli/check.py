@@ -120,7 +120,7 @@ def _fix_file(path: str, text: str, check, args, show: bool) -> dict:
     left = outcome.analysis.diagnostics
     written = False
     if args.write and outcome.text != text:
-        from hltl_tui.files import write_whole
+        from grammar.textfile import write_whole
 
         try:
             write_whole(Path(path), outcome.text)

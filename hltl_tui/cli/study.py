@@ -12,10 +12,13 @@ import argparse
 import sys
 
 from grammar.textfile import read_text
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, print_error, print_json
+from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
+                                 print_error, print_json, seed_number)
 from hltl_tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]
+
+DB_HELP = "SQLite file, or postgresql://user@host/dbname (needs hltl-tui[postgres])"
 
 
 def register(subparsers) -> None:
@@ -37,31 +40,45 @@ def register(subparsers) -> None:
 
     run = commands.add_parser("run", help="administer the study to one participant")
     _study_options(run)
-    run.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="SQLite database (created if missing)")
+    run.add_argument("--db", required=True, metavar="DB", help=DB_HELP + " (created if missing)")
     who = run.add_mutually_exclusive_group()
     who.add_argument("--participant", metavar="CODE", help="pseudonymous code (default: a new one)")
     who.add_argument("--resume", metavar="CODE", help="continue the unfinished session of CODE")
     run.add_argument("--answers", metavar="ANSWERS.json",
                      help='scripted participant: {item id: {"answer": ..., "seconds": ...}}')
-    run.add_argument("--seed", type=int, metavar="N", help="seed of the randomised order")
-    run.add_argument("--pace", type=float, default=0.0, metavar="SECONDS",
+    run.add_argument("--seed", type=seed_number, metavar="N", help="seed of the randomised order")
+    run.add_argument("--pace", type=non_negative_seconds, default=0.0, metavar="SECONDS",
                      help="with --answers: wait this long before each answer (demos, crash tests)")
     run.set_defaults(handler=_run)
 
     analyze = commands.add_parser("analyze", help="tables and figures from recorded answers")
-    analyze.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="the study's SQLite database")
+    analyze.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
     analyze.add_argument("--min-accuracy", type=_fraction, default=None, metavar="X",
                          help="exclude participants whose objective accuracy is below X (0-1; default 0.5)")
-    analyze.add_argument("--max-attention-failures", type=int, default=None, metavar="N",
+    analyze.add_argument("--max-attention-failures", type=non_negative_int, default=None, metavar="N",
                          help="also exclude participants failing more than N attention checks")
     analyze.add_argument("--figures", metavar="DIR", help="write preferences.png and objective.png here")
     analyze.add_argument("--json", action="store_true", help="print the report as JSON")
+    analyze.add_argument("--force", action="store_true", help="replace figures that exist already")
     analyze.set_defaults(handler=_analyze)
 
     export = commands.add_parser("export", help="long-format CSV, one row per answer")
-    export.add_argument("--db", required=True, metavar="RESULTS.sqlite", help="the study's SQLite database")
+    export.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
     export.add_argument("--csv", required=True, metavar="FILE", help="output file ('-': stdout)")
+    export.add_argument("--force", action="store_true", help="replace FILE if it exists")
     export.set_defaults(handler=_export)
+
+    status = commands.add_parser("status", help="how a running study stands: sessions, orders, arms")
+    _study_options(status)
+    status.add_argument("--db", required=True, metavar="DB", help=DB_HELP)
+    status.add_argument("--json", action="store_true", help="print JSON")
+    status.set_defaults(handler=_status)
+
+    copy = commands.add_parser("copy", help="move a study's data to another database, checked")
+    copy.add_argument("--from", dest="source", required=True, metavar="DB1", help=DB_HELP)
+    copy.add_argument("--to", dest="target", required=True, metavar="DB2",
+                      help="an empty database: SQLite file (created) or postgresql:// URL")
+    copy.set_defaults(handler=_copy)
 
 
 def _study_options(parser) -> None:
@@ -91,7 +108,6 @@ def _fraction(text: str) -> float:
 
 def _reporting(handler):
     """Run a handler; a user's error becomes a one-screen message and exit code 1."""
-    import sqlite3
     from functools import wraps
 
     from grammar.errors import Diagnostic, HltlError
@@ -104,8 +120,6 @@ def _reporting(handler):
             print_error(error)
         except OSError as error:  # a figures directory that is a file, a full disk...
             print_error(HltlError(Diagnostic(error.strerror or str(error), str(error.filename or ""))))
-        except sqlite3.Error as error:  # e.g. the database stayed locked for 30 s
-            print_error(HltlError(Diagnostic(f"database error: {error}", getattr(args, "db", ""))))
         return EXIT_INPUT
     return wrapped
 
@@ -150,9 +164,6 @@ def _run(args) -> int:
         print("hltl study run: error: --seed cannot be used with --resume (the order was recorded "
               "when the session began)", file=sys.stderr)
         return EXIT_USAGE
-    if args.pace < 0:
-        print("hltl study run: error: --pace must be >= 0", file=sys.stderr)
-        return EXIT_USAGE
     study = read_study(_study_path(args))
     script = None
     if args.answers:
@@ -196,7 +207,15 @@ def _analyze(args) -> int:
     from studies.analysis import DEFAULT_MIN_ACCURACY, analyze, frame
     from studies.export import recorded_answers
 
-    rows = recorded_answers(args.db)
+    from studies.export import refuse_overwriting
+    from studies.store import Store
+
+    with Store(args.db, create=False) as store:
+        if args.figures:
+            from studies.figures import figure_paths
+
+            refuse_overwriting(figure_paths(args.figures), store, args.force)
+        rows = store.answers()
     minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
     report = analyze(frame(rows), min_accuracy=minimum, max_attention_failures=args.max_attention_failures)
     written = []
@@ -233,21 +252,55 @@ def _print_report(report: dict, written) -> None:
 
 @_reporting
 def _export(args) -> int:
-    from studies.export import answers_csv, recorded_answers
+    from studies.export import answers_csv, recorded_answers, write_answers_csv
 
-    rows = recorded_answers(args.db)
-    text = answers_csv(rows)
     if args.csv == "-":
-        sys.stdout.write(text)
+        sys.stdout.write(answers_csv(recorded_answers(args.db)))
         return EXIT_OK
-    try:
-        with open(args.csv, "w", newline="", encoding="utf-8") as out:
-            out.write(text)
-    except OSError as error:
-        from grammar.errors import Diagnostic, HltlError
+    count = write_answers_csv(args.db, args.csv, force=args.force)  # whole, then renamed; never over the db
+    print(f"wrote {count} answers to {args.csv}")
+    return EXIT_OK
 
-        raise HltlError(Diagnostic(error.strerror or str(error), args.csv)) from None
-    print(f"wrote {len(rows)} answers to {args.csv}")
+
+@_reporting
+def _status(args) -> int:
+    from studies.status import status_report
+    from studies.store import Store
+
+    study = read_study(_study_path(args))
+    with Store(args.db, create=False) as store:
+        report = status_report(store.sessions(), study)
+    if args.json:
+        print_json(report)
+        return EXIT_OK
+    from rich.console import Console
+    from rich.table import Table
+    from rich.text import Text
+
+    from hltl_tui.study_view import status_lines
+
+    console = Console(highlight=False)
+    for line in status_lines(report):
+        console.print(Text(line))
+    table = Table("code", "status", "answers", "timed out", "minutes", title="Participants")
+    for row in report["participants"]:
+        table.add_row(*map(Text, (row["code"], row["status"], str(row["answers"]), str(row["timed_out"]),
+                                  f"{row['minutes']:.1f}")))
+    console.print(table)
+    return EXIT_OK
+
+
+@_reporting
+def _copy(args) -> int:
+    from studies.copying import copy_study
+    from studies.store import Store
+
+    with Store(args.source, create=False) as source, Store(args.target) as target:
+        before, after = copy_study(source, target)
+    for mine, theirs in zip(before, after):
+        print(f"{mine.table}: {mine.rows} rows, sha256 {mine.sha256[:16]} -> {theirs.rows} rows, "
+              f"sha256 {theirs.sha256[:16]}")
+    print(f"copied {source.where} to {target.where}: every table's count and checksum match")
     return EXIT_OK
 
 
@@ -292,16 +345,19 @@ def _show_page(console, session) -> bool:
     from rich.table import Table
     from rich.text import Text
 
-    from hltl_tui.study_view import example_rows
+    from hltl_tui.study_view import example_rows, operator_rows
 
     # Every study text is Text: a study's '[' is a bracket, not Rich markup.
     page = session.study.page(session.current.id)
     console.print(Panel(Text(page.text.strip()), title=Text(page.title), expand=False))
-    if page.examples:
-        table = Table("formula", "meaning", show_lines=True)
-        for row in example_rows(page):
-            table.add_row(*map(Text, row))
-        console.print(table)
+    study = session.study
+    for show, columns, rows in ((page.operators, ("operator", "meaning"), lambda: operator_rows(study)),
+                                (page.examples, ("formula", "meaning"), lambda: example_rows(page, study.notation))):
+        if show:
+            table = Table(*columns, show_lines=True)
+            for row in rows():
+                table.add_row(*map(Text, row))
+            console.print(table)
     if page.kind == "consent":
         return Confirm.ask("Do you agree to take part?")
     Prompt.ask("[dim]press Enter to continue[/]", default="", show_default=False)
@@ -324,13 +380,13 @@ def _ask_item(console, session):
     if item.kind == "preference":
         order = shown_forms(step)
         for label, form in zip("AB", order):
-            console.print(Panel(Text(readable(item.formula_of(form), form)), title=f"formula {label}",
+            console.print(Panel(Text(readable(item.formula_of(form), form, session.study.notation)), title=f"formula {label}",
                                 expand=False))
         session.present()
         reply = Prompt.ask(PREFERENCE_QUESTION, choices=["A", "B"])
         return order["AB".index(reply)]
     if item.formula:
-        console.print(Panel(Text(readable(item.formula, item.form)), expand=False))
+        console.print(Panel(Text(readable(item.formula, item.form, session.study.notation)), expand=False))
     if item.trace:
         console.print(Panel(Text(trace_text(item.trace)), title="what the robot did", expand=False))
     for number, option in enumerate(item.options, 1):

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Callable
 
 from grammar.errors import HltlError
-from hltl_tui.files import write_whole
+from grammar.textfile import write_whole
 from hltl_tui.screens.message import ConfirmDialog, PathDialog
 
 __all__ = ["save_as", "text_writer", "study_csv", "study_figures"]
@@ -71,12 +71,10 @@ def _write(screen, write: Callable[[Path], str], path: Path) -> None:
 
 def study_csv(app) -> None:
     """The study database's answers as CSV, one row per answer (``hltl study export``'s file)."""
-    from studies.export import answers_csv, recorded_answers
+    from studies.export import write_answers_csv
 
-    def write(path: Path) -> str:
-        rows = recorded_answers(app.launch.store)
-        write_whole(path, answers_csv(rows))
-        return f"wrote {len(rows)} answers to {path}"
+    def write(path: Path) -> str:  # replacing a file was asked about already
+        return f"wrote {write_answers_csv(app.launch.store, path, force=True)} answers to {path}"
 
     save_as(app.screen, f"Save the answers in {app.launch.store} as CSV:", "answers.csv", write)
 
@@ -87,7 +85,8 @@ def study_figures(app) -> None:
 
     def draw(folder: Path) -> None:  # a thread: pandas and matplotlib take seconds
         try:
-            said, severity = "wrote " + ", ".join(map(str, figures_from(app.launch.store, folder))), "information"
+            written = figures_from(app.launch.store, folder, force=True)
+            said, severity = "wrote " + ", ".join(map(str, written)), "information"
         except (OSError, HltlError) as error:
             reason = error.diagnostics[0].message if isinstance(error, HltlError) else error.strerror or error
             said, severity = f"could not write the figures: {reason}", "error"
