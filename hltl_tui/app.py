@@ -132,7 +132,7 @@ def make_app(launch: Launch = Launch()):
 
 def parse_args(argv=None) -> Launch:
     """The Launch a command line asks for; bad files raise HltlError (printed by ``main``)."""
-    from hltl_tui.cli.common import add_version
+    from hltl_tui.cli.common import DB_HELP, add_version
 
     parser = argparse.ArgumentParser(
         prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
@@ -144,8 +144,8 @@ def parse_args(argv=None) -> Launch:
                              "an @world line (default: office for a new file)")
     parser.add_argument("--mode", choices=MODES, default="editor", help="the screen to start on")
     parser.add_argument("--study", metavar="STUDY.yaml", help="study file (default: the bundled paper study)")
-    parser.add_argument("--db", dest="store", metavar="RESULTS.sqlite", default=Launch.store,
-                        help=f"the study's SQLite database, as in hltl study (default {Launch.store})")
+    parser.add_argument("--db", dest="store", metavar="DB", default=Launch.store,
+                        help=f"the study's database, as in hltl study: {DB_HELP} (default {Launch.store})")
     parser.add_argument("--store", dest="store", help=argparse.SUPPRESS)  # its name before --db
     add_version(parser)
     parser.add_argument("--keys", metavar="KEYS.yaml",

@@ -11,6 +11,7 @@ from pathlib import Path
 from grammar.errors import HltlError
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
+DB_HELP = "SQLite file, or postgresql://user@host/dbname (needs hltl-tui[postgres])"  # a study database
 
 
 def version_text(prog: str) -> str:

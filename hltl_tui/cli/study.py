@@ -12,13 +12,12 @@ import argparse
 import sys
 
 from grammar.textfile import read_text
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
+from hltl_tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
                                  print_error, print_json, seed_number)
 from hltl_tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]
 
-DB_HELP = "SQLite file, or postgresql://user@host/dbname (needs hltl-tui[postgres])"
 
 
 def register(subparsers) -> None:

@@ -31,7 +31,7 @@ def test_the_study_database_is_db_and_the_study_file_is_study_on_both():
     both = hltl("study", "check", study, "--study", "other.yaml")
     assert both.returncode == 2 and "two study files" in both.stderr
     for command in ("run", "analyze", "export"):
-        assert "--db RESULTS.sqlite" in hltl("study", command, "--help").stdout
+        assert "--db DB" in hltl("study", command, "--help").stdout
 
 
 def test_a_spec_with_children_is_composite_in_the_cli_as_in_the_app():
