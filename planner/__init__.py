@@ -18,7 +18,7 @@ from planner.plan import Plan, PlanResult, RobotStep, result_json
 from planner.planning import PlanOptions, parse_heuristics, plan
 from planner.problem import Problem, Robot, make_problem, robots_at
 from planner.scenario import Scenario, bundled_scenarios, load_scenario
-from planner.team import HEURISTICS
+from planner.heuristics import DEFAULT as HEURISTICS
 from planner.verify import verify_plan
 from planner.world import World
 from planner.world_format import bundled_world, load_world, parse_world

@@ -5,14 +5,16 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from planner.bounds import LowerBound
+from planner import heuristics
 from planner.extract import extract_plans
-from planner.guidance import CostToGo
+from planner.heuristics import parse_heuristics
+from planner.heuristics.order import leaf_precedence
 from planner.hierarchy import compile_hierarchy
 from planner.plan import PlanResult
 from planner.problem import Problem
 from planner.search import SearchLimits, dijkstra_search, pareto_search
-from planner.team import HEURISTICS, TeamModel, leaf_precedence
+from planner.task import PlanningTask
+from planner.team import TeamModel
 from planner.transition import transition_system, world_letters
 from planner.verify import verify_plan
 
@@ -23,7 +25,7 @@ DEFAULT_WEIGHT = 10.0
 
 @dataclass(frozen=True)
 class PlanOptions:
-    heuristics: frozenset[str] = field(default_factory=lambda: frozenset(HEURISTICS))
+    heuristics: frozenset[str] = field(default_factory=lambda: frozenset(heuristics.DEFAULT))
     weight: float = DEFAULT_WEIGHT   # automaton guidance: cost units per unit of task progress
     distance_weight: float = 2.0     # cost-to-go estimate: 1 = A*-like, > 1 greedier
     objective: str = "sum"           # sum | minmax
@@ -32,29 +34,6 @@ class PlanOptions:
     max_expanded: int | None = None
     decomposition_seconds: float | None = 5.0  # per automaton; past it, a sound subset is used
     below: float | None = None       # search only for plans cheaper than this (with "bound": exact)
-
-
-def parse_heuristics(text: str) -> frozenset[str]:
-    """``all``, ``none`` or a comma list of ``order``, ``switch``, ``automaton``, ``distance``, ``bound``.
-
-    ``bound`` (an admissible A* estimate, not in ``all``) keeps the search
-    optimal, so it does not mix with the guides that give optimality up.
-    """
-    text = text.strip().lower()
-    if text == "all":
-        return frozenset(HEURISTICS)
-    if text in ("none", ""):
-        return frozenset()
-    names = frozenset(part.strip() for part in text.split(","))
-    known = (*HEURISTICS, "bound")
-    unknown = names - set(known)
-    if unknown:
-        raise ValueError(f"unknown heuristic(s) {', '.join(sorted(unknown))}; "
-                         f"use all, none or a list of {', '.join(known)}")
-    if "bound" in names and names & {"automaton", "distance"}:
-        raise ValueError("'bound' keeps the search optimal: combine it with order or switch only, "
-                         "not with automaton or distance")
-    return names
 
 
 def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None, progress=None,
@@ -87,17 +66,13 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
     starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
     used = options.heuristics
-    task = TeamModel(hierarchy, systems, starts, order="order" in used, switch="switch" in used)
+    planning_task = PlanningTask(world, hierarchy, systems, starts)
+    weights = {"automaton": options.weight, "distance": options.distance_weight,
+               "bound": 1.0 if options.objective == "sum" else 1 - options.omega}
+    prunes, guide = heuristics.build(used, planning_task, weights)
+    task = TeamModel(planning_task, prunes)
     limits = SearchLimits(options.timeout, options.max_expanded, cancel, progress, options.below)
-    guide = None
-    if "bound" in used:  # A*: still optimal (parse_heuristics keeps it apart from the guides)
-        guide = LowerBound(hierarchy, systems, 1.0 if options.objective == "sum" else 1 - options.omega)
-    if used & {"automaton", "distance"}:
-        weight = options.weight if "automaton" in used else 0.0
-        cost_to_go = CostToGo(world, world_letters(world), hierarchy.specs, systems) \
-            if "distance" in used else None
-        guide = task.guide(weight, cost_to_go, options.distance_weight)
-    if options.objective != "sum" and not used & {"automaton", "distance"}:  # exact min-max (A* with bound)
+    if options.objective != "sum" and heuristics.admissible(used):  # exact min-max (A* with bound)
         found = pareto_search(task, len(robots), omega=options.omega, guide=guide, limits=limits)
     else:
         found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
@@ -106,7 +81,7 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     if found.status != "solved":
         return PlanResult(found.status, None, runtime_s=time.perf_counter() - started,
                           message=_why(found, hierarchy, used), **common)
-    precedes = task.precedes if task.use_order else leaf_precedence(hierarchy)
+    precedes = leaf_precedence(hierarchy)
     problems: tuple[str, ...] = ()
     for _, candidate in extract_plans(found.path, world, robots, systems, starts, hierarchy.names,
                                       precedes):

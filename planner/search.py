@@ -1,7 +1,7 @@
 """Dijkstra over a task's on-the-fly graph (the paper's Alg. 2).
 
 The search touches only ``task.initial_nodes()``, ``task.is_goal(node)``,
-``task.successors(node) -> [(node, robot, cost)]``, so tests can pass in toy
+``task.successors(node) -> [(node, robot, cost)]`` (a switch: robot None, cost 0), so tests can pass in toy
 tasks; ``guide(node)``, when given, is added to a node's cost in its priority.  Costs are kept
 per robot, which the min-max objective needs; ties break towards the costlier (deeper) node, then on a counter.
 """
@@ -92,7 +92,7 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
             if succ in closed:
                 continue
             generated += 1
-            if robot >= 0 and cost:
+            if cost:  # a robot's step (switches cost nothing and have no robot)
                 new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:]
             else:
                 new = costs
@@ -120,7 +120,7 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
     optimal.  A label is dropped when another at the same node costs no more for
     every robot: whatever follows it, follows the other at most as dearly.
     ``guide`` must then be an admissible, consistent estimate of the value still
-    to come (A*), such as ``planner.bounds.LowerBound`` scaled by ``1 - omega``.
+    to come (A*), such as ``planner.heuristics.bound.LowerBound`` scaled by ``1 - omega``.
     """
     started = time.perf_counter()
     deadline = None if limits.timeout is None else started + limits.timeout
@@ -159,7 +159,7 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
         expanded += 1
         for succ, robot, cost in task.successors(node):
             generated += 1
-            new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if robot >= 0 and cost else costs
+            new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if cost else costs
             known = labels.setdefault(succ, [])
             if any(all(a <= b for a, b in zip(old, new)) for old in known):
                 continue

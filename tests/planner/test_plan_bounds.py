@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from grammar import load_spec
 from grammar.printer import to_ascii
 from planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_world, plan, robots_at
-from planner.bounds import LowerBound, cheapest_assignment, finish_costs
+from planner.heuristics.bound import LowerBound, cheapest_assignment, finish_costs
 from planner.hierarchy import compile_hierarchy
 from planner.transition import transition_system, world_letters
 from tests.planner.test_plan_optimal import CASES, CORRIDOR
@@ -77,10 +77,12 @@ def test_the_bound_never_exceeds_the_optimum_on_the_office(seed):
     optimum = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=NONE, timeout=60))
     bounded = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=BOUND, timeout=60))
     _, hierarchy, systems, starts = _office_pieces("scenario1", robot)
+    from planner.task import PlanningTask
     from planner.team import TeamModel
 
-    start_node = TeamModel(hierarchy, systems, starts).initial_nodes()[0]
-    assert 0 < LowerBound(hierarchy, systems)(start_node) <= optimum.plan.total_cost
+    task = PlanningTask(scenario.world, hierarchy, systems, starts)
+    start_node = TeamModel(task).initial_nodes()[0]
+    assert 0 < LowerBound(task)(start_node) <= optimum.plan.total_cost
     assert bounded.plan.total_cost == optimum.plan.total_cost
     assert bounded.expanded < optimum.expanded
 

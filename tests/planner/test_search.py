@@ -22,7 +22,7 @@ class Graph:
 
 
 def test_cheapest_path_with_zero_cost_switches():
-    task = Graph({0: [(1, 0, 5), (2, -1, 0)], 2: [(3, 1, 1)], 3: [(1, 1, 1)]}, goals=[1])
+    task = Graph({0: [(1, 0, 5), (2, None, 0)], 2: [(3, 1, 1)], 3: [(1, 1, 1)]}, goals=[1])
     out = dijkstra_search(task, 2)
     assert out.status == "solved" and out.path == (0, 2, 3, 1) and out.costs == (0, 2)
 
