@@ -113,20 +113,32 @@ class Hierarchy:
         """
         out = list(qs)
         fired = 0
-        for i, table in enumerate(self.specs):
-            if table.leaf:
-                q = table.step[qs[i]][letter if i == leaf else 0]
-            else:
-                mask = 0
-                for bit, child in enumerate(table.children):
-                    if fired >> child & 1:
-                        mask |= 1 << bit
-                q = table.step[qs[i]][mask]
+        for i in self.leaves:
+            table = self.specs[i]
+            q = table.step[qs[i]][letter if i == leaf else 0]
             if table.accepting[q]:
                 fired |= 1 << i
                 q = table.initial
             out[i] = q
+        fired = self.complete_non_leaves(out, fired)
         return tuple(out), fired
+
+    def complete_non_leaves(self, states: list[int], fired: int) -> int:
+        """The non-leaf specs read, in post-order, which children completed (bits in ``fired``);
+        ``states`` (one per spec) is updated in place; returns ``fired`` with the non-leaves
+        that completed."""
+        for i in range(self.num_leaves, len(self.specs)):
+            table = self.specs[i]
+            mask = 0
+            for bit, child in enumerate(table.children):
+                if fired >> child & 1:
+                    mask |= 1 << bit
+            q = table.step[states[i]][mask]
+            if table.accepting[q]:
+                fired |= 1 << i
+                q = table.initial
+            states[i] = q
+        return fired
 
     def root_alive(self, qs: tuple[int, ...], done: int, dead: int = 0) -> bool:
         """Whether the root can still complete, given which specs can still fire.

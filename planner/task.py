@@ -9,6 +9,7 @@ speed while code reads its fields by name.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -25,6 +26,7 @@ class PlanningTask:
     hierarchy: Hierarchy
     systems: tuple[TransitionSystem, ...]  # per robot
     starts: tuple[int, ...]                # per robot: its start state id
+    check: Callable[[], None] | None = None  # raises planner.search.Stopped past the plan's budget
 
     @property
     def num_robots(self) -> int:

@@ -28,7 +28,7 @@ from planner.heuristics.switch import EssentialSwitches
 from planner.task import Node, PlanningTask
 
 __all__ = ["REGISTRY", "DEFAULT", "Heuristic", "Pruning", "Estimate", "parse_heuristics", "build",
-           "usage", "admissible"]
+           "usage", "admissible", "pruning", "exact"]
 
 REGISTRY: dict[str, type[Heuristic]] = {cls.name: cls for cls in (
     TemporalOrder, EssentialSwitches, AutomatonProgress, DistanceToGo, LowerBound)}
@@ -72,6 +72,17 @@ def parse_heuristics(text: str) -> frozenset[str]:
 def admissible(names) -> bool:
     """Whether every estimate among ``names`` is admissible (so the guided search stays exact)."""
     return all(REGISTRY[n].kind != "estimate" or REGISTRY[n].admissible for n in names)
+
+
+def pruning(names) -> frozenset[str]:
+    """The pruning heuristics among ``names``."""
+    return frozenset(n for n in names if REGISTRY[n].kind == "pruning")
+
+
+def exact(names) -> bool:
+    """Whether the search with ``names`` is exact for the team models: nothing pruned and
+    every estimate admissible (its costs are optima, its lower bounds hold)."""
+    return admissible(names) and not pruning(names)
 
 
 def build(names, task: PlanningTask, weights: Mapping[str, float]

@@ -25,7 +25,9 @@ class AutomatonProgress(Estimate):
         self._memo: dict = {}
 
     def __call__(self, node: Node) -> float:
-        return -self.progress(node.qs, node.done)
+        key = (node.qs, node.done)
+        found = self._memo.get(key)
+        return -(found if found is not None else self.progress(*key))
 
     def progress(self, qs: tuple[int, ...], done: int) -> int:
         """c_q: the summed progress of all leaves."""

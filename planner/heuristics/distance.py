@@ -21,7 +21,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from planner.heuristics.base import Estimate
-from planner.heuristics.completion import Completion, StepGraph, cost_to_accept
+from planner.heuristics.completion import Completion, StepGraph, cost_to_accept, remembered
 from planner.hierarchy import SpecTable
 from planner.task import Node, PlanningTask
 from planner.transition import world_letters
@@ -46,6 +46,7 @@ class DistanceToGo(Estimate):
         self._tables: dict[int, Completion] = {}
         plain = all(len(options) <= 1 for per_state in self.sufficient.values() for options in per_state)
         self._value = self._summed if plain else self._through_tree
+        self.__call__ = self._value  # what build() picks up: one call less per node
 
     def __call__(self, node: Node) -> float:
         return self._value(node)
@@ -64,7 +65,9 @@ class DistanceToGo(Estimate):
     def completion(self, leaf: int) -> Completion:
         found = self._tables.get(leaf)
         if found is None:
-            found = self._tables[leaf] = _cell_completion(self._world, self.h.specs[leaf])
+            spec, world = self.h.specs[leaf], self._world
+            found = self._tables[leaf] = remembered(
+                ("cells", world, spec), lambda: cost_to_accept(spec, relaxed_steps(world), check=self.task.check))
         return found
 
     def _summed(self, node: Node) -> int:
@@ -121,11 +124,6 @@ def sufficient_children(specs: tuple[SpecTable, ...]) -> dict[int, list[tuple[tu
             per_state.append(tuple(tuple(b for b in range(width) if m >> b & 1) for m in minimal))
         result[i] = per_state
     return result
-
-
-@lru_cache(maxsize=256)
-def _cell_completion(world: World, spec: SpecTable) -> Completion:
-    return cost_to_accept(spec, relaxed_steps(world))
 
 
 @lru_cache(maxsize=8)

@@ -20,7 +20,7 @@ from planner import PlanOptions, bundled_scenarios, load_scenario, make_problem,
 from planner.heuristics.bound import LowerBound, cheapest_assignment, finish_costs
 from planner.hierarchy import compile_hierarchy
 from planner.transition import transition_system, world_letters
-from tests.planner.test_plan_optimal import CASES, CORRIDOR
+from tests.planner.test_plan_optimal import CASES, CORRIDOR, ROOM
 
 NONE = frozenset()
 BOUND = frozenset({"bound"})
@@ -145,3 +145,111 @@ def test_scenario1_plans_reach_the_optimum(seed):
     result = plan(make_problem(scenario.world, scenario.spec, team))
     assert result.verified
     assert result.plan.total_cost == min(split, *chains)
+
+
+# --- every bound admissible: against the exact cost to go from every node of small worlds ---------
+
+WORLDS = {
+    "corridor": CORRIDOR,
+    "room": ROOM,
+    "camera": ('grid: ["*..*"]\nregions: {a: [[1, 1]], b: [[4, 1]]}\n'
+               "actions: {initial_mode: x, transitions: [[x, grab, h], [h, hold, h]], only_in: {grab: [a]}}\n"),
+}
+LEAVES = ["F a", "F b", "F (a & grab)", "F a & F b", "F (grab & X hold)", "F a & G !hold",
+          "F (b & X b)", "G !grab & F b"]
+ROOTS = {2: ["F p0 & F p1", "F (p0 & F p1)", "F p0 | F p1"],
+         3: ["F p0 & F p1 & F p2", "F (p0 & F (p1 & F p2))", "F (p0 & F p1) & F p2", "(F p0 | F p1) & F p2"]}
+
+
+def _exact_costs_to_go(model, limit: int = 40_000):
+    """Every node the team model reaches, with the cheapest cost from it to a goal (backward
+    Dijkstra over the whole reachable graph); None when it has more than ``limit`` nodes."""
+    import heapq
+
+    back: dict = {}
+    seen, stack, goals = set(model.initial_nodes()), list(model.initial_nodes()), []
+    while stack:
+        node = stack.pop()
+        if model.is_goal(node):
+            goals.append(node)
+            continue
+        for succ, _, cost in model.successors(node):
+            back.setdefault(succ, []).append((node, cost))
+            if succ not in seen:
+                if len(seen) >= limit:
+                    return None
+                seen.add(succ)
+                stack.append(succ)
+    to_go, heap = {}, [(0, i, g) for i, g in enumerate(goals)]
+    while heap:
+        c, i, node = heapq.heappop(heap)
+        if node in to_go:
+            continue
+        to_go[node] = c
+        for j, (pred, cost) in enumerate(back.get(node, ())):
+            if pred not in to_go:
+                heapq.heappush(heap, (c + cost, id(pred) + j, pred))
+    return seen, to_go
+
+
+@st.composite
+def small_problems(draw):
+    world_name = draw(st.sampled_from(sorted(WORLDS)))
+    world = parse_world(WORLDS[world_name])
+    width = draw(st.sampled_from([2, 3]))
+    leaves = draw(st.lists(st.sampled_from(LEAVES), min_size=width, max_size=width))
+    root = draw(st.sampled_from(ROOTS[width]))
+    text = f"root = {root}\n" + "".join(f"p{i} = {leaf}\n" for i, leaf in enumerate(leaves))
+    robots = draw(st.integers(1, 2))
+    starts = draw(st.lists(st.sampled_from(world.free_cells), min_size=robots, max_size=robots))
+    return world, load_spec(text), robots_at(world, starts)
+
+
+@settings(max_examples=40, deadline=None)
+@given(small_problems())
+def test_every_bound_is_admissible_from_every_node_of_small_worlds(problem_parts):
+    """The bound (singles, chains of leaves, their assignment to robots) never exceeds the
+    exact cost still to pay, at any node the team model reaches."""
+    from hypothesis import assume
+
+    from planner.automata import ltlf_to_dfa
+    from planner.heuristics.bound import bound_costs
+    from planner.task import PlanningTask
+    from planner.team import TeamModel
+
+    world, spec, robots = problem_parts
+    hierarchy = compile_hierarchy(spec, world_letters(world), ltlf_to_dfa)
+    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
+    starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
+    task = PlanningTask(world, hierarchy, systems, starts)
+    found = _exact_costs_to_go(TeamModel(task))
+    assume(found is not None)
+    nodes, to_go = found
+    bound = LowerBound(task)
+    checked = 0
+    for node in nodes:
+        if node not in to_go:
+            continue  # no plan from here: any estimate will do
+        checked += 1
+        assert bound(node) <= to_go[node], node
+        for leaf in bound.needed(node.qs, node.done):  # each needed leaf's table: its finisher pays that
+            tables = [bound_costs(hierarchy.specs[leaf], ts) for ts in systems]
+            assert min(table[q][node.robots[r]] for r, table in enumerate(tables)
+                       for q in bound.takeover[leaf][node.qs[leaf]]) <= to_go[node], (leaf, node)
+    assume(checked > 0)  # infeasible problems check nothing
+
+
+@pytest.mark.parametrize("world_text, starts, spec_text, depth", CASES)
+def test_the_bound_at_the_start_is_at_most_the_brute_force_optimum(world_text, starts, spec_text, depth):
+    from planner.automata import ltlf_to_dfa
+    from planner.task import PlanningTask
+    from planner.team import TeamModel
+    from tests.planner.test_plan_optimal import brute_force
+
+    world, spec = parse_world(world_text), load_spec(spec_text)
+    robots = robots_at(world, starts)
+    hierarchy = compile_hierarchy(spec, world_letters(world), ltlf_to_dfa)
+    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
+    task = PlanningTask(world, hierarchy, systems, tuple(ts.start(world, r.start) for ts, r in zip(systems, robots)))
+    optimum = brute_force(world, starts, spec, max_depth=depth)
+    assert min(LowerBound(task)(n) for n in TeamModel(task).initial_nodes()) <= optimum
