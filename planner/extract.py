@@ -18,6 +18,7 @@ verifies.
 
 from __future__ import annotations
 
+from planner.idle import settle, wait
 from planner.plan import Plan, RobotStep
 from planner.problem import Robot
 from planner.transition import TransitionSystem, step_cost
@@ -54,7 +55,8 @@ def segments(steps: list[Step | None]) -> list[list[Step]]:
 
 def extract_plans(path, world: World, robots: tuple[Robot, ...], systems: tuple[TransitionSystem, ...],
                   starts: tuple[int, ...], leaf_names: tuple[str, ...], precedes: tuple[int, ...]):
-    """``(layout, Plan)`` for each layout, most parallel first."""
+    """``(layout, Plan)`` for each layout, most parallel first (a layout in which some robot
+    cannot idle as the action model allows is left out)."""
     steps = path_steps(path)
     runs = segments(steps)
     layouts = {
@@ -63,8 +65,9 @@ def extract_plans(path, world: World, robots: tuple[Robot, ...], systems: tuple[
         "sequential": lambda: _sequential([s for s in steps if s is not None], len(robots)),
     }
     for name in LAYOUTS:
-        timeline = layouts[name]()
-        yield name, _to_plan(timeline, name, world, robots, systems, starts, leaf_names)
+        laid_out = _to_plan(layouts[name](), name, world, robots, systems, starts, leaf_names)
+        if laid_out is not None:
+            yield name, laid_out
 
 
 # --- layouts: per robot, a dict instant -> (state id, leaf) of its working instants ----
@@ -112,20 +115,38 @@ def _place(run: list[Step], start: int, timeline, robot_free=None) -> int:
     return max(clock.values())
 
 
-def _to_plan(layout, name, world, robots, systems, starts, leaf_names) -> Plan:
+def _to_plan(layout, name, world, robots, systems, starts, leaf_names) -> Plan | None:
+    """The plan as executed: working steps where the layout put them, real idle steps between
+    (``planner.idle``); costs are those of the steps.  None when some robot cannot idle."""
     timeline, horizon = layout
     steps = [[None] * len(robots) for _ in range(horizon + 1)]
-    costs = [0] * len(robots)
-    for r, ts in enumerate(systems):
-        state, leaf = starts[r], None
-        for t in range(horizon + 1):
-            if t in timeline[r]:
-                new, leaf = timeline[r][t]
-                costs[r] += step_cost(world, ts.states[state][0], ts.states[new][0], ts.states[new][2])
-                state = new
-            else:
-                leaf = None
-            cell, mode, action = ts.states[state]
+    costs = []
+    for r, (ts, robot) in enumerate(zip(systems, robots)):
+        trace = _executed(world, world.group(robot.group), ts, starts[r], timeline[r], horizon)
+        if trace is None:
+            return None
+        cost = 0
+        for t, (state, leaf) in enumerate(trace):
+            cell, mode, action = state
+            if t:
+                cost += step_cost(world, trace[t - 1][0][0], cell, action)
             steps[t][r] = RobotStep(cell, mode, action, world.labels(cell, action),
                                     None if leaf is None else leaf_names[leaf])
-    return Plan(robots, tuple(tuple(instant) for instant in steps), tuple(costs), name)
+        costs.append(cost)
+    return Plan(robots, tuple(tuple(instant) for instant in steps), tuple(costs), name, world.actions.default)
+
+
+def _executed(world, group, ts: TransitionSystem, start: int, working: dict, horizon: int):
+    """One robot's ``(state, leaf or None)`` per instant, or None if an idle gap has no steps."""
+    trace = [(ts.states[start], None)]
+    for t in sorted(working):
+        state_id, leaf = working[t]
+        target = ts.states[state_id]
+        fill = wait(world, group, trace[-1][0], t - len(trace), target)
+        if fill is None:
+            return None
+        trace += [(state, None) for state in fill] + [(target, leaf)]
+    fill = settle(world, group, trace[-1][0], horizon + 1 - len(trace))
+    if fill is None:
+        return None
+    return trace + [(state, None) for state in fill]

@@ -2,9 +2,10 @@
 
 ``steps[t][r]`` is robot ``r`` at instant ``t``: its cell, mode, the action it
 has just taken, its labels and the leaf spec it works on (None: idle, the
-paper's epsilon).  A robot that is idle and unchanged from ``t-1`` to ``t`` is
-*holding*: it waits in its full state at no cost, as robots do while others
-work.  Every other change is one step of its transition system.
+paper's epsilon).  Every instant after the first is one step of the robot's
+transition system, idle instants included (``planner.idle``: ``default`` in
+place where the action model allows it, which is free), and the plan's costs
+are those of its steps: 1 for moving plus 1 for any action but ``default``.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from planner.problem import Robot
 from planner.search import objective_value
 from planner.world import Cell
 
-__all__ = ["RobotStep", "Plan", "PlanResult", "is_hold", "result_json"]
+__all__ = ["RobotStep", "Plan", "PlanResult", "is_free", "result_json"]
 
 
 @dataclass(frozen=True)
@@ -27,17 +28,14 @@ class RobotStep:
     labels: frozenset[str]
     spec: str | None
 
-    def same_state(self, other: "RobotStep") -> bool:
-        return (self.cell, self.mode, self.action) == (other.cell, other.mode, other.action)
-
     def as_json(self) -> dict:
         return {"cell": list(self.cell), "mode": self.mode, "action": self.action,
                 "labels": sorted(self.labels), "spec": self.spec}
 
 
-def is_hold(before: RobotStep, after: RobotStep) -> bool:
-    """An idle robot that stays in its full state: no transition, no cost."""
-    return after.spec is None and before.same_state(after)
+def is_free(before: RobotStep, after: RobotStep, default: str = "default") -> bool:
+    """An idle step that costs nothing: the robot stays and takes the default action."""
+    return after.spec is None and before.cell == after.cell and after.action == default
 
 
 @dataclass(frozen=True)
@@ -46,6 +44,7 @@ class Plan:
     steps: tuple[tuple[RobotStep, ...], ...]
     costs: tuple[int, ...]          # per robot
     schedule: str = "sequential"    # how the searched path was laid out in time
+    default: str = "default"        # the world's free idle action
 
     @property
     def total_cost(self) -> int:
@@ -57,10 +56,10 @@ class Plan:
 
     @property
     def makespan(self) -> int:
-        """The last instant at which some robot is still working or moving."""
+        """The last instant at which some robot is still working, moving or paying."""
         last = 0
         for t in range(1, len(self.steps)):
-            if any(not is_hold(a, b) for a, b in zip(self.steps[t - 1], self.steps[t])):
+            if any(not is_free(a, b, self.default) for a, b in zip(self.steps[t - 1], self.steps[t])):
                 last = t
         return last
 
@@ -77,10 +76,10 @@ class Plan:
 
 @dataclass(frozen=True)
 class PlanResult:
-    """What ``planner.plan`` returns; ``plan`` is None unless ``status == "solved"``."""
+    """What ``planner.plan`` returns; ``plan`` is None unless solved (or unverified)."""
 
-    status: str              # solved | infeasible | timeout | node-budget | cancelled
-    plan: Plan | None
+    status: str              # solved | infeasible | timeout | node-budget | cancelled | unverified
+    plan: Plan | None        # with "unverified": the layout that failed, for a look
     objective: str
     omega: float
     expanded: int
@@ -89,6 +88,9 @@ class PlanResult:
     verified: bool = False
     problems: tuple[str, ...] = ()
     message: str = ""
+    search_cost: float | None = None   # the searched path in the team models (idle robots free)
+    lower_bound: float | None = None   # exact searches: no plan of the team models costs less
+    optimal: bool = False              # exact search: search_cost is the team models' optimum
 
     @property
     def cost(self) -> float | None:
@@ -99,7 +101,7 @@ def result_json(result: PlanResult, robots: tuple[Robot, ...]) -> dict:
     """The ``hltl plan --json`` document (schema in docs/planner.md)."""
     plan = result.plan
     return {
-        "status": result.status if result.status in ("solved", "infeasible") else "timeout",
+        "status": result.status,
         "objective": result.objective,
         "cost": None if plan is None else round(plan.cost(result.objective, result.omega), 6),
         "total_cost": None if plan is None else plan.total_cost,
@@ -109,5 +111,7 @@ def result_json(result: PlanResult, robots: tuple[Robot, ...]) -> dict:
         "verified": result.verified,
         "robots": [{"name": r.name, "start": list(r.start)} for r in robots],
         "steps": [] if plan is None else [[s.as_json() for s in instant] for instant in plan.steps],
-        "search": {"expanded": result.expanded, "generated": result.generated},
+        "search": {"expanded": result.expanded, "generated": result.generated,
+                   "cost": result.search_cost, "lower_bound": result.lower_bound,
+                   "optimal": result.optimal},
     }

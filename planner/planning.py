@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 from planner import heuristics
@@ -12,7 +11,7 @@ from planner.heuristics.order import leaf_precedence
 from planner.hierarchy import compile_hierarchy
 from planner.plan import PlanResult
 from planner.problem import Problem
-from planner.search import SearchLimits, dijkstra_search, pareto_search
+from planner.search import Deadline, SearchLimits, Stopped, dijkstra_search, objective_value, pareto_search
 from planner.task import PlanningTask
 from planner.team import TeamModel
 from planner.transition import transition_system, world_letters
@@ -40,57 +39,85 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
          to_dfa=None) -> PlanResult:
     """Search the hierarchical team models and return a verified plan or why there is none.
 
-    ``to_dfa(formula)`` builds automata (default: ``planner.automata.ltlf_to_dfa``);
-    ``cancel()`` is polled and ``progress(expanded, generated)`` called during the search.
+    ``options.timeout`` is one budget for everything: automata, heuristic tables and
+    search.  ``to_dfa(formula)`` builds automata (default: ``planner.automata.ltlf_to_dfa``
+    within what is left of the budget); ``cancel()`` is polled and
+    ``progress(expanded, generated)`` called during the search.
     """
-    started = time.perf_counter()
+    clock = Deadline(options.timeout, cancel)
     common = dict(objective=options.objective, omega=options.omega)
+    from planner.automata.limits import AutomatonTooLarge
+
+    try:
+        hierarchy = _compile(problem, options, clock, to_dfa)
+    except AutomatonTooLarge as error:  # out of time (or cancelled) building the automata
+        status = "cancelled" if error.cancelled else "timeout"
+        return PlanResult(status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
+                          message=_automata_stopped(error), **common)
+    world, robots = problem.world, problem.robots
+    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
+    starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
+    task = PlanningTask(world, hierarchy, systems, starts, clock.check)
+    try:
+        found = _search(task, options, clock, progress)
+    except Stopped as stop:  # while the heuristics built their tables
+        return PlanResult(stop.status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
+                          message=f"{stop.status} while the heuristics built their tables", **common)
+    exact = heuristics.exact(options.heuristics)
+    common.update(expanded=found.expanded, generated=found.generated,
+                  lower_bound=found.lower_bound if exact else None)
+    if found.status != "solved":
+        return PlanResult(found.status, None, runtime_s=clock.elapsed(),
+                          message=_why(found, options, clock.elapsed()), **common)
+    common.update(search_cost=objective_value(found.costs, options.objective, options.omega), optimal=exact)
+    return _laid_out(problem, task, found, clock, common)
+
+
+def _compile(problem: Problem, options: PlanOptions, clock: "Deadline", to_dfa):
+    from planner.automata.limits import Budget
+
     if to_dfa is None:
         from planner.automata import ltlf_to_dfa
 
-        def to_dfa(formula):  # the time budget covers building the automata too
-            return ltlf_to_dfa(formula, timeout=options.timeout, cancel=cancel)
-    world, robots = problem.world, problem.robots
-    from planner.automata.limits import AutomatonTooLarge, Budget
+        def to_dfa(formula):  # each automaton gets what is left of the one budget
+            return ltlf_to_dfa(formula, timeout=clock.remaining(), cancel=clock.cancel)
+    budget = Budget(timeout=clock.remaining(), cancel=clock.cancel)
+    return compile_hierarchy(problem.spec, world_letters(problem.world), to_dfa, check=lambda: budget.check(0),
+                             decomposition_seconds=options.decomposition_seconds)
 
-    budget = Budget(timeout=options.timeout, cancel=cancel)
-    try:
-        hierarchy = compile_hierarchy(problem.spec, world_letters(world), to_dfa,
-                                      check=lambda: budget.check(0),
-                                      decomposition_seconds=options.decomposition_seconds)
-    except AutomatonTooLarge as error:  # out of time (or cancelled) building the automata
-        status = "cancelled" if getattr(error, "cancelled", False) else "timeout"
-        return PlanResult(status, None, expanded=0, generated=0,
-                          runtime_s=time.perf_counter() - started,
-                          message=_automata_stopped(error), **common)
-    systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
-    starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
+
+def _search(task: PlanningTask, options: PlanOptions, clock: "Deadline", progress):
     used = options.heuristics
-    planning_task = PlanningTask(world, hierarchy, systems, starts)
     weights = {"automaton": options.weight, "distance": options.distance_weight,
                "bound": 1.0 if options.objective == "sum" else 1 - options.omega}
-    prunes, guide = heuristics.build(used, planning_task, weights)
-    task = TeamModel(planning_task, prunes)
-    limits = SearchLimits(options.timeout, options.max_expanded, cancel, progress, options.below)
-    if options.objective != "sum" and heuristics.admissible(used):  # exact min-max (A* with bound)
-        found = pareto_search(task, len(robots), omega=options.omega, guide=guide, limits=limits)
-    else:
-        found = dijkstra_search(task, len(robots), objective=options.objective, omega=options.omega,
-                                guide=guide, limits=limits)
-    common.update(expanded=found.expanded, generated=found.generated)
-    if found.status != "solved":
-        return PlanResult(found.status, None, runtime_s=time.perf_counter() - started,
-                          message=_why(found, hierarchy, used), **common)
-    precedes = leaf_precedence(hierarchy)
+    prunes, guide = heuristics.build(used, task, weights)
+    model = TeamModel(task, prunes)
+    limits = SearchLimits(clock.remaining(), options.max_expanded, clock.cancel, progress, options.below)
+    admissible = heuristics.admissible(used)
+    if options.objective != "sum" and admissible:  # exact min-max (A* with bound)
+        return pareto_search(model, task.num_robots, omega=options.omega, guide=guide, limits=limits)
+    return dijkstra_search(model, task.num_robots, objective=options.objective, omega=options.omega,
+                           guide=guide, limits=limits, reopen=admissible)
+
+
+def _laid_out(problem: Problem, task: PlanningTask, found, clock: "Deadline", common: dict) -> PlanResult:
+    """The cheapest layout of the searched path that verifies (the most parallel among equals);
+    never "solved" without one.  Waits a robot pays for (``planner.idle``) can make a layout
+    dearer than the search's cost."""
+    h = task.hierarchy
     problems: tuple[str, ...] = ()
-    for _, candidate in extract_plans(found.path, world, robots, systems, starts, hierarchy.names,
-                                      precedes):
-        problems = verify_plan(candidate, world, problem.spec)
+    layouts = extract_plans(found.path, problem.world, problem.robots, task.systems, task.starts, h.names,
+                            leaf_precedence(h))
+    candidate = None
+    for _, candidate in sorted(layouts, key=lambda laid: laid[1].cost(common["objective"], common["omega"])):
+        problems = verify_plan(candidate, problem.world, problem.spec)
         if not problems:
-            return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started,
-                              verified=True, message=_approximations(hierarchy), **common)
-    return PlanResult("solved", candidate, runtime_s=time.perf_counter() - started, verified=False,
-                      problems=problems, message="the plan failed verification (a planner bug)", **common)
+            return PlanResult("solved", candidate, runtime_s=clock.elapsed(), verified=True,
+                              message=_approximations(h), **common)
+    if candidate is None:
+        problems = ("in every layout some robot has no step it can take while it waits",)
+    return PlanResult("unverified", candidate, runtime_s=clock.elapsed(), verified=False, problems=problems,
+                      message="the plan failed verification (a planner bug)", **common)
 
 
 def _approximations(hierarchy) -> str:
@@ -101,15 +128,18 @@ def _approximations(hierarchy) -> str:
             "used, so robots hand over that spec at fewer points and the plan may cost more")
 
 
-def _why(found, hierarchy, used) -> str:
+def _why(found, options: PlanOptions, seconds: float) -> str:
+    used = options.heuristics
     if found.status == "infeasible":
-        pruned = used & {"order", "switch"}
+        if options.below is not None:
+            return f"no plan costs less than {options.below:g}"
+        pruned = sorted(heuristics.pruning(used))
         if pruned:
             return ("no plan exists in the team models pruned by the heuristic(s) "
-                    f"{', '.join(sorted(pruned))}; without them the search is complete")
+                    f"{', '.join(pruned)}; without them the search is complete")
         return "no plan exists: the hierarchical team models have no path to the root's acceptance"
     return (f"search stopped ({found.status}) after {found.expanded} expansions, "
-            f"{found.generated} generated nodes, {found.runtime_s:.2f} s")
+            f"{found.generated} generated nodes, {found.runtime_s:.2f} s of search ({seconds:.2f} s in all)")
 
 
 def _automata_stopped(error) -> str:

@@ -13,7 +13,7 @@ import time
 from dataclasses import dataclass
 from itertools import count
 
-__all__ = ["SearchLimits", "SearchOutcome", "dijkstra_search", "pareto_search", "objective_value"]
+__all__ = ["SearchLimits", "SearchOutcome", "Deadline", "Stopped", "dijkstra_search", "pareto_search", "objective_value"]
 
 CHECK_EVERY = 512  # expansions between clock, cancel and progress checks
 
@@ -27,9 +27,45 @@ class SearchLimits:
     below: float | None = None        # only nodes whose priority is below this (A*: cheaper plans)
 
 
+class Deadline:
+    """One time budget shared by every phase of a plan (automata, tables, search), and the
+    cancel hook; ``check()`` raises :class:`Stopped` once either says stop."""
+
+    def __init__(self, seconds: float | None, cancel=None):
+        self.started = time.perf_counter()
+        self.at = None if seconds is None else self.started + seconds
+        self.cancel = cancel
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.started
+
+    def remaining(self) -> float | None:
+        return None if self.at is None else max(0.0, self.at - time.perf_counter())
+
+    def check(self) -> None:
+        if self.cancel is not None and self.cancel():
+            raise Stopped("cancelled")
+        if self.at is not None and time.perf_counter() > self.at:
+            raise Stopped("timeout")
+
+
+class Stopped(Exception):
+    """Raised by a task or guide that ran out of time (``status`` "timeout") or was cancelled
+    ("cancelled") in the middle of its own work; the search returns that status."""
+
+    def __init__(self, status: str):
+        super().__init__(status)
+        self.status = status
+
+
 @dataclass(frozen=True)
 class SearchOutcome:
-    """``status`` is "solved", "infeasible", "timeout", "node-budget" or "cancelled"."""
+    """``status`` is "solved", "infeasible", "timeout", "node-budget" or "cancelled".
+
+    ``lower_bound``: with an admissible guide (or none), no plan costs less than this:
+    the optimum when solved, the least priority still open when stopped, ``below``
+    when none was found under it (None: not known, or no plan at all).
+    """
 
     status: str
     path: tuple | None
@@ -37,6 +73,7 @@ class SearchOutcome:
     expanded: int
     generated: int
     runtime_s: float
+    lower_bound: float | None = None
 
 
 def objective_value(costs, objective: str = "sum", omega: float = 0.9) -> float:
@@ -48,11 +85,13 @@ def objective_value(costs, objective: str = "sum", omega: float = 0.9) -> float:
 
 
 def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: float = 0.9,
-                    guide=None, limits: SearchLimits = SearchLimits()) -> SearchOutcome:
+                    guide=None, limits: SearchLimits = SearchLimits(), reopen: bool = False) -> SearchOutcome:
     """Cheapest path to a goal node (with ``guide``: a best-first search by cost + guide).
 
     Min-max without a guide is searched exactly (:func:`pareto_search`): the mixed
     value of a path's end says too little about its future, the cost vector does.
+    With ``reopen`` a closed node found again more cheaply is expanded again: A* with
+    an admissible guide then stays optimal even where the guide is not consistent.
     """
     if objective != "sum" and guide is None:
         return pareto_search(task, num_robots, omega=omega, limits=limits)
@@ -64,51 +103,65 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
     parent: dict = {}
     closed: set = set()
     heap: list = []
-    minmax = objective != "sum"
     for node in task.initial_nodes():
         best[node] = zero
         parent[node] = None
         heapq.heappush(heap, (guide(node) if guide else 0, 0, next(tie), node))
     expanded = generated = 0
+    priority = 0
 
-    def outcome(status, node=None):
+    def outcome(status, node=None, bound=None):
         path = _path(parent, node) if node is not None else None
         return SearchOutcome(status, path, best.get(node) if node is not None else None,
-                             expanded, generated, time.perf_counter() - started)
+                             expanded, generated, time.perf_counter() - started, bound)
 
-    while heap:
-        _, _, _, node = heapq.heappop(heap)
-        if node in closed:
+    try:
+        while heap:
+            priority, _, _, node = heapq.heappop(heap)
+            if node in closed:
+                continue
+            closed.add(node)
+            if task.is_goal(node):
+                return outcome("solved", node, priority)
+            stop = _budget(limits, deadline, expanded, generated)
+            if stop:
+                return outcome(stop, bound=priority)
+            expanded += 1
+            generated += _expand(task, node, best, parent, closed, heap, tie, guide, limits, reopen,
+                                 objective, omega)
+    except Stopped as stop:
+        return outcome(stop.status, bound=priority)
+    return outcome("infeasible", bound=limits.below)
+
+
+def _expand(task, node, best, parent, closed, heap, tie, guide, limits, reopen, objective, omega) -> int:
+    """Push every successor of ``node`` reached more cheaply than before; returns how many."""
+    minmax = objective != "sum"
+    costs = best[node]
+    generated = 0
+    for succ, robot, cost in task.successors(node):
+        if succ in closed and not reopen:
             continue
-        closed.add(node)
-        if task.is_goal(node):
-            return outcome("solved", node)
-        stop = _budget(limits, deadline, expanded, generated)
-        if stop:
-            return outcome(stop)
-        expanded += 1
-        costs = best[node]
-        for succ, robot, cost in task.successors(node):
-            if succ in closed:
-                continue
-            generated += 1
-            if cost:  # a robot's step (switches cost nothing and have no robot)
-                new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:]
-            else:
-                new = costs
-            value = objective_value(new, objective, omega) if minmax else sum(new)
-            old = best.get(succ)
-            if old is not None and (objective_value(old, objective, omega) if minmax else sum(old)) <= value:
-                continue
-            best[succ] = new
-            parent[succ] = node
-            depth = -value  # among equal priorities, prefer the node that has done more
-            if guide:
-                value += guide(succ)
-            if limits.below is not None and value >= limits.below:
-                continue
-            heapq.heappush(heap, (value, depth, next(tie), succ))
-    return outcome("infeasible")
+        generated += 1
+        if cost:  # a robot's step (switches cost nothing and have no robot)
+            new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:]
+        else:
+            new = costs
+        value = objective_value(new, objective, omega) if minmax else sum(new)
+        old = best.get(succ)
+        if old is not None and (objective_value(old, objective, omega) if minmax else sum(old)) <= value:
+            continue
+        best[succ] = new
+        parent[succ] = node
+        if reopen:
+            closed.discard(succ)
+        depth = -value  # among equal priorities, prefer the node that has done more
+        if guide:
+            value += guide(succ)
+        if limits.below is not None and value >= limits.below:
+            continue
+        heapq.heappush(heap, (value, depth, next(tie), succ))
+    return generated
 
 
 def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
@@ -135,42 +188,53 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
         parent[(node, zero)] = None
         heapq.heappush(heap, (0.0, 0, next(tie), node, zero))
     expanded = generated = 0
+    priority = 0.0
 
-    def outcome(status, label=None):
+    def outcome(status, label=None, bound=None):
         if label is None:
-            return SearchOutcome(status, None, None, expanded, generated, time.perf_counter() - started)
+            return SearchOutcome(status, None, None, expanded, generated, time.perf_counter() - started, bound)
         trail, at = [], label
         while at is not None:
             trail.append(at[0])
             at = parent[at]
         return SearchOutcome(status, tuple(reversed(trail)), label[1], expanded, generated,
-                             time.perf_counter() - started)
+                             time.perf_counter() - started, bound)
 
-    while heap:
-        _, _, _, node, costs = heapq.heappop(heap)
-        if (node, costs) in done or costs not in labels[node]:
-            continue  # expanded already, or dominated since it was pushed
-        done.add((node, costs))
-        if task.is_goal(node):
-            return outcome("solved", (node, costs))
-        stop = _budget(limits, deadline, expanded, generated)
-        if stop:
-            return outcome(stop)
-        expanded += 1
-        for succ, robot, cost in task.successors(node):
-            generated += 1
-            new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if cost else costs
-            known = labels.setdefault(succ, [])
-            if any(all(a <= b for a, b in zip(old, new)) for old in known):
-                continue
-            mixed = objective_value(new, "minmax", omega)
-            priority = mixed + guide(succ) if guide else mixed
-            if limits.below is not None and priority >= limits.below:
-                continue
-            known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
-            parent[(succ, new)] = (node, costs)
-            heapq.heappush(heap, (priority, -sum(new), next(tie), succ, new))
-    return outcome("infeasible")
+    try:
+        while heap:
+            priority, _, _, node, costs = heapq.heappop(heap)
+            if (node, costs) in done or costs not in labels[node]:
+                continue  # expanded already, or dominated since it was pushed
+            done.add((node, costs))
+            if task.is_goal(node):
+                return outcome("solved", (node, costs), priority)
+            stop = _budget(limits, deadline, expanded, generated)
+            if stop:
+                return outcome(stop, bound=priority)
+            expanded += 1
+            generated += _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega)
+    except Stopped as stop:
+        return outcome(stop.status, bound=priority)
+    return outcome("infeasible", bound=limits.below)
+
+
+def _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega) -> int:
+    """Push the labels that ``node`` with ``costs`` leads to and no other label dominates."""
+    generated = 0
+    for succ, robot, cost in task.successors(node):
+        generated += 1
+        new = costs[:robot] + (costs[robot] + cost,) + costs[robot + 1:] if cost else costs
+        known = labels.setdefault(succ, [])
+        if any(all(a <= b for a, b in zip(old, new)) for old in known):
+            continue
+        mixed = objective_value(new, "minmax", omega)
+        priority = mixed + guide(succ) if guide else mixed
+        if limits.below is not None and priority >= limits.below:
+            continue
+        known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
+        parent[(succ, new)] = (node, costs)
+        heapq.heappush(heap, (priority, -sum(new), next(tie), succ, new))
+    return generated
 
 
 def _budget(limits: SearchLimits, deadline, expanded: int, generated: int) -> str | None:

@@ -8,7 +8,7 @@ or automata -- so a bug there cannot hide itself here.
 from __future__ import annotations
 
 from grammar.semantics import satisfies
-from planner.plan import Plan, RobotStep, is_hold
+from planner.plan import Plan, RobotStep
 from planner.transition import step_cost
 from planner.world import World
 
@@ -24,7 +24,10 @@ def verify_plan(plan: Plan, world: World, spec) -> tuple[str, ...]:
 
 
 def check_moves(plan: Plan, world: World):
-    """Start states, each step's move, action, mode, precondition, labels and the costs."""
+    """Start states, each step's move, action, mode, precondition, labels and the costs.
+
+    Every instant is a step of the robot, idle ones too (no robot stands still for free
+    except by taking ``default`` where its mode allows it)."""
     if not plan.steps:
         yield "the plan has no instants"
         return
@@ -38,8 +41,6 @@ def check_moves(plan: Plan, world: World):
         for t in range(1, len(plan.steps)):
             before, after = plan.steps[t - 1][r], plan.steps[t][r]
             yield from _labels(world, robot.name, t, after)
-            if is_hold(before, after):
-                continue
             problem = _step_problem(world, robot.group, before, after)
             if problem:
                 yield f"{robot.name} at instant {t}: {problem}"

@@ -4,7 +4,8 @@
     hltl plan --world WORLD.yaml SPEC.hltl [options]
 
 Exit codes: 0 a verified plan, 1 errors in the input (or a plan that failed
-verification), 2 usage errors, 3 no plan (infeasible or out of time).
+verification: status "unverified"), 2 usage errors, 3 no plan (infeasible, out of
+time, node budget or cancelled).
 """
 
 from __future__ import annotations
@@ -48,6 +49,10 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
+    import time
+    from dataclasses import replace
+
+    started = time.perf_counter()
     try:  # bad input raises HltlError; main() prints it and exits 1
         problem, options = _problem(args)
     except ValueError as error:
@@ -56,14 +61,15 @@ def run(args) -> int:
     from planner import plan
     from planner.plan import result_json
 
-    result = plan(problem, options)
+    loading = time.perf_counter() - started  # the budget covers reading the files too
+    result = plan(problem, replace(options, timeout=max(options.timeout - loading, 0.001)))
     if args.json:
         print_json(result_json(result, problem.robots))
     else:
         show_result(result, problem, _shows(args.show))
     if result.status == "solved":
-        return EXIT_OK if result.verified else EXIT_INPUT
-    return EXIT_NO_PLAN
+        return EXIT_OK
+    return EXIT_INPUT if result.status == "unverified" else EXIT_NO_PLAN
 
 
 def _shows(text: str) -> set[str]:

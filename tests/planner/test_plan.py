@@ -163,6 +163,9 @@ def test_too_big_flat_specs_stop_within_the_time_budget():
 
 
 def test_cancel_stops_the_decomposition_sets_too():
+    from planner.automata import clear_cache
+
+    clear_cache()  # an earlier test may have built (and cached) these automata in full
     scenario = load_scenario(bundled_scenarios()["flat13"])
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
     calls = []

@@ -29,7 +29,8 @@ def test_scenario_json_schema():
     assert len(data["steps"]) == data["horizon"] + 1
     assert all(len(instant) == 3 for instant in data["steps"])
     assert set(data["steps"][0][0]) == STEP_KEYS
-    assert set(data["search"]) == {"expanded", "generated"}
+    assert set(data["search"]) == {"expanded", "generated", "cost", "lower_bound", "optimal"}
+    assert data["search"]["optimal"] is False and data["search"]["lower_bound"] is None  # heuristics: all
 
 
 def test_spec_with_world_and_starts_and_minmax():

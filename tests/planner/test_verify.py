@@ -99,12 +99,10 @@ def test_unknown_leaf_is_caught(solved):
 
 
 def _costs(plan_, world):
-    from planner.plan import is_hold
     from planner.transition import step_cost
 
     costs = [0] * len(plan_.robots)
     for t in range(1, len(plan_.steps)):
         for r, (a, b) in enumerate(zip(plan_.steps[t - 1], plan_.steps[t])):
-            if not is_hold(a, b):
-                costs[r] += step_cost(world, a.cell, b.cell, b.action)
+            costs[r] += step_cost(world, a.cell, b.cell, b.action)
     return tuple(costs)

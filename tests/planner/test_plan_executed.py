@@ -1,0 +1,124 @@
+"""Plans as a robot would execute them, and the planner's promises about time and status.
+
+The reported cost is recomputed from the JSON steps alone (1 for moving plus 1 for any
+action but ``default``, per robot and instant); idle robots take ``default`` in place
+once their part is done; waits a robot must pay for are shown and counted.
+"""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from grammar import load_spec
+from planner import (PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_heuristics,
+                     parse_world, plan, result_json, robots_at)
+
+# flat 1∧2∧3 has no automaton within any budget here (docs/automata.md); all others are planned
+PLANNED = [name for name in bundled_scenarios() if name != "flat123"]
+
+
+def _json_cost(steps) -> list[int]:
+    """Per robot: the cost of its steps as written in the JSON."""
+    costs = [0] * len(steps[0])
+    for before, after in zip(steps, steps[1:]):
+        for r, (a, b) in enumerate(zip(before, after)):
+            costs[r] += (a["cell"] != b["cell"]) + (b["action"] != "default")
+    return costs
+
+
+def _after_last_work(steps, r: int):
+    last = max(t for t, instant in enumerate(steps) if instant[r]["spec"] is not None)
+    return [instant[r] for instant in steps[last + 1:]]
+
+
+@pytest.mark.parametrize("name", PLANNED)
+def test_the_reported_cost_is_the_cost_of_the_steps_as_laid_out(name):
+    scenario = load_scenario(bundled_scenarios()[name])
+    for seed in (0, 1, 2):
+        problem = make_problem(scenario.world, scenario.spec, scenario.team(seed=seed))
+        result = plan(problem, PlanOptions(timeout=120))
+        data = result_json(result, problem.robots)
+        assert data["status"] == "solved" and data["verified"], (seed, result.message)
+        per_robot = _json_cost(data["steps"])
+        assert sum(per_robot) == data["total_cost"] == data["cost"], (seed, per_robot)
+        assert tuple(per_robot) == result.plan.costs
+        for r in range(len(problem.robots)):
+            if any(instant[r]["spec"] for instant in data["steps"]):
+                idle = _after_last_work(data["steps"], r)
+                assert all(step["action"] == "default" for step in idle[1:]), (seed, r, idle[:3])
+
+
+WAITING = ('grid: ["*.......*"]\nregions: {a: [[1, 1]], b: [[9, 1]]}\n'
+           "actions: {initial_mode: x, transitions: [[x, camera, cam], [cam, photo, cam]]}\n")
+
+
+@pytest.mark.parametrize("heuristics", ["none", "bound", "all"])
+def test_a_robot_that_must_wait_in_a_mode_pays_for_what_it_does_meanwhile(heuristics):
+    """r1 turns its camera on (p), must wait while r2 walks to b (q), then takes the photo (s).
+    The model lets it hold its camera for free; a real robot drops to default and turns the
+    camera on again: one more than the search's cost, shown in the steps and counted."""
+    world = parse_world(WAITING)
+    spec = load_spec("root = F (p & F (q & F s))\np = F (a & camera)\nq = F b\ns = F (a & photo)\n")
+    problem = make_problem(world, spec, robots_at(world, [(1, 1), (5, 1)]))
+    result = plan(problem, PlanOptions(heuristics=parse_heuristics(heuristics)))
+    assert result.status == "solved" and result.verified, result.problems
+    assert result.search_cost == 6 and result.plan.total_cost == 7
+    r1 = [instant[0] for instant in result.plan.steps]
+    assert [s.action for s in r1] == ["default", "camera", "default", "default", "default", "camera", "photo"]
+    assert [s.spec for s in r1] == [None, "p", None, None, None, None, "s"]
+    data = result_json(result, problem.robots)
+    assert sum(_json_cost(data["steps"])) == data["cost"] == 7
+    assert data["search"]["cost"] == 6
+    assert data["search"]["optimal"] is (heuristics != "all")
+
+
+@pytest.mark.parametrize("name, robots, heuristics, budget", [
+    ("flat12", 2, "none", 3.0),     # the automata take part of the budget, the search the rest
+    ("scenario3", 6, "none", 1.0),  # the search alone
+    ("flat3", 2, "bound", 2.0),     # the bound's tables alone
+])
+def test_the_timeout_is_one_budget_for_automata_tables_and_search(name, robots, heuristics, budget):
+    from planner.automata import clear_cache
+
+    clear_cache()
+    scenario = load_scenario(bundled_scenarios()[name])
+    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=0))
+    started = time.perf_counter()
+    result = plan(problem, PlanOptions(heuristics=parse_heuristics(heuristics), timeout=budget))
+    assert time.perf_counter() - started < budget + 1
+    assert result.status == "timeout" and result.plan is None
+
+
+def test_hltl_plan_returns_within_its_timeout_plus_a_second():
+    from tests.planner.test_plan_cli import hltl
+
+    started = time.perf_counter()
+    done = hltl("plan", "flat12", "--robots", "2", "--heuristics", "none", "--timeout", "3", "--json")
+    assert time.perf_counter() - started < 4
+    assert done.returncode == 3 and '"status": "timeout"' in done.stdout
+
+
+def test_a_plan_that_fails_verification_is_never_solved(monkeypatch):
+    import planner.planning
+
+    monkeypatch.setattr(planner.planning, "verify_plan", lambda *args: ("a broken plan",))
+    scenario = load_scenario(bundled_scenarios()["scenario1"])
+    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
+    result = plan(problem)
+    assert result.status == "unverified" and not result.verified and result.problems == ("a broken plan",)
+    assert result_json(result, problem.robots)["status"] == "unverified"
+
+
+@pytest.mark.parametrize("options, status", [
+    (dict(max_expanded=3), "node-budget"),
+    (dict(timeout=1e-9), "timeout"),
+])
+def test_the_json_keeps_every_reason_a_search_stopped_apart(options, status):
+    scenario = load_scenario(bundled_scenarios()["scenario3"])
+    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=6, seed=0))
+    result = plan(problem, PlanOptions(heuristics=frozenset(), **options))
+    assert result_json(result, problem.robots)["status"] == status
+    cancelled = plan(problem, PlanOptions(heuristics=frozenset()), cancel=lambda: True)
+    assert result_json(cancelled, problem.robots)["status"] == "cancelled"
