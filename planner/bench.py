@@ -16,7 +16,7 @@ from planner.problem import make_problem
 from planner.scenario import bundled_scenarios, load_scenario
 
 __all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "run_scenario", "summarise", "target_results",
-           "REFERENCE", "DEFAULT_SCENARIOS"]
+           "optimum_results", "REFERENCE", "DEFAULT_SCENARIOS", "OPTIMUM_CASES"]
 
 DEFAULT_SCENARIOS = ("scenario1", "scenario2", "scenario3", "scenario12", "scenario13", "scenario23",
                      "scenario123", "scenario1or2and3")
@@ -49,6 +49,8 @@ class BenchRun:
     horizon: int | None
     expanded: int
     generated: int
+    search_cost: float | None = None  # the team models' cost of the path (idle robots free)
+    optimal: bool = False             # an exact search: search_cost is the optimum
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -102,9 +104,11 @@ def run_scenario(name: str, scenario, *, seeds, robots: int, options: PlanOption
         result = plan(problem, options)
         elapsed = time.perf_counter() - started
         p = result.plan
+        solved = result.status == "solved"
         run = BenchRun(name, seed, robots, result.status, result.verified, elapsed,
-                       None if p is None else p.total_cost, result.cost,
-                       None if p is None else p.horizon, result.expanded, result.generated)
+                       p.total_cost if solved else None, result.cost if solved else None,
+                       p.horizon if solved else None, result.expanded, result.generated,
+                       result.search_cost, result.optimal)
         runs.append(run)
         if progress is not None:
             progress(name, seed, run)
@@ -140,6 +144,7 @@ class TargetResult:
     ok: bool
     note: str
     states: int | None = None
+    runs: tuple[dict, ...] = ()  # per seed, where a row summarises several (bench optimum)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -167,73 +172,53 @@ def target_results(*, seeds=range(5), quick: bool = False, progress=None) -> lis
     return out
 
 
-# --- optimal costs, for judging the planner's (``hltl bench optimum``) -----------------
+# --- proven optima, for judging the planner's (``hltl bench optimum``) ------------------
 
-def optimal_cost(problem, *, timeout: float = 120.0) -> tuple[float | None, str]:
-    """The optimal sum of costs of ``problem`` and how it was obtained (or None and why not).
-
-    When every leaf's decomposition set is only its initial and accepting states,
-    each leaf is done start to finish by one robot, so an optimal plan uses at most
-    as many robots as there are leaves, and the team model of those robots alone
-    reaches every way of sharing the leaves among them.  So the optimum is the
-    least over such sub-teams of an A* search with the admissible bound.
-    """
-    from itertools import combinations
-
-    from planner.automata import ltlf_to_dfa
-    from planner.hierarchy import compile_hierarchy
-    from planner.transition import world_letters
-
-    hierarchy = compile_hierarchy(problem.spec, world_letters(problem.world), ltlf_to_dfa)
-    leaves = [hierarchy.specs[i] for i in hierarchy.leaves]
-    trivial = all(sum(t.decomposition) == len({t.initial} | {q for q, a in enumerate(t.accepting) if a})
-                  for t in leaves)
-    if not trivial:
-        return None, "a leaf has decomposition states besides its initial and accepting ones"
-    size = min(len(leaves), len(problem.robots))
-    best = None
-    for k in range(1, size + 1):  # small teams first: their optimum caps the bigger searches
-        for team in combinations(problem.robots, k):
-            options = PlanOptions(heuristics=frozenset({"bound"}), timeout=timeout, below=best)
-            result = plan(make_problem(problem.world, problem.spec, team), options)
-            if result.status not in ("solved", "infeasible"):
-                return None, f"a sub-team search stopped ({result.status})"
-            if result.plan is not None and (best is None or result.plan.total_cost < best):
-                best = result.plan.total_cost
-    return best, f"A* with the admissible bound over every sub-team of at most {size} robots"
+OPTIMUM_CASES = tuple((name, 2) for name in ("scenario1", "scenario1_seq", "scenario2", "scenario2_seq",
+                                            "scenario3", "scenario3_seq")) + \
+    tuple((name, 6) for name in ("scenario1", "scenario2", "scenario3"))
 
 
-def optimum_results(names=("scenario1",), *, seeds=range(5), robots: int = 6,
+def optimum_results(cases=OPTIMUM_CASES, *, seeds=range(5), timeout: float = 60.0,
                     progress=None) -> list[TargetResult]:
-    """Per scenario: the planner's mean cost (default options) against the mean optimum."""
-    out = []
+    """Per scenario and team size: the optimum proven for every seed within ``timeout``
+    (``planner.optimum``), the planner's mean cost against it, and any gap left."""
+    from planner.optimum import prove_optimum
+
     files = bundled_scenarios()
-    for name in names:
+    out = []
+    for name, robots in cases:
         scenario = load_scenario(files[name])
-        ours, best, times = [], [], []
-        how = ""
+        proofs = []
         for seed in seeds:
             problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=seed))
-            started = time.perf_counter()
-            result = plan(problem)
-            times.append(time.perf_counter() - started)
-            optimum, how = optimal_cost(problem)
-            if optimum is None or result.plan is None:
-                break
-            ours.append(result.plan.total_cost)
-            best.append(optimum)
+            proof = prove_optimum(problem, timeout=timeout)
+            proofs.append(proof)
             if progress is not None:
-                progress(f"{name} seed {seed}: planner {result.plan.total_cost}, optimum {optimum}")
-        paper = REFERENCE.get(name, (None, (None, None)))[1][1]
-        if len(best) < len(seeds):
-            out.append(TargetResult(f"optimum {name} x{robots}", statistics.median(times), None, False,
-                                    f"no optimum: {how}"))
-            continue
-        mean_ours, mean_best = statistics.mean(ours), statistics.mean(best)
-        note = (f"{len(best)} seeds: planner mean {mean_ours:.2f}, optimum mean {mean_best:.2f} "
-                f"(+{100 * (mean_ours / mean_best - 1):.1f} %)")
-        if paper is not None:
-            note += f"; paper {paper} is {100 * (paper / mean_best - 1):+.1f} % from the optimum"
-        out.append(TargetResult(f"optimum {name} x{robots}", statistics.median(times), None, True,
-                                f"{note}; {how}"))
+                progress(f"{name} x{robots} seed {seed}: " + _proof_line(proof))
+        out.append(_optimum_row(name, robots, proofs, timeout))
     return out
+
+
+def _proof_line(proof) -> str:
+    state = f"optimum {proof.optimum:g}" if proof.proven else f"lower bound {proof.lower_bound}"
+    return f"{state}, best plan {proof.best}, planner {proof.planner}, proof {proof.proof_s:.2f} s"
+
+
+def _optimum_row(name: str, robots: int, proofs, timeout: float) -> TargetResult:
+    proven = [p for p in proofs if p.proven and p.optimum is not None]
+    times = [p.proof_s for p in proofs]
+    note = f"{len(proven)}/{len(proofs)} proven (slowest {max(times):.2f} s)"
+    if proven:
+        optimum = statistics.mean(p.optimum for p in proven)
+        planned = [p.planner for p in proven if p.planner is not None]
+        note += f", optimum mean {optimum:.2f}"
+        if planned:
+            mean = statistics.mean(planned)
+            note += f", planner (all) {mean:.2f} ({100 * (mean / optimum - 1):+.1f} %)"
+    gaps = [p.gap for p in proofs if p.gap]
+    if gaps:
+        note += f", gaps {', '.join(f'{g:g}' for g in gaps)} (best plan laid out - lower bound)"
+    ok = len(proven) == len(proofs) and max(times) <= timeout
+    return TargetResult(f"optimum {name} x{robots}", statistics.median(times), timeout, ok, note,
+                        runs=tuple(p.as_dict() for p in proofs))

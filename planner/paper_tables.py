@@ -87,6 +87,13 @@ class Sample:
         costs = [r.total_cost for r in self.solved]
         return Figure("cost", statistics.mean(costs) if costs else None, paper, self._unsolved_note())
 
+    def optimum(self) -> Figure:
+        """The mean optimum of the team models (an exact search's cost; a lower bound for
+        every plan laid out in time)."""
+        costs = [r.search_cost for r in self.solved if r.optimal]
+        complete = len(costs) == len(self.runs)
+        return Figure("cost", statistics.mean(costs) if complete else None, None, self._unsolved_note())
+
 
 def _sample(scenario: Scenario, name: str, *, seeds, robots: int, heuristics: str, timeout: float,
             progress: Progress | None) -> Sample:
@@ -122,27 +129,44 @@ PRIMED = {"scenario1": "1", "scenario1_seq": "1'", "scenario2": "2", "scenario2_
 
 
 def heuristics(*, seeds=range(3), timeout: float = 20.0, robots: int = 2, names=tuple(HEURISTICS_PAPER),
-               progress: Progress | None = None) -> PaperTable:
-    """Each heuristic alone, all, none, and the exact optimum ("bound"), per scenario."""
-    rows, verified = [], True
+               proof_timeout: float = 60.0, progress: Progress | None = None) -> PaperTable:
+    """Each heuristic alone, all, none, and the exact optimum ("bound", within ``proof_timeout``),
+    per scenario."""
+    rows, verified, gaps = [], True, []
     for name in names:
         scenario = _scenario(name)
-        samples = [_sample(scenario, name, seeds=seeds, robots=robots, heuristics=h, timeout=timeout,
-                           progress=progress) for h in (*HEURISTIC_RUNS, "bound")]
+        samples = [_sample(scenario, name, seeds=seeds, robots=robots, heuristics=h,
+                           timeout=proof_timeout if h == "bound" else timeout, progress=progress)
+                   for h in (*HEURISTIC_RUNS, "bound")]
         verified &= all(s.verified for s in samples)
         paper_t, paper_c = HEURISTICS_PAPER.get(name, ((None,) * 5, (None,) * 5))
         times = [s.time(p) for s, p in zip(samples, paper_t)]
         costs = [s.cost(p) for s, p in zip(samples, paper_c)]
-        rows.append((PRIMED.get(name, name), (*times, *costs, samples[-1].cost())))
+        rows.append((PRIMED.get(name, name), (*times, *costs, samples[-1].optimum())))
+        gaps.append([_gaps(s, samples[-1]) for s in samples[:-1]])
     columns = (*(f"t {h}" for h in HEURISTIC_RUNS), *(f"c {h}" for h in HEURISTIC_RUNS), "c optimum")
-    notes = (f"{robots} robots, seeds {_seeds(seeds)}, {timeout:g} s per run; paper in parentheses (means "
-             "over 20 runs, a one-hour limit).",
+    notes = (f"{robots} robots, seeds {_seeds(seeds)}, {timeout:g} s per run ({proof_timeout:g} s for the "
+             "optimum); paper in parentheses (means over 20 runs, a one-hour limit).",
              "'all' is our default: order, switch, automaton and the distance estimate. 'c optimum' is "
-             "A* with the admissible bound: the exact optimum 'none' stands for.",
+             "the team models' optimum, proven by A* with the admissible bound ('none' stands for it; "
+             "idle robots free: a lower bound for every plan laid out in time).",
+             "Mean gap to the optimum (over the runs that finished): " + ", ".join(
+                 f"{h} {_mean_gap([g[i] for g in gaps])}" for i, h in enumerate(HEURISTIC_RUNS)) + ".",
              "The paper's own code drops obligations (trailing X, G after a leaf accepts), so its costs "
              "are not reachable here: its 'none' cost for 1 is below the exact optimum.")
     return PaperTable("heuristics", "Heuristics (the paper's Table tab:heur)", columns, tuple(rows), notes,
                       verified)
+
+
+def _gaps(sample: Sample, optimum: Sample) -> list[float]:
+    """Per seed both finished: how much dearer the plan is than the optimum (a fraction)."""
+    best = {r.seed: r.search_cost for r in optimum.solved if r.optimal}
+    return [r.total_cost / best[r.seed] - 1 for r in sample.solved if best.get(r.seed)]
+
+
+def _mean_gap(per_row: list[list[float]]) -> str:
+    values = [g for row in per_row for g in row]
+    return f"{100 * statistics.mean(values):+.1f} % ({len(values)} runs)" if values else "no runs"
 
 
 # --- Table "tab:result": hierarchical against flat, 6 robots --------------------------------------

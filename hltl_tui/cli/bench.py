@@ -1,9 +1,9 @@
 """``hltl bench KIND``: speed benchmarks (medians over repeats), rendered as a table or JSON.
 
 Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
---quick skips 30 robots), ``optimum`` (scenario 1's optimal costs against the planner's;
-seeds = --repeat), ``paper`` (planner.paper_tables: the paper's tables measured again,
---table picks one).  Each kind is a function returning results with ``as_dict`` and
+--quick skips 30 robots), ``optimum`` (proven optima of scenarios 1-3 and 1'-3' with 2
+robots, 1-3 with 6, against the planner's costs; seeds = --repeat, --timeout per proof),
+``paper`` (planner.paper_tables: the paper's tables measured again, --table picks one).  Each kind is a function returning results with ``as_dict`` and
 ``ok``: target rows (``name``, ``median_s``, ``target_s``) or paper tables; add one to
 ``KINDS`` to extend.
 """
@@ -16,6 +16,7 @@ from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, positive_int, positive_seco
 
 PAPER_TABLES = ("heuristics", "comparison", "granularity", "scalability")
 DEFAULT_REPEAT = {"paper": 3}  # seeds; 5 for the other kinds
+DEFAULT_TIMEOUT = {"optimum": 60.0}  # seconds; 20 for the other kinds
 
 
 def _progress(args):
@@ -42,7 +43,7 @@ def _plan(args):
 def _optimum(args):
     from planner import bench
 
-    return bench.optimum_results(seeds=range(args.repeat), progress=_progress(args))
+    return bench.optimum_results(seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
 
 
 def _paper(args):
@@ -72,8 +73,8 @@ def register(subparsers) -> None:
     parser.add_argument("--quick", action="store_true", help="skip the flat formulas")
     parser.add_argument("--table", choices=(*PAPER_TABLES, "all"), default="all",
                         help="paper: which of the paper's tables (default: all; heuristics takes longest)")
-    parser.add_argument("--timeout", type=positive_seconds, default=20.0, metavar="S",
-                        help="paper: time limit per plan (default 20 s)")
+    parser.add_argument("--timeout", type=positive_seconds, default=None, metavar="S",
+                        help="paper: time limit per plan (default 20 s); optimum: per proof (60 s)")
     parser.add_argument("--json", action="store_true", help="print results as JSON")
     parser.set_defaults(handler=run)
 
@@ -81,6 +82,8 @@ def register(subparsers) -> None:
 def run(args) -> int:
     if args.repeat is None:
         args.repeat = DEFAULT_REPEAT.get(args.kind, 5)
+    if args.timeout is None:
+        args.timeout = DEFAULT_TIMEOUT.get(args.kind, 20.0)
     results = KINDS[args.kind](args)
     if args.json:
         print_json([r.as_dict() for r in results])

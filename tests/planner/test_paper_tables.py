@@ -8,6 +8,7 @@ from planner import paper_tables as pt
 from planner.planning import PlanOptions, plan
 from planner.problem import make_problem
 from planner.scenario import bundled_scenarios, load_scenario
+from tests.planner.office_by_hand import scenario1_optimum, scenario2_optimum
 
 
 def _column(table, label: str, column: str) -> pt.Figure:
@@ -34,6 +35,53 @@ def test_the_heuristics_table_measures_each_setting_and_sets_the_papers_means_be
     none = _column(table, "1", "c none")  # Dijkstra cannot finish 2 robots in half a second
     assert none.ours is None and none.note == "1/1 timeout" and none.paper == 63.7
     assert table.verified and table.ok
+
+
+def _starts(name: str, robots: int, seed: int):
+    return load_scenario(bundled_scenarios()[name]).world.sample_starts(robots, seed)
+
+
+def test_the_heuristics_table_optimum_is_the_one_worked_out_by_hand():
+    """Scenarios 1 and 2 with 2 robots: 'c optimum' equals the optimum computed from the formulas
+    with grid distances alone (tests/planner/office_by_hand.py), no plan is cheaper, and the
+    gaps in the notes are measured from it."""
+    table = pt.heuristics(names=("scenario1", "scenario2"), seeds=[0, 1], timeout=0.5)
+    world = load_scenario(bundled_scenarios()["scenario1"]).world
+    for label, name, by_hand in [("1", "scenario1", scenario1_optimum), ("2", "scenario2", scenario2_optimum)]:
+        optima = [by_hand(world, _starts(name, 2, seed)) for seed in (0, 1)]
+        assert _column(table, label, "c optimum").ours == sum(optima) / 2
+        for h in pt.HEURISTIC_RUNS:
+            cost = _column(table, label, f"c {h}")
+            assert cost.ours is None or cost.ours >= sum(optima) / 2
+    gap_note = next(note for note in table.notes if note.startswith("Mean gap"))
+    assert "all +" in gap_note and "(4 runs)" in gap_note
+
+
+def test_the_comparison_table_costs_scenario1_at_its_hand_worked_optimum():
+    """With 6 robots the planner's plan for scenario 1 is optimal (seeds 0 and 3): the cell is
+    the optimum worked out by hand, and the formula lengths are the operators counted in the
+    spec text."""
+    import re
+
+    table = pt.comparison(names=("scenario1",), seeds=[0, 3], timeout=20.0)
+    world = load_scenario(bundled_scenarios()["scenario1"]).world
+    optima = [scenario1_optimum(world, _starts("scenario1", 6, seed)) for seed in (0, 3)]
+    assert _column(table, "1", "c hier").ours == sum(optima) / 2
+    assert _column(table, "1", "c std").ours >= sum(optima) / 2
+    operators = re.compile(r"->|<->|[&|!]|\b[FGXU]\b")
+    text = (pt_root() / "samples/specs/scenario1.hltl").read_text()
+    body = [line.split("#")[0] for line in text.splitlines()]
+    macro = next(line.split(":=")[1] for line in body if ":=" in line)
+    formulas = [line.split("=", 1)[1].replace("notpublic", macro) for line in body if " = " in line]
+    counted = [len(operators.findall(f)) for f in formulas]
+    assert _column(table, "1", "l hier").ours == sum(counted)
+    assert _column(table, "1", "l std").ours == sum(counted[1:]) + 1  # the leaves joined by one '&'
+
+
+def pt_root():
+    from pathlib import Path
+
+    return Path(__file__).resolve().parents[2]
 
 
 def test_the_granularity_table_plans_every_flattening_and_sizes_grow_as_the_paper_says():

@@ -253,3 +253,37 @@ def test_the_bound_at_the_start_is_at_most_the_brute_force_optimum(world_text, s
     task = PlanningTask(world, hierarchy, systems, tuple(ts.start(world, r.start) for ts, r in zip(systems, robots)))
     optimum = brute_force(world, starts, spec, max_depth=depth)
     assert min(LowerBound(task)(n) for n in TeamModel(task).initial_nodes()) <= optimum
+
+
+@pytest.mark.parametrize("name, robots", [("scenario1", 2), ("scenario2", 2), ("scenario1", 6), ("scenario2", 6)])
+def test_a_star_with_the_bound_proves_the_office_optimum_worked_out_by_hand(name, robots):
+    """On the office, the bound at the start never exceeds the optimum computed from the
+    formulas with grid distances alone, and A* with it finds exactly that optimum."""
+    from planner.task import PlanningTask
+    from planner.team import TeamModel
+    from tests.planner.office_by_hand import scenario1_optimum, scenario2_optimum
+
+    by_hand = {"scenario1": scenario1_optimum, "scenario2": scenario2_optimum}[name]
+    scenario = load_scenario(bundled_scenarios()[name])
+    for seed in range(3):
+        team = scenario.team(count=robots, seed=seed)
+        optimum = by_hand(scenario.world, [r.start for r in team])
+        _, hierarchy, systems, starts = _office_pieces(name, team)
+        task = PlanningTask(scenario.world, hierarchy, systems, starts)
+        assert min(LowerBound(task)(n) for n in TeamModel(task).initial_nodes()) <= optimum
+        result = plan(make_problem(scenario.world, scenario.spec, team), PlanOptions(heuristics=BOUND, timeout=60))
+        assert result.optimal and result.search_cost == result.lower_bound == optimum, seed
+        assert result.verified and result.plan.total_cost == optimum
+
+
+def test_bench_optimum_proves_each_seed_and_measures_the_planner_against_it():
+    from planner.bench import optimum_results
+    from tests.planner.office_by_hand import scenario1_optimum
+
+    (row,) = optimum_results([("scenario1", 2)], seeds=range(2), timeout=60)
+    world = load_scenario(bundled_scenarios()["scenario1"]).world
+    assert row.ok and row.note.startswith("2/2 proven")
+    assert [run["optimum"] for run in row.runs] == [scenario1_optimum(world, world.sample_starts(2, s))
+                                                    for s in range(2)]
+    assert all(run["planner"] >= run["optimum"] and run["gap"] == run["best"] - run["lower_bound"]
+               for run in row.runs)
