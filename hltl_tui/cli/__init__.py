@@ -16,7 +16,7 @@ import sys
 __all__ = ["main", "build_parser", "COMMANDS"]
 
 # Module names under hltl_tui.cli, in the order `hltl --help` lists them.
-COMMANDS = ("check", "flatten", "eval", "automaton", "compare", "plan", "study", "bench")
+COMMANDS = ("check", "flatten", "eval", "automaton", "compare", "plan", "world", "study", "bench")
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from planner.heuristics.base import Estimate
-from planner.heuristics.completion import Completion, StepGraph, cost_to_accept, remembered
+from planner.heuristics.completion import UNREACHABLE, Completion, StepGraph, cost_to_accept, remembered
 from planner.hierarchy import SpecTable
 from planner.task import Node, PlanningTask
 from planner.transition import world_letters
@@ -39,11 +39,14 @@ class DistanceToGo(Estimate):
         self.h = h
         index = {c: i for i, c in enumerate(world.free_cells)}
         self.cell_of = tuple(tuple(index[s[0]] for s in ts.states) for ts in task.systems)
+        same = all(ts is task.systems[0] for ts in task.systems)
+        self._shared = self.cell_of[0] if same and task.systems else None  # one group: one table
         self.lineage = tuple(h.lineage_mask(leaf) for leaf in h.leaves)
         self.initial = tuple(h.specs[leaf].initial for leaf in h.leaves)
         self.sufficient = sufficient_children(h.specs)
         self._world = world
         self._tables: dict[int, Completion] = {}
+        self._idle: dict[tuple[int, ...], dict] = {}  # the other robots' cells -> their nearest per (leaf, q)
         plain = all(len(options) <= 1 for per_state in self.sufficient.values() for options in per_state)
         self._value = self._summed if plain else self._through_tree
         self.__call__ = self._value  # what build() picks up: one call less per node
@@ -54,8 +57,17 @@ class DistanceToGo(Estimate):
     def estimate(self, leaf: int, q: int, robots: tuple[int, ...], also: int | None = None) -> int:
         """The nearest robot's relaxed cost to complete ``leaf`` from ``q``; ``also``: a cell
         where some robot will be (see :meth:`end_cell`), counted as a robot's cell too."""
+        return self._nearest(leaf, q, self.cells(robots), also)
+
+    def cells(self, robots: tuple[int, ...]) -> tuple[int, ...]:
+        """The robots' cells (as cell indices)."""
+        if self._shared is not None:
+            return tuple(map(self._shared.__getitem__, robots))
+        return tuple(cells[s] for cells, s in zip(self.cell_of, robots))
+
+    def _nearest(self, leaf: int, q: int, cells: tuple[int, ...], also: int | None) -> int:
         row = self.completion(leaf).cost[q]
-        best = min(row[cells[s]] for cells, s in zip(self.cell_of, robots))
+        best = min(map(row.__getitem__, cells))
         return best if also is None else min(best, row[also])
 
     def end_cell(self, leaf: int, q: int, robot: int, state: int) -> int | None:
@@ -71,19 +83,34 @@ class DistanceToGo(Estimate):
         return found
 
     def _summed(self, node: Node) -> int:
-        """Every open leaf counts; one not yet begun may start where the robot at work ends."""
+        """Every open leaf counts; one not yet begun may start where the robot at work ends.
+
+        The nearest robot is the nearer of the robot at work and the nearest of the others,
+        which all the steps of one expansion share (remembered per the others' cells)."""
         robot, current, robots, qs, done, _ = node
-        lineage, estimate = self.lineage, self.estimate
+        lineage, cells = self.lineage, self.cells(robots)
+        here = cells[robot]
+        others = cells[:robot] + (-1,) + cells[robot + 1:]
+        idle = self._idle.get(others)
+        if idle is None:
+            idle = self._idle[others] = {}
         there = None if done & lineage[current] else self.end_cell(current, qs[current], robot, robots[robot])
         total = 0
         for leaf, initial in enumerate(self.initial):
             if not done & lineage[leaf]:
-                fresh = leaf != current and qs[leaf] == initial
-                total += estimate(leaf, qs[leaf], robots, there if fresh else None)
+                q = qs[leaf]
+                row = self.completion(leaf).cost[q]
+                far = idle.get((leaf, q))
+                if far is None:
+                    far = idle[(leaf, q)] = min((row[c] for c in others if c >= 0), default=UNREACHABLE)
+                best = min(far, row[here])
+                if there is not None and leaf != current and q == initial:
+                    best = min(best, row[there])
+                total += best
         return total
 
     def _through_tree(self, node: Node) -> int:
-        qs, done, robots = node.qs, node.done, node.robots
+        qs, done, cells = node.qs, node.done, self.cells(node.robots)
         specs, lineage, sufficient = self.h.specs, self.lineage, self.sufficient
         num_leaves = self.h.num_leaves
 
@@ -92,7 +119,7 @@ class DistanceToGo(Estimate):
             if done >> i & 1:
                 return 0
             if i < num_leaves:
-                return 0 if done & lineage[i] else self.estimate(i, qs[i], robots)
+                return 0 if done & lineage[i] else self._nearest(i, qs[i], cells, None)
             kids = specs[i].children
             return min((sum(ahead(kids[b]) for b in bits) for bits in sufficient[i][qs[i]]), default=0)
 
