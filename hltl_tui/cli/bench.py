@@ -3,7 +3,9 @@
 Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
 --quick skips 30 robots), ``optimum`` (proven optima of scenarios 1-3 and 1'-3' with 2
 robots, 1-3 with 6, against the planner's costs; seeds = --repeat, --timeout per proof),
-``paper`` (planner.paper_tables: the paper's tables measured again, --table picks one).  Each kind is a function returning results with ``as_dict`` and
+``paper`` (planner.paper_tables: the paper's tables measured again, --table picks one),
+``scale`` (planner.scale: robots, tasks and floors past the paper's sizes; seeds = --repeat
+(3), --quick for CI, --jobs K processes or --dask ADDRESS, CSV and PNGs in --out).  Each kind is a function returning results with ``as_dict`` and
 ``ok``: target rows (``name``, ``median_s``, ``target_s``) or paper tables; add one to
 ``KINDS`` to extend.
 """
@@ -12,11 +14,11 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, positive_int, positive_seconds, print_json
+from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds, print_json
 
 PAPER_TABLES = ("heuristics", "comparison", "granularity", "scalability")
-DEFAULT_REPEAT = {"paper": 3}  # seeds; 5 for the other kinds
-DEFAULT_TIMEOUT = {"optimum": 60.0}  # seconds; 20 for the other kinds
+DEFAULT_REPEAT = {"paper": 3, "scale": 3}  # seeds; 5 for the other kinds
+DEFAULT_TIMEOUT = {"optimum": 60.0, "scale": 60.0}  # seconds; 20 for the other kinds
 
 
 def _progress(args):
@@ -54,7 +56,21 @@ def _paper(args):
             for name in names]
 
 
-KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum, "paper": _paper}
+def _scale(args):
+    from pathlib import Path
+
+    from planner import scale
+
+    def progress(done: int, total: int, result) -> None:
+        _progress(args)(f"{done}/{total} {result.sweep}: {result.world}, {result.robots} robots, "
+                        f"{result.leaves} leaves: {result.status}, {result.runtime_s:.3f} s")
+
+    todo = scale.trials(quick=args.quick, seeds=range(args.repeat), timeout=args.timeout)
+    results = scale.run_trials(todo, jobs=args.jobs, dask_address=args.dask, progress=progress)
+    return [scale.report(results, Path(args.out))]
+
+
+KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum, "paper": _paper, "scale": _scale}
 
 
 def register(subparsers) -> None:
@@ -75,6 +91,12 @@ def register(subparsers) -> None:
                         help="paper: which of the paper's tables (default: all; heuristics takes longest)")
     parser.add_argument("--timeout", type=positive_seconds, default=None, metavar="S",
                         help="paper: time limit per plan (default 20 s); optimum: per proof (60 s)")
+    parser.add_argument("--jobs", type=positive_int, default=1, metavar="K",
+                        help="scale: trials in K local processes at once (default 1)")
+    parser.add_argument("--dask", metavar="ADDRESS",
+                        help="scale: send the trials to this Dask scheduler (needs the 'dask' extra)")
+    parser.add_argument("--out", default="bench-scale", metavar="DIR",
+                        help="scale: where scale.csv and the PNG plots go (default: bench-scale)")
     parser.add_argument("--json", action="store_true", help="print results as JSON")
     parser.set_defaults(handler=run)
 
@@ -84,14 +106,33 @@ def run(args) -> int:
         args.repeat = DEFAULT_REPEAT.get(args.kind, 5)
     if args.timeout is None:
         args.timeout = DEFAULT_TIMEOUT.get(args.kind, 20.0)
+    if args.dask and not _has_distributed():
+        print("hltl bench: --dask needs dask.distributed: pip install 'hltl-tui[dask]'", file=sys.stderr)
+        return EXIT_USAGE
     results = KINDS[args.kind](args)
     if args.json:
         print_json([r.as_dict() for r in results])
     elif args.kind == "paper":
         _paper_tables(results)
+    elif args.kind == "scale":
+        _scale_report(results[0])
     else:
         _table(results)
     return EXIT_OK if all(r.ok for r in results) else EXIT_INPUT
+
+
+def _has_distributed() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("distributed") is not None
+
+
+def _scale_report(report) -> None:
+    _table(report.rows)
+    for fit in report.growth:
+        print(f"growth against {fit['per']}s: runtime ~ {fit['factor']:.3g} * n^{fit['exponent']:.2f} s; "
+              f"straight line {1000 * fit['slope_s']:.2f} ms per {fit['per']}")
+    print(f"rows: {report.csv}; plots: {', '.join(report.plots)}")
 
 
 def _paper_tables(tables) -> None:
