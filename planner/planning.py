@@ -63,7 +63,8 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     except Stopped as stop:  # while the heuristics built their tables
         return PlanResult(stop.status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
                           message=f"{stop.status} while the heuristics built their tables", **common)
-    exact = heuristics.exact(options.heuristics)
+    # exact for the team models: nothing pruned, no estimate above the cost, every hand-over point kept
+    exact = heuristics.exact(options.heuristics) and all(t.decomposition_exact for t in hierarchy.specs)
     common.update(expanded=found.expanded, generated=found.generated,
                   lower_bound=found.lower_bound if exact else None)
     if found.status != "solved":
