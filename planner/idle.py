@@ -61,6 +61,9 @@ def _steps(world, group, state: RobotState, instants: int, goal: set[str]) -> li
     if instants <= 0:
         return [] if state[1] in goal else None
     cell, mode, _ = state
+    default = world.actions.default
+    if mode in goal and (default, mode) in world.actions.successors(mode):  # the common case: rest
+        return [(cell, mode, default)] * instants
     rest = _free_rest(world, group, cell)
     if instants > EXACT_UP_TO and rest is not None:
         into = _cheapest(world, group, cell, {mode}, {rest})

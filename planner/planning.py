@@ -107,10 +107,9 @@ def _laid_out(problem: Problem, task: PlanningTask, found, clock: "Deadline", co
     dearer than the search's cost."""
     h = task.hierarchy
     problems: tuple[str, ...] = ()
-    layouts = extract_plans(found.path, problem.world, problem.robots, task.systems, task.starts, h.names,
-                            leaf_precedence(h))
     candidate = None
-    for _, candidate in sorted(layouts, key=lambda laid: laid[1].cost(common["objective"], common["omega"])):
+    for candidate in _cheapest_first(extract_plans(found.path, problem.world, problem.robots, task.systems,
+                                                   task.starts, h.names, leaf_precedence(h)), common):
         problems = verify_plan(candidate, problem.world, problem.spec)
         if not problems:
             return PlanResult("solved", candidate, runtime_s=clock.elapsed(), verified=True,
@@ -119,6 +118,22 @@ def _laid_out(problem: Problem, task: PlanningTask, found, clock: "Deadline", co
         problems = ("in every layout some robot has no step it can take while it waits",)
     return PlanResult("unverified", candidate, runtime_s=clock.elapsed(), verified=False, problems=problems,
                       message="the plan failed verification (a planner bug)", **common)
+
+
+def _cheapest_first(layouts, common: dict):
+    """Layouts cheapest first, the most parallel among equals.  No layout costs less than the
+    search (waits cost nothing or more), so one that costs just that comes first at once, and
+    the others are laid out only if it fails."""
+    def cost(plan_):
+        return plan_.cost(common["objective"], common["omega"])
+
+    waiting = []
+    for _, laid in layouts:
+        if not waiting and cost(laid) <= common["search_cost"]:
+            yield laid
+        else:
+            waiting.append(laid)
+    yield from sorted(waiting, key=cost)
 
 
 def _approximations(hierarchy) -> str:
