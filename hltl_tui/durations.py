@@ -19,6 +19,8 @@ def seconds(value: float, places: int = 2) -> str:
     return f"{value:.{places}f} s"
 
 
-def milliseconds(value: float) -> str:
-    """``value`` seconds as whole milliseconds, ``12 ms``."""
-    return "## ms" if MASKED else f"{value * 1000:.0f} ms"
+def milliseconds(value: float, places: int = 0) -> str:
+    """``value`` seconds as milliseconds, ``12 ms`` (``places`` decimals: ``0.4 ms``)."""
+    if MASKED:
+        return "##." + "#" * places + " ms" if places else "## ms"
+    return f"{value * 1000:.{places}f} ms"

@@ -20,6 +20,7 @@ class Key:
     show: bool = True  # in the footer (every key is in the help and the command palette)
     priority: bool = False
     group: str | None = None  # keys of one group share one footer entry
+    short: str | None = None  # the footer's word when the description is too long for 80 columns
 
 
 # F1 is help, as in most terminal apps; the screens follow on F2-F4, F10 maximises (Harlequin's).
@@ -32,16 +33,18 @@ APP = (
     Key("app.quit", "ctrl+q", "app.request_quit", "Quit", priority=True),
 )
 
+# At 80 columns the compact footer has room for three of the editor's keys beside Quit, Help
+# and the other screens; F6 is named in the problems panel's border when a problem has a fix.
 EDITOR = (
     Key("editor.save", "ctrl+s", "save", "Save", priority=True),
-    Key("editor.open", "ctrl+o", "open", "Open", priority=True),
-    Key("editor.save_as", "f12", "save_as", "Save as", show=False),  # F12: Save As in office suites
+    Key("editor.plan", "f5", "plan", "Plan this spec", short="Plan it"),
     Key("editor.next_problem", "f8", "next_problem", "Next problem"),
-    Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", priority=True),
-    Key("editor.plan", "f5", "plan", "Plan this spec"),
-    Key("editor.quick_fix", "f6", "quick_fix", "Quick fix", priority=True),  # before the text area's select-line (f4 is the study screen)
-    Key("editor.insert_pattern", "ctrl+t", "insert_pattern", "Insert pattern", priority=True),
-    Key("editor.new_task", "ctrl+n", "new_task", "New task from pattern", priority=True),
+    Key("editor.open", "ctrl+o", "open", "Open", show=False, priority=True),
+    Key("editor.save_as", "f12", "save_as", "Save as", show=False),  # F12: Save As in office suites
+    Key("editor.compare", "ctrl+r", "compare", "Compare flat (longer)", show=False, priority=True),
+    Key("editor.quick_fix", "f6", "quick_fix", "Quick fix", show=False, priority=True),  # before the text area's select-line (f4 is the study screen)
+    Key("editor.insert_pattern", "ctrl+t", "insert_pattern", "Insert pattern", show=False, priority=True),
+    Key("editor.new_task", "ctrl+n", "new_task", "New task from pattern", show=False, priority=True),
     Key("editor.complete", "ctrl+space,ctrl+@", "complete", "Complete", show=False, priority=True),
 )
 
@@ -79,7 +82,7 @@ def bindings(keys) -> list:
     from textual.binding import Binding
 
     groups = {name: Binding.Group(name, compact=True) for name in {k.group for k in keys} if name}
-    return [Binding(k.keys, k.action, k.description, show=k.show, priority=k.priority, id=k.id,
+    return [Binding(k.keys, k.action, k.short or k.description, show=k.show, priority=k.priority, id=k.id,
                     group=groups.get(k.group)) for k in keys]
 
 

@@ -174,5 +174,5 @@ def comparison_status(found) -> str:
     if not found.standard.stopped:
         return "ok · sizes and flat comparison up to date"
     limit = LIMIT_WORDS.get(found.standard.stopped_by, "limit")
-    return (f"ok · sizes up to date · the flat automaton stopped at its {limit}: "
+    return (f"ok · up to date · the flat automaton stopped at its {limit}: "
             f"{describe_build(found.standard).split(' (')[0]} is a lower bound (ctrl+r: long limits)")

@@ -20,25 +20,25 @@ from pathlib import Path
 
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, Vertical
+from textual.containers import Horizontal, VerticalScroll
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
-from hltl_tui import live
+from hltl_tui import durations, live
 from hltl_tui.engine import Cancelled, engine_turn
 from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
 from hltl_tui.widgets.completion import CompletionPopup
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
+from hltl_tui.widgets.problems import ProblemsPanel
 from hltl_tui.widgets.spec_text import SpecTextArea
 
 __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
-SHOWN_PROBLEMS = 6
 MAX_EDGES_SHOWN = 500  # rows of an automaton's edge table in its dialog
 MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
@@ -86,6 +86,9 @@ class EditorScreen(Screen):
     """One spec file: its text, what it means, and what is wrong with it."""
 
     BINDINGS = bindings(EDITOR)
+    # Classes for app.tcss: what folds at 80x24 (-narrow, -short), what grows on a big terminal.
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-normal"), (160, "-wide")]
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (30, "-normal-height"), (45, "-tall")]
 
     def __init__(self, launch):
         super().__init__()
@@ -110,16 +113,16 @@ class EditorScreen(Screen):
         yield Header()
         with Horizontal(id="editor-body"):
             yield SpecTextArea(id="source")
-            with Vertical(id="insight"):
+            with VerticalScroll(id="insight", can_focus=False):
                 yield HierarchyTree("spec", id="hierarchy")
                 yield Static("", id="reading", markup=False)
                 yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
                 yield ComparisonPanel("", id="comparison")
-        yield Static("", id="problems", markup=False)
+        yield ProblemsPanel(id="problems")
         with Horizontal(id="status-line"):
             yield Static("", id="status", markup=False)
             yield Static("", id="world", markup=False)
-        yield Footer()
+        yield Footer(compact=True)
         yield CompletionPopup(id="completion")
 
     def on_mount(self) -> None:
@@ -127,6 +130,7 @@ class EditorScreen(Screen):
         self.query_one("#sizes").border_title = "automata (Enter: show one)"
         self.query_one("#comparison").border_title = "hierarchical vs flat"
         self.query_one("#reading").border_title = "in English"
+        self.query_one("#problems").border_title = "problems"
         self.source.popup = self.query_one(CompletionPopup)
         self._open(Path(self.launch.spec) if self.launch.spec else None)
 
@@ -306,15 +310,16 @@ class EditorScreen(Screen):
         self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
         for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel)):
             panel.set_class(True, "-stale")  # until this text's figures arrive
-        ms = message.seconds * 1000
         verdict = "ok" if message.analysis.ok else f"{len(message.analysis.diagnostics)} problem(s)"
-        self._status(f"checked in {ms:.0f} ms: {verdict}" + (" · sizing automata…" if message.analysis.ok else ""))
+        self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
+                     + (" · sizing automata…" if message.analysis.ok else ""))
 
     def on_sizes_ready(self, message: SizesReady) -> None:
         if message.generation != self.generation:
             return
         self.query_one(SizesTable).show(self.rows, message.measured)
-        self._status(f"automata sized in {message.measured.seconds * 1000:.0f} ms · comparing with the flat formula…")
+        self._status(f"automata sized in {durations.milliseconds(message.measured.seconds)} · "
+                     "comparing with the flat formula…")
 
     def on_comparison_ready(self, message: ComparisonReady) -> None:
         if message.generation != self.generation:
@@ -372,16 +377,7 @@ class EditorScreen(Screen):
     # --- showing what was found ----------------------------------------------
 
     def _show_problems(self, diagnostics) -> None:
-        panel = self.query_one("#problems", Static)
-        panel.set_class(not diagnostics, "clean")
-        if not diagnostics:
-            panel.update("no problems")
-            return
-        shown = [d.render() for d in diagnostics[:SHOWN_PROBLEMS]]
-        more = len(diagnostics) - SHOWN_PROBLEMS
-        if more > 0:
-            shown.append(f"… and {more} more (F8 walks through them)")
-        panel.update("\n".join(shown))
+        self.query_one(ProblemsPanel).show(diagnostics)
 
     @on(Tree.NodeSelected, "#hierarchy")
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:

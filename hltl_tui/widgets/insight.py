@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from textual.widgets import DataTable, Static, Tree
 
-from hltl_tui import live
+from hltl_tui import durations, live
 
 __all__ = ["HierarchyTree", "SizesTable", "ComparisonPanel", "comparison_table", "FLAT_SHOWN"]
 
@@ -50,23 +50,28 @@ def _label(row: live.Row) -> str:
 
 
 class SizesTable(DataTable):
-    """One row per formula (states / transitions, build time) and their total; Enter opens one."""
+    """One row per formula (states / transitions, build time) and their total; Enter opens one.
+
+    Level and length are beside each name in the hierarchy already; without them the three
+    columns fit the editor's narrowest side column (36 cells at 80 columns) whole.
+    """
 
     def on_mount(self) -> None:
-        self.add_columns("spec", "level", "length", "states / transitions", "time")
+        self.add_columns("spec", "states / transitions", "time")
 
     def show(self, rows, measured) -> None:
         self.clear()
         for row in rows:
             build = measured.builds[row.name]
-            self.add_row(row.name, str(row.level), str(row.length), live.describe_build(build),
-                         f"{build.seconds * 1000:.0f} ms", key=row.name)
-        self.add_row("total", "", "", live.describe_build(measured.total),
-                     f"{measured.seconds * 1000:.0f} ms", key=TOTAL)
+            self.add_row(row.name, live.describe_build(build), durations.milliseconds(build.seconds), key=row.name)
+        self.add_row("total", live.describe_build(measured.total), durations.milliseconds(measured.seconds),
+                     key=TOTAL)
         self.set_class(False, "-stale")
 
 
-class ComparisonPanel(Static):
+class ComparisonPanel(Static, can_focus=True):
+    """Table 2's comparison for the text on screen; it takes the focus so it can be maximised."""
+
     def show(self, comparison) -> None:
         self.update(comparison_table(comparison))
         self.set_class(False, "-stale")
@@ -84,16 +89,16 @@ def comparison_table(found):
     table.add_row("length", str(found.l_std), str(found.l_hier))
     table.add_row("states / transitions", live.describe_build(found.standard),
                   live.describe_build(found.hierarchical))
-    hier_time = "—" if found.hierarchical is None else f"{found.hierarchical.seconds * 1000:.1f} ms"
-    table.add_row("build time", f"{found.standard.seconds * 1000:.1f} ms", hier_time)
+    hier_time = "—" if found.hierarchical is None else durations.milliseconds(found.hierarchical.seconds, 1)
+    table.add_row("build time", durations.milliseconds(found.standard.seconds, 1), hier_time)
     flat_text = to_unicode(found.standard.formula)
     if len(flat_text) > FLAT_SHOWN:
         flat_text = flat_text[:FLAT_SHOWN] + f" … ({len(flat_text)} characters)"
-    notes = [Text("flat: " + flat_text, style="dim")]
+    notes = []  # what to make of the figures first: the long flat formula comes last
     if not found.flat_exact:
         notes.append(Text("the flat formula is not equivalent here (a child was substituted)", style="yellow"))
     if found.standard.stopped or found.hierarchical is None:
         notes.append(Text("≥ and > are lower bounds: a build stopped at a live limit (a time limit stops at a "
                           "count that depends on the machine's load); ctrl+r builds again with long limits",
                           style="dim"))
-    return Group(table, *notes)
+    return Group(table, *notes, Text("flat: " + flat_text, style="dim"))

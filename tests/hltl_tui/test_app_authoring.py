@@ -5,7 +5,7 @@ from __future__ import annotations
 from hltl_tui.app import Launch
 from hltl_tui.screens.fixes import FixDialog
 from hltl_tui.screens.patterns import HoleForm, PatternPicker
-from tests.hltl_tui.test_app_editor import drive, panel, scenario1_copy, settled, status, until
+from tests.hltl_tui.test_app_editor import drive, panel, problems, scenario1_copy, settled, status, until
 
 TYPED = {"(": "left_parenthesis", " ": "space"}
 
@@ -127,7 +127,7 @@ def test_a_misspelt_proposition_is_fixed_with_the_quick_fix_key_and_undo_reverts
     async def steps(app, pilot):
         await settled(app, pilot)
         await checked(app, pilot, broken, (1, 3))
-        seen["problems"] = panel(app, "#problems")
+        seen["problems"] = problems(app)
         await pilot.press("f6")
         await until(pilot, lambda: isinstance(app.screen, FixDialog), "the quick-fix dialog")
         await pilot.press("enter")

@@ -31,6 +31,11 @@ def panel(app, selector: str) -> str:
     return str(app.screen.query_one(selector).render())
 
 
+def problems(app) -> str:
+    """Every problem the panel lists (it scrolls: not all of them may be in view)."""
+    return app.screen.query_one("#problems").text
+
+
 async def until(pilot, condition, what: str) -> None:
     for _ in range(WAIT_STEPS):
         if condition():
@@ -69,12 +74,12 @@ def test_opening_a_sample_shows_its_hierarchy_sizes_and_flat_comparison():
         seen["rows"] = table_rows(app)
         seen["tree"] = [str(n.label) for n in app.screen.query_one("#hierarchy").root.children]
         seen["root"] = str(app.screen.query_one("#hierarchy").root.label)
-        seen["problems"] = panel(app, "#problems")
+        seen["problems"] = problems(app)
         seen["title"] = app.screen.sub_title
 
     drive(Launch(spec=str(SCENARIO1), world="office"), steps)
     # Sizes from issue 3's table: scenario 1 is 15 states / 43 transitions over its formulas.
-    assert seen["rows"]["total"][3] == "15 / 43"
+    assert seen["rows"]["total"][1] == "15 / 43"
     assert set(seen["rows"]) == {"phi1_1", "phi2_1", "phi2_2", "total"}
     assert seen["root"].startswith("phi1_1  L1 · composite")
     assert [label.split()[0] for label in seen["tree"]] == ["phi2_1", "phi2_2"]
@@ -151,7 +156,7 @@ def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
         await settled(app, pilot)
         source = app.screen.query_one("#source")
         await show_broken(app, pilot, "root = F a & F b\na = F (x &\nb = G y\n")
-        seen["problems"] = panel(app, "#problems")
+        seen["problems"] = problems(app)
         seen["tree"] = str(app.screen.query_one("#hierarchy").root.label)
         seen["stale"] = app.screen.query_one("#sizes").has_class("-stale")
         source.cursor_location = (0, 0)
@@ -159,7 +164,7 @@ def test_a_syntax_error_is_shown_with_its_place_and_f8_goes_there(tmp_path):
         seen["cursor"] = source.cursor_location
 
     drive(Launch(spec=str(tmp_path / "new.hltl")), steps)
-    assert "new.hltl:2:" in seen["problems"] and "error" in seen["problems"]
+    assert seen["problems"].startswith("2:") and "error" in seen["problems"]  # the file is the one on screen
     assert "fix the problems" in seen["tree"]
     assert seen["stale"]  # the last valid text's sizes stay, dimmed
     assert seen["cursor"][0] == 1  # line 2, zero-based
@@ -171,7 +176,7 @@ def test_an_unknown_proposition_is_named_when_a_world_is_given(tmp_path):
     async def steps(app, pilot):
         await settled(app, pilot)
         await show_broken(app, pilot, "root = F d5 & F kitchn\n")
-        seen["problems"] = panel(app, "#problems")
+        seen["problems"] = problems(app)
 
     drive(Launch(spec=str(tmp_path / "s.hltl"), world="office"), steps)
     assert "kitchn" in seen["problems"]
@@ -189,7 +194,7 @@ def test_results_of_an_older_text_are_dropped(tmp_path):
         broken = live.check("root = F (x U\n", "old.hltl")
         screen.post_message(TextChecked(screen.generation - 1, "root = F (x U\n", broken, (), 0.0))
         await pilot.pause(0.1)
-        seen["problems"] = panel(app, "#problems")
+        seen["problems"] = problems(app)
 
     drive(Launch(spec=str(SCENARIO1)), steps)
     assert seen["problems"] == "no problems"

@@ -1,0 +1,70 @@
+"""The editor's problems panel: the checker's errors, then the semantic warnings, all of them.
+
+One line of text per problem would cut long messages; one Static per problem lets each wrap
+and tells exactly which ones the panel's few rows show.  The panel scrolls (mouse, page keys
+once focused) and says in its bottom border how many are below what it shows.
+"""
+
+from __future__ import annotations
+
+from textual.containers import VerticalScroll
+from textual.widgets import Static
+
+__all__ = ["ProblemsPanel", "KEPT"]
+
+KEPT = 200  # problems drawn at most; F8 still walks through every one
+
+
+class ProblemsPanel(VerticalScroll, can_focus=True):
+    """Every problem of the text on screen, errors first; ``… and N more`` while some are below."""
+
+    ALLOW_MAXIMIZE = True
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self._count = 0
+
+    def show(self, diagnostics, warnings=(), note: str | None = None) -> None:
+        """Errors and warnings (``grammar.errors.Diagnostic``); ``note`` says what is still to come."""
+        problems = (*diagnostics, *warnings)
+        self._count = len(problems)
+        self.set_class(not diagnostics, "clean")
+        self.set_class(bool(warnings) and not diagnostics, "warned")
+        self.remove_children()
+        lines = [Static(_rendered(d), classes=f"problem -{d.severity}", markup=False)
+                 for d in problems[:KEPT]]
+        if not problems:
+            lines = [Static(note or "no problems", classes="problem", markup=False)]
+        elif note:
+            lines.append(Static(note, classes="problem", markup=False))
+        if len(problems) > KEPT:
+            lines.append(Static(f"… and {len(problems) - KEPT} more not drawn (F8 walks through them)",
+                                classes="problem", markup=False))
+        self.mount_all(lines)
+        self.scroll_home(animate=False)
+        self.call_after_refresh(self._say_what_is_below)
+
+    @property
+    def text(self) -> str:
+        """What the panel says, every problem (tests and the help read it)."""
+        return "\n".join(str(line.render()) for line in self.query(".problem"))
+
+    def on_resize(self) -> None:
+        self._say_what_is_below()
+
+    def watch_scroll_y(self, old: float, new: float) -> None:
+        super().watch_scroll_y(old, new)
+        self._say_what_is_below()
+
+    def _say_what_is_below(self) -> None:
+        """``… and N more`` in the bottom border for the problems not wholly in view."""
+        bottom = self.scroll_offset.y + self.scrollable_content_region.height
+        below = sum(1 for line in self.query(".-error, .-warning")
+                    if line.virtual_region.bottom > bottom)
+        self.border_subtitle = f"… and {below} more (scroll, or F8)" if below else ""
+
+
+def _rendered(diagnostic) -> str:
+    """``line:column: error: message`` and the line with a caret: the file is the one on screen."""
+    text = diagnostic.render()
+    return text.replace(f"{diagnostic.file}:", "", 1) if diagnostic.line > 0 else text
