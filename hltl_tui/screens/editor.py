@@ -20,7 +20,7 @@ from pathlib import Path
 
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, VerticalScroll
+from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
@@ -32,6 +32,7 @@ from hltl_tui.keymap import EDITOR, bindings
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
 from hltl_tui.widgets.completion import CompletionPopup
+from hltl_tui.widgets.find_bar import FindBar
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
 from hltl_tui.widgets.problems import ProblemsPanel
 from hltl_tui.widgets.spec_text import SpecTextArea
@@ -112,7 +113,10 @@ class EditorScreen(Screen):
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="editor-body"):
-            yield SpecTextArea(id="source")
+            with Vertical(id="text-column"):
+                source = SpecTextArea(id="source")
+                yield source
+                yield FindBar(source, id="find-bar")
             with VerticalScroll(id="insight", can_focus=False):
                 yield HierarchyTree("spec", id="hierarchy")
                 yield Static("", id="reading", markup=False)
@@ -229,6 +233,40 @@ class EditorScreen(Screen):
             self.app.push_screen(ConfirmDialog(f"Discard {self.unsaved()}?", yes="Discard", no="Keep"), ask_path)
         else:
             ask_path()
+
+    # --- find, go to line, comment toggle --------------------------------------
+
+    def action_find(self) -> None:
+        self.query_one(FindBar).open()
+
+    def action_go_to_line(self) -> None:
+        row, column = self.source.cursor_location
+        # PathDialog is the app's one-line question; here it asks for a place, not a path
+        self.app.push_screen(PathDialog("Go to line (12, or 12:5 for a column):", f"{row + 1}:{column + 1}"),
+                             self._go_to)
+
+    def _go_to(self, answer: str | None) -> None:
+        from hltl_tui.editing import line_and_column
+
+        if not answer:
+            return
+        place = line_and_column(answer, self.source.document.line_count)
+        if isinstance(place, str):
+            self.notify(place, severity="warning", markup=False)
+            return
+        self._place_cursor(place[0] + 1, place[1] + 1)
+        self.source.scroll_cursor_visible(center=True)
+
+    def action_toggle_comment(self) -> None:
+        """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
+        from hltl_tui.editing import toggle_comment
+
+        selection = self.source.selection
+        first, last = sorted((selection.start[0], selection.end[0]))
+        lines = self.source.document.lines[first:last + 1]
+        changed = toggle_comment(list(lines))
+        if changed != lines:
+            self.source.replace("\n".join(changed), (first, 0), (last, len(lines[-1])))
 
     # --- live checking -------------------------------------------------------
 
