@@ -1,4 +1,5 @@
-"""The editor's text conventions, without any UI: find, go to line, comment toggle.
+"""The editor's text edits, without any UI: find, go to line, comment toggle, and a definition
+replaced by other text (what "Hierarchize formula under cursor" writes).
 
 Each is a pure function of the text, so the screen only turns its answer into one edit or
 one cursor move (one edit: one undo takes it back).  Places are (row, column), 0-based, as
@@ -9,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["matches", "line_and_column", "toggle_comment", "COMMENT"]
+__all__ = ["matches", "line_and_column", "toggle_comment", "replace_definition", "COMMENT"]
 
 COMMENT = "#"  # the language's comment sign (grammar/hltl.lark): to the end of the line
 
@@ -70,3 +71,22 @@ def _uncommented(line: str) -> str:
         return line
     end = start + 1 + (line[start + 1:start + 2] == " ")
     return line[:start] + line[end:]
+
+
+def replace_definition(text: str, name: str, block: str) -> str | None:
+    """``text`` with the statement defining ``name`` (all its lines) replaced by ``block``;
+    None when no statement defines ``name``.
+
+    >>> replace_definition("m := x\\nphi = F a &\\n  F b\\n# end\\n", "phi", "r = F a\\na = F a")
+    'm := x\\nr = F a\\na = F a\\n# end\\n'
+    """
+    from grammar.authoring.edits import definition_at
+    from grammar.source import split_statements
+
+    for chunk in split_statements(text):
+        first = chunk.first_line - 1
+        if definition_at(text, first) == name:
+            lines = text.split("\n")
+            last = first + chunk.text.count("\n")
+            return "\n".join([*lines[:first], *block.rstrip("\n").split("\n"), *lines[last + 1:]])
+    return None

@@ -16,9 +16,13 @@ __all__ = ["keys_table", "language_reference", "SCREEN_NOTES", "help_for"]
 
 # What a key table cannot say: how to get around each screen.
 SCREEN_NOTES = {
-    "editor": ("Tab indents inside the text. Escape leaves the text for the next panel (the hierarchy, "
-               "the automata table, then the comparison); shift+tab goes back. Enter on an automata row "
-               "shows that automaton; Enter on a hierarchy node jumps to its definition."),
+    "editor": ("Tab indents inside the text. Escape leaves the text for the next panel (the example run, "
+               "the hierarchy, the automata table, the flat comparison, the problems); shift+tab goes back, "
+               "F10 maximises the panel. Enter on an automata row shows that automaton; Enter on a hierarchy "
+               "node jumps to its definition. The example run follows the spec under the cursor (F9: its "
+               "counter-example). Warnings (what a spec means that you may not intend) come with the "
+               "problems. The palette compares the text with its saved version or a formula, and "
+               "hierarchizes a flat spec."),
     "plan": ("Pick a task and press ctrl+g. The form shows the task's own settings (those hltl plan "
              "uses); an emptied field means the task's setting again. After a plan the map has the "
              "focus: [ ] and the arrows step through time, Home and End go to the ends, space plays."),

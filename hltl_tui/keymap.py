@@ -46,6 +46,7 @@ EDITOR = (
     Key("editor.insert_pattern", "ctrl+t", "insert_pattern", "Insert pattern", show=False, priority=True),
     Key("editor.new_task", "ctrl+n", "new_task", "New task from pattern", show=False, priority=True),
     Key("editor.complete", "ctrl+space,ctrl+@", "complete", "Complete", show=False, priority=True),
+    Key("editor.counter_example", "f9", "toggle_counter_example", "Counter-example / example run", show=False),
     Key("editor.find", "ctrl+f", "find", "Find", show=False),
     Key("editor.go_to_line", "ctrl+g", "go_to_line", "Go to line", show=False),
     # a terminal sends ctrl+/ as ctrl+_ (kitty's keyboard protocol as ctrl+/)

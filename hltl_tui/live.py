@@ -1,11 +1,16 @@
 """What the editor recomputes while a person types, without any UI.
 
-Three steps, each cheap enough to redo on every pause in typing and each
+Five steps, each cheap enough to redo on every pause in typing and each
 reported as soon as it is done: check the text (:func:`check`), size the
-automaton of every formula (:func:`measure`), and compare with the flattened
-standard formula under tight limits (:func:`compare_flat`).  The screen runs
-them in a worker thread; everything here is immutable and UI-free, so tests
-call it directly.
+automaton of every formula (:func:`measure`), the semantic warnings
+(:func:`warnings`), example runs and counter-examples of the specs
+(:func:`examples`, the one under the cursor first), and compare with the
+flattened standard formula under tight limits (:func:`compare_flat`, the
+slowest, last).  The screen runs them in a worker thread; everything here is
+immutable and UI-free, so tests call it directly.
+
+The reasoning steps run under ``planner.reasoning`` limits whose cancel hook is
+the worker's: typing stops the work nobody wants any more.
 """
 
 from __future__ import annotations
@@ -15,7 +20,8 @@ from dataclasses import dataclass
 
 __all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
            "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
-           "comparison_status"]
+           "comparison_status", "warnings", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
+           "flat_formula", "REASONING_SECONDS"]
 
 DEFAULT_WORLD = "office"  # the world of a new file when the app was given none
 
@@ -147,6 +153,65 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
     measured = measured or measure(spec, limits, cancel)
     return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
                    builds=measured.builds)
+
+
+# --- reasoning: warnings and example runs (planner.reasoning) ---------------------------
+
+EXAMPLE_SECONDS = 1.0  # one example run or counter-example (lint's budget per check)
+EXAMPLES_SECONDS = 1.0  # all of a text's examples while it is checked; the rest come on demand
+REASONING_SECONDS = 5.0  # an equivalence or a hierarchy asked for from the palette
+
+
+def warnings(checked, text: str, cancel=None) -> tuple:
+    """The semantic warnings of a text that checks, on its world, under lint's limits per check
+    (a check that does not finish is a warning of kind ``skipped`` that names the limit)."""
+    from dataclasses import replace
+
+    from planner.reasoning.lint import LINT_LIMITS, lint
+
+    limits = replace(LINT_LIMITS, cancel=cancel)
+    return lint(checked.analysis.spec, world=checked.choice.world, limits=limits, source=text)
+
+
+def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,
+               cancel=None):
+    """An example run (``violating``: a counter-example) of the spec ``name``: the shortest
+    trace of a leaf, a run of the hierarchy below a composite (``planner.reasoning.Example``).
+
+    A hierarchy the search refuses (a parent with too many children) gives an Example
+    without a trace whose ``limit`` says why.
+    """
+    from planner.errors import PlanningError
+    from planner.reasoning import Example, Limits as Budget, example, hierarchy_example, subtree
+
+    limits = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
+    if spec.is_leaf(name):
+        return example(spec.formula(name), violating=violating, world=world, limits=limits)
+    try:
+        return hierarchy_example(subtree(spec, name), violating=violating, world=world, limits=limits)
+    except PlanningError as error:
+        return Example(None, None, "undecided", error.diagnostics[0].message)
+
+
+def examples(spec, first: str | None, world=None, cancel=None, seconds: float = EXAMPLES_SECONDS):
+    """``(name, violating, Example)`` for the specs of ``spec``, ``first``'s two first, then every
+    example run, then every counter-example, until ``seconds`` are spent (the rest: on demand)."""
+    started = time.perf_counter()
+    names = sorted(spec.names, key=lambda name: name != first)
+    wanted = [(names[0], False), (names[0], True), *((n, False) for n in names[1:]),
+              *((n, True) for n in names[1:])]
+    for name, violating in wanted:
+        left = seconds - (time.perf_counter() - started)
+        if left <= 0:
+            return
+        yield name, violating, example_of(spec, name, world, violating, min(left, EXAMPLE_SECONDS), cancel)
+
+
+def flat_formula(spec):
+    """The standard formula a spec stands for (its flattening), as ``hltl equiv`` compares files."""
+    from grammar.flatten import flatten
+
+    return flatten(spec).formula
 
 
 LIMIT_WORDS = {"time": "time limit", "states": "state limit", "memory": "memory limit"}

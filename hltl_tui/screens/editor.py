@@ -10,7 +10,8 @@ The authoring aids are the core's (``grammar.authoring``): completion under the
 cursor as a word is typed, the English reading of the spec under the cursor, quick
 fixes of the problem at the cursor, and mission patterns inserted at the cursor or
 added as a new task.  Every change they make is one edit of the text area, so one
-undo reverts it.
+undo reverts it.  The reasoning aids (warnings, example runs, comparisons, hierarchize)
+are in ``editor_meaning``.
 """
 
 from __future__ import annotations
@@ -29,11 +30,13 @@ from textual.worker import Worker, WorkerState, get_current_worker
 from hltl_tui import durations, live
 from hltl_tui.engine import Cancelled, engine_turn
 from hltl_tui.keymap import EDITOR, bindings
+from hltl_tui.screens.editor_meaning import MeaningAids
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
 from hltl_tui.widgets.completion import CompletionPopup
 from hltl_tui.widgets.find_bar import FindBar
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
+from hltl_tui.widgets.meaning import ChangePanel, RunPanel
 from hltl_tui.widgets.problems import ProblemsPanel
 from hltl_tui.widgets.spec_text import SpecTextArea
 
@@ -83,7 +86,7 @@ class AutomatonReady(Message):
         self.name, self.drawing, self.dot = name, drawing, dot
 
 
-class EditorScreen(Screen):
+class EditorScreen(MeaningAids, Screen):
     """One spec file: its text, what it means, and what is wrong with it."""
 
     BINDINGS = bindings(EDITOR)
@@ -118,8 +121,10 @@ class EditorScreen(Screen):
                 yield source
                 yield FindBar(source, id="find-bar")
             with VerticalScroll(id="insight", can_focus=False):
-                yield HierarchyTree("spec", id="hierarchy")
                 yield Static("", id="reading", markup=False)
+                yield RunPanel("", id="run")
+                yield ChangePanel("", id="changes")
+                yield HierarchyTree("spec", id="hierarchy")
                 yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
                 yield ComparisonPanel("", id="comparison")
         yield ProblemsPanel(id="problems")
@@ -134,6 +139,7 @@ class EditorScreen(Screen):
         self.query_one("#sizes").border_title = "automata (Enter: show one)"
         self.query_one("#comparison").border_title = "hierarchical vs flat"
         self.query_one("#reading").border_title = "in English"
+        self.query_one("#run").border_title = "example run"
         self.query_one("#problems").border_title = "problems"
         self.source.popup = self.query_one(CompletionPopup)
         self._open(Path(self.launch.spec) if self.launch.spec else None)
@@ -273,19 +279,27 @@ class EditorScreen(Screen):
     @on(TextArea.Changed, "#source")
     def _text_changed(self) -> None:
         self._show_title()
-        self.source.forget_problems()  # their places were in the text before this edit
+        if self.source.text != self.analysed_text:  # (a load's Changed may come after its check)
+            self.source.forget_problems()  # their places were in the text before this edit
         if self.source.text == self._scheduled_text:
             return  # a text just loaded, already being checked
+        self._stop_work()
         if self._pause_timer is not None:
             self._pause_timer.stop()
         self._pause_timer = self.set_timer(PAUSE, self._recheck_now)
+
+    def _stop_work(self) -> None:
+        """Typing: what the workers were finding out about the older text is no longer wanted."""
+        self._live_worker = None  # so its cancellation is not taken for a plan's
+        self.workers.cancel_group(self, "live")
+        self.stop_meaning()
 
     def _recheck_now(self, limits: live.Limits = live.LIVE) -> None:
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")
         self._live_worker = self._live(self.source.text, self.file.name, self.fallback_world, self.generation,
-                                       limits)
+                                       limits, self.source.cursor_location[0])
 
     def action_compare(self) -> None:
         """Rebuild with the long limits, for an automaton the live limits stopped."""
@@ -297,8 +311,10 @@ class EditorScreen(Screen):
         self.notify(f"building with the long limits (at most {seconds / 60:.0f} min); typing stops it")
 
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
-    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits) -> None:
+    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits,
+              row: int = 0) -> None:
         from planner.automata import AutomatonTooLarge
+        from planner.reasoning import Cancelled as Stopped
 
         worker = get_current_worker()
 
@@ -320,16 +336,17 @@ class EditorScreen(Screen):
             with engine_turn(cancelled, waiting):
                 measured = live.measure(analysis.spec, limits, cancelled)
                 self.post_message(SizesReady(generation, measured))
+                self.reason(checked, text, generation, cancelled, row)
                 comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
                 self.post_message(ComparisonReady(generation, comparison))
-        except (Cancelled, AutomatonTooLarge):
+        except (Cancelled, Stopped, AutomatonTooLarge):
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is self._live_worker and event.state == WorkerState.CANCELLED:
             self._size_again = True  # stopped by a plan, not replaced by a newer text
             self._status("sizing stopped: a plan needed the engine; sizes again when you come back")
-        if event.worker.group in ("live", "automaton") and event.state == WorkerState.ERROR:
+        if event.worker.group in ("live", "automaton", "example", "meaning") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
             report_error(self, "The editor hit an internal error (please report it)", repr(event.worker.error))
 
@@ -342,12 +359,14 @@ class EditorScreen(Screen):
         self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
         self._show_reading()
         self._problem_index = -1
-        self._show_problems(message.analysis.diagnostics)
+        self.warnings = ()
+        self._show_problems(message.analysis.diagnostics, message.analysis.ok)
         if message.text == self.source.text:  # places in an older text would point at the wrong words
             self.source.show_problems((d.line, d.column) for d in message.analysis.diagnostics)
         self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
-        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel)):
+        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
             panel.set_class(True, "-stale")  # until this text's figures arrive
+        self.show_run()
         verdict = "ok" if message.analysis.ok else f"{len(message.analysis.diagnostics)} problem(s)"
         self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
                      + (" · sizing automata…" if message.analysis.ok else ""))
@@ -414,8 +433,8 @@ class EditorScreen(Screen):
 
     # --- showing what was found ----------------------------------------------
 
-    def _show_problems(self, diagnostics) -> None:
-        self.query_one(ProblemsPanel).show(diagnostics)
+    def _show_problems(self, diagnostics, ok: bool) -> None:
+        self.query_one(ProblemsPanel).show(diagnostics, note="no problems · looking for warnings…" if ok else None)
 
     @on(Tree.NodeSelected, "#hierarchy")
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:
@@ -424,7 +443,7 @@ class EditorScreen(Screen):
             self._place_cursor(row.line, 1)
 
     def action_next_problem(self) -> None:
-        diagnostics = self.analysis.diagnostics if self.analysis else ()
+        diagnostics = (*self.analysis.diagnostics, *self.warnings) if self.analysis else ()
         located = [d for d in diagnostics if d.line > 0]
         if not located:
             self.notify("no problems with a place in the text")
@@ -497,19 +516,26 @@ class EditorScreen(Screen):
     @on(TextArea.SelectionChanged, "#source")
     def _cursor_moved(self) -> None:
         self._show_reading()
+        self.show_run()
+
+    def _spec_under_cursor(self) -> str | None:
+        """The spec whose statement the cursor is in (the root's elsewhere), of the text last checked."""
+        from grammar.authoring.edits import definition_at
+
+        spec = self.analysis.spec if self.analysis is not None and self.analysis.ok else None
+        if spec is None:
+            return None
+        name = definition_at(self.source.text, self.source.cursor_location[0])
+        return name if name in spec.names else spec.root
 
     def _show_reading(self) -> None:
         """The English of the spec under the cursor (the root's when the cursor is elsewhere)."""
-        from grammar.authoring.edits import definition_at
-
+        self.cursor_spec = self._spec_under_cursor()
         panel = self.query_one("#reading", Static)
         if not self.readings:
             panel.update("(a reading needs a text that checks)")
             return
-        name = definition_at(self.source.text, self.source.cursor_location[0])
-        spec = self.analysis.spec if self.analysis is not None else None
-        if name not in self.readings and spec is not None:
-            name = spec.root
+        name = self.cursor_spec
         panel.update(f"{name}: {self.readings.get(name, '')}")
 
     def _problem_here(self):
@@ -538,11 +564,14 @@ class EditorScreen(Screen):
 
         if fix is None:
             return
+        self.replace_whole(apply(self.source.text, fix))
+        self.notify(fix.title, markup=False)
+
+    def replace_whole(self, after: str) -> None:
+        """Make the text ``after`` by replacing only the span that differs: one edit, one undo."""
         before = self.source.text
-        after = apply(before, fix)
         start, end, inserted = _changed_span(before, after)
         self.source.replace(inserted, _location(before, start), _location(before, end))
-        self.notify(fix.title, markup=False)
 
     def action_insert_pattern(self) -> None:
         """A pattern, its holes filled, inserted at the cursor."""
@@ -611,6 +640,7 @@ class EditorScreen(Screen):
 
         yield SystemCommand("Choose world…", "the world a file without an @world line is checked against",
                             self.action_choose_world)
+        yield from self.meaning_commands()
 
 
 def _changed_span(before: str, after: str) -> tuple[int, int, str]:

@@ -65,6 +65,9 @@ class ProblemsPanel(VerticalScroll, can_focus=True):
 
 
 def _rendered(diagnostic) -> str:
-    """``line:column: error: message`` and the line with a caret: the file is the one on screen."""
+    """``line:column: error: message`` and the line with a caret (the file is the one on screen);
+    a warning names its kind: ``warning (skipped):`` says a check met its budget."""
     text = diagnostic.render()
+    if diagnostic.kind:
+        text = text.replace(": warning: ", f": warning ({diagnostic.kind}): ", 1)
     return text.replace(f"{diagnostic.file}:", "", 1) if diagnostic.line > 0 else text

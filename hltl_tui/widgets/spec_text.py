@@ -2,8 +2,9 @@
 
 Textual colours text from tree-sitter captures; there is no tree-sitter grammar
 for H-LTL_f, so this fills the same highlight map from ``grammar.tokens``
-instead (byte offsets per line, as Textual expects) and adds one more style,
-``hltl.error``, for the place of each problem the checker reported.
+instead (byte offsets per line, as Textual expects) and adds two more styles,
+``hltl.error`` for the place of each problem the checker reported and
+``hltl.warning`` for each semantic warning (``planner.reasoning.lint``).
 
 While the completion popup (``popup``) is open, the keys it needs (up, down, Tab,
 Enter, Escape) go to it; every other key closes it.  Typing a letter of a word
@@ -20,7 +21,7 @@ from textual._text_area_theme import TextAreaTheme
 from textual.message import Message
 from textual.widgets import TextArea
 
-__all__ = ["SpecTextArea", "STYLE_OF_KIND", "theme_for", "editor_theme"]
+__all__ = ["SpecTextArea", "STYLE_OF_KIND", "ERROR", "WARNING", "theme_for", "editor_theme"]
 
 STYLE_OF_KIND = {
     "temporal": "keyword",
@@ -35,16 +36,18 @@ STYLE_OF_KIND = {
     "directive": "keyword",
 }
 ERROR = "hltl.error"
+WARNING = "hltl.warning"
 
 
 # The text's colours follow the app's theme: a light app gets a light editor.
-BASES = {"hltl-dark": ("monokai", "bright_red"), "hltl-light": ("github_light", "red3")}
+BASES = {"hltl-dark": ("monokai", "bright_red", "yellow"), "hltl-light": ("github_light", "red3", "dark_orange3")}
 
 
 def editor_theme(name: str) -> TextAreaTheme:
-    base_name, error_colour = BASES[name]
+    base_name, error_colour, warning_colour = BASES[name]
     base = TextAreaTheme.get_builtin_theme(base_name)
-    styles = {**base.syntax_styles, ERROR: Style(color=error_colour, underline=True, bold=True)}
+    styles = {**base.syntax_styles, ERROR: Style(color=error_colour, underline=True, bold=True),
+              WARNING: Style(color=warning_colour, underline=True)}
     return dataclasses.replace(base, name=name, syntax_styles=styles)
 
 
@@ -56,7 +59,7 @@ def theme_for(app_theme) -> str:
 class SpecTextArea(TextArea):
     """A code editor for ``.hltl`` text; ``show_problems`` underlines where the checker points."""
 
-    _problems: tuple[tuple[int, int], ...] = ()  # (row, column), 0-based; TextArea colours during __init__
+    _problems: tuple[tuple[int, int, str], ...] = ()  # (row, column, style), 0-based; TextArea colours during __init__
 
     class CompletionWanted(Message):
         """A word is being typed (or the popup's word changed): complete it."""
@@ -102,9 +105,12 @@ class SpecTextArea(TextArea):
         if self.popup is not None:
             self.popup.hide()
 
-    def show_problems(self, places) -> None:
-        """Underline the word at each ``(line, column)`` (1-based, as diagnostics give them)."""
-        self._problems = tuple((line - 1, max(column - 1, 0)) for line, column in places if line > 0)
+    def show_problems(self, places, warnings=()) -> None:
+        """Underline the word at each ``(line, column)`` (1-based, as diagnostics give them):
+        errors at ``places``, warnings at ``warnings``."""
+        self._problems = tuple((line - 1, max(column - 1, 0), style)
+                               for found, style in ((places, ERROR), (warnings, WARNING))
+                               for line, column in found if line > 0)
         self._build_highlight_map()
         self.refresh()
 
@@ -122,11 +128,11 @@ class SpecTextArea(TextArea):
         for row, line in enumerate(lines):
             for start, end, kind in classify(line):
                 highlights[row].append((_byte(line, start), _byte(line, end), STYLE_OF_KIND[kind]))
-        for row, column in self._problems:
+        for row, column, style in self._problems:
             if row < len(lines):
                 line = lines[row]
                 end = _word_end(line, column)
-                highlights[row].append((_byte(line, column), _byte(line, end), ERROR))
+                highlights[row].append((_byte(line, column), _byte(line, end), style))
 
 
 def _byte(line: str, column: int) -> int:

@@ -1,0 +1,75 @@
+"""Example runs, counter-examples and equivalence witnesses drawn as short timelines (rich).
+
+The editor's panels show what ``planner.reasoning`` found in words a person checks by eye:
+one row per instant, time -> letter (and the leaf worked on, for a hierarchy's run), and a
+line that says what the run is.  The words for "none" are ``hltl example``'s.  No Textual.
+"""
+
+from __future__ import annotations
+
+from rich.console import Group
+from rich.table import Table
+from rich.text import Text
+
+from hltl_tui import durations
+from hltl_tui.cli.example import WHY, WHY_RUN
+from hltl_tui.cli.operands import letter_text
+
+__all__ = ["timeline", "example_view", "change_view", "what_changed"]
+
+
+def timeline(trace, steps=None) -> Table:
+    """One row per instant: ``t``, the leaf worked on (a hierarchy's run), the letter."""
+    table = Table(box=None, padding=(0, 1), show_header=True, header_style="bold")
+    table.add_column("t", justify="right", no_wrap=True)
+    if steps is not None:
+        table.add_column("leaf", no_wrap=True)
+    table.add_column("letter")
+    for t, letter in enumerate(trace):
+        cells = [str(t)] + ([steps[t].spec or "(none)"] if steps is not None else [])
+        table.add_row(*cells, Text(letter_text(letter)))
+    return table
+
+
+def example_view(name: str, found, violating: bool, world_name: str | None, composite: bool):
+    """The example run (or counter-example) of spec ``name``, or why there is none."""
+    kind = "counter-example" if violating else "example run"
+    if not found.found:
+        why = (WHY_RUN if composite else WHY)[found.reason]
+        limit = f" within {found.limit}" if found.limit else ""
+        return Text(f"no {kind} of {name}: {why}{limit}", style="yellow" if found.reason != "undecided" else "dim")
+    what = "violates" if violating else "satisfies"
+    count = len(found.trace)
+    how = ("the shortest run" if found.shortest else "a run (found greedily, maybe not the shortest)")
+    where = f" of world {world_name}" if world_name else ""
+    head = Text(f"{how}{where} that {what} {name}: {count} instant{'s' * (count != 1)} "
+                f"({durations.milliseconds(found.seconds)})", style="dim")
+    return Group(head, timeline(found.trace, found.steps))
+
+
+def what_changed(found, first: str, second: str) -> str:
+    """The verdict of an equivalence in words: what a run the two disagree on means."""
+    if found.equivalent is None:
+        return f"undecided: the limits were met first ({found.limit})"
+    if found.equivalent:
+        return f"same meaning: {first} and {second} accept the same runs"
+    accepted_by, rejected_by = (first, second) if found.satisfied_by == "first" else (second, first)
+    return f"what changed: this run is accepted by {accepted_by}, rejected by {rejected_by}"
+
+
+def change_view(found, first: str, second: str, saved: bool, world_name: str | None):
+    """The comparison with the saved version (``saved``) or a typed formula, and its witness."""
+    if saved and found.equivalent is False:
+        verdict = ("what changed: this run is now accepted (it was rejected before)"
+                   if found.satisfied_by == "first" else
+                   "what changed: this run is now rejected (it was accepted before)")
+    else:
+        verdict = what_changed(found, first, second)
+    style = "green" if found.equivalent else ("yellow" if found.equivalent is False else "dim")
+    parts = [Text(verdict, style=style)]
+    if found.witness is not None:
+        where = f" of world {world_name}" if world_name else ""
+        shortest = "the shortest such run" if found.shortest else "a run found greedily (maybe not the shortest)"
+        parts += [Text(f"{shortest}{where}, {len(found.witness)} instant{'s' * (len(found.witness) != 1)}:",
+                       style="dim"), timeline(found.witness)]
+    return Group(*parts)

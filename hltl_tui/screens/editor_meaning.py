@@ -1,0 +1,305 @@
+"""The editor's reasoning aids (issue 12): what the text means, answered from the automata.
+
+- semantic warnings (``planner.reasoning.lint``) with the checker's problems, underlined;
+- the example run of the spec under the cursor as a timeline, F9 for its counter-example;
+- palette commands: compare the text with its saved version or with a typed formula by
+  their flattenings, the witness as a timeline; hierarchize a flat spec (one edit, one undo).
+
+Warnings and the examples come from the live worker (``EditorScreen._live``), between the
+sizes and the flat comparison, the spec under the cursor first; an example not reached
+within ``live.EXAMPLES_SECONDS`` is found on demand by a worker of its own.  Every check
+holds the engine (``engine_turn``) and runs under ``planner.reasoning`` limits whose cancel
+hook is its worker's: typing cancels the work of the older text (``stop_meaning``).
+"""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual import work
+from textual.message import Message
+from textual.worker import get_current_worker
+
+from hltl_tui import live, run_view
+from hltl_tui.engine import Cancelled, engine_turn
+from hltl_tui.screens.message import PathDialog, report_error
+from hltl_tui.widgets.meaning import ChangePanel, RunPanel
+from hltl_tui.widgets.problems import ProblemsPanel
+
+__all__ = ["MeaningAids", "WarningsReady", "ExampleReady", "ExamplesDone", "MeaningCompared", "ProposalReady"]
+
+GROUPS = ("example", "meaning")  # the aids' own workers (the live worker's group is "live")
+
+
+class WarningsReady(Message):
+    """The semantic warnings of the text of ``generation``."""
+
+    def __init__(self, generation: int, warnings):
+        super().__init__()
+        self.generation, self.warnings = generation, warnings
+
+
+class ExampleReady(Message):
+    """An example run (``violating``: a counter-example) of spec ``name`` of the text of ``generation``."""
+
+    def __init__(self, generation: int, name: str, violating: bool, example):
+        super().__init__()
+        self.generation, self.name, self.violating, self.example = generation, name, violating, example
+
+
+class ExamplesDone(Message):
+    """The live worker found what examples its budget allowed; the others come on demand."""
+
+    def __init__(self, generation: int):
+        super().__init__()
+        self.generation = generation
+
+
+class MeaningCompared(Message):
+    """The equivalence of the text (``first``) with the saved version or a formula (``second``)."""
+
+    def __init__(self, found, first: str, second: str, saved: bool, world_name: str | None):
+        super().__init__()
+        self.found, self.first, self.second, self.saved, self.world_name = found, first, second, saved, world_name
+
+
+class ProposalReady(Message):
+    """A hierarchy proposed for the flat spec ``name`` of ``text``."""
+
+    def __init__(self, text: str, name: str, proposal):
+        super().__init__()
+        self.text, self.name, self.proposal = text, name, proposal
+
+
+class MeaningAids:
+    """Mixed into ``EditorScreen``: needs its ``source``, ``analysis``, ``analysed_text``,
+    ``generation``, ``choice``, ``file`` and ``fallback_world``."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.warnings: tuple = ()
+        self.violating = False  # the run panel shows counter-examples (F9)
+        self._examples: dict = {}  # (name, violating) -> Example, for the text of _examples_of
+        self._examples_of = -1
+        self._examples_done = -1  # the generation whose live worker is past its examples
+        self._asked: tuple | None = None  # the example asked of a worker of its own
+        self._run_shown: tuple | None = None
+        self.cursor_spec: str | None = None  # the spec under the cursor, of the text last checked
+
+    # --- in the live worker ---------------------------------------------------------------
+
+    def reason(self, checked, text: str, generation: int, cancelled, row: int) -> None:
+        """Warnings, then example runs and counter-examples (of the spec at line ``row`` first),
+        posted as they are found (worker thread)."""
+        from grammar.authoring.edits import definition_at
+
+        self.post_message(WarningsReady(generation, live.warnings(checked, text, cancelled)))
+        spec, world = checked.analysis.spec, checked.choice.world
+        for name, violating, found in live.examples(spec, definition_at(text, row), world, cancelled):
+            self.post_message(ExampleReady(generation, name, violating, found))
+        self.post_message(ExamplesDone(generation))
+
+    def stop_meaning(self) -> None:
+        """The text changed: the aids' answers about the older text are no longer wanted."""
+        for group in GROUPS:
+            self.workers.cancel_group(self, group)
+        self._asked = None
+        for panel in (self.query_one(RunPanel), self.query_one(ChangePanel)):
+            panel.set_class(True, "-stale")
+
+    # --- warnings -------------------------------------------------------------------------
+
+    def on_warnings_ready(self, message: WarningsReady) -> None:
+        if message.generation != self.generation:
+            return
+        self.warnings = message.warnings
+        self.query_one(ProblemsPanel).show((), message.warnings)
+        if self.source.text == self.analysed_text:
+            self.source.show_problems((), ((w.line, w.column) for w in message.warnings))
+
+    # --- the example run of the spec under the cursor -----------------------------------------
+
+    def on_example_ready(self, message: ExampleReady) -> None:
+        if message.generation != self.generation:
+            return
+        if self._examples_of != message.generation:
+            self._examples, self._examples_of = {}, message.generation
+        self._examples[(message.name, message.violating)] = message.example
+        self.show_run()
+
+    def on_examples_done(self, message: ExamplesDone) -> None:
+        if message.generation == self.generation:
+            self._examples_done = message.generation
+            self.show_run()
+
+    def action_toggle_counter_example(self) -> None:
+        self.violating = not self.violating
+        self.show_run()
+
+    def show_run(self) -> None:
+        """The run panel for the spec under the cursor (the root's elsewhere), asked for if missing."""
+        analysis = self.analysis
+        if analysis is None or not analysis.ok or self.source.text != self.analysed_text:
+            return  # the last valid text's run stays, dimmed, until this one checks
+        name, violating = self.cursor_spec or analysis.spec.root, self.violating
+        found = self._examples.get((name, violating)) if self._examples_of == self.generation else None
+        shown = (self.generation, name, violating, found is not None)
+        if shown == self._run_shown:
+            return
+        self._run_shown = shown
+        title = f"{'counter-example' if violating else 'example run'} of {name}"
+        panel = self.query_one(RunPanel)
+        panel.border_subtitle = f"F9: {'example run' if violating else 'counter-example'}"
+        if found is None:
+            panel.show(title, Text("finding one…", style="dim"))
+            if self._examples_done == self.generation and self._asked != shown[:3]:
+                self._asked = shown[:3]
+                self._example_alone(self.generation, analysis.spec, name, violating, self.choice.world)
+            return
+        world = self.choice.world.name if self.choice.world is not None else None
+        panel.show(title, run_view.example_view(name, found, violating, world, not analysis.spec.is_leaf(name)))
+
+    @work(thread=True, exclusive=True, group="example", exit_on_error=False)
+    def _example_alone(self, generation: int, spec, name: str, violating: bool, world) -> None:
+        from planner.reasoning import Cancelled as Stopped
+
+        worker = get_current_worker()
+        cancelled = lambda: worker.is_cancelled  # noqa: E731
+        try:
+            with engine_turn(cancelled):
+                found = live.example_of(spec, name, world, violating, cancel=cancelled)
+        except (Cancelled, Stopped):
+            return
+        self.post_message(ExampleReady(generation, name, violating, found))
+
+    # --- compare the text with its saved version or a formula --------------------------------
+
+    def _text_that_checks(self, what: str):
+        """The analysis of the text on screen, or None (and a word why) when it cannot be used."""
+        if self.analysis is None or not self.analysis.ok or self.source.text != self.analysed_text:
+            self.notify(f"{what} needs a text that checks: fix the problems (or wait for the check)",
+                        severity="warning")
+            return None
+        return self.analysis
+
+    def action_compare_saved(self) -> None:
+        """What the edits since the last save changed, by the flattenings' runs."""
+        analysis = self._text_that_checks("Comparing with the saved version")
+        if analysis is None:
+            return
+        if self.file.mtime is None:
+            self.notify("nothing saved yet to compare with", severity="warning")
+            return
+        saved = live.check(self.file.text, self.file.name, self.fallback_world).analysis
+        if not saved.ok:
+            report_error(self, "The saved version does not check", "\n".join(d.render() for d in saved.diagnostics))
+            return
+        self._show_comparing("compared with the saved version")
+        self._compare(live.flat_formula(analysis.spec), live.flat_formula(saved.spec), "the text on screen",
+                      "the saved version", True)
+
+    def action_compare_formula(self) -> None:
+        if self._text_that_checks("Comparing with a formula") is not None:
+            self.app.push_screen(PathDialog("Compare the spec's flattening with the formula:", ""),
+                                 self._formula_typed)
+
+    def _formula_typed(self, answer: str | None) -> None:
+        from grammar import HltlError
+        from hltl_tui.cli.operands import read_formula
+
+        analysis = self._text_that_checks("Comparing with a formula")
+        if not answer or analysis is None:
+            return
+        try:
+            formula = read_formula(answer, self.choice.world)
+        except HltlError as error:
+            report_error(self, "That formula cannot be read", error.render())
+            return
+        self._show_comparing(f"compared with {answer}")
+        self._compare(live.flat_formula(analysis.spec), formula, "the text on screen", "the formula", False)
+
+    def _show_comparing(self, title: str) -> None:
+        panel = self.query_one(ChangePanel)
+        panel.show(title, Text("deciding on the minimal automata…", style="dim"))
+        panel.scroll_visible()
+
+    @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
+    def _compare(self, first, second, first_label: str, second_label: str, saved: bool) -> None:
+        from planner.reasoning import Cancelled as Stopped
+        from planner.reasoning import Limits, equivalence
+
+        worker = get_current_worker()
+        cancelled = lambda: worker.is_cancelled  # noqa: E731
+        world = self.choice.world
+        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
+        try:
+            with engine_turn(cancelled):
+                found = equivalence(first, second, world=world, limits=limits)
+        except (Cancelled, Stopped):
+            return
+        self.post_message(MeaningCompared(found, first_label, second_label, saved,
+                                          world.name if world is not None else None))
+
+    def on_meaning_compared(self, message: MeaningCompared) -> None:
+        panel = self.query_one(ChangePanel)
+        panel.show(str(panel.border_title), run_view.change_view(message.found, message.first, message.second,
+                                                                 message.saved, message.world_name))
+
+    # --- hierarchize the flat spec under the cursor ----------------------------------------
+
+    def action_hierarchize(self) -> None:
+        analysis = self._text_that_checks("Hierarchize")
+        if analysis is None:
+            return
+        spec = analysis.spec
+        if len(spec.names) != 1:
+            self.notify(f"hierarchize replaces a flat spec, a file of one formula; this one has {len(spec.names)} "
+                        "specs (hltl hierarchize FILE proposes one for its flattening)", severity="warning")
+            return
+        self.notify(f"proposing a hierarchy for {spec.root}…")
+        self._hierarchize(self.source.text, spec, self.choice.world)
+
+    @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
+    def _hierarchize(self, text: str, spec, world) -> None:
+        from planner.reasoning import Cancelled as Stopped
+        from planner.reasoning import Limits
+        from planner.reasoning.hierarchize import hierarchize
+
+        worker = get_current_worker()
+        cancelled = lambda: worker.is_cancelled  # noqa: E731
+        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
+        try:
+            with engine_turn(cancelled):
+                proposal = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, world=world,
+                                       limits=limits, source=self.file.name)
+        except (Cancelled, Stopped):
+            return
+        self.post_message(ProposalReady(text, spec.root, proposal))
+
+    def on_proposal_ready(self, message: ProposalReady) -> None:
+        """The proposal replaces the spec's statement, as one edit (one undo reverts it)."""
+        from grammar.spec import Spec
+        from hltl_tui.editing import replace_definition
+
+        if message.text != self.source.text:
+            self.notify("the text changed while a hierarchy was proposed: ask again", severity="warning")
+            return
+        proposal = message.proposal
+        header = proposal.text.split("\n\n", 1)[0]
+        block = header + "\n" + Spec(proposal.spec.definitions).to_text()
+        after = replace_definition(message.text, message.name, block)
+        if after is None:
+            return
+        self.replace_whole(after)
+        self.notify(f"{message.name} hierarchized: {len(proposal.spec.names)} specs; flattening equivalent to "
+                    f"the input: {proposal.verdict} (ctrl+z takes it back)", markup=False)
+
+    def meaning_commands(self):
+        """The aids' palette commands (they have no key)."""
+        from textual.app import SystemCommand
+
+        yield SystemCommand("Compare with saved version", "what the edits changed: a run one accepts and the "
+                            "other rejects (by the flattenings)", self.action_compare_saved)
+        yield SystemCommand("Compare with a formula…", "the spec's flattening against a formula you type, with "
+                            "the shortest run that tells them apart", self.action_compare_formula)
+        yield SystemCommand("Hierarchize formula under cursor", "replace a flat spec by a proposed hierarchy "
+                            "whose flattening is checked equivalent (one undo reverts it)", self.action_hierarchize)

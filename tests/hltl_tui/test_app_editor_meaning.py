@@ -1,0 +1,218 @@
+"""The editor's reasoning aids (issue 12) as a person uses them: the example run of the spec
+under the cursor, semantic warnings with the problems, comparisons, hierarchize."""
+
+from __future__ import annotations
+
+import shutil
+
+from grammar import load_spec
+from grammar.semantics import holds
+from hltl_tui.app import Launch
+from hltl_tui.cli.operands import letter_text
+from hltl_tui.widgets.spec_text import WARNING
+from tests.conftest import ROOT
+from tests.hltl_tui.test_app_editor import drive, problems, scenario1_copy, settled, until
+
+FLAT1 = ROOT / "samples" / "specs" / "flat1.hltl"
+
+
+async def pick(app, pilot, title: str) -> None:
+    """Run the palette's command ``title`` as picking it does."""
+    next(c for c in app.get_system_commands(app.screen) if c.title == title).callback()
+    await pilot.pause()
+
+
+def shown(app, selector: str) -> str:
+    """What a panel draws, as plain text (its renderable may be a table)."""
+    from rich.console import Console
+
+    console = Console(width=100, record=True, file=open("/dev/null", "w"))
+    console.print(app.screen.query_one(selector).content)
+    return console.export_text()
+
+
+async def cursor_in(app, pilot, path, name: str):
+    """Wait for the file's check, then put the cursor in the statement of spec ``name``."""
+    await settled(app, pilot)
+    source = app.screen.query_one("#source")
+    source.focus()
+    source.cursor_location = (next(i for i, line in enumerate(path.read_text().split("\n"))
+                                   if f"{name} =" in line), 4)
+    return source
+
+
+def test_the_spec_under_the_cursor_shows_its_example_run_and_f9_its_counter_example(tmp_path):
+    """Must show: the editor shows an example run for scenario 1's phi2_1."""
+    path = scenario1_copy(tmp_path)
+    formula = load_spec(path.read_text()).formula("phi2_1")
+    seen = {}
+
+    async def steps(app, pilot):
+        await cursor_in(app, pilot, path, "phi2_1")
+        await until(pilot, lambda: ("phi2_1", False) in app.screen._examples, "phi2_1's example run")
+        await pilot.pause()
+        seen["example"] = app.screen._examples[("phi2_1", False)]
+        seen["title"], seen["drawn"] = app.screen.query_one("#run").border_title, shown(app, "#run")
+        await pilot.press("f9")
+        await until(pilot, lambda: ("phi2_1", True) in app.screen._examples, "phi2_1's counter-example")
+        await pilot.pause()
+        seen["counter"] = app.screen._examples[("phi2_1", True)]
+        seen["counter_title"], seen["counter_drawn"] = app.screen.query_one("#run").border_title, shown(app, "#run")
+
+    drive(Launch(spec=str(path)), steps)
+    example, counter = seen["example"], seen["counter"]
+    assert seen["title"] == "example run of phi2_1" and seen["counter_title"] == "counter-example of phi2_1"
+    assert example.satisfies and holds(formula, list(example.trace))
+    assert counter.satisfies is False and not holds(formula, list(counter.trace))
+    drawn = seen["drawn"].splitlines()
+    rows = [line.split(None, 1) for line in drawn if line.strip()[:1].isdigit()]
+    assert [(int(t), letter.strip()) for t, letter in rows] == \
+        [(t, letter_text(letter)) for t, letter in enumerate(example.trace)]  # time -> letter, in order
+    assert "world office" in seen["drawn"] and "violates phi2_1" in seen["counter_drawn"]
+
+
+def test_compare_with_saved_after_an_edit_that_changes_the_meaning_shows_a_witness(tmp_path):
+    """Must show: after an edit that changes the meaning, "compare with saved" shows a witness."""
+    from grammar.flatten import flatten
+
+    path = scenario1_copy(tmp_path)
+    saved = flatten(load_spec(path.read_text())).formula
+    edited_text = path.read_text().replace("F (d5 & default & X", "F (d7 & default & X")
+    edited = flatten(load_spec(edited_text)).formula
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        await pick(app, pilot, "Compare with saved version")
+        await until(pilot, lambda: "same meaning" in shown(app, "#changes"), "the unchanged verdict")
+        app.screen.query_one("#source").load_text(edited_text)
+        await until(pilot, lambda: app.screen.analysed_text == edited_text, "the check of the edit")
+        await pick(app, pilot, "Compare with saved version")
+        await until(pilot, lambda: "what changed" in shown(app, "#changes"), "the witness")
+        seen["drawn"] = shown(app, "#changes")
+        seen["title"] = app.screen.query_one("#changes").border_title
+
+    drive(Launch(spec=str(path)), steps)
+    drawn = seen["drawn"]
+    assert seen["title"] == "compared with the saved version"
+    rows = [line.split(None, 1) for line in drawn.splitlines() if line.strip()[:1].isdigit()]
+    witness = [frozenset(p.strip() for p in letter.strip()[1:-1].split(",") if p.strip()) for _, letter in rows]
+    assert witness, drawn
+    now, before = holds(edited, witness), holds(saved, witness)
+    assert now != before  # the run tells the two versions apart, under the semantics
+    said = "is now accepted (it was rejected before)" if now else "is now rejected (it was accepted before)"
+    assert said in drawn
+
+
+def test_compare_with_a_formula_says_the_flattening_means_the_same(tmp_path):
+    from grammar.flatten import flatten
+    from grammar.printer import to_ascii
+
+    path = scenario1_copy(tmp_path)
+    typed = to_ascii(flatten(load_spec(path.read_text())).formula)
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        await pick(app, pilot, "Compare with a formula…")
+        await until(pilot, lambda: type(app.screen).__name__ == "PathDialog", "the formula dialog")
+        app.screen.query_one("#path").value = typed
+        await pilot.press("enter")
+        await until(pilot, lambda: "same meaning" in shown(app, "#changes"), "the verdict")
+
+    drive(Launch(spec=str(path)), steps)
+
+
+def test_semantic_warnings_are_listed_with_the_problems_and_underlined(tmp_path):
+    path = tmp_path / "w.hltl"
+    text = "@world none\nroot = F a & F b\na = F x & G (x | !x)\nb = F (y & !y)\n"
+    path.write_text(text)
+    seen = {}
+
+    async def steps(app, pilot):
+        await until(pilot, lambda: "warning" in problems(app), "the warnings")
+        await pilot.pause()
+        seen["problems"] = problems(app)
+        source = app.screen.query_one("#source")
+        lines = source.text.split("\n")
+        seen["underlined"] = {lines[row][start:end] for row in range(len(lines))
+                              for start, end, style in source._highlights[row] if style == WARNING}
+
+    drive(Launch(spec=str(path)), steps)
+    said = seen["problems"]
+    assert "3:11: warning (redundant-conjunct):" in said and "4:1: warning (unsatisfiable):" in said
+    assert "error" not in said
+    assert {"G", "b"} <= seen["underlined"]  # the redundant conjunct, the unsatisfiable spec
+
+
+def test_a_warning_check_past_its_budget_says_it_was_skipped(tmp_path, monkeypatch):
+    from dataclasses import replace
+
+    from planner.reasoning import lint
+
+    monkeypatch.setattr(lint, "LINT_LIMITS", replace(lint.LINT_LIMITS, max_states=1))
+    path = tmp_path / "w.hltl"
+    path.write_text("@world none\nroot = F a & F b\na = F (x & X (y U z))\nb = G (y -> F z)\n")
+    seen = {}
+
+    async def steps(app, pilot):
+        await until(pilot, lambda: "warning (skipped)" in problems(app), "the skipped check")
+        seen["problems"] = problems(app)
+
+    drive(Launch(spec=str(path)), steps)
+    assert "within the state limit (1 states)" in seen["problems"]
+
+
+def test_typing_cancels_the_work_on_the_older_text_at_once(tmp_path):
+    """A check waiting for (or holding) the engine is stopped by the next key, not the next check."""
+    from hltl_tui.engine import ENGINE
+
+    path = scenario1_copy(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        ENGINE.acquire()
+        try:
+            source.load_text(path.read_text() + "\n# a\n")
+            await until(pilot, lambda: any(w.group == "live" and w.is_running for w in app.workers), "the check")
+            worker = next(w for w in app.workers if w.group == "live" and w.is_running)
+            await until(pilot, lambda: "waiting for the engine" in str(app.screen.query_one("#status").render()),
+                        "the check waiting for the engine")
+            source.insert("#", (0, 0))
+            await pilot.pause(0.05)  # well before the next check starts (0.3 s)
+            seen["cancelled"] = worker.is_cancelled
+            seen["status"] = str(app.screen.query_one("#status").render())
+            seen["size_again"] = app.screen._size_again
+        finally:
+            ENGINE.release()
+        await settled(app, pilot)
+
+    drive(Launch(spec=str(path)), steps)
+    assert seen["cancelled"] and not seen["size_again"]  # not taken for a plan's stop
+    assert "sizing stopped" not in seen["status"]
+
+
+def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_it(tmp_path):
+    from hltl_tui import live
+
+    path = tmp_path / "flat1.hltl"
+    shutil.copy(FLAT1, path)
+    original = path.read_text()
+    seen = {}
+
+    async def steps(app, pilot):
+        source = await cursor_in(app, pilot, path, "phi1_1")
+        await pick(app, pilot, "Hierarchize formula under cursor")
+        await until(pilot, lambda: source.text != original, "the proposal in the text")
+        seen["proposed"] = source.text
+        await pilot.press("ctrl+z")
+        seen["undone"] = source.text
+
+    drive(Launch(spec=str(path)), steps)
+    proposed = seen["proposed"]
+    checked = live.check(proposed, str(path))
+    assert checked.ok and len(checked.analysis.spec.names) == 3
+    assert "# flattening equivalent to the input: yes" in proposed
+    assert "notpublic := G (carrybin -> !public)" in proposed and proposed.count("notpublic :=") == 1
+    assert seen["undone"] == original
