@@ -346,6 +346,8 @@ class EditorScreen(MeaningAids, Screen):
         if event.worker is self._live_worker and event.state == WorkerState.CANCELLED:
             self._size_again = True  # stopped by a plan, not replaced by a newer text
             self._status("sizing stopped: a plan needed the engine; sizes again when you come back")
+        elif event.state == WorkerState.CANCELLED and event.worker.group in ("example", "meaning"):
+            self.meaning_worker_cancelled(event.worker.group)
         if event.worker.group in ("live", "automaton", "example", "meaning") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
             report_error(self, "The editor hit an internal error (please report it)", repr(event.worker.error))
@@ -388,6 +390,8 @@ class EditorScreen(MeaningAids, Screen):
         if self._size_again:
             self._size_again = False
             self._recheck_now()
+        else:
+            self.show_run()  # an example a plan stopped is asked for again
 
     # --- one automaton -------------------------------------------------------
 

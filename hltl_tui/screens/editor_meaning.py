@@ -83,6 +83,7 @@ class MeaningAids:
         self._examples_done = -1  # the generation whose live worker is past its examples
         self._asked: tuple | None = None  # the example asked of a worker of its own
         self._run_shown: tuple | None = None
+        self._comparing = False  # a comparison (or a hierarchy) is being decided
         self.cursor_spec: str | None = None  # the spec under the cursor, of the text last checked
 
     # --- in the live worker ---------------------------------------------------------------
@@ -102,9 +103,18 @@ class MeaningAids:
         """The text changed: the aids' answers about the older text are no longer wanted."""
         for group in GROUPS:
             self.workers.cancel_group(self, group)
-        self._asked = None
         for panel in (self.query_one(RunPanel), self.query_one(ChangePanel)):
             panel.set_class(True, "-stale")
+
+    def meaning_worker_cancelled(self, group: str) -> None:
+        """An aid's worker was stopped (typing, or a plan that needed the engine): say so, ask again later."""
+        if group == "example":
+            self._asked = self._run_shown = None  # asked again when the panel is drawn next
+        elif group == "meaning" and self._comparing:
+            self._comparing = False
+            panel = self.query_one(ChangePanel)
+            panel.show(str(panel.border_title), Text("stopped before an answer (the text changed, or a plan "
+                                                     "needed the engine): ask again", style="dim"))
 
     # --- warnings -------------------------------------------------------------------------
 
@@ -221,6 +231,7 @@ class MeaningAids:
         panel = self.query_one(ChangePanel)
         panel.show(title, Text("deciding on the minimal automata…", style="dim"))
         panel.scroll_visible()
+        self._comparing = True
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _compare(self, first, second, first_label: str, second_label: str, saved: bool) -> None:
@@ -240,6 +251,7 @@ class MeaningAids:
                                           world.name if world is not None else None))
 
     def on_meaning_compared(self, message: MeaningCompared) -> None:
+        self._comparing = False
         panel = self.query_one(ChangePanel)
         panel.show(str(panel.border_title), run_view.change_view(message.found, message.first, message.second,
                                                                  message.saved, message.world_name))

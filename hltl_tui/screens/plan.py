@@ -167,9 +167,10 @@ class PlanScreen(Screen):
         self._worker = self._plan(request, self._run)
 
     def _stop_live_checks(self) -> None:
-        """Cancel the editor's live checks so they let go of the engine soon (they poll for it)."""
+        """Cancel the editor's live checks and reasoning aids so they let go of the engine soon
+        (they poll for it)."""
         for worker in self.app.workers:
-            if worker.group == "live":
+            if worker.group in ("live", "example", "meaning"):
                 worker.cancel()
 
     @on(Button.Pressed, "#plan-run")

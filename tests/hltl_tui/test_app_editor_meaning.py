@@ -216,3 +216,25 @@ def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_i
     assert "# flattening equivalent to the input: yes" in proposed
     assert "notpublic := G (carrybin -> !public)" in proposed and proposed.count("notpublic :=") == 1
     assert seen["undone"] == original
+
+
+def test_a_comparison_a_plan_stops_says_so(tmp_path):
+    """A plan cancels the aids' workers too (they hold the engine); the panel does not wait forever."""
+    from hltl_tui.engine import ENGINE
+    from hltl_tui.screens.plan import PlanScreen
+
+    path = scenario1_copy(tmp_path)
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        ENGINE.acquire()  # a plan is starting
+        try:
+            await pick(app, pilot, "Compare with saved version")
+            await until(pilot, lambda: any(w.group == "meaning" and w.is_running for w in app.workers),
+                        "the comparison waiting for the engine")
+            PlanScreen._stop_live_checks(app.screen)  # what the plan screen does before it runs
+            await until(pilot, lambda: "stopped before an answer" in shown(app, "#changes"), "the stop note")
+        finally:
+            ENGINE.release()
+
+    drive(Launch(spec=str(path)), steps)
