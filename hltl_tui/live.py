@@ -224,11 +224,16 @@ def describe_build(build) -> str:
     A time limit stops at a different count on each run (the machine's load decides how
     far it gets), so only the bound is a fact, never the number.
     """
+    from hltl_tui import durations
+
     if build is None:
         return "— (a formula stopped at its limit)"
     if build.stopped:
         bound = ">" if build.stopped_by == "states" else "≥"
-        return f"{bound} {build.states_reached:,} states ({LIMIT_WORDS.get(build.stopped_by, 'limit')})"
+        reached = f"{build.states_reached:,}"
+        if build.stopped_by != "states" and durations.MASKED:
+            reached = "#,###"  # how far a time limit got is a live timing too
+        return f"{bound} {reached} states ({LIMIT_WORDS.get(build.stopped_by, 'limit')})"
     return f"{build.sizes.states} / {build.sizes.transitions}"
 
 

@@ -40,7 +40,10 @@ def example_view(name: str, found, violating: bool, world_name: str | None, comp
         return Text(f"no {kind} of {name}: {why}{limit}", style="yellow" if found.reason != "undecided" else "dim")
     what = "violates" if violating else "satisfies"
     count = len(found.trace)
-    how = ("the shortest run" if found.shortest else "a run (found greedily, maybe not the shortest)")
+    if composite:  # as hltl example says it: a hierarchy's run is not claimed shortest
+        how = "a shortest run" if found.shortest else "a run"
+    else:
+        how = "the shortest run" if found.shortest else "a run found greedily (maybe not the shortest)"
     where = f" of world {world_name}" if world_name else ""
     head = Text(f"{how}{where} that {what} {name}: {count} instant{'s' * (count != 1)} "
                 f"({durations.milliseconds(found.seconds)})", style="dim")

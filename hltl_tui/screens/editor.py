@@ -120,13 +120,15 @@ class EditorScreen(MeaningAids, Screen):
                 source = SpecTextArea(id="source")
                 yield source
                 yield FindBar(source, id="find-bar")
-            with VerticalScroll(id="insight", can_focus=False):
-                yield Static("", id="reading", markup=False)
-                yield RunPanel("", id="run")
-                yield ChangePanel("", id="changes")
-                yield HierarchyTree("spec", id="hierarchy")
-                yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
-                yield ComparisonPanel("", id="comparison")
+            with VerticalScroll(id="insight", can_focus=False):  # side by side from 160 columns
+                with Vertical(id="insight-meaning"):  # what the spec means, the one under the cursor first
+                    yield Static("", id="reading", markup=False)
+                    yield RunPanel("", id="run")
+                    yield ChangePanel("", id="changes")
+                    yield HierarchyTree("spec", id="hierarchy")
+                with Vertical(id="insight-automata"):  # its automata
+                    yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
+                    yield ComparisonPanel("", id="comparison")
         yield ProblemsPanel(id="problems")
         with Horizontal(id="status-line"):
             yield Static("", id="status", markup=False)

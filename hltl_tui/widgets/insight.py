@@ -85,7 +85,12 @@ def comparison_table(found):
 
     from grammar.printer import to_unicode
 
-    table = Table("", "flat", "hierarchical", box=None, padding=(0, 1))
+    # Minimum widths keep every word whole in the 37 columns of the side column at 80x24;
+    # a long value ("≥ 7,680 states (time limit)") folds onto more lines instead.
+    table = Table(box=None, padding=(0, 1), pad_edge=False)
+    table.add_column("", width=len("transitions"))
+    table.add_column("flat", min_width=len("≥ 7,680"))
+    table.add_column("hierarchical", width=len("hierarchical"))
     table.add_row("length", str(found.l_std), str(found.l_hier))
     table.add_row("states / transitions", live.describe_build(found.standard),
                   live.describe_build(found.hierarchical))

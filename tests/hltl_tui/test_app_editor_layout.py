@@ -9,7 +9,7 @@ import pytest
 
 from hltl_tui.app import Launch
 from tests.conftest import ROOT
-from tests.hltl_tui.snapshots import screen_text
+from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor import drive, settled, status, until
 
 SCENARIO123 = ROOT / "samples" / "specs" / "scenario123.hltl"
@@ -96,6 +96,7 @@ def test_the_comparison_panel_keeps_its_border_and_hint_and_can_be_maximised(siz
 
     async def steps(app, pilot):
         await settled(app, pilot)
+        await pilot.pause(0.2)  # the status line just grew: let the layout follow
         panel = app.screen.query_one("#comparison")
         panel.focus()  # as Tab or Escape from the text would: the side column scrolls to it
         await until(pilot, lambda: app.screen.can_view_entire(panel), "the panel in view")
@@ -110,6 +111,7 @@ def test_the_comparison_panel_keeps_its_border_and_hint_and_can_be_maximised(siz
     assert seen["focused"] and seen["maximised"]
     assert "hierarchical vs flat" in lines[0] and lines[-1].strip().startswith("╰")
     assert "long limits" in " ".join(lines)  # the hint, on screen
+    assert "…" not in "".join(lines[:6])  # the table's words whole ("hierarchic…" at 80 columns)
     assert "hierarchical vs flat" in seen["whole"]
 
 
@@ -125,3 +127,20 @@ def test_the_footer_shows_quit_help_and_the_other_screens(size):
     scenario123(steps, size)
     for key in ("^q Quit", "f1 Help", "f3 Plan", "f4 Study", "^s Save"):
         assert key in seen["footer"], seen["footer"]
+
+
+# --- the must-show: snapshots of scenario123 at three sizes --------------------------------
+
+@pytest.mark.parametrize("size", SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_editor_snapshot_of_scenario123(size, monkeypatch):
+    monkeypatch.chdir(ROOT)  # the header shows the path as given: the same in every checkout
+
+    async def steps(app, pilot):
+        app.screen.query_one("#source").cursor_blink = False  # a blink is a timing too: always on
+        await settled(app, pilot)
+        await until(pilot, lambda: app.screen._examples_done == app.screen.generation, "the example runs")
+        await pilot.pause(0.2)
+        assert_snapshot(app, f"editor-{size[0]}x{size[1]}")
+
+    with masked_durations():  # from the start: the first check's figures come before any key
+        drive(Launch(spec="samples/specs/scenario123.hltl"), steps, size=size)
