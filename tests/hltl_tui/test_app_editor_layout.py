@@ -86,6 +86,26 @@ def test_every_problem_can_be_reached_by_scrolling_and_a_cut_list_says_how_many_
     assert "ofice" in seen["bottom"]  # the sixth problem, once scrolled to
 
 
+def test_f10_gives_the_problems_panel_the_whole_screen_at_80x24(tmp_path):
+    """Maximised, the panel kept its 5 rows (its height in the layout) in a screen of 24."""
+    path = tmp_path / "six.hltl"
+    path.write_text(SIX_PROBLEMS)
+    seen = {}
+
+    async def steps(app, pilot):
+        await until(pilot, lambda: "6 problem" in status(app), "the six problems")
+        panel = app.screen.query_one("#problems")
+        panel.focus()
+        await pilot.press("f10")
+        await pilot.pause()
+        seen["maximised"], seen["height"] = app.screen.maximized is panel, panel.region.height
+        seen["text"] = "\n".join(region_text(app, panel))
+
+    drive(Launch(spec=str(path)), steps, size=(80, 24))
+    assert seen["maximised"] and seen["height"] >= 22
+    assert "kitchn" in seen["text"] and "ofice" in seen["text"]  # all six at once
+
+
 # --- found 3: the comparison panel and the footer --------------------------------------
 
 @pytest.mark.parametrize("size", [(120, 36), (80, 24)], ids=lambda s: f"{s[0]}x{s[1]}")
@@ -103,12 +123,15 @@ def test_the_comparison_panel_keeps_its_border_and_hint_and_can_be_maximised(siz
         seen["focused"] = app.screen.focused is panel
         seen["lines"] = region_text(app, panel)
         await pilot.press("f10")
+        await pilot.pause()
         seen["maximised"] = app.screen.maximized is panel
+        seen["height"] = panel.region.height
         seen["whole"] = screen_text(app)
 
     scenario123(steps, size)
     lines = seen["lines"]
     assert seen["focused"] and seen["maximised"]
+    assert seen["height"] >= size[1] - 2  # the screen but the footer (its column height was 16 at most)
     assert "hierarchical vs flat" in lines[0] and lines[-1].strip().startswith("╰")
     assert "long limits" in " ".join(lines)  # the hint, on screen
     assert "…" not in "".join(lines[:6])  # the table's words whole ("hierarchic…" at 80 columns)
