@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from planner.planning import DEFAULT_WEIGHT, PlanOptions, parse_heuristics
-from planner.team import HEURISTICS
+from planner.heuristics import DEFAULT as HEURISTICS, REGISTRY
 
 __all__ = ["Settings", "settings_for", "heuristics_text", "DEFAULT_ROBOTS", "DEFAULT_SEED",
            "DEFAULT_TIMEOUT", "PLANNER_KEYS"]
@@ -92,4 +92,4 @@ def heuristics_text(heuristics: frozenset[str]) -> str:
         return "all"
     if not heuristics:
         return "none"
-    return ",".join(name for name in (*HEURISTICS, "bound") if name in heuristics)
+    return ",".join(name for name in REGISTRY if name in heuristics)

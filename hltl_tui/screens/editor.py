@@ -10,7 +10,8 @@ The authoring aids are the core's (``grammar.authoring``): completion under the
 cursor as a word is typed, the English reading of the spec under the cursor, quick
 fixes of the problem at the cursor, and mission patterns inserted at the cursor or
 added as a new task.  Every change they make is one edit of the text area, so one
-undo reverts it.
+undo reverts it.  The reasoning aids (warnings, example runs, comparisons, hierarchize)
+are in ``editor_meaning``.
 """
 
 from __future__ import annotations
@@ -20,25 +21,28 @@ from pathlib import Path
 
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, Vertical
+from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
 from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
-from hltl_tui import live
+from hltl_tui import durations, live
 from hltl_tui.engine import Cancelled, engine_turn
 from hltl_tui.keymap import EDITOR, bindings
+from hltl_tui.screens.editor_meaning import MeaningAids
 from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
 from hltl_tui.widgets.completion import CompletionPopup
+from hltl_tui.widgets.find_bar import FindBar
 from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
+from hltl_tui.widgets.meaning import ChangePanel, RunPanel
+from hltl_tui.widgets.problems import ProblemsPanel
 from hltl_tui.widgets.spec_text import SpecTextArea
 
 __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
-SHOWN_PROBLEMS = 6
 MAX_EDGES_SHOWN = 500  # rows of an automaton's edge table in its dialog
 MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
@@ -82,10 +86,13 @@ class AutomatonReady(Message):
         self.name, self.drawing, self.dot = name, drawing, dot
 
 
-class EditorScreen(Screen):
+class EditorScreen(MeaningAids, Screen):
     """One spec file: its text, what it means, and what is wrong with it."""
 
     BINDINGS = bindings(EDITOR)
+    # Classes for app.tcss: what folds at 80x24 (-narrow, -short), what grows on a big terminal.
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-normal"), (160, "-wide")]
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (30, "-normal-height"), (45, "-tall")]
 
     def __init__(self, launch):
         super().__init__()
@@ -109,17 +116,24 @@ class EditorScreen(Screen):
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="editor-body"):
-            yield SpecTextArea(id="source")
-            with Vertical(id="insight"):
-                yield HierarchyTree("spec", id="hierarchy")
-                yield Static("", id="reading", markup=False)
-                yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
-                yield ComparisonPanel("", id="comparison")
-        yield Static("", id="problems", markup=False)
+            with Vertical(id="text-column"):
+                source = SpecTextArea(id="source")
+                yield source
+                yield FindBar(source, id="find-bar")
+            with VerticalScroll(id="insight", can_focus=False):  # side by side from 160 columns
+                with Vertical(id="insight-meaning"):  # what the spec means, the one under the cursor first
+                    yield Static("", id="reading", markup=False)
+                    yield RunPanel("", id="run")
+                    yield ChangePanel("", id="changes")
+                    yield HierarchyTree("spec", id="hierarchy")
+                with Vertical(id="insight-automata"):  # its automata
+                    yield SizesTable(id="sizes", cursor_type="row", zebra_stripes=True)
+                    yield ComparisonPanel("", id="comparison")
+        yield ProblemsPanel(id="problems")
         with Horizontal(id="status-line"):
             yield Static("", id="status", markup=False)
             yield Static("", id="world", markup=False)
-        yield Footer()
+        yield Footer(compact=True)
         yield CompletionPopup(id="completion")
 
     def on_mount(self) -> None:
@@ -127,6 +141,8 @@ class EditorScreen(Screen):
         self.query_one("#sizes").border_title = "automata (Enter: show one)"
         self.query_one("#comparison").border_title = "hierarchical vs flat"
         self.query_one("#reading").border_title = "in English"
+        self.query_one("#run").border_title = "example run"
+        self.query_one("#problems").border_title = "problems"
         self.source.popup = self.query_one(CompletionPopup)
         self._open(Path(self.launch.spec) if self.launch.spec else None)
 
@@ -226,24 +242,66 @@ class EditorScreen(Screen):
         else:
             ask_path()
 
+    # --- find, go to line, comment toggle --------------------------------------
+
+    def action_find(self) -> None:
+        self.query_one(FindBar).open()
+
+    def action_go_to_line(self) -> None:
+        row, column = self.source.cursor_location
+        # PathDialog is the app's one-line question; here it asks for a place, not a path
+        self.app.push_screen(PathDialog("Go to line (12, or 12:5 for a column):", f"{row + 1}:{column + 1}"),
+                             self._go_to)
+
+    def _go_to(self, answer: str | None) -> None:
+        from hltl_tui.editing import line_and_column
+
+        if not answer:
+            return
+        place = line_and_column(answer, self.source.document.line_count)
+        if isinstance(place, str):
+            self.notify(place, severity="warning", markup=False)
+            return
+        self._place_cursor(place[0] + 1, place[1] + 1)
+        self.source.scroll_cursor_visible(center=True)
+
+    def action_toggle_comment(self) -> None:
+        """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
+        from hltl_tui.editing import toggle_comment
+
+        selection = self.source.selection
+        first, last = sorted((selection.start[0], selection.end[0]))
+        lines = self.source.document.lines[first:last + 1]
+        changed = toggle_comment(list(lines))
+        if changed != lines:
+            self.source.replace("\n".join(changed), (first, 0), (last, len(lines[-1])))
+
     # --- live checking -------------------------------------------------------
 
     @on(TextArea.Changed, "#source")
     def _text_changed(self) -> None:
         self._show_title()
-        self.source.forget_problems()  # their places were in the text before this edit
+        if self.source.text != self.analysed_text:  # (a load's Changed may come after its check)
+            self.source.forget_problems()  # their places were in the text before this edit
         if self.source.text == self._scheduled_text:
             return  # a text just loaded, already being checked
+        self._stop_work()
         if self._pause_timer is not None:
             self._pause_timer.stop()
         self._pause_timer = self.set_timer(PAUSE, self._recheck_now)
+
+    def _stop_work(self) -> None:
+        """Typing: what the workers were finding out about the older text is no longer wanted."""
+        self._live_worker = None  # so its cancellation is not taken for a plan's
+        self.workers.cancel_group(self, "live")
+        self.stop_meaning()
 
     def _recheck_now(self, limits: live.Limits = live.LIVE) -> None:
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")
         self._live_worker = self._live(self.source.text, self.file.name, self.fallback_world, self.generation,
-                                       limits)
+                                       limits, self.source.cursor_location[0])
 
     def action_compare(self) -> None:
         """Rebuild with the long limits, for an automaton the live limits stopped."""
@@ -255,8 +313,10 @@ class EditorScreen(Screen):
         self.notify(f"building with the long limits (at most {seconds / 60:.0f} min); typing stops it")
 
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
-    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits) -> None:
+    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits,
+              row: int = 0) -> None:
         from planner.automata import AutomatonTooLarge
+        from planner.reasoning import Cancelled as Stopped
 
         worker = get_current_worker()
 
@@ -278,16 +338,19 @@ class EditorScreen(Screen):
             with engine_turn(cancelled, waiting):
                 measured = live.measure(analysis.spec, limits, cancelled)
                 self.post_message(SizesReady(generation, measured))
+                self.reason(checked, text, generation, cancelled, row)
                 comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
                 self.post_message(ComparisonReady(generation, comparison))
-        except (Cancelled, AutomatonTooLarge):
+        except (Cancelled, Stopped, AutomatonTooLarge):
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
         if event.worker is self._live_worker and event.state == WorkerState.CANCELLED:
             self._size_again = True  # stopped by a plan, not replaced by a newer text
             self._status("sizing stopped: a plan needed the engine; sizes again when you come back")
-        if event.worker.group in ("live", "automaton") and event.state == WorkerState.ERROR:
+        elif event.state == WorkerState.CANCELLED and event.worker.group in ("example", "meaning"):
+            self.meaning_worker_cancelled(event.worker.group)
+        if event.worker.group in ("live", "automaton", "example", "meaning") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
             report_error(self, "The editor hit an internal error (please report it)", repr(event.worker.error))
 
@@ -300,21 +363,24 @@ class EditorScreen(Screen):
         self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
         self._show_reading()
         self._problem_index = -1
-        self._show_problems(message.analysis.diagnostics)
+        self.warnings = ()
+        self._show_problems(message.analysis.diagnostics, message.analysis.ok)
         if message.text == self.source.text:  # places in an older text would point at the wrong words
             self.source.show_problems((d.line, d.column) for d in message.analysis.diagnostics)
         self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
-        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel)):
+        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
             panel.set_class(True, "-stale")  # until this text's figures arrive
-        ms = message.seconds * 1000
+        self.show_run()
         verdict = "ok" if message.analysis.ok else f"{len(message.analysis.diagnostics)} problem(s)"
-        self._status(f"checked in {ms:.0f} ms: {verdict}" + (" · sizing automata…" if message.analysis.ok else ""))
+        self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
+                     + (" · sizing automata…" if message.analysis.ok else ""))
 
     def on_sizes_ready(self, message: SizesReady) -> None:
         if message.generation != self.generation:
             return
         self.query_one(SizesTable).show(self.rows, message.measured)
-        self._status(f"automata sized in {message.measured.seconds * 1000:.0f} ms · comparing with the flat formula…")
+        self._status(f"automata sized in {durations.milliseconds(message.measured.seconds)} · "
+                     "comparing with the flat formula…")
 
     def on_comparison_ready(self, message: ComparisonReady) -> None:
         if message.generation != self.generation:
@@ -326,6 +392,8 @@ class EditorScreen(Screen):
         if self._size_again:
             self._size_again = False
             self._recheck_now()
+        else:
+            self.show_run()  # an example a plan stopped is asked for again
 
     # --- one automaton -------------------------------------------------------
 
@@ -371,17 +439,8 @@ class EditorScreen(Screen):
 
     # --- showing what was found ----------------------------------------------
 
-    def _show_problems(self, diagnostics) -> None:
-        panel = self.query_one("#problems", Static)
-        panel.set_class(not diagnostics, "clean")
-        if not diagnostics:
-            panel.update("no problems")
-            return
-        shown = [d.render() for d in diagnostics[:SHOWN_PROBLEMS]]
-        more = len(diagnostics) - SHOWN_PROBLEMS
-        if more > 0:
-            shown.append(f"… and {more} more (F8 walks through them)")
-        panel.update("\n".join(shown))
+    def _show_problems(self, diagnostics, ok: bool) -> None:
+        self.query_one(ProblemsPanel).show(diagnostics, note="no problems · looking for warnings…" if ok else None)
 
     @on(Tree.NodeSelected, "#hierarchy")
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:
@@ -390,7 +449,7 @@ class EditorScreen(Screen):
             self._place_cursor(row.line, 1)
 
     def action_next_problem(self) -> None:
-        diagnostics = self.analysis.diagnostics if self.analysis else ()
+        diagnostics = (*self.analysis.diagnostics, *self.warnings) if self.analysis else ()
         located = [d for d in diagnostics if d.line > 0]
         if not located:
             self.notify("no problems with a place in the text")
@@ -463,19 +522,26 @@ class EditorScreen(Screen):
     @on(TextArea.SelectionChanged, "#source")
     def _cursor_moved(self) -> None:
         self._show_reading()
+        self.show_run()
+
+    def _spec_under_cursor(self) -> str | None:
+        """The spec whose statement the cursor is in (the root's elsewhere), of the text last checked."""
+        from grammar.authoring.edits import definition_at
+
+        spec = self.analysis.spec if self.analysis is not None and self.analysis.ok else None
+        if spec is None:
+            return None
+        name = definition_at(self.source.text, self.source.cursor_location[0])
+        return name if name in spec.names else spec.root
 
     def _show_reading(self) -> None:
         """The English of the spec under the cursor (the root's when the cursor is elsewhere)."""
-        from grammar.authoring.edits import definition_at
-
+        self.cursor_spec = self._spec_under_cursor()
         panel = self.query_one("#reading", Static)
         if not self.readings:
             panel.update("(a reading needs a text that checks)")
             return
-        name = definition_at(self.source.text, self.source.cursor_location[0])
-        spec = self.analysis.spec if self.analysis is not None else None
-        if name not in self.readings and spec is not None:
-            name = spec.root
+        name = self.cursor_spec
         panel.update(f"{name}: {self.readings.get(name, '')}")
 
     def _problem_here(self):
@@ -504,11 +570,14 @@ class EditorScreen(Screen):
 
         if fix is None:
             return
+        self.replace_whole(apply(self.source.text, fix))
+        self.notify(fix.title, markup=False)
+
+    def replace_whole(self, after: str) -> None:
+        """Make the text ``after`` by replacing only the span that differs: one edit, one undo."""
         before = self.source.text
-        after = apply(before, fix)
         start, end, inserted = _changed_span(before, after)
         self.source.replace(inserted, _location(before, start), _location(before, end))
-        self.notify(fix.title, markup=False)
 
     def action_insert_pattern(self) -> None:
         """A pattern, its holes filled, inserted at the cursor."""
@@ -577,6 +646,7 @@ class EditorScreen(Screen):
 
         yield SystemCommand("Choose world…", "the world a file without an @world line is checked against",
                             self.action_choose_world)
+        yield from self.meaning_commands()
 
 
 def _changed_span(before: str, after: str) -> tuple[int, int, str]:
