@@ -6,46 +6,23 @@ import time
 from collections import deque
 from typing import TYPE_CHECKING
 
+from planner.automata.pairsets import all_decomposition_states
+
 if TYPE_CHECKING:
     from planner.automata.letters import LetterDFA
 
-__all__ = ["decomposition_set", "decomposition_subset", "longest_progress"]
+__all__ = ["decomposition_set", "decomposition_subset", "per_state_decomposition", "longest_progress"]
 
 
-def _pairs_from(table, starts, sink, check):
-    """All pairs (x, y) reachable from ``starts`` by reading the same word in both."""
-    seen = set(starts)
-    queue = deque(seen)
-    popped = 0
-    while queue:
-        popped += 1
-        if check is not None and not popped & 4095:
-            check()
-        x, y = queue.popleft()
-        for s, t in zip(table[x], table[y]):
-            if s == sink or t == sink:  # nothing beyond a sink matters to the callers
-                continue
-            if (s, t) not in seen:
-                seen.add((s, t))
-                queue.append((s, t))
-    return seen
-
-
-def _belongs(dfa: "LetterDFA", q: int, check) -> bool:
-    table, init, acc, sink = dfa.table, dfa.initial, dfa.accepting, dfa.sink
-    # P: where the initial state goes on the words v that lead q to acceptance
-    starts_p = {x for x, y in _pairs_from(table, {(init, q)}, sink, check) if y in acc}
-    # every u from init to q must lead each p in P to acceptance
-    pairs = _pairs_from(table, {(init, p) for p in starts_p}, None, check)
-    return not any(x == q and y not in acc for x, y in pairs)
+class _OutOfTime(Exception):
+    pass
 
 
 def decomposition_set(dfa: "LetterDFA", check=None) -> frozenset[int]:
     """States q with v.u accepted for all u: init ->* q and v: q ->* accepting.
 
-    The cost grows with the cube of the states, so big automata take long:
-    ``check()``, when given, is called every few thousand steps and may raise
-    to stop (a time budget or a cancel request).
+    ``check()``, when given, is called now and then and may raise to stop (a time budget
+    or a cancel request).
     """
     return decomposition_subset(dfa, check)[0]
 
@@ -54,21 +31,78 @@ def decomposition_subset(dfa: "LetterDFA", check=None,
                          deadline: float | None = None) -> tuple[frozenset[int], bool]:
     """:func:`decomposition_set`, stopped at ``deadline`` (a ``time.perf_counter()`` value).
 
-    Returns the states confirmed by then and whether every state was examined.
-    A subset keeps planning sound: it only offers fewer switch points.
+    Returns the states confirmed by then and whether the set is exact.  A subset keeps
+    planning sound: it only offers fewer switch points.  Every state at once
+    (``pairsets``), or, for automata whose bit sets would not fit in memory, per state.
     """
-    members = {dfa.initial} | set(dfa.accepting)
-    complete = True
-    for q in range(dfa.num_states):
+    def tick():
         if check is not None:
             check()
         if deadline is not None and time.perf_counter() > deadline:
-            complete = False
-            break
-        if q not in members and q != dfa.sink and _belongs(dfa, q, check):
-            members.add(q)
-    members.discard(dfa.sink)
-    return frozenset(members), complete
+            raise _OutOfTime
+
+    members = {dfa.initial} | set(dfa.accepting)
+    try:
+        found = all_decomposition_states(dfa.table, dfa.initial, dfa.accepting, _dfa_components(dfa), tick)
+    except _OutOfTime:
+        return _without_sink(members, dfa), False
+    if found is None:
+        return _per_state(dfa, members, tick)
+    return _without_sink(members | found, dfa), True
+
+
+def per_state_decomposition(dfa: "LetterDFA", states=None) -> frozenset[int]:
+    """The decomposition set by two product searches per state (cubic: the reference).
+
+    With ``states``, only those are examined (initial and accepting states always belong).
+    """
+    return _per_state(dfa, {dfa.initial} | set(dfa.accepting), lambda: None, states)[0]
+
+
+def _per_state(dfa: "LetterDFA", members: set[int], tick, states=None) -> tuple[frozenset[int], bool]:
+    for q in range(dfa.num_states) if states is None else states:
+        try:
+            tick()
+            if q not in members and q != dfa.sink and _belongs(dfa, q, tick):
+                members.add(q)
+        except _OutOfTime:
+            return _without_sink(members, dfa), False
+    return _without_sink(members, dfa), True
+
+
+def _without_sink(members: set[int], dfa: "LetterDFA") -> frozenset[int]:
+    return frozenset(members - {dfa.sink})
+
+
+def _pairs_from(table, starts, tick):
+    """All pairs (x, y) reachable from ``starts`` by reading the same word in both."""
+    seen = set(starts)
+    queue = deque(seen)
+    popped = 0
+    while queue:
+        popped += 1
+        if not popped & 4095:
+            tick()
+        x, y = queue.popleft()
+        for pair in zip(table[x], table[y]):
+            if pair not in seen:
+                seen.add(pair)
+                queue.append(pair)
+    return seen
+
+
+def _belongs(dfa: "LetterDFA", q: int, tick) -> bool:
+    table, init, acc = dfa.table, dfa.initial, dfa.accepting
+    # P: where the initial state goes on the words v that lead q to acceptance (the sink
+    # included: then some v.u starts with a dead prefix and q does not belong)
+    starts_p = {x for x, y in _pairs_from(table, {(init, q)}, tick) if y in acc}
+    # every u from init to q must lead each p in P to acceptance
+    pairs = _pairs_from(table, {(init, p) for p in starts_p}, tick)
+    return not any(x == q and y not in acc for x, y in pairs)
+
+
+def _dfa_components(dfa: "LetterDFA") -> list[int]:
+    return _components([sorted(set(row) - {q}) for q, row in enumerate(dfa.table)])
 
 
 def _components(succ: list[list[int]]) -> list[int]:

@@ -62,12 +62,9 @@ class LetterDFA:
 
         ``q`` belongs when for every word ``u`` from the initial state to ``q``
         and every word ``v`` from ``q`` to acceptance, ``v.u`` is accepted.
-        Let ``P = {delta(init, v) | v leads q to acceptance}`` (one product
-        search from ``(init, q)``); then ``q`` belongs iff no pair
-        ``(delta(init, u), delta(p, u))`` with ``p`` in ``P`` reachable from
-        ``(init, p)`` has first component ``q`` and a rejecting second one (a
-        second product search).  Initial and accepting states always belong;
-        the sink never does.  Cost: two searches over state pairs per state.
+        Initial and accepting states always belong; the sink never does.
+        Computed for every state at once by one fixpoint over the pairs of the
+        DFA's product with itself (``pairsets``).
         """
         return decomposition_set(self)
 

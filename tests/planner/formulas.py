@@ -34,3 +34,22 @@ def traces(atoms=ATOMS, max_size: int = 7):
     """Random finite traces (the empty one included) over ``atoms``."""
     letter = st.frozensets(st.sampled_from(atoms))
     return st.lists(letter, max_size=max_size)
+
+
+_TASKS = (  # mission patterns of the office scenarios, over literals x and y
+    lambda x, y: f.Eventually(x),
+    lambda x, y: f.Eventually(f.And((x, f.Eventually(y)))),
+    lambda x, y: f.Always(f.Implies(x, y)),
+    lambda x, y: f.Until(x, y),
+    lambda x, y: f.Eventually(f.And((x, f.Next(y)))),
+    lambda x, y: f.Eventually(f.And((x, f.Until(y, f.Not(y))))),
+)
+
+
+def task_conjunctions(atoms=("a", "b", "c", "d"), max_tasks: int = 4):
+    """Conjunctions of task patterns: automata with some structure (random formulas mostly
+    collapse to a few states), like the flat scenarios in small."""
+    literal = st.builds(lambda a, positive: f.Atom(a) if positive else f.Not(f.Atom(a)),
+                        st.sampled_from(atoms), st.booleans())
+    task = st.builds(lambda pattern, x, y: pattern(x, y), st.sampled_from(_TASKS), literal, literal)
+    return st.lists(task, min_size=2, max_size=max_tasks).map(lambda xs: f.And(tuple(xs)))

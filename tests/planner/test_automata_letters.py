@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
-
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -68,36 +66,6 @@ def test_progress_is_longest_condensation_distance():
     (accepting,) = ldfa.accepting
     assert ldfa.progress[ldfa.initial] == 0 and ldfa.progress[after_a] == 1
     assert ldfa.progress[accepting] == 2  # the longest simple path, not the shortest (1)
-
-
-def brute_force_decomposition(ldfa, max_len: int = 4) -> set[int]:
-    """States passing the definition for all u, v up to ``max_len`` letters."""
-    k = len(ldfa.letters)
-    words = [w for n in range(max_len + 1) for w in itertools.product(range(k), repeat=n)]
-
-    def run(state, word):
-        for i in word:
-            state = ldfa.delta[state][i]
-        return state
-
-    members = {ldfa.initial, *ldfa.accepting}
-    for q in range(ldfa.num_states):
-        if q == ldfa.sink:
-            continue
-        us = [u for u in words if run(ldfa.initial, u) == q]
-        vs = [v for v in words if run(q, v) in ldfa.accepting]
-        if all(run(ldfa.initial, v + u) in ldfa.accepting for u in us for v in vs):
-            members.add(q)
-    members.discard(ldfa.sink)
-    return members
-
-
-@settings(max_examples=120, deadline=None, derandomize=True)
-@given(formulas(atoms=("a", "b"), max_leaves=6), st.lists(st.sampled_from(ALL), min_size=1, max_size=4))
-def test_decomposition_matches_bounded_brute_force(formula, letters):
-    ldfa = ltlf_to_dfa(formula).over_letters(letters)
-    if ldfa.num_states <= 5:  # words of 4 letters reach and leave every state of these
-        assert ldfa.decomposition == brute_force_decomposition(ldfa)
 
 
 @settings(max_examples=150, deadline=None, derandomize=True)
