@@ -99,6 +99,7 @@ def _size_table(targets: dict, args) -> int:
     from rich.console import Console
     from rich.table import Table
 
+    from planner.automata.limits import stopped_by
     from planner.automata.sizes import build, total
 
     table = Table("spec", "states", "transitions", "no loops", "ms", title=args.file)
@@ -106,7 +107,8 @@ def _size_table(targets: dict, args) -> int:
     for name, formula in targets.items():
         builds[name] = b = build(formula, max_states=args.max_states, timeout=args.timeout)
         if b.stopped:
-            table.add_row(name, f"> {b.states_reached}", "-", "-", f"{b.seconds * 1000:.1f}")
+            table.add_row(name, f"> {b.states_reached} ({stopped_by(b.limit)})", "-", "-",
+                          f"{b.seconds * 1000:.1f}")
         else:
             table.add_row(name, str(b.sizes.states), str(b.sizes.transitions),
                           str(b.sizes.transitions_no_loops), f"{b.seconds * 1000:.1f}")

@@ -50,14 +50,16 @@ def run(args) -> int:
 def _sizes(b) -> dict:
     if b.stopped:
         return {"states": None, "transitions": None, "transitions_no_loops": None,
-                "states_reached": b.states_reached}
+                "states_reached": b.states_reached, "stopped_by": b.limit}
     return {"states": b.sizes.states, "transitions": b.sizes.transitions,
             "transitions_no_loops": b.sizes.transitions_no_loops}
 
 
 def _cell(sizes: dict) -> str:
     if sizes["states"] is None:
-        return f"> {sizes['states_reached']} states"
+        from planner.automata.limits import stopped_by
+
+        return f"> {sizes['states_reached']} states ({stopped_by(sizes['stopped_by'])})"
     return f"{sizes['states']} / {sizes['transitions']} ({sizes['transitions_no_loops']})"
 
 

@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 from planner.automata import mtbdd
 
-__all__ = ["AutomatonTooLarge", "Budget", "MAX_NEW_NODES"]
+__all__ = ["AutomatonTooLarge", "Budget", "MAX_NEW_NODES", "stopped_by"]
 
 # Diagram nodes one construction may add (~200 bytes each, never freed): a guard against
 # running out of memory when neither limit is set (flat scenario 1∧2∧3 would need > 23 GB).
@@ -15,17 +15,27 @@ MAX_NEW_NODES = 12_000_000
 
 
 class AutomatonTooLarge(Exception):
-    """A construction stopped at its limit: more than ``states_reached`` states, ``seconds`` spent.
+    """A construction stopped at a limit: more than ``states_reached`` states, ``seconds`` spent.
 
-    Also raised when the ``cancel`` hook asks to stop (then ``cancelled`` is true).
+    ``limit`` says which: ``"states"`` (``max_states``), ``"time"`` (``timeout``),
+    ``"nodes"`` (the memory guard ``MAX_NEW_NODES``) or ``"cancelled"`` (the ``cancel``
+    hook asked to stop; then ``cancelled`` is true).
     """
 
-    def __init__(self, states_reached: int, seconds: float, cancelled: bool = False):
+    def __init__(self, states_reached: int, seconds: float, limit: str = "time"):
         self.states_reached = states_reached
         self.seconds = seconds
-        self.cancelled = cancelled
-        why = "cancelled" if cancelled else "stopped at the limit"
-        super().__init__(f"> {states_reached} states ({why} after {seconds:.2f} s)")
+        self.limit = limit
+        self.cancelled = limit == "cancelled"
+        super().__init__(f"> {states_reached} states ({stopped_by(limit)} after {seconds:.2f} s)")
+
+
+def stopped_by(limit: str) -> str:
+    """The words for what stopped a construction (``AutomatonTooLarge.limit``)."""
+    if limit == "nodes":
+        return f"stopped by the memory guard, {MAX_NEW_NODES:,} new diagram nodes"
+    return {"states": "stopped by the state limit", "time": "stopped by the time limit",
+            "cancelled": "cancelled"}[limit]
 
 
 class Budget:
@@ -53,7 +63,7 @@ class Budget:
     def charge(self, states: int) -> None:
         """Raise AutomatonTooLarge when ``states`` (reached so far in this step) is over a limit."""
         if self.max_states is not None and states > self.max_states:
-            raise AutomatonTooLarge(self.max_states, self.elapsed())
+            raise AutomatonTooLarge(self.max_states, self.elapsed(), "states")
         self._ticks += 1
         if not self._ticks & 255:
             self.check(states)
@@ -61,10 +71,10 @@ class Budget:
     def check(self, states: int) -> None:
         """Raise AutomatonTooLarge when out of time or memory, or cancelled; report progress."""
         if mtbdd.node_count() - self._nodes > MAX_NEW_NODES:
-            raise AutomatonTooLarge(states, self.elapsed())
+            raise AutomatonTooLarge(states, self.elapsed(), "nodes")
         if self.deadline is not None and time.perf_counter() > self.deadline:
-            raise AutomatonTooLarge(states, self.elapsed())
+            raise AutomatonTooLarge(states, self.elapsed(), "time")
         if self.cancel is not None and self.cancel():
-            raise AutomatonTooLarge(states, self.elapsed(), cancelled=True)
+            raise AutomatonTooLarge(states, self.elapsed(), "cancelled")
         if self.progress is not None:
             self.progress(states)

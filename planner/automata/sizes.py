@@ -23,6 +23,7 @@ class Build:
     sizes: Sizes | None
     seconds: float
     states_reached: int = 0  # at the limit, how far it got
+    limit: str = ""  # which limit stopped it (``AutomatonTooLarge.limit``)
 
     @property
     def stopped(self) -> bool:
@@ -48,7 +49,7 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
     except AutomatonTooLarge as error:
         if error.cancelled:
             raise
-        return Build(formula, None, time.perf_counter() - started, error.states_reached)
+        return Build(formula, None, time.perf_counter() - started, error.states_reached, error.limit)
     return Build(formula, sizes, seconds)
 
 

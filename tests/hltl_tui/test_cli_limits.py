@@ -59,7 +59,8 @@ def test_sensible_limits_are_used(capsys):
                  "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["states"] == 4
     assert main(["automaton", "--formula", "F a & F b & F c", "--max-states", "1"]) == 1
-    assert "> 1 states" in capsys.readouterr().err
+    assert "> 1 states (stopped by the state limit" in capsys.readouterr().err
     assert main(["compare", SPEC, "--max-states", "50", "--timeout", "30", "--json"]) == 0
     row = json.loads(capsys.readouterr().out)
     assert row["A_std"]["states"] is None and row["A_std"]["states_reached"] == 50
+    assert row["A_std"]["stopped_by"] == "states"

@@ -61,9 +61,19 @@ def test_a_build_stops_within_a_slice_of_its_deadline_during_minimisation(clock)
     clear_cache()
     with pytest.raises(AutomatonTooLarge) as stop:
         ltlf_to_dfa(formula, timeout=10)
-    assert "stopped at the limit" in str(stop.value) and not stop.value.cancelled
+    assert "stopped by the time limit" in str(stop.value) and stop.value.limit == "time"
+    assert not stop.value.cancelled
     assert 10 < stop.value.seconds <= 12
     assert any(entry.name == "minimise" for entry in stop.traceback)
+
+
+def test_the_memory_guard_says_it_stopped_the_build(monkeypatch):
+    monkeypatch.setattr(limits, "MAX_NEW_NODES", 500)
+    clear_cache()
+    with pytest.raises(AutomatonTooLarge) as stop:
+        ltlf_to_dfa(_flat("scenario3"))
+    assert stop.value.limit == "nodes" and not stop.value.cancelled
+    assert "stopped by the memory guard, 500 new diagram nodes" in str(stop.value)
 
 
 def test_a_far_deadline_changes_nothing(clock):

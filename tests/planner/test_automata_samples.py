@@ -68,9 +68,9 @@ def test_limits_stop_cleanly():
     clear_cache()
     with pytest.raises(AutomatonTooLarge) as stop:
         ltlf_to_dfa(formula, max_states=30)
-    assert stop.value.states_reached == 30 and "> 30 states" in str(stop.value)
+    assert stop.value.states_reached == 30 and "> 30 states (stopped by the state limit" in str(stop.value)
     with pytest.raises(AutomatonTooLarge) as stop:
         ltlf_to_dfa(formula, cancel=lambda: True)
-    assert stop.value.cancelled
+    assert stop.value.cancelled and stop.value.limit == "cancelled"
     seen = []
     assert ltlf_to_dfa(formula, progress=seen.append).num_states == 200
