@@ -6,8 +6,6 @@ import time
 from collections import deque
 from typing import TYPE_CHECKING
 
-from planner.automata.pairsets import all_decomposition_states
-
 if TYPE_CHECKING:
     from planner.automata.letters import LetterDFA
 
@@ -40,6 +38,8 @@ def decomposition_subset(dfa: "LetterDFA", check=None,
             check()
         if deadline is not None and time.perf_counter() > deadline:
             raise _OutOfTime
+
+    from planner.automata.pairsets import all_decomposition_states  # numpy: loaded when needed
 
     members = {dfa.initial} | set(dfa.accepting)
     try:
