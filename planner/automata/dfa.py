@@ -102,10 +102,10 @@ class DFA:
 
     def edges(self) -> Iterator[tuple[int, int, f.Formula]]:
         """Every (source, target, guard) with a non-empty guard; target SINK included."""
-        memo: dict = {}
+        memos: dict[int, dict] = {}  # per target: shared by the states that lead there
         for q in range(self.num_states):
             for target in sorted(self.targets(q), key=lambda s: (s == SINK, s)):
-                yield q, target, guards.to_formula(guards.edge_diagram(self._trans[q], target), memo)
+                yield q, target, guards.guard(self._trans[q], target, memos.setdefault(target, {}))
 
     @property
     def needs_sink(self) -> bool:

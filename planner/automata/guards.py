@@ -5,27 +5,28 @@ from __future__ import annotations
 from grammar import formula as f
 from planner.automata import mtbdd
 
-__all__ = ["edge_diagram", "to_formula"]
+__all__ = ["guard"]
 
 
-def edge_diagram(transition: int, target: int) -> int:
-    """0/1 diagram of the letters that ``transition`` sends to ``target``."""
-    return mtbdd.map_leaves(transition, lambda s: 1 if s == target else 0, {})
+def guard(transition: int, target, memo: dict | None = None) -> f.Formula:
+    """The letters that the diagram ``transition`` sends to ``target``, as a formula.
 
-
-def to_formula(diagram: int, memo: dict | None = None) -> f.Formula:
-    """The 0/1 ``diagram`` as a formula, by if-then-else over its tests (compact, no cubes)."""
+    If-then-else over the diagram's tests (compact, no cubes), a test dropped where both
+    branches give the same formula (formulas are interned, so that is the reduced 0/1
+    diagram's shape).  Reads the diagram only: no node is made, so guards may be read while
+    another thread builds an automaton.  ``memo`` may be shared by calls with one ``target``.
+    """
     memo = {} if memo is None else memo
-    found = memo.get(diagram)
+    found = memo.get(transition)
     if found is not None:
         return found
-    if mtbdd.is_leaf(diagram):
-        result = f.TRUE if mtbdd.value(diagram) else f.FALSE
+    if mtbdd.is_leaf(transition):
+        result = f.TRUE if mtbdd.value(transition) == target else f.FALSE
     else:
-        atom = f.Atom(mtbdd.var(diagram))
-        lo, hi = to_formula(mtbdd.low(diagram), memo), to_formula(mtbdd.high(diagram), memo)
-        result = _ite(atom, hi, lo)
-    memo[diagram] = result
+        lo = guard(mtbdd.low(transition), target, memo)
+        hi = guard(mtbdd.high(transition), target, memo)
+        result = lo if lo is hi else _ite(f.Atom(mtbdd.var(transition)), hi, lo)
+    memo[transition] = result
     return result
 
 
