@@ -18,6 +18,7 @@ from contextlib import contextmanager
 from collections.abc import Callable
 
 from grammar import formula as f
+from planner.automata import mtbdd
 from planner.automata import terms as t
 from planner.automata.dfa import DFA
 from planner.automata.limits import Budget
@@ -25,7 +26,7 @@ from planner.automata.minimise import minimise
 from planner.automata.product import intersect
 from planner.automata import progression
 from planner.automata.progression import explore
-from planner.automata.raw import Raw
+from planner.automata.raw import SINK, Raw
 
 __all__ = ["ltlf_to_dfa", "clear_cache"]
 
@@ -114,7 +115,7 @@ def _age_young_objects() -> None:
 def clear_cache() -> None:
     """Forget compiled automata and construction memos (benchmarks time cold builds so).
 
-    DFAs already handed out stay valid: diagram nodes are never freed.
+    DFAs already handed out stay valid: their diagram nodes are never freed.
     """
     with _LOCK:
         _CACHE.clear()
@@ -135,8 +136,20 @@ def _compile(term: t.Term, budget: Budget) -> Raw:
     parts = sorted((_part(conjunct, budget) for conjunct in term.args), key=lambda raw: raw.size)
     result = parts[0]
     for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
-        result = minimise(intersect(result, part, budget), budget)
+        result = _step(result, part, budget)
     return result
+
+
+def _step(result: Raw, part: Raw, budget: Budget) -> Raw:
+    """The product of ``result`` and ``part``, minimised; the product's own nodes are given
+    back to the store (a big product has millions, its minimal automaton far fewer)."""
+    mark = mtbdd.node_count()
+    step = Raw([], [], SINK)
+    try:
+        step = minimise(intersect(result, part, budget), budget)
+    finally:  # stopped at a limit: nothing is kept
+        trans = mtbdd.keep_only(mark, step.trans)
+    return Raw(trans, step.accepting, step.initial)
 
 
 def _part(term: t.Term, budget: Budget) -> Raw:

@@ -115,10 +115,17 @@ class DFA:
     def sizes(self, tick: mtbdd.Tick = None) -> Sizes:
         """States, transitions and transitions without self-loops, sink not counted.
 
-        The first call takes a pass over the diagrams (a second on big automata): a caller
-        with a time limit passes a ``tick`` that raises at it, as in ``mtbdd.slices``.
+        The first call takes a pass over the diagrams (seconds on big automata, two minutes
+        on the 55 million transitions of flat 1∧2∧3): a caller with a time limit passes a
+        ``tick`` that raises at it, as in ``mtbdd.slices``.  Big automata are counted
+        without keeping every state's targets.
         """
         pairs = loops = 0
+        if self._targets is None and self.num_states >= mtbdd.MANY_ROOTS:  # counted, not kept
+            for source, target in mtbdd.leaf_pairs(self._trans, tick):
+                pairs += int((target != SINK).sum())
+                loops += int((target == source).sum())
+            return Sizes(self.num_states, pairs, pairs - loops)
         for q, found in enumerate(self._all_targets(tick)):
             targets = [s for s in found if s != SINK]
             pairs += len(targets)

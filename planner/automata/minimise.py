@@ -7,7 +7,7 @@ integer) because diagrams are reduced and ordered.  Each round costs one pass
 over the diagrams; the number of rounds is the length of the longest shortest
 distinguishing word, small for task automata.  (Hopcroft's algorithm has a
 better worst case but needs an explicit alphabet, which we avoid here.)
-The result is numbered breadth-first from the initial state, which gets 0.
+Classes are numbered in the order of their first members: the initial state's gets 0.
 """
 
 from __future__ import annotations
@@ -61,43 +61,53 @@ def _refine(trans: list[int], accepting: list[bool], states: list[int], order, t
         cls, count = new, len(keys)
 
 
-def _numbering(start: int, succ, live, cls, rep, tick: Tick) -> dict[int, int]:
-    """Class -> state number, breadth-first from ``start`` (the initial state's class)."""
-    classes, number = [start], {start: 0}
-    for part in mtbdd.slices(classes, tick):  # ``classes`` grows as it is read
-        for c in part:
-            for s in succ[rep[c]]:
-                if live[s] and cls[s] not in number:
-                    number[cls[s]] = len(classes)
-                    classes.append(cls[s])
-    return number
-
-
 def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty).
 
-    Every pass checks ``budget`` every ``mtbdd.TICK_EVERY`` items: one pass over a big
-    product takes seconds, and a time limit must stop it within milliseconds.
+    Every pass checks ``budget`` every ``mtbdd.TICK_EVERY`` items (numpy passes: every
+    atom of a round): one pass over a big product takes seconds, and a time limit must
+    stop it within milliseconds.  From ``ARRAYS_FROM`` states on, classes are refined over
+    flat arrays (``refine``), which is faster there and adds no nodes to the store.
     """
     if raw.initial == SINK:
         return Raw([], [], SINK)
     tick = None if budget is None else partial(budget.check, raw.size)
+    if raw.size >= ARRAYS_FROM:
+        from planner.automata.refine import minimal  # numpy: loaded for big automata only
+
+        return minimal(raw, tick)
+    cls = _classes_by_passes(raw, tick)
+    if cls[raw.initial] is None:
+        return Raw([], [], SINK)
+    return _quotient(raw, cls, tick)
+
+
+ARRAYS_FROM = 256  # states: from here on the arrays are faster (265: 0.01 s against 0.1 s)
+
+
+def _classes_by_passes(raw: Raw, tick: Tick) -> list[int | None]:
+    """Class of each state, None for those that cannot accept."""
     order = mtbdd.post_order(raw.trans, tick)
     if max(len(order), raw.size) <= mtbdd.TICK_EVERY:
         tick = None  # every pass takes one slice: ``tick`` would never be called
     succ = successors(raw, order, tick)
     live = _live(raw, succ, tick)
     if not live[raw.initial]:
-        return Raw([], [], SINK)
-    states = [q for q in range(raw.size) if live[q]]
-    cls = _refine(raw.trans, raw.accepting, states, order, tick)
-    rep: dict[int, int] = {}
-    for q in states:
-        rep.setdefault(cls[q], q)
-    number = _numbering(cls[raw.initial], succ, live, cls, rep, tick)
-    classes = list(number)
-    relabel = lambda s: SINK if s == SINK or not live[s] else number[cls[s]]  # noqa: E731
+        return [None] * raw.size
+    cls = _refine(raw.trans, raw.accepting, [q for q in range(raw.size) if live[q]], order, tick)
+    return [cls.get(q) for q in range(raw.size)]
+
+
+def _quotient(raw: Raw, cls: list[int | None], tick: Tick) -> Raw:
+    """One state per class, numbered in the order of their first members (the initial state's
+    class first), with the diagram of that member relabelled."""
+    number: dict[int, int] = {}
+    first: list[int] = []
+    for q, c in enumerate(cls):
+        if c is not None and c not in number:
+            number[c] = len(first)
+            first.append(q)
+    relabel = lambda s: SINK if s == SINK or cls[s] is None else number[cls[s]]  # noqa: E731
     memo: dict = {}
-    trans = [mtbdd.map_leaves(raw.trans[rep[c]], relabel, memo)
-             for part in mtbdd.slices(classes, tick) for c in part]
-    return Raw(trans, [raw.accepting[rep[c]] for c in classes])
+    trans = [mtbdd.map_leaves(raw.trans[q], relabel, memo) for part in mtbdd.slices(first, tick) for q in part]
+    return Raw(trans, [raw.accepting[q] for q in first])

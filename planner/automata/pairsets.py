@@ -27,6 +27,8 @@ from collections.abc import Callable
 
 import numpy as np
 
+from planner.automata.sorted_sets import contains, distinct
+
 __all__ = ["all_decomposition_states", "MAX_BYTES"]
 
 MAX_BYTES = 1 << 30  # bit sets and tables beyond this: too big, the caller searches per state
@@ -68,20 +70,6 @@ def all_decomposition_states(table, initial: int, accepting, components: list[in
     return {int(q) for q in np.flatnonzero(~bad)}
 
 
-def _distinct(a: np.ndarray) -> np.ndarray:
-    """Sorted distinct values (by sorting: numpy's hash-based unique is slower on big arrays)."""
-    a = np.sort(a)
-    return a[np.concatenate(([True], a[1:] != a[:-1]))] if a.size else a
-
-
-def _contains(ordered: np.ndarray, values: np.ndarray) -> np.ndarray:
-    if not ordered.size:
-        return np.zeros(values.shape, dtype=bool)
-    pos = np.searchsorted(ordered, values)
-    pos[pos == ordered.size] = 0
-    return ordered[pos] == values
-
-
 def _reachable_pairs(moves: np.ndarray, initial: int, words: int, tick) -> np.ndarray:
     """Codes ``x * n + y`` of the pairs reachable from some ``(initial, s)``, sorted."""
     n, letters = moves.shape
@@ -89,8 +77,8 @@ def _reachable_pairs(moves: np.ndarray, initial: int, words: int, tick) -> np.nd
     while frontier.size:
         tick()
         x, y = np.divmod(frontier, n)
-        reached = _distinct((moves[x] * n + moves[y]).ravel())
-        frontier = reached[~_contains(pairs, reached)]
+        reached = distinct((moves[x] * n + moves[y]).ravel())
+        frontier = reached[~contains(pairs, reached)]
         pairs = np.sort(np.concatenate((pairs, frontier)))
         if pairs.size * (words + 2 * letters) * 8 > MAX_BYTES:
             raise _TooBig
@@ -133,7 +121,7 @@ def _sources(m: int, words: int, seeds, src, tgt, components, first, second, tic
         active_src, active_tgt = inner_src, inner_tgt
         while active_src.size:
             changed = _push(sources, active_src, active_tgt)
-            again = _contains(changed, inner_src)
+            again = contains(changed, inner_src)
             active_src, active_tgt = inner_src[again], inner_tgt[again]
     return sources
 
