@@ -26,7 +26,7 @@ from planner.automata.minimise import minimise
 from planner.automata.product import intersect
 from planner.automata import progression
 from planner.automata.progression import explore
-from planner.automata.raw import SINK, Raw
+from planner.automata.raw import Raw
 
 __all__ = ["ltlf_to_dfa", "clear_cache"]
 
@@ -144,12 +144,11 @@ def _step(result: Raw, part: Raw, budget: Budget) -> Raw:
     """The product of ``result`` and ``part``, minimised; the product's own nodes are given
     back to the store (a big product has millions, its minimal automaton far fewer)."""
     mark = mtbdd.node_count()
-    step = Raw([], [], SINK)
     try:
-        step = minimise(intersect(result, part, budget), budget)
-    finally:  # stopped at a limit: nothing is kept
-        trans = mtbdd.keep_only(mark, step.trans)
-    return Raw(trans, step.accepting, step.initial)
+        return minimise(intersect(result, part, budget), budget, drop_from=mark)
+    except BaseException:  # stopped at a limit: nothing is kept
+        mtbdd.keep_only(mark, [])
+        raise
 
 
 def _part(term: t.Term, budget: Budget) -> Raw:

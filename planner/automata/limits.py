@@ -9,9 +9,11 @@ from planner.automata import mtbdd
 
 __all__ = ["AutomatonTooLarge", "Budget", "MAX_NEW_NODES", "stopped_by"]
 
-# Diagram nodes one construction may add (~200 bytes each, never freed): a guard against
-# running out of memory when neither limit is set (flat scenario 1∧2∧3 would need > 23 GB).
-MAX_NEW_NODES = 12_000_000
+# Diagram nodes one construction may hold at a time beyond those it found (the products of
+# a conjunction are given back after each step): a guard against running out of memory when
+# neither limit is set.  Flat scenario 1∧2∧3 peaks at 11.4 million (3.9 GB resident: about
+# 350 bytes a node with the passes' arrays); 20 million is about 7 GB.
+MAX_NEW_NODES = 20_000_000
 
 
 class AutomatonTooLarge(Exception):

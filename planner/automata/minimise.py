@@ -61,25 +61,31 @@ def _refine(trans: list[int], accepting: list[bool], states: list[int], order, t
         cls, count = new, len(keys)
 
 
-def minimise(raw: Raw, budget: Budget | None = None) -> Raw:
+def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty).
 
     Every pass checks ``budget`` every ``mtbdd.TICK_EVERY`` items (numpy passes: every
     atom of a round): one pass over a big product takes seconds, and a time limit must
     stop it within milliseconds.  From ``ARRAYS_FROM`` states on, classes are refined over
     flat arrays (``refine``), which is faster there and adds no nodes to the store.
+
+    ``drop_from``: the store's nodes from that number on (``raw``'s own, a product's) are
+    given back; the result's nodes are then the only ones from there on, and ``raw`` must
+    not be read again.
     """
-    if raw.initial == SINK:
-        return Raw([], [], SINK)
     tick = None if budget is None else partial(budget.check, raw.size)
-    if raw.size >= ARRAYS_FROM:
+    if raw.initial != SINK and raw.size >= ARRAYS_FROM:
         from planner.automata.refine import minimal  # numpy: loaded for big automata only
 
-        return minimal(raw, tick)
-    cls = _classes_by_passes(raw, tick)
-    if cls[raw.initial] is None:
-        return Raw([], [], SINK)
-    return _quotient(raw, cls, tick)
+        return minimal(raw, tick, drop_from)  # drops before it makes the result's nodes
+    result = Raw([], [], SINK)
+    if raw.initial != SINK:
+        cls = _classes_by_passes(raw, tick)
+        if cls[raw.initial] is not None:
+            result = _quotient(raw, cls, tick)
+    if drop_from is not None:
+        result = Raw(mtbdd.keep_only(drop_from, result.trans), result.accepting, result.initial)
+    return result
 
 
 ARRAYS_FROM = 256  # states: from here on the arrays are faster (265: 0.01 s against 0.1 s)

@@ -29,14 +29,20 @@ __all__ = ["minimal", "classes"]
 _SHIFT = 1 << 31  # pairs of numbers below 2**31 packed into one int64
 
 
-def minimal(raw: Raw, tick: Tick = None) -> Raw:
-    """The minimal trimmed DFA of ``raw`` (states numbered as ``minimise`` numbers them)."""
+def minimal(raw: Raw, tick: Tick = None, drop_from: int | None = None) -> Raw:
+    """The minimal trimmed DFA of ``raw`` (states numbered as ``minimise`` numbers them).
+
+    With ``drop_from``, the store's nodes from that number on are given back once read (the
+    product being minimised), before the minimal automaton's nodes are made.
+    """
     flat = mtbdd.flatten(raw.trans, tick)
     n = raw.size
     leaf_state = np.array([n if v == SINK else v for v in flat.values], dtype=np.int64)
     by_atom = [np.flatnonzero(flat.var == rank) for rank in range(len(flat.names) - 1, -1, -1)]
     cls = classes(flat, leaf_state, raw.accepting, by_atom, tick)
     live = np.flatnonzero(cls[:n] != cls[n])
+    if drop_from is not None:
+        mtbdd.keep_only(drop_from, [])
     if not live.size or live[0] != raw.initial:
         return Raw([], [], SINK)
     _, first = np.unique(cls[live], return_index=True)

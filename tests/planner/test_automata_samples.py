@@ -17,8 +17,9 @@ HIERARCHICAL = {  # scenario: (states, transitions) summed over all formulas of 
     "scenario1": (15, 43), "scenario2": (23, 75), "scenario3": (32, 95), "scenario12": (42, 127),
     "scenario13": (51, 147), "scenario23": (59, 179), "scenario123": (78, 240),
 }
-FLAT = {"scenario1": 20, "scenario2": 53, "scenario3": 200, "scenario12": 868}
-FLAT_SLOW = {"scenario13": 4000, "scenario23": 7680}  # 10-15 s each on 2 cores
+FLAT = {"scenario1": 20, "scenario2": 53, "scenario3": 200, "scenario12": 868,
+        "scenario13": 4000, "scenario23": 7680}  # 1∧3 and 2∧3: 2-3 s each on 2 cores
+FLAT_123 = 126_480  # this engine's alone (MONA aborts on it): about 4 minutes and 4 GB
 
 
 def spec(name: str):
@@ -38,9 +39,42 @@ def test_flat_sizes(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(FLAT_SLOW))
-def test_big_flat_sizes(name):
-    assert ltlf_to_dfa(flatten(spec(name)).formula).num_states == FLAT_SLOW[name]
+def test_flat_123_size_and_words():
+    """The minimal DFA of flat 1∧2∧3, and words read against the semantics: the shortest
+    accepted word over the office's letters, and every word one letter off it."""
+    from grammar.semantics import holds
+    from planner.scenario import bundled_scenarios, load_scenario
+    from planner.transition import world_letters
+
+    formula = flatten(spec("scenario123")).formula
+    dfa = ltlf_to_dfa(formula)
+    assert dfa.num_states == FLAT_123
+    letters = world_letters(load_scenario(bundled_scenarios()["flat123"]).world).sets
+    word = _shortest_accepted(dfa.over_letters(letters), letters)
+    assert dfa.accepts(word) and holds(formula, word)
+    for i in range(len(word)):
+        for other in ([], [letters[0]], [letters[len(letters) // 2]]):
+            changed = word[:i] + other + word[i + 1:]
+            assert dfa.accepts(changed) == holds(formula, changed)
+
+
+def _shortest_accepted(ldfa, letters) -> list:
+    """Breadth-first over the explicit letter DFA."""
+    parent = {ldfa.initial: None}
+    frontier = [ldfa.initial]
+    while not ldfa.accepting.intersection(frontier):
+        reached = []
+        for q in frontier:
+            for i, s in enumerate(ldfa.delta[q]):
+                if s not in parent:
+                    parent[s] = (q, i)
+                    reached.append(s)
+        frontier = reached
+    q, word = min(ldfa.accepting.intersection(frontier)), []
+    while parent[q] is not None:
+        q, i = parent[q]
+        word.append(set(letters[i]))
+    return word[::-1]
 
 
 def test_flat_files_match_flattened_specs():
@@ -49,8 +83,8 @@ def test_flat_files_match_flattened_specs():
         assert ltlf_to_dfa(standard.formula(standard.root)).num_states == FLAT[f"scenario{number}"]
 
 
-# flat13, flat23 (seconds) and flat123 (stops at the limit) are left to the slow tests and the bench
-QUICK_SPECS = [p for p in sorted(SPECS.glob("*.hltl")) if p.stem not in ("flat13", "flat23", "flat123")]
+# flat123 (minutes) is left to the slow tests and the bench
+QUICK_SPECS = [p for p in sorted(SPECS.glob("*.hltl")) if p.stem != "flat123"]
 
 
 @pytest.mark.parametrize("path", QUICK_SPECS, ids=lambda p: p.stem)
