@@ -67,8 +67,8 @@ def register(subparsers) -> None:
                         help="repeats of small builds; seeds for plan, optimum (5) and paper (3)")
     parser.add_argument("--big-repeat", type=positive_int, default=3, metavar="N",
                         help="repeats of the big flat builds (1∧2, 1∧3, 2∧3)")
-    parser.add_argument("--limit", type=positive_seconds, default=120.0, metavar="S",
-                        help="time limit for flat scenario 1∧2∧3")
+    parser.add_argument("--limit", type=positive_seconds, default=600.0, metavar="S",
+                        help="time limit for flat scenario 1∧2∧3 (default 600 s; it builds in minutes)")
     parser.add_argument("--quick", action="store_true", help="skip the flat formulas")
     parser.add_argument("--table", choices=(*PAPER_TABLES, "all"), default="all",
                         help="paper: which of the paper's tables (default: all; heuristics takes longest)")

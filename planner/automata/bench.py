@@ -3,7 +3,7 @@
 Measured against the targets of issue 3: every formula of a hierarchical
 sample spec under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms,
 flat scenarios 1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s,
-flat 1∧2∧3 built or stopped cleanly at the limit.  Each repeat starts cold
+flat 1∧2∧3 built (issue 14: under 10 minutes; 126,480 states) or stopped cleanly at the limit.  Each repeat starts cold
 (``clear_cache``).  Returns data; the CLI renders it.
 """
 
@@ -18,14 +18,14 @@ from importlib import resources
 from grammar import load_spec
 from grammar.flatten import flatten
 from planner.automata.compile import clear_cache, ltlf_to_dfa
-from planner.automata.limits import AutomatonTooLarge
+from planner.automata.limits import AutomatonTooLarge, stopped_by
 
 __all__ = ["Result", "run", "sample_specs"]
 
 FLAT_TARGETS = {"scenario1": 1.0, "scenario2": 1.0, "scenario3": 5.0, "scenario12": 10.0,
                 "scenario13": 30.0, "scenario23": 60.0}
 REFERENCE_STATES = {"scenario1": 20, "scenario2": 53, "scenario3": 200, "scenario12": 868,
-                    "scenario13": 4000, "scenario23": 7680}
+                    "scenario13": 4000, "scenario23": 7680, "scenario123": 126_480}
 
 
 @dataclass(frozen=True)
@@ -97,8 +97,7 @@ def _flat(specs: dict, repeat: int, big_repeat: int, limit_s: float, max_states:
         formula = flatten(specs[name]).formula
         runs = repeat if target <= 5 else big_repeat
         seconds, dfa = _median_time(lambda: ltlf_to_dfa(formula), runs)
-        ref = REFERENCE_STATES[name]
-        note = "= reference" if dfa.num_states == ref else f"reference {ref}!"
+        note = _reference_note(name, dfa.num_states)
         results.append(Result(f"flat {name}", seconds, target, dfa.num_states, f"{note}, {runs} runs"))
     if "scenario123" in specs:
         progress("flat scenario123 (limit)")
@@ -107,15 +106,21 @@ def _flat(specs: dict, repeat: int, big_repeat: int, limit_s: float, max_states:
         started = time.perf_counter()
         try:
             dfa = ltlf_to_dfa(formula, timeout=limit_s, max_states=max_states)
-            results.append(Result("flat scenario123", time.perf_counter() - started, None, dfa.num_states))
+            results.append(Result("flat scenario123", time.perf_counter() - started, limit_s,
+                                  dfa.num_states, _reference_note("scenario123", dfa.num_states)))
         except AutomatonTooLarge as error:
             results.append(Result("flat scenario123", error.seconds, None, None,
-                                  f"stopped: > {error.states_reached} states"))
+                                  f"> {error.states_reached} states, {stopped_by(error.limit)}"))
     return results
 
 
-def run(*, repeat: int = 5, big_repeat: int = 3, flat: bool = True, limit_s: float = 120.0,
-        max_states: int = 100_000, progress: Callable[[str], None] | None = None) -> list[Result]:
+def _reference_note(name: str, states: int) -> str:
+    ref = REFERENCE_STATES[name]
+    return "= reference" if states == ref else f"reference {ref}!"
+
+
+def run(*, repeat: int = 5, big_repeat: int = 3, flat: bool = True, limit_s: float = 600.0,
+        max_states: int = 1_000_000, progress: Callable[[str], None] | None = None) -> list[Result]:
     """All automata benchmarks; ``flat=False`` skips the flat formulas (seconds instead of minutes)."""
     progress = progress or (lambda message: None)
     specs = sample_specs()

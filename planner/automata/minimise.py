@@ -70,8 +70,8 @@ def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = Non
     flat arrays (``refine``), which is faster there and adds no nodes to the store.
 
     ``drop_from``: the store's nodes from that number on (``raw``'s own, a product's) are
-    given back; the result's nodes are then the only ones from there on, and ``raw`` must
-    not be read again.
+    given back (by the scalar passes only when they are ``GIVE_BACK_FROM`` or more); the
+    result's nodes are then the only ones from there on, and ``raw`` must not be read again.
     """
     tick = None if budget is None else partial(budget.check, raw.size)
     if raw.initial != SINK and raw.size >= ARRAYS_FROM:
@@ -83,12 +83,15 @@ def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = Non
         cls = _classes_by_passes(raw, tick)
         if cls[raw.initial] is not None:
             result = _quotient(raw, cls, tick)
-    if drop_from is not None:
+    if drop_from is not None and mtbdd.node_count() - drop_from >= GIVE_BACK_FROM:
         result = Raw(mtbdd.keep_only(drop_from, result.trans), result.accepting, result.initial)
     return result
 
 
 ARRAYS_FROM = 256  # states: from here on the arrays are faster (265: 0.01 s against 0.1 s)
+# Nodes made since ``drop_from`` from which the scalar path gives them back: its result's
+# nodes must then be made again, which small steps (the editor's formulas) need not pay for.
+GIVE_BACK_FROM = 100_000
 
 
 def _classes_by_passes(raw: Raw, tick: Tick) -> list[int | None]:

@@ -93,7 +93,8 @@ def test_a_fold_step_gives_back_its_product_nodes():
     product_nodes = mtbdd.node_count() - before
     expected = scalar_minimise(product).size
     assert mtbdd.keep_only(before, []) == [] and mtbdd.node_count() == before
-    kept = compile_._step(result, part, Budget())
+    with mock.patch("planner.automata.minimise.GIVE_BACK_FROM", 0):  # a small product here
+        kept = compile_._step(result, part, Budget())
     made = [n for n in mtbdd.post_order(kept.trans) if n >= before]
     assert kept.size == expected < product.size
     assert 0 < len(made) and mtbdd.node_count() == before + len(made) < before + product_nodes
