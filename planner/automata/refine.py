@@ -7,8 +7,8 @@ them at once, one atom at a time from the last: the nodes testing an atom only h
 children testing later atoms, so their relabelled children are known and equal
 (child, child) pairs get one new number by one ``np.unique``.  Numbers live only for the
 round, so refinement adds no node to the store (the scalar passes add one per relabelled
-node and round); a round over the 6 million nodes of a 126,000-state product takes a
-couple of seconds.
+node and round); a round over the 6 million nodes of a 126,000-state product takes well
+under a second.
 
 The rejecting sink takes part as a state of its own (every letter leads it to itself), so
 the states with an empty language end up in its class: no separate liveness pass.  The
@@ -24,7 +24,7 @@ from planner.automata import mtbdd
 from planner.automata.mtbdd import Tick
 from planner.automata.raw import SINK, Raw
 
-__all__ = ["minimal", "classes"]
+__all__ = ["minimal"]
 
 _SHIFT = 1 << 31  # pairs of numbers below 2**31 packed into one int64
 
@@ -39,7 +39,7 @@ def minimal(raw: Raw, tick: Tick = None, drop_from: int | None = None) -> Raw:
     n = raw.size
     leaf_state = np.array([n if v == SINK else v for v in flat.values], dtype=np.int64)
     by_atom = [np.flatnonzero(flat.var == rank) for rank in range(len(flat.names) - 1, -1, -1)]
-    cls = classes(flat, leaf_state, raw.accepting, by_atom, tick)
+    cls = _classes(flat, leaf_state, raw.accepting, by_atom, tick)
     live = np.flatnonzero(cls[:n] != cls[n])
     if drop_from is not None:
         mtbdd.keep_only(drop_from, [])
@@ -53,7 +53,8 @@ def minimal(raw: Raw, tick: Tick = None, drop_from: int | None = None) -> Raw:
     return Raw(trans, [raw.accepting[q] for q in first.tolist()])
 
 
-def classes(flat: mtbdd.Flat, leaf_state: np.ndarray, accepting: list[bool], by_atom, tick: Tick) -> np.ndarray:
+def _classes(flat: mtbdd.Flat, leaf_state: np.ndarray, accepting: list[bool], by_atom,
+             tick: Tick) -> np.ndarray:
     """Language class of each state ``0..n-1`` and, at index ``n``, of the sink.
 
     ``leaf_state``: the state at each terminal (the sink as ``n``); ``by_atom``: the

@@ -141,7 +141,7 @@ def test_arrays_refinement_consults_the_budget_and_stops_in_it():
     with pytest.raises(AutomatonTooLarge) as stop:
         minimise(product, Budget(cancel=lambda: next(calls) >= 30))
     assert stop.value.cancelled
-    assert any(entry.name in ("_relabel", "classes") for entry in stop.traceback)
+    assert any(entry.name in ("_relabel", "_classes") for entry in stop.traceback)
 
 
 @settings(max_examples=60, deadline=None, derandomize=True)
