@@ -12,10 +12,11 @@ FAST = ["scenario1", "scenario2", "scenario3", "scenario1_seq", "scenario2_seq",
         "flat1", "flat2", "scenario12"]
 SLOW = ["scenario13", "scenario23", "scenario123", "scenario1or2and3", "scenario1or2or3",
         "flat3", "flat12"]
-# flat 1∧3 and 2∧3: planned with their decomposition sets cut short (seconds, not milliseconds)
-CUT_SHORT = ["flat13", "flat23"]
-# flat 1∧2∧3: its single automaton over the office's letters is not built in minutes (that
-# is the point of hierarchies); bundled for comparison, not planned in tests.
+# flat 1∧3 and 2∧3: seconds, not milliseconds; their decomposition sets are exact (they were
+# cut short at 5 s before all states were computed at once)
+BIG_FLAT = ["flat13", "flat23"]
+# flat 1∧2∧3: its single automaton takes minutes (126,480 states; planning it takes about 5
+# minutes, that is the point of hierarchies); bundled for comparison, not planned in tests.
 TOO_BIG = ["flat123"]
 
 
@@ -38,7 +39,7 @@ def _assert_verified(problem, result):
 
 
 def test_every_sample_spec_has_a_scenario():
-    assert set(FAST) | set(SLOW) | set(CUT_SHORT) | set(TOO_BIG) == set(bundled_scenarios())
+    assert set(FAST) | set(SLOW) | set(BIG_FLAT) | set(TOO_BIG) == set(bundled_scenarios())
 
 
 @pytest.mark.parametrize("name", FAST)
@@ -54,11 +55,11 @@ def test_slow_scenarios_are_solved_and_verified(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", CUT_SHORT)
-def test_big_flat_scenarios_are_planned_with_cut_short_decomposition_sets(name):
+@pytest.mark.parametrize("name", BIG_FLAT)
+def test_big_flat_scenarios_are_planned_with_exact_decomposition_sets(name):
     problem, result = _solve(name, 0, robots=2)
     _assert_verified(problem, result)
-    assert "cut short" in result.message
+    assert "cut short" not in result.message
 
 
 @pytest.mark.parametrize("seed", range(3, 13))
