@@ -133,9 +133,12 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
 
 
 def describe_build(build) -> str:
-    """``15 / 43`` states / transitions, or ``> 1200 states (2.0 s)`` when it stopped."""
+    """``15 / 43`` states / transitions, or ``> 1200 states (2.0 s, stopped by the time
+    limit)`` when it stopped."""
     if build is None:
         return "— (a formula stopped at its limit)"
     if build.stopped:
-        return f"> {build.states_reached} states ({build.seconds:.1f} s, stopped)"
+        from planner.automata.limits import stopped_by
+
+        return f"> {build.states_reached} states ({build.seconds:.1f} s, {stopped_by(build.limit)})"
     return f"{build.sizes.states} / {build.sizes.transitions}"

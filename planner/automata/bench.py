@@ -3,8 +3,8 @@
 Measured against the targets of issue 3: every formula of a hierarchical
 sample spec under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms,
 flat scenarios 1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s,
-flat 1∧2∧3 built (issue 14: under 10 minutes; 126,480 states) or stopped cleanly at the limit.  Each repeat starts cold
-(``clear_cache``).  Returns data; the CLI renders it.
+flat 1∧2∧3 built (issue 14: under 10 minutes; 126,480 states) or stopped cleanly at the
+limit.  Each repeat starts cold (``clear_cache``).  Returns data; the CLI renders it.
 """
 
 from __future__ import annotations

@@ -118,5 +118,6 @@ def _quotient(raw: Raw, cls: list[int | None], tick: Tick) -> Raw:
             first.append(q)
     relabel = lambda s: SINK if s == SINK or cls[s] is None else number[cls[s]]  # noqa: E731
     memo: dict = {}
-    trans = [mtbdd.map_leaves(raw.trans[q], relabel, memo) for part in mtbdd.slices(first, tick) for q in part]
+    trans = [mtbdd.map_leaves(raw.trans[q], relabel, memo)
+             for part in mtbdd.slices(first, tick) for q in part]
     return Raw(trans, [raw.accepting[q] for q in first])

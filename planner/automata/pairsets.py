@@ -46,7 +46,8 @@ def all_decomposition_states(table, initial: int, accepting, components: list[in
 
     ``table[q][c]`` is the complete transition table (the sink a state like any other),
     ``components[q]`` the strongly connected component of ``q``; ``tick()`` is called between
-    numpy steps and may raise to stop.  Returns None when the bit sets would take more than ``MAX_BYTES``.
+    numpy steps and may raise to stop.  Returns None when the bit sets and the rows gathered
+    along edges would take more than ``MAX_BYTES``.
     """
     moves = np.unique(np.asarray(table, dtype=np.int64), axis=1)  # equal letters act once
     n = moves.shape[0]
@@ -59,6 +60,8 @@ def all_decomposition_states(table, initial: int, accepting, components: list[in
         return None
     first, second = np.divmod(pairs, n)
     src, tgt = _edges(pairs, moves, first, second)
+    if (pairs.size + src.size) * words * 8 > MAX_BYTES:  # a level may gather a row per edge
+        return None
     seeds = np.searchsorted(pairs, initial * n + np.arange(n))
     sources = _sources(pairs.size, words, seeds, src, tgt,
                        np.asarray(components, dtype=np.int64), first, second, tick)

@@ -120,7 +120,9 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
     quick = live.Limits(seconds_per_formula=2.0, flat_seconds=0.5, flat_states=2_000)
     found = live.compare_flat(spec, quick)
     assert found.standard.stopped
-    assert live.describe_build(found.standard).startswith("> ")
+    described = live.describe_build(found.standard)  # 2,000 states or 0.5 s, whichever first
+    assert described.startswith("> ")
+    assert described.endswith(("stopped by the state limit)", "stopped by the time limit)"))
     assert found.hierarchical is not None and found.hierarchical.sizes.states == 78
 
 

@@ -90,7 +90,8 @@ def test_all_at_once_equals_per_state_on_task_conjunctions(formula, letters):
 
 
 @settings(max_examples=150, deadline=None, derandomize=True)
-@given(formulas(atoms=("a", "b"), max_leaves=6), st.lists(st.sampled_from(ALL), min_size=1, max_size=4, unique=True))
+@given(formulas(atoms=("a", "b"), max_leaves=6),
+       st.lists(st.sampled_from(ALL), min_size=1, max_size=4, unique=True))
 def test_both_equal_the_bounded_brute_force(formula, letters):
     ldfa = ltlf_to_dfa(formula).over_letters(letters)
     if ldfa.num_states <= 5:  # words of 4 letters reach and leave every state of these
@@ -116,7 +117,8 @@ def test_bundled_samples_equal_per_state(name):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", BIG)
 def test_big_flat_samples_agree_with_per_state(name):
-    """flat 1∧2 in full (13 s of per-state searches); 1∧3 and 2∧3 on 25 states each (minutes in full)."""
+    """flat 1∧2 in full (13 s of per-state searches); 1∧3 and 2∧3 on 25 states each (the
+    per-state searches took 12 and 53 minutes for all of them)."""
     (ldfa,) = letter_dfas(name)
     found, exact = decomposition_subset(ldfa)
     assert exact and ldfa.initial in found and found < set(range(ldfa.num_states))

@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from grammar.flatten import flatten
+from grammar.parser import parse_formula
 from planner.automata import AutomatonTooLarge, clear_cache, limits, ltlf_to_dfa, mtbdd
 from planner.automata import terms as t
 from planner.automata.limits import Budget
@@ -69,9 +70,10 @@ def test_a_build_stops_within_a_slice_of_its_deadline_during_minimisation(clock)
 
 def test_the_memory_guard_says_it_stopped_the_build(monkeypatch):
     monkeypatch.setattr(limits, "MAX_NEW_NODES", 500)
-    clear_cache()
+    # atoms of this test alone: the store holds none of its nodes yet (512 states at the end)
+    formula = parse_formula(" & ".join(f"F guarded{i}" for i in range(9)))
     with pytest.raises(AutomatonTooLarge) as stop:
-        ltlf_to_dfa(_flat("scenario3"))
+        ltlf_to_dfa(formula)
     assert stop.value.limit == "nodes" and not stop.value.cancelled
     assert "stopped by the memory guard, 500 new diagram nodes" in str(stop.value)
 

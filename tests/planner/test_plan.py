@@ -154,7 +154,7 @@ def test_cancel_and_progress(office):
 def test_too_big_flat_specs_stop_within_the_time_budget():
     import time
 
-    scenario = load_scenario(bundled_scenarios()["flat13"])
+    scenario = load_scenario(bundled_scenarios()["flat123"])  # its automaton takes minutes
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
     started = time.perf_counter()
     result = plan(problem, PlanOptions(timeout=2))
@@ -164,11 +164,22 @@ def test_too_big_flat_specs_stop_within_the_time_budget():
 
 
 def test_cancel_stops_the_decomposition_sets_too():
+    import traceback
+
+    from planner.automata import ltlf_to_dfa
+
     scenario = load_scenario(bundled_scenarios()["flat13"])
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
+    ltlf_to_dfa(scenario.spec.formula(scenario.spec.root))  # built: the first polls come from the sets
     calls = []
-    result = plan(problem, PlanOptions(timeout=60), cancel=lambda: calls.append(1) or len(calls) > 50)
-    assert result.status == "cancelled"
+
+    def cancel():
+        calls.append({frame.name for frame in traceback.extract_stack()})
+        return len(calls) > 5
+
+    result = plan(problem, PlanOptions(timeout=60), cancel=cancel)
+    assert result.status == "cancelled" and "building the automata" in result.message
+    assert "decomposition_subset" in calls[-1]
 
 
 def test_a_disjunction_is_planned_through_one_branch_only():
