@@ -214,7 +214,7 @@ def flat_formula(spec):
     return flatten(spec).formula
 
 
-LIMIT_WORDS = {"time": "time limit", "states": "state limit", "memory": "memory limit"}
+LIMIT_WORDS = {"time": "time limit", "states": "state limit", "nodes": "memory limit", "cancelled": "cancellation"}
 
 
 def describe_build(build) -> str:
@@ -229,11 +229,11 @@ def describe_build(build) -> str:
     if build is None:
         return "— (a formula stopped at its limit)"
     if build.stopped:
-        bound = ">" if build.stopped_by == "states" else "≥"
+        bound = ">" if build.limit == "states" else "≥"
         reached = f"{build.states_reached:,}"
-        if build.stopped_by != "states" and durations.MASKED:
+        if build.limit != "states" and durations.MASKED:
             reached = "#,###"  # how far a time limit got is a live timing too
-        return f"{bound} {reached} states ({LIMIT_WORDS.get(build.stopped_by, 'limit')})"
+        return f"{bound} {reached} states ({LIMIT_WORDS.get(build.limit, 'limit')})"
     return f"{build.sizes.states} / {build.sizes.transitions}"
 
 
@@ -243,6 +243,6 @@ def comparison_status(found) -> str:
         return "ok · up to date · a formula stopped at its live limit, so no exact sizes (ctrl+r: long limits)"
     if not found.standard.stopped:
         return "ok · sizes and flat comparison up to date"
-    limit = LIMIT_WORDS.get(found.standard.stopped_by, "limit")
+    limit = LIMIT_WORDS.get(found.standard.limit, "limit")
     return (f"ok · up to date · the flat automaton stopped at its {limit}: "
             f"{describe_build(found.standard).split(' (')[0]} is a lower bound (ctrl+r: long limits)")

@@ -180,7 +180,7 @@ def compile_hierarchy(spec, letters: Letters, to_dfa, check=None,
     """Tables for every spec of ``spec`` over ``letters``; ``to_dfa(formula)`` builds DFAs.
 
     ``check()``, when given, is polled while decomposition sets are computed
-    (cubic in the states) and may raise to stop.  ``decomposition_seconds``
+    and may raise to stop.  ``decomposition_seconds``
     caps each decomposition set: past it, the states confirmed so far are used
     (``SpecTable.decomposition_exact`` is then False).
     """

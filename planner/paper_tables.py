@@ -276,8 +276,8 @@ def granularity(*, seeds=range(3), timeout: float = 20.0, robots: int = 6,
         rows.append((label, (_size(sizes, paper_a, ""), sample.time(paper_t), sample.cost(paper_c))))
     notes = (f"{robots} robots, all heuristics, seeds {_seeds(seeds)}, {timeout:g} s per run; paper in "
              "parentheses. Our phiL_i is the paper's phi_i^L.",
-             "Flattening a spec merges its subtree into one leaf; decomposition sets are cut short at 5 s "
-             "per automaton (a sound subset).")
+             "Flattening a spec merges its subtree into one leaf; a decomposition set that cannot be "
+             "computed at once is cut short at 5 s (a sound subset).")
     return PaperTable("granularity", "Granularity of the hierarchy (the paper's Table tab:granularity)",
                       ("A hier", "t hier", "c hier"), tuple(rows), notes, verified)
 

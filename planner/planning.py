@@ -159,11 +159,13 @@ def _why(found, options: PlanOptions, seconds: float) -> str:
 
 
 def _automata_stopped(error) -> str:
+    from planner.automata.limits import stopped_by
+
     if error.cancelled:
         return f"cancelled while building the automata ({error.seconds:.1f} s)"
     if error.states_reached == 0:  # stopped in the decomposition sets, not in a construction
         return (f"the time budget ran out after {error.seconds:.1f} s while computing decomposition "
-                "sets (their cost grows with the cube of an automaton's states)")
-    # No state limit is set here: a construction stops for time (or the memory guard).
-    return (f"the time budget ran out after {error.seconds:.1f} s while building the automata "
+                "sets (for an automaton too big to take all its states at once)")
+    # No state limit is set here: a construction stops for time or the memory guard.
+    return (f"building the automata was {stopped_by(error.limit)} after {error.seconds:.1f} s "
             f"({error.states_reached} states reached)")

@@ -18,6 +18,7 @@ from contextlib import contextmanager
 from collections.abc import Callable
 
 from grammar import formula as f
+from planner.automata import mtbdd
 from planner.automata import terms as t
 from planner.automata.dfa import DFA
 from planner.automata.limits import Budget
@@ -114,7 +115,7 @@ def _age_young_objects() -> None:
 def clear_cache() -> None:
     """Forget compiled automata and construction memos (benchmarks time cold builds so).
 
-    DFAs already handed out stay valid: diagram nodes are never freed.
+    DFAs already handed out stay valid: their diagram nodes are never freed.
     """
     with _LOCK:
         _CACHE.clear()
@@ -135,8 +136,19 @@ def _compile(term: t.Term, budget: Budget) -> Raw:
     parts = sorted((_part(conjunct, budget) for conjunct in term.args), key=lambda raw: raw.size)
     result = parts[0]
     for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
-        result = minimise(intersect(result, part, budget), budget)
+        result = _step(result, part, budget)
     return result
+
+
+def _step(result: Raw, part: Raw, budget: Budget) -> Raw:
+    """The product of ``result`` and ``part``, minimised; the product's own nodes are given
+    back to the store (a big product has millions, its minimal automaton far fewer)."""
+    mark = mtbdd.node_count()
+    try:
+        return minimise(intersect(result, part, budget), budget, drop_from=mark)
+    except BaseException:  # stopped at a limit: nothing is kept
+        mtbdd.keep_only(mark, [])
+        raise
 
 
 def _part(term: t.Term, budget: Budget) -> Raw:

@@ -23,7 +23,7 @@ class Build:
     sizes: Sizes | None
     seconds: float
     states_reached: int = 0  # at the limit, how far it got (a lower bound of the size)
-    stopped_by: str | None = None  # which limit: "time", "states" or "memory" (AutomatonTooLarge.reason)
+    limit: str = ""  # which limit stopped it (``AutomatonTooLarge.limit``: time, states, nodes, cancelled)
 
     @property
     def stopped(self) -> bool:
@@ -49,7 +49,7 @@ def build(formula: f.Formula, *, max_states: int | None = None, timeout: float |
     except AutomatonTooLarge as error:
         if error.cancelled:
             raise
-        return Build(formula, None, time.perf_counter() - started, error.states_reached, error.reason)
+        return Build(formula, None, time.perf_counter() - started, error.states_reached, error.limit)
     return Build(formula, sizes, seconds)
 
 

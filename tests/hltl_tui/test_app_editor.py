@@ -125,7 +125,8 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
     quick = live.Limits(seconds_per_formula=2.0, flat_seconds=0.5, flat_states=2_000)
     found = live.compare_flat(spec, quick)
     assert found.standard.stopped
-    assert live.describe_build(found.standard).startswith(("> ", "≥ "))
+    described = live.describe_build(found.standard)  # 2,000 states or 0.5 s, whichever first
+    assert described.startswith(("> ", "≥ ")) and described.endswith(("(state limit)", "(time limit)"))
     assert found.hierarchical is not None and found.hierarchical.sizes.states == 78
 
 
@@ -139,7 +140,7 @@ def test_a_stopped_build_says_which_limit_stopped_it_and_that_its_count_is_a_low
     spec = load_spec(path.read_text(), str(path))
     by_states = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=60.0, flat_states=300))
     by_time = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=0.3, flat_states=10**9))
-    assert by_states.standard.stopped_by == "states" and by_time.standard.stopped_by == "time"
+    assert by_states.standard.limit == "states" and by_time.standard.limit == "time"
     assert live.describe_build(by_states.standard) == "> 300 states (state limit)"
     reached = by_time.standard.states_reached
     assert live.describe_build(by_time.standard) == f"≥ {reached:,} states (time limit)"

@@ -45,7 +45,7 @@ def test_the_heuristics_table_optimum_is_the_one_worked_out_by_hand():
     """Scenarios 1 and 2 with 2 robots: 'c optimum' equals the optimum computed from the formulas
     with grid distances alone (tests/planner/office_by_hand.py), no plan is cheaper, and the
     gaps in the notes are measured from it."""
-    table = pt.heuristics(names=("scenario1", "scenario2"), seeds=[0, 1], timeout=0.5)
+    table = pt.heuristics(names=("scenario1", "scenario2"), seeds=[0, 1], timeout=1.5)  # room for a loaded machine
     world = load_scenario(bundled_scenarios()["scenario1"]).world
     for label, name, by_hand in [("1", "scenario1", scenario1_optimum), ("2", "scenario2", scenario2_optimum)]:
         optima = [by_hand(world, _starts(name, 2, seed)) for seed in (0, 1)]

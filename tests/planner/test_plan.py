@@ -12,10 +12,11 @@ FAST = ["scenario1", "scenario2", "scenario3", "scenario1_seq", "scenario2_seq",
         "flat1", "flat2", "scenario12"]
 SLOW = ["scenario13", "scenario23", "scenario123", "scenario1or2and3", "scenario1or2or3",
         "flat3", "flat12"]
-# flat 1∧3 and 2∧3: planned with their decomposition sets cut short (seconds, not milliseconds)
-CUT_SHORT = ["flat13", "flat23"]
-# flat 1∧2∧3: its single automaton over the office's letters is not built in minutes (that
-# is the point of hierarchies); bundled for comparison, not planned in tests.
+# flat 1∧3 and 2∧3: seconds, not milliseconds; their decomposition sets are exact (they were
+# cut short at 5 s before all states were computed at once)
+BIG_FLAT = ["flat13", "flat23"]
+# flat 1∧2∧3: its single automaton takes minutes (126,480 states; planning it takes about 5
+# minutes, that is the point of hierarchies); bundled for comparison, not planned in tests.
 TOO_BIG = ["flat123"]
 
 
@@ -38,7 +39,7 @@ def _assert_verified(problem, result):
 
 
 def test_every_sample_spec_has_a_scenario():
-    assert set(FAST) | set(SLOW) | set(CUT_SHORT) | set(TOO_BIG) == set(bundled_scenarios())
+    assert set(FAST) | set(SLOW) | set(BIG_FLAT) | set(TOO_BIG) == set(bundled_scenarios())
 
 
 @pytest.mark.parametrize("name", FAST)
@@ -54,11 +55,11 @@ def test_slow_scenarios_are_solved_and_verified(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", CUT_SHORT)
-def test_big_flat_scenarios_are_planned_with_cut_short_decomposition_sets(name):
+@pytest.mark.parametrize("name", BIG_FLAT)
+def test_big_flat_scenarios_are_planned_with_exact_decomposition_sets(name):
     problem, result = _solve(name, 0, robots=2)
     _assert_verified(problem, result)
-    assert "cut short" in result.message
+    assert "cut short" not in result.message
 
 
 @pytest.mark.parametrize("seed", range(3, 13))
@@ -153,7 +154,7 @@ def test_cancel_and_progress(office):
 def test_too_big_flat_specs_stop_within_the_time_budget():
     import time
 
-    scenario = load_scenario(bundled_scenarios()["flat13"])
+    scenario = load_scenario(bundled_scenarios()["flat123"])  # its automaton takes minutes
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
     started = time.perf_counter()
     result = plan(problem, PlanOptions(timeout=2))
@@ -163,14 +164,23 @@ def test_too_big_flat_specs_stop_within_the_time_budget():
 
 
 def test_cancel_stops_the_decomposition_sets_too():
-    from planner.automata import clear_cache
+    import traceback
+
+    from planner.automata import clear_cache, ltlf_to_dfa
 
     clear_cache()  # an earlier test may have built (and cached) these automata in full
     scenario = load_scenario(bundled_scenarios()["flat13"])
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
+    ltlf_to_dfa(scenario.spec.formula(scenario.spec.root))  # built: the first polls come from the sets
     calls = []
-    result = plan(problem, PlanOptions(timeout=60), cancel=lambda: calls.append(1) or len(calls) > 50)
-    assert result.status == "cancelled"
+
+    def cancel():
+        calls.append({frame.name for frame in traceback.extract_stack()})
+        return len(calls) > 5
+
+    result = plan(problem, PlanOptions(timeout=60), cancel=cancel)
+    assert result.status == "cancelled" and "building the automata" in result.message
+    assert "decomposition_subset" in calls[-1]
 
 
 def test_a_disjunction_is_planned_through_one_branch_only():
