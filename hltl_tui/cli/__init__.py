@@ -1,8 +1,10 @@
 """The ``hltl`` command line.
 
-Each subcommand lives in its own module of this package, exposing
-``register(subparsers)``; a module imports what it needs (lark, networkx, pandas,
-textual...) inside its handler, so ``hltl check`` starts fast.
+Each subcommand lives in its own module of this package, exposing ``SUMMARY`` (its
+line in ``hltl --help``), ``DETAILS`` (its own help's description), ``arguments(parser)``
+and ``run(args)`` (a command group such as ``study`` sets a handler per subcommand
+instead); :func:`build_parser` makes the parsers.  A module imports what it needs
+(lark, networkx, pandas, textual...) inside its handler, so ``hltl check`` starts fast.
 
 Exit codes: 0 success, 1 errors in the input, 2 usage errors.
 """
@@ -33,14 +35,17 @@ def build_parser() -> argparse.ArgumentParser:
     add_version(parser)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
-        try:
-            module = importlib.import_module(f"hltl_tui.cli.{name}")
-        except ModuleNotFoundError as error:
-            if error.name == f"hltl_tui.cli.{name}":
-                continue  # a command not built yet
-            raise
-        module.register(subparsers)
+        module = importlib.import_module(f"hltl_tui.cli.{name}")
+        command = subparsers.add_parser(name, help=module.SUMMARY, description=module.DETAILS,
+                                        epilog=getattr(module, "EPILOG", None))
+        module.arguments(command)
+        command.set_defaults(handler=getattr(module, "run", None) or _usage(command), _parser=command)
     return parser
+
+
+def _usage(parser: argparse.ArgumentParser):
+    """The handler of a command group given no subcommand (``hltl study``): its help, exit 2."""
+    return lambda args: (parser.print_help(), EXIT_USAGE)[1]
 
 
 def main(argv: list[str] | None = None) -> int:

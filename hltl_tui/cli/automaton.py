@@ -13,12 +13,13 @@ from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, file_or_formula, positive_
                                  positive_seconds, print_json)
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "automaton", help="compile formulas to minimal DFAs (sizes, edges, JSON/DOT/HOA)",
-        description="Compile a spec's formulas (or one formula) to minimal deterministic finite "
-        "automata. Sizes leave the rejecting sink out; 'transitions' counts state pairs joined by "
-        "a non-empty guard, 'no loops' the same without self-loops.")
+SUMMARY = "compile formulas to minimal DFAs (sizes, edges, JSON/DOT/HOA)"
+DETAILS = ("Compile a spec's formulas (or one formula) to minimal deterministic finite "
+           "automata. Sizes leave the rejecting sink out; 'transitions' counts state pairs joined by "
+           "a non-empty guard, 'no loops' the same without self-loops.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", nargs="?", help="a .hltl spec")
     parser.add_argument("--formula", metavar="TEXT", help="compile this formula instead of a file")
     parser.add_argument("--spec", metavar="NAME", help="the spec of FILE to show (exports: default root)")
@@ -28,7 +29,6 @@ def register(subparsers) -> None:
     out.add_argument("--hoa", action="store_true", help="HOA v1 (sink left out)")
     parser.add_argument("--max-states", type=positive_int, metavar="N", help="stop above N states")
     parser.add_argument("--timeout", type=positive_seconds, metavar="S", help="stop after S seconds")
-    parser.set_defaults(handler=run, _parser=parser)
 
 
 def run(args) -> int:

@@ -73,12 +73,13 @@ def _scale(args):
 KINDS = {"automata": _automata, "plan": _plan, "optimum": _optimum, "paper": _paper, "scale": _scale}
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "bench", help="speed benchmarks (medians over repeats)",
-        description="Run a benchmark and compare medians with the targets; 'paper' measures the "
-        "paper's tables again, our figures beside the paper's. Exit 1 when a target is missed or "
-        "a plan fails verification.")
+SUMMARY = "speed benchmarks (medians over repeats)"
+DETAILS = ("Run a benchmark and compare medians with the targets; 'paper' measures the "
+           "paper's tables again, our figures beside the paper's. Exit 1 when a target is missed or "
+           "a plan fails verification.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("kind", choices=sorted(KINDS), help="what to measure")
     parser.add_argument("--repeat", type=positive_int, default=None, metavar="N",
                         help="repeats of small builds; seeds for plan, optimum (5) and paper (3)")
@@ -98,7 +99,6 @@ def register(subparsers) -> None:
     parser.add_argument("--out", default="bench-scale", metavar="DIR",
                         help="scale: where scale.csv and the PNG plots go (default: bench-scale)")
     parser.add_argument("--json", action="store_true", help="print results as JSON")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

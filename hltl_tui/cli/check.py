@@ -20,11 +20,12 @@ from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_secon
                                  print_warnings, vocabulary_of)
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "check", help="validate .hltl spec files",
-        description="Parse and check hierarchical specs against the rules of H-LTL_f; "
-        "print each spec's hierarchy with levels, leaves and formula lengths.")
+SUMMARY = "validate .hltl spec files"
+DETAILS = ("Parse and check hierarchical specs against the rules of H-LTL_f; "
+           "print each spec's hierarchy with levels, leaves and formula lengths.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help=".hltl spec files")
     add_vocabulary_options(parser)
     parser.add_argument("--json", action="store_true", help="machine-readable output")
@@ -33,7 +34,6 @@ def register(subparsers) -> None:
     parser.add_argument("--write", action="store_true", help="with --fix: write the fixed files")
     parser.add_argument("--lint-timeout", type=positive_seconds, default=1.0, metavar="S",
                         help="seconds each semantic check may take before it is skipped (default 1)")
-    parser.set_defaults(handler=run)
 
 
 def add_vocabulary_options(parser: argparse.ArgumentParser) -> None:

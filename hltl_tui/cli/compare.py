@@ -11,19 +11,19 @@ from grammar.check import load_spec_file
 from hltl_tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "compare", help="hierarchical spec vs its flattened standard formula (Table 2)",
-        description="Compare formula length, automaton size (states/transitions, rejecting sink "
-        "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
-        "its flattened standard formula.")
+SUMMARY = "hierarchical spec vs its flattened standard formula (Table 2)"
+DETAILS = ("Compare formula length, automaton size (states/transitions, rejecting sink "
+           "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
+           "its flattened standard formula.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE")
     parser.add_argument("--max-states", type=positive_int, default=100_000, metavar="N",
                         help="stop the flat automaton above N states (default 100000)")
     parser.add_argument("--timeout", type=positive_seconds, default=120.0, metavar="S",
                         help="stop the flat automaton after S seconds (default 120)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

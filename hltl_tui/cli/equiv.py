@@ -30,19 +30,19 @@ class _Operand(argparse.Action):
         namespace.operands = found
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "equiv", help="decide whether two formulas or specs are equivalent, with a witness",
-        description="Decide exactly, through minimal DFAs, whether A and B (formulas given with "
-        "--formula, or spec files compared by their flattening, in the order given) agree on "
-        "every non-empty trace; when they differ, print the shortest trace one satisfies and "
-        "the other does not. Exit 0 equivalent, 4 not, 3 undecided within the limits.")
+SUMMARY = "decide whether two formulas or specs are equivalent, with a witness"
+DETAILS = ("Decide exactly, through minimal DFAs, whether A and B (formulas given with "
+           "--formula, or spec files compared by their flattening, in the order given) agree on "
+           "every non-empty trace; when they differ, print the shortest trace one satisfies and "
+           "the other does not. Exit 0 equivalent, 4 not, 3 undecided within the limits.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("files", nargs="*", metavar="FILE", action=_Operand, help=".hltl spec files")
     parser.add_argument("--formula", metavar="TEXT", action=_Operand, dest="files",
                         help="a formula operand (may be given twice)")
     parser.add_argument("--json", action="store_true", help="machine-readable output")
     add_world_and_limits(parser, timeout=10.0)
-    parser.set_defaults(handler=run, _parser=parser, operands=[])
 
 
 def run(args) -> int:

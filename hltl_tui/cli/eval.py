@@ -7,17 +7,17 @@ from grammar.textfile import read_text
 from hltl_tui.cli.common import EXIT_OK, print_json
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "eval", help="evaluate a spec on a trace or state-specification sequence",
-        description="Compute the output word of every specification (the paper's Alg. 1) on a "
-        "trace (one robot's label sets, seen by every leaf) or a state-specification sequence "
-        "(per instant and robot: labels and the leaf worked on), and say whether the root holds.")
+SUMMARY = "evaluate a spec on a trace or state-specification sequence"
+DETAILS = ("Compute the output word of every specification (the paper's Alg. 1) on a "
+           "trace (one robot's label sets, seen by every leaf) or a state-specification sequence "
+           "(per instant and robot: labels and the leaf worked on), and say whether the root holds.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", help=".hltl spec file")
     parser.add_argument("--trace", required=True, metavar="TRACE.yaml",
                         help="a list of label lists, {trace: [...]}, or {steps: [[{labels, leaf}, ...], ...]}")
     parser.add_argument("--json", action="store_true", help="machine-readable output")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

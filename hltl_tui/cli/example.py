@@ -29,18 +29,18 @@ WHY_RUN = {  # the same for a hierarchy's runs
 }
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "example", help="the shortest run satisfying (or violating) a formula or spec",
-        description="Find the shortest non-empty trace that satisfies a formula or a leaf spec "
-        "(with --violating: that does not), letters with fewer propositions first, then "
-        "alphabetical; for a non-leaf spec (default: the root) a run of its whole hierarchy, one "
-        "leaf worked on per instant, whose output word satisfies it. Exit 3 when none exists.")
+SUMMARY = "the shortest run satisfying (or violating) a formula or spec"
+DETAILS = ("Find the shortest non-empty trace that satisfies a formula or a leaf spec "
+           "(with --violating: that does not), letters with fewer propositions first, then "
+           "alphabetical; for a non-leaf spec (default: the root) a run of its whole hierarchy, one "
+           "leaf worked on per instant, whose output word satisfies it. Exit 3 when none exists.")
+
+
+def arguments(parser) -> None:
     add_file_or_formula(parser, "a .hltl spec")
     parser.add_argument("--spec", metavar="NAME", help="the spec of FILE (default: the root)")
     parser.add_argument("--violating", action="store_true", help="a counter-example instead")
     add_world_and_limits(parser, timeout=5.0)
-    parser.set_defaults(handler=run, _parser=parser)
 
 
 def run(args) -> int:

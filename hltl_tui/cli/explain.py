@@ -11,17 +11,17 @@ from __future__ import annotations
 from hltl_tui.cli.common import EXIT_OK, print_json
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "explain", help="read specs in plain English",
-        description="Read every spec of FILE (or one formula) in English: patterns of the library by "
-        "their names, anything else operator by operator, never more or less than the formula says.")
+SUMMARY = "read specs in plain English"
+DETAILS = ("Read every spec of FILE (or one formula) in English: patterns of the library by "
+           "their names, anything else operator by operator, never more or less than the formula says.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE", nargs="?", help="a .hltl spec")
     parser.add_argument("--formula", metavar="TEXT", help="read this formula instead of a file")
     parser.add_argument("--spec", metavar="NAME", help="only this spec of FILE")
     parser.add_argument("--world", metavar="WORLD", help="read names as this world's (overrides @world)")
     parser.add_argument("--json", action="store_true", help='a list of {"spec", "english"}')
-    parser.set_defaults(handler=run, _parser=parser)
 
 
 def run(args) -> int:

@@ -6,17 +6,17 @@ from grammar.check import load_spec_file
 from hltl_tui.cli.common import EXIT_OK
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "flatten", help="flatten a hierarchical spec into standard formulas",
-        description="Collapse the subtrees of the given composite nodes (default: the whole spec) "
-        "into leaves, as the paper derives its standard formulas. Prints the resulting spec in "
-        "the .hltl format, so the output can be checked or compiled again.")
+SUMMARY = "flatten a hierarchical spec into standard formulas"
+DETAILS = ("Collapse the subtrees of the given composite nodes (default: the whole spec) "
+           "into leaves, as the paper derives its standard formulas. Prints the resulting spec in "
+           "the .hltl format, so the output can be checked or compiled again.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="FILE")
     parser.add_argument("--nodes", metavar="A,B", help="composite specs to flatten (default: the root)")
     parser.add_argument("--unicode", action="store_true", help="print with Unicode operators")
     parser.add_argument("--expand", action="store_true", help="expand macros in the output")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

@@ -15,17 +15,17 @@ from hltl_tui.cli.operands import (add_file_or_formula, add_world_and_limits, li
                                    read_spec, trace_data, world_of)
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "hierarchize", help="propose a hierarchical spec for a standard formula",
-        description="Propose an H-LTL_f spec for a standard formula: eventualities become leaves "
-        "under a root F a & F b & ..., safety constraints go with the leaves that use their "
-        "propositions, orderings become sequencing where the flattening stays equivalent. The "
-        "header gives automaton sizes before and after and whether the proposal's flattening is "
-        "equivalent to the input (yes, no or undecided).")
+SUMMARY = "propose a hierarchical spec for a standard formula"
+DETAILS = ("Propose an H-LTL_f spec for a standard formula: eventualities become leaves "
+           "under a root F a & F b & ..., safety constraints go with the leaves that use their "
+           "propositions, orderings become sequencing where the flattening stays equivalent. The "
+           "header gives automaton sizes before and after and whether the proposal's flattening is "
+           "equivalent to the input (yes, no or undecided).")
+
+
+def arguments(parser) -> None:
     add_file_or_formula(parser, "a .hltl spec (flat, or flattened first)")
     add_world_and_limits(parser, timeout=10.0)
-    parser.set_defaults(handler=run, _parser=parser)
 
 
 def run(args) -> int:

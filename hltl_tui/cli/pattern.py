@@ -15,15 +15,15 @@ import sys
 from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "pattern", help="fill a mission pattern's holes and print the formula",
-        description="Print the formula of pattern NAME with its holes filled (HOLE=VALUE, a list "
-        "as l=d5,d7), on one line, in the syntax every command reads.")
+SUMMARY = "fill a mission pattern's holes and print the formula"
+DETAILS = ("Print the formula of pattern NAME with its holes filled (HOLE=VALUE, a list "
+           "as l=d5,d7), on one line, in the syntax every command reads.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("name", metavar="NAME", help="a pattern (hltl patterns lists them)")
     parser.add_argument("holes", nargs="*", metavar="HOLE=VALUE")
     parser.add_argument("--world", metavar="WORLD", help="check the names against a world (name or file)")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

@@ -5,14 +5,14 @@ from __future__ import annotations
 from hltl_tui.cli.common import EXIT_OK, print_json
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "patterns", help="list the mission patterns",
-        description="The library of mission patterns (PsALM, Dwyer, Declare, the paper's office tasks), "
-        "each with its holes and formula template; fill one with 'hltl pattern NAME HOLE=VALUE ...'.")
+SUMMARY = "list the mission patterns"
+DETAILS = ("The library of mission patterns (PsALM, Dwyer, Declare, the paper's office tasks), "
+           "each with its holes and formula template; fill one with 'hltl pattern NAME HOLE=VALUE ...'.")
+
+
+def arguments(parser) -> None:
     parser.add_argument("--json", action="store_true",
                         help='a list of {"name", "category", "description", "holes", "template", ...}')
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

@@ -24,12 +24,13 @@ EXIT_NO_PLAN = 3
 SHOW = ("map", "gantt")
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser(
-        "plan", help="allocate and plan tasks for a robot team",
-        description="Search the hierarchical team models for a plan that satisfies the spec, "
-        "verify it, and show it (map, timeline) or write it as JSON.",
-        epilog="exit codes: 0 verified plan, 1 input errors, 2 usage, 3 no plan found")
+SUMMARY = "allocate and plan tasks for a robot team"
+DETAILS = ("Search the hierarchical team models for a plan that satisfies the spec, "
+           "verify it, and show it (map, timeline) or write it as JSON.")
+EPILOG = "exit codes: 0 verified plan, 1 input errors, 2 usage, 3 no plan found"
+
+
+def arguments(parser) -> None:
     parser.add_argument("file", metavar="SCENARIO.yaml|SPEC.hltl",
                         help="a scenario file, or a spec file together with --world")
     parser.add_argument("--world", metavar="WORLD",
@@ -52,7 +53,6 @@ def register(subparsers) -> None:
     parser.add_argument("--json", action="store_true", help="write the result as JSON")
     parser.add_argument("--show", default="map,gantt", metavar="map,gantt",
                         help="what to draw besides the summary (default: map,gantt; 'none')")
-    parser.set_defaults(handler=run)
 
 
 def run(args) -> int:

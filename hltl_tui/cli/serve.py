@@ -10,23 +10,20 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error
+from hltl_tui.cli.common import DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error
 
-__all__ = ["register"]
+SUMMARY = "serve a study to participants' browsers"
+DETAILS = "Serve the participant's screen of a study in browsers."
 
 
-def register(subparsers) -> None:
-    serve = subparsers.add_parser("serve", help="serve a study to participants' browsers",
-                                  description="Serve the participant's screen of a study in browsers.")
-    commands = serve.add_subparsers(dest="serve_command", metavar="WHAT")
-    serve.set_defaults(handler=lambda args: (serve.print_help(), EXIT_USAGE)[1])
+def arguments(parser) -> None:
+    commands = parser.add_subparsers(dest="serve_command", metavar="WHAT")
     study = commands.add_parser(
         "study", help="a study: links URL?participant=CODE, each visitor their own app",
         description="Serve a study: URL/?participant=CODE starts or resumes that code; URL/ alone "
         "issues a fresh code (recording PROLIFIC_PID, STUDY_ID and SESSION_ID if the link has them).")
     study.add_argument("file", nargs="?", metavar="FILE", help="study definition (default: the bundled study)")
-    study.add_argument("--db", required=True, metavar="DB",
-                       help="SQLite file or postgresql://user@host/dbname (created if missing)")
+    study.add_argument("--db", required=True, metavar="DB", help=DB_HELP + " (created if missing)")
     study.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, "
                        "this machine only)")
     study.add_argument("--port", type=positive_int, default=8000, help="port (default 8000)")

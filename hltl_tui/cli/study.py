@@ -20,14 +20,14 @@ __all__ = ["register"]
 
 
 
-def register(subparsers) -> None:
-    study = subparsers.add_parser(
-        "study", help="define, run and analyse comprehension studies",
-        description="Comprehension studies: check a study file, list its items, run participants "
-        "(interactive or scripted), analyse the answers and export them. Without --study the bundled "
-        "study is used, a replication of the paper's user study.")
+SUMMARY = "define, run and analyse comprehension studies"
+DETAILS = ("Comprehension studies: check a study file, list its items, run participants "
+           "(interactive or scripted), analyse the answers and export them. Without --study the bundled "
+           "study is used, a replication of the paper's user study.")
+
+
+def arguments(study) -> None:
     commands = study.add_subparsers(dest="study_command", metavar="SUBCOMMAND")
-    study.set_defaults(handler=lambda args: (study.print_help(), 2)[1])
     check = commands.add_parser("check", help="validate a study file")
     _study_options(check)
     check.set_defaults(handler=_check)

@@ -13,10 +13,12 @@ import sys
 from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
 
 
-def register(subparsers) -> None:
-    parser = subparsers.add_parser("world", help="make world files (bigger office floors)",
-                                   description="Make world files for the planner.")
-    commands = parser.add_subparsers(dest="world_command", metavar="generate", required=True)
+SUMMARY = "make world files (bigger office floors)"
+DETAILS = "Make world files for the planner."
+
+
+def arguments(parser) -> None:
+    commands = parser.add_subparsers(dest="world_command", metavar="generate")
     generate = commands.add_parser(
         "generate", help="an office floor of several wings",
         description="Write an office floor of COLUMNSxROWS wings, each laid out like the paper's office "
@@ -24,10 +26,10 @@ def register(subparsers) -> None:
     generate.add_argument("--wings", default="2x2", metavar="COLUMNSxROWS",
                           help="wings across and down (default 2x2: four times the office)")
     generate.add_argument("-o", "--out", metavar="FILE", help="write here instead of to standard output")
-    generate.set_defaults(handler=run)
+    generate.set_defaults(handler=_generate)
 
 
-def run(args) -> int:
+def _generate(args) -> int:
     from pathlib import Path
 
     from planner.floorplan import floor_yaml, parse_wings
