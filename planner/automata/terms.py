@@ -145,27 +145,24 @@ def mk_always(operand: Term) -> Term:
 
 
 def mk_until(left: Term, right: Term) -> Term:
+    """``a U false`` is false, ``true U b`` is ``F b``."""
     if right is FALSE:
         return FALSE
-    if left is TRUE:
-        return mk_eventually(right)
-    return _make(OP_U, (left, right), False)
+    return mk_eventually(right) if left is TRUE else _make(OP_U, (left, right), False)
 
 
 def mk_release(left: Term, right: Term) -> Term:
+    """``a R true`` is true, ``false R b`` is ``G b``."""
     if right is TRUE:
         return TRUE
-    if left is FALSE:
-        return mk_always(right)
-    return _make(OP_R, (left, right), True)
+    return mk_always(right) if left is FALSE else _make(OP_R, (left, right), True)
 
 
 def mk_weak_until(left: Term, right: Term) -> Term:
+    """``true W b`` is true, ``a W false`` is ``G a``."""
     if left is TRUE:
         return TRUE
-    if right is FALSE:
-        return mk_always(left)
-    return _make(OP_W, (left, right), True)
+    return mk_always(left) if right is FALSE else _make(OP_W, (left, right), True)
 
 
 def nnf(formula: f.Formula, positive: bool = True, memo: dict | None = None) -> Term:
