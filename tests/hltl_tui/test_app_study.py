@@ -425,7 +425,8 @@ def test_a_timed_item_times_out_through_the_engine(tmp_path):
         clock.now += 12_500
         await until(pilot, lambda: text_of(participant, "#study-countdown") == "Time left: 18 s")
         clock.now += 17_500
-        await until(pilot, lambda: participant.session.item.id == "obj.standard")
+        # the engine moves on in the writing thread; the screen shows the next item a moment later
+        await until(pilot, lambda: participant.phase == "item" and participant.session.item.id == "obj.standard")
         assert not participant.query_one("#study-countdown").display  # the next item has no limit
         await until(pilot, lambda: len(app._notifications) > 0)  # a notice is a message: it may lag
         (notice,) = app._notifications
