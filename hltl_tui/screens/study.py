@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import time
 
-from textual import work
+from textual import on, work
 from textual.app import ComposeResult
 from textual.message import Message
 from textual.screen import Screen
-from textual.widgets import Footer, Header, Input, TabbedContent, TabPane
+from textual.widgets import Button, Footer, Header, Input, TabbedContent, TabPane
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from grammar.errors import HltlError
@@ -116,16 +116,26 @@ class StudyScreen(Screen):
                                                             clock=self.clock))
 
     def action_resume(self) -> None:
-        self._open_session(lambda store, code: runner.resume(store, self.study, code, clock=self.clock))
+        self._open_session(lambda store, code: runner.resume(store, self.study, code, clock=self.clock),
+                           suggest=True)
+
+    @on(Button.Pressed, "#study-start")
+    def _start_pressed(self) -> None:
+        self.action_start()
+
+    @on(Button.Pressed, "#study-resume")
+    def _resume_pressed(self) -> None:
+        self.action_resume()
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         if event.input.id in ("study-code", "study-passphrase") and self.study is not None:
             self.action_start()
 
-    def _open_session(self, open_with) -> None:
+    def _open_session(self, open_with, *, suggest: bool = False) -> None:
         """Start or resume through the engine and hand the screen over; any refusal is a
-        message and the panel stays.  Not in the instant after the panel came back: the rest
-        of the key press that handed it back would start a session at once."""
+        message and the panel stays (with the unfinished session a code the store does not
+        know most likely meant, if ``suggest``).  Not in the instant after the panel came back:
+        the rest of the key press that handed it back would start a session at once."""
         from studies.store import Store
 
         if self.participant is not None or time.monotonic() - self._start_shown_at < self.start_settle_seconds:
@@ -137,9 +147,10 @@ class StudyScreen(Screen):
             store = Store(self.launch.store)
             record, session = open_with(store, code)
         except HltlError as error:
+            said = describe(error) + (self._suggestion(store, code) if suggest and store is not None else "")
             if store is not None:
                 store.close()
-            report_error(self, f"Cannot run participant '{code}'", describe(error))
+            report_error(self, f"Cannot run participant '{code}'", said)
             return
         from hltl_tui.screens.participant import ParticipantScreen
 
@@ -147,6 +158,19 @@ class StudyScreen(Screen):
                                              completion=self.study.completion)
         self.participant.settle_seconds = self.settle_seconds
         self.app.push_screen(self.participant, self._taken_back)
+
+    def _suggestion(self, store, code: str) -> str:
+        """For a code the store does not know, the unfinished session's code it most likely
+        meant: said under the refusal and put in the code field, with the focus on Resume."""
+        try:
+            known = store.codes_like(code)
+        except HltlError:
+            return ""
+        hint = None if known else self.query_one(StartPanel).suggestion_for(code)
+        if hint is None:
+            return ""
+        self.query_one(StartPanel).take_code(hint)
+        return f"\n\nDid you mean {hint}? It is in the code field now: Resume continues that session."
 
     def _locked(self) -> bool:
         """The researcher's passphrase, from the start panel (kept for the app's run); without

@@ -18,7 +18,7 @@ from grammar.errors import Diagnostic
 from studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
-from textual.widgets import DataTable, Input, Static
+from textual.widgets import DataTable, Input, OptionList, Static
 
 # The studies tests' minimal study (a consent page, a preference item, a choice item in
 # both forms), grown to every kind the model has in a fixed order, and two more pages.
@@ -76,14 +76,15 @@ def launch_for(tmp_path, **fields) -> Launch:
 PASSPHRASE = "heron 42"  # the researcher's, typed on the start panel before the first participant
 
 
-def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | None = PASSPHRASE):
-    """Run ``steps`` in the app with the researcher's passphrase typed in; answers count at once
-    unless ``settle`` is None (the default wait)."""
+def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | None = PASSPHRASE,
+        size: tuple[int, int] = (160, 50)):
+    """Run ``steps`` in the app (a terminal of ``size``) with the researcher's passphrase typed in;
+    answers count at once unless ``settle`` is None (the default wait)."""
     app = make_app(launch)
     app.animation_level = "none"  # the tabs' underline would slide on every ctrl+t
 
     async def scenario():
-        async with app.run_test(size=(160, 50)) as pilot:
+        async with app.run_test(size=size) as pilot:
             await app.workers.wait_for_complete()
             await pilot.pause()
             screen = study_screen(app)
@@ -173,6 +174,12 @@ async def at_first_item(screen, pilot, code: str, clock) -> ParticipantScreen:
     participant = await begin(screen, pilot, code)
     await through_pages(participant, pilot)
     return participant
+
+
+def unfinished_text(screen) -> str:
+    """The start panel's list of unfinished sessions, one a line, as it reads."""
+    options = screen.query_one("#study-unfinished", OptionList)
+    return "\n".join(str(options.get_option_at_index(k).prompt) for k in range(options.option_count))
 
 
 def stored(store_path, code: str | None = None) -> dict[str, dict]:
@@ -370,7 +377,7 @@ def test_resume_after_leaving_mid_study_continues_at_the_next_unanswered_item(tm
     seen = []
 
     async def second_visit(app, screen, pilot):
-        assert "P-BACK" in text_of(screen, "#study-unfinished")
+        assert "P-BACK" in unfinished_text(screen)
         participant = await begin(screen, pilot, "P-BACK", key="ctrl+r")
         seen.append(participant.session.item.id)
         seen.append(text_of(participant, "#study-progress").split("  ")[0])
@@ -628,7 +635,7 @@ def test_after_declining_a_participant_reaches_no_results_and_no_other_code(tmp_
         assert app.screen is participant  # the wrong passphrase opens nothing
         await hand_back(app, pilot)
         assert app.screen is screen
-        seen["start"] = text_of(screen, "#study-unfinished")
+        seen["start"] = unfinished_text(screen)
 
     run(launch, steps)
     for other in ("PART0", "PART1", "P-DONE", "answers.sqlite", "study.yaml", "Results"):
@@ -728,7 +735,7 @@ def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
         runner.start(other, study, code="P-ELSEWHERE", seed=1)
 
         async def steps(app, screen, pilot):
-            assert "P-ELSEWHERE (open in another window)" in text_of(screen, "#study-unfinished")
+            assert "P-ELSEWHERE (open in another window)" in unfinished_text(screen)
             await begin(screen, pilot, "P-ELSEWHERE", key="ctrl+r")
             assert "'P-ELSEWHERE' is open in another window on this computer" in dialog_text(app)
             await pilot.press("escape")

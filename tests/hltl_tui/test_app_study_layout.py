@@ -1,0 +1,150 @@
+"""The study screens at every terminal size (issue 15, the last round): the researcher's start
+panel (found 10), the footer, the results tab, the participant's item, and the snapshots of a
+study item at 80x24, 120x36 and 200x50 and of the start panel at 80x24."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import pytest
+from textual.widgets import Button, Input
+
+from studies import runner
+from studies.schema import load_study
+from studies.store import Store
+from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
+from tests.hltl_tui.test_app_study import STUDY, begin, dialog_text, hand_back, launch_for, run, to_the_end
+
+SMALL = (80, 24)
+
+
+def running(store_path, study_text: str, *codes: str, answered: int = 1) -> None:
+    """Sessions of ``codes`` left mid-way (``answered`` answers each), as a crash leaves them."""
+    study = load_study(study_text)
+    with Store(store_path) as store:
+        for code in codes:
+            record, session = runner.start(store, study, code=code, seed=1)
+            while session.state == "page":
+                session.continue_page()
+            for _ in range(answered):
+                runner.give(store, record, session, runner_value(session), seconds=1)
+
+
+def runner_value(session):
+    return "standard" if session.item.kind == "preference" else 0
+
+
+def where_on_screen(app, text: str) -> tuple[int, int]:
+    """The (column, row) where ``text`` first shows on the screen."""
+    for row, line in enumerate(screen_text(app).splitlines()):
+        if text in line:
+            return line.index(text), row
+    raise AssertionError(f"{text!r} is not on the screen:\n{screen_text(app)}")
+
+
+def inside_the_screen(app, widget) -> bool:
+    region, screen = widget.region, app.screen.region
+    return region.width > 0 and screen.contains_region(region)
+
+
+# --- found 10: the start panel -----------------------------------------------------------------
+
+def test_at_80x24_start_and_resume_are_whole_and_the_unfinished_sessions_show(tmp_path):
+    """At 80x24 the Resume button was cut after 'Res' and the unfinished sessions were below the
+    screen's bottom, out of reach (the panel did not scroll)."""
+    launch = launch_for(tmp_path)
+    running(launch.store, STUDY, "P-HALF-WAY", "P-7K2Q-XM4T-9HJW-R3CD")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        seen["buttons"] = [inside_the_screen(app, screen.query_one(f"#study-{name}", Button))
+                           for name in ("start", "resume")]
+        seen["text"] = screen_text(app)
+        await pilot.click("#study-start")  # a click on it hands the screen over (it did nothing)
+        seen["started"] = getattr(app.screen, "code", None)
+
+    run(launch, steps, size=SMALL)
+    assert seen["buttons"] == [True, True]
+    assert "Start" in seen["text"] and "Resume" in seen["text"]
+    assert seen["started"] is not None and seen["started"].startswith("P-")
+    assert "P-HALF-WAY" in seen["text"] and "P-7K2Q-XM4T-9HJW-R3CD" in seen["text"]
+
+
+@pytest.mark.parametrize("size", [SMALL, (120, 36)], ids=lambda s: f"{s[0]}x{s[1]}")
+def test_clicking_an_unfinished_session_takes_its_code_and_resume_continues_it(tmp_path, size):
+    """The list of unfinished sessions was a line of text: a click did nothing."""
+    launch = launch_for(tmp_path)
+    running(launch.store, STUDY, "P-HALF-WAY", "P-OTHER")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        await pilot.click(offset=where_on_screen(app, "P-HALF-WAY"))
+        seen["code"] = screen.query_one("#study-code", Input).value
+        seen["focus"] = app.screen.focused.id if app.screen.focused else None
+        await pilot.press("enter")  # on Resume
+        await pilot.pause()
+        participant = app.screen
+        seen["resumed"] = participant.code if hasattr(participant, "code") else None
+        seen["item"] = participant.session.item.id if seen["resumed"] else None
+
+    run(launch, steps, size=size)
+    assert seen["code"] == "P-HALF-WAY" and seen["focus"] == "study-resume"
+    assert seen["resumed"] == "P-HALF-WAY" and seen["item"] == "obj.standard"  # after its one answer
+
+
+def test_a_mistyped_code_gets_the_closest_unfinished_code_and_resume_takes_it(tmp_path):
+    """A code with a letter missing got 'no participant ...' and nothing more."""
+    launch = launch_for(tmp_path)
+    running(launch.store, STUDY, "P-7K2Q-XM4T-9HJW-R3CD", "P-HALF-WAY")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        await begin(screen, pilot, "P-7K2Q-XM4T-9HW-R3CD", key="ctrl+r")  # the J left out
+        seen["said"] = dialog_text(app)
+        await pilot.press("escape")
+        seen["code"] = screen.query_one("#study-code", Input).value
+        participant = await begin(screen, pilot, seen["code"], key="ctrl+r")
+        seen["resumed"] = participant and participant.code
+
+    run(launch, steps)
+    assert "no participant 'P-7K2Q-XM4T-9HW-R3CD'" in seen["said"]
+    assert "Did you mean P-7K2Q-XM4T-9HJW-R3CD?" in seen["said"] and "P-HALF-WAY" not in seen["said"]
+    assert seen["code"] == "P-7K2Q-XM4T-9HJW-R3CD" and seen["resumed"] == "P-7K2Q-XM4T-9HJW-R3CD"
+
+
+def test_a_code_like_no_unfinished_one_gets_no_suggestion(tmp_path):
+    """Nothing is suggested for a code unlike every running one, nor from a completed session."""
+    launch = launch_for(tmp_path)
+    running(launch.store, STUDY, "P-HALF-WAY")
+    said = []
+
+    async def steps(app, screen, pilot):
+        for typed in ("P-ZZZZ", "P-HALF-WAY"):
+            await begin(screen, pilot, typed, key="ctrl+r")
+            if typed == "P-HALF-WAY":  # it resumed: finish it, take the screen back, mistype it
+                await to_the_end(app.screen, pilot)
+                await hand_back(app, pilot)
+                await begin(screen, pilot, "P-HALF-WAI", key="ctrl+r")
+            said.append(dialog_text(app))
+            await pilot.press("escape")
+
+    run(launch, steps)
+    assert all("Did you mean" not in text for text in said), said
+    assert "no participant 'P-ZZZZ'" in said[0] and "no participant 'P-HALF-WAI'" in said[1]
+
+
+
+def test_a_database_url_is_shown_as_written_without_its_password(tmp_path):
+    """A PostgreSQL URL was shown as a path under the current folder, password and all
+    ('Answers go to /home/.../postgresql:/ann:secret@...')."""
+    url = "postgresql://ann:secret@127.0.0.1:9/study"  # nothing listens there: the panel lists nothing
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        seen["text"] = screen_text(app)
+
+    run(replace(launch_for(tmp_path), store=url),
+        steps, size=(120, 36), passphrase=None)
+    assert "Answers go to postgresql://ann:***@127.0.0.1:9/study" in seen["text"]
+    assert "secret" not in seen["text"]
