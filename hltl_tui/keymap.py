@@ -71,12 +71,15 @@ PLAN = (
     Key("plan.form", "f9", "toggle_form", "Form (show/hide)", show=False),
 )
 
+# At 80 columns the compact footer has room for Start, Resume and the tabs beside Quit, Help and
+# the other screens; reloading the study file and F5 (the Results tab refreshes itself every
+# 5 s) are in the help and the palette.
 STUDY = (  # the researcher's start panel and results
-    Key("study.start", "ctrl+n", "start", "Start participant", priority=True),
-    Key("study.resume", "ctrl+r", "resume", "Resume code", priority=True),
-    Key("study.reload", "ctrl+l", "reload", "Reload study file", priority=True),
-    Key("study.results", "ctrl+t", "toggle_results", "Run / Results", priority=True),
-    Key("study.refresh", "f5", "refresh_results", "Refresh results"),
+    Key("study.start", "ctrl+n", "start", "Start participant", priority=True, short="Start"),
+    Key("study.resume", "ctrl+r", "resume", "Resume code", priority=True, short="Resume"),
+    Key("study.reload", "ctrl+l", "reload", "Reload study file", show=False, priority=True),
+    Key("study.results", "ctrl+t", "toggle_results", "Run / Results", priority=True, short="Run/Results"),
+    Key("study.refresh", "f5", "refresh_results", "Refresh results", show=False),
 )
 
 PARTICIPANT = (  # what a participant can press: answers, and (at the terminal) the researcher's lock

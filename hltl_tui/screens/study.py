@@ -74,7 +74,7 @@ class StudyScreen(Screen):
                 yield StartPanel(self.launch.store, id="study-start-panel")
             with TabPane("Results", id="study-results"):
                 yield ResultsPanel(id="study-results-panel")
-        yield Footer()
+        yield Footer(compact=True)
 
     def on_mount(self) -> None:
         self.load_study()

@@ -135,6 +135,27 @@ def test_a_code_like_no_unfinished_one_gets_no_suggestion(tmp_path):
 
 
 
+# --- the footer ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("size", [SMALL, (120, 36)], ids=lambda s: f"{s[0]}x{s[1]}")
+@pytest.mark.parametrize("tab", ["run", "results"])
+def test_the_study_footer_shows_quit_help_the_other_screens_and_its_keys(tmp_path, size, tab):
+    """At 80 columns the footer read '^n Start participant  ^r Resume code  ^l Reload study file
+    ^t Run': no Quit, no F1 Help, no F2 or F3."""
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        if tab == "results":
+            await pilot.press("ctrl+t")
+            await app.workers.wait_for_complete()
+            await pilot.pause()
+        seen["footer"] = screen_text(app).splitlines()[-1]
+
+    run(launch_for(tmp_path), steps, size=size, passphrase=None)
+    for key in ("^n Start", "^r Resume", "^t Run/Results", "^q Quit", "f1 Help", "f2 Editor", "f3 Plan"):
+        assert key in seen["footer"], seen["footer"]
+
+
 def test_a_database_url_is_shown_as_written_without_its_password(tmp_path):
     """A PostgreSQL URL was shown as a path under the current folder, password and all
     ('Answers go to /home/.../postgresql:/ann:secret@...')."""
