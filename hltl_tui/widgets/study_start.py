@@ -102,6 +102,7 @@ class StartPanel(VerticalScroll):
             yield Button("Resume", id="study-resume", disabled=True, compact=True)
         unfinished = OptionList(id="study-unfinished")
         unfinished.border_title = UNFINISHED_TITLE
+        unfinished.display = False  # until a study's running sessions are known
         yield unfinished
         with Horizontal(id="study-lock-row"):
             yield Label("Researcher passphrase")
