@@ -1,4 +1,5 @@
-"""The analysis of a store, as ``hltl study analyze`` prints it, in two DataTables.
+"""The analysis of a store, as ``hltl study analyze`` prints it, in two tables that read whole
+at 80 columns (a long task name folds onto more lines; no column is cut).
 
 :func:`load_report` does the slow part (pandas) and is meant for a worker thread:
 it opens its own connection, since SQLite connections stay in their thread.
@@ -8,15 +9,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
-from textual.widgets import DataTable, Static
+from textual.widgets import Static
 
 from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
                                  participants_line, show, status_lines, task_rows)
 
-__all__ = ["ResultsPanel", "load_report", "load_status", "NO_ANSWERS"]
+__all__ = ["ResultsPanel", "ResultsTable", "load_report", "load_status", "NO_ANSWERS"]
 
 NO_ANSWERS = "No answers yet"
 
@@ -62,19 +64,32 @@ def summary_line(report: dict) -> str:
     return line + f"\nattention checks: {attention['n']} answered, {show(attention['accuracy'], ' %')} right"
 
 
+class ResultsTable(Static):
+    """Rows of the analysis under a title.  The first column (task names, labels) folds when the
+    panel is narrow; the others are short words and numbers, never wrapped or cut."""
+
+    def __init__(self, columns, title: str, **kwargs):
+        super().__init__(**kwargs)
+        self.columns, self.rows = tuple(columns), []
+        self.border_title = title
+
+    def show_rows(self, rows) -> None:
+        self.rows = [tuple(row) for row in rows]
+        table = Table(box=None, padding=(0, 2, 0, 0), pad_edge=False, header_style="bold")
+        for k, name in enumerate(self.columns):
+            table.add_column(name, overflow="fold", no_wrap=k > 0)
+        for row in self.rows:
+            table.add_row(*map(Text, row))  # item ids are not markup
+        self.update(table)
+
+
 class ResultsPanel(VerticalScroll):
     def compose(self) -> ComposeResult:
         yield Static("", id="results-status", markup=False)
         yield Static("Open this tab or press F5 to compute the results.", id="results-summary",
                      markup=False)
-        overview = DataTable(id="results-overview", cursor_type="row", zebra_stripes=True)
-        overview.add_columns("", *FORMS)
-        overview.border_title = OVERVIEW_TITLE
-        yield overview
-        tasks = DataTable(id="results-tasks", cursor_type="row", zebra_stripes=True)
-        tasks.add_columns(*TASK_COLUMNS)
-        tasks.border_title = TASKS_TITLE
-        yield tasks
+        yield ResultsTable(("", *FORMS), OVERVIEW_TITLE, id="results-overview")
+        yield ResultsTable(TASK_COLUMNS, TASKS_TITLE, id="results-tasks")
 
     def show_status(self, lines) -> None:
         """Sessions running, completed and declined; the orders and arms drawn so far."""
@@ -83,15 +98,14 @@ class ResultsPanel(VerticalScroll):
     def show_note(self, text: str) -> None:
         """A sentence instead of tables: no answers yet, computing, or a problem."""
         self.query_one("#results-summary", Static).update(text)
-        for table in self.query(DataTable):
-            table.clear()
+        for table in self.query(ResultsTable):
+            table.show_rows([])
             table.display = False
 
     def show_report(self, report: dict) -> None:
         self.query_one("#results-summary", Static).update(summary_line(report))
         for table_id, rows in (("#results-overview", overview_rows(report)),
                                ("#results-tasks", task_rows(report))):
-            table = self.query_one(table_id, DataTable)
-            table.clear()
-            table.add_rows([tuple(map(Text, row)) for row in rows])  # item ids are not markup
+            table = self.query_one(table_id, ResultsTable)
+            table.show_rows(rows)
             table.display = True

@@ -12,13 +12,14 @@ from hltl_tui.app import Launch, make_app
 from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PassphraseDialog
 from hltl_tui.screens.participant import ParticipantScreen
 from hltl_tui.screens.study import StudyScreen
+from hltl_tui.widgets.study_results import ResultsTable
 from studies import runner
 from studies.schema import load_study
 from grammar.errors import Diagnostic
 from studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
-from textual.widgets import DataTable, Input, OptionList, Static
+from textual.widgets import Input, OptionList, Static
 
 # The studies tests' minimal study (a consent page, a preference item, a choice item in
 # both forms), grown to every kind the model has in a fixed order, and two more pages.
@@ -211,8 +212,8 @@ async def _show_results(app, pilot, key: str) -> None:
 
 
 def row_text(table, k: int) -> list[str]:
-    """Row ``k`` of a results table as strings (the cells are rich Text)."""
-    return [str(cell) for cell in table.get_row_at(k)]
+    """Row ``k`` of a results table, as its cells read."""
+    return list(table.rows[k])
 
 
 def dialog_question(app) -> str:
@@ -286,11 +287,11 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         _complete_by_script(launch.store, STUDY, "P-DONE")  # one more, alike, while the tab is open
         await _show_results(app, pilot, "f5")
         assert text_of(screen, "#results-summary").startswith("participants: 2, valid: 2")
-        overview = screen.query_one("#results-overview", DataTable)
+        overview = screen.query_one("#results-overview", ResultsTable)
         assert row_text(overview, 0) == ["preferred", "0.0 %", "100.0 %"]
         assert row_text(overview, 1) == ["accuracy", "100.0 %", "50.0 %"]  # P-ONE missed obj.hierarchical
-        tasks = screen.query_one("#results-tasks", DataTable)
-        assert [row_text(tasks, k)[:3] for k in range(tasks.row_count)] == [
+        tasks = screen.query_one("#results-tasks", ResultsTable)
+        assert [row_text(tasks, k)[:3] for k in range(len(tasks.rows))] == [
             ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
             ["tr", "trace", "standard"]]
 
@@ -530,8 +531,8 @@ def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
         assert participant.phase == "finish"
         await hand_back(app, pilot)
         await _show_results(app, pilot, "ctrl+t")
-        tasks = screen.query_one("#results-tasks", DataTable)
-        seen["tasks"] = [row_text(tasks, k)[0] for k in range(tasks.row_count)]
+        tasks = screen.query_one("#results-tasks", ResultsTable)
+        seen["tasks"] = [row_text(tasks, k)[0] for k in range(len(tasks.rows))]
 
     run(launch, steps)
     assert "p at [/] some [Enter] point" in seen["example"]

@@ -5,6 +5,7 @@ study item at 80x24, 120x36 and 200x50 and of the start panel at 80x24."""
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import replace
 
 import pytest
@@ -14,7 +15,9 @@ from studies import runner
 from studies.schema import load_study
 from studies.store import Store
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
-from tests.hltl_tui.test_app_study import STUDY, begin, dialog_text, hand_back, launch_for, run, to_the_end
+from tests.hltl_tui.test_app_editor_layout import region_text
+from tests.hltl_tui.test_app_study import (STUDY, _complete_by_script, begin, dialog_text, edited, hand_back, launch_for,
+                                           run, study_file, to_the_end)
 
 SMALL = (80, 24)
 
@@ -169,3 +172,37 @@ def test_a_database_url_is_shown_as_written_without_its_password(tmp_path):
         steps, size=(120, 36), passphrase=None)
     assert "Answers go to postgresql://ann:***@127.0.0.1:9/study" in seen["text"]
     assert "secret" not in seen["text"]
+
+
+# --- the results tab -----------------------------------------------------------------------------
+
+LONG_TASK = "deliver_the_mail_and_come_back_before_noon"
+
+
+def test_the_results_read_whole_at_80x24_a_long_task_name_folds(tmp_path):
+    """With a task named longer than a few words, the per-task table ran past 80 columns: its
+    accuracy, mean time and prefer H columns were cut off the screen."""
+    study = edited(STUDY, ("  - id: obj\n", f"  - id: obj\n    task: {LONG_TASK}\n"))
+    launch = launch_for(tmp_path, study=study_file(tmp_path, study))
+    _complete_by_script(launch.store, study, "P-ONE")
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        await pilot.press("ctrl+t")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        tasks = screen.query_one("#results-tasks")
+        tasks.scroll_visible(animate=False, top=True)
+        await pilot.pause()
+        seen["lines"] = region_text(app, tasks)
+        seen["whole"] = app.screen.can_view_entire(tasks)
+
+    run(launch, steps, size=SMALL)
+    lines = seen["lines"]
+    assert seen["whole"], lines
+    assert all(word in lines[1] for word in ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H")), lines
+    assert "…" not in "".join(lines)
+    long_rows = [line for line in lines if "choice" in line]
+    assert len(long_rows) == 2 and all("%" in row and " s" in row for row in long_rows), lines
+    first_column = [re.split(r"\s{2,}", line.strip("│ "))[0] for line in lines[2:-1]]
+    assert LONG_TASK in "".join(first_column), first_column  # folded onto lines of its own, whole
