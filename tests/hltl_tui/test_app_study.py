@@ -12,13 +12,14 @@ from hltl_tui.app import Launch, make_app
 from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PassphraseDialog
 from hltl_tui.screens.participant import ParticipantScreen
 from hltl_tui.screens.study import StudyScreen
+from hltl_tui.widgets.study_results import ResultsTable
 from studies import runner
 from studies.schema import load_study
 from grammar.errors import Diagnostic
 from studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
-from textual.widgets import DataTable, Input, Static
+from textual.widgets import Input, OptionList, Static
 
 # The studies tests' minimal study (a consent page, a preference item, a choice item in
 # both forms), grown to every kind the model has in a fixed order, and two more pages.
@@ -76,14 +77,15 @@ def launch_for(tmp_path, **fields) -> Launch:
 PASSPHRASE = "heron 42"  # the researcher's, typed on the start panel before the first participant
 
 
-def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | None = PASSPHRASE):
-    """Run ``steps`` in the app with the researcher's passphrase typed in; answers count at once
-    unless ``settle`` is None (the default wait)."""
+def run(launch: Launch, steps, *, settle: float | None = 0.0, passphrase: str | None = PASSPHRASE,
+        size: tuple[int, int] = (160, 50)):
+    """Run ``steps`` in the app (a terminal of ``size``) with the researcher's passphrase typed in;
+    answers count at once unless ``settle`` is None (the default wait)."""
     app = make_app(launch)
     app.animation_level = "none"  # the tabs' underline would slide on every ctrl+t
 
     async def scenario():
-        async with app.run_test(size=(160, 50)) as pilot:
+        async with app.run_test(size=size) as pilot:
             await app.workers.wait_for_complete()
             await pilot.pause()
             screen = study_screen(app)
@@ -175,6 +177,12 @@ async def at_first_item(screen, pilot, code: str, clock) -> ParticipantScreen:
     return participant
 
 
+def unfinished_text(screen) -> str:
+    """The start panel's list of unfinished sessions, one a line, as it reads."""
+    options = screen.query_one("#study-unfinished", OptionList)
+    return "\n".join(str(options.get_option_at_index(k).prompt) for k in range(options.option_count))
+
+
 def stored(store_path, code: str | None = None) -> dict[str, dict]:
     """The stored answers by item (of participant ``code`` only, if given)."""
     with Store(store_path, create=False) as store:
@@ -204,8 +212,8 @@ async def _show_results(app, pilot, key: str) -> None:
 
 
 def row_text(table, k: int) -> list[str]:
-    """Row ``k`` of a results table as strings (the cells are rich Text)."""
-    return [str(cell) for cell in table.get_row_at(k)]
+    """Row ``k`` of a results table, as its cells read."""
+    return list(table.rows[k])
 
 
 def dialog_question(app) -> str:
@@ -279,11 +287,11 @@ def test_a_participant_goes_from_start_to_finish_every_answer_is_stored_and_the_
         _complete_by_script(launch.store, STUDY, "P-DONE")  # one more, alike, while the tab is open
         await _show_results(app, pilot, "f5")
         assert text_of(screen, "#results-summary").startswith("participants: 2, valid: 2")
-        overview = screen.query_one("#results-overview", DataTable)
+        overview = screen.query_one("#results-overview", ResultsTable)
         assert row_text(overview, 0) == ["preferred", "0.0 %", "100.0 %"]
         assert row_text(overview, 1) == ["accuracy", "100.0 %", "50.0 %"]  # P-ONE missed obj.hierarchical
-        tasks = screen.query_one("#results-tasks", DataTable)
-        assert [row_text(tasks, k)[:3] for k in range(tasks.row_count)] == [
+        tasks = screen.query_one("#results-tasks", ResultsTable)
+        assert [row_text(tasks, k)[:3] for k in range(len(tasks.rows))] == [
             ["pref", "preference", ""], ["obj", "choice", "standard"], ["obj", "choice", "hierarchical"],
             ["tr", "trace", "standard"]]
 
@@ -370,7 +378,7 @@ def test_resume_after_leaving_mid_study_continues_at_the_next_unanswered_item(tm
     seen = []
 
     async def second_visit(app, screen, pilot):
-        assert "P-BACK" in text_of(screen, "#study-unfinished")
+        assert "P-BACK" in unfinished_text(screen)
         participant = await begin(screen, pilot, "P-BACK", key="ctrl+r")
         seen.append(participant.session.item.id)
         seen.append(text_of(participant, "#study-progress").split("  ")[0])
@@ -524,8 +532,8 @@ def test_study_texts_that_look_like_markup_are_shown_as_written(tmp_path):
         assert participant.phase == "finish"
         await hand_back(app, pilot)
         await _show_results(app, pilot, "ctrl+t")
-        tasks = screen.query_one("#results-tasks", DataTable)
-        seen["tasks"] = [row_text(tasks, k)[0] for k in range(tasks.row_count)]
+        tasks = screen.query_one("#results-tasks", ResultsTable)
+        seen["tasks"] = [row_text(tasks, k)[0] for k in range(len(tasks.rows))]
 
     run(launch, steps)
     assert "p at [/] some [Enter] point" in seen["example"]
@@ -629,7 +637,7 @@ def test_after_declining_a_participant_reaches_no_results_and_no_other_code(tmp_
         assert app.screen is participant  # the wrong passphrase opens nothing
         await hand_back(app, pilot)
         assert app.screen is screen
-        seen["start"] = text_of(screen, "#study-unfinished")
+        seen["start"] = unfinished_text(screen)
 
     run(launch, steps)
     for other in ("PART0", "PART1", "P-DONE", "answers.sqlite", "study.yaml", "Results"):
@@ -729,7 +737,7 @@ def test_a_session_open_in_another_window_cannot_be_resumed_here(tmp_path):
         runner.start(other, study, code="P-ELSEWHERE", seed=1)
 
         async def steps(app, screen, pilot):
-            assert "P-ELSEWHERE (open in another window)" in text_of(screen, "#study-unfinished")
+            assert "P-ELSEWHERE (open in another window)" in unfinished_text(screen)
             await begin(screen, pilot, "P-ELSEWHERE", key="ctrl+r")
             assert "'P-ELSEWHERE' is open in another window on this computer" in dialog_text(app)
             await pilot.press("escape")
