@@ -60,10 +60,14 @@ def unfinished_codes(store_path: str, study) -> list[Unfinished]:
 
 
 def answers_place(store_path: str) -> str:
-    """Where the answers go, as the panel says it: a file's whole path, a URL without its password."""
+    """Where the answers go, as the panel says it: a URL without its password, a file under the
+    current folder as a path from there (as it was typed), any other file by its whole path."""
     from studies.database import is_url, shown_target
 
-    return shown_target(store_path) if is_url(store_path) else str(Path(store_path).resolve())
+    if is_url(store_path):
+        return shown_target(store_path)
+    whole = Path(store_path).resolve()
+    return str(whole.relative_to(Path.cwd())) if whole.is_relative_to(Path.cwd()) else str(whole)
 
 
 def closest_code(typed: str, codes) -> str | None:

@@ -206,3 +206,61 @@ def test_the_results_read_whole_at_80x24_a_long_task_name_folds(tmp_path):
     assert len(long_rows) == 2 and all("%" in row and " s" in row for row in long_rows), lines
     first_column = [re.split(r"\s{2,}", line.strip("│ "))[0] for line in lines[2:-1]]
     assert LONG_TASK in "".join(first_column), first_column  # folded onto lines of its own, whole
+
+
+# --- the must-show: snapshots of a study item and of the start panel ---------------------------
+
+def resumed_item(tmp_path, size, answered: int):
+    """The bundled study's participant screen at ``size``, resumed after ``answered`` answers of a
+    session with a fixed order (seed 1), so the same item shows on every run."""
+    from studies.schema import bundled_path
+
+    with open(bundled_path(), encoding="utf-8") as bundled:
+        study_text = bundled.read()
+    launch = launch_for(tmp_path, study=bundled_path())
+    running(launch.store, study_text, "P-SNAP-SHOT", answered=answered)
+    return launch
+
+
+@pytest.mark.parametrize("size", SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_study_item_snapshot(tmp_path, size):
+    """A comprehension item of the bundled study as the participant sees it, at three sizes."""
+    launch = resumed_item(tmp_path, size, answered=2)
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        with masked_durations():
+            participant = await begin(screen, pilot, "P-SNAP-SHOT", key="ctrl+r")
+            await pilot.pause()
+            seen["phase"] = participant.phase
+            seen["options"] = app.screen.can_view_entire(participant.query_one("OptionList"))
+            assert_snapshot(app, f"study-item-{size[0]}x{size[1]}")
+
+    run(launch, steps, size=size)
+    assert seen == {"phase": "item", "options": True}  # every option of the answer in view
+
+
+def test_study_start_panel_snapshot(tmp_path, monkeypatch):
+    """The researcher's start panel at 80x24 with two unfinished sessions (the database named
+    relative to the current folder, so the picture does not hold a temporary path)."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(runner, "new_code", lambda: "P-NEW0-CODE-FOR0-TEST")  # drawn anew each run
+    launch = replace(launch_for(tmp_path), store="answers.sqlite", study="study.yaml")
+    running(launch.store, STUDY, "P-HALF-WAY", "P-7K2Q-XM4T-9HJW-R3CD")
+
+    async def steps(app, screen, pilot):
+        assert_snapshot(app, "study-start-80x24")
+
+    run(launch, steps, size=SMALL, passphrase=None)
+
+
+def test_the_database_is_named_from_the_current_folder_when_it_is_under_it(tmp_path, monkeypatch):
+    """A file under the current folder read as a temporary-looking whole path, folded mid-name at
+    80 columns ('.../answers.sql' over 'ite'); one elsewhere keeps its whole path."""
+    from hltl_tui.widgets.study_start import answers_place
+
+    (tmp_path / "here").mkdir()
+    monkeypatch.chdir(tmp_path / "here")
+    assert answers_place("answers.sqlite") == "answers.sqlite"
+    assert answers_place(str(tmp_path / "here" / "runs" / "a.sqlite")) == "runs/a.sqlite"
+    assert answers_place("../elsewhere.sqlite") == str(tmp_path / "elsewhere.sqlite")
