@@ -16,7 +16,8 @@ __all__ = ["keys_table", "language_reference", "SCREEN_NOTES", "help_for"]
 
 # What a key table cannot say: how to get around each screen.
 SCREEN_NOTES = {
-    "editor": ("Tab indents inside the text. Escape leaves the text for the next panel (the example run, "
+    "editor": ("Tab indents inside the text; ctrl+z undoes, ctrl+y redoes; ctrl+Home and ctrl+End go to "
+               "the text's start and end (with shift they select). Escape leaves the text for the next panel (the example run, "
                "the hierarchy, the automata table, the flat comparison, the problems); shift+tab goes back, "
                "F10 maximises the panel. Enter on an automata row shows that automaton; Enter on a hierarchy "
                "node jumps to its definition. The example run follows the spec under the cursor (F9: its "

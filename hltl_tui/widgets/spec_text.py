@@ -18,6 +18,7 @@ import dataclasses
 from rich.style import Style
 from textual import events
 from textual._text_area_theme import TextAreaTheme
+from textual.binding import Binding
 from textual.message import Message
 from textual.widgets import TextArea
 
@@ -61,6 +62,14 @@ class SpecTextArea(TextArea):
 
     _problems: tuple[tuple[int, int, str], ...] = ()  # (row, column, style), 0-based; TextArea colours during __init__
 
+    # Every editor moves to the text's start and end with ctrl+Home / ctrl+End; Textual's has no such keys.
+    BINDINGS = [
+        Binding("ctrl+home", "text_start", "Start of text", show=False),
+        Binding("ctrl+end", "text_end", "End of text", show=False),
+        Binding("ctrl+shift+home", "text_start(True)", "Select to the start", show=False),
+        Binding("ctrl+shift+end", "text_end(True)", "Select to the end", show=False),
+    ]
+
     class CompletionWanted(Message):
         """A word is being typed (or the popup's word changed): complete it."""
 
@@ -100,6 +109,12 @@ class SpecTextArea(TextArea):
             self.post_message(self.CompletionWanted())
         elif popup is not None and popup.is_open:
             popup.hide()
+
+    def action_text_start(self, select: bool = False) -> None:
+        self.move_cursor((0, 0), select=select)
+
+    def action_text_end(self, select: bool = False) -> None:
+        self.move_cursor(self.document.end, select=select)
 
     def on_mouse_down(self) -> None:
         if self.popup is not None:

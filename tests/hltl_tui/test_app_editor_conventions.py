@@ -85,3 +85,25 @@ def test_the_comment_key_comments_the_selected_lines_and_one_undo_reverts_it(tmp
     assert all(line.lstrip().startswith("# ") for line in seen["commented"])
     assert [line.replace("# ", "", 1) for line in seen["commented"]] == lines[row - 1:row + 1]
     assert seen["again"] == original and seen["undone"] == original
+
+
+def test_ctrl_end_and_ctrl_home_go_to_the_ends_of_the_text_and_select_with_shift(tmp_path):
+    """ctrl+End did nothing (Textual's text area has no keys for the text's ends)."""
+    path = scenario1_copy(tmp_path)
+    lines = path.read_text().split("\n")
+    end = (len(lines) - 1, len(lines[-1]))
+    seen = {}
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        source.move_cursor((3, 2))
+        await pilot.press("ctrl+end")
+        seen["end"] = source.cursor_location
+        await pilot.press("ctrl+home")
+        seen["start"] = source.cursor_location
+        await pilot.press("ctrl+shift+end")
+        seen["selected"] = (source.selection.start, source.selection.end)
+
+    drive(Launch(spec=str(path)), steps)
+    assert seen["end"] == end and seen["start"] == (0, 0) and seen["selected"] == ((0, 0), end)
