@@ -48,6 +48,7 @@ class Left:
     code: str
     note: str  # one line: where the session stands
     problem: tuple[str, str] | None = None  # (title, text) of what stopped it, with every detail
+    released: threading.Event | None = None  # set once the session's store (and its claim) is let go
 
 
 class ParticipantScreen(Screen[Left]):
@@ -154,8 +155,8 @@ class ParticipantScreen(Screen[Left]):
         else:
             note += {"done": "completed.", "declined": "declined."}.get(self.session.state, "stopped.")
         self._stop_countdown()
-        self._close_store()
-        self.dismiss(Left(self.code, note, self._problem))
+        released = self._close_store()
+        self.dismiss(Left(self.code, note, self._problem, released))
 
     # --- administering -----------------------------------------------------------------------
     def _show_current(self) -> None:
@@ -347,12 +348,23 @@ class ParticipantScreen(Screen[Left]):
         if link.display:
             link.focus()
 
-    def _close_store(self) -> None:
+    def _close_store(self) -> threading.Event:
         """Let the store go (its claims with it) in a thread of its own: closing writes.  A
-        process that ends meanwhile needs no release: a claim dies with its process."""
-        if self.store is not None:
-            threading.Thread(target=self.store.close, name="store-close", daemon=True).start()
-        self.store = None
+        process that ends meanwhile needs no release: a claim dies with its process.  The
+        event is set once the store is closed (at once when there was none)."""
+        released = threading.Event()
+        store, self.store = self.store, None
+        if store is None:
+            released.set()
+            return released
+
+        def close() -> None:
+            try:
+                store.close()
+            finally:
+                released.set()
+        threading.Thread(target=close, name="store-close", daemon=True).start()
+        return released
 
     def _enter(self, phase: str) -> None:
         """Show the phase's panel; the footer's keys change with the phase only (it is slow)."""

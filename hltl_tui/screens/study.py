@@ -196,6 +196,7 @@ class StudyScreen(Screen):
     def _taken_back(self, left) -> None:
         """The researcher has the screen again: a fresh code for the next participant."""
         self.participant = None
+        closing = left is not None and left.released is not None and not left.released.is_set()
         self._show_start()
         self._start_shown_at = time.monotonic()
         self.query_one(StartPanel).new_participant()
@@ -203,6 +204,16 @@ class StudyScreen(Screen):
             report_error(self, *left.problem)
         elif left is not None:
             self.notify(left.note, markup=False)
+        if closing:  # the list above may have been read while the claim was still held
+            self._list_once_released(left.released)
+
+    @work(thread=True, group="study-relist", exit_on_error=False)
+    def _list_once_released(self, released) -> None:
+        """The session just left is listed as open elsewhere until its store has let it go
+        (closing runs in a thread): list the unfinished sessions again once it has."""
+        if released.wait(timeout=30) and self.study is not None:
+            unfinished = unfinished_codes(self.launch.store, self.study)
+            self.app.call_from_thread(self.query_one(StartPanel).show_unfinished, unfinished)
 
     def _show_start(self) -> None:
         self.sub_title = self.study.title

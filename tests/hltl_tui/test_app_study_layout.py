@@ -17,7 +17,7 @@ from studies.store import Store
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor_layout import region_text
 from tests.hltl_tui.test_app_study import (STUDY, _complete_by_script, begin, dialog_text, edited, hand_back, launch_for,
-                                           run, study_file, to_the_end)
+                                           run, study_file, through_pages, to_the_end, unfinished_text)
 
 SMALL = (80, 24)
 
@@ -114,6 +114,42 @@ def test_a_mistyped_code_gets_the_closest_unfinished_code_and_resume_takes_it(tm
     assert "no participant 'P-7K2Q-XM4T-9HW-R3CD'" in seen["said"]
     assert "Did you mean P-7K2Q-XM4T-9HJW-R3CD?" in seen["said"] and "P-HALF-WAY" not in seen["said"]
     assert seen["code"] == "P-7K2Q-XM4T-9HJW-R3CD" and seen["resumed"] == "P-7K2Q-XM4T-9HJW-R3CD"
+
+
+def test_the_session_just_taken_back_is_listed_as_unfinished_not_open_elsewhere(tmp_path, monkeypatch):
+    """Taken back mid-session, the participant's code read '(open in another window)': the list
+    was read while the participant's store was still closing (in its thread), holding the claim."""
+    import time
+
+    launch = launch_for(tmp_path)
+    close = Store.close
+
+    def slow_close(self):
+        time.sleep(0.3)  # a slow disk or server: the claim is let go a moment after the screen
+        close(self)
+
+    monkeypatch.setattr(Store, "close", slow_close)
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        participant = await begin(screen, pilot, "P-LEFT")
+        await participant_answers(participant, pilot, 1)
+        await hand_back(app, pilot)
+        seen["at once"] = unfinished_text(screen)
+        for _ in range(200):
+            if unfinished_text(screen) == "P-LEFT":
+                break
+            await pilot.pause(0.02)
+        seen["then"] = unfinished_text(screen)
+
+    run(launch, steps)
+    assert seen["then"] == "P-LEFT", seen
+
+
+async def participant_answers(participant, pilot, count: int) -> None:
+    await through_pages(participant, pilot)
+    for _ in range(count):
+        await pilot.press("1")
 
 
 def test_a_code_like_no_unfinished_one_gets_no_suggestion(tmp_path):
