@@ -66,6 +66,7 @@ class StudyScreen(Screen):
         self.participant = None  # the ParticipantScreen while a participant has the screen
         self._ticker = None  # refreshes the Results tab while it shows
         self._start_shown_at = 0.0  # time.monotonic() when the start panel came back
+        self.opening = False  # a start or resume is being asked of the store (in a thread)
 
     def compose(self) -> ComposeResult:
         yield Header()
@@ -132,41 +133,61 @@ class StudyScreen(Screen):
             self.action_start()
 
     def _open_session(self, open_with, *, suggest: bool = False) -> None:
-        """Start or resume through the engine and hand the screen over; any refusal is a
-        message and the panel stays (with the unfinished session a code the store does not
-        know most likely meant, if ``suggest``).  Not in the instant after the panel came back:
-        the rest of the key press that handed it back would start a session at once."""
-        from studies.store import Store
-
-        if self.participant is not None or time.monotonic() - self._start_shown_at < self.start_settle_seconds:
+        """Start or resume through the engine (in a thread: a database another program has
+        locked must not freeze the screen) and hand the screen over; any refusal is a message
+        and the panel stays (with the unfinished session a code the store does not know most
+        likely meant, if ``suggest``).  Not in the instant after the panel came back: the rest
+        of the key press that handed it back would start a session at once; not twice at once."""
+        if self.participant is not None or self.opening or \
+                time.monotonic() - self._start_shown_at < self.start_settle_seconds:
             return
         if not self._locked():
             return
-        code, store = self.query_one(StartPanel).code, None
+        self.opening = True
+        self._open_in_thread(open_with, self.query_one(StartPanel).code, suggest)
+
+    @work(thread=True, group="study-open", exit_on_error=False)
+    def _open_in_thread(self, open_with, code: str, suggest: bool) -> None:
+        from studies.store import Store
+
+        store = None
         try:
             store = Store(self.launch.store)
             record, session = open_with(store, code)
         except HltlError as error:
-            said = describe(error) + (self._suggestion(store, code) if suggest and store is not None else "")
+            known = self._known_codes(store, code) if suggest else None
             if store is not None:
                 store.close()
-            report_error(self, f"Cannot run participant '{code}'", said)
-            return
+            self.app.call_from_thread(self._refused, code, error, known)
+        else:
+            self.app.call_from_thread(self._opened, store, record, session)
+
+    @staticmethod
+    def _known_codes(store, code: str) -> list[str] | None:
+        """The stored codes like ``code`` but for case (None: none to ask, or it cannot say)."""
+        try:
+            return None if store is None else store.codes_like(code)
+        except HltlError:
+            return None
+
+    def _opened(self, store, record, session) -> None:
         from hltl_tui.screens.participant import ParticipantScreen
 
+        self.opening = False
         self.participant = ParticipantScreen(store, record, session, lock=self.lock,
                                              completion=self.study.completion)
         self.participant.settle_seconds = self.settle_seconds
         self.app.push_screen(self.participant, self._taken_back)
 
-    def _suggestion(self, store, code: str) -> str:
+    def _refused(self, code: str, error: HltlError, known: list[str] | None) -> None:
+        self.opening = False
+        said = describe(error) + (self._suggestion(code) if known == [] else "")
+        report_error(self, f"Cannot run participant '{code}'", said)
+
+    def _suggestion(self, code: str) -> str:
         """For a code the store does not know, the unfinished session's code it most likely
         meant: said under the refusal and put in the code field, with the focus on Resume."""
-        try:
-            known = store.codes_like(code)
-        except HltlError:
-            return ""
-        hint = None if known else self.query_one(StartPanel).suggestion_for(code)
+        hint = self.query_one(StartPanel).suggestion_for(code)
         if hint is None:
             return ""
         self.query_one(StartPanel).take_code(hint)

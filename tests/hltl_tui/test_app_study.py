@@ -142,8 +142,14 @@ async def begin(screen, pilot, code: str, key: str = "ctrl+n") -> ParticipantScr
     """Start (or with ctrl+r resume) ``code``: the participant's screen, once it is in front."""
     screen.query_one("#study-code", Input).value = code
     await pilot.press(key)
-    await pilot.pause()
+    await opened(screen, pilot)
     return screen.app.screen if isinstance(screen.app.screen, ParticipantScreen) else None
+
+
+async def opened(screen, pilot) -> None:
+    """Wait while the store is asked for the session (in a thread), then for the screen."""
+    await until(pilot, lambda: not screen.opening, tries=500)
+    await pilot.pause()
 
 
 async def hand_back(app, pilot, passphrase: str = PASSPHRASE) -> None:
@@ -917,3 +923,35 @@ def test_the_results_tab_shows_how_the_study_stands_and_follows_it_while_it_runs
     assert seen[0].startswith("sessions: 0 running, 1 completed, 0 declined")
     assert "item orders drawn" in seen[0] or "form-first arms" in seen[0]
     assert seen[1].startswith("participants: 2, valid: 2")
+
+
+def test_a_database_locked_by_another_program_does_not_freeze_the_start_panel(tmp_path, monkeypatch):
+    """Start asked the store on the screen's thread: while another program held the database's
+    write lock, the whole app stood still for up to the busy timeout (30 s)."""
+    import sqlite3
+
+    from studies import db_sqlite
+    from textual.widgets import TabbedContent
+
+    monkeypatch.setattr(db_sqlite, "BUSY_SECONDS", 3.0)
+    launch = launch_for(tmp_path)
+    with Store(launch.store):
+        pass  # the database exists, in WAL mode
+    other = sqlite3.connect(launch.store, isolation_level=None)
+    seen = {}
+
+    async def steps(app, screen, pilot):
+        other.execute("BEGIN IMMEDIATE")  # another program writing
+        screen.query_one("#study-code", Input).value = "P-LOCKED"
+        await pilot.press("ctrl+n")
+        await pilot.press("ctrl+t")  # the screen still takes keys meanwhile
+        seen["while locked"] = (screen.opening, screen.query_one(TabbedContent).active)
+        other.execute("COMMIT")
+        await opened(screen, pilot)
+        seen["then"] = getattr(app.screen, "code", None)
+
+    try:
+        run(launch, steps)
+    finally:
+        other.close()
+    assert seen == {"while locked": (True, "study-results"), "then": "P-LOCKED"}

@@ -17,7 +17,7 @@ from studies.store import Store
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor_layout import region_text
 from tests.hltl_tui.test_app_study import (STUDY, _complete_by_script, begin, dialog_text, edited, hand_back, launch_for,
-                                           run, study_file, through_pages, to_the_end, unfinished_text)
+                                           opened, run, study_file, through_pages, to_the_end, unfinished_text)
 
 SMALL = (80, 24)
 
@@ -65,6 +65,7 @@ def test_at_80x24_start_and_resume_are_whole_and_the_unfinished_sessions_show(tm
                            for name in ("start", "resume")]
         seen["text"] = screen_text(app)
         await pilot.click("#study-start")  # a click on it hands the screen over (it did nothing)
+        await opened(screen, pilot)
         seen["started"] = getattr(app.screen, "code", None)
 
     run(launch, steps, size=SMALL)

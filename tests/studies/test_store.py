@@ -88,6 +88,12 @@ def test_resume_refuses_a_changed_study_file(tmp_path, study):
             runner.resume(store, study, "P9")
 
 
+# Seconds between a scripted run's answers when a test stops it half-way: 20 items take 10 s,
+# so the run is still going when the test has seen its first answers (at 0.1 s a busy machine
+# let a whole run finish between the test's look at the database and its signal).
+SLOW_PACE = 0.5
+
+
 def _wait_for_answers(db, count: int, process, deadline: float = 30.0) -> None:
     end = time.monotonic() + deadline
     while time.monotonic() < end:
@@ -106,7 +112,7 @@ def test_killed_run_resumes_with_exactly_the_answers_given(tmp_path, study, answ
     db, k = tmp_path / "s.db", 6
     process = subprocess.Popen(
         hltl_command("study", "run", "--db", db, "--participant", "K1", "--answers", answers_file,
-                     "--seed", 5, "--pace", 0.1),
+                     "--seed", 5, "--pace", SLOW_PACE),
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         _wait_for_answers(db, k, process)
@@ -136,7 +142,7 @@ def test_ctrl_c_in_a_scripted_run_says_how_to_resume_and_lets_the_session_go(tmp
     db = tmp_path / "s.db"
     process = subprocess.Popen(
         hltl_command("study", "run", "--db", db, "--participant", "K2", "--answers", answers_file,
-                     "--pace", 0.1), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                     "--pace", SLOW_PACE), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         _wait_for_answers(db, 2, process)
     finally:
