@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 from grammar.check import Analysis, analyse, closest, world_directive
@@ -25,7 +24,7 @@ from grammar.errors import Diagnostic, HltlError
 from grammar.source import Directive
 from grammar.vocabulary import Proposition, Vocabulary, of_names
 from planner.world import World
-from planner.world_format import bundled_world, find_world, load_world
+from planner.world_format import bundled_world, bundled_world_names, find_world, load_world
 
 __all__ = ["vocabulary", "bundled_world_names", "WorldChoice", "Checked", "choose_world", "check_spec_text",
            "NO_WORLD"]
@@ -42,12 +41,6 @@ def vocabulary(world: World) -> Vocabulary:
         Proposition(action, "action", modes=tuple((m, m2) for m, a, m2 in model.edges if a == action))
         for action in sorted(model.actions | {model.default}))
     return Vocabulary(world.name, regions + actions)
-
-
-def bundled_world_names() -> tuple[str, ...]:
-    """The worlds shipped in ``samples/worlds`` (``office``)."""
-    folder = resources.files("samples").joinpath("worlds")
-    return tuple(sorted(Path(p.name).stem for p in folder.iterdir() if p.name.endswith(".yaml")))
 
 
 @dataclass(frozen=True)

@@ -22,13 +22,14 @@ import re
 from importlib import resources
 from pathlib import Path
 
+from grammar.check import did_you_mean
 from grammar.errors import Diagnostic
 from grammar.textfile import read_text
 from grammar.yamldoc import YamlDoc, load_yaml
 from planner.errors import WorldError
 from planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
 
-__all__ = ["load_world", "find_world", "bundled_world", "parse_world", "read_world"]
+__all__ = ["load_world", "find_world", "bundled_world", "bundled_world_names", "parse_world", "read_world"]
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _KEYS = {"name", "description", "grid", "regions", "actions", "groups"}
@@ -47,11 +48,19 @@ def find_world(name: str | Path) -> World:
     return load_world(name)
 
 
+def bundled_world_names() -> tuple[str, ...]:
+    """The worlds shipped in ``samples/worlds`` (``office``)."""
+    folder = resources.files("samples").joinpath("worlds")
+    return tuple(sorted(Path(p.name).stem for p in folder.iterdir() if p.name.endswith(".yaml")))
+
+
 def bundled_world(name: str) -> World:
     """A world shipped in ``samples/worlds`` (e.g. ``"office"``)."""
     resource = resources.files("samples").joinpath("worlds", f"{name}.yaml")
     if not resource.is_file():
-        raise WorldError(Diagnostic(f"no bundled world '{name}'", f"samples/worlds/{name}.yaml"))
+        known = bundled_world_names()
+        raise WorldError(Diagnostic(f"no bundled world '{name}'{did_you_mean(name, known)} "
+                                    f"(bundled: {', '.join(known)}; or a world file)", name))
     return parse_world(resource.read_text(encoding="utf-8"), filename=f"samples/worlds/{name}.yaml")
 
 

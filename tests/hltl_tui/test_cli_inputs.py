@@ -37,3 +37,14 @@ def test_a_misspelt_key_in_a_trace_file_is_refused_not_run_without_it(tmp_path):
     assert result.returncode == 1 and "not satisfied" not in result.stdout
     assert "t.yaml:2:18: error: unknown key 'lef'; did you mean 'leaf'?" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("command", [
+    ("check", "samples/specs/flat1.hltl"), ("plan", "samples/specs/scenario1.hltl"),
+    ("example", "--formula", "F d5"), ("explain", "--formula", "F d5"), ("pattern", "avoid", "l=d5"),
+])
+def test_a_misspelt_world_on_the_command_line_gets_a_did_you_mean(command):
+    result = hltl(*command, "--world", "offce")
+    assert result.returncode == 1 and "Traceback" not in result.stderr
+    assert result.stderr.startswith("offce: error: no bundled world 'offce'; did you mean 'office'? "
+                                    "(bundled: office, office_2x2; or a world file)"), result.stderr
