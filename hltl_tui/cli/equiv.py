@@ -51,7 +51,7 @@ def run(args) -> int:
     from planner.reasoning import equivalence
 
     world = world_of(args)
-    (label_a, a), (label_b, b) = (_formula(kind, value, world) for kind, value in args.operands)
+    (label_a, a), (label_b, b) = (_formula(kind, value, world, args.world) for kind, value in args.operands)
     found = equivalence(a, b, world=world, limits=limits_of(args))
     if args.json:
         print_json(_as_data(found))
@@ -72,12 +72,12 @@ def _as_data(found) -> dict:
     return data
 
 
-def _formula(kind: str, value: str, world):
+def _formula(kind: str, value: str, world, world_option: str | None):
     if kind == "formula":
         return value, read_formula(value, world)
     from grammar.flatten import flatten
 
-    return value, flatten(read_spec(value, world)).formula
+    return value, flatten(read_spec(value, world_option)[0]).formula
 
 
 def _print(label_a: str, label_b: str, found, world) -> None:

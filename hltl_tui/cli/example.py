@@ -60,7 +60,7 @@ def _find(args, world):
     options = dict(violating=args.violating, world=world, limits=limits_of(args))
     if args.formula is not None:
         return args.formula, example(read_formula(args.formula, world), **options), False
-    spec = read_spec(args.file, world)
+    spec, _ = read_spec(args.file, args.world)
     name = spec_named(spec, args.spec, args.file)
     label = f"{name} ({args.file})"
     if spec.is_leaf(name):

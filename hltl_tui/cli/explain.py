@@ -42,30 +42,19 @@ def _formula(args):
     from grammar import parse_formula
     from grammar.authoring.english import Reading, read_formula
 
-    vocabulary = None
-    if args.world:
-        from planner.vocabulary import vocabulary as of_world
-        from planner.world_format import find_world
+    from hltl_tui.cli import operands
 
-        vocabulary = of_world(find_world(args.world))
-    return (Reading(None, read_formula(parse_formula(args.formula), vocabulary)),)
+    formula = operands.read_formula(args.formula, operands.world_named(args.world))
+    return (Reading(None, read_formula(formula, operands.vocabulary_named(args.world))),)
 
 
 def _file(args):
-    from grammar import Diagnostic, HltlError, SpecError
     from grammar.authoring.english import read_spec
-    from grammar.check import did_you_mean
-    from grammar.textfile import read_text
-    from planner.vocabulary import check_spec_text
+    from hltl_tui.cli import operands
 
-    checked = check_spec_text(read_text(args.file), args.file, world=args.world)
-    if not checked.ok:
-        raise SpecError(checked.analysis.diagnostics)
-    spec = checked.analysis.spec
-    readings = read_spec(spec, checked.choice.vocabulary)
+    spec, choice = operands.read_spec(args.file, args.world)
+    readings = read_spec(spec, choice.vocabulary)
     if args.spec is None:
         return readings
-    if args.spec not in spec.names:
-        raise HltlError(Diagnostic(f"no spec named '{args.spec}'{did_you_mean(args.spec, spec.names)} "
-                                   f"(specs: {', '.join(spec.names)})", args.file))
-    return tuple(r for r in readings if r.spec == args.spec)
+    name = operands.spec_named(spec, args.spec, args.file)
+    return tuple(r for r in readings if r.spec == name)

@@ -48,7 +48,7 @@ def _input(args, world):
         return read_formula(args.formula, world), (), f"the formula '{args.formula}'"
     from grammar.flatten import flatten
 
-    spec = read_spec(args.file, world)
+    spec, _ = read_spec(args.file, args.world)
     flat = flatten(spec).spec if not spec.is_leaf(spec.root) else spec
     return flat.definition(flat.root).formula, spec.macros, args.file
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import argparse
 
-from grammar.check import load_spec_file
 from hltl_tui.cli.common import positive_int, positive_seconds
 
 EXIT_NONE = 3  # no answer: no example exists, or the limits were met before deciding
@@ -38,9 +37,27 @@ def _non_empty(value: str) -> str:
 
 
 def world_of(args):
-    from planner.world_format import find_world
+    """The ``--world`` given: a bundled name or a world file; ``none`` (or nothing) is no world."""
+    return world_named(args.world)
 
-    return find_world(args.world) if args.world else None
+
+def world_named(value: str | None):
+    """The world ``value`` names on the command line, as ``hltl check --world`` reads it."""
+    if not value:
+        return None
+    from planner.vocabulary import choose_world
+
+    return choose_world("", "<command line>", world=value).world
+
+
+def vocabulary_named(value: str | None):
+    """The names and kinds of the world ``value`` (``--world``), or None without one."""
+    world = world_named(value)
+    if world is None:
+        return None
+    from planner.vocabulary import vocabulary
+
+    return vocabulary(world)
 
 
 def limits_of(args):
@@ -66,18 +83,29 @@ def read_formula(text: str, world=None):
     return formula
 
 
-def read_spec(path: str, world=None):
-    return load_spec_file(path, None if world is None else world.propositions)
+def read_spec(path: str, world: str | None = None):
+    """The spec in ``path``, checked as ``hltl check`` checks it: against ``world`` (``--world``),
+    else its ``@world`` line; what ``hltl check`` refuses is refused here too."""
+    from grammar import SpecError
+    from grammar.textfile import read_text
+    from planner.vocabulary import check_spec_text
+
+    checked = check_spec_text(read_text(path), str(path), world=world)
+    if not checked.ok:
+        raise SpecError(checked.analysis.diagnostics)
+    return checked.analysis.spec, checked.choice
 
 
 def spec_named(spec, name: str | None, path: str) -> str:
     """``name`` (default: the root), which must be one of the spec's."""
     from grammar import Diagnostic, HltlError
+    from grammar.check import did_you_mean
 
     if name is None:
         return spec.root
     if name not in spec.names:
-        raise HltlError(Diagnostic(f"no spec named '{name}' (specs: {', '.join(spec.names)})", path))
+        raise HltlError(Diagnostic(f"no spec named '{name}'{did_you_mean(name, spec.names)} "
+                                   f"(specs: {', '.join(spec.names)})", path))
     return name
 
 

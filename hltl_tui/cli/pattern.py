@@ -13,6 +13,7 @@ from __future__ import annotations
 import sys
 
 from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
+from hltl_tui.cli.operands import vocabulary_named
 
 
 SUMMARY = "fill a mission pattern's holes and print the formula"
@@ -38,15 +39,7 @@ def run(args) -> int:
             return EXIT_USAGE
         given[hole.strip()] = value
     chosen = find_pattern(args.name)  # bad input raises HltlError: main() prints it and exits 1
-    values = fill(chosen, given, _vocabulary(args.world))
+    values = fill(chosen, given, vocabulary_named(args.world))
     print(to_ascii(instantiate(chosen, values)))
     return EXIT_OK
 
-
-def _vocabulary(world: str | None):
-    if world is None:
-        return None
-    from planner.vocabulary import vocabulary
-    from planner.world_format import find_world
-
-    return vocabulary(find_world(world))

@@ -129,3 +129,16 @@ def test_the_other_commands_read_files_with_the_directive(tmp_path):
                  ("explain", "samples/specs/study_task5.hltl")):
         result = hltl(*args)
         assert result.returncode == 0, (args, result.stderr)
+
+
+def test_explain_of_a_formula_checks_its_names_against_the_world():
+    result = hltl("explain", "--formula", "F (d5 & X dispse)", "--world", "office")
+    assert result.returncode == 1 and "Traceback" not in result.stderr
+    assert "unknown proposition 'dispse' in world 'office'; did you mean 'dispose'?" in result.stderr
+
+
+@pytest.mark.parametrize("command", ["explain", "example"])
+def test_a_misspelt_spec_name_gets_a_did_you_mean(command):
+    result = hltl(command, "samples/specs/scenario1.hltl", "--spec", "phi2_x")
+    assert result.returncode == 1
+    assert "no spec named 'phi2_x'; did you mean 'phi2_2'?" in result.stderr

@@ -151,3 +151,24 @@ def test_hierarchize_json_and_a_hierarchy_input(capsys):
     with pytest.raises(SystemExit) as stop:
         main(["hierarchize"])
     assert stop.value.code == 2
+
+
+@pytest.mark.parametrize("command", [("example",), ("hierarchize",), ("equiv", "--formula", "F d5")])
+@pytest.mark.parametrize("text, words", [
+    ("@world office\nL1: a = F (d5 & X dispse)\n", "2:19: error: the world 'office' has no proposition 'dispse'"),
+    ("@world offce\nL1: a = F d5\n", "1:8: error: no bundled world 'offce'; did you mean 'office'?"),
+])
+def test_a_file_is_refused_as_hltl_check_refuses_it(capsys, tmp_path, command, text, words):
+    path = tmp_path / "s.hltl"
+    path.write_text(text)
+    assert main(["check", str(path)]) == 1
+    assert main([command[0], str(path), *command[1:]]) == 1
+    assert words in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", [("example", "--formula", "F a"), ("hierarchize", "--formula", "F a"),
+                                     ("equiv", "--formula", "F a", "--formula", "F a"),
+                                     ("explain", "--formula", "F a"), ("pattern", "avoid", "l=a")])
+def test_world_none_on_the_command_line_means_no_world_as_for_hltl_check(capsys, command):
+    assert main([*command, "--world", "none"]) == 0
+    assert "error" not in capsys.readouterr().err
