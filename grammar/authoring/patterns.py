@@ -195,7 +195,7 @@ def _value_problem(chosen: Pattern, hole: Hole, name: str, vocabulary, specs) ->
         return vocabulary.unknown_message(name) + did_you_mean(name, vocabulary.names)
     kind = vocabulary.kind(name)
     if hole.kind in ("region", "action") and kind != hole.kind:
-        return f"hole '{hole.name}' of {chosen.name} takes a {hole.kind}; '{name}' is a{'n' * (kind == 'action')} {kind}"
+        return f"hole '{hole.name}' of {chosen.name} takes {_a(hole.kind)}; '{name}' is {_a(kind)}"
     return None
 
 
@@ -316,3 +316,8 @@ def recognise(formula: f.Formula, fits=None) -> Match | None:
             if instantiate(chosen, values) is formula:
                 return Match(chosen, tuple(values.items()))
     return None
+
+
+def _a(noun: str) -> str:
+    """``a region``, ``an action``."""
+    return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"

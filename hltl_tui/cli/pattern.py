@@ -37,6 +37,10 @@ def run(args) -> int:
         if not sign or not hole.strip() or not value.strip():
             print(f"hltl pattern: holes are given as HOLE=VALUE, not {text!r}", file=sys.stderr)
             return EXIT_USAGE
+        if hole.strip() in given:
+            print(f"hltl pattern: hole '{hole.strip()}' is given twice (a list is one value: l=d5,d7)",
+                  file=sys.stderr)
+            return EXIT_USAGE
         given[hole.strip()] = value
     chosen = find_pattern(args.name)  # bad input raises HltlError: main() prints it and exits 1
     values = fill(chosen, given, vocabulary_named(args.world))

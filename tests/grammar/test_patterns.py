@@ -89,6 +89,7 @@ def test_filling_from_hole_texts_checks_names_and_kinds():
     ({"from": "p", "to": "d1O", "action": "carry"}, "did you mean 'd10'?"),
     ({"from": "p", "to": "carry", "action": "carry"}, "takes a region; 'carry' is an action"),
     ({"from": "p", "to": "d10", "action": "F"}, "takes a name"),
+    ({"from": "p", "to": "d10", "action": "p"}, "takes an action; 'p' is a region"),
 ])
 def test_filling_refuses_what_does_not_fit(given_holes, words):
     with pytest.raises(HltlError) as error:

@@ -53,6 +53,12 @@ def test_pattern_with_a_malformed_hole_is_a_usage_error():
     assert hltl("pattern", "visit", "l").returncode == 2
 
 
+def test_pattern_refuses_a_hole_given_twice_rather_than_dropping_a_value():
+    result = hltl("pattern", "visit", "l=d5", "l=d7")
+    assert result.returncode == 2 and result.stdout == ""
+    assert "hole 'l' is given twice (a list is one value: l=d5,d7)" in result.stderr
+
+
 def test_explain_reads_the_hierarchy_top_down():
     result = hltl("explain", "samples/specs/scenario2.hltl")
     assert result.returncode == 0, result.stderr
