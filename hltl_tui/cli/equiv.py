@@ -50,8 +50,8 @@ def run(args) -> int:
         args._parser.error(f"give two operands (files or --formula TEXT), not {len(args.operands)}")
     from planner.reasoning import equivalence
 
-    world = world_of(args)
-    (label_a, a), (label_b, b) = (_formula(kind, value, world, args.world) for kind, value in args.operands)
+    world, specs = _world_and_specs(args)
+    (label_a, a), (label_b, b) = (_formula(kind, value, world, specs) for kind, value in args.operands)
     found = equivalence(a, b, world=world, limits=limits_of(args))
     if args.json:
         print_json(_as_data(found))
@@ -72,12 +72,33 @@ def _as_data(found) -> dict:
     return data
 
 
-def _formula(kind: str, value: str, world, world_option: str | None):
+def _world_and_specs(args):
+    """The world of the letters and the file operands' specs (each checked as ``hltl check``
+    checks it): ``--world``, else the world the files' ``@world`` lines name, which must agree."""
+    specs = {value: read_spec(value, args.world) for kind, value in args.operands if kind == "file"}
+    if args.world is not None:
+        return world_of(args), {path: spec for path, (spec, _) in specs.items()}
+    named = {path: choice.world for path, (_, choice) in specs.items() if choice.origin == "@world"}
+    if len({_name(world) for world in named.values()}) > 1:
+        from grammar import Diagnostic, HltlError
+
+        said = ", ".join(f"{path} names {_name(world)}" for path, world in named.items())
+        raise HltlError(Diagnostic(f"the files name different worlds ({said}): give --world to compare "
+                                   "them over one", "<command line>"))
+    world = next(iter(named.values()), None)
+    return world, {path: spec for path, (spec, _) in specs.items()}
+
+
+def _name(world) -> str:
+    return "no world" if world is None else f"world '{world.name}'"
+
+
+def _formula(kind: str, value: str, world, specs: dict):
     if kind == "formula":
         return value, read_formula(value, world)
     from grammar.flatten import flatten
 
-    return value, flatten(read_spec(value, world_option)[0]).formula
+    return value, flatten(specs[value]).formula
 
 
 def _print(label_a: str, label_b: str, found, world) -> None:

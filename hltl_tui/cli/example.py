@@ -45,8 +45,7 @@ def arguments(parser) -> None:
 
 def run(args) -> int:
     file_or_formula(args)
-    world = world_of(args)
-    label, found, runs = _find(args, world)
+    label, found, runs, world = _find(args)
     if args.json:
         print_json(_as_data(found))
     else:
@@ -54,18 +53,21 @@ def run(args) -> int:
     return EXIT_OK if found.found else EXIT_NONE
 
 
-def _find(args, world):
+def _find(args):
+    """(label, what was found, whether it is a hierarchy's run, the world of its letters): a
+    file's world is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
     from planner.reasoning import example, hierarchy_example, subtree
 
-    options = dict(violating=args.violating, world=world, limits=limits_of(args))
+    options = dict(violating=args.violating, limits=limits_of(args))
     if args.formula is not None:
-        return args.formula, example(read_formula(args.formula, world), **options), False
-    spec, _ = read_spec(args.file, args.world)
+        world = world_of(args)
+        return args.formula, example(read_formula(args.formula, world), world=world, **options), False, world
+    spec, choice = read_spec(args.file, args.world)
     name = spec_named(spec, args.spec, args.file)
     label = f"{name} ({args.file})"
     if spec.is_leaf(name):
-        return label, example(spec.formula(name), **options), False
-    return label, hierarchy_example(subtree(spec, name), **options), True
+        return label, example(spec.formula(name), world=choice.world, **options), False, choice.world
+    return label, hierarchy_example(subtree(spec, name), world=choice.world, **options), True, choice.world
 
 
 def _as_data(found) -> dict:

@@ -32,25 +32,47 @@ def run(args) -> int:
     from planner.reasoning.hierarchize import hierarchize
 
     file_or_formula(args)
-    world = world_of(args)
-    formula, macros, source = _input(args, world)
-    found = hierarchize(formula, macros=macros, world=world, limits=limits_of(args), source=source)
+    formula, macros, source, choice = _input(args)
+    found = hierarchize(formula, macros=macros, world=choice.world, limits=limits_of(args), source=source)
+    text = with_directive(found.text, choice)
     if args.json:
-        print_json(_as_data(found))
+        print_json({**_as_data(found), "text": text})
     else:
-        print(found.text, end="")
+        print(text, end="")
     return EXIT_OK
 
 
-def _input(args, world):
-    """(formula as written, macros, its name in the header)."""
+def _input(args):
+    """(formula as written, macros, its name in the header, the world's choice): a file's world
+    is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
+    from planner.vocabulary import WorldChoice
+
     if args.formula is not None:
-        return read_formula(args.formula, world), (), f"the formula '{args.formula}'"
+        world = world_of(args)
+        choice = WorldChoice(args.world, "command line" if args.world else "", world)
+        return read_formula(args.formula, world), (), f"the formula '{args.formula}'", choice
     from grammar.flatten import flatten
 
-    spec, _ = read_spec(args.file, args.world)
+    spec, choice = read_spec(args.file, args.world)
     flat = flatten(spec).spec if not spec.is_leaf(spec.root) else spec
-    return flat.definition(flat.root).formula, spec.macros, args.file
+    return flat.definition(flat.root).formula, spec.macros, args.file, choice
+
+
+def with_directive(text: str, choice) -> str:
+    """The proposal with the input's ``@world`` line after its comment header, so the file it
+    is saved as is checked against the same world.
+
+    >>> from planner.vocabulary import WorldChoice
+    >>> print(with_directive("# header\\nroot = F a\\n", WorldChoice("office", "@world")), end="")
+    # header
+    @world office
+    root = F a
+    """
+    if choice.origin != "@world":
+        return text
+    lines = text.splitlines(keepends=True)
+    header = next((k for k, line in enumerate(lines) if not line.startswith("#")), len(lines))
+    return "".join(lines[:header] + [f"@world {choice.value}\n"] + lines[header:])
 
 
 def _as_data(found) -> dict:

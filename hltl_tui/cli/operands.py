@@ -22,8 +22,9 @@ def add_file_or_formula(parser: argparse.ArgumentParser, file_help: str) -> None
 
 def add_world_and_limits(parser: argparse.ArgumentParser, timeout: float) -> None:
     parser.add_argument("--world", metavar="WORLD", type=_non_empty,
-                        help="a world file or bundled world (office): letters are what one robot's "
-                        "step can produce, and propositions must be the world's")
+                        help="a world file or bundled world (office), or none: letters are what one "
+                        "robot's step can produce, and propositions must be the world's (default: a "
+                        "file's @world line)")
     parser.add_argument("--timeout", type=positive_seconds, default=timeout, metavar="S",
                         help=f"stop after S seconds (default {timeout:g})")
     parser.add_argument("--max-states", type=positive_int, default=100_000, metavar="N",

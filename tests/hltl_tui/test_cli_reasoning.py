@@ -57,10 +57,37 @@ def test_no_example_exits_3_with_the_reason(capsys, argv, reason):
 
 
 def test_example_human_output_is_a_timeline(capsys):
-    assert main(["example", "samples/specs/scenario1.hltl"]) == 0
+    assert main(["example", "samples/specs/scenario1.hltl", "--world", "none"]) == 0
     out = capsys.readouterr().out
     assert "phi1_1 (samples/specs/scenario1.hltl): a run that satisfies it, 4 instants" in out
     assert "phi2_1" in out and "{d5, default}" in out
+
+
+def test_a_files_world_line_gives_the_letters_as_the_editor_shows_them(capsys, tmp_path):
+    """`hltl example scenario1.hltl` gave abstract letters (4 instants, {d5, g} at once) while
+    the editor, reading the file's @world office, showed the office's 7-instant run."""
+    assert main(["example", "samples/specs/scenario1.hltl"]) == 0
+    out = capsys.readouterr().out
+    assert "a run that satisfies it in world 'office', 7 instants" in out
+    code, data = run_json(capsys, "example", "samples/specs/flat2.hltl")
+    assert code == 0 and all(len(set(letter) & {"d5", "d7", "d10", "p"}) <= 1 for letter in data["trace"])
+    assert main(["equiv", "--formula", "F (d5 & dd7)", "samples/specs/flat1.hltl"]) == 1
+    assert "unknown proposition 'dd7' in world 'office'" in capsys.readouterr().err
+    other = tmp_path / "abstract.hltl"
+    other.write_text("@world none\nroot = F d5\n", encoding="utf-8")
+    assert main(["equiv", str(other), "samples/specs/flat1.hltl"]) == 1
+    assert "the files name different worlds" in capsys.readouterr().err
+    assert main(["equiv", str(other), "samples/specs/flat1.hltl", "--world", "office"]) == 4
+
+
+def test_hierarchize_keeps_the_files_world_line(capsys, tmp_path):
+    assert main(["hierarchize", "samples/specs/flat1.hltl"]) == 0
+    proposal = capsys.readouterr().out
+    assert "\n@world office\n" in proposal
+    path = tmp_path / "proposal.hltl"
+    path.write_text(proposal, encoding="utf-8")
+    assert main(["check", str(path), "--json"]) == 0
+    assert '"world": "office"' in capsys.readouterr().out  # checked against the input's world
 
 
 def test_example_bad_input(capsys, tmp_path):
@@ -80,7 +107,7 @@ def test_example_bad_input(capsys, tmp_path):
      {"equivalent": False, "witness": [["b"], ["a"]], "satisfied_by": "first", "shortest": True}, 4),
     (["samples/specs/scenario2.hltl", "samples/specs/flat2.hltl"],
      {"equivalent": True, "witness": None, "satisfied_by": None}, 0),
-    (["--formula", "G a -> F b", "samples/specs/flat1.hltl"], None, 4),
+    (["--formula", "G d5 -> F g", "samples/specs/flat1.hltl"], None, 4),
     (["--formula", "F (d5 & d7)", "--formula", "false", "--world", "office"],
      {"equivalent": True, "witness": None, "satisfied_by": None}, 0),
 ])
