@@ -109,12 +109,15 @@ def test_a_broken_world_stops_before_the_app(tmp_path, capsys):
 
 # --- conventions: F1 help, the command palette, quitting from it, exports ---------------
 
-def help_text(app) -> str:
-    from tests.hltl_tui.snapshots import screen_text
+def rendered(renderable) -> str:
+    """A rich renderable as plain text, wide enough that no sentence is folded mid-phrase."""
+    import io
 
-    body = app.screen.query_one("#help-body")
-    body.scroll_end(animate=False)
-    return screen_text(app)
+    from rich.console import Console
+
+    console = Console(width=400, file=io.StringIO(), record=True)
+    console.print(renderable)
+    return console.export_text()
 
 
 def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
@@ -128,7 +131,7 @@ def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
         await pilot.press("f1")
         found["screen"] = app.screen
         found["rows"] = key_rows(app, PLAN, app.mode_screens["plan"])
-        found["text"] = str(app.screen.query_one("#help-text").render())
+        found["text"] = " ".join(rendered(app.screen.query_one("#help-text").content).split())
         await pilot.press("f1")
         found["closed"] = app.screen
 
@@ -136,6 +139,7 @@ def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
     assert isinstance(found["screen"], HelpScreen) and found["screen"].mode == "plan"
     assert found["closed"] is app.mode_screens["plan"]
     assert ("^g", "Plan") in found["rows"] and not any("t∓1" in d for _, d in found["rows"])  # no plan yet
+    assert "Pick a task and press ctrl+g" in found["text"] and "The language" not in found["text"]
 
 
 def test_the_editors_help_has_every_operator_in_every_spelling_the_grammar_accepts():
@@ -202,3 +206,27 @@ def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_th
     run(make_app(Launch(store=str(db))), steps)
     assert main(["study", "export", "--db", str(db), "--csv", str(theirs)]) == 0
     assert ours.read_text() == theirs.read_text() and ours.read_text().count("P-1") == 5
+
+
+def test_the_editors_help_says_how_to_leave_the_text_and_those_keys_do_it(tmp_path):
+    """The ways out of the editor (Escape, shift+tab) were undocumented (issue 15, found 11)."""
+    spec = tmp_path / "s.hltl"
+    spec.write_text("root = F a\n")
+    found = {}
+
+    async def steps(app, pilot):
+        await pilot.pause(0.2)
+        source = app.screen.query_one("#source")
+        source.focus()
+        await pilot.press("escape")
+        found["after escape"] = app.screen.focused
+        await pilot.press("shift+tab")
+        found["after shift+tab"] = app.screen.focused
+        await pilot.press("f1")
+        found["help"] = " ".join(rendered(app.screen.query_one("#help-text").content).split())
+        found["source"] = source
+
+    run(make_app(Launch(spec=str(spec))), steps)
+    assert found["after escape"] is not found["source"] and found["after shift+tab"] is found["source"]
+    assert "Escape leaves the text for the next panel" in found["help"]
+    assert "shift+tab goes back" in found["help"]
