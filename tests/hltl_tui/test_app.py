@@ -120,6 +120,12 @@ def rendered(renderable) -> str:
     return console.export_text()
 
 
+def small_spec(tmp_path):
+    spec = tmp_path / "s.hltl"
+    spec.write_text("root = F a\n")
+    return spec
+
+
 def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
     from hltl_tui.screens.help import HelpScreen, key_rows
     from hltl_tui.keymap import PLAN
@@ -161,8 +167,7 @@ def test_the_palette_lists_every_key_of_the_screen_with_its_key_and_quit_asks_fi
     from hltl_tui.keymap import APP, EDITOR
     from hltl_tui.screens.message import ConfirmDialog
 
-    spec = tmp_path / "s.hltl"
-    spec.write_text("root = F a\n")
+    spec = small_spec(tmp_path)
     found = {}
 
     async def steps(app, pilot):
@@ -210,8 +215,7 @@ def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_th
 
 def test_the_editors_help_says_how_to_leave_the_text_and_those_keys_do_it(tmp_path):
     """The ways out of the editor (Escape, shift+tab) were undocumented (issue 15, found 11)."""
-    spec = tmp_path / "s.hltl"
-    spec.write_text("root = F a\n")
+    spec = small_spec(tmp_path)
     found = {}
 
     async def steps(app, pilot):
