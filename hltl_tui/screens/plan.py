@@ -351,7 +351,8 @@ class PlanScreen(Screen):
             return
         if self._playing:
             self._pause()
-            self._status(f"paused at t = {self._t} · {self._key('plan.play')} plays on")
+            # no instant named: the keys step on while paused, the instant table's title says t
+            self._status(f"paused · {self._key('plan.play')} plays on from the instant shown")
             return
         if self._t >= plan.horizon:
             self._go_to(0)

@@ -207,6 +207,26 @@ def test_space_plays_the_plan_and_pauses_it():
     assert found["paused"] >= 2 and found["later"] == found["paused"]
 
 
+def test_the_status_of_a_paused_plan_never_names_an_instant_it_no_longer_shows():
+    """Paused at t = 5, Home showed t = 0 while the status still said 'paused at t = 5'."""
+    from tests.hltl_tui.test_app_plan import status
+
+    found = {}
+
+    async def steps(app, pilot, seen):
+        await planned(app, pilot, seen)
+        await pilot.press("space")
+        await until(pilot, lambda: app.screen.t >= 2, seconds=5)
+        await pilot.press("space")
+        await pilot.press("home")
+        await pilot.pause()
+        found["t"], found["status"] = app.screen.t, status(app)
+
+    drive(steps, (120, 36))
+    assert found["t"] == 0 and "paused" in found["status"]
+    assert all(int(t) == found["t"] for t in re.findall(r"\bt = (\d+)", found["status"])), found["status"]
+
+
 def test_ctrl_s_saves_the_plan_as_hltl_plan_json_writes_it(tmp_path):
     target = tmp_path / "p.json"
     found = {}
