@@ -191,15 +191,20 @@ def test_robots_past_nine_have_marks_of_their_own():
 
 # --- conventions: play, save, maximise, keys shown only when they work -----------------
 
+async def played_then_paused(app, pilot, seen) -> int:
+    """Plan, play with space until t = 2 at least, pause with space: the instant paused at."""
+    await planned(app, pilot, seen)
+    await pilot.press("space")
+    await until(pilot, lambda: app.screen.t >= 2, seconds=5)
+    await pilot.press("space")
+    return app.screen.t
+
+
 def test_space_plays_the_plan_and_pauses_it():
     found = {}
 
     async def steps(app, pilot, seen):
-        await planned(app, pilot, seen)
-        await pilot.press("space")
-        await until(pilot, lambda: app.screen.t >= 2, seconds=5)
-        await pilot.press("space")
-        paused = app.screen.t
+        paused = await played_then_paused(app, pilot, seen)
         await pilot.pause(0.9)
         found["paused"], found["later"] = paused, app.screen.t
 
@@ -214,10 +219,7 @@ def test_the_status_of_a_paused_plan_never_names_an_instant_it_no_longer_shows()
     found = {}
 
     async def steps(app, pilot, seen):
-        await planned(app, pilot, seen)
-        await pilot.press("space")
-        await until(pilot, lambda: app.screen.t >= 2, seconds=5)
-        await pilot.press("space")
+        await played_then_paused(app, pilot, seen)
         await pilot.press("home")
         await pilot.pause()
         found["t"], found["status"] = app.screen.t, status(app)
