@@ -128,9 +128,11 @@ def _has_distributed() -> bool:
 
 
 def _scale_report(report) -> None:
+    from planner.scale import PLURAL
+
     _table(report.rows)
     for fit in report.growth:
-        print(f"growth against {fit['per']}s: runtime ~ {fit['factor']:.3g} * n^{fit['exponent']:.2f} s; "
+        print(f"growth against {PLURAL[fit['per']]}: runtime ~ {fit['factor']:.3g} * n^{fit['exponent']:.2f} s; "
               f"straight line {1000 * fit['slope_s']:.2f} ms per {fit['per']}")
     print(f"rows: {report.csv}; plots: {', '.join(report.plots)}")
 

@@ -88,3 +88,17 @@ def test_dask_without_the_extra_is_a_usage_error(monkeypatch, capsys):
     monkeypatch.setattr(bench, "_has_distributed", lambda: False)
     assert main(["bench", "scale", "--quick", "--dask", "tcp://nowhere:1"]) == 2
     assert "pip install 'hltl-tui[dask]'" in capsys.readouterr().err
+
+
+def test_the_printed_growth_names_each_axis_in_its_plural(capsys):
+    """It printed 'growth against leafs'."""
+    from types import SimpleNamespace
+
+    from hltl_tui.cli.bench import _scale_report
+
+    fit = dict(factor=0.03, exponent=1.0, slope_s=0.032)
+    growth = [dict(fit, per=per) for per in ("robot", "leaf", "free cell")]
+    _scale_report(SimpleNamespace(rows=[], growth=growth, csv="scale.csv", plots=[]))
+    out = capsys.readouterr().out
+    assert all(f"growth against {axis}:" in out for axis in ("robots", "leaves", "free cells")), out
+    assert "ms per leaf" in out and "leafs" not in out
