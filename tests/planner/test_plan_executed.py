@@ -15,7 +15,7 @@ from grammar import load_spec
 from planner import (PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_heuristics,
                      parse_world, plan, result_json, robots_at)
 
-# flat 1∧2∧3 has no automaton within any budget here (docs/automata.md); all others are planned
+# flat 1∧2∧3's automaton takes minutes (docs/automata.md), past a test's time; all others are planned
 PLANNED = [name for name in bundled_scenarios() if name != "flat123"]
 
 
