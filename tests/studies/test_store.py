@@ -89,9 +89,15 @@ def test_resume_refuses_a_changed_study_file(tmp_path, study):
 
 
 # Seconds between a scripted run's answers when a test stops it half-way: 20 items take 10 s,
-# so the run is still going when the test has seen its first answers (at 0.1 s a busy machine
-# let a whole run finish between the test's look at the database and its signal).
+# so the run is surely still going when the test has seen its first answers.
 SLOW_PACE = 0.5
+
+
+def _as_at_a_terminal() -> None:
+    """ctrl+c interrupts the child as at a terminal: a job started in the background of a
+    non-interactive shell inherits SIGINT ignored, and Python then never raises
+    KeyboardInterrupt (so a CI run started that way saw the run finish, exit 0)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def _wait_for_answers(db, count: int, process, deadline: float = 30.0) -> None:
@@ -142,7 +148,8 @@ def test_ctrl_c_in_a_scripted_run_says_how_to_resume_and_lets_the_session_go(tmp
     db = tmp_path / "s.db"
     process = subprocess.Popen(
         hltl_command("study", "run", "--db", db, "--participant", "K2", "--answers", answers_file,
-                     "--pace", SLOW_PACE), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                     "--pace", SLOW_PACE), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        preexec_fn=_as_at_a_terminal)
     try:
         _wait_for_answers(db, 2, process)
     finally:
