@@ -64,8 +64,11 @@ class Diagnostic:
         return f"{self.file}:{self.line}:{self.column}"
 
     def render(self) -> str:
-        """``file:line:col: error: message`` plus the line and a caret under the column."""
+        """``file:line:col: error: message`` plus the line and a caret under the column; a
+        warning names its kind at the end, as compilers do (``... [redundant-conjunct]``)."""
         text = f"{self.location()}: {self.severity}: {self.message}"
+        if self.kind is not None:
+            text += f" [{self.kind}]"
         if self.source_line and self.line > 0:
             caret = " " * max(self.column - 1, 0) + "^"
             text += f"\n    {self.source_line.rstrip()}\n    {caret}"

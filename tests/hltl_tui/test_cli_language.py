@@ -52,6 +52,7 @@ def test_check_shows_semantic_warnings_without_changing_ok_or_the_exit_code(tmp_
     shown = hltl("check", "--world", "office", str(path))
     assert shown.returncode == 0 and "✓" in shown.stdout
     assert f"{path}:3:1: warning: no trace the world 'office' can produce satisfies 'b'" in shown.stderr
+    assert "[unsatisfiable-in-world]\n" in shown.stderr  # the kind named, as in --json and the editor
     assert "    b = F (d5 & d7)\n    ^" in shown.stderr
 
 
