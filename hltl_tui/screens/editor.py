@@ -371,7 +371,8 @@ class EditorScreen(MeaningAids, Screen):
         for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
             panel.set_class(True, "-stale")  # until this text's figures arrive
         self.show_run()
-        verdict = "ok" if message.analysis.ok else f"{len(message.analysis.diagnostics)} problem(s)"
+        count = len(message.analysis.diagnostics)
+        verdict = "ok" if message.analysis.ok else f"{count} problem{'s' * (count != 1)}"
         self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
                      + (" · sizing automata…" if message.analysis.ok else ""))
 

@@ -7,6 +7,8 @@ once focused) and says in its bottom border how many are below what it shows.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from textual.containers import VerticalScroll
 from textual.widgets import Static
 
@@ -57,17 +59,20 @@ class ProblemsPanel(VerticalScroll, can_focus=True):
         self._say_what_is_below()
 
     def _say_what_is_below(self) -> None:
-        """``… and N more`` in the bottom border for the problems not wholly in view."""
+        """In the bottom border: ``… and N more`` for the problems wholly below the view, or
+        that the one the view cuts goes on (it said '… and 1 more' of the only problem)."""
         bottom = self.scroll_offset.y + self.scrollable_content_region.height
-        below = sum(1 for line in self.query(".-error, .-warning")
-                    if line.virtual_region.bottom > bottom)
-        self.border_subtitle = f"… and {below} more (scroll, or F8)" if below else ""
+        regions = [line.virtual_region for line in self.query(".-error, .-warning")]
+        below = sum(1 for region in regions if region.y >= bottom)
+        cut = any(region.y < bottom < region.bottom for region in regions)
+        self.border_subtitle = f"… and {below} more (scroll, or F8)" if below else \
+            "… (scroll for the rest)" if cut else ""
 
 
 def _rendered(diagnostic) -> str:
     """``line:column: error: message`` and the line with a caret (the file is the one on screen);
     a warning names its kind: ``warning (skipped):`` says a check met its budget."""
-    text = diagnostic.render()
+    text = replace(diagnostic, kind=None).render()  # the kind goes up front here, not at the end
     if diagnostic.kind:
         text = text.replace(": warning: ", f": warning ({diagnostic.kind}): ", 1)
     return text.replace(f"{diagnostic.file}:", "", 1) if diagnostic.line > 0 else text

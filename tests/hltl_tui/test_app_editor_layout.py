@@ -86,6 +86,23 @@ def test_every_problem_can_be_reached_by_scrolling_and_a_cut_list_says_how_many_
     assert "ofice" in seen["bottom"]  # the sixth problem, once scrolled to
 
 
+def test_one_problem_taller_than_the_panel_is_not_counted_as_one_more(tmp_path):
+    """At 80x24 the only problem, cut by the panel's rows, read '… and 1 more' under it."""
+    path = tmp_path / "one.hltl"
+    path.write_text((ROOT / "samples/specs/scenario1.hltl").read_text() + "\nextra = F (d10 & X dispose)\n")
+    seen = {}
+
+    async def steps(app, pilot):
+        await until(pilot, lambda: "1 problem" in status(app), "the one problem")
+        await pilot.pause()
+        panel = app.screen.query_one("#problems")
+        seen["cut"] = panel.virtual_size.height > panel.scrollable_content_region.height
+        seen["border"] = panel.border_subtitle
+
+    drive(Launch(spec=str(path)), steps, size=(80, 24))
+    assert seen == {"cut": True, "border": "… (scroll for the rest)"}
+
+
 def test_f10_gives_the_problems_panel_the_whole_screen_at_80x24(tmp_path):
     """Maximised, the panel kept its 5 rows (its height in the layout) in a screen of 24."""
     path = tmp_path / "six.hltl"
