@@ -15,6 +15,7 @@ database at all.
 
 from __future__ import annotations
 
+import re
 from contextlib import contextmanager
 
 from grammar.errors import Diagnostic
@@ -22,7 +23,7 @@ from grammar.errors import Diagnostic
 from studies.model import StudyError
 
 __all__ = ["Database", "StoreUnavailable", "StoreConflict", "open_database", "is_url", "SCHEMA",
-           "SCHEMA_VERSION", "TABLES", "shown_target"]
+           "SCHEMA_VERSION", "TABLES", "shown_target", "hide_password"]
 
 SCHEMA_VERSION = 3  # 2: claims; 3: recruitment
 TABLES = ("studies", "participants", "sessions", "answers")  # every version has these
@@ -67,17 +68,25 @@ def is_url(target: str) -> bool:
 
 
 def shown_target(target: str) -> str:
-    """The target as messages show it: a URL without its password."""
+    """The target as messages show it: a URL without its password (also a malformed URL).
+
+    >>> shown_target("postgresql://ann:pw@db:5432/study")
+    'postgresql://ann:***@db:5432/study'
+    >>> shown_target("postgresql://ann:pw@[::1/study")
+    'postgresql://ann:***@[::1/study'
+    """
     if not is_url(target):
         return str(target)
-    from urllib.parse import urlsplit, urlunsplit
+    return _PASSWORD.sub(r"\1:***@", str(target), count=1)
 
-    parts = urlsplit(str(target))
-    if parts.password is None:
-        return str(target)
-    host = parts.hostname or ""
-    netloc = f"{parts.username}:***@{host}" + (f":{parts.port}" if parts.port else "")
-    return urlunsplit(parts._replace(netloc=netloc))
+
+def hide_password(text: str, target: str) -> str:
+    """``text`` (a driver's message, which may quote the URL) with the URL's password hidden."""
+    return text.replace(str(target), shown_target(target))
+
+
+# scheme://user:password@ ; the user info runs to the last '@' before the path, as urlsplit reads it
+_PASSWORD = re.compile(r"^(postgres(?:ql)?://[^:/?#@]*):[^/?#]*@")
 
 
 class Database:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from grammar.errors import Diagnostic
 
 from studies.database import (SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable,
-                              shown_target)
+                              hide_password, shown_target)
 from studies.model import StudyError
 
 __all__ = ["PostgresDatabase"]
@@ -42,7 +42,8 @@ class PostgresDatabase(Database):
             connection = psycopg.connect(self.target, autocommit=True, row_factory=dict_row,
                                          connect_timeout=10)
         except psycopg.Error as error:
-            raise StudyError(Diagnostic(f"cannot connect to the database: {_first_line(error)}",
+            why = hide_password(_first_line(error), self.target)  # psycopg may quote the URL
+            raise StudyError(Diagnostic(f"cannot connect to the database: {why}",
                                         shown_target(self.target))) from None
         if not self.create:
             connection.execute("SET default_transaction_read_only = on")

@@ -127,6 +127,15 @@ def test_database_errors(tmp_path):
     assert "no participant 'P9'" in resume.stderr
 
 
+@pytest.mark.parametrize("url", ["postgresql://ann:s3cret@[::1/study", "postgresql://ann:s3cret@localhost:abc/study",
+                                 "postgresql://ann:s3cret@localhost/study?sslmode=nonsense"])
+def test_a_malformed_database_url_is_one_line_and_keeps_its_password_hidden(url):
+    for command in (("study", "analyze"), ("study", "status"), ("study", "run", "--participant", "P1")):
+        result = hltl(*command, "--db", url, check_rc=1)
+        _no_traceback(result)
+        assert "ann:***@" in result.stderr and "s3cret" not in result.stdout + result.stderr
+
+
 def test_usage_errors_exit_2(tmp_path):
     assert hltl("study", "run", "--db", tmp_path / "d.db", "--resume", "A", "--seed", 3,
                 check_rc=2).stderr
