@@ -8,9 +8,11 @@ about.
 
 from __future__ import annotations
 
+import argparse
 import sys
 
-from hltl_tui.cli.common import DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error
+from hltl_tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error,
+                                 whole_number)
 
 SUMMARY = "serve a study to participants' browsers"
 DETAILS = "Serve the participant's screen of a study in browsers."
@@ -26,12 +28,26 @@ def arguments(parser) -> None:
     study.add_argument("--db", required=True, metavar="DB", help=DB_HELP + " (created if missing)")
     study.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, "
                        "this machine only)")
-    study.add_argument("--port", type=positive_int, default=8000, help="port (default 8000)")
-    study.add_argument("--public-url", metavar="URL",
+    study.add_argument("--port", type=whole_number(1, 65535), default=8000, help="port (default 8000)")
+    study.add_argument("--public-url", type=_public_url, metavar="URL",
                        help="the address participants use, if not http://HOST:PORT (a proxy in front)")
     study.add_argument("--max-sessions", type=positive_int, default=30, metavar="N",
                        help="at most N participants' apps at once; more get 'try again in a minute' (default 30)")
     study.set_defaults(handler=_serve)
+
+
+def _public_url(text: str) -> str:
+    """The address participants' links start with: the page's websocket is derived from it."""
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(text)
+        parts.port  # noqa: B018 - a port that is not a number raises here
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"not a URL: {text!r} ({error})") from None
+    if parts.scheme not in ("http", "https") or not parts.hostname or parts.query or parts.fragment:
+        raise argparse.ArgumentTypeError(f"give the address as http:// or https://HOST[:PORT][/PATH], not {text!r}")
+    return text
 
 
 def _serve(args) -> int:

@@ -145,6 +145,14 @@ def test_a_host_other_than_loopback_is_warned_about(served):
     assert "cannot listen on 192.0.2.1:8000" in result.stderr  # a documentation address: not this machine
 
 
+@pytest.mark.parametrize("args, words", [(("--port", "99999"), "must be at most 65535"),
+                                         (("--public-url", "example.org/study"), "http:// or https://")])
+def test_a_port_or_public_url_that_cannot_work_is_a_usage_error(served, args, words):
+    study, db = served
+    result = hltl("serve", "study", study, "--db", db, *args, check_rc=2)
+    assert words in result.stderr and "Traceback" not in result.stderr and "serving" not in result.stdout
+
+
 def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_its_end(served):
     study, db = served
 
