@@ -22,7 +22,8 @@ import aiohttp
 from tests.studies.conftest import ENV, hltl_command
 from tests.studies.fixtures import MINIMAL
 
-__all__ = ["Server", "Visitor", "free_port", "app_processes", "alive", "AnswerWatch", "SERVED_STUDY", "ITEMS"]
+__all__ = ["Server", "Visitor", "free_port", "app_processes", "alive", "AnswerWatch", "read_answers", "SERVED_STUDY",
+           "ITEMS"]
 
 # The served tests' study: the studies tests' minimal one (consent, then items that option 1
 # answers, nothing after), with a completion code and an attention check.
@@ -171,11 +172,40 @@ class Visitor:
             self._reader.cancel()
 
 
+ANSWERS = "SELECT participant, item, answer, seconds, answered_at FROM answers ORDER BY id"
+
+
+def read_answers(db) -> list[tuple]:
+    """Every answer committed so far (participant, item, answer, seconds, answered_at), in the
+    order recorded, read-only; none while the database is not there yet.  ``db``: an SQLite
+    file, read with sqlite3 itself (no store between the poll and the file), or a
+    ``postgresql://`` URL."""
+    from studies.database import is_url, open_database
+    from studies.model import StudyError
+
+    if is_url(str(db)):
+        try:
+            database = open_database(str(db), create=False)
+        except StudyError:  # the server has not made the tables yet
+            return []
+        try:
+            return [tuple(row.values()) for row in database.all(ANSWERS)]
+        finally:
+            database.close()
+    if not Path(db).exists():
+        return []
+    try:
+        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=5) as connection:
+            return connection.execute(ANSWERS).fetchall()
+    except sqlite3.Error:
+        return []
+
+
 class AnswerWatch:
     """Polls the study database (read-only, every ``every`` s) and notes when each answer
     first became visible: the moment another connection could read it, committed."""
 
-    def __init__(self, db: Path, every: float = 0.025):
+    def __init__(self, db, every: float = 0.025):
         self.db, self.every = db, every
         self.seen: dict[tuple[str, str], float] = {}  # (participant, item) -> wall time seen
         self.rows: dict[tuple[str, str], tuple] = {}
@@ -199,14 +229,7 @@ class AnswerWatch:
             await asyncio.sleep(self.every)
 
     def _read(self) -> list[tuple]:
-        if not self.db.exists():
-            return []
-        try:
-            with sqlite3.connect(f"file:{self.db}?mode=ro", uri=True, timeout=5) as connection:
-                return connection.execute("SELECT participant, item, answer, seconds, answered_at "
-                                          "FROM answers").fetchall()
-        except sqlite3.Error:
-            return []
+        return read_answers(self.db)
 
     def count(self, code: str) -> int:
         return sum(1 for participant, _ in self.seen if participant == code)

@@ -6,7 +6,6 @@ from __future__ import annotations
 import asyncio
 import json
 import os
-import sqlite3
 import statistics
 import time
 
@@ -15,7 +14,7 @@ import pytest
 
 from studies.store import Store
 
-from tests.hltl_tui.served import ITEMS, AnswerWatch, Server, Visitor, alive, SERVED_STUDY
+from tests.hltl_tui.served import ITEMS, SERVED_STUDY, AnswerWatch, Server, Visitor, alive, read_answers
 from tests.studies.conftest import hltl
 
 SETTLE = 0.45  # a little over the participant screen's 0.3 s: keys sooner are taken as a double press
@@ -26,6 +25,16 @@ def served(tmp_path):
     study = tmp_path / "served.yaml"
     study.write_text(SERVED_STUDY, encoding="utf-8")
     return study, tmp_path / "served.db"
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def served_either(request, served):
+    """The served study over each kind of store: an SQLite file, a real PostgreSQL server's
+    database (several serving machines can share one)."""
+    study, db = served
+    if request.param == "postgresql":
+        db = request.getfixturevalue("postgres_cluster").new_database()
+    return study, db
 
 
 def run(coroutine, timeout: float):
@@ -76,9 +85,7 @@ def _last(watch: AnswerWatch, code: str):
 
 
 def stored(db) -> list[tuple]:
-    with sqlite3.connect(db) as connection:
-        return connection.execute("SELECT participant, item, answer, seconds, answered_at FROM answers "
-                                  "ORDER BY id").fetchall()
+    return read_answers(db)
 
 
 def statuses(db) -> dict[str, str]:
@@ -153,8 +160,8 @@ def test_a_port_or_public_url_that_cannot_work_is_a_usage_error(served, args, wo
     assert words in result.stderr and "Traceback" not in result.stderr and "serving" not in result.stdout
 
 
-def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_its_end(served):
-    study, db = served
+def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_its_end(served_either):
+    study, db = served_either
 
     async def visits(http):
         async with AnswerWatch(db) as watch:

@@ -48,19 +48,10 @@ def answers_file(tmp_path, study):
     return path
 
 
-@pytest.fixture(scope="session")
-def postgres_cluster():
-    """One PostgreSQL server for the whole run (started on first use, removed at the end)."""
-    from tests.studies.postgres import cluster_or_skip
-
-    cluster = cluster_or_skip()
-    yield cluster
-    cluster.stop()
-
-
 @pytest.fixture(params=["sqlite", "postgresql"])
 def store_target(request, tmp_path):
-    """A fresh, empty study database of each kind: an SQLite path, a PostgreSQL URL."""
+    """A fresh, empty study database of each kind: an SQLite path, a PostgreSQL URL
+    (``postgres_cluster`` is in tests/conftest.py: the served-study tests use it too)."""
     if request.param == "sqlite":
         return str(tmp_path / "study.db")
     return request.getfixturevalue("postgres_cluster").new_database()
