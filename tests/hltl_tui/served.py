@@ -128,6 +128,7 @@ class Visitor:
         self.code = None
         self.socket = None
         self.screen = bytearray()  # everything the app sent (escape sequences and text)
+        self.said: list = []  # textual-serve's own messages to the page (["open_url", {...}], ...)
         self._reader = None
 
     async def open(self, *, timeout: float = 60) -> "Visitor":
@@ -147,6 +148,8 @@ class Visitor:
         async for message in self.socket:
             if message.type == aiohttp.WSMsgType.BINARY:
                 self.screen.extend(message.data)
+            elif message.type == aiohttp.WSMsgType.TEXT:
+                self.said.append(message.json())
 
     def shows(self, words: str) -> bool:
         return words.encode() in self.screen

@@ -176,6 +176,10 @@ def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_i
                 again = await Visitor(http, link).open()
                 await take_part(again, watch, [])
                 await again.until(lambda: again.shows("C0MPL3TE"))  # the completion code
+                await asyncio.sleep(SETTLE)
+                await again.press("\r")  # the button back to the panel has the focus: the browser opens it
+                await again.until(lambda: ["open_url", {"url": "https://panel.example/done", "new_tab": True}]
+                                  in again.said)
                 await again.close()
                 back = await Visitor(http, link).open()  # a finished code: its end again
                 await back.until(lambda: back.shows("C0MPL3TE"))
