@@ -344,8 +344,16 @@ def test_copy_between_sqlite_and_postgresql_prints_matching_counts_and_checksums
     there = hltl("study", "copy", "--from", db, "--to", url)
     assert "answers: 40 rows" in there.stdout and "every table's count and checksum match" in there.stdout
     hltl("study", "copy", "--from", url, "--to", back)
-    assert json.loads(hltl("study", "analyze", "--db", back, "--json").stdout) == \
-        json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    report = json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    assert json.loads(hltl("study", "analyze", "--db", back, "--json").stdout) == report
+    assert json.loads(hltl("study", "analyze", "--db", url, "--json").stdout) == report  # read in place
+    exported = {}
+    for name, target in (("sqlite", db), ("postgresql", url)):
+        hltl("study", "export", "--db", target, "--csv", tmp_path / f"{name}.csv")
+        exported[name] = (tmp_path / f"{name}.csv").read_text(encoding="utf-8")
+    assert exported["sqlite"] == exported["postgresql"] and exported["sqlite"].count("\n") == 41
+    assert hltl("study", "status", "--db", url, "--json").stdout == hltl("study", "status", "--db", db,
+                                                                          "--json").stdout
     again = hltl("study", "copy", "--from", db, "--to", url, check_rc=1)
     assert "already holds sessions" in again.stderr
     _no_traceback(again)
