@@ -78,11 +78,12 @@ def wait(page, condition, what: str, timeout: float = 60.0):
     raise AssertionError(f"not seen within {timeout} s: {what}")  # pragma: no cover
 
 
-def answers(db) -> list[tuple[str, str]]:
+def answers(db) -> list[tuple[str, str, str | None]]:
+    """(item, answer, the form a preference item showed first) of every answer, in order."""
     if not Path(db).exists():
         return []
     with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as connection:
-        return connection.execute("SELECT item, answer FROM answers ORDER BY id").fetchall()
+        return connection.execute("SELECT item, answer, first FROM answers ORDER BY id").fetchall()
 
 
 def test_a_participant_answers_in_chromium_reloads_mid_study_and_resumes(tmp_path):
@@ -142,7 +143,8 @@ def test_a_participant_answers_in_chromium_reloads_mid_study_and_resumes(tmp_pat
             browser.close()
     given = answers(db)
     assert len(given) == 3 and given[0][0] == "pref" and given[1][0].startswith("obj.")
-    assert given[0][1] in ("standard", "hierarchical") and given[1][1] == "0" and given[2][1] == "0"
+    shown_second = {"standard": "hierarchical", "hierarchical": "standard"}[given[0][2]]
+    assert given[0][1] == shown_second and given[1][1] == "0" and given[2][1] == "0"  # key 2, click 1, key 1
     from PIL import Image
 
     with Image.open(shot) as image:
