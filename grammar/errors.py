@@ -67,8 +67,8 @@ class Diagnostic:
         """``file:line:col: error: message`` plus the line and a caret under the column."""
         text = f"{self.location()}: {self.severity}: {self.message}"
         if self.source_line and self.line > 0:
-            caret = " " * max(self.column - 1, 0) + "^"
-            text += f"\n    {self.source_line.rstrip()}\n    {caret}"
+            shown, at = _excerpt(self.source_line.rstrip(), max(self.column - 1, 0))
+            text += f"\n    {shown}\n    {' ' * at}^"
         return text
 
     def as_dict(self) -> dict:
@@ -78,6 +78,21 @@ class Diagnostic:
         if self.kind is not None:
             found.update(spec=self.spec, kind=self.kind)
         return found
+
+
+EXCERPT = 100  # characters of a long source line shown around the column (a JSON file is one line)
+
+
+def _excerpt(line: str, at: int) -> tuple[str, int]:
+    """``line``, or the window of it around index ``at`` with '...' where it is cut; and where
+    ``at`` falls in what is shown."""
+    if len(line) <= EXCERPT:
+        return line, at
+    start = min(max(at - EXCERPT // 2, 0), len(line) - EXCERPT)
+    shown = line[start:start + EXCERPT]
+    before = "..." if start > 0 else ""
+    after = "..." if start + EXCERPT < len(line) else ""
+    return before + shown + after, at - start + len(before)
 
 
 class HltlError(Exception):

@@ -81,3 +81,18 @@ def test_a_key_can_be_pointed_at_as_well_as_its_value():
     doc = load_yaml("editor.sav:\n  ctrl+w\n", "keys.yaml", HltlError)
     assert doc.position(("editor.sav",), key=True) == (1, 1)
     assert doc.position(("editor.sav",)) == (2, 3)
+
+
+def test_a_long_source_line_is_shown_around_its_column_not_whole():
+    """A JSON file read as a study is one line of 900 characters: every error printed it whole
+    (eight screen rows each); the excerpt is a window around the column, the caret under it."""
+    from grammar.errors import Diagnostic
+
+    line = "".join(f'"key{k}": {{"answer": 1}}, ' for k in range(40))
+    column = line.index('"key30"') + 1
+    head, shown, caret = Diagnostic("unknown key", "f.json", 1, column, line).render().splitlines()
+    assert head == f"f.json:1:{column}: error: unknown key"
+    assert len(shown) <= 4 + 110 and shown.startswith("    ...") and shown.endswith("...")
+    assert shown[caret.index("^"):].startswith('"key30"')
+    short = Diagnostic("bad", "f", 1, 3, "ab cd").render().splitlines()
+    assert short[1:] == ["    ab cd", "      ^"]  # a short line as it was
