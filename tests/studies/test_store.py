@@ -237,27 +237,6 @@ def test_a_silent_window_is_taken_over_and_its_later_answers_are_refused(tmp_pat
     assert [row[1:4] for row in _rows(db)] == [("task1", "hierarchical", 4.0)]
 
 
-@pytest.mark.parametrize("then", ["closes", "declines"])
-def test_a_taken_over_window_stays_refused_after_the_other_window_lets_go(tmp_path, study, then):
-    from studies.claims import SessionInUse
-
-    db = tmp_path / "s.db"
-    with Store(db) as first:
-        record, mine = runner.start(first, study, code="P6", seed=1)
-        _past_pages(mine)
-        silence_claims(db, 3600)
-        with Store(db) as second:
-            theirs_record, theirs = runner.resume(second, study, "P6")
-            if then == "declines":
-                second.finish(theirs_record, "declined")
-        with pytest.raises(SessionInUse, match="taken over by another window"):
-            runner.give(first, record, mine, "standard", seconds=3)
-        with pytest.raises(SessionInUse):
-            first.finish(record)  # a declined session is never flipped to completed
-        assert first.session("P6").status == ("declined" if then == "declines" else "running")
-    assert _rows(db) == []
-
-
 def test_a_killed_process_not_yet_reaped_does_not_hold_its_claim():
     from studies.claims import _process_runs
 

@@ -91,6 +91,25 @@ def test_a_session_is_held_by_one_window_and_taken_over_only_when_it_falls_silen
         assert reader.held_elsewhere() == set()  # closing let go
 
 
+@pytest.mark.parametrize("then", ["closes", "declines"])
+def test_a_taken_over_window_stays_refused_after_the_other_window_lets_go(store_target, minimal, then):
+    with Store(store_target) as first:
+        record, mine = runner.start(first, minimal, code="P6", seed=1)
+        past_pages(mine)
+        silence(store_target, 3600)
+        with Store(store_target) as second:
+            theirs_record, theirs = runner.resume(second, minimal, "P6")
+            if then == "declines":
+                second.finish(theirs_record, "declined")
+        with pytest.raises(SessionInUse, match="taken over by another window"):
+            runner.give(first, record, mine, "standard", seconds=3)
+        with pytest.raises(SessionInUse):
+            first.finish(record)  # a declined session is never flipped to completed
+        assert first.session("P6").status == ("declined" if then == "declines" else "running")
+    with Store(store_target, create=False) as reader:
+        assert reader.answers() == []
+
+
 def test_claims_are_renewed_by_the_heartbeat(store_target, minimal, monkeypatch):
     monkeypatch.setattr(Store, "renew_seconds", 0.05)
     with Store(store_target) as store, Store(store_target, create=False) as reader:
