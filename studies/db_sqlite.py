@@ -20,12 +20,14 @@ from studies.model import StudyError
 __all__ = ["SqliteDatabase"]
 
 BUSY_SECONDS = 30.0
+SIDE_FILES = {"-wal": "write-ahead log", "-shm": "shared-memory index", "-journal": "rollback journal"}
 
 
 class SqliteDatabase(Database):
     kind = "sqlite"
 
     def connect(self) -> sqlite3.Connection:
+        self._refuse_sqlites_own_file()
         if self.create:
             target, uri = self.target, False
         else:
@@ -37,6 +39,20 @@ class SqliteDatabase(Database):
             raise StudyError(Diagnostic(f"cannot open the database: {error}", self.target)) from None
         connection.row_factory = sqlite3.Row
         return connection
+
+    def _refuse_sqlites_own_file(self) -> None:
+        """``x.db-wal``, ``-shm`` and ``-journal`` are SQLite's files beside ``x.db`` (a shell
+        completes to them): a database made there is overwritten or deleted as x.db's own."""
+        name = Path(self.target).name
+        suffix = next((s for s in SIDE_FILES if name.endswith(s) and len(name) > len(s)), None)
+        if suffix is None:
+            return
+        main = Path(self.target).with_name(name[:-len(suffix)])
+        why = (f"is where SQLite keeps {main.name}'s {SIDE_FILES[suffix]}, not a database: give {main.name} "
+               "itself or a new name" if main.exists() else
+               f"the name ends in {suffix}, which SQLite keeps for another database's {SIDE_FILES[suffix]}: "
+               "choose another name")
+        raise StudyError(Diagnostic(why, self.target))
 
     def _reader_uri(self) -> str:
         file = Path(self.target)

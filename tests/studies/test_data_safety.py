@@ -159,6 +159,28 @@ def test_a_writer_refuses_another_programs_database_too(tmp_path, answers_file):
     assert digest(db) == before
 
 
+@pytest.mark.parametrize("suffix", ["-wal", "-shm", "-journal"])
+def test_no_database_is_made_in_the_file_sqlite_keeps_beside_another(finished_db, tmp_path, answers_file, suffix):
+    """A shell completes 'victim.db' to 'victim.db-wal' too.  A run (or a copy) into that file made a
+    study database there, which SQLite then overwrote or deleted as victim.db's own log: every
+    answer of the run gone, after "study completed" and exit 0."""
+    holder = sqlite3.connect(finished_db)  # a window has the study open: its empty log is there
+    holder.execute("SELECT COUNT(*) FROM answers").fetchone()
+    try:
+        target = Path(f"{finished_db}{suffix}")
+        before = target.read_bytes() if target.exists() else None
+        for command in (("run", "--participant", "B", "--answers", answers_file), ("copy", "--from", finished_db)):
+            where = ("--to",) if command[0] == "copy" else ("--db",)
+            result = hltl("study", *command, *where, target, check_rc=1)
+            assert f"is where SQLite keeps {finished_db.name}'s" in result.stderr, result.stderr
+            assert (target.read_bytes() if target.exists() else None) == before
+        fresh = hltl("study", "run", "--db", tmp_path / f"new.db{suffix}", "--participant", "C",
+                     "--answers", answers_file, check_rc=1)
+        assert "ends in " + suffix in fresh.stderr and not (tmp_path / f"new.db{suffix}").exists()
+    finally:
+        holder.close()
+
+
 def test_a_reader_changes_neither_version_nor_journal_of_a_study_database(finished_db):
     with sqlite3.connect(finished_db) as connection:
         connection.execute("PRAGMA journal_mode = DELETE")  # as a copy made by another tool may be
