@@ -24,6 +24,8 @@ def refuse_overwriting(paths, store: Store, force: bool) -> None:
     path is spelt), and existing files unless ``force``: a reader never destroys data."""
     protected = [path for path in store.files() if path.exists()]
     for path in map(Path, paths):
+        if path.parent.exists() and not path.parent.is_dir():  # --figures naming a file
+            raise StudyError(Diagnostic("is a file, not a folder", str(path.parent)))
         if path.is_dir():
             raise StudyError(Diagnostic("is a folder; name a file", str(path)))
         if Path(os.path.realpath(path)) in store.files() or (

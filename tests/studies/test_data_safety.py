@@ -66,6 +66,12 @@ def test_figures_refuse_to_write_over_the_database(tmp_path, answers_file):
     assert "is the study database" in result.stderr and digest(db) == before
 
 
+def test_figures_given_a_file_for_their_folder_say_so_before_the_analysis(finished_db):
+    result = hltl("study", "analyze", "--db", finished_db, "--figures", finished_db, check_rc=1)
+    assert f"{finished_db}: error: is a file, not a folder" in result.stderr  # it said "File exists"
+    assert "participants:" not in result.stdout
+
+
 def test_outputs_never_replace_an_existing_file_without_force(finished_db, tmp_path):
     csv_file, figures = tmp_path / "answers.csv", tmp_path / "figs"
     csv_file.write_text("keep me\n")
