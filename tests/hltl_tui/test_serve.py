@@ -6,7 +6,6 @@ from __future__ import annotations
 import asyncio
 import json
 import os
-import sqlite3
 import statistics
 import time
 
@@ -15,7 +14,7 @@ import pytest
 
 from studies.store import Store
 
-from tests.hltl_tui.served import ITEMS, AnswerWatch, Server, Visitor, alive, SERVED_STUDY
+from tests.hltl_tui.served import ITEMS, SERVED_STUDY, AnswerWatch, Server, Visitor, alive, read_answers
 from tests.studies.conftest import hltl
 
 SETTLE = 0.45  # a little over the participant screen's 0.3 s: keys sooner are taken as a double press
@@ -26,6 +25,16 @@ def served(tmp_path):
     study = tmp_path / "served.yaml"
     study.write_text(SERVED_STUDY, encoding="utf-8")
     return study, tmp_path / "served.db"
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def served_either(request, served):
+    """The served study over each kind of store: an SQLite file, a real PostgreSQL server's
+    database (several serving machines can share one)."""
+    study, db = served
+    if request.param == "postgresql":
+        db = request.getfixturevalue("postgres_cluster").new_database()
+    return study, db
 
 
 def run(coroutine, timeout: float):
@@ -76,9 +85,7 @@ def _last(watch: AnswerWatch, code: str):
 
 
 def stored(db) -> list[tuple]:
-    with sqlite3.connect(db) as connection:
-        return connection.execute("SELECT participant, item, answer, seconds, answered_at FROM answers "
-                                  "ORDER BY id").fetchall()
+    return read_answers(db)
 
 
 def statuses(db) -> dict[str, str]:
@@ -145,8 +152,16 @@ def test_a_host_other_than_loopback_is_warned_about(served):
     assert "cannot listen on 192.0.2.1:8000" in result.stderr  # a documentation address: not this machine
 
 
-def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_its_end(served):
+@pytest.mark.parametrize("args, words", [(("--port", "99999"), "must be at most 65535"),
+                                         (("--public-url", "example.org/study"), "http:// or https://")])
+def test_a_port_or_public_url_that_cannot_work_is_a_usage_error(served, args, words):
     study, db = served
+    result = hltl("serve", "study", study, "--db", db, *args, check_rc=2)
+    assert words in result.stderr and "Traceback" not in result.stderr and "serving" not in result.stdout
+
+
+def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_its_end(served_either):
+    study, db = served_either
 
     async def visits(http):
         async with AnswerWatch(db) as watch:
@@ -161,6 +176,10 @@ def test_a_reload_takes_over_a_second_tab_is_refused_and_a_finished_code_shows_i
                 again = await Visitor(http, link).open()
                 await take_part(again, watch, [])
                 await again.until(lambda: again.shows("C0MPL3TE"))  # the completion code
+                await asyncio.sleep(SETTLE)
+                await again.press("\r")  # the button back to the panel has the focus: the browser opens it
+                await again.until(lambda: ["open_url", {"url": "https://panel.example/done", "new_tab": True}]
+                                  in again.said)
                 await again.close()
                 back = await Visitor(http, link).open()  # a finished code: its end again
                 await back.until(lambda: back.shows("C0MPL3TE"))

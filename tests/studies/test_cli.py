@@ -127,6 +127,15 @@ def test_database_errors(tmp_path):
     assert "no participant 'P9'" in resume.stderr
 
 
+@pytest.mark.parametrize("url", ["postgresql://ann:s3cret@[::1/study", "postgresql://ann:s3cret@localhost:abc/study",
+                                 "postgresql://ann:s3cret@localhost/study?sslmode=nonsense"])
+def test_a_malformed_database_url_is_one_line_and_keeps_its_password_hidden(url):
+    for command in (("study", "analyze"), ("study", "status"), ("study", "run", "--participant", "P1")):
+        result = hltl(*command, "--db", url, check_rc=1)
+        _no_traceback(result)
+        assert "ann:***@" in result.stderr and "s3cret" not in result.stdout + result.stderr
+
+
 def test_usage_errors_exit_2(tmp_path):
     assert hltl("study", "run", "--db", tmp_path / "d.db", "--resume", "A", "--seed", 3,
                 check_rc=2).stderr
@@ -335,8 +344,16 @@ def test_copy_between_sqlite_and_postgresql_prints_matching_counts_and_checksums
     there = hltl("study", "copy", "--from", db, "--to", url)
     assert "answers: 40 rows" in there.stdout and "every table's count and checksum match" in there.stdout
     hltl("study", "copy", "--from", url, "--to", back)
-    assert json.loads(hltl("study", "analyze", "--db", back, "--json").stdout) == \
-        json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    report = json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
+    assert json.loads(hltl("study", "analyze", "--db", back, "--json").stdout) == report
+    assert json.loads(hltl("study", "analyze", "--db", url, "--json").stdout) == report  # read in place
+    exported = {}
+    for name, target in (("sqlite", db), ("postgresql", url)):
+        hltl("study", "export", "--db", target, "--csv", tmp_path / f"{name}.csv")
+        exported[name] = (tmp_path / f"{name}.csv").read_text(encoding="utf-8")
+    assert exported["sqlite"] == exported["postgresql"] and exported["sqlite"].count("\n") == 41
+    assert hltl("study", "status", "--db", url, "--json").stdout == hltl("study", "status", "--db", db,
+                                                                          "--json").stdout
     again = hltl("study", "copy", "--from", db, "--to", url, check_rc=1)
     assert "already holds sessions" in again.stderr
     _no_traceback(again)
