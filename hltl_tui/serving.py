@@ -44,7 +44,7 @@ STOP_SECONDS = 15.0  # how long an old process may take to stop before the new o
 PAGE = """<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{title}</title>
 <meta name="viewport" content="width=device-width, initial-scale=1">
-<link rel="stylesheet" href="/static/css/xterm.css"><script src="/static/js/textual.js"></script>
+<link rel="stylesheet" href="static/css/xterm.css"><script src="static/js/textual.js"></script>
 <style>
 body {{ background: #0c181f; margin: 0; color: #eee; font-family: sans-serif; }}
 .note {{ display: none; position: absolute; top: 40%; width: 100%; text-align: center; font-size: 20px; }}
@@ -153,7 +153,7 @@ class StudyServer:
                 code = new_code()
                 recruitment = Recruitment(panel["PROLIFIC_PID"], panel["STUDY_ID"], panel["SESSION_ID"])
                 await self._with_store(lambda store: store.issue(code, recruitment))
-                raise web.HTTPSeeOther(f"/?participant={code}")
+                raise web.HTTPSeeOther(f"?participant={code}")  # relative: a proxy may serve us under a path
             if not valid_code(code):
                 return self.notice(400, "This link is not valid", "The participant code in this link is "
                                    "not valid: check that you copied the whole link.")

@@ -74,12 +74,15 @@ def alive(pid: int) -> bool:
 class Server:
     """``hltl serve study STUDY --db DB`` in a subprocess, up once it prints ``serving <URL>``."""
 
-    def __init__(self, study: Path, db: Path, *, max_sessions: int = 30, extra=()):
+    def __init__(self, study: Path, db: Path, *, max_sessions: int = 30, extra=(), public_path: str = ""):
         self.study, self.db, self.port = study, db, free_port()
+        self.url = f"http://127.0.0.1:{self.port}/"  # where it listens
+        self.public_url = f"http://127.0.0.1:{self.port}{public_path}/"  # where participants' links point
+        if public_path:
+            extra = (*extra, "--public-url", self.public_url.rstrip("/"))
         self.args = ("serve", "study", study, "--db", db, "--port", self.port, "--max-sessions",
                      max_sessions, *extra)
         self.process = None
-        self.url = f"http://127.0.0.1:{self.port}/"
 
     def start(self, timeout: float = 60) -> "Server":
         import select
@@ -88,7 +91,7 @@ class Server:
                                         stderr=subprocess.PIPE, text=True, env=ENV)
         ready, _, _ = select.select([self.process.stdout], [], [], timeout)
         line = self.process.stdout.readline() if ready else "(nothing in time)"
-        if line.strip() != f"serving {self.url}":
+        if line.strip() != f"serving {self.public_url}":
             self.process.kill()
             _, err = self.process.communicate(timeout=30)
             raise AssertionError(f"the server did not start: {line!r} {err[-2000:]}")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import asyncio
 import json
 import os
+import re
 import statistics
 import time
 
@@ -143,6 +144,26 @@ def test_a_study_file_that_does_not_check_stops_the_server_before_it_listens(ser
     result = hltl("serve", "study", study, "--db", db, "--port", "1", check_rc=1, timeout=60)
     assert f"{study}:" in result.stderr and "items[2].correct" in result.stderr
     assert "serving" not in result.stdout and "Traceback" not in result.stderr
+
+
+def test_behind_a_proxy_at_a_path_the_pages_links_stay_under_that_path(served):
+    """A proxy serving the study at /study/ (and passing the rest on): the page loaded its
+    scripts from /static and the door sent a new participant to /?participant=..., both
+    outside the proxy's path."""
+    study, db = served
+
+    async def visits(http):
+        with Server(study, db, public_path="/study") as server:
+            async with http.get(server.url + "?PROLIFIC_PID=5f3a", allow_redirects=False) as response:
+                location = response.headers["Location"]
+            async with http.get(server.url + location) as response:
+                page = await response.text()
+            return location, page
+
+    location, page = run(visits, 120)
+    assert location.startswith("?participant=P-")  # relative: /study/?PROLIFIC_PID=... -> /study/?participant=...
+    assert 'href="static/css/xterm.css"' in page and 'src="static/js/textual.js"' in page
+    assert re.search(r'data-session-websocket-url="ws://127\.0\.0\.1:\d+/study/ws/', page)
 
 
 def test_a_host_other_than_loopback_is_warned_about(served):
