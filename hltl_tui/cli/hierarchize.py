@@ -32,9 +32,9 @@ def run(args) -> int:
     from planner.reasoning.hierarchize import hierarchize
 
     file_or_formula(args)
-    formula, macros, source, choice = _input(args)
-    found = hierarchize(formula, macros=macros, world=choice.world, limits=limits_of(args), source=source)
-    text = with_directive(found.text, choice)
+    formula, macros, source, world, directive = _input(args)
+    found = hierarchize(formula, macros=macros, world=world, limits=limits_of(args), source=source)
+    text = with_directive(found.text, directive)
     if args.json:
         print_json({**_as_data(found), "text": text})
     else:
@@ -43,36 +43,34 @@ def run(args) -> int:
 
 
 def _input(args):
-    """(formula as written, macros, its name in the header, the world's choice): a file's world
-    is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
-    from planner.vocabulary import WorldChoice
-
+    """(formula as written, macros, its name in the header, the world, the input's ``@world``
+    value or None): a file's world is ``--world``, else its ``@world`` line, as ``hltl check``
+    decides it."""
     if args.formula is not None:
         world = world_of(args)
-        choice = WorldChoice(args.world, "command line" if args.world else "", world)
-        return read_formula(args.formula, world), (), f"the formula '{args.formula}'", choice
+        return read_formula(args.formula, world), (), f"the formula '{args.formula}'", world, None
     from grammar.flatten import flatten
 
     spec, choice = read_spec(args.file, args.world)
     flat = flatten(spec).spec if not spec.is_leaf(spec.root) else spec
-    return flat.definition(flat.root).formula, spec.macros, args.file, choice
+    directive = choice.value if choice.origin == "@world" else None
+    return flat.definition(flat.root).formula, spec.macros, args.file, choice.world, directive
 
 
-def with_directive(text: str, choice) -> str:
+def with_directive(text: str, directive: str | None) -> str:
     """The proposal with the input's ``@world`` line after its comment header, so the file it
     is saved as is checked against the same world.
 
-    >>> from planner.vocabulary import WorldChoice
-    >>> print(with_directive("# header\\nroot = F a\\n", WorldChoice("office", "@world")), end="")
+    >>> print(with_directive("# header\\nroot = F a\\n", "office"), end="")
     # header
     @world office
     root = F a
     """
-    if choice.origin != "@world":
+    if directive is None:
         return text
     lines = text.splitlines(keepends=True)
     header = next((k for k, line in enumerate(lines) if not line.startswith("#")), len(lines))
-    return "".join(lines[:header] + [f"@world {choice.value}\n"] + lines[header:])
+    return "".join(lines[:header] + [f"@world {directive}\n"] + lines[header:])
 
 
 def _as_data(found) -> dict:
