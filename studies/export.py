@@ -16,7 +16,7 @@ from grammar.textfile import write_whole
 from studies.model import StudyError
 from studies.store import ANSWER_COLUMNS, Store
 
-__all__ = ["recorded_answers", "answers_csv", "write_answers_csv", "figures_from", "refuse_overwriting"]
+__all__ = ["recorded_answers", "answers_csv", "write_answers_csv", "analysed", "figures_from", "refuse_overwriting"]
 
 
 def refuse_overwriting(paths, store: Store, force: bool) -> None:
@@ -61,14 +61,22 @@ def write_answers_csv(db: str | Path, target: str | Path, *, force: bool = False
     return len(rows)
 
 
-def figures_from(db: str | Path, folder: str | Path, *, force: bool = False, **criteria) -> list[Path]:
-    """Analyse the answers in ``db`` (``criteria``: those of ``analysis.analyze``) and write the
-    figures into ``folder`` (refused over the database, over existing figures unless ``force``);
-    the files written."""
+def analysed(db: str | Path, folder: str | Path | None = None, *, force: bool = False,
+             **criteria) -> tuple[dict, list[Path]]:
+    """Analyse the answers in ``db`` (``criteria``: those of ``analysis.analyze``) and, given a
+    ``folder``, write the figures there (refused over the database, over existing figures unless
+    ``force``, before anything is read); the report and the files written."""
     from studies.analysis import analyze, frame
     from studies.figures import figure_paths, write_figures
 
     with Store(db, create=False) as store:
-        refuse_overwriting(figure_paths(folder), store, force)
+        if folder is not None:
+            refuse_overwriting(figure_paths(folder), store, force)
         rows = store.answers()
-    return write_figures(analyze(frame(rows), **criteria), folder)
+    report = analyze(frame(rows), **criteria)
+    return report, ([] if folder is None else write_figures(report, folder))
+
+
+def figures_from(db: str | Path, folder: str | Path, *, force: bool = False, **criteria) -> list[Path]:
+    """The figures of ``db``'s answers written into ``folder`` (see ``analysed``); the files written."""
+    return analysed(db, folder, force=force, **criteria)[1]

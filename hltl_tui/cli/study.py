@@ -203,25 +203,12 @@ def _scripted(store, record, session, script, args) -> int:
 
 @_reporting
 def _analyze(args) -> int:
-    from studies.analysis import DEFAULT_MIN_ACCURACY, analyze, frame
-    from studies.export import recorded_answers
+    from studies.analysis import DEFAULT_MIN_ACCURACY
+    from studies.export import analysed
 
-    from studies.export import refuse_overwriting
-    from studies.store import Store
-
-    with Store(args.db, create=False) as store:
-        if args.figures:
-            from studies.figures import figure_paths
-
-            refuse_overwriting(figure_paths(args.figures), store, args.force)
-        rows = store.answers()
     minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
-    report = analyze(frame(rows), min_accuracy=minimum, max_attention_failures=args.max_attention_failures)
-    written = []
-    if args.figures:
-        from studies.figures import write_figures
-
-        written = write_figures(report, args.figures)
+    report, written = analysed(args.db, args.figures, force=args.force, min_accuracy=minimum,
+                               max_attention_failures=args.max_attention_failures)
     if args.json:
         print_json(report)
     else:
