@@ -24,6 +24,7 @@ import csv
 import random
 import statistics
 from dataclasses import asdict, dataclass, fields
+from functools import lru_cache
 from pathlib import Path
 
 __all__ = ["Trial", "TrialResult", "ScaleReport", "trials", "run_trial", "run_trials", "office_tasks",
@@ -113,7 +114,9 @@ def run_trial(trial: Trial) -> TrialResult:
                        result.plan.horizon if solved else None, round(peak, 1))
 
 
+@lru_cache(maxsize=16)
 def _world(name: str):
+    """The world of a trial by name (built once: the report asks for its size per row)."""
     from planner.floorplan import floor_yaml, parse_wings
     from planner.world_format import bundled_world, parse_world
 

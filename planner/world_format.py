@@ -18,7 +18,7 @@ the line and column of the value that breaks it.  Keys::
 from __future__ import annotations
 
 import re
-
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -54,8 +54,10 @@ def bundled_world_names() -> tuple[str, ...]:
     return tuple(sorted(Path(p.name).stem for p in folder.iterdir() if p.name.endswith(".yaml")))
 
 
+@lru_cache(maxsize=16)
 def bundled_world(name: str) -> World:
-    """A world shipped in ``samples/worlds`` (e.g. ``"office"``)."""
+    """A world shipped in ``samples/worlds`` (e.g. ``"office"``); read once (the files ship with
+    the package and worlds are immutable: the editor asks for its world on every check)."""
     resource = resources.files("samples").joinpath("worlds", f"{name}.yaml")
     if not resource.is_file():
         known = bundled_world_names()
