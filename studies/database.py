@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 from contextlib import contextmanager
+from pathlib import Path
 
 from grammar.errors import Diagnostic
 
@@ -65,6 +66,11 @@ class StoreConflict(StudyError):
 
 def is_url(target: str) -> bool:
     return str(target).startswith(("postgresql://", "postgres://"))
+
+
+def exists(target: str | Path) -> bool:
+    """Whether there is a database to read at ``target`` (a URL's server is asked when opened)."""
+    return is_url(str(target)) or Path(target).is_file()
 
 
 def shown_target(target: str) -> str:

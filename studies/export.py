@@ -30,7 +30,7 @@ def refuse_overwriting(paths, store: Store, force: bool) -> None:
             raise StudyError(Diagnostic("is a folder; name a file", str(path)))
         if Path(os.path.realpath(path)) in store.files() or (
                 path.exists() and any(os.path.samefile(path, p) for p in protected)):
-            raise StudyError(Diagnostic(f"is the study database {store.path} (or one of its files); "
+            raise StudyError(Diagnostic(f"is the study database {store.where} (or one of its files); "
                                         "writing there would destroy it: name another file", str(path)))
         if path.exists() and not force:
             raise StudyError(Diagnostic("exists already; give --force to replace it", str(path)))

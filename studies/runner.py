@@ -86,7 +86,7 @@ def resume(store: Store, study: Study, code: str, *,
     record = store.session(code)
     if record.status != "running":
         raise StudyError(Diagnostic(f"participant '{code}' has already {record.status} the study",
-                                    store.path))
+                                    store.where))
     if record.study != study.sha256:
         raise StudyError(Diagnostic(f"participant '{code}' started a different version of this study "
                                     "file; resume with the file they started with", study.filename))

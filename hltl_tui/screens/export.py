@@ -14,6 +14,7 @@ from typing import Callable
 from grammar.errors import HltlError
 from grammar.textfile import write_whole
 from hltl_tui.screens.message import ConfirmDialog, PathDialog
+from studies.database import shown_target
 
 __all__ = ["save_as", "text_writer", "study_csv", "study_figures"]
 
@@ -76,7 +77,7 @@ def study_csv(app) -> None:
     def write(path: Path) -> str:  # replacing a file was asked about already
         return f"wrote {write_answers_csv(app.launch.store, path, force=True)} answers to {path}"
 
-    save_as(app.screen, f"Save the answers in {app.launch.store} as CSV:", "answers.csv", write)
+    save_as(app.screen, f"Save the answers in {shown_target(app.launch.store)} as CSV:", "answers.csv", write)
 
 
 def study_figures(app) -> None:
@@ -96,4 +97,4 @@ def study_figures(app) -> None:
         app.run_worker(partial(draw, folder), thread=True, group="export", exit_on_error=False)
         return f"drawing the figures into {folder} …"
 
-    save_as(app.screen, f"Folder for the figures of {app.launch.store}:", "figures", write, folder=True)
+    save_as(app.screen, f"Folder for the figures of {shown_target(app.launch.store)}:", "figures", write, folder=True)

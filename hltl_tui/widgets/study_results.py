@@ -7,8 +7,6 @@ it opens its own connection, since SQLite connections stay in their thread.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from rich.table import Table
 from rich.text import Text
 from textual.app import ComposeResult
@@ -25,16 +23,16 @@ NO_ANSWERS = "No answers yet"
 
 def load_report(store_path: str) -> dict | str:
     """The analysis report of the store, or a sentence saying why there is none yet."""
-    from studies.database import is_url
+    from studies.database import exists, shown_target
 
-    if not (is_url(store_path) or Path(store_path).is_file()):
-        return f"{NO_ANSWERS}: {store_path} does not exist (it is made when the first participant starts)."
+    if not exists(store_path):
+        return f"{NO_ANSWERS}: {shown_target(store_path)} does not exist (it is made when the first participant starts)."
     from studies.store import Store
 
     with Store(store_path, create=False) as store:
         rows = store.answers()
     if not rows:
-        return f"{NO_ANSWERS} in {store_path}."
+        return f"{NO_ANSWERS} in {shown_target(store_path)}."
     from studies.analysis import analyze, frame
 
     report = analyze(frame(rows))
@@ -45,9 +43,9 @@ def load_report(store_path: str) -> dict | str:
 
 def load_status(store_path: str, study) -> list[str]:
     """How the study stands (``hltl study status``'s lines); none before the store exists."""
-    from studies.database import is_url
+    from studies.database import exists
 
-    if not (is_url(store_path) or Path(store_path).is_file()):
+    if not exists(store_path):
         return []
     from studies.status import status_report
     from studies.store import Store

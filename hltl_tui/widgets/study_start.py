@@ -43,9 +43,9 @@ def unfinished_codes(store_path: str, study) -> list[Unfinished]:
 
     A store that cannot be read lists nothing here: Start and Resume report it properly.
     """
-    from studies.database import is_url
+    from studies.database import exists
 
-    if not (is_url(store_path) or Path(store_path).is_file()):
+    if not exists(store_path):
         return []
     from grammar.errors import HltlError
     from studies.store import Store
