@@ -276,8 +276,10 @@ class StudyScreen(Screen):
         self.compute_results()
 
     def _refresh_quietly(self) -> None:
-        """While the Results tab shows and participants run (here or served), the figures follow."""
-        if self.app.screen is self:
+        """While the Results tab shows and participants run (here or served), the figures follow;
+        not while an analysis still runs (a thread cannot be stopped: ticks would pile them up)."""
+        busy = any(worker.group == "study-results" and not worker.is_finished for worker in self.workers)
+        if self.app.screen is self and not busy:
             self.compute_results(quiet=True)
 
     @work(thread=True, exclusive=True, group="study-results", exit_on_error=False)
