@@ -2,31 +2,39 @@
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
-STAMP := $(VENV)/.installed
+# make run installs the package alone; make test adds its extras and the test group.
+RUN_STAMP := $(VENV)/.installed-run
+TEST_STAMP := $(VENV)/.installed-test
 
 .PHONY: run test test-slow app bench clean
 
-$(STAMP): pyproject.toml
+$(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
-	touch $(STAMP)
+	$(BIN)/pip install --quiet --upgrade 'pip>=25.1'  # 25.1 reads [dependency-groups]
 
-run: $(STAMP)  ## the main job: check the bundled specs, compare automata, plan scenario 1
+$(RUN_STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/pip install --quiet -e .
+	touch $@
+
+$(TEST_STAMP): pyproject.toml | $(BIN)/python
+	$(BIN)/pip install --quiet -e '.[postgres,serve,dask]' --group test
+	touch $@ $(RUN_STAMP)
+
+run: $(RUN_STAMP)  ## the main job: check the bundled specs, compare automata, plan scenario 1
 	$(BIN)/hltl check samples/specs/*.hltl
 	$(BIN)/hltl compare samples/specs/scenario1.hltl
 	$(BIN)/hltl plan samples/scenarios/scenario1.yaml --robots 6 --seed 1
 
-app: $(STAMP)  ## the terminal app
+app: $(RUN_STAMP)  ## the terminal app
 	$(BIN)/hltl-tui
 
-test: $(STAMP)  ## the whole test suite and the docstrings' examples (the long oracle runs are in test-slow)
+test: $(TEST_STAMP)  ## the test suite, the docstrings' examples included (the long runs are in test-slow)
 	$(BIN)/python -m pytest -m "not slow"
 
-test-slow: $(STAMP)  ## long runs: big flat automata sizes, MONA on big formulas
+test-slow: $(TEST_STAMP)  ## long runs: load and crash tests, big flat automata sizes, MONA on big formulas
 	$(BIN)/python -m pytest -m slow
 
-bench: $(STAMP)
+bench: $(RUN_STAMP)
 	$(BIN)/hltl bench automata
 	$(BIN)/hltl bench plan
 

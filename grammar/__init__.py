@@ -2,17 +2,17 @@
 
 This package imports none of the project's other packages.
 
->>> from grammar import load_spec, parse_formula
+>>> from hltl.grammar import load_spec, parse_formula
 >>> spec = load_spec("root = F (a & F b)\\na = F x\\nb = F y")
 >>> spec.children("root")
 ('a', 'b')
 """
 
-from grammar.check import Analysis, analyse, load_spec
-from grammar.errors import Diagnostic, FormulaSyntaxError, HltlError, SpecError
-from grammar.parser import parse_formula
-from grammar.printer import length, to_ascii, to_latex, to_unicode
-from grammar.spec import Definition, Spec
+from hltl.grammar.check import Analysis, analyse, load_spec
+from hltl.grammar.errors import Diagnostic, FormulaSyntaxError, HltlError, SpecError
+from hltl.grammar.parser import parse_formula
+from hltl.grammar.printer import length, to_ascii, to_latex, to_unicode
+from hltl.grammar.spec import Definition, Spec
 
 __all__ = [
     "Analysis", "analyse", "load_spec", "Diagnostic", "FormulaSyntaxError", "HltlError",

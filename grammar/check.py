@@ -16,8 +16,8 @@ The rules (Def. of H-LTL_f, plus what a file format needs):
 
 Directive lines (``@world office``) are checked here too: a known directive,
 given once, with a value.  What a world directive names is the planner's to
-resolve (``planner.vocabulary``).  Problems with an obvious repair carry it
-(``Diagnostic.fixes``, made by :mod:`grammar.authoring.fixes`).
+resolve (``hltl.planner.vocabulary``).  Problems with an obvious repair carry it
+(``Diagnostic.fixes``, made by :mod:`hltl.grammar.authoring.fixes`).
 """
 
 from __future__ import annotations
@@ -26,13 +26,13 @@ import difflib
 from collections.abc import Collection
 from dataclasses import dataclass
 
-from grammar import formula as f
-from grammar.authoring import fixes
-from grammar.errors import Diagnostic, Fix, FormulaSyntaxError, SpecError
-from grammar.parser import Occurrence, Statement, parse_statement
-from grammar.source import DIRECTIVE_NAMES, Chunk, Directive, directives, split_statements
-from grammar.spec import Definition, Spec
-from grammar.vocabulary import of_names
+from hltl.grammar import formula as f
+from hltl.grammar.authoring import fixes
+from hltl.grammar.errors import Diagnostic, Fix, FormulaSyntaxError, SpecError
+from hltl.grammar.parser import Occurrence, Statement, parse_statement
+from hltl.grammar.source import DIRECTIVE_NAMES, Chunk, Directive, directives, split_statements
+from hltl.grammar.spec import Definition, Spec
+from hltl.grammar.vocabulary import of_names
 
 __all__ = ["Analysis", "analyse", "load_spec", "load_spec_file", "did_you_mean", "closest", "world_directive"]
 
@@ -81,7 +81,7 @@ def load_spec(text: str, filename: str = "<string>", vocabulary: Collection[str]
 
 def load_spec_file(path, vocabulary: Collection[str] | None = None) -> Spec:
     """The checked spec in the file ``path``; raises :class:`HltlError` for a file that cannot be read."""
-    from grammar.textfile import read_text
+    from hltl.grammar.textfile import read_text
 
     return load_spec(read_text(path), str(path), vocabulary)
 
@@ -282,7 +282,7 @@ class _Checker:
 
     def _split_fix(self, st: Statement, names: set[str]) -> Fix | None:
         """Move the atomic conjuncts of ``st`` into a new leaf, when each conjunct is of one kind."""
-        from grammar.printer import to_ascii
+        from hltl.grammar.printer import to_ascii
 
         parts = f.conjuncts(st.formula)
         kinds = [bool(f.atoms(f.substitute(p, self.macro_bodies)) & names) for p in parts]
@@ -331,7 +331,7 @@ def _with_syntax_fixes(diagnostics, chunk: Chunk):
 
 def _operand_text(text: str) -> str:
     """``text`` in parentheses when it would not stand as one conjunct (a disjunction, an implication)."""
-    from grammar.parser import parse_formula
+    from hltl.grammar.parser import parse_formula
 
     formula = parse_formula(text)
     return f"({text})" if isinstance(formula, (f.Or, f.Implies, f.Equiv)) else text

@@ -16,9 +16,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from grammar import formula as f
-from grammar.errors import Diagnostic, HltlError
-from grammar.spec import Spec
+from hltl.grammar import formula as f
+from hltl.grammar.errors import Diagnostic, HltlError
+from hltl.grammar.spec import Spec
 
 __all__ = ["FlattenResult", "flatten", "merged_children"]
 
@@ -54,8 +54,8 @@ def merged_children(formula: f.Formula) -> tuple[str, ...] | None:
 def flatten(spec: Spec, nodes: Iterable[str] | None = None) -> FlattenResult:
     """Collapse the subtrees of ``nodes`` (default: the root, i.e. everything) into leaves.
 
-    >>> from grammar import load_spec
-    >>> from grammar.printer import to_ascii
+    >>> from hltl.grammar import load_spec
+    >>> from hltl.grammar.printer import to_ascii
     >>> spec = load_spec("r = F a & F b\\na = F x & G safe\\nb = F y & G safe")
     >>> to_ascii(flatten(spec).formula)
     'F x & F y & G safe'

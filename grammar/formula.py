@@ -7,7 +7,7 @@ it uses formulas as states.  The nodes keep the structure the author wrote
 (``a & a`` stays a conjunction of two operands); normalisation is the job of the
 modules that need it (flattening, the automata engine).
 
->>> from grammar.formula import Atom, And
+>>> from hltl.grammar.formula import Atom, And
 >>> And((Atom("a"), Atom("b"))) is And((Atom("a"), Atom("b")))
 True
 """
@@ -58,7 +58,7 @@ class Formula(metaclass=_Interned):
         raise AttributeError(f"{type(self).__name__} is immutable")
 
     def __repr__(self) -> str:
-        from grammar.printer import to_ascii
+        from hltl.grammar.printer import to_ascii
 
         return f"<{type(self).__name__} {to_ascii(self)}>"
 

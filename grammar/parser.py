@@ -2,7 +2,7 @@
 
 The grammar is loaded once (through package resources, so a wheel works like a
 checkout).  Lark's exceptions never leave this module: they become
-:class:`~grammar.errors.FormulaSyntaxError` with plain-word messages such as
+:class:`~hltl.grammar.errors.FormulaSyntaxError` with plain-word messages such as
 "expected a formula after '&'".
 """
 
@@ -15,9 +15,9 @@ from importlib import resources
 from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from grammar import formula as f
-from grammar.errors import Diagnostic, FormulaSyntaxError
-from grammar.operators import word_spellings
+from hltl.grammar import formula as f
+from hltl.grammar.errors import Diagnostic, FormulaSyntaxError
+from hltl.grammar.operators import word_spellings
 
 __all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text", "lark_parser"]
 
@@ -47,7 +47,7 @@ class Statement:
 
 
 def grammar_text() -> str:
-    return resources.files("grammar").joinpath("hltl.lark").read_text(encoding="utf-8")
+    return resources.files("hltl.grammar").joinpath("hltl.lark").read_text(encoding="utf-8")
 
 
 @lru_cache(maxsize=1)
@@ -152,7 +152,7 @@ def _to_formula(text: str, tree: Tree) -> f.Formula:
 def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     """Parse one formula (no definition), e.g. ``"F a & G !b"``.
 
-    >>> from grammar.printer import to_ascii
+    >>> from hltl.grammar.printer import to_ascii
     >>> to_ascii(parse_formula("p & carry U d10"))
     'p & (carry U d10)'
     """
@@ -263,7 +263,7 @@ def _end_position(text: str) -> tuple[int, int]:
 
 
 def _strip_comments(text: str) -> str:
-    from grammar.source import strip_comment
+    from hltl.grammar.source import strip_comment
 
     return "\n".join(strip_comment(line) for line in text.split("\n"))
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from functools import lru_cache, singledispatch
 
-from grammar import formula as f
-from grammar.operators import operators
+from hltl.grammar import formula as f
+from hltl.grammar.operators import operators
 
 __all__ = ["to_ascii", "to_unicode", "to_latex", "length", "NOTATIONS"]
 
@@ -108,7 +108,7 @@ def render(node: f.Formula, notation: str = "ascii") -> str:
 
 
 def to_ascii(node: f.Formula) -> str:
-    """ASCII text that :func:`grammar.parser.parse_formula` reads back to ``node``."""
+    """ASCII text that :func:`hltl.grammar.parser.parse_formula` reads back to ``node``."""
     return render(node, "ascii")
 
 
@@ -126,7 +126,7 @@ def length(node: f.Formula) -> int:
 
     An n-ary ``a & b & c`` counts as the two operators written.
 
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> length(parse_formula("F (a & F b) & G !c"))
     6
     """

@@ -15,7 +15,7 @@ from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from functools import singledispatch
 
-from grammar import formula as f
+from hltl.grammar import formula as f
 
 __all__ = ["holds", "truth_table", "output_word", "output_words", "StateSpec", "satisfies"]
 
@@ -25,7 +25,7 @@ Trace = Sequence[Collection[str]]
 def holds(formula: f.Formula, trace: Trace, at: int = 0) -> bool:
     """Whether ``trace, at |= formula``.
 
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> holds(parse_formula("F (a & X b)"), [set(), {"a"}, {"b"}])
     True
     >>> holds(parse_formula("F (a & X b)"), [{"a"}])

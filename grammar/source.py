@@ -55,7 +55,7 @@ def is_directive(line: str) -> bool:
 
 
 def directives(text: str) -> tuple[Directive, ...]:
-    """Every directive line of ``text``, in order (checked by ``grammar.check``).
+    """Every directive line of ``text``, in order (checked by ``hltl.grammar.check``).
 
     >>> directives("@world office  # the paper's\\nroot = F a")
     (Directive(name='world', value='office', line=1, column=1, value_column=8),)

@@ -1,7 +1,7 @@
 """The hierarchical specification: named formulas in a tree (the paper's Def. of H-LTL_f).
 
 A :class:`Spec` is only built from definitions that passed the checks in
-:mod:`grammar.check`, so its queries (root, children, levels...) can assume a
+:mod:`hltl.grammar.check`, so its queries (root, children, levels...) can assume a
 well-formed tree.  Formulas are stored as written, macro references included,
 so printing keeps the author's vocabulary; :meth:`Spec.formula` expands them.
 """
@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cached_property
 
-from grammar import formula as f
-from grammar.parser import Occurrence
+from hltl.grammar import formula as f
+from hltl.grammar.parser import Occurrence
 
 __all__ = ["Definition", "Spec"]
 
@@ -185,7 +185,7 @@ class Spec:
 
     def to_text(self, notation: str = "ascii") -> str:
         """The spec in the .hltl format (macros first, then specs by level)."""
-        from grammar.printer import render
+        from hltl.grammar.printer import render
 
         lines = [f"@world {self.world}", ""] if self.world else []
         lines += [f"{m.name} := {render(m.formula, notation)}" for m in self.used_macros()]

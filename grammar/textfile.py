@@ -4,7 +4,7 @@ a file is written whole or not at all.
 Every file a person hands the tool (specs, worlds, scenarios, studies, answers,
 traces, keys) is read here, so each gets the same treatment: a missing file, a
 folder, a permission problem or bytes that are not UTF-8 become an
-:class:`~grammar.errors.HltlError` naming the file, and for bad bytes the line,
+:class:`~hltl.grammar.errors.HltlError` naming the file, and for bad bytes the line,
 column and byte offset of the first one.
 """
 
@@ -14,7 +14,7 @@ import os
 import stat
 from pathlib import Path
 
-from grammar.errors import Diagnostic, HltlError
+from hltl.grammar.errors import Diagnostic, HltlError
 
 __all__ = ["read_text", "decode", "write_whole"]
 
@@ -24,7 +24,7 @@ def read_text(path: str | Path, kind: type[HltlError] = HltlError) -> str:
 
     >>> read_text("/no/such/file.hltl")
     Traceback (most recent call last):
-    grammar.errors.HltlError: /no/such/file.hltl: error: no such file
+    hltl.grammar.errors.HltlError: /no/such/file.hltl: error: no such file
     """
     name = str(path)
     try:

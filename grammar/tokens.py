@@ -13,7 +13,7 @@ from functools import lru_cache
 
 from lark.exceptions import UnexpectedCharacters
 
-from grammar.operators import PUNCTUATION, by_spelling
+from hltl.grammar.operators import PUNCTUATION, by_spelling
 
 __all__ = ["KINDS", "classify"]
 
@@ -33,8 +33,8 @@ def classify(line: str) -> tuple[tuple[int, int, str], ...]:
     [('L2', 'level'), (':', 'punctuation'), ('a', 'definition'), ('=', 'punctuation'), \
 ('F', 'temporal'), ('x', 'name'), ('# note', 'comment')]
     """
-    from grammar.parser import lark_parser
-    from grammar.source import is_directive
+    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.source import is_directive
 
     if is_directive(line):
         return _directive(line)

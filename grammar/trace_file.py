@@ -14,9 +14,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from grammar.check import did_you_mean
-from grammar.errors import Diagnostic, HltlError
-from grammar.semantics import StateSpec
+from hltl.grammar.check import did_you_mean
+from hltl.grammar.errors import Diagnostic, HltlError
+from hltl.grammar.semantics import StateSpec
 
 __all__ = ["TraceInput", "read_trace"]
 

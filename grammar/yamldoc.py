@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import yaml
 
-from grammar.errors import Diagnostic, HltlError
+from hltl.grammar.errors import Diagnostic, HltlError
 
 __all__ = ["YamlDoc", "load_yaml", "render_path", "ALIAS_LIMIT"]
 

@@ -1,7 +1,7 @@
 """The Textual app: an editor with live checking, plan previews and a study runner.
 
 This module only assembles: what to open comes in a :class:`Launch`, each mode's
-screen lives in ``hltl_tui.screens``, keys in ``hltl_tui.keymap``, looks in
+screen lives in ``hltl.tui.screens``, keys in ``hltl.tui.keymap``, looks in
 ``app.tcss``.  ``make_app`` is a factory so tests drive the app without a terminal.
 """
 
@@ -32,11 +32,11 @@ def make_app(launch: Launch = Launch()):
     """The app object, built but not running."""
     from textual.app import App
 
-    from hltl_tui.keymap import APP, bindings
-    from hltl_tui.screens.editor import EditorScreen
-    from hltl_tui.screens.message import ConfirmDialog
-    from hltl_tui.screens.plan import PlanScreen
-    from hltl_tui.screens.study import StudyScreen
+    from hltl.tui.keymap import APP, bindings
+    from hltl.tui.screens.editor import EditorScreen
+    from hltl.tui.screens.message import ConfirmDialog
+    from hltl.tui.screens.plan import PlanScreen
+    from hltl.tui.screens.study import StudyScreen
 
     class StudioApp(App):
         TITLE = "H-LTL_f Studio"
@@ -87,7 +87,7 @@ def make_app(launch: Launch = Launch()):
 
         def action_help(self) -> None:
             """F1: help for the screen in front (a second F1 closes it)."""
-            from hltl_tui.screens.help import HelpScreen
+            from hltl.tui.screens.help import HelpScreen
 
             if isinstance(self.screen, HelpScreen):
                 self.screen.dismiss(None)
@@ -107,7 +107,7 @@ def make_app(launch: Launch = Launch()):
             """The palette: every key of the app and of the screen in front (with its key), the
             screen's commands without a key, our quit (which asks about unsaved work), the
             exports, and Textual's theme and screenshot."""
-            from hltl_tui.palette import commands
+            from hltl.tui.palette import commands
 
             yield from commands(self, screen)
 
@@ -132,7 +132,7 @@ def make_app(launch: Launch = Launch()):
 
 def parse_args(argv=None) -> Launch:
     """The Launch a command line asks for; bad files raise HltlError (printed by ``main``)."""
-    from hltl_tui.cli.common import DB_HELP, add_version
+    from hltl.tui.cli.common import DB_HELP, add_version
 
     parser = argparse.ArgumentParser(
         prog="hltl-tui", description="H-LTL_f Studio: write hierarchical specs with live checking, "
@@ -154,7 +154,7 @@ def parse_args(argv=None) -> Launch:
     if args.spec is not None and Path(args.spec).is_dir():
         parser.error(f"{args.spec} is a directory, not a spec file")
     if args.world is not None:
-        from planner.world_format import find_world
+        from hltl.planner.world_format import find_world
 
         find_world(args.world)  # a broken world stops here, with its place, not inside the app
     return Launch(spec=args.spec, world=args.world, mode=args.mode, study=args.study, store=args.store,
@@ -162,7 +162,7 @@ def parse_args(argv=None) -> Launch:
 
 
 def _user_keys(named: str | None) -> tuple[tuple[str, str], ...]:
-    from hltl_tui.user_keys import default_path, load_keys
+    from hltl.tui.user_keys import default_path, load_keys
 
     path = Path(named) if named else default_path()
     if named is None and not path.exists():
@@ -172,8 +172,8 @@ def _user_keys(named: str | None) -> tuple[tuple[str, str], ...]:
 
 def main(argv=None) -> int:
     """``hltl-tui``: check the command line, then run the app until the user quits."""
-    from grammar.errors import HltlError
-    from hltl_tui.cli.common import EXIT_USAGE, print_error
+    from hltl.grammar.errors import HltlError
+    from hltl.tui.cli.common import EXIT_USAGE, print_error
 
     try:
         launch = parse_args(argv)

@@ -19,8 +19,8 @@ def automaton_view(name: str, formula, dfa, *, max_edges: int | None = None):
     from rich.table import Table
     from rich.text import Text
 
-    from grammar.printer import to_ascii
-    from planner.automata import SINK
+    from hltl.grammar.printer import to_ascii
+    from hltl.planner.automata import SINK
 
     sizes = dfa.sizes()
     heading = Text.assemble((name, "bold"), f" = {to_ascii(formula)}")

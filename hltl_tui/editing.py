@@ -80,8 +80,8 @@ def replace_definition(text: str, name: str, block: str) -> str | None:
     >>> replace_definition("m := x\\nphi = F a &\\n  F b\\n# end\\n", "phi", "r = F a\\na = F a")
     'm := x\\nr = F a\\na = F a\\n# end\\n'
     """
-    from grammar.authoring.edits import definition_at
-    from grammar.source import split_statements
+    from hltl.grammar.authoring.edits import definition_at
+    from hltl.grammar.source import split_statements
 
     for chunk in split_statements(text):
         first = chunk.first_line - 1

@@ -1,8 +1,8 @@
 """What F1 shows, as rich renderables: the keys of the screen in front and, for the editor,
 the language reference.
 
-The keys come from ``hltl_tui.keymap`` (with the keys a user's keymap put them on) and the
-operators from ``grammar.operators``, which reads every spelling off the grammar, so the
+The keys come from ``hltl.tui.keymap`` (with the keys a user's keymap put them on) and the
+operators from ``hltl.grammar.operators``, which reads every spelling off the grammar, so the
 help never says a key or a spelling the app does not accept.  No Textual here.
 """
 
@@ -52,7 +52,7 @@ def keys_table(rows, title: str) -> Table:
 
 def language_reference() -> Group:
     """Every operator with all its spellings and its meaning, then how definitions are written."""
-    from grammar.operators import operators
+    from hltl.grammar.operators import operators
 
     table = Table(title=Text("The language: operators (tightest first: unary, U R W, &, |, ->, <->)",
                              style="bold"), title_justify="left", box=None, padding=(0, 2, 0, 0))

@@ -9,7 +9,7 @@ flattened standard formula under tight limits (:func:`compare_flat`, the
 slowest, last).  The screen runs them in a worker thread; everything here is
 immutable and UI-free, so tests call it directly.
 
-The reasoning steps run under ``planner.reasoning`` limits whose cancel hook is
+The reasoning steps run under ``hltl.planner.reasoning`` limits whose cancel hook is
 the worker's: typing stops the work nobody wants any more.
 """
 
@@ -73,7 +73,7 @@ class Measured:
 
     @property
     def total(self):
-        from planner.automata.sizes import total
+        from hltl.planner.automata.sizes import total
 
         return total(self.builds.values())
 
@@ -87,12 +87,12 @@ def app_world(chosen: str | None, new_file: bool) -> str | None:
 
 
 def check(text: str, filename: str, world: str | None = None):
-    """``text`` checked against its ``@world``, else ``world`` (``planner.vocabulary.Checked``).
+    """``text`` checked against its ``@world``, else ``world`` (``hltl.planner.vocabulary.Checked``).
 
     The plan screen checks the text it is handed with the same call, so what the
     editor accepts can be planned, and the other way round.
     """
-    from planner.vocabulary import check_spec_text
+    from hltl.planner.vocabulary import check_spec_text
 
     return check_spec_text(text, filename, fallback=world)
 
@@ -101,14 +101,14 @@ def readings(checked) -> dict[str, str]:
     """The English of every spec of a text that checks (name -> reading), names read in its world."""
     if not checked.ok:
         return {}
-    from grammar.authoring.english import read_spec
+    from hltl.grammar.authoring.english import read_spec
 
     return {r.spec: r.english for r in read_spec(checked.analysis.spec, checked.choice.vocabulary)}
 
 
 def hierarchy_rows(spec) -> tuple[Row, ...]:
     """The spec's names from the root down, as the hierarchy tree lists them."""
-    from grammar import length
+    from hltl.grammar import length
 
     return tuple(Row(name, spec.level(name), spec.is_leaf(name), length(spec.formula(name)),
                      spec.definition(name).line, tuple(spec.children(name)))
@@ -125,7 +125,7 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     Finished automata are cached by the engine; a formula that ran out of time is
     remembered here, so typing elsewhere in a spec does not pay its limit again.
     """
-    from planner.automata.sizes import build
+    from hltl.planner.automata.sizes import build
 
     started = time.perf_counter()
     builds = {}
@@ -148,7 +148,7 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
 
     The hierarchical side is ``measured`` (the sizes just shown) or measured now.
     """
-    from planner.automata.sizes import compare
+    from hltl.planner.automata.sizes import compare
 
     measured = measured or measure(spec, limits, cancel)
     return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
@@ -167,7 +167,7 @@ def warnings(checked, text: str, cancel=None) -> tuple:
     (a check that does not finish is a warning of kind ``skipped`` that names the limit)."""
     from dataclasses import replace
 
-    from planner.reasoning.lint import LINT_LIMITS, lint
+    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
 
     limits = replace(LINT_LIMITS, cancel=cancel)
     return lint(checked.analysis.spec, world=checked.choice.world, limits=limits, source=text)
@@ -176,13 +176,13 @@ def warnings(checked, text: str, cancel=None) -> tuple:
 def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,
                cancel=None):
     """An example run (``violating``: a counter-example) of the spec ``name``: the shortest
-    trace of a leaf, a run of the hierarchy below a composite (``planner.reasoning.Example``).
+    trace of a leaf, a run of the hierarchy below a composite (``hltl.planner.reasoning.Example``).
 
     A hierarchy the search refuses (a parent with too many children) gives an Example
     without a trace whose ``limit`` says why.
     """
-    from planner.errors import PlanningError
-    from planner.reasoning import Example, Limits as Budget, example, hierarchy_example, subtree
+    from hltl.planner.errors import PlanningError
+    from hltl.planner.reasoning import Example, Limits as Budget, example, hierarchy_example, subtree
 
     limits = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
     if spec.is_leaf(name):
@@ -209,7 +209,7 @@ def examples(spec, first: str | None, world=None, cancel=None, seconds: float = 
 
 def flat_formula(spec):
     """The standard formula a spec stands for (its flattening), as ``hltl equiv`` compares files."""
-    from grammar.flatten import flatten
+    from hltl.grammar.flatten import flatten
 
     return flatten(spec).formula
 
@@ -224,7 +224,7 @@ def describe_build(build) -> str:
     A time limit stops at a different count on each run (the machine's load decides how
     far it gets), so only the bound is a fact, never the number.
     """
-    from hltl_tui import durations
+    from hltl.tui import durations
 
     if build is None:
         return "— (a formula stopped at its limit)"

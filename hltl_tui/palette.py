@@ -1,7 +1,7 @@
 """The command palette (ctrl+p): every key of the app and of the screen in front, with the
 key it is on, and the exports that have no key.
 
-Built from ``hltl_tui.keymap`` so the palette, the footer and the help list the same
+Built from ``hltl.tui.keymap`` so the palette, the footer and the help list the same
 actions; an action the screen refuses now (no plan to step through, a participant
 mid-session) is left out.  Textual's own Quit is replaced by ours, which asks first.
 """
@@ -14,7 +14,7 @@ from textual.actions import parse
 from textual.app import SystemCommand
 from textual.binding import Binding
 
-from hltl_tui.keymap import APP, SCREEN_KEYS
+from hltl.tui.keymap import APP, SCREEN_KEYS
 
 __all__ = ["commands"]
 
@@ -47,7 +47,7 @@ def _actions(app, screen, mode) -> dict[str, tuple[str, list[str]]]:
 
 def exports(app):
     """Exports without a key of their own: the study's answers and figures."""
-    from hltl_tui.screens import export as export_actions
+    from hltl.tui.screens import export as export_actions
 
     yield SystemCommand("Export study answers as CSV", f"from {app.launch.store}, one row per answer "
                         "(as hltl study export)", partial(export_actions.study_csv, app))

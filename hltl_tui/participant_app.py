@@ -1,11 +1,11 @@
 """The app one visitor of a served study gets: the participant's screen for one code, and nothing else.
 
 ``hltl serve study`` starts one process of this per browser connection (through
-textual-serve), as ``python -m hltl_tui.participant_app --code CODE``; the study file and
+textual-serve), as ``python -m hltl.tui.participant_app --code CODE``; the study file and
 the database come in the environment (``HLTL_SERVE_STUDY``, ``HLTL_SERVE_DB``), so a
 database URL's password never shows in a process list.  There is no editor, no plan
 screen, no results, no researcher's key and no file name on screen: the door
-(:func:`studies.runner.enter`) starts, resumes or ends the code's session, or says why
+(:func:`hltl.studies.runner.enter`) starts, resumes or ends the code's session, or says why
 it cannot.
 
 A process whose server died ends with it (on Linux the kernel ends it at once; elsewhere a
@@ -41,9 +41,9 @@ def make_participant_app(visit: Visit):
     from textual.screen import Screen
     from textual.widgets import Static
 
-    from grammar.errors import HltlError
-    from hltl_tui.screens.participant import ParticipantScreen
-    from hltl_tui.study_view import read_study
+    from hltl.grammar.errors import HltlError
+    from hltl.tui.screens.participant import ParticipantScreen
+    from hltl.tui.study_view import read_study
 
     class DoorScreen(Screen):
         """A link that leads nowhere: why, in the participant's words."""
@@ -68,8 +68,8 @@ def make_participant_app(visit: Visit):
 
         @work(thread=True, exit_on_error=False)
         def open_visit(self) -> None:
-            from studies import runner
-            from studies.store import Store
+            from hltl.studies import runner
+            from hltl.studies.store import Store
 
             store = None
             try:
@@ -88,7 +88,7 @@ def make_participant_app(visit: Visit):
                                                completion=study.completion))
 
         def refused(self, error) -> None:
-            from studies.claims import SessionInUse
+            from hltl.studies.claims import SessionInUse
 
             if isinstance(error, SessionInUse):
                 text = ("Your session is open in another window or tab. Continue there, or close it and "

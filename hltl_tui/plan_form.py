@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from hltl_tui.live import DEFAULT_WORLD
-from planner.settings import Settings, heuristics_text, settings_for
+from hltl.tui.live import DEFAULT_WORLD
+from hltl.planner.settings import Settings, heuristics_text, settings_for
 
 __all__ = ["EDITOR_SPEC", "FIELDS", "PLACEHOLDERS", "task_defaults", "form_texts", "read_form",
            "PlanRequest"]
@@ -36,7 +36,7 @@ def _integer(text: str, name: str) -> int:
 
 
 def _heuristics(text: str) -> frozenset[str]:
-    from planner import parse_heuristics
+    from hltl.planner import parse_heuristics
 
     return parse_heuristics(text)
 
@@ -53,7 +53,7 @@ def _timeout(text: str) -> float:
 
 def _starts(text: str):
     """Start cells (an empty field samples them with the seed)."""
-    from planner.problem import parse_cells
+    from hltl.planner.problem import parse_cells
 
     try:
         cells = parse_cells(text)
@@ -94,7 +94,7 @@ PLACEHOLDERS = {"starts": "empty: by the seed"}
 def task_defaults(source: str, world: str = DEFAULT_WORLD) -> tuple[Settings, str]:
     """What a task plans with unless the form says otherwise, and its description: a scenario's
     settings and words, or the shared defaults for the editor's spec (``hltl plan``'s too)."""
-    from planner import bundled_scenarios, load_scenario
+    from hltl.planner import bundled_scenarios, load_scenario
 
     if source == EDITOR_SPEC:
         return settings_for(None), f"The editor's spec on the {world} world."
@@ -154,13 +154,13 @@ class PlanRequest:
 
     def build(self):
         """The checked problem and the options; input errors raise HltlError."""
-        from planner import make_problem
+        from hltl.planner import make_problem
 
         world, spec = self._task()
         return make_problem(world, spec, self.settings.team(world)), self.settings.options()
 
     def _world_name(self) -> str:
-        from grammar.check import world_directive
+        from hltl.grammar.check import world_directive
 
         directive = world_directive(self.spec_text or "")
         return directive.value if directive else (self.world or "no world")
@@ -168,9 +168,9 @@ class PlanRequest:
     def _task(self):
         """The world and the spec to plan: a scenario's, or the editor's spec on the world the
         editor checks it against (one decision for both screens)."""
-        from grammar.errors import Diagnostic, SpecError
-        from planner import PlanningError, bundled_scenarios, load_scenario
-        from planner.vocabulary import check_spec_text
+        from hltl.grammar.errors import Diagnostic, SpecError
+        from hltl.planner import PlanningError, bundled_scenarios, load_scenario
+        from hltl.planner.vocabulary import check_spec_text
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])

@@ -10,7 +10,7 @@ from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
-from hltl_tui import durations
+from hltl.tui import durations
 
 __all__ = ["COLOURS", "LEAF_MARKS", "ROBOT_MARKS", "robot_mark", "summary", "grid_map", "legend", "timeline",
            "instant"]

@@ -1,6 +1,6 @@
 """Example runs, counter-examples and equivalence witnesses drawn as short timelines (rich).
 
-The editor's panels show what ``planner.reasoning`` found in words a person checks by eye:
+The editor's panels show what ``hltl.planner.reasoning`` found in words a person checks by eye:
 one row per instant, time -> letter (and the leaf worked on, for a hierarchy's run), and a
 line that says what the run is.  The words for "none" are ``hltl example``'s.  No Textual.
 """
@@ -11,9 +11,9 @@ from rich.console import Group
 from rich.table import Table
 from rich.text import Text
 
-from hltl_tui import durations
-from hltl_tui.cli.example import WHY, WHY_RUN
-from hltl_tui.cli.operands import letter_text
+from hltl.tui import durations
+from hltl.tui.cli.example import WHY, WHY_RUN
+from hltl.tui.cli.operands import letter_text
 
 __all__ = ["timeline", "example_view", "change_view", "what_changed"]
 

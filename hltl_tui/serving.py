@@ -8,10 +8,10 @@ one app process, its ``static`` folder holds the browser's terminal (xterm.js).
 - ``GET /?participant=CODE`` is the door: a malformed, unknown or case-ambiguous code
   gets a page saying so; a known one gets the terminal page, whose websocket carries a
   one-time ticket for that code (the page never echoes the code into a command).
-- ``GET /`` without a code issues a fresh one (``studies.runner.new_code``) with the
+- ``GET /`` without a code issues a fresh one (``hltl.studies.runner.new_code``) with the
   recruitment panel's ids (``PROLIFIC_PID``, ``STUDY_ID``, ``SESSION_ID``) and redirects to
   its link, which the participant can keep to come back.
-- ``GET /ws/TICKET`` starts ``python -m hltl_tui.participant_app --code CODE`` (the study
+- ``GET /ws/TICKET`` starts ``python -m hltl.tui.participant_app --code CODE`` (the study
   file and database in its environment).  A reload of a link stops that link's earlier
   process first (its browser has gone), so its claim is free; a second tab that stays
   open is told "open in another window" by the app, as in the terminal.
@@ -99,8 +99,8 @@ class StudyServer:
 
         import textual_serve
 
-        from hltl_tui.participant_app import DB_ENV, STUDY_ENV
-        from studies.store import Store
+        from hltl.tui.participant_app import DB_ENV, STUDY_ENV
+        from hltl.studies.store import Store
 
         os.environ[DB_ENV] = self.db  # each app process reads them from its environment
         if self.study_path:
@@ -138,9 +138,9 @@ class StudyServer:
 
     # --- the door ----------------------------------------------------------------------------
     async def door(self, request: web.Request) -> web.StreamResponse:
-        from studies.model import StudyError
-        from studies.runner import new_code, resolve_code
-        from studies.store import Recruitment, StoreUnavailable, valid_code
+        from hltl.studies.model import StudyError
+        from hltl.studies.runner import new_code, resolve_code
+        from hltl.studies.store import Recruitment, StoreUnavailable, valid_code
 
         panel = {key: request.query.get(key) for key in PANEL_KEYS}
         bad = [key for key, value in panel.items() if value is not None and not _PANEL_ID.match(value)]
@@ -204,7 +204,7 @@ class StudyServer:
         if self._full(code):
             await websocket.close(message=b"the study is busy: try again in a minute")
             return websocket
-        command = f"exec {shlex.quote(self.python)} -m hltl_tui.participant_app --code {shlex.quote(code)}"
+        command = f"exec {shlex.quote(self.python)} -m hltl.tui.participant_app --code {shlex.quote(code)}"
         service = AppService(command, write_bytes=websocket.send_bytes, write_str=websocket.send_str,
                              close=websocket.close, download_manager=self.downloads)
         visit = _Running(code, service, websocket)

@@ -11,9 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from grammar.errors import HltlError
-from grammar.textfile import read_text
-from grammar.textfile import write_whole
+from hltl.grammar.errors import HltlError
+from hltl.grammar.textfile import read_text
+from hltl.grammar.textfile import write_whole
 
 __all__ = ["SpecFile", "FileProblem", "save_as_path", "missing_file_question", "SUFFIX"]
 

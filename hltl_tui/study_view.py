@@ -9,7 +9,7 @@ No Textual and no console output here; each front end lays the pieces out.
 
 from __future__ import annotations
 
-from grammar.errors import HltlError
+from hltl.grammar.errors import HltlError
 
 __all__ = ["read_study", "describe", "FORMS", "PREFERENCE_QUESTION", "OVERVIEW_TITLE", "TASKS_TITLE", "TASK_COLUMNS",
            "readable", "operator_rows", "finish_lines", "shown_forms", "example_rows", "trace_text", "declined_line", "show",
@@ -26,8 +26,8 @@ TASK_COLUMNS = ("task", "kind", "form", "n", "accuracy", "mean time", "prefer H"
 def read_study(path: str | None):
     """The checked study in ``path``, or the bundled paper study (None); HltlError says what is
     wrong.  How ``hltl study`` and the app's study screen both load a study."""
-    from grammar.textfile import read_text
-    from studies.schema import bundled_study, load_study
+    from hltl.grammar.textfile import read_text
+    from hltl.studies.schema import bundled_study, load_study
 
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
@@ -45,8 +45,8 @@ def describe(error: Exception) -> str:
 def readable(text: str, form: str | None, notation: str = "unicode") -> str:
     """A formula (or hierarchical spec) in the study's notation (``unicode`` or ``ascii``), the
     way participants read it."""
-    from grammar import load_spec, parse_formula
-    from grammar.printer import render
+    from hltl.grammar import load_spec, parse_formula
+    from hltl.grammar.printer import render
 
     if form == "hierarchical":
         return load_spec(text).to_text(notation).rstrip()
@@ -57,8 +57,8 @@ def operator_rows(study) -> list[tuple[str, str]]:
     """(example, meaning) for each operator the study's formulas use, spelt in its notation:
     the table an instructions page with ``operators: true`` shows, so the intro explains the
     symbols the items show."""
-    from grammar.operators import by_spelling, operators
-    from grammar.parser import lark_parser
+    from hltl.grammar.operators import by_spelling, operators
+    from hltl.grammar.parser import lark_parser
 
     used = set()
     for text in _formula_texts(study):

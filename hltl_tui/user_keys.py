@@ -4,7 +4,7 @@
     editor.save: ctrl+w
     app.quit: ctrl+x
 
-Ids are those of :mod:`hltl_tui.keymap`; ``hltl-tui --keys FILE`` names another file.
+Ids are those of :mod:`hltl.tui.keymap`; ``hltl-tui --keys FILE`` names another file.
 A mistake stops the app with the file, line and column, never a half-applied keymap.
 """
 
@@ -26,7 +26,7 @@ def default_path() -> Path:
 
 def _scopes():
     """Keys that are live together: the app's with each screen's."""
-    from hltl_tui.keymap import APP, SCREEN_KEYS
+    from hltl.tui.keymap import APP, SCREEN_KEYS
 
     return {mode: APP + keys for mode, keys in SCREEN_KEYS.items()}
 
@@ -49,10 +49,10 @@ def valid_key(key: str) -> bool:
 
 def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
     """The (binding id, keys) pairs of a keys file; raises ``HltlError`` at the first mistake."""
-    from grammar.check import did_you_mean
-    from grammar.errors import HltlError
-    from grammar.textfile import read_text
-    from grammar.yamldoc import load_yaml
+    from hltl.grammar.check import did_you_mean
+    from hltl.grammar.errors import HltlError
+    from hltl.grammar.textfile import read_text
+    from hltl.grammar.yamldoc import load_yaml
 
     doc = load_yaml(read_text(path), str(path), HltlError)
     if doc.data is None:
@@ -75,7 +75,7 @@ def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
 
 def _refuse_clashes(doc, chosen: dict[str, str]) -> None:
     """Two bindings live at once on one key: the user's choice would silently hide one."""
-    from grammar.errors import HltlError
+    from hltl.grammar.errors import HltlError
 
     defaults = {k.id: k.keys for keys in _scopes().values() for k in keys}
     changed = {name for name, keys in chosen.items() if keys != defaults[name]}

@@ -11,9 +11,9 @@ import statistics
 import time
 from dataclasses import asdict, dataclass
 
-from planner.planning import PlanOptions, parse_heuristics, plan
-from planner.problem import make_problem
-from planner.scenario import bundled_scenarios, load_scenario
+from hltl.planner.planning import PlanOptions, parse_heuristics, plan
+from hltl.planner.problem import make_problem
+from hltl.planner.scenario import bundled_scenarios, load_scenario
 
 __all__ = ["BenchRun", "BenchSummary", "run_plan_benchmark", "run_scenario", "summarise", "target_results",
            "optimum_results", "REFERENCE", "DEFAULT_SCENARIOS", "OPTIMUM_CASES"]
@@ -182,8 +182,8 @@ OPTIMUM_CASES = tuple((name, 2) for name in ("scenario1", "scenario1_seq", "scen
 def optimum_results(cases=OPTIMUM_CASES, *, seeds=range(5), timeout: float = 60.0,
                     progress=None) -> list[TargetResult]:
     """Per scenario and team size: the optimum proven for every seed within ``timeout``
-    (``planner.optimum``), the planner's mean cost against it, and any gap left."""
-    from planner.optimum import prove_optimum
+    (``hltl.planner.optimum``), the planner's mean cost against it, and any gap left."""
+    from hltl.planner.optimum import prove_optimum
 
     files = bundled_scenarios()
     out = []

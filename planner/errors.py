@@ -1,12 +1,12 @@
 """Errors a user's world, scenario or spec can cause in the planner.
 
-All derive from ``grammar.errors.HltlError`` so faces print them the same way as
+All derive from ``hltl.grammar.errors.HltlError`` so faces print them the same way as
 spec errors: file, line, column, message.
 """
 
 from __future__ import annotations
 
-from grammar.errors import HltlError
+from hltl.grammar.errors import HltlError
 
 __all__ = ["WorldError", "ScenarioError", "PlanningError"]
 

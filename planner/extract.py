@@ -18,11 +18,11 @@ verifies.
 
 from __future__ import annotations
 
-from planner.idle import settle, wait
-from planner.plan import Plan, RobotStep
-from planner.problem import Robot
-from planner.transition import TransitionSystem, step_cost
-from planner.world import World
+from hltl.planner.idle import settle, wait
+from hltl.planner.plan import Plan, RobotStep
+from hltl.planner.problem import Robot
+from hltl.planner.transition import TransitionSystem, step_cost
+from hltl.planner.world import World
 
 __all__ = ["path_steps", "segments", "extract_plans", "LAYOUTS"]
 
@@ -117,7 +117,7 @@ def _place(run: list[Step], start: int, timeline, robot_free=None) -> int:
 
 def _to_plan(layout, name, world, robots, systems, starts, leaf_names) -> Plan | None:
     """The plan as executed: working steps where the layout put them, real idle steps between
-    (``planner.idle``); costs are those of the steps.  None when some robot cannot idle."""
+    (``hltl.planner.idle``); costs are those of the steps.  None when some robot cannot idle."""
     timeline, horizon = layout
     steps = [[None] * len(robots) for _ in range(horizon + 1)]
     costs = []

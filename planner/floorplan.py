@@ -25,7 +25,7 @@ _WING_W, _WING_H = 30, 7
 
 
 def _office() -> dict:
-    text = resources.files("samples").joinpath("worlds", "office.yaml").read_text(encoding="utf-8")
+    text = resources.files("hltl.samples").joinpath("worlds", "office.yaml").read_text(encoding="utf-8")
     return yaml.safe_load(text)
 
 

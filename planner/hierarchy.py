@@ -1,7 +1,7 @@
 """A spec hierarchy compiled into integer tables for one world.
 
 Every spec gets a complete DFA over its letters.  A leaf's letters are the
-world's label sets (ids from ``planner.transition.world_letters``), so
+world's label sets (ids from ``hltl.planner.transition.world_letters``), so
 ``step[q][letter_id]`` is one table lookup; a non-leaf's letter is the set of
 its children that complete at an instant, encoded as a bit mask over its
 children, so ``step[q][mask]``.  Specs are numbered leaves first, then the
@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from planner.transition import Letters
+from hltl.planner.transition import Letters
 
 __all__ = ["SpecTable", "Hierarchy", "compile_hierarchy", "MAX_CHILDREN"]
 

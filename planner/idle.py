@@ -23,8 +23,8 @@ from __future__ import annotations
 
 import heapq
 
-from planner.transition import RobotState, step_cost
-from planner.world import RobotGroup, World
+from hltl.planner.transition import RobotState, step_cost
+from hltl.planner.world import RobotGroup, World
 
 __all__ = ["wait", "settle"]
 

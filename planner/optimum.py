@@ -9,7 +9,7 @@ best plan says how close it got.
 
 The optimum is the team models' (idle robots free, docs/planner.md): a lower
 bound for every plan laid out in time, which pays for waits the action model
-does not make free (``planner.idle``); ``best`` is the cheapest laid-out plan
+does not make free (``hltl.planner.idle``); ``best`` is the cheapest laid-out plan
 found, so ``best - lower_bound`` is the whole gap.
 """
 
@@ -18,8 +18,8 @@ from __future__ import annotations
 import time
 from dataclasses import asdict, dataclass
 
-from planner.planning import PlanOptions, plan
-from planner.problem import Problem
+from hltl.planner.planning import PlanOptions, plan
+from hltl.planner.problem import Problem
 
 __all__ = ["Proof", "prove_optimum", "PROOF_SECONDS"]
 

@@ -20,9 +20,9 @@ import statistics
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 
-from planner.bench import BenchRun, run_scenario
-from planner.planning import PlanOptions, parse_heuristics
-from planner.scenario import Scenario, bundled_scenarios, load_scenario
+from hltl.planner.bench import BenchRun, run_scenario
+from hltl.planner.planning import PlanOptions, parse_heuristics
+from hltl.planner.scenario import Scenario, bundled_scenarios, load_scenario
 
 __all__ = ["Figure", "PaperTable", "TABLES", "heuristics", "comparison", "granularity", "scalability"]
 
@@ -192,7 +192,7 @@ LABELS = {"scenario1": "1", "scenario2": "2", "scenario3": "3", "scenario12": "1
 def comparison(*, seeds=range(3), timeout: float = 20.0, robots: int = 6, names=tuple(COMPARISON_PAPER),
                max_states: int = 50_000, progress: Progress | None = None) -> PaperTable:
     """Lengths, automaton sizes, plan times and costs of each scenario, flat and hierarchical."""
-    from planner.automata.sizes import compare
+    from hltl.planner.automata.sizes import compare
 
     rows, verified = [], True
     for name in names:
@@ -255,8 +255,8 @@ GRANULARITY = (  # specs flattened (ours: phiL_i is the paper's phi_i^L), the pa
 def granularity(*, seeds=range(3), timeout: float = 20.0, robots: int = 6,
                 progress: Progress | None = None) -> PaperTable:
     """Scenario 1∧2∧3 planned with more and more of its non-leaf specs flattened."""
-    from grammar.flatten import flatten
-    from planner.automata.sizes import spec_builds, total
+    from hltl.grammar.flatten import flatten
+    from hltl.planner.automata.sizes import spec_builds, total
 
     base = _scenario("scenario123")
     rows, verified = [], True

@@ -3,7 +3,7 @@
 ``steps[t][r]`` is robot ``r`` at instant ``t``: its cell, mode, the action it
 has just taken, its labels and the leaf spec it works on (None: idle, the
 paper's epsilon).  Every instant after the first is one step of the robot's
-transition system, idle instants included (``planner.idle``: ``default`` in
+transition system, idle instants included (``hltl.planner.idle``: ``default`` in
 place where the action model allows it, which is free), and the plan's costs
 are those of its steps: 1 for moving plus 1 for any action but ``default``.
 """
@@ -12,10 +12,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from grammar.semantics import StateSpec
-from planner.problem import Robot
-from planner.search import objective_value
-from planner.world import Cell
+from hltl.grammar.semantics import StateSpec
+from hltl.planner.problem import Robot
+from hltl.planner.search import objective_value
+from hltl.planner.world import Cell
 
 __all__ = ["RobotStep", "Plan", "PlanResult", "is_free", "result_json"]
 
@@ -76,7 +76,7 @@ class Plan:
 
 @dataclass(frozen=True)
 class PlanResult:
-    """What ``planner.plan`` returns; ``plan`` is None unless solved (or unverified)."""
+    """What ``hltl.planner.plan`` returns; ``plan`` is None unless solved (or unverified)."""
 
     status: str              # solved | infeasible | timeout | node-budget | cancelled | unverified
     plan: Plan | None        # with "unverified": the layout that failed, for a look

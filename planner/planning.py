@@ -4,18 +4,18 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from planner import heuristics
-from planner.extract import extract_plans
-from planner.heuristics import parse_heuristics
-from planner.heuristics.order import leaf_precedence
-from planner.hierarchy import compile_hierarchy
-from planner.plan import PlanResult
-from planner.problem import Problem
-from planner.search import Deadline, SearchLimits, Stopped, dijkstra_search, objective_value, pareto_search
-from planner.task import PlanningTask
-from planner.team import TeamModel
-from planner.transition import transition_system, world_letters
-from planner.verify import verify_plan
+from hltl.planner import heuristics
+from hltl.planner.extract import extract_plans
+from hltl.planner.heuristics import parse_heuristics
+from hltl.planner.heuristics.order import leaf_precedence
+from hltl.planner.hierarchy import compile_hierarchy
+from hltl.planner.plan import PlanResult
+from hltl.planner.problem import Problem
+from hltl.planner.search import Deadline, SearchLimits, Stopped, dijkstra_search, objective_value, pareto_search
+from hltl.planner.task import PlanningTask
+from hltl.planner.team import TeamModel
+from hltl.planner.transition import transition_system, world_letters
+from hltl.planner.verify import verify_plan
 
 __all__ = ["PlanOptions", "plan", "parse_heuristics", "DEFAULT_WEIGHT"]
 
@@ -40,13 +40,13 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     """Search the hierarchical team models and return a verified plan or why there is none.
 
     ``options.timeout`` is one budget for everything: automata, heuristic tables and
-    search.  ``to_dfa(formula)`` builds automata (default: ``planner.automata.ltlf_to_dfa``
+    search.  ``to_dfa(formula)`` builds automata (default: ``hltl.planner.automata.ltlf_to_dfa``
     within what is left of the budget); ``cancel()`` is polled and
     ``progress(expanded, generated)`` called during the search.
     """
     clock = Deadline(options.timeout, cancel)
     common = dict(objective=options.objective, omega=options.omega)
-    from planner.automata.limits import AutomatonTooLarge
+    from hltl.planner.automata.limits import AutomatonTooLarge
 
     try:
         hierarchy = _compile(problem, options, clock, to_dfa)
@@ -75,10 +75,10 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
 
 
 def _compile(problem: Problem, options: PlanOptions, clock: "Deadline", to_dfa):
-    from planner.automata.limits import Budget
+    from hltl.planner.automata.limits import Budget
 
     if to_dfa is None:
-        from planner.automata import ltlf_to_dfa
+        from hltl.planner.automata import ltlf_to_dfa
 
         def to_dfa(formula):  # each automaton gets what is left of the one budget
             return ltlf_to_dfa(formula, timeout=clock.remaining(), cancel=clock.cancel)
@@ -103,7 +103,7 @@ def _search(task: PlanningTask, options: PlanOptions, clock: "Deadline", progres
 
 def _laid_out(problem: Problem, task: PlanningTask, found, clock: "Deadline", common: dict) -> PlanResult:
     """The cheapest layout of the searched path that verifies (the most parallel among equals);
-    never "solved" without one.  Waits a robot pays for (``planner.idle``) can make a layout
+    never "solved" without one.  Waits a robot pays for (``hltl.planner.idle``) can make a layout
     dearer than the search's cost."""
     h = task.hierarchy
     problems: tuple[str, ...] = ()
@@ -159,7 +159,7 @@ def _why(found, options: PlanOptions, seconds: float) -> str:
 
 
 def _automata_stopped(error) -> str:
-    from planner.automata.limits import stopped_by
+    from hltl.planner.automata.limits import stopped_by
 
     if error.cancelled:
         return f"cancelled while building the automata ({error.seconds:.1f} s)"

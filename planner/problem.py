@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from grammar.errors import Diagnostic
-from planner.errors import PlanningError
-from planner.transition import transition_system
-from planner.world import Cell, World
+from hltl.grammar.errors import Diagnostic
+from hltl.planner.errors import PlanningError
+from hltl.planner.transition import transition_system
+from hltl.planner.world import Cell, World
 
 __all__ = ["Robot", "Problem", "make_problem", "robots_at", "reachable_propositions"]
 
@@ -80,10 +80,10 @@ def make_problem(world: World, spec, robots: tuple[Robot, ...]) -> Problem:
     """A checked problem; raises ``PlanningError`` naming the first bad proposition.
 
     Unknown propositions are told as the checker tells them (one vocabulary decides,
-    ``planner.vocabulary``), for specs that were not checked against this world.
+    ``hltl.planner.vocabulary``), for specs that were not checked against this world.
     """
-    from grammar.check import did_you_mean
-    from planner.vocabulary import vocabulary
+    from hltl.grammar.check import did_you_mean
+    from hltl.planner.vocabulary import vocabulary
 
     words = vocabulary(world)
     unknown = words.unknown(spec.atoms)

@@ -81,7 +81,7 @@ def trials(*, quick: bool = False, seeds=range(3), timeout: float = 60.0) -> lis
 
 
 def _floor(columns: int, rows: int) -> str:
-    from planner.floorplan import floor_name
+    from hltl.planner.floorplan import floor_name
 
     return floor_name(columns, rows)
 
@@ -93,11 +93,11 @@ def run_trial(trial: Trial) -> TrialResult:
     import resource
     import time
 
-    from planner.automata import ltlf_to_dfa
-    from planner.hierarchy import compile_hierarchy
-    from planner.planning import PlanOptions, plan
-    from planner.problem import make_problem, robots_at
-    from planner.transition import world_letters
+    from hltl.planner.automata import ltlf_to_dfa
+    from hltl.planner.hierarchy import compile_hierarchy
+    from hltl.planner.planning import PlanOptions, plan
+    from hltl.planner.problem import make_problem, robots_at
+    from hltl.planner.transition import world_letters
 
     world, spec = _world(trial.world), _spec(trial)
     compile_hierarchy(spec, world_letters(world), ltlf_to_dfa,
@@ -117,8 +117,8 @@ def run_trial(trial: Trial) -> TrialResult:
 @lru_cache(maxsize=16)
 def _world(name: str):
     """The world of a trial by name (built once: the report asks for its size per row)."""
-    from planner.floorplan import floor_yaml, parse_wings
-    from planner.world_format import bundled_world, parse_world
+    from hltl.planner.floorplan import floor_yaml, parse_wings
+    from hltl.planner.world_format import bundled_world, parse_world
 
     if name == "office" or not name.startswith("office_"):
         return bundled_world(name)
@@ -127,15 +127,15 @@ def _world(name: str):
 
 
 def _spec(trial: Trial):
-    from grammar import load_spec
+    from hltl.grammar import load_spec
 
     if trial.spec == "tasks":
         return load_spec(office_tasks(_world(trial.world), trial.leaves, trial.seed), filename="<tasks>")
     from importlib import resources
 
-    from grammar.check import load_spec_file
+    from hltl.grammar.check import load_spec_file
 
-    return load_spec_file(Path(str(resources.files("samples").joinpath("specs", f"{trial.spec}.hltl"))))
+    return load_spec_file(Path(str(resources.files("hltl.samples").joinpath("specs", f"{trial.spec}.hltl"))))
 
 
 # --- tasks drawn from the office scenarios' kinds ------------------------------------------
@@ -326,7 +326,7 @@ class ScaleReport:
 def report(results: list[TrialResult], out: Path) -> ScaleReport:
     """Rows (median time per size, the issue's targets where it sets one), the fitted growth,
     and the CSV and PNG files written to ``out``."""
-    from planner.bench import TargetResult
+    from hltl.planner.bench import TargetResult
 
     out.mkdir(parents=True, exist_ok=True)
     rows = []

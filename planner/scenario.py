@@ -19,13 +19,13 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
-from grammar.check import load_spec_file
-from grammar.textfile import read_text
-from grammar.yamldoc import YamlDoc, load_yaml
-from planner.errors import ScenarioError
-from planner.problem import Robot, robots_at
-from planner.world import Cell, World
-from planner.world_format import load_world
+from hltl.grammar.check import load_spec_file
+from hltl.grammar.textfile import read_text
+from hltl.grammar.yamldoc import YamlDoc, load_yaml
+from hltl.planner.errors import ScenarioError
+from hltl.planner.problem import Robot, robots_at
+from hltl.planner.world import Cell, World
+from hltl.planner.world_format import load_world
 
 __all__ = ["Scenario", "load_scenario", "bundled_scenarios"]
 
@@ -57,7 +57,7 @@ class Scenario:
 
 def bundled_scenarios() -> dict[str, Path]:
     """Name -> path of every scenario shipped in ``samples/scenarios``."""
-    folder = resources.files("samples").joinpath("scenarios")
+    folder = resources.files("hltl.samples").joinpath("scenarios")
     return {Path(p.name).stem: Path(str(p)) for p in sorted(folder.iterdir(), key=lambda p: p.name)
             if p.name.endswith(".yaml")}
 
@@ -95,7 +95,7 @@ def _named_file(doc: YamlDoc, path: Path, key: str) -> Path:
 
 def _planner(doc: YamlDoc, planner) -> dict:
     """The ``planner:`` defaults, each checked at its line (a bad one would fail every run later)."""
-    from planner.settings import PLANNER_KEYS
+    from hltl.planner.settings import PLANNER_KEYS
 
     if not isinstance(planner, dict):
         raise doc.error(ScenarioError, ("planner",), "'planner' must be a mapping of option defaults")
@@ -111,7 +111,7 @@ def _planner(doc: YamlDoc, planner) -> dict:
 
 def _planner_value(key: str, value) -> str | None:
     """Why ``value`` cannot be the default of ``key``, or None."""
-    from planner.planning import parse_heuristics
+    from hltl.planner.planning import parse_heuristics
 
     number = isinstance(value, (int, float)) and not isinstance(value, bool)
     if key == "heuristics":

@@ -173,7 +173,7 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
     optimal.  A label is dropped when another at the same node costs no more for
     every robot: whatever follows it, follows the other at most as dearly.
     ``guide`` must then be an admissible, consistent estimate of the value still
-    to come (A*), such as ``planner.heuristics.bound.LowerBound`` scaled by ``1 - omega``.
+    to come (A*), such as ``hltl.planner.heuristics.bound.LowerBound`` scaled by ``1 - omega``.
     """
     started = time.perf_counter()
     deadline = None if limits.timeout is None else started + limits.timeout

@@ -15,8 +15,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from planner.planning import DEFAULT_WEIGHT, PlanOptions, parse_heuristics
-from planner.heuristics import DEFAULT as HEURISTICS, REGISTRY
+from hltl.planner.planning import DEFAULT_WEIGHT, PlanOptions, parse_heuristics
+from hltl.planner.heuristics import DEFAULT as HEURISTICS, REGISTRY
 
 __all__ = ["Settings", "settings_for", "heuristics_text", "DEFAULT_ROBOTS", "DEFAULT_SEED",
            "DEFAULT_TIMEOUT", "PLANNER_KEYS"]
@@ -56,7 +56,7 @@ class Settings:
 
     def team(self, world):
         """The robots on ``world``: at the given cells, or ``robots`` sampled with ``seed``."""
-        from planner.problem import robots_at
+        from hltl.planner.problem import robots_at
 
         starts = self.starts or world.sample_starts(self.robots, self.seed)
         return robots_at(world, starts, self.group)
@@ -72,7 +72,7 @@ class Settings:
 
 
 def settings_for(scenario=None) -> Settings:
-    """The defaults, with what ``scenario`` (a :class:`~planner.scenario.Scenario`, or None) says."""
+    """The defaults, with what ``scenario`` (a :class:`~hltl.planner.scenario.Scenario`, or None) says."""
     if scenario is None:
         return Settings()
     options = {key: scenario.planner[key] for key in PLANNER_KEYS if key in scenario.planner}

@@ -3,7 +3,7 @@
 A :class:`PlanningTask` is one problem compiled to tables: the world, the spec
 hierarchy over the world's letters, each robot's transition system and start
 state.  A :class:`Node` is one vertex of the hierarchical team models (see
-``planner.team``): a named tuple, so the search hashes and compares it at tuple
+``hltl.planner.team``): a named tuple, so the search hashes and compares it at tuple
 speed while code reads its fields by name.
 """
 
@@ -13,9 +13,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from planner.hierarchy import Hierarchy
-from planner.transition import TransitionSystem
-from planner.world import World
+from hltl.planner.hierarchy import Hierarchy
+from hltl.planner.transition import TransitionSystem
+from hltl.planner.world import World
 
 __all__ = ["PlanningTask", "Node"]
 

@@ -1,6 +1,6 @@
 """Hierarchical team models (the paper's Section "Problem Formulation"), on the fly.
 
-A :class:`planner.task.Node` names the robot and leaf whose product automaton
+A :class:`hltl.planner.task.Node` names the robot and leaf whose product automaton
 is being searched, every robot's state id, every spec's automaton state, and
 the bit mask of specs whose output word has been true.  Edges:
 
@@ -18,7 +18,7 @@ output-word semantics; the search's model and the verifier agree exactly.
 Leaves that have completed (or whose ancestor has) take no more in-spec
 transitions: one completion suffices (bounded one-time satisfaction).
 
-Pruning heuristics (``planner.heuristics``: ``order``, ``switch``) are asked
+Pruning heuristics (``hltl.planner.heuristics``: ``order``, ``switch``) are asked
 about every switch edge and every start node.  A node's successors depend on
 the node alone: the model keeps no state that the search's order could change
 (its tables are caches of pure functions).
@@ -26,9 +26,9 @@ the node alone: the model keeps no state that the search's order could change
 
 from __future__ import annotations
 
-from planner.heuristics.base import Pruning
-from planner.heuristics.switch import EssentialSwitches
-from planner.task import Node, PlanningTask
+from hltl.planner.heuristics.base import Pruning
+from hltl.planner.heuristics.switch import EssentialSwitches
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["TeamModel", "SWITCH"]
 

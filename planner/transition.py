@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from planner.world import Cell, RobotGroup, World
+from hltl.planner.world import Cell, RobotGroup, World
 
 __all__ = ["RobotState", "TransitionSystem", "Letters", "transition_system", "world_letters",
            "step_cost"]

@@ -7,10 +7,10 @@ or automata -- so a bug there cannot hide itself here.
 
 from __future__ import annotations
 
-from grammar.semantics import satisfies
-from planner.plan import Plan, RobotStep
-from planner.transition import step_cost
-from planner.world import World
+from hltl.grammar.semantics import satisfies
+from hltl.planner.plan import Plan, RobotStep
+from hltl.planner.transition import step_cost
+from hltl.planner.world import World
 
 __all__ = ["verify_plan", "check_moves", "check_spec"]
 

@@ -7,7 +7,7 @@ world comes from, in this order: one given on the command line (``--world``, or
 world file relative to the spec file, or ``none``), then the fallback the face
 chose (the app's world; none for the command line).
 
->>> from planner.world_format import bundled_world
+>>> from hltl.planner.world_format import bundled_world
 >>> office = vocabulary(bundled_world("office"))
 >>> office.kind("d5"), office.detail("carrybin")
 ('region', 'action · x → bf, bf → bf')
@@ -19,12 +19,12 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
-from grammar.check import Analysis, analyse, closest, world_directive
-from grammar.errors import Diagnostic, HltlError
-from grammar.source import Directive
-from grammar.vocabulary import Proposition, Vocabulary, of_names
-from planner.world import World
-from planner.world_format import bundled_world, bundled_world_names, find_world, load_world
+from hltl.grammar.check import Analysis, analyse, closest, world_directive
+from hltl.grammar.errors import Diagnostic, HltlError
+from hltl.grammar.source import Directive
+from hltl.grammar.vocabulary import Proposition, Vocabulary, of_names
+from hltl.planner.world import World
+from hltl.planner.world_format import bundled_world, bundled_world_names, find_world, load_world
 
 __all__ = ["vocabulary", "bundled_world_names", "WorldChoice", "Checked", "choose_world", "check_spec_text",
            "NO_WORLD"]
@@ -129,7 +129,7 @@ def _folder(filename: str) -> Path:
 
 def _at_directive(directive: Directive, error: HltlError) -> Diagnostic:
     """The world's first problem, told at the directive that named it."""
-    from grammar.authoring.fixes import replace_word
+    from hltl.grammar.authoring.fixes import replace_word
 
     first = error.diagnostics[0]
     known = bundled_world_names()

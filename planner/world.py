@@ -1,10 +1,10 @@
 """Worlds: a grid of cells, named regions, an action model and robot groups.
 
 A world is pure data, checked once on load; the per-robot transition systems
-the search runs on are built from it in ``planner.transition``.  Cells are
+the search runs on are built from it in ``hltl.planner.transition``.  Cells are
 ``(x, y)`` with x = 1 at the left and y = 1 at the bottom, as in the paper's
 office figure.  The YAML format and its loaders are in
-``planner.world_format`` (described in ``docs/planner.md``).
+``hltl.planner.world_format`` (described in ``docs/planner.md``).
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import random
 from dataclasses import dataclass
 from functools import cached_property
 
-from planner.errors import WorldError
+from hltl.planner.errors import WorldError
 
 __all__ = ["Cell", "ActionModel", "RobotGroup", "World", "OBSTACLE", "FREE"]
 
@@ -145,6 +145,6 @@ class World:
 
 
 def _diag(world: World, message: str):
-    from grammar.errors import Diagnostic
+    from hltl.grammar.errors import Diagnostic
 
     return Diagnostic(message, world.source)

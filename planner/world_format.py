@@ -22,12 +22,12 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-from grammar.check import did_you_mean
-from grammar.errors import Diagnostic
-from grammar.textfile import read_text
-from grammar.yamldoc import YamlDoc, load_yaml
-from planner.errors import WorldError
-from planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
+from hltl.grammar.check import did_you_mean
+from hltl.grammar.errors import Diagnostic
+from hltl.grammar.textfile import read_text
+from hltl.grammar.yamldoc import YamlDoc, load_yaml
+from hltl.planner.errors import WorldError
+from hltl.planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
 
 __all__ = ["load_world", "find_world", "bundled_world", "bundled_world_names", "parse_world", "read_world"]
 
@@ -50,7 +50,7 @@ def find_world(name: str | Path) -> World:
 
 def bundled_world_names() -> tuple[str, ...]:
     """The worlds shipped in ``samples/worlds`` (``office``)."""
-    folder = resources.files("samples").joinpath("worlds")
+    folder = resources.files("hltl.samples").joinpath("worlds")
     return tuple(sorted(Path(p.name).stem for p in folder.iterdir() if p.name.endswith(".yaml")))
 
 
@@ -58,7 +58,7 @@ def bundled_world_names() -> tuple[str, ...]:
 def bundled_world(name: str) -> World:
     """A world shipped in ``samples/worlds`` (e.g. ``"office"``); read once (the files ship with
     the package and worlds are immutable: the editor asks for its world on every check)."""
-    resource = resources.files("samples").joinpath("worlds", f"{name}.yaml")
+    resource = resources.files("hltl.samples").joinpath("worlds", f"{name}.yaml")
     if not resource.is_file():
         known = bundled_world_names()
         raise WorldError(Diagnostic(f"no bundled world '{name}'{did_you_mean(name, known)} "

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from studies.model import FORMS
+from hltl.studies.model import FORMS
 
 __all__ = ["frame", "analyze", "DEFAULT_MIN_ACCURACY"]
 

@@ -20,7 +20,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime, timezone
 
-from studies.model import StudyError
+from hltl.studies.model import StudyError
 
 __all__ = ["Holder", "Claim", "SessionInUse", "Heartbeat", "RENEW_SECONDS", "STALE_SECONDS", "now"]
 

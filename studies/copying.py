@@ -12,10 +12,10 @@ import hashlib
 import json
 from dataclasses import dataclass
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.model import StudyError
-from studies.store import Store
+from hltl.studies.model import StudyError
+from hltl.studies.store import Store
 
 __all__ = ["copy_study", "TableSum", "COPIED"]
 

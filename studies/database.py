@@ -1,15 +1,15 @@
 """The store's two databases behind one small interface: SQLite (a file) or PostgreSQL (a URL).
 
-:class:`studies.store.Store` speaks SQL that both understand (``?`` placeholders,
+:class:`hltl.studies.store.Store` speaks SQL that both understand (``?`` placeholders,
 ``ON CONFLICT``, ``RETURNING``) through a :class:`Database`; each kind says how it
 connects, how it lets one writer in at a time, where its schema version lives and
-how its errors read.  ``studies.db_sqlite`` is the default, embedded;
-``studies.db_postgres`` (psycopg 3, the optional extra ``hltl-tui[postgres]``) lets
+how its errors read.  ``hltl.studies.db_sqlite`` is the default, embedded;
+``hltl.studies.db_postgres`` (psycopg 3, the optional extra ``hltl-tui[postgres]``) lets
 several serving machines share one database.
 
 Errors a database raises become ours: :class:`StoreUnavailable` (locked, full, gone:
 nothing was written, try again later), :class:`StoreConflict` (a unique key already
-there), and :class:`~studies.model.StudyError` for a target that is not a study
+there), and :class:`~hltl.studies.model.StudyError` for a target that is not a study
 database at all.
 """
 
@@ -19,9 +19,9 @@ import re
 from contextlib import contextmanager
 from pathlib import Path
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.model import StudyError
+from hltl.studies.model import StudyError
 
 __all__ = ["Database", "StoreUnavailable", "StoreConflict", "open_database", "is_url", "SCHEMA",
            "SCHEMA_VERSION", "TABLES", "shown_target", "hide_password"]
@@ -200,9 +200,9 @@ class Database:
 def open_database(target: str, *, create: bool = True) -> Database:
     """The database at ``target``: a ``postgresql://`` URL, otherwise an SQLite file."""
     if is_url(target):
-        from studies.db_postgres import PostgresDatabase
+        from hltl.studies.db_postgres import PostgresDatabase
 
         return PostgresDatabase(target, create=create)
-    from studies.db_sqlite import SqliteDatabase
+    from hltl.studies.db_sqlite import SqliteDatabase
 
     return SqliteDatabase(target, create=create)

@@ -10,11 +10,11 @@ write) and creates nothing.  psycopg is imported here only: ``pip install
 
 from __future__ import annotations
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.database import (SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable,
+from hltl.studies.database import (SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable,
                               hide_password, shown_target)
-from studies.model import StudyError
+from hltl.studies.model import StudyError
 
 __all__ = ["PostgresDatabase"]
 

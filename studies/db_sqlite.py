@@ -12,10 +12,10 @@ import os
 import sqlite3
 from pathlib import Path
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.database import SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable
-from studies.model import StudyError
+from hltl.studies.database import SCHEMA_VERSION, TABLES, Database, StoreConflict, StoreUnavailable
+from hltl.studies.model import StudyError
 
 __all__ = ["SqliteDatabase"]
 

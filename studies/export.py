@@ -11,10 +11,10 @@ import io
 import os
 from pathlib import Path
 
-from grammar.errors import Diagnostic
-from grammar.textfile import write_whole
-from studies.model import StudyError
-from studies.store import ANSWER_COLUMNS, Store
+from hltl.grammar.errors import Diagnostic
+from hltl.grammar.textfile import write_whole
+from hltl.studies.model import StudyError
+from hltl.studies.store import ANSWER_COLUMNS, Store
 
 __all__ = ["recorded_answers", "answers_csv", "write_answers_csv", "analysed", "figures_from", "refuse_overwriting"]
 
@@ -66,8 +66,8 @@ def analysed(db: str | Path, folder: str | Path | None = None, *, force: bool = 
     """Analyse the answers in ``db`` (``criteria``: those of ``analysis.analyze``) and, given a
     ``folder``, write the figures there (refused over the database, over existing figures unless
     ``force``, before anything is read); the report and the files written."""
-    from studies.analysis import analyze, frame
-    from studies.figures import figure_paths, write_figures
+    from hltl.studies.analysis import analyze, frame
+    from hltl.studies.figures import figure_paths, write_figures
 
     with Store(db, create=False) as store:
         if folder is not None:

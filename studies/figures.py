@@ -12,7 +12,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from grammar.textfile import write_whole
+from hltl.grammar.textfile import write_whole
 
 __all__ = ["write_figures", "figure_paths", "preference_figure", "objective_figure"]
 

@@ -12,8 +12,8 @@ A study file has six top-level keys (``docs/studies.md`` has the full format)::
 Every problem is reported at once as a :class:`StudyError` whose diagnostics
 name the file, the path in the document (``items[4].forms.hierarchical``) and,
 from the YAML node marks, the line and column.  Formulas are checked with the
-language core: a standard form with ``grammar.parser.parse_formula``, a
-hierarchical form (an ``.hltl`` block) with ``grammar.load_spec``.
+language core: a standard form with ``hltl.grammar.parser.parse_formula``, a
+hierarchical form (an ``.hltl`` block) with ``hltl.grammar.load_spec``.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass, field
 
-from grammar.errors import HltlError
+from hltl.grammar.errors import HltlError
 
 __all__ = [
     "StudyError", "Study", "Page", "Example", "Item", "Group", "Completion", "KINDS", "FORMS", "PAGE_KINDS",

@@ -20,7 +20,7 @@ import random
 from dataclasses import dataclass
 from functools import lru_cache
 
-from studies.model import FORMS, Study
+from hltl.studies.model import FORMS, Study
 
 __all__ = ["Step", "realise", "adjacent_clashes", "spaced_order", "count_spaced_orders"]
 

@@ -17,14 +17,14 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from grammar.check import did_you_mean
-from grammar.errors import Diagnostic
+from hltl.grammar.check import did_you_mean
+from hltl.grammar.errors import Diagnostic
 
-from studies.claims import SessionInUse
-from studies.model import Study, StudyError
-from studies.randomise import realise
-from studies.session import Answer, Session, monotonic_ms, normalise_answer
-from studies.store import Recruitment, SessionRecord, Store, StoreConflict, valid_code
+from hltl.studies.claims import SessionInUse
+from hltl.studies.model import Study, StudyError
+from hltl.studies.randomise import realise
+from hltl.studies.session import Answer, Session, monotonic_ms, normalise_answer
+from hltl.studies.store import Recruitment, SessionRecord, Store, StoreConflict, valid_code
 
 __all__ = ["start", "resume", "give", "enter", "resolve_code", "Entered", "AlreadyAnswered", "new_code",
            "Scripted", "load_script", "run_script"]

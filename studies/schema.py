@@ -12,9 +12,9 @@ import math
 from dataclasses import replace
 from importlib import resources
 
-from grammar.errors import Diagnostic, HltlError
-from grammar.yamldoc import YamlDoc, load_yaml, render_path
-from studies.model import (
+from hltl.grammar.errors import Diagnostic, HltlError
+from hltl.grammar.yamldoc import YamlDoc, load_yaml, render_path
+from hltl.studies.model import (
     FORMS, KINDS, NOTATIONS, PAGE_KINDS, TRACE_OPTIONS, Completion, Example, Group, Item, Page, Study,
     StudyError,
 )
@@ -34,11 +34,11 @@ _ITEM_KEYS = {
 
 def bundled_path() -> str:
     """Path of the bundled study (a replication of the paper's user study)."""
-    return str(resources.files("studies").joinpath("data", BUNDLED))
+    return str(resources.files("hltl.studies").joinpath("data", BUNDLED))
 
 
 def bundled_study() -> Study:
-    text = resources.files("studies").joinpath("data", BUNDLED).read_text(encoding="utf-8")
+    text = resources.files("hltl.studies").joinpath("data", BUNDLED).read_text(encoding="utf-8")
     return load_study(text, filename=f"studies/data/{BUNDLED}")
 
 
@@ -325,7 +325,7 @@ def _trace(doc, entry, path, propositions, common):
         doc.error(path, "needs 'trace': a list of steps, each a list of propositions")
     truth = None
     if formula is not None and steps:
-        from grammar.semantics import holds
+        from hltl.grammar.semantics import holds
 
         truth = holds(formula, steps)
         stated = entry.get("satisfies")
@@ -338,8 +338,8 @@ def _trace(doc, entry, path, propositions, common):
 
 def _check_standard(doc, path, text, propositions):
     """The parsed formula, or None after reporting why it does not parse."""
-    from grammar.formula import atoms
-    from grammar.parser import parse_formula
+    from hltl.grammar.formula import atoms
+    from hltl.grammar.parser import parse_formula
 
     if not text:
         return None
@@ -358,7 +358,7 @@ def _check_standard(doc, path, text, propositions):
 
 
 def _check_hierarchical(doc, path, text, propositions):
-    from grammar import load_spec
+    from hltl.grammar import load_spec
 
     if not text:
         return None

@@ -28,10 +28,10 @@ import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.model import FORMS, Item, Study, StudyError
-from studies.randomise import Step
+from hltl.studies.model import FORMS, Item, Study, StudyError
+from hltl.studies.randomise import Step
 
 __all__ = ["Answer", "Session", "monotonic_ms"]
 

@@ -13,7 +13,7 @@ import json
 from collections import Counter
 from datetime import datetime
 
-from studies.claims import now
+from hltl.studies.claims import now
 
 __all__ = ["status_report", "STATUSES"]
 

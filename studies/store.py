@@ -1,10 +1,10 @@
 """Recording a study: studies, participants, sessions, answers, claims and recruitment ids.
 
-One store interface over two databases (``studies.database``): an SQLite file (the
+One store interface over two databases (``hltl.studies.database``): an SQLite file (the
 default, WAL journal, full sync) or a ``postgresql://`` URL.  Every answer is one row,
 committed the moment it is given, so killing the process loses no given answer.
 ``UNIQUE(session, item)`` makes a second answer to one item impossible, also after a
-resume, and a claim (``studies.claims``) keeps a session to one window at a time.  Each
+resume, and a claim (``hltl.studies.claims``) keeps a session to one window at a time.  Each
 process opens its own connection.  Participants are pseudonymous codes only; a code is
 one participant whatever its letters' case.
 """
@@ -16,13 +16,13 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from grammar.errors import Diagnostic
+from hltl.grammar.errors import Diagnostic
 
-from studies.claims import RENEW_SECONDS, STALE_SECONDS, Claim, Heartbeat, Holder, SessionInUse, now
-from studies.database import StoreConflict, StoreUnavailable, open_database, shown_target
-from studies.model import Study, StudyError
-from studies.randomise import Step
-from studies.session import Answer
+from hltl.studies.claims import RENEW_SECONDS, STALE_SECONDS, Claim, Heartbeat, Holder, SessionInUse, now
+from hltl.studies.database import StoreConflict, StoreUnavailable, open_database, shown_target
+from hltl.studies.model import Study, StudyError
+from hltl.studies.randomise import Step
+from hltl.studies.session import Answer
 
 __all__ = ["Store", "SessionRecord", "Recruitment", "ANSWER_COLUMNS", "valid_code", "StoreConflict",
            "StoreUnavailable"]

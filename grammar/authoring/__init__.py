@@ -4,8 +4,8 @@ English readings and quick fixes.
 One module per aid, each a pure function of (text or ``Spec``, cursor, vocabulary),
 so the editor, the command line and the tests call the same code:
 
-- :mod:`grammar.authoring.completion` -- what may be typed at the cursor;
-- :mod:`grammar.authoring.patterns` -- the mission-pattern library (``patterns.yaml``);
-- :mod:`grammar.authoring.english` -- every spec read in plain English;
-- :mod:`grammar.authoring.fixes` -- the repairs attached to the checker's problems.
+- :mod:`hltl.grammar.authoring.completion` -- what may be typed at the cursor;
+- :mod:`hltl.grammar.authoring.patterns` -- the mission-pattern library (``patterns.yaml``);
+- :mod:`hltl.grammar.authoring.english` -- every spec read in plain English;
+- :mod:`hltl.grammar.authoring.fixes` -- the repairs attached to the checker's problems.
 """

@@ -4,7 +4,7 @@ Candidates are the world's propositions (regions with their cells, actions with
 the mode changes they make), the specs and macros the text defines, and the
 operators that are written as words (``F``, ``U``, ``last``...), each with its
 Unicode spelling and a one-line meaning read off the grammar
-(:mod:`grammar.operators`).  Asked for explicitly (``explicit``), an empty word
+(:mod:`hltl.grammar.operators`).  Asked for explicitly (``explicit``), an empty word
 lists everything, the symbolic operators (``&``, ``->``...) too.  After ``@world``
 the candidates are the worlds a caller names, and ``none``.
 
@@ -23,7 +23,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from grammar.source import DIRECTIVE_NAMES, split_statements, strip_comment
+from hltl.grammar.source import DIRECTIVE_NAMES, split_statements, strip_comment
 
 __all__ = ["Candidate", "Completions", "complete", "KIND_ORDER"]
 
@@ -96,7 +96,7 @@ def _naming(before_word: str, from_word: str, earlier: list[str]) -> bool:
 
 def _continues(earlier: list[str]) -> bool:
     """Whether the statement of the lines before is unfinished: a '(' open or an operator last."""
-    from grammar.operators import by_spelling
+    from hltl.grammar.operators import by_spelling
 
     chunks = split_statements("\n".join(earlier))
     if not chunks:
@@ -141,7 +141,7 @@ def _names(text: str, row: int, vocabulary) -> tuple[Candidate, ...]:
 
 def _operators(everything: bool) -> tuple[Candidate, ...]:
     """Operators written as words (all of them, symbols too, when ``everything``)."""
-    from grammar.operators import operators
+    from hltl.grammar.operators import operators
 
     found = []
     for operator in operators().values():

@@ -1,7 +1,7 @@
 """Edits an editor makes for its author: a formula inserted at the cursor, a new task wired in.
 
 Pure functions of the text (and its spec); they return what to insert or a
-:class:`grammar.errors.Fix`, so the editor applies them as one undoable change
+:class:`hltl.grammar.errors.Fix`, so the editor applies them as one undoable change
 and the tests check them without an app.
 
 >>> definition_at("root = F a\\na = F (x &\\n  y)\\n", 2)
@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import re
 
-from grammar import formula as f
-from grammar.authoring.fixes import code_end, fresh_name, new_root_over
-from grammar.errors import Edit, Fix
-from grammar.source import split_statements, strip_comment
+from hltl.grammar import formula as f
+from hltl.grammar.authoring.fixes import code_end, fresh_name, new_root_over
+from hltl.grammar.errors import Edit, Fix
+from hltl.grammar.source import split_statements, strip_comment
 
 __all__ = ["definition_at", "insertion", "new_task"]
 
@@ -35,7 +35,7 @@ def definition_at(text: str, row: int) -> str | None:
 def insertion(text: str, cursor: tuple[int, int], formula: f.Formula) -> str:
     """The text to insert at ``cursor`` for ``formula``: in parentheses after other formula text,
     so the operators around the cursor cannot split it."""
-    from grammar.printer import to_ascii
+    from hltl.grammar.printer import to_ascii
 
     written = to_ascii(formula)
     row, column = cursor
@@ -52,7 +52,7 @@ def new_task(text: str, spec, row: int, formula: f.Formula, base: str = "task") 
     The parent is the spec at ``row`` when it has children, else that spec's parent; when
     the whole spec is one leaf, a new root over it and the task.  Returns the fix and the name.
     """
-    from grammar.printer import to_ascii
+    from hltl.grammar.printer import to_ascii
 
     taken = set(spec.names) | {m.name for m in spec.macros} | set(spec.atoms)
     name = fresh_name(base, taken)

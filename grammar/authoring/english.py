@@ -10,7 +10,7 @@ as that pattern).  Names are read by their kind in the world: a region is a plac
 ("visit d5", "at d5"), an action is done ("do carry", "doing carry"), a spec is a
 task ("do *a*", "*a* is done"); without a world a name is a condition ("reach x").
 
->>> from grammar.parser import parse_formula
+>>> from hltl.grammar.parser import parse_formula
 >>> read_formula(parse_formula("F a & G (b -> X c)"))
 'Reach a. Whenever b holds, c holds at the next instant, which must exist.'
 """
@@ -20,8 +20,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from grammar import formula as f
-from grammar.authoring.patterns import Match, recognise
+from hltl.grammar import formula as f
+from hltl.grammar.authoring.patterns import Match, recognise
 
 __all__ = ["Reading", "Words", "read_formula", "read_spec"]
 
@@ -129,7 +129,7 @@ def _part(node: f.Formula, words: Words, nested: bool, last: bool = False) -> st
 
 def _pattern_clause(node: f.Formula, words: Words) -> str | None:
     """A pattern's reading as a clause, for patterns bigger than one operator on a name."""
-    from grammar.printer import length
+    from hltl.grammar.printer import length
 
     if _simple(node) or length(node) < 2:
         return None

@@ -1,6 +1,6 @@
 """Quick fixes: the repairs the checker attaches to its problems, and applying them.
 
-A fix is data (:class:`grammar.errors.Fix`: a title and edits), made here from
+A fix is data (:class:`hltl.grammar.errors.Fix`: a title and edits), made here from
 what the checker knows when it reports a problem: apply a did-you-mean, close a
 parenthesis, wire a second root into the root (or put a new root over both),
 rename a duplicate, correct an ``Lk:`` label, move the atomic part of a mixed
@@ -11,7 +11,7 @@ Fixes of different problems may touch the same text; :func:`fix_text` applies
 the first fix of each problem, skipping one that overlaps a fix already chosen,
 checks again and repeats, so overlapping fixes are applied one at a time.
 
->>> from grammar.errors import Edit, Fix
+>>> from hltl.grammar.errors import Edit, Fix
 >>> apply("root = F a\\n", Fix("wire", (Edit(1, 11, 1, 11, " & F b"),)))
 'root = F a & F b\\n'
 """
@@ -22,8 +22,8 @@ import re
 from collections.abc import Callable, Collection, Iterable, Sequence
 from dataclasses import dataclass
 
-from grammar.errors import Edit, Fix, FormulaSyntaxError
-from grammar.source import Chunk, strip_comment
+from hltl.grammar.errors import Edit, Fix, FormulaSyntaxError
+from hltl.grammar.source import Chunk, strip_comment
 
 __all__ = ["fresh_name", "replace_word", "close_parentheses", "drop_parenthesis", "wire_into",
            "new_root_over", "rename", "relabel", "split_leaf", "apply", "apply_all", "first_fixes",
@@ -67,7 +67,7 @@ def body_start(chunk: Chunk) -> tuple[int, int]:
 
 
 def _parses(text: str) -> bool:
-    from grammar.parser import parse_statement
+    from hltl.grammar.parser import parse_statement
 
     try:
         parse_statement(text)
@@ -239,7 +239,7 @@ class FixOutcome:
 def fix_text(text: str, check: Callable[[str], object], rounds: int = MAX_ROUNDS) -> FixOutcome:
     """Apply first fixes, check again, and repeat while a round still finds fixes.
 
-    ``check`` maps a text to an analysis with ``diagnostics`` (``grammar.analyse`` or the
+    ``check`` maps a text to an analysis with ``diagnostics`` (``hltl.grammar.analyse`` or the
     planner's world-aware check).
     """
     applied: list[Fix] = []

@@ -2,12 +2,12 @@
 
 A pattern is data -- name, category, description, holes with their kind, a formula
 template, an English template and example traces -- so a person can browse it and
-the test suite can check every template against ``grammar.semantics``.  This module
+the test suite can check every template against ``hltl.grammar.semantics``.  This module
 fills templates (:func:`instantiate`), checks what fills them (:func:`fill`) and finds
 patterns in formulas (:func:`recognise`): a pattern is recognised only when the
 formula *is* the template filled with some names, so its English is the formula's.
 
->>> from grammar.printer import to_ascii
+>>> from hltl.grammar.printer import to_ascii
 >>> to_ascii(instantiate(pattern("ordered_visit"), {"l": ("a", "b")}))
 'F (a & F b) & (!b U a)'
 """
@@ -21,7 +21,7 @@ from functools import lru_cache
 from importlib import resources
 from types import MappingProxyType
 
-from grammar import formula as f
+from hltl.grammar import formula as f
 
 __all__ = ["Hole", "Example", "Pattern", "NotAdapted", "patterns", "pattern", "find_pattern", "not_adapted",
            "instantiate", "template_text", "fill", "Match", "recognise", "HOLE_KINDS", "MAX_ITEMS"]
@@ -94,7 +94,7 @@ class NotAdapted:
 def _library() -> tuple[dict[str, Pattern], tuple[NotAdapted, ...]]:
     import yaml
 
-    text = resources.files("grammar.authoring").joinpath("patterns.yaml").read_text(encoding="utf-8")
+    text = resources.files("hltl.grammar.authoring").joinpath("patterns.yaml").read_text(encoding="utf-8")
     data = yaml.safe_load(text)
     table = {entry["name"]: _pattern(entry) for entry in data["patterns"]}
     return table, tuple(NotAdapted(**entry) for entry in data.get("not_adapted", ()))
@@ -134,8 +134,8 @@ def not_adapted() -> tuple[NotAdapted, ...]:
 
 def find_pattern(name: str) -> Pattern:
     """The pattern called ``name``; an unknown name raises HltlError with a did-you-mean."""
-    from grammar.check import did_you_mean
-    from grammar.errors import Diagnostic, HltlError
+    from hltl.grammar.check import did_you_mean
+    from hltl.grammar.errors import Diagnostic, HltlError
 
     if name in patterns():
         return pattern(name)
@@ -150,7 +150,7 @@ def fill(chosen: Pattern, given: Mapping[str, str], vocabulary=None, specs=()) -
     a value that is no name, or (with a ``vocabulary``) a name the world does not have
     or of the wrong kind -- raises HltlError, each with a did-you-mean where one helps.
     """
-    from grammar.errors import HltlError
+    from hltl.grammar.errors import HltlError
 
     problems = _hole_problems(chosen, given)
     values = {}
@@ -164,14 +164,14 @@ def fill(chosen: Pattern, given: Mapping[str, str], vocabulary=None, specs=()) -
         values[hole.name] = names if hole.is_list else names[0]
     problems = [p for p in problems if p]
     if problems:
-        from grammar.errors import Diagnostic
+        from hltl.grammar.errors import Diagnostic
 
         raise HltlError(tuple(Diagnostic(p, f"<pattern {chosen.name}>") for p in problems))
     return values
 
 
 def _hole_problems(chosen: Pattern, given) -> list[str]:
-    from grammar.check import did_you_mean
+    from hltl.grammar.check import did_you_mean
 
     names = [h.name for h in chosen.holes]
     found = [f"pattern '{chosen.name}' has no hole '{k}'{did_you_mean(k, names)} (holes: {', '.join(names)})"
@@ -184,8 +184,8 @@ def _hole_problems(chosen: Pattern, given) -> list[str]:
 
 
 def _value_problem(chosen: Pattern, hole: Hole, name: str, vocabulary, specs) -> str | None:
-    from grammar.check import did_you_mean
-    from grammar.operators import word_spellings
+    from hltl.grammar.check import did_you_mean
+    from hltl.grammar.operators import word_spellings
 
     if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name) or name in word_spellings():
         return f"hole '{hole.name}' takes a name, not {name!r}"
@@ -232,7 +232,7 @@ def _fill(body: str, hole: str, item: str, following: str | None = None) -> str:
 
 def _operand(text: str) -> str:
     """``text`` parenthesised when it binds looser than ``&`` (so the join keeps its meaning)."""
-    from grammar.parser import parse_formula
+    from hltl.grammar.parser import parse_formula
 
     loose = isinstance(parse_formula(text), (f.Or, f.Implies, f.Equiv))
     return f"({text})" if loose else text
@@ -240,7 +240,7 @@ def _operand(text: str) -> str:
 
 def instantiate(chosen: Pattern, values: Mapping[str, str | tuple[str, ...]]) -> f.Formula:
     """The pattern's formula with ``values`` in its holes (a tuple of names for a list hole)."""
-    from grammar.parser import parse_formula
+    from hltl.grammar.parser import parse_formula
 
     return parse_formula(template_text(chosen.template, values))
 
@@ -271,7 +271,7 @@ def _sizes(chosen: Pattern, formula: f.Formula) -> range:
     lists = [h for h in chosen.holes if h.is_list]
     if not lists:
         return range(1, 2)
-    from grammar.printer import length
+    from hltl.grammar.printer import length
 
     leaves = length(formula) + 1  # at least as many as the names written in the formula
     return range(max(h.least for h in lists), min(leaves, MAX_ITEMS) + 1)

@@ -17,7 +17,7 @@ import sys
 
 __all__ = ["main", "build_parser", "COMMANDS"]
 
-# Module names under hltl_tui.cli, in the order `hltl --help` lists them.
+# Module names under hltl.tui.cli, in the order `hltl --help` lists them.
 COMMANDS = ("check", "flatten", "eval", "explain", "patterns", "pattern", "automaton", "compare", "example",
             "equiv", "hierarchize", "plan", "world", "study", "serve", "bench")
 
@@ -30,12 +30,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="H-LTL_f Studio: check, flatten, evaluate, compile and plan hierarchical "
         "LTL_f specifications.",
     )
-    from hltl_tui.cli.common import add_version
+    from hltl.tui.cli.common import add_version
 
     add_version(parser)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
-        module = importlib.import_module(f"hltl_tui.cli.{name}")
+        module = importlib.import_module(f"hltl.tui.cli.{name}")
         command = subparsers.add_parser(name, help=module.SUMMARY, description=module.DETAILS,
                                         epilog=getattr(module, "EPILOG", None))
         module.arguments(command)
@@ -54,12 +54,12 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return EXIT_USAGE
-    from grammar.errors import HltlError
+    from hltl.grammar.errors import HltlError
 
     try:
         return int(args.handler(args) or 0)
     except HltlError as error:  # bad input anywhere below: a one-screen message, exit 1
-        from hltl_tui.cli.common import print_error
+        from hltl.tui.cli.common import print_error
 
         print_error(error)
         return EXIT_INPUT

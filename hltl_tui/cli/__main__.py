@@ -1,7 +1,7 @@
-"""``python -m hltl_tui.cli`` runs the ``hltl`` command."""
+"""``python -m hltl.tui.cli`` runs the ``hltl`` command."""
 
 import sys
 
-from hltl_tui.cli import main
+from hltl.tui.cli import main
 
 sys.exit(main())

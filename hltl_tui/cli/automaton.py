@@ -8,8 +8,8 @@
 
 from __future__ import annotations
 
-from grammar.check import load_spec_file
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, file_or_formula, positive_int,
+from hltl.grammar.check import load_spec_file
+from hltl.tui.cli.common import (EXIT_INPUT, EXIT_OK, file_or_formula, positive_int,
                                  positive_seconds, print_json)
 
 
@@ -45,7 +45,7 @@ def _exporting(args) -> bool:
 
 def _targets(args) -> dict:
     """Name -> formula to compile (one entry unless a whole spec's table is wanted)."""
-    from grammar import Diagnostic, HltlError, parse_formula
+    from hltl.grammar import Diagnostic, HltlError, parse_formula
 
     if args.formula is not None:
         return {"formula": parse_formula(args.formula)}
@@ -61,7 +61,7 @@ def _targets(args) -> dict:
 
 
 def _compile(formula, args):
-    from planner.automata import AutomatonTooLarge, ltlf_to_dfa
+    from hltl.planner.automata import AutomatonTooLarge, ltlf_to_dfa
 
     try:
         return ltlf_to_dfa(formula, max_states=args.max_states, timeout=args.timeout)
@@ -73,7 +73,7 @@ def _compile(formula, args):
 
 
 def _one(name: str, formula, args) -> int:
-    from planner.automata import export
+    from hltl.planner.automata import export
 
     dfa = _compile(formula, args)
     if dfa is None:
@@ -86,7 +86,7 @@ def _one(name: str, formula, args) -> int:
         return EXIT_OK
     from rich.console import Console
 
-    from hltl_tui.automaton_view import automaton_view
+    from hltl.tui.automaton_view import automaton_view
 
     Console(highlight=False).print(automaton_view(name, formula, dfa))
     return EXIT_OK
@@ -96,8 +96,8 @@ def _size_table(targets: dict, args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from planner.automata.limits import stopped_by
-    from planner.automata.sizes import build, total
+    from hltl.planner.automata.limits import stopped_by
+    from hltl.planner.automata.sizes import build, total
 
     table = Table("spec", "states", "transitions", "no loops", "ms", title=args.file)
     builds = {}

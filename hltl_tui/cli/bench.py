@@ -1,6 +1,6 @@
 """``hltl bench KIND``: speed benchmarks (medians over repeats), rendered as a table or JSON.
 
-Kinds: ``automata`` (planner.automata.bench), ``plan`` (planner.bench; seeds = --repeat,
+Kinds: ``automata`` (hltl.planner.automata.bench), ``plan`` (hltl.planner.bench; seeds = --repeat,
 --quick skips 30 robots), ``optimum`` (proven optima of scenarios 1-3 and 1'-3' with 2
 robots, 1-3 with 6, against the planner's costs; seeds = --repeat, --timeout per proof),
 ``paper`` (planner.paper_tables: the paper's tables measured again, --table picks one),
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds, print_json
+from hltl.tui.cli.common import EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds, print_json
 
 PAPER_TABLES = ("heuristics", "comparison", "granularity", "scalability")
 DEFAULT_REPEAT = {"paper": 3, "scale": 3}  # seeds; 5 for the other kinds
@@ -30,26 +30,26 @@ def _progress(args):
 
 
 def _automata(args):
-    from planner.automata import bench
+    from hltl.planner.automata import bench
 
     return bench.run(repeat=args.repeat, big_repeat=args.big_repeat, flat=not args.quick,
                      limit_s=args.limit, progress=_progress(args))
 
 
 def _plan(args):
-    from planner import bench
+    from hltl.planner import bench
 
     return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=_progress(args))
 
 
 def _optimum(args):
-    from planner import bench
+    from hltl.planner import bench
 
     return bench.optimum_results(seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
 
 
 def _paper(args):
-    from planner.paper_tables import TABLES
+    from hltl.planner.paper_tables import TABLES
 
     names = PAPER_TABLES if args.table == "all" else (args.table,)
     return [TABLES[name](seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
@@ -59,7 +59,7 @@ def _paper(args):
 def _scale(args):
     from pathlib import Path
 
-    from planner import scale
+    from hltl.planner import scale
 
     def progress(done: int, total: int, result) -> None:
         _progress(args)(f"{done}/{total} {result.sweep}: {result.world}, {result.robots} robots, "
@@ -128,7 +128,7 @@ def _has_distributed() -> bool:
 
 
 def _scale_report(report) -> None:
-    from planner.scale import PLURAL
+    from hltl.planner.scale import PLURAL
 
     _table(report.rows)
     for fit in report.growth:
@@ -140,7 +140,7 @@ def _scale_report(report) -> None:
 def _paper_tables(tables) -> None:
     from rich.console import Console
 
-    from hltl_tui.paper_view import paper_tables
+    from hltl.tui.paper_view import paper_tables
 
     console = Console(highlight=False)
     for table in tables:

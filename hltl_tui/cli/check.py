@@ -1,7 +1,7 @@
 """``hltl check FILE...``: validate specs; report levels, leaves and lengths; semantic warnings; apply quick fixes.
 
 A file is checked against the world ``--world`` gives, else the one its ``@world``
-line names (``planner.vocabulary`` decides, as for the editor and ``hltl plan``).
+line names (``hltl.planner.vocabulary`` decides, as for the editor and ``hltl plan``).
 ``--fix`` prints, per file, the unified diff of the first fix of each problem (fixes
 that overlap are applied one at a time, checking again in between); ``--write``
 writes the fixed text.  Exit 0 when every (fixed) text checks, 1 otherwise.
@@ -14,9 +14,9 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from grammar.errors import Diagnostic
-from grammar.textfile import read_text
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_seconds, print_error, print_json,
+from hltl.grammar.errors import Diagnostic
+from hltl.grammar.textfile import read_text
+from hltl.tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_seconds, print_error, print_json,
                                  print_warnings, vocabulary_of)
 
 
@@ -73,7 +73,7 @@ def run(args) -> int:
 
 def _checker(path: str, args):
     """``text -> Checked`` for one file, with the world the command line gives (if any)."""
-    from planner.vocabulary import check_spec_text
+    from hltl.planner.vocabulary import check_spec_text
 
     names = vocabulary_of(args)
     return lambda text: check_spec_text(text, path, world=getattr(args, "world", None), names=names)
@@ -81,14 +81,14 @@ def _checker(path: str, args):
 
 def _linter(args):
     """``(spec, text, world) -> warnings`` under the options' time limit."""
-    from planner.reasoning.lint import LINT_LIMITS, lint
+    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
 
     limits = replace(LINT_LIMITS, seconds=args.lint_timeout)
     return lambda spec, text, world: lint(spec, world=world, limits=limits, source=text)
 
 
 def _check_file(path: str, args, lint, show: bool) -> dict:
-    from grammar import HltlError
+    from hltl.grammar import HltlError
 
     check = _checker(path, args)
     try:
@@ -112,15 +112,15 @@ def _check_file(path: str, args, lint, show: bool) -> dict:
 
 def _fix_file(path: str, text: str, check, args, show: bool) -> dict:
     """Fix, print the diff (and what is left), write when asked; the record says what was done."""
-    from grammar import HltlError
-    from grammar.authoring.fixes import fix_text
+    from hltl.grammar import HltlError
+    from hltl.grammar.authoring.fixes import fix_text
 
     outcome = fix_text(text, lambda t: check(t).analysis)
     diff = unified_diff(path, text, outcome.text)
     left = outcome.analysis.diagnostics
     written = False
     if args.write and outcome.text != text:
-        from grammar.textfile import write_whole
+        from hltl.grammar.textfile import write_whole
 
         try:
             write_whole(Path(path), outcome.text)
@@ -148,8 +148,8 @@ def unified_diff(path: str, before: str, after: str) -> str:
 
 def summary(path: str, spec, diagnostics, choice=None, warnings=()) -> dict:
     """The ``--json`` record of one file (``world``: the name checked against, or null)."""
-    from grammar import length
-    from grammar.printer import to_ascii
+    from hltl.grammar import length
+    from hltl.grammar.printer import to_ascii
 
     specs = {}
     if spec is not None:
@@ -179,8 +179,8 @@ def _print_tree(path: str, spec, choice) -> None:
     from rich.markup import escape
     from rich.tree import Tree
 
-    from grammar import length
-    from grammar.printer import to_unicode
+    from hltl.grammar import length
+    from hltl.grammar.printer import to_unicode
 
     def label(name: str) -> str:
         kind = "leaf" if spec.is_leaf(name) else "composite"  # the app's word too

@@ -8,7 +8,7 @@ import math
 import sys
 from pathlib import Path
 
-from grammar.errors import HltlError
+from hltl.grammar.errors import HltlError
 
 EXIT_OK, EXIT_INPUT, EXIT_USAGE = 0, 1, 2
 DB_HELP = "SQLite file, or postgresql://user@host/dbname (needs hltl-tui[postgres])"  # a study database

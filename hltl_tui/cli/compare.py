@@ -7,8 +7,8 @@ over the limit shows as "> N states" with the time spent.
 
 from __future__ import annotations
 
-from grammar.check import load_spec_file
-from hltl_tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
+from hltl.grammar.check import load_spec_file
+from hltl.tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
 
 
 SUMMARY = "hierarchical spec vs its flattened standard formula (Table 2)"
@@ -27,7 +27,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from planner.automata.sizes import compare
+    from hltl.planner.automata.sizes import compare
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
     found = compare(spec, max_states=args.max_states, timeout=args.timeout, cold=True)
@@ -57,7 +57,7 @@ def _sizes(b) -> dict:
 
 def _cell(sizes: dict) -> str:
     if sizes["states"] is None:
-        from planner.automata.limits import stopped_by
+        from hltl.planner.automata.limits import stopped_by
 
         return f"> {sizes['states_reached']} states ({stopped_by(sizes['stopped_by'])})"
     return f"{sizes['states']} / {sizes['transitions']} ({sizes['transitions_no_loops']})"

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import argparse
 
-from hltl_tui.cli.common import EXIT_OK, print_json
-from hltl_tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
+from hltl.tui.cli.common import EXIT_OK, print_json
+from hltl.tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
                                    read_formula, read_spec, trace_data, world_of)
 
 EXIT_DIFFERENT = 4
@@ -48,7 +48,7 @@ def arguments(parser) -> None:
 def run(args) -> int:
     if len(args.operands) != 2:
         args._parser.error(f"give two operands (files or --formula TEXT), not {len(args.operands)}")
-    from planner.reasoning import equivalence
+    from hltl.planner.reasoning import equivalence
 
     world, specs = _world_and_specs(args)
     (label_a, a), (label_b, b) = (_formula(kind, value, world, specs) for kind, value in args.operands)
@@ -80,7 +80,7 @@ def _world_and_specs(args):
         return world_of(args), {path: spec for path, (spec, _) in specs.items()}
     named = {path: choice.world for path, (_, choice) in specs.items() if choice.origin == "@world"}
     if len({_name(world) for world in named.values()}) > 1:
-        from grammar import Diagnostic, HltlError
+        from hltl.grammar import Diagnostic, HltlError
 
         said = ", ".join(f"{path} names {_name(world)}" for path, world in named.items())
         raise HltlError(Diagnostic(f"the files name different worlds ({said}): give --world to compare "
@@ -96,7 +96,7 @@ def _name(world) -> str:
 def _formula(kind: str, value: str, world, specs: dict):
     if kind == "formula":
         return value, read_formula(value, world)
-    from grammar.flatten import flatten
+    from hltl.grammar.flatten import flatten
 
     return value, flatten(specs[value]).formula
 

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from grammar.check import load_spec_file
-from grammar.textfile import read_text
-from hltl_tui.cli.common import EXIT_OK, print_json
+from hltl.grammar.check import load_spec_file
+from hltl.grammar.textfile import read_text
+from hltl.tui.cli.common import EXIT_OK, print_json
 
 
 SUMMARY = "evaluate a spec on a trace or state-specification sequence"
@@ -21,8 +21,8 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from grammar.semantics import output_words
-    from grammar.trace_file import read_trace
+    from hltl.grammar.semantics import output_words
+    from hltl.grammar.trace_file import read_trace
 
     spec = load_spec_file(args.file)
     trace = read_trace(read_text(args.trace), args.trace, spec.leaves)

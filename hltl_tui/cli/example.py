@@ -11,8 +11,8 @@ when the limits were met first).
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, file_or_formula, print_json
-from hltl_tui.cli.operands import (EXIT_NONE, add_file_or_formula, add_world_and_limits, letter_text, limits_of,
+from hltl.tui.cli.common import EXIT_OK, file_or_formula, print_json
+from hltl.tui.cli.operands import (EXIT_NONE, add_file_or_formula, add_world_and_limits, letter_text, limits_of,
                                    read_formula, read_spec, spec_named, trace_data, world_of)
 
 WHY = {
@@ -56,7 +56,7 @@ def run(args) -> int:
 def _find(args):
     """(label, what was found, whether it is a hierarchy's run, the world of its letters): a
     file's world is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
-    from planner.reasoning import example, hierarchy_example, subtree
+    from hltl.planner.reasoning import example, hierarchy_example, subtree
 
     options = dict(violating=args.violating, limits=limits_of(args))
     if args.formula is not None:

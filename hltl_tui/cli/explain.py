@@ -8,7 +8,7 @@ Names are read by their kind in the file's world (its ``@world`` line, or ``--wo
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, print_json
+from hltl.tui.cli.common import EXIT_OK, print_json
 
 
 SUMMARY = "read specs in plain English"
@@ -39,18 +39,18 @@ def run(args) -> int:
 
 
 def _formula(args):
-    from grammar import parse_formula
-    from grammar.authoring.english import Reading, read_formula
+    from hltl.grammar import parse_formula
+    from hltl.grammar.authoring.english import Reading, read_formula
 
-    from hltl_tui.cli import operands
+    from hltl.tui.cli import operands
 
     formula = operands.read_formula(args.formula, operands.world_named(args.world))
     return (Reading(None, read_formula(formula, operands.vocabulary_named(args.world))),)
 
 
 def _file(args):
-    from grammar.authoring.english import read_spec
-    from hltl_tui.cli import operands
+    from hltl.grammar.authoring.english import read_spec
+    from hltl.tui.cli import operands
 
     spec, choice = operands.read_spec(args.file, args.world)
     readings = read_spec(spec, choice.vocabulary)

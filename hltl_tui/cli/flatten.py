@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from grammar.check import load_spec_file
-from hltl_tui.cli.common import EXIT_OK
+from hltl.grammar.check import load_spec_file
+from hltl.tui.cli.common import EXIT_OK
 
 
 SUMMARY = "flatten a hierarchical spec into standard formulas"
@@ -20,7 +20,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from grammar.flatten import flatten
+    from hltl.grammar.flatten import flatten
 
     spec = load_spec_file(args.file)
     nodes = [n.strip() for n in args.nodes.split(",") if n.strip()] if args.nodes else None

@@ -10,8 +10,8 @@ proposal is printed.
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, file_or_formula, print_json
-from hltl_tui.cli.operands import (add_file_or_formula, add_world_and_limits, limits_of, read_formula,
+from hltl.tui.cli.common import EXIT_OK, file_or_formula, print_json
+from hltl.tui.cli.operands import (add_file_or_formula, add_world_and_limits, limits_of, read_formula,
                                    read_spec, trace_data, world_of)
 
 
@@ -29,7 +29,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from planner.reasoning.hierarchize import hierarchize
+    from hltl.planner.reasoning.hierarchize import hierarchize
 
     file_or_formula(args)
     formula, macros, source, world, directive = _input(args)
@@ -49,7 +49,7 @@ def _input(args):
     if args.formula is not None:
         world = world_of(args)
         return read_formula(args.formula, world), (), f"the formula '{args.formula}'", world, None
-    from grammar.flatten import flatten
+    from hltl.grammar.flatten import flatten
 
     spec, choice = read_spec(args.file, args.world)
     flat = flatten(spec).spec if not spec.is_leaf(spec.root) else spec
@@ -91,6 +91,6 @@ def _as_data(found) -> dict:
 
 
 def _ascii(spec, name: str) -> str:
-    from grammar.printer import to_ascii
+    from hltl.grammar.printer import to_ascii
 
     return to_ascii(spec.definition(name).formula)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from hltl_tui.cli.common import positive_int, positive_seconds
+from hltl.tui.cli.common import positive_int, positive_seconds
 
 EXIT_NONE = 3  # no answer: no example exists, or the limits were met before deciding
 
@@ -46,7 +46,7 @@ def world_named(value: str | None):
     """The world ``value`` names on the command line, as ``hltl check --world`` reads it."""
     if not value:
         return None
-    from planner.vocabulary import choose_world
+    from hltl.planner.vocabulary import choose_world
 
     return choose_world("", "<command line>", world=value).world
 
@@ -56,25 +56,25 @@ def vocabulary_named(value: str | None):
     world = world_named(value)
     if world is None:
         return None
-    from planner.vocabulary import vocabulary
+    from hltl.planner.vocabulary import vocabulary
 
     return vocabulary(world)
 
 
 def limits_of(args):
-    from planner.reasoning import Limits
+    from hltl.planner.reasoning import Limits
 
     return Limits(seconds=args.timeout, max_states=args.max_states)
 
 
 def read_formula(text: str, world=None):
     """The formula ``text``; with a world, a proposition it does not know is an input error."""
-    from grammar import Diagnostic, HltlError, parse_formula
-    from grammar.check import did_you_mean
+    from hltl.grammar import Diagnostic, HltlError, parse_formula
+    from hltl.grammar.check import did_you_mean
 
     formula = parse_formula(text)
     if world is not None:
-        from grammar import formula as f
+        from hltl.grammar import formula as f
 
         unknown = sorted(f.atoms(formula) - world.propositions)
         if unknown:
@@ -87,9 +87,9 @@ def read_formula(text: str, world=None):
 def read_spec(path: str, world: str | None = None):
     """The spec in ``path``, checked as ``hltl check`` checks it: against ``world`` (``--world``),
     else its ``@world`` line; what ``hltl check`` refuses is refused here too."""
-    from grammar import SpecError
-    from grammar.textfile import read_text
-    from planner.vocabulary import check_spec_text
+    from hltl.grammar import SpecError
+    from hltl.grammar.textfile import read_text
+    from hltl.planner.vocabulary import check_spec_text
 
     checked = check_spec_text(read_text(path), str(path), world=world)
     if not checked.ok:
@@ -99,8 +99,8 @@ def read_spec(path: str, world: str | None = None):
 
 def spec_named(spec, name: str | None, path: str) -> str:
     """``name`` (default: the root), which must be one of the spec's."""
-    from grammar import Diagnostic, HltlError
-    from grammar.check import did_you_mean
+    from hltl.grammar import Diagnostic, HltlError
+    from hltl.grammar.check import did_you_mean
 
     if name is None:
         return spec.root

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
-from hltl_tui.cli.operands import vocabulary_named
+from hltl.tui.cli.common import EXIT_OK, EXIT_USAGE
+from hltl.tui.cli.operands import vocabulary_named
 
 
 SUMMARY = "fill a mission pattern's holes and print the formula"
@@ -28,8 +28,8 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from grammar.authoring.patterns import fill, find_pattern, instantiate
-    from grammar.printer import to_ascii
+    from hltl.grammar.authoring.patterns import fill, find_pattern, instantiate
+    from hltl.grammar.printer import to_ascii
 
     given = {}
     for text in args.holes:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hltl_tui.cli.common import EXIT_OK, print_json
+from hltl.tui.cli.common import EXIT_OK, print_json
 
 
 SUMMARY = "list the mission patterns"
@@ -16,7 +16,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from grammar.authoring.patterns import not_adapted, patterns
+    from hltl.grammar.authoring.patterns import not_adapted, patterns
 
     if args.json:
         print_json([p.as_dict() for p in patterns().values()])

@@ -3,7 +3,7 @@
     hltl plan SCENARIO.yaml [options]
     hltl plan [--world WORLD] SPEC.hltl [options]    (the world: --world, else the spec's @world line)
 
-Defaults come from ``planner.settings``, the same the app's plan form starts from.
+Defaults come from ``hltl.planner.settings``, the same the app's plan form starts from.
 
 Exit codes: 0 a verified plan, 1 errors in the input (or a plan that failed
 verification: status "unverified"), 2 usage errors, 3 no plan (infeasible, out of
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds,
+from hltl.tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, positive_seconds,
                                  print_json)
 
 # Shown in --help without importing the planner (slow); a test holds them to planner.settings.
@@ -65,8 +65,8 @@ def run(args) -> int:
     except ValueError as error:
         print(f"hltl plan: {error}", file=sys.stderr)
         return EXIT_USAGE
-    from planner import plan
-    from planner.plan import result_json
+    from hltl.planner import plan
+    from hltl.planner.plan import result_json
 
     loading = time.perf_counter() - started  # the budget covers reading the files too
     result = plan(problem, replace(options, timeout=max(options.timeout - loading, 0.001)))
@@ -89,9 +89,9 @@ def _shows(text: str) -> set[str]:
 
 def _problem(args):
     """The problem and options: the shared defaults, the scenario's, then the options given."""
-    from planner import make_problem, parse_heuristics
-    from planner.scenario import load_scenario
-    from planner.settings import settings_for
+    from hltl.planner import make_problem, parse_heuristics
+    from hltl.planner.scenario import load_scenario
+    from hltl.planner.settings import settings_for
 
     _shows(args.show)
     _check_numbers(args)
@@ -115,9 +115,9 @@ def _problem(args):
 
 def _spec_on_world(path: str, given: str | None):
     """The world and the spec checked against it, as the editor and the plan screen decide."""
-    from grammar.errors import SpecError
-    from grammar.textfile import read_text
-    from planner.vocabulary import check_spec_text
+    from hltl.grammar.errors import SpecError
+    from hltl.grammar.textfile import read_text
+    from hltl.planner.vocabulary import check_spec_text
 
     checked = check_spec_text(read_text(path), path, world=given)
     if not checked.ok:
@@ -140,7 +140,7 @@ def _bundled_scenario(name: str) -> str:
     """A path as given, or the bundled scenario of that name (``hltl plan scenario1``)."""
     from pathlib import Path
 
-    from planner.scenario import bundled_scenarios
+    from hltl.planner.scenario import bundled_scenarios
 
     path = Path(name)
     bundled = bundled_scenarios()
@@ -150,7 +150,7 @@ def _bundled_scenario(name: str) -> str:
 
 
 def _starts(text: str | None):
-    from planner.problem import parse_cells
+    from hltl.planner.problem import parse_cells
 
     if not text:
         return None
@@ -161,10 +161,10 @@ def _starts(text: str | None):
 
 
 def show_result(result, problem, shows: set[str], console=None) -> None:
-    """The summary, then the map and timeline asked for (drawn by ``hltl_tui.plan_view``)."""
+    """The summary, then the map and timeline asked for (drawn by ``hltl.tui.plan_view``)."""
     from rich.console import Console
 
-    from hltl_tui.plan_view import grid_map, summary, timeline
+    from hltl.tui.plan_view import grid_map, summary, timeline
 
     console = console or Console(highlight=False)
     console.print(summary(result))

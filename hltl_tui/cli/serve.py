@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from hltl_tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error,
+from hltl.tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_int, print_error,
                                  whole_number)
 
 SUMMARY = "serve a study to participants' browsers"
@@ -53,16 +53,16 @@ def _public_url(text: str) -> str:
 def _serve(args) -> int:
     import asyncio
 
-    from grammar.errors import HltlError
-    from hltl_tui.study_view import read_study
-    from studies.store import Store
+    from hltl.grammar.errors import HltlError
+    from hltl.tui.study_view import read_study
+    from hltl.studies.store import Store
 
     try:
         import textual_serve  # noqa: F401
     except ImportError:
         print("hltl serve: error: serving needs textual-serve: pip install 'hltl-tui[serve]'", file=sys.stderr)
         return EXIT_INPUT
-    from hltl_tui.serving import StudyServer, loopback
+    from hltl.tui.serving import StudyServer, loopback
 
     try:
         study = read_study(args.file)

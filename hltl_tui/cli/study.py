@@ -11,10 +11,10 @@ from __future__ import annotations
 import argparse
 import sys
 
-from grammar.textfile import read_text
-from hltl_tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
+from hltl.grammar.textfile import read_text
+from hltl.tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, non_negative_int, non_negative_seconds,
                                  print_error, print_json, seed_number)
-from hltl_tui.study_view import read_study  # light: it imports what it needs when called
+from hltl.tui.study_view import read_study  # light: it imports what it needs when called
 
 __all__ = ["register"]
 
@@ -109,7 +109,7 @@ def _reporting(handler):
     """Run a handler; a user's error becomes a one-screen message and exit code 1."""
     from functools import wraps
 
-    from grammar.errors import Diagnostic, HltlError
+    from hltl.grammar.errors import Diagnostic, HltlError
 
     @wraps(handler)
     def wrapped(args) -> int:
@@ -156,8 +156,8 @@ def _items(args) -> int:
 
 @_reporting
 def _run(args) -> int:
-    from studies import runner
-    from studies.store import Store
+    from hltl.studies import runner
+    from hltl.studies.store import Store
 
     if args.resume and args.seed is not None:
         print("hltl study run: error: --seed cannot be used with --resume (the order was recorded "
@@ -178,7 +178,7 @@ def _run(args) -> int:
 
 
 def _scripted(store, record, session, script, args) -> int:
-    from studies import runner
+    from hltl.studies import runner
 
     before = len(session.answered)
     try:
@@ -193,8 +193,8 @@ def _scripted(store, record, session, script, args) -> int:
         print(f"participant {record.participant}: {given} answers recorded, study completed "
               f"({answered}/{total})")
         return EXIT_OK
-    from grammar.errors import Diagnostic
-    from studies.model import StudyError
+    from hltl.grammar.errors import Diagnostic
+    from hltl.studies.model import StudyError
 
     print(f"participant {record.participant}: {given} answers recorded ({answered}/{total})")
     raise StudyError(Diagnostic(f"no answer for item '{stopped}'; the session stays open: continue "
@@ -203,8 +203,8 @@ def _scripted(store, record, session, script, args) -> int:
 
 @_reporting
 def _analyze(args) -> int:
-    from studies.analysis import DEFAULT_MIN_ACCURACY
-    from studies.export import analysed
+    from hltl.studies.analysis import DEFAULT_MIN_ACCURACY
+    from hltl.studies.export import analysed
 
     minimum = DEFAULT_MIN_ACCURACY if args.min_accuracy is None else args.min_accuracy
     report, written = analysed(args.db, args.figures, force=args.force, min_accuracy=minimum,
@@ -221,7 +221,7 @@ def _print_report(report: dict, written) -> None:
     from rich.table import Table
     from rich.text import Text
 
-    from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
+    from hltl.tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
                                      participants_line, task_rows)
 
     console = Console()
@@ -238,7 +238,7 @@ def _print_report(report: dict, written) -> None:
 
 @_reporting
 def _export(args) -> int:
-    from studies.export import answers_csv, recorded_answers, write_answers_csv
+    from hltl.studies.export import answers_csv, recorded_answers, write_answers_csv
 
     if args.csv == "-":
         sys.stdout.write(answers_csv(recorded_answers(args.db)))
@@ -250,8 +250,8 @@ def _export(args) -> int:
 
 @_reporting
 def _status(args) -> int:
-    from studies.status import status_report
-    from studies.store import Store
+    from hltl.studies.status import status_report
+    from hltl.studies.store import Store
 
     study = read_study(_study_path(args))
     with Store(args.db, create=False) as store:
@@ -263,7 +263,7 @@ def _status(args) -> int:
     from rich.table import Table
     from rich.text import Text
 
-    from hltl_tui.study_view import status_lines
+    from hltl.tui.study_view import status_lines
 
     console = Console(highlight=False)
     for line in status_lines(report):
@@ -278,8 +278,8 @@ def _status(args) -> int:
 
 @_reporting
 def _copy(args) -> int:
-    from studies.copying import copy_study
-    from studies.store import Store
+    from hltl.studies.copying import copy_study
+    from hltl.studies.store import Store
 
     with Store(args.source, create=False) as source, Store(args.target) as target:
         before, after = copy_study(source, target)
@@ -298,7 +298,7 @@ def _interview(store, record, session) -> int:
     from rich.console import Console
     from rich.text import Text
 
-    from studies import runner
+    from hltl.studies import runner
 
     console = Console(highlight=False)
     console.print(Text.assemble((session.study.title, "bold"), "\nparticipant code: ",
@@ -317,7 +317,7 @@ def _interview(store, record, session) -> int:
         return 130
     runner.finish_if_done(store, record, session)
     if session.state == "declined":
-        from hltl_tui.study_view import declined_line
+        from hltl.tui.study_view import declined_line
 
         console.print(Text(declined_line(record.participant, len(session.answered))))
     else:
@@ -331,7 +331,7 @@ def _show_page(console, session) -> bool:
     from rich.table import Table
     from rich.text import Text
 
-    from hltl_tui.study_view import example_rows, operator_rows
+    from hltl.tui.study_view import example_rows, operator_rows
 
     # Every study text is Text: a study's '[' is a bracket, not Rich markup.
     page = session.study.page(session.current.id)
@@ -356,7 +356,7 @@ def _ask_item(console, session):
     from rich.prompt import Prompt
     from rich.text import Text
 
-    from hltl_tui.study_view import PREFERENCE_QUESTION, readable, shown_forms, trace_text
+    from hltl.tui.study_view import PREFERENCE_QUESTION, readable, shown_forms, trace_text
 
     item, step = session.item, session.current
     answered, total = session.progress()

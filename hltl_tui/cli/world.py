@@ -2,7 +2,7 @@
 
     hltl world generate --wings 2x2 [-o FILE]
 
-Writes a world file (``planner.floorplan``): the office's wing repeated across and
+Writes a world file (``hltl.planner.floorplan``): the office's wing repeated across and
 down, desks and meeting rooms numbered on, the first wing as in the office.
 """
 
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sys
 
-from hltl_tui.cli.common import EXIT_OK, EXIT_USAGE
+from hltl.tui.cli.common import EXIT_OK, EXIT_USAGE
 
 
 SUMMARY = "make world files (bigger office floors)"
@@ -32,7 +32,7 @@ def arguments(parser) -> None:
 def _generate(args) -> int:
     from pathlib import Path
 
-    from planner.floorplan import floor_yaml, parse_wings
+    from hltl.planner.floorplan import floor_yaml, parse_wings
 
     try:
         columns, rows = parse_wings(args.wings)

@@ -10,7 +10,7 @@ from textual.containers import Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Footer, Label, Static
 
-from hltl_tui.screens.export import save_as, text_writer
+from hltl.tui.screens.export import save_as, text_writer
 
 __all__ = ["AutomatonDialog"]
 

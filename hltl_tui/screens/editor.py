@@ -6,7 +6,7 @@ standard formula, posting each result as soon as it has it.  Results of an older
 text are dropped by their generation number, and panels still showing an older
 text's figures are dimmed.  The disk is touched only through ``SpecFile``.
 
-The authoring aids are the core's (``grammar.authoring``): completion under the
+The authoring aids are the core's (``hltl.grammar.authoring``): completion under the
 cursor as a word is typed, the English reading of the spec under the cursor, quick
 fixes of the problem at the cursor, and mission patterns inserted at the cursor or
 added as a new task.  Every change they make is one edit of the text area, so one
@@ -27,18 +27,18 @@ from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
-from hltl_tui import durations, live
-from hltl_tui.engine import Cancelled, engine_turn
-from hltl_tui.keymap import EDITOR, bindings
-from hltl_tui.screens.editor_meaning import MeaningAids
-from hltl_tui.screens.message import ConfirmDialog, PathDialog, report_error
-from hltl_tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
-from hltl_tui.widgets.completion import CompletionPopup
-from hltl_tui.widgets.find_bar import FindBar
-from hltl_tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
-from hltl_tui.widgets.meaning import ChangePanel, RunPanel
-from hltl_tui.widgets.problems import ProblemsPanel
-from hltl_tui.widgets.spec_text import SpecTextArea
+from hltl.tui import durations, live
+from hltl.tui.engine import Cancelled, engine_turn
+from hltl.tui.keymap import EDITOR, bindings
+from hltl.tui.screens.editor_meaning import MeaningAids
+from hltl.tui.screens.message import ConfirmDialog, PathDialog, report_error
+from hltl.tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
+from hltl.tui.widgets.completion import CompletionPopup
+from hltl.tui.widgets.find_bar import FindBar
+from hltl.tui.widgets.insight import TOTAL, ComparisonPanel, HierarchyTree, SizesTable
+from hltl.tui.widgets.meaning import ChangePanel, RunPanel
+from hltl.tui.widgets.problems import ProblemsPanel
+from hltl.tui.widgets.spec_text import SpecTextArea
 
 __all__ = ["EditorScreen"]
 
@@ -48,7 +48,7 @@ MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
 class TextChecked(Message):
-    """The check of the text of ``generation`` (``planner.vocabulary.Checked``), the text itself,
+    """The check of the text of ``generation`` (``hltl.planner.vocabulary.Checked``), the text itself,
     and the English reading of each spec (name -> text) when it checks."""
 
     def __init__(self, generation: int, text: str, checked, rows, seconds: float, readings=None):
@@ -254,7 +254,7 @@ class EditorScreen(MeaningAids, Screen):
                              self._go_to)
 
     def _go_to(self, answer: str | None) -> None:
-        from hltl_tui.editing import line_and_column
+        from hltl.tui.editing import line_and_column
 
         if not answer:
             return
@@ -267,7 +267,7 @@ class EditorScreen(MeaningAids, Screen):
 
     def action_toggle_comment(self) -> None:
         """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
-        from hltl_tui.editing import toggle_comment
+        from hltl.tui.editing import toggle_comment
 
         selection = self.source.selection
         first, last = sorted((selection.start[0], selection.end[0]))
@@ -315,8 +315,8 @@ class EditorScreen(MeaningAids, Screen):
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
     def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits,
               row: int = 0) -> None:
-        from planner.automata import AutomatonTooLarge
-        from planner.reasoning import Cancelled as Stopped
+        from hltl.planner.automata import AutomatonTooLarge
+        from hltl.planner.reasoning import Cancelled as Stopped
 
         worker = get_current_worker()
 
@@ -409,9 +409,9 @@ class EditorScreen(MeaningAids, Screen):
     @work(thread=True, exclusive=True, group="automaton", exit_on_error=False)
     def _build_automaton(self, name: str, formula) -> None:
         """Build, draw and export under the engine lock: drawing reads the engine's tables too."""
-        from hltl_tui.automaton_view import automaton_view
-        from planner.automata import AutomatonTooLarge, ltlf_to_dfa
-        from planner.automata.export import to_dot
+        from hltl.tui.automaton_view import automaton_view
+        from hltl.planner.automata import AutomatonTooLarge, ltlf_to_dfa
+        from hltl.planner.automata.export import to_dot
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
@@ -428,7 +428,7 @@ class EditorScreen(MeaningAids, Screen):
         self.post_message(AutomatonReady(name, drawing, dot))
 
     def on_automaton_ready(self, message: AutomatonReady) -> None:
-        from hltl_tui.screens.automaton import AutomatonDialog
+        from hltl.tui.screens.automaton import AutomatonDialog
 
         self._status(f"automaton of {message.name}")
         if not self.is_current:
@@ -489,8 +489,8 @@ class EditorScreen(MeaningAids, Screen):
         return self.query_one(CompletionPopup)
 
     def _completions(self, explicit: bool = False):
-        from grammar.authoring.completion import complete
-        from planner.vocabulary import bundled_world_names
+        from hltl.grammar.authoring.completion import complete
+        from hltl.planner.vocabulary import bundled_world_names
 
         return complete(self.source.text, self.source.cursor_location, self.vocabulary, explicit=explicit,
                         worlds=bundled_world_names())
@@ -527,7 +527,7 @@ class EditorScreen(MeaningAids, Screen):
 
     def _spec_under_cursor(self) -> str | None:
         """The spec whose statement the cursor is in (the root's elsewhere), of the text last checked."""
-        from grammar.authoring.edits import definition_at
+        from hltl.grammar.authoring.edits import definition_at
 
         spec = self.analysis.spec if self.analysis is not None and self.analysis.ok else None
         if spec is None:
@@ -554,7 +554,7 @@ class EditorScreen(MeaningAids, Screen):
         return min(fixable, key=lambda d: (d.line - 1 != row, abs(d.line - 1 - row), abs(d.column - 1 - column)))
 
     def action_quick_fix(self) -> None:
-        from hltl_tui.screens.fixes import FixDialog
+        from hltl.tui.screens.fixes import FixDialog
 
         if self.source.text != self.analysed_text:
             self.notify("checking the latest change; ask again in a moment")
@@ -567,7 +567,7 @@ class EditorScreen(MeaningAids, Screen):
 
     def _apply_fix(self, fix) -> None:
         """Make ``fix`` as one edit of the text area (so one undo takes it back)."""
-        from grammar.authoring.fixes import apply
+        from hltl.grammar.authoring.fixes import apply
 
         if fix is None:
             return
@@ -592,8 +592,8 @@ class EditorScreen(MeaningAids, Screen):
         self._pick_pattern("New task from pattern", self._add_task)
 
     def _pick_pattern(self, title: str, then) -> None:
-        from grammar.authoring.patterns import instantiate, pattern
-        from hltl_tui.screens.patterns import HoleForm, PatternPicker
+        from hltl.grammar.authoring.patterns import instantiate, pattern
+        from hltl.tui.screens.patterns import HoleForm, PatternPicker
 
         specs = self.analysis.spec.names if self.analysis is not None and self.analysis.ok else ()
 
@@ -606,14 +606,14 @@ class EditorScreen(MeaningAids, Screen):
         self.app.push_screen(PatternPicker(title), picked)
 
     def _insert_formula(self, formula) -> None:
-        from grammar.authoring.edits import insertion
+        from hltl.grammar.authoring.edits import insertion
 
         cursor = self.source.cursor_location
         self.source.replace(insertion(self.source.text, cursor, formula), cursor, cursor)
         self.source.focus()
 
     def _add_task(self, formula) -> None:
-        from grammar.authoring.edits import new_task
+        from hltl.grammar.authoring.edits import new_task
 
         fix, _ = new_task(self.source.text, self.analysis.spec, self.source.cursor_location[0], formula)
         self._apply_fix(fix)
@@ -626,8 +626,8 @@ class EditorScreen(MeaningAids, Screen):
                                         "or none):", current), self._world_chosen)
 
     def _world_chosen(self, answer: str | None) -> None:
-        from grammar import HltlError
-        from planner.vocabulary import choose_world
+        from hltl.grammar import HltlError
+        from hltl.planner.vocabulary import choose_world
 
         if not answer:
             return

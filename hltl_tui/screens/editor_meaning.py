@@ -1,6 +1,6 @@
 """The editor's reasoning aids (issue 12): what the text means, answered from the automata.
 
-- semantic warnings (``planner.reasoning.lint``) with the checker's problems, underlined;
+- semantic warnings (``hltl.planner.reasoning.lint``) with the checker's problems, underlined;
 - the example run of the spec under the cursor as a timeline, F9 for its counter-example;
 - palette commands: compare the text with its saved version or with a typed formula by
   their flattenings, the witness as a timeline; hierarchize a flat spec (one edit, one undo).
@@ -8,7 +8,7 @@
 Warnings and the examples come from the live worker (``EditorScreen._live``), between the
 sizes and the flat comparison, the spec under the cursor first; an example not reached
 within ``live.EXAMPLES_SECONDS`` is found on demand by a worker of its own.  Every check
-holds the engine (``engine_turn``) and runs under ``planner.reasoning`` limits whose cancel
+holds the engine (``engine_turn``) and runs under ``hltl.planner.reasoning`` limits whose cancel
 hook is its worker's: typing cancels the work of the older text (``stop_meaning``).
 """
 
@@ -19,11 +19,11 @@ from textual import work
 from textual.message import Message
 from textual.worker import get_current_worker
 
-from hltl_tui import live, run_view
-from hltl_tui.engine import Cancelled, engine_turn
-from hltl_tui.screens.message import PathDialog, report_error
-from hltl_tui.widgets.meaning import ChangePanel, RunPanel
-from hltl_tui.widgets.problems import ProblemsPanel
+from hltl.tui import live, run_view
+from hltl.tui.engine import Cancelled, engine_turn
+from hltl.tui.screens.message import PathDialog, report_error
+from hltl.tui.widgets.meaning import ChangePanel, RunPanel
+from hltl.tui.widgets.problems import ProblemsPanel
 
 __all__ = ["MeaningAids", "WarningsReady", "ExampleReady", "ExamplesDone", "MeaningCompared", "ProposalReady"]
 
@@ -91,7 +91,7 @@ class MeaningAids:
     def reason(self, checked, text: str, generation: int, cancelled, row: int) -> None:
         """Warnings, then example runs and counter-examples (of the spec at line ``row`` first),
         posted as they are found (worker thread)."""
-        from grammar.authoring.edits import definition_at
+        from hltl.grammar.authoring.edits import definition_at
 
         self.post_message(WarningsReady(generation, live.warnings(checked, text, cancelled)))
         spec, world = checked.analysis.spec, checked.choice.world
@@ -170,7 +170,7 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="example", exit_on_error=False)
     def _example_alone(self, generation: int, spec, name: str, violating: bool, world) -> None:
-        from planner.reasoning import Cancelled as Stopped
+        from hltl.planner.reasoning import Cancelled as Stopped
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
@@ -213,8 +213,8 @@ class MeaningAids:
                                  self._formula_typed)
 
     def _formula_typed(self, answer: str | None) -> None:
-        from grammar import HltlError
-        from hltl_tui.cli.operands import read_formula
+        from hltl.grammar import HltlError
+        from hltl.tui.cli.operands import read_formula
 
         analysis = self._text_that_checks("Comparing with a formula")
         if not answer or analysis is None:
@@ -235,8 +235,8 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _compare(self, first, second, first_label: str, second_label: str, saved: bool) -> None:
-        from planner.reasoning import Cancelled as Stopped
-        from planner.reasoning import Limits, equivalence
+        from hltl.planner.reasoning import Cancelled as Stopped
+        from hltl.planner.reasoning import Limits, equivalence
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
@@ -272,9 +272,9 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _hierarchize(self, text: str, spec, world) -> None:
-        from planner.reasoning import Cancelled as Stopped
-        from planner.reasoning import Limits
-        from planner.reasoning.hierarchize import hierarchize
+        from hltl.planner.reasoning import Cancelled as Stopped
+        from hltl.planner.reasoning import Limits
+        from hltl.planner.reasoning.hierarchize import hierarchize
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
@@ -289,8 +289,8 @@ class MeaningAids:
 
     def on_proposal_ready(self, message: ProposalReady) -> None:
         """The proposal replaces the spec's statement, as one edit (one undo reverts it)."""
-        from grammar.spec import Spec
-        from hltl_tui.editing import replace_definition
+        from hltl.grammar.spec import Spec
+        from hltl.tui.editing import replace_definition
 
         if message.text != self.source.text:
             self.notify("the text changed while a hierarchy was proposed: ask again", severity="warning")

@@ -11,10 +11,10 @@ from functools import partial
 from pathlib import Path
 from typing import Callable
 
-from grammar.errors import HltlError
-from grammar.textfile import write_whole
-from hltl_tui.screens.message import ConfirmDialog, PathDialog
-from studies.database import shown_target
+from hltl.grammar.errors import HltlError
+from hltl.grammar.textfile import write_whole
+from hltl.tui.screens.message import ConfirmDialog, PathDialog
+from hltl.studies.database import shown_target
 
 __all__ = ["save_as", "text_writer", "study_csv", "study_figures"]
 
@@ -72,7 +72,7 @@ def _write(screen, write: Callable[[Path], str], path: Path) -> None:
 
 def study_csv(app) -> None:
     """The study database's answers as CSV, one row per answer (``hltl study export``'s file)."""
-    from studies.export import write_answers_csv
+    from hltl.studies.export import write_answers_csv
 
     def write(path: Path) -> str:  # replacing a file was asked about already
         return f"wrote {write_answers_csv(app.launch.store, path, force=True)} answers to {path}"
@@ -82,7 +82,7 @@ def study_csv(app) -> None:
 
 def study_figures(app) -> None:
     """The analysis figures of the study database (``hltl study analyze --figures``'s files)."""
-    from studies.export import figures_from
+    from hltl.studies.export import figures_from
 
     def draw(folder: Path) -> None:  # a thread: pandas and matplotlib take seconds
         try:

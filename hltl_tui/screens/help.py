@@ -9,8 +9,8 @@ from textual.containers import Vertical, VerticalScroll
 from textual.screen import ModalScreen
 from textual.widgets import Label, Static
 
-from hltl_tui.help_text import help_for
-from hltl_tui.keymap import APP, SCREEN_KEYS
+from hltl.tui.help_text import help_for
+from hltl.tui.keymap import APP, SCREEN_KEYS
 
 __all__ = ["HelpScreen", "key_rows"]
 

@@ -26,13 +26,13 @@ from textual.containers import Vertical
 from textual.screen import Screen
 from textual.widgets import Button, ContentSwitcher, Footer, Header, OptionList, Static
 
-from grammar.errors import HltlError
-from hltl_tui.keymap import PARTICIPANT, bindings
-from hltl_tui.study_view import declined_line, describe, finish_lines
-from hltl_tui.widgets.study_step import StepView, answer_value
-from studies import runner
-from studies.claims import SessionInUse
-from studies.store import StoreUnavailable
+from hltl.grammar.errors import HltlError
+from hltl.tui.keymap import PARTICIPANT, bindings
+from hltl.tui.study_view import declined_line, describe, finish_lines
+from hltl.tui.widgets.study_step import StepView, answer_value
+from hltl.studies import runner
+from hltl.studies.claims import SessionInUse
+from hltl.studies.store import StoreUnavailable
 
 __all__ = ["ParticipantScreen", "Left"]
 
@@ -59,9 +59,9 @@ class ParticipantScreen(Screen[Left]):
 
     def __init__(self, store, record, session, *, lock=None, completion=None):
         """``session`` None: it ended before (the finish page again).  ``lock``: the researcher's
-        (:class:`hltl_tui.handover.ResearcherLock`); None in the served app, where no researcher
+        (:class:`hltl.tui.handover.ResearcherLock`); None in the served app, where no researcher
         sits and leaving is the participant's own choice.  ``completion``: what the finish page
-        gives a recruited participant (``studies.model.Completion``)."""
+        gives a recruited participant (``hltl.studies.model.Completion``)."""
         super().__init__()
         self.store, self.record, self.session, self.lock = store, record, session, lock
         self.completion = completion
@@ -123,7 +123,7 @@ class ParticipantScreen(Screen[Left]):
         if self.lock is not None:
             self.action_unlock()
             return
-        from hltl_tui.screens.message import ConfirmDialog
+        from hltl.tui.screens.message import ConfirmDialog
 
         if not self.mid_session:
             self.app.exit(0)
@@ -136,7 +136,7 @@ class ParticipantScreen(Screen[Left]):
         """The researcher takes the screen back, with the passphrase set on the start panel."""
         if self.lock is None or self.phase == "saving":
             return
-        from hltl_tui.screens.message import PassphraseDialog
+        from hltl.tui.screens.message import PassphraseDialog
 
         def opened(attempt: str | None) -> None:
             if attempt is not None and self.lock.opens(attempt):

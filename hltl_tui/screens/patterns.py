@@ -21,9 +21,9 @@ HINTS = 6  # candidates shown under a hole's field
 
 def about(chosen) -> str:
     """What the picker shows of a pattern: description, holes, template, an example and its reading."""
-    from grammar.authoring.english import read_formula
-    from grammar.authoring.patterns import instantiate
-    from grammar.printer import to_ascii
+    from hltl.grammar.authoring.english import read_formula
+    from hltl.grammar.authoring.patterns import instantiate
+    from hltl.grammar.printer import to_ascii
 
     holes = ", ".join(f"{h.name} ({h.describe})" for h in chosen.holes)
     lines = [chosen.description, "", f"holes: {holes}", f"template: {chosen.template}"]
@@ -45,7 +45,7 @@ class PatternPicker(ModalScreen):
         self._title = title
 
     def compose(self) -> ComposeResult:
-        from grammar.authoring.patterns import patterns
+        from hltl.grammar.authoring.patterns import patterns
 
         with Vertical(id="dialog", classes="wide"):
             yield Label(self._title, id="dialog-title", markup=False)
@@ -59,7 +59,7 @@ class PatternPicker(ModalScreen):
         self.query_one("#pattern-list", OptionList).highlighted = 0
 
     def on_option_list_option_highlighted(self, event: OptionList.OptionHighlighted) -> None:
-        from grammar.authoring.patterns import pattern
+        from hltl.grammar.authoring.patterns import pattern
 
         self.query_one("#pattern-about", Static).update(about(pattern(event.option.id)))
 
@@ -102,7 +102,7 @@ class HoleForm(ModalScreen):
 
     def candidates(self, value: str) -> list:
         """Names that may complete the last item of ``value`` (the editor's completion)."""
-        from grammar.authoring.completion import complete
+        from hltl.grammar.authoring.completion import complete
 
         line = f"_ = {value}"
         text = f"{self.context}\n{line}"
@@ -134,8 +134,8 @@ class HoleForm(ModalScreen):
             self.dismiss(None)
 
     def _done(self) -> None:
-        from grammar.authoring.patterns import fill
-        from grammar.errors import HltlError
+        from hltl.grammar.authoring.patterns import fill
+        from hltl.grammar.errors import HltlError
 
         given = {h.name: self.query_one(f"#hole-{h.name}", Input).value for h in self.chosen.holes
                  if self.query_one(f"#hole-{h.name}", Input).value.strip()}

@@ -29,14 +29,14 @@ from textual.screen import Screen
 from textual.widgets import Button, Footer, Header, Input, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
-from grammar.errors import HltlError
-from hltl_tui import durations
-from hltl_tui.engine import ENGINE, Cancelled, engine_turn
-from hltl_tui.keymap import PLAN, bindings
-from hltl_tui.live import DEFAULT_WORLD
-from hltl_tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_defaults
-from hltl_tui.screens.message import report_error
-from hltl_tui.widgets.plan_panels import PlanForm, ResultPane
+from hltl.grammar.errors import HltlError
+from hltl.tui import durations
+from hltl.tui.engine import ENGINE, Cancelled, engine_turn
+from hltl.tui.keymap import PLAN, bindings
+from hltl.tui.live import DEFAULT_WORLD
+from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_defaults
+from hltl.tui.screens.message import report_error
+from hltl.tui.widgets.plan_panels import PlanForm, ResultPane
 
 __all__ = ["PlanScreen"]
 
@@ -94,7 +94,7 @@ class PlanScreen(Screen):
         self._description = ""
 
     def compose(self) -> ComposeResult:
-        from planner import bundled_scenarios
+        from hltl.planner import bundled_scenarios
 
         names = list(bundled_scenarios())
         if "scenario1" in names:  # the paper's first scenario opens the list
@@ -138,7 +138,7 @@ class PlanScreen(Screen):
             self._offer_editor_spec()
 
     def _offer_editor_spec(self) -> None:
-        from planner import bundled_scenarios
+        from hltl.planner import bundled_scenarios
 
         source = self.query_one("#plan-source", Select)
         editor = Text(f"editor's spec: {Path(self.spec_file).name}")  # Text: a name is not markup
@@ -205,7 +205,7 @@ class PlanScreen(Screen):
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def _plan(self, request: PlanRequest, run: int) -> None:
         """Build and solve the problem under the engine lock; post what came of it."""
-        from planner import PlanOptions, PlanResult, plan
+        from hltl.planner import PlanOptions, PlanResult, plan
 
         worker = get_current_worker()
 
@@ -373,9 +373,9 @@ class PlanScreen(Screen):
 
     def action_save_plan(self) -> None:
         """The plan on display as ``hltl plan --json`` writes it."""
-        from hltl_tui.cli.common import json_text
-        from hltl_tui.screens.export import save_as, text_writer
-        from planner.plan import result_json
+        from hltl.tui.cli.common import json_text
+        from hltl.tui.screens.export import save_as, text_writer
+        from hltl.planner.plan import result_json
 
         if self._shown is None or self._plan_shown() is None:
             return

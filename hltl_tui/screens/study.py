@@ -1,7 +1,7 @@
 """The researcher's study screen: which study, whose turn, the results while it runs.
 
 Starting or resuming a participant hands the screen over: the participant's own screen
-(:class:`~hltl_tui.screens.participant.ParticipantScreen`) goes on top, and only the
+(:class:`~hltl.tui.screens.participant.ParticipantScreen`) goes on top, and only the
 passphrase set here takes it back, so a participant reaches no results, no other
 participant's code and none of the researcher's keys.  Loading the study and the pandas
 analysis run in thread workers.
@@ -18,14 +18,14 @@ from textual.screen import Screen
 from textual.widgets import Button, Footer, Header, Input, TabbedContent, TabPane
 from textual.worker import Worker, WorkerState, get_current_worker
 
-from grammar.errors import HltlError
-from hltl_tui.keymap import STUDY, bindings
-from hltl_tui.screens.message import report_error
-from hltl_tui.study_view import describe, read_study
-from hltl_tui.widgets.study_results import ResultsPanel, load_report, load_status
-from hltl_tui.widgets.study_start import StartPanel, unfinished_codes
-from studies import runner
-from studies.session import monotonic_ms
+from hltl.grammar.errors import HltlError
+from hltl.tui.keymap import STUDY, bindings
+from hltl.tui.screens.message import report_error
+from hltl.tui.study_view import describe, read_study
+from hltl.tui.widgets.study_results import ResultsPanel, load_report, load_status
+from hltl.tui.widgets.study_start import StartPanel, unfinished_codes
+from hltl.studies import runner
+from hltl.studies.session import monotonic_ms
 
 __all__ = ["StudyScreen"]
 
@@ -148,7 +148,7 @@ class StudyScreen(Screen):
 
     @work(thread=True, group="study-open", exit_on_error=False)
     def _open_in_thread(self, open_with, code: str, suggest: bool) -> None:
-        from studies.store import Store
+        from hltl.studies.store import Store
 
         store = None
         try:
@@ -171,7 +171,7 @@ class StudyScreen(Screen):
             return None
 
     def _opened(self, store, record, session) -> None:
-        from hltl_tui.screens.participant import ParticipantScreen
+        from hltl.tui.screens.participant import ParticipantScreen
 
         self.opening = False
         self.participant = ParticipantScreen(store, record, session, lock=self.lock,
@@ -196,7 +196,7 @@ class StudyScreen(Screen):
     def _locked(self) -> bool:
         """The researcher's passphrase, from the start panel (kept for the app's run); without
         one the screen is not handed over: nobody could take it back."""
-        from hltl_tui.handover import ResearcherLock
+        from hltl.tui.handover import ResearcherLock
 
         typed = self.query_one(StartPanel).passphrase
         if typed:

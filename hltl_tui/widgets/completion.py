@@ -2,7 +2,7 @@
 
 It never takes focus; the text area hands it the keys it wants (up, down, Tab,
 Enter, Escape) only while it is open, so typing is never held up when nothing
-matches.  What it lists comes from ``grammar.authoring.completion``.
+matches.  What it lists comes from ``hltl.grammar.authoring.completion``.
 """
 
 from __future__ import annotations

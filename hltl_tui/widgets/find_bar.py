@@ -2,7 +2,7 @@
 
 Enter (or down) selects the next match in the text, up the one before, both wrapping
 around; Escape closes the bar and gives the text its focus back, with the match selected.
-The matches come from ``hltl_tui.editing.matches``; the text area only shows them.
+The matches come from ``hltl.tui.editing.matches``; the text area only shows them.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from textual.containers import Horizontal
 from textual.widgets import Input, Label, Static
 from textual.widgets.text_area import Selection
 
-from hltl_tui.editing import matches
+from hltl.tui.editing import matches
 
 __all__ = ["FindBar"]
 

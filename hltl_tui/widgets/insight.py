@@ -1,6 +1,6 @@
 """What the editor shows beside the text: the hierarchy, the automata, the flat comparison.
 
-Each panel is filled from the immutable results of ``hltl_tui.live``; none of
+Each panel is filled from the immutable results of ``hltl.tui.live``; none of
 them computes anything, so they are cheap to redraw on every result.
 """
 
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from textual.widgets import DataTable, Static, Tree
 
-from hltl_tui import durations, live
+from hltl.tui import durations, live
 
 __all__ = ["HierarchyTree", "SizesTable", "ComparisonPanel", "comparison_table", "FLAT_SHOWN"]
 
@@ -83,7 +83,7 @@ def comparison_table(found):
     from rich.table import Table
     from rich.text import Text
 
-    from grammar.printer import to_unicode
+    from hltl.grammar.printer import to_unicode
 
     # Minimum widths keep every word whole in the 37 columns of the side column at 80x24;
     # a long value ("≥ 7,680 states (time limit)") folds onto more lines instead.

@@ -1,7 +1,7 @@
 """What the spec under the cursor means, by example: its example run (F9: its counter-example),
 and what an edit changed, the witness of a comparison.
 
-Both panels only draw what the screen hands them (``hltl_tui.run_view``); the screen's
+Both panels only draw what the screen hands them (``hltl.tui.run_view``); the screen's
 workers compute it.  Each takes the focus, so it can be maximised (F10) and scrolled.
 """
 

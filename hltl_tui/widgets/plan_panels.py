@@ -1,8 +1,8 @@
 """The plan screen's two panels: the form (what to plan) and the result (what came of it).
 
-The form shows a task's own settings (``planner.settings``, the defaults ``hltl plan``
+The form shows a task's own settings (``hltl.planner.settings``, the defaults ``hltl plan``
 uses too) and reads back what the user changed; the result pane draws a plan with
-``hltl_tui.plan_view`` at one instant.  Neither runs anything: the screen does.
+``hltl.tui.plan_view`` at one instant.  Neither runs anything: the screen does.
 """
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ from textual.binding import Binding
 from textual.containers import Grid, Horizontal, VerticalScroll
 from textual.widgets import Button, Input, Label, Select, Static
 
-from hltl_tui import plan_view
-from hltl_tui.plan_form import FIELDS, PLACEHOLDERS, form_texts
+from hltl.tui import plan_view
+from hltl.tui.plan_form import FIELDS, PLACEHOLDERS, form_texts
 
 __all__ = ["PlanForm", "ResultPane", "MapView", "SIDE_BY_SIDE"]
 

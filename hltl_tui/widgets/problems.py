@@ -27,7 +27,7 @@ class ProblemsPanel(VerticalScroll, can_focus=True):
         self._count = 0
 
     def show(self, diagnostics, warnings=(), note: str | None = None) -> None:
-        """Errors and warnings (``grammar.errors.Diagnostic``); ``note`` says what is still to come."""
+        """Errors and warnings (``hltl.grammar.errors.Diagnostic``); ``note`` says what is still to come."""
         problems = (*diagnostics, *warnings)
         self._count = len(problems)
         self.set_class(not diagnostics, "clean")

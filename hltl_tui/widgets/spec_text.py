@@ -1,10 +1,10 @@
 """The editor's text area: coloured by the grammar's own word kinds, problems underlined.
 
 Textual colours text from tree-sitter captures; there is no tree-sitter grammar
-for H-LTL_f, so this fills the same highlight map from ``grammar.tokens``
+for H-LTL_f, so this fills the same highlight map from ``hltl.grammar.tokens``
 instead (byte offsets per line, as Textual expects) and adds two more styles,
 ``hltl.error`` for the place of each problem the checker reported and
-``hltl.warning`` for each semantic warning (``planner.reasoning.lint``).
+``hltl.warning`` for each semantic warning (``hltl.planner.reasoning.lint``).
 
 While the completion popup (``popup``) is open, the keys it needs (up, down, Tab,
 Enter, Escape) go to it; every other key closes it.  Typing a letter of a word
@@ -134,7 +134,7 @@ class SpecTextArea(TextArea):
             self.show_problems(())
 
     def _build_highlight_map(self) -> None:
-        from grammar.tokens import classify
+        from hltl.grammar.tokens import classify
 
         self._line_cache.clear()
         highlights = self._highlights

@@ -13,7 +13,7 @@ from textual.app import ComposeResult
 from textual.containers import VerticalScroll
 from textual.widgets import Static
 
-from hltl_tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
+from hltl.tui.study_view import (FORMS, OVERVIEW_TITLE, TASK_COLUMNS, TASKS_TITLE, overview_rows,
                                  participants_line, show, status_lines, task_rows)
 
 __all__ = ["ResultsPanel", "ResultsTable", "load_report", "load_status", "NO_ANSWERS"]
@@ -23,17 +23,17 @@ NO_ANSWERS = "No answers yet"
 
 def load_report(store_path: str) -> dict | str:
     """The analysis report of the store, or a sentence saying why there is none yet."""
-    from studies.database import exists, shown_target
+    from hltl.studies.database import exists, shown_target
 
     if not exists(store_path):
         return f"{NO_ANSWERS}: {shown_target(store_path)} does not exist (it is made when the first participant starts)."
-    from studies.store import Store
+    from hltl.studies.store import Store
 
     with Store(store_path, create=False) as store:
         rows = store.answers()
     if not rows:
         return f"{NO_ANSWERS} in {shown_target(store_path)}."
-    from studies.analysis import analyze, frame
+    from hltl.studies.analysis import analyze, frame
 
     report = analyze(frame(rows))
     if report["participants"] == 0:
@@ -43,12 +43,12 @@ def load_report(store_path: str) -> dict | str:
 
 def load_status(store_path: str, study) -> list[str]:
     """How the study stands (``hltl study status``'s lines); none before the store exists."""
-    from studies.database import exists
+    from hltl.studies.database import exists
 
     if not exists(store_path):
         return []
-    from studies.status import status_report
-    from studies.store import Store
+    from hltl.studies.status import status_report
+    from hltl.studies.store import Store
 
     with Store(store_path, create=False) as store:
         return status_lines(status_report(store.sessions(), study))

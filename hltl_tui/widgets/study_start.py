@@ -43,12 +43,12 @@ def unfinished_codes(store_path: str, study) -> list[Unfinished]:
 
     A store that cannot be read lists nothing here: Start and Resume report it properly.
     """
-    from studies.database import exists
+    from hltl.studies.database import exists
 
     if not exists(store_path):
         return []
-    from grammar.errors import HltlError
-    from studies.store import Store
+    from hltl.grammar.errors import HltlError
+    from hltl.studies.store import Store
 
     try:
         with Store(store_path, create=False) as store:
@@ -62,7 +62,7 @@ def unfinished_codes(store_path: str, study) -> list[Unfinished]:
 def answers_place(store_path: str) -> str:
     """Where the answers go, as the panel says it: a URL without its password, a file under the
     current folder as a path from there (as it was typed), any other file by its whole path."""
-    from studies.database import is_url, shown_target
+    from hltl.studies.database import is_url, shown_target
 
     if is_url(store_path):
         return shown_target(store_path)
@@ -78,7 +78,7 @@ def closest_code(typed: str, codes) -> str | None:
     >>> closest_code("P-ZZZZ", ["P-HALF-WAY"]) is None
     True
     """
-    from grammar.check import closest
+    from hltl.grammar.check import closest
 
     by_case = {code.upper(): code for code in codes}
     hint = closest(typed.upper(), by_case)
@@ -95,7 +95,7 @@ class StartPanel(VerticalScroll):
         self.unfinished: list[Unfinished] = []
 
     def compose(self) -> ComposeResult:
-        from studies.runner import new_code
+        from hltl.studies.runner import new_code
 
         yield Static("Loading the study...", id="study-which", markup=False)
         yield Static(f"Answers go to {answers_place(self.store_path)}", id="study-where", markup=False)
@@ -168,7 +168,7 @@ class StartPanel(VerticalScroll):
 
     def new_participant(self) -> None:
         """A fresh code for the next participant, ready to edit."""
-        from studies.runner import new_code
+        from hltl.studies.runner import new_code
 
         code = self.query_one("#study-code", Input)
         code.value = new_code()

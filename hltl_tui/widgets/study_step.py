@@ -17,7 +17,7 @@ from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import Button, OptionList, Static
 
-from hltl_tui.study_view import (PREFERENCE_QUESTION, example_rows, operator_rows, readable, shown_forms,
+from hltl.tui.study_view import (PREFERENCE_QUESTION, example_rows, operator_rows, readable, shown_forms,
                                  trace_text)
 
 __all__ = ["StepView", "answer_value"]

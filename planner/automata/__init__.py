@@ -1,7 +1,7 @@
 """LTL_f -> minimal DFA, in process: the engine under sizes, comparisons and the planner.
 
->>> from grammar.parser import parse_formula
->>> from planner.automata import ltlf_to_dfa
+>>> from hltl.grammar.parser import parse_formula
+>>> from hltl.planner.automata import ltlf_to_dfa
 >>> dfa = ltlf_to_dfa(parse_formula("F a & G !b"))
 >>> dfa.num_states, dfa.sizes().transitions
 (2, 3)
@@ -16,9 +16,9 @@ transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
 ``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals), ``bench``.
 """
 
-from planner.automata.compile import clear_cache, ltlf_to_dfa
-from planner.automata.dfa import DFA, SINK, Sizes
-from planner.automata.letters import LetterDFA
-from planner.automata.limits import AutomatonTooLarge
+from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
+from hltl.planner.automata.dfa import DFA, SINK, Sizes
+from hltl.planner.automata.letters import LetterDFA
+from hltl.planner.automata.limits import AutomatonTooLarge
 
 __all__ = ["ltlf_to_dfa", "clear_cache", "DFA", "LetterDFA", "AutomatonTooLarge", "Sizes", "SINK"]

@@ -15,10 +15,10 @@ from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from importlib import resources
 
-from grammar import load_spec
-from grammar.flatten import flatten
-from planner.automata.compile import clear_cache, ltlf_to_dfa
-from planner.automata.limits import AutomatonTooLarge, stopped_by
+from hltl.grammar import load_spec
+from hltl.grammar.flatten import flatten
+from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
+from hltl.planner.automata.limits import AutomatonTooLarge, stopped_by
 
 __all__ = ["Result", "run", "sample_specs"]
 
@@ -46,7 +46,7 @@ class Result:
 
 def sample_specs() -> dict:
     """Name -> Spec of every bundled sample (read through importlib.resources)."""
-    folder = resources.files("samples") / "specs"
+    folder = resources.files("hltl.samples") / "specs"
     out = {}
     for entry in sorted(folder.iterdir(), key=lambda e: e.name):
         if entry.name.endswith(".hltl"):

@@ -17,16 +17,16 @@ from collections import OrderedDict
 from contextlib import contextmanager
 from collections.abc import Callable
 
-from grammar import formula as f
-from planner.automata import mtbdd
-from planner.automata import terms as t
-from planner.automata.dfa import DFA
-from planner.automata.limits import Budget
-from planner.automata.minimise import minimise
-from planner.automata.product import intersect
-from planner.automata import progression
-from planner.automata.progression import explore
-from planner.automata.raw import Raw
+from hltl.grammar import formula as f
+from hltl.planner.automata import mtbdd
+from hltl.planner.automata import terms as t
+from hltl.planner.automata.dfa import DFA
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.minimise import minimise
+from hltl.planner.automata.product import intersect
+from hltl.planner.automata import progression
+from hltl.planner.automata.progression import explore
+from hltl.planner.automata.raw import Raw
 
 __all__ = ["ltlf_to_dfa", "clear_cache"]
 
@@ -67,12 +67,12 @@ def ltlf_to_dfa(
         At a limit (``states_reached``, ``seconds`` say how far it got).
 
     Results are cached per formula (and shared by later calls whatever their
-    limits).  The empty word is accepted exactly when ``grammar.semantics``
+    limits).  The empty word is accepted exactly when ``hltl.grammar.semantics``
     says the formula holds on the empty trace.
 
     Examples
     --------
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> dfa = ltlf_to_dfa(parse_formula("F a & F b"))
     >>> dfa.num_states, dfa.initial, sorted(dfa.accepting)
     (4, 0, [3])

@@ -7,7 +7,7 @@ from collections import deque
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from planner.automata.letters import LetterDFA
+    from hltl.planner.automata.letters import LetterDFA
 
 __all__ = ["decomposition_set", "decomposition_subset", "per_state_decomposition", "longest_progress"]
 
@@ -39,7 +39,7 @@ def decomposition_subset(dfa: "LetterDFA", check=None,
         if deadline is not None and time.perf_counter() > deadline:
             raise _OutOfTime
 
-    from planner.automata.pairsets import all_decomposition_states  # numpy: loaded when needed
+    from hltl.planner.automata.pairsets import all_decomposition_states  # numpy: loaded when needed
 
     members = {dfa.initial} | set(dfa.accepting)
     try:

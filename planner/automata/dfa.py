@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Collection, Iterator, Sequence
 from dataclasses import dataclass
 
-from grammar import formula as f
-from planner.automata import guards, mtbdd
-from planner.automata.letters import LetterDFA, restrict
-from planner.automata.raw import SINK, Raw
+from hltl.grammar import formula as f
+from hltl.planner.automata import guards, mtbdd
+from hltl.planner.automata.letters import LetterDFA, restrict
+from hltl.planner.automata.raw import SINK, Raw
 
 
 __all__ = ["DFA", "Sizes", "SINK"]
@@ -76,8 +76,8 @@ class DFA:
     def accepts(self, word: Sequence[Collection[str]]) -> bool:
         """Whether the word (a sequence of sets of names, maybe empty) is accepted.
 
-        >>> from grammar.parser import parse_formula
-        >>> from planner.automata import ltlf_to_dfa
+        >>> from hltl.grammar.parser import parse_formula
+        >>> from hltl.planner.automata import ltlf_to_dfa
         >>> dfa = ltlf_to_dfa(parse_formula("F a & G !b"))
         >>> dfa.accepts([set(), {"a"}]), dfa.accepts([{"a", "b"}]), dfa.accepts([])
         (True, False, False)

@@ -2,7 +2,7 @@
 
 JSON schema: ``{"formula", "atoms", "states", "initial", "accepting",
 "transitions": [{"from", "to", "guard"}], "sink"}``; guards are ASCII
-propositional formulas that ``grammar.parse_formula`` reads back.  The JSON
+propositional formulas that ``hltl.grammar.parse_formula`` reads back.  The JSON
 automaton is complete: when some letter has no edge, the rejecting sink is the
 last state (``"sink"`` its id, with a ``true`` self-loop), else ``"sink"`` is
 null.  DOT and HOA leave the sink out (a missing edge rejects).  HOA has no
@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import json
 
-from grammar import formula as f
-from grammar.printer import to_ascii
-from planner.automata.dfa import DFA, SINK
+from hltl.grammar import formula as f
+from hltl.grammar.printer import to_ascii
+from hltl.planner.automata.dfa import DFA, SINK
 
 __all__ = ["to_json", "to_dot", "to_hoa", "as_dict"]
 

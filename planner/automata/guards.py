@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from grammar import formula as f
-from planner.automata import mtbdd
+from hltl.grammar import formula as f
+from hltl.planner.automata import mtbdd
 
 __all__ = ["guard"]
 

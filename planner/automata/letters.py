@@ -8,11 +8,11 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
 
-from planner.automata.decompose import decomposition_set, decomposition_subset, longest_progress
-from planner.automata.raw import SINK
+from hltl.planner.automata.decompose import decomposition_set, decomposition_subset, longest_progress
+from hltl.planner.automata.raw import SINK
 
 if TYPE_CHECKING:
-    from planner.automata.dfa import DFA
+    from hltl.planner.automata.dfa import DFA
 
 __all__ = ["LetterDFA", "restrict"]
 

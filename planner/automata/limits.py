@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from planner.automata import mtbdd
+from hltl.planner.automata import mtbdd
 
 __all__ = ["AutomatonTooLarge", "Budget", "MAX_NEW_NODES", "stopped_by"]
 

@@ -14,10 +14,10 @@ from __future__ import annotations
 
 from functools import partial
 
-from planner.automata import mtbdd
-from planner.automata.limits import Budget
-from planner.automata.mtbdd import Tick
-from planner.automata.raw import SINK, Raw
+from hltl.planner.automata import mtbdd
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.mtbdd import Tick
+from hltl.planner.automata.raw import SINK, Raw
 
 __all__ = ["minimise", "successors"]
 
@@ -75,7 +75,7 @@ def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = Non
     """
     tick = None if budget is None else partial(budget.check, raw.size)
     if raw.initial != SINK and raw.size >= ARRAYS_FROM:
-        from planner.automata.refine import minimal  # numpy: loaded for big automata only
+        from hltl.planner.automata.refine import minimal  # numpy: loaded for big automata only
 
         return minimal(raw, tick, drop_from)  # drops before it makes the result's nodes
     result = Raw([], [], SINK)

@@ -196,7 +196,7 @@ def leaf_pairs(roots: Sequence[int], tick: Tick = None) -> Iterator[tuple["np.nd
     """
     import numpy as np
 
-    from planner.automata.sorted_sets import distinct
+    from hltl.planner.automata.sorted_sets import distinct
 
     flat = flatten(roots, tick)
     size, values = flat.var.size, np.asarray(flat.values, dtype=np.int64)
@@ -305,7 +305,7 @@ def flatten(roots: Sequence[int], tick: Tick = None) -> Flat:
     """
     import numpy as np
 
-    from planner.automata.sorted_sets import distinct
+    from hltl.planner.automata.sorted_sets import distinct
 
     lo_all, hi_all = _as_array(_LO, tick), _as_array(_HI, tick)
     seen = np.zeros(len(_VAR), dtype=bool)

@@ -27,7 +27,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from planner.automata.sorted_sets import contains, distinct
+from hltl.planner.automata.sorted_sets import contains, distinct
 
 __all__ = ["all_decomposition_states", "MAX_BYTES"]
 

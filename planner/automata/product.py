@@ -7,9 +7,9 @@ minimises the result.
 
 from __future__ import annotations
 
-from planner.automata import mtbdd
-from planner.automata.limits import Budget
-from planner.automata.raw import SINK, Numbering, Raw
+from hltl.planner.automata import mtbdd
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["intersect"]
 

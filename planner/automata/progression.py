@@ -15,10 +15,10 @@ the symbolic diagrams avoid enumerating ``2^|AP|`` letters.
 
 from __future__ import annotations
 
-from planner.automata import mtbdd
-from planner.automata import terms as t
-from planner.automata.limits import Budget
-from planner.automata.raw import SINK, Numbering, Raw
+from hltl.planner.automata import mtbdd
+from hltl.planner.automata import terms as t
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["unfold", "explore", "clear_memos"]
 

@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.automata import mtbdd
-from planner.automata.mtbdd import Tick
-from planner.automata.raw import SINK, Raw
+from hltl.planner.automata import mtbdd
+from hltl.planner.automata.mtbdd import Tick
+from hltl.planner.automata.raw import SINK, Raw
 
 __all__ = ["minimal"]
 

@@ -6,11 +6,11 @@ import time
 from dataclasses import dataclass
 from functools import partial
 
-from grammar import formula as f
-from planner.automata.compile import clear_cache, ltlf_to_dfa
-from planner.automata.dfa import Sizes
-from planner.automata.limits import AutomatonTooLarge, Budget
-from planner.automata.mtbdd import Tick
+from hltl.grammar import formula as f
+from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
+from hltl.planner.automata.dfa import Sizes
+from hltl.planner.automata.limits import AutomatonTooLarge, Budget
+from hltl.planner.automata.mtbdd import Tick
 
 __all__ = ["Build", "build", "spec_builds", "total", "Comparison", "compare"]
 
@@ -94,8 +94,8 @@ def compare(spec, *, max_states: int | None = None, timeout: float | None = None
     ``builds`` (name -> Build, from :func:`spec_builds` under the caller's limits) is
     used for the hierarchical side instead of building it again without limits.
     """
-    from grammar.flatten import flatten
-    from grammar.printer import length
+    from hltl.grammar.flatten import flatten
+    from hltl.grammar.printer import length
 
     flat = flatten(spec)
     if cold:

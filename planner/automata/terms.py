@@ -1,7 +1,7 @@
 """State formulas: LTL_f in negation normal form, hash-consed and simplified.
 
 A *term* is read on the remaining suffix of a word, which may be empty.  The
-empty suffix follows ``grammar.semantics``: propositions, ``X``, ``U`` and ``F``
+empty suffix follows ``hltl.grammar.semantics``: propositions, ``X``, ``U`` and ``F``
 are false there, ``N``, ``G``, ``R`` and ``W`` true, a negated proposition
 true.  Two extra constants describe the suffix itself: ``END`` (it is empty)
 and ``MORE`` (it is not); ``last`` becomes ``MORE & N false``.  ``term.end``
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from grammar import formula as f
+from hltl.grammar import formula as f
 
 __all__ = [
     "Term", "TRUE", "FALSE", "END", "MORE", "lit", "mk_and", "mk_or", "mk_next",

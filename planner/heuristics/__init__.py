@@ -19,13 +19,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
-from planner.heuristics.automaton import AutomatonProgress
-from planner.heuristics.base import Estimate, Heuristic, Pruning
-from planner.heuristics.bound import LowerBound
-from planner.heuristics.distance import DistanceToGo
-from planner.heuristics.order import TemporalOrder
-from planner.heuristics.switch import EssentialSwitches
-from planner.task import Node, PlanningTask
+from hltl.planner.heuristics.automaton import AutomatonProgress
+from hltl.planner.heuristics.base import Estimate, Heuristic, Pruning
+from hltl.planner.heuristics.bound import LowerBound
+from hltl.planner.heuristics.distance import DistanceToGo
+from hltl.planner.heuristics.order import TemporalOrder
+from hltl.planner.heuristics.switch import EssentialSwitches
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["REGISTRY", "DEFAULT", "Heuristic", "Pruning", "Estimate", "parse_heuristics", "build",
            "usage", "admissible", "pruning", "exact"]

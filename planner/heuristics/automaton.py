@@ -8,8 +8,8 @@ sign that favours progress): nodes closer to satisfaction come first.
 
 from __future__ import annotations
 
-from planner.heuristics.base import Estimate
-from planner.task import Node, PlanningTask
+from hltl.planner.heuristics.base import Estimate
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["AutomatonProgress"]
 

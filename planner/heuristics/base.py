@@ -1,6 +1,6 @@
 """The one interface every heuristic has (after pyperplan's ``heuristics/``).
 
-``__init__(task)`` precomputes from a :class:`planner.task.PlanningTask`;
+``__init__(task)`` precomputes from a :class:`hltl.planner.task.PlanningTask`;
 ``__call__`` evaluates.  Two kinds:
 
 * a :class:`Pruning` heuristic is asked about switch edges,
@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import ClassVar
 
-from planner.task import Node, PlanningTask
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["Heuristic", "Pruning", "Estimate"]
 

@@ -1,7 +1,7 @@
 """Heuristic ``bound`` (ours): an admissible, consistent A* estimate.
 
 Per leaf and robot group, over the group's exact states (modes included),
-:func:`planner.heuristics.completion.cost_to_accept`:
+:func:`hltl.planner.heuristics.completion.cost_to_accept`:
 
 * ``finish_costs[q][s]``: the cheapest cost for one robot in state ``s`` to
   drive the leaf's automaton from ``q`` to acceptance on its own, every step
@@ -18,12 +18,12 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from planner.heuristics.base import Estimate
-from planner.heuristics.chains import atomic_start, chain_precedence, chain_tables
-from planner.heuristics.completion import UNREACHABLE, cost_to_accept, remembered, robot_steps
-from planner.hierarchy import Hierarchy, SpecTable
-from planner.task import Node, PlanningTask
-from planner.transition import TransitionSystem
+from hltl.planner.heuristics.base import Estimate
+from hltl.planner.heuristics.chains import atomic_start, chain_precedence, chain_tables
+from hltl.planner.heuristics.completion import UNREACHABLE, cost_to_accept, remembered, robot_steps
+from hltl.planner.hierarchy import Hierarchy, SpecTable
+from hltl.planner.task import Node, PlanningTask
+from hltl.planner.transition import TransitionSystem
 
 __all__ = ["LowerBound", "finish_costs", "bound_costs", "cheapest_assignment", "assign", "UNREACHABLE"]
 
@@ -48,7 +48,7 @@ class LowerBound(Estimate):
 
     A robot finishing several leaves pays for all of them: for leaves atomic at their
     initial state, at least the cheapest chain of them one after another
-    (``planner.heuristics.chains``), for the others at least the largest single bound.
+    (``hltl.planner.heuristics.chains``), for the others at least the largest single bound.
     A leaf in the middle of its block (atomic where it is) can only be finished by the
     robot at work.
     """

@@ -10,7 +10,7 @@ after another; between blocks it may do anything (the leaves wait).
 ``ChainTables.first(mask, leaf)[q][s]`` is the cheapest cost for one robot in
 state ``s`` to complete ``leaf`` from ``q`` and then every other leaf of
 ``mask`` from its initial state, in the best order: one backward Dijkstra
-(:func:`planner.heuristics.completion.cost_to_accept`) per leaf and subset,
+(:func:`hltl.planner.heuristics.completion.cost_to_accept`) per leaf and subset,
 each ending where the rest of the chain begins (its ``terminal`` costs).
 Finishing a set of leaves costs a robot at least that much, however it
 interleaves them with other work, so sums over robots stay admissible.
@@ -26,9 +26,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from planner.heuristics.completion import UNREACHABLE, cost_to_accept, robot_steps
-from planner.hierarchy import Hierarchy, SpecTable
-from planner.transition import TransitionSystem
+from hltl.planner.heuristics.completion import UNREACHABLE, cost_to_accept, robot_steps
+from hltl.planner.hierarchy import Hierarchy, SpecTable
+from hltl.planner.transition import TransitionSystem
 
 __all__ = ["ChainTables", "chain_tables", "atomic_start", "chain_precedence", "MAX_ORDER_STATES"]
 

@@ -27,8 +27,8 @@ from collections import OrderedDict
 from collections.abc import Callable
 from functools import lru_cache
 
-from planner.hierarchy import SpecTable
-from planner.transition import TransitionSystem
+from hltl.planner.hierarchy import SpecTable
+from hltl.planner.transition import TransitionSystem
 
 __all__ = ["StepGraph", "Completion", "cost_to_accept", "robot_steps", "remembered", "UNREACHABLE"]
 

@@ -2,7 +2,7 @@
 
 For every open leaf, the relaxed cost (modes ignored, preconditions kept) for
 the nearest robot to drive the leaf's automaton from its current state to
-acceptance: :func:`planner.heuristics.completion.cost_to_accept` over the
+acceptance: :func:`hltl.planner.heuristics.completion.cost_to_accept` over the
 world's cells, once per leaf.  A leaf not yet begun may also be counted from
 the cell where the robot at work will end its current leaf (the same tables
 record where each cheapest completion ends): one robot doing two leaves one
@@ -20,12 +20,12 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from planner.heuristics.base import Estimate
-from planner.heuristics.completion import UNREACHABLE, Completion, StepGraph, cost_to_accept, remembered
-from planner.hierarchy import SpecTable
-from planner.task import Node, PlanningTask
-from planner.transition import world_letters
-from planner.world import World
+from hltl.planner.heuristics.base import Estimate
+from hltl.planner.heuristics.completion import UNREACHABLE, Completion, StepGraph, cost_to_accept, remembered
+from hltl.planner.hierarchy import SpecTable
+from hltl.planner.task import Node, PlanningTask
+from hltl.planner.transition import world_letters
+from hltl.planner.world import World
 
 __all__ = ["DistanceToGo", "relaxed_steps", "sufficient_children"]
 

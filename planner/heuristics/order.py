@@ -9,9 +9,9 @@ on leaves without predecessors.
 
 from __future__ import annotations
 
-from planner.heuristics.base import Pruning
-from planner.hierarchy import Hierarchy
-from planner.task import Node, PlanningTask
+from hltl.planner.heuristics.base import Pruning
+from hltl.planner.hierarchy import Hierarchy
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["TemporalOrder", "leaf_precedence"]
 

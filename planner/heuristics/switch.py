@@ -10,8 +10,8 @@ so a node's successors never depend on the order the search explores.
 
 from __future__ import annotations
 
-from planner.heuristics.base import Pruning
-from planner.task import Node, PlanningTask
+from hltl.planner.heuristics.base import Pruning
+from hltl.planner.task import Node, PlanningTask
 
 __all__ = ["EssentialSwitches"]
 

@@ -15,10 +15,10 @@ Shared pieces: ``limits`` (budgets, :class:`Undecided`, :class:`Cancelled`), ``a
 ``bound`` (how many instants a hierarchy's root still needs, to guide runs).
 """
 
-from planner.reasoning.equivalence import Equivalence, equivalence
-from planner.reasoning.examples import Example, Step, example
-from planner.reasoning.limits import Cancelled, Limits, Undecided
-from planner.reasoning.runs import hierarchy_example, subtree
+from hltl.planner.reasoning.equivalence import Equivalence, equivalence
+from hltl.planner.reasoning.examples import Example, Step, example
+from hltl.planner.reasoning.limits import Cancelled, Limits, Undecided
+from hltl.planner.reasoning.runs import hierarchy_example, subtree
 
 __all__ = ["Limits", "Undecided", "Cancelled", "Example", "Step", "example", "hierarchy_example",
            "subtree", "Equivalence", "equivalence"]

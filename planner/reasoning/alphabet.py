@@ -4,7 +4,7 @@ Answers must be stable, so letters are ordered: fewer propositions first, then
 alphabetically (``{a} < {b} < {a, b} < {a, c}``).  Without a world, a letter is any set of
 the formula's propositions; the cheapest letter leading a product of automata to each
 successor is read off their decision diagrams without enumerating ``2^|AP|`` letters.  With a
-world, letters are the label sets one robot's step can produce (``planner.transition``).
+world, letters are the label sets one robot's step can produce (``hltl.planner.transition``).
 """
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
-from planner.automata import DFA, mtbdd
-from planner.transition import world_letters
-from planner.world import RobotGroup, World
+from hltl.planner.automata import DFA, mtbdd
+from hltl.planner.transition import world_letters
+from hltl.planner.world import RobotGroup, World
 
 __all__ = ["Letter", "Trace", "letter_key", "trace_key", "cheapest_letters", "own_letters",
            "team_letters", "physical_letters", "sorted_letters", "FIXED_SINK"]

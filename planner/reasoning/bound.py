@@ -12,7 +12,7 @@ search drops the state.
 
 from __future__ import annotations
 
-from planner.hierarchy import Hierarchy
+from hltl.planner.hierarchy import Hierarchy
 
 __all__ = ["RootBound", "INF"]
 

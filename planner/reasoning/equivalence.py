@@ -16,11 +16,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from grammar import formula as f
-from planner.reasoning.alphabet import Trace, team_letters, trace_key
-from planner.reasoning.limits import Check, Limits, Undecided
-from planner.reasoning.traces import Part, any_trace, shortest_trace
-from planner.world import World
+from hltl.grammar import formula as f
+from hltl.planner.reasoning.alphabet import Trace, team_letters, trace_key
+from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.traces import Part, any_trace, shortest_trace
+from hltl.planner.world import World
 
 __all__ = ["Equivalence", "equivalence"]
 
@@ -45,7 +45,7 @@ def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = No
                 limits: Limits = Limits()) -> Equivalence:
     """Whether ``first`` and ``second`` agree on every non-empty trace, with a witness if not.
 
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> found = equivalence(parse_formula("F (a & F b)"), parse_formula("F a & F b"))
     >>> found.equivalent, [sorted(x) for x in found.witness], found.satisfied_by
     (False, [['b'], ['a']], 'second')

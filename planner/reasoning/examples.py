@@ -15,11 +15,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from grammar import formula as f
-from planner.reasoning.alphabet import Letter, Trace, team_letters, trace_key
-from planner.reasoning.limits import Check, Limits, Undecided
-from planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
-from planner.world import World
+from hltl.grammar import formula as f
+from hltl.planner.reasoning.alphabet import Letter, Trace, team_letters, trace_key
+from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
+from hltl.planner.world import World
 
 __all__ = ["Step", "Example", "example", "REASONS"]
 
@@ -59,7 +59,7 @@ def example(formula: f.Formula, *, violating: bool = False, world: World | None 
             limits: Limits = Limits()) -> Example:
     """The shortest non-empty trace satisfying ``formula`` (``violating``: falsifying it).
 
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> found = example(parse_formula("F a & X b"))
     >>> [sorted(letter) for letter in found.trace]
     [[], ['a', 'b']]

@@ -12,7 +12,7 @@ The paper names this an open challenge; this is a first answer, checked rather t
   sequencing in the root, ``F (a & F b)``, when the flattening of that proposal is
   equivalent to the input; otherwise the two leaves become one, the ordering inside.
 
-The proposal's flattening (``grammar.flatten``) is then compared with the input
+The proposal's flattening (``hltl.grammar.flatten``) is then compared with the input
 (``equivalence``): the verdict is yes, no or undecided, never claimed without deciding.
 Automaton sizes before (the input's minimal DFA) and after (summed over the proposal's
 formulas) say what the hierarchy saves.
@@ -23,14 +23,14 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from grammar import formula as f
-from grammar.flatten import flatten
-from grammar.operators import word_spellings
-from grammar.printer import to_ascii
-from grammar.spec import Definition, Spec
-from planner.reasoning.equivalence import Equivalence, equivalence
-from planner.reasoning.limits import Check, Limits, Undecided
-from planner.world import World
+from hltl.grammar import formula as f
+from hltl.grammar.flatten import flatten
+from hltl.grammar.operators import word_spellings
+from hltl.grammar.printer import to_ascii
+from hltl.grammar.spec import Definition, Spec
+from hltl.planner.reasoning.equivalence import Equivalence, equivalence
+from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.world import World
 
 __all__ = ["Proposal", "hierarchize"]
 
@@ -62,7 +62,7 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
                 limits: Limits = Limits(), source: str = "the input") -> Proposal:
     """A hierarchical spec for ``formula`` (as written: macro references kept, ``macros`` given).
 
-    >>> from grammar.parser import parse_formula
+    >>> from hltl.grammar.parser import parse_formula
     >>> found = hierarchize(parse_formula("F (p & X d1) & F (p & X d2) & G (p -> !q)"))
     >>> found.spec.root, found.spec.leaves, found.verdict
     ('mission', ('p_d1', 'p_d2'), 'yes')

@@ -11,9 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from grammar import formula as f
-from planner.automata import DFA, AutomatonTooLarge, ltlf_to_dfa
-from planner.automata.limits import Budget
+from hltl.grammar import formula as f
+from hltl.planner.automata import DFA, AutomatonTooLarge, ltlf_to_dfa
+from hltl.planner.automata.limits import Budget
 
 __all__ = ["Limits", "Undecided", "Cancelled", "Check"]
 

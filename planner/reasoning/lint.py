@@ -1,6 +1,6 @@
 """Semantic warnings: what a spec means that its author probably did not intend.
 
-Each warning is a ``grammar.errors.Diagnostic`` with severity "warning", the spec's name and
+Each warning is a ``hltl.grammar.errors.Diagnostic`` with severity "warning", the spec's name and
 a kind, at the line and column of the spec or of the top-level conjunct concerned.  A spec
 gets the most basic kind that applies, in this order, and then no other:
 
@@ -16,7 +16,7 @@ Otherwise each top-level conjunct may get one of
 ``vacuous``                 an implication whose premise never holds (in the world).
 
 World kinds concern leaves: a non-leaf's propositions are its children.  Every check runs
-under its own :class:`~planner.reasoning.limits.Limits`; one that does not finish is
+under its own :class:`~hltl.planner.reasoning.limits.Limits`; one that does not finish is
 reported as kind ``skipped`` with the limit it met, and the spec's remaining checks are
 left out, so a spec costs a few budgets at most.  Deciding that something is fine only
 needs a trace (found greedily over the conjuncts' small automata); only a warning needs a
@@ -27,14 +27,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-from grammar import formula as f
-from grammar.errors import Diagnostic
-from grammar.printer import to_ascii
-from grammar.spec import Spec
-from planner.reasoning.alphabet import physical_letters, team_letters
-from planner.reasoning.limits import Check, Limits, Undecided
-from planner.reasoning.traces import Part, any_trace, satisfiable
-from planner.world import World
+from hltl.grammar import formula as f
+from hltl.grammar.errors import Diagnostic
+from hltl.grammar.printer import to_ascii
+from hltl.grammar.spec import Spec
+from hltl.planner.reasoning.alphabet import physical_letters, team_letters
+from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.traces import Part, any_trace, satisfiable
+from hltl.planner.world import World
 
 __all__ = ["lint", "KINDS", "LINT_LIMITS"]
 
@@ -49,7 +49,7 @@ def lint(spec: Spec, *, world: World | None = None, limits: Limits = LINT_LIMITS
          source: str | None = None) -> tuple[Diagnostic, ...]:
     """Every semantic warning of ``spec``, in file order (``source``: its text, for carets).
 
-    >>> from grammar import load_spec
+    >>> from hltl.grammar import load_spec
     >>> spec = load_spec("r = F a & F b\\na = F x & G (x | !x)\\nb = F (y & !y)")
     >>> [(w.spec, w.kind, w.line, w.column) for w in lint(spec)]
     [('a', 'redundant-conjunct', 2, 11), ('b', 'unsatisfiable', 3, 1)]

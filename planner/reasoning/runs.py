@@ -2,7 +2,7 @@
 
 A run has one instant per step, at which one leaf is worked on (its letter as one robot
 would carry it) and every other leaf reads the empty letter, as in the paper's output words
-(Alg. 1).  The search plays instants on the hierarchy's tables (``planner.hierarchy``):
+(Alg. 1).  The search plays instants on the hierarchy's tables (``hltl.planner.hierarchy``):
 
 1. *whole leaves*: a move works on one leaf along its own least example until it completes
    (or idles one instant); A* on the instants, guided by a lower bound on the instants the
@@ -24,16 +24,16 @@ import itertools
 import time
 from dataclasses import dataclass
 
-from grammar.errors import Diagnostic
-from grammar.spec import Spec
-from planner.errors import PlanningError
-from planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
-from planner.reasoning.alphabet import letter_key, own_letters
-from planner.reasoning.bound import INF, RootBound
-from planner.reasoning.examples import Example, Step
-from planner.reasoning.limits import Check, Limits, Undecided
-from planner.transition import Letters, world_letters
-from planner.world import World
+from hltl.grammar.errors import Diagnostic
+from hltl.grammar.spec import Spec
+from hltl.planner.errors import PlanningError
+from hltl.planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
+from hltl.planner.reasoning.alphabet import letter_key, own_letters
+from hltl.planner.reasoning.bound import INF, RootBound
+from hltl.planner.reasoning.examples import Example, Step
+from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.transition import Letters, world_letters
+from hltl.planner.world import World
 
 __all__ = ["hierarchy_example", "subtree"]
 
@@ -59,7 +59,7 @@ def hierarchy_example(spec: Spec, *, violating: bool = False, world: World | Non
     Letters are the world's (one robot's step) or, without a world, sets of a leaf's
     propositions.  ``steps`` name the leaf of each instant; the trace is their letters.
 
-    >>> from grammar import load_spec
+    >>> from hltl.grammar import load_spec
     >>> spec = load_spec("r = F (a & F b)\\na = F x\\nb = F y")
     >>> [(step.spec, sorted(step.letter)) for step in hierarchy_example(spec).steps]
     [('a', ['x']), ('b', ['y'])]

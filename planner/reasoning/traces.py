@@ -22,10 +22,10 @@ from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from grammar import formula as f
-from planner.automata import DFA, SINK
-from planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters, own_letters
-from planner.reasoning.limits import Check
+from hltl.grammar import formula as f
+from hltl.planner.automata import DFA, SINK
+from hltl.planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters, own_letters
+from hltl.planner.reasoning.limits import Check
 
 __all__ = ["Part", "shortest_trace", "any_trace", "satisfiable"]
 
@@ -152,9 +152,9 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, ch
     order.  Breadth first with each layer in the order of its traces, so the first accepting
     state met ends the least trace; the initial state is not one (traces are non-empty).
 
-    >>> from grammar.parser import parse_formula
-    >>> from planner.automata import ltlf_to_dfa
-    >>> from planner.reasoning.limits import Check
+    >>> from hltl.grammar.parser import parse_formula
+    >>> from hltl.planner.automata import ltlf_to_dfa
+    >>> from hltl.planner.reasoning.limits import Check
     >>> a, b = ltlf_to_dfa(parse_formula("X a")), ltlf_to_dfa(parse_formula("G !b"))
     >>> [sorted(x) for x in shortest_trace([Part(a), Part(b)], None, Check())]
     [[], ['a']]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from grammar import formula as f
+from hltl.grammar import formula as f
 
 ATOM_NAMES = ("a", "b", "c")
 
@@ -45,7 +45,7 @@ def grammar_strings(start: str = "formula_only", max_depth: int = 8):
     ``max_depth``, takes only the alternatives that end soonest.  Every token is
     written with spaces around it, so ``X X true`` does not lex as the name ``XX``.
     """
-    from grammar.parser import lark_parser
+    from hltl.grammar.parser import lark_parser
 
     lark = lark_parser()
     alternatives: dict[str, list] = {}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import SpecError, analyse, load_spec
+from hltl.grammar import SpecError, analyse, load_spec
 from tests.conftest import SPECS
 
 

@@ -6,9 +6,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from grammar.authoring.completion import complete
-from grammar.operators import operators
-from grammar.vocabulary import Proposition, Vocabulary
+from hltl.grammar.authoring.completion import complete
+from hltl.grammar.operators import operators
+from hltl.grammar.vocabulary import Proposition, Vocabulary
 
 OFFICE = Vocabulary("office", tuple(Proposition(f"d{i}", "region", cells=((i, 1),)) for i in range(1, 15)) + (
     Proposition("carry", "action", modes=(("x", "c"), ("c", "c"))), Proposition("carrybin", "action"),

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import analyse, load_spec
-from grammar.check import world_directive
-from grammar.flatten import flatten
-from grammar.source import Directive, directives, split_statements
+from hltl.grammar import analyse, load_spec
+from hltl.grammar.check import world_directive
+from hltl.grammar.flatten import flatten
+from hltl.grammar.source import Directive, directives, split_statements
 from tests.conftest import SPECS
 
 BODY = "root = F a & F b\na = F (x &\n  y)\nb = G z\n"
@@ -63,7 +63,7 @@ def test_every_bundled_spec_names_its_world():
 
 
 def test_a_directive_line_is_coloured_as_a_directive_not_as_invalid():
-    from grammar.tokens import classify
+    from hltl.grammar.tokens import classify
 
     line = "@world ../worlds/office.yaml  # ours"
     assert [(line[s:e], kind) for s, e, kind in classify(line)] == [

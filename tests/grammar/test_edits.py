@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import analyse, load_spec
-from grammar.authoring.edits import definition_at, insertion, new_task
-from grammar.authoring.fixes import apply
-from grammar.authoring.patterns import instantiate, pattern
+from hltl.grammar import analyse, load_spec
+from hltl.grammar.authoring.edits import definition_at, insertion, new_task
+from hltl.grammar.authoring.fixes import apply
+from hltl.grammar.authoring.patterns import instantiate, pattern
 
 DELIVER = instantiate(pattern("deliver"), {"from": "p", "to": "d10", "action": "carry"})
 

@@ -9,11 +9,11 @@ import pytest
 import yaml
 from hypothesis import given
 
-from grammar import formula as f
-from grammar import load_spec
-from grammar.authoring.english import read_formula, read_spec
-from grammar.authoring.patterns import instantiate, recognise
-from grammar.parser import parse_formula
+from hltl.grammar import formula as f
+from hltl.grammar import load_spec
+from hltl.grammar.authoring.english import read_formula, read_spec
+from hltl.grammar.authoring.patterns import instantiate, recognise
+from hltl.grammar.parser import parse_formula
 from tests.conftest import ROOT, SPECS
 from tests.grammar.strategies import formulas
 
@@ -22,7 +22,7 @@ EXPECTED = yaml.safe_load((ROOT / "tests" / "grammar" / "data" / "readings.yaml"
 
 def study_formulas():
     """(key, form, text) of every formula of the bundled study, keyed as in readings.yaml."""
-    from studies.schema import bundled_study
+    from hltl.studies.schema import bundled_study
 
     for item in bundled_study().items:
         pairs = item.forms or (((item.form, item.formula),) if item.formula else ())
@@ -32,7 +32,7 @@ def study_formulas():
 
 @pytest.mark.parametrize("path", SPECS, ids=lambda p: p.stem)
 def test_every_bundled_spec_reads_as_written_by_hand(path):
-    from planner.vocabulary import check_spec_text
+    from hltl.planner.vocabulary import check_spec_text
 
     checked = check_spec_text(path.read_text(encoding="utf-8"), str(path))
     found = {r.spec: r.english for r in read_spec(checked.analysis.spec, checked.choice.vocabulary)}

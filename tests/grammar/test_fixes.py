@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import analyse
-from grammar.authoring.fixes import apply, first_fixes, fix_text, fresh_name
-from grammar.errors import Edit, Fix
+from hltl.grammar import analyse
+from hltl.grammar.authoring.fixes import apply, first_fixes, fix_text, fresh_name
+from hltl.grammar.errors import Edit, Fix
 
 OFFICE_WORDS = {"d5", "d7", "g", "dispose", "public", "carry"}
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from grammar import load_spec, parse_formula, to_ascii
-from grammar.flatten import flatten
+from hltl.grammar import load_spec, parse_formula, to_ascii
+from hltl.grammar.flatten import flatten
 from tests.conftest import ROOT
 
 

@@ -7,8 +7,8 @@ import pickle
 
 import pytest
 
-from grammar import formula as f
-from grammar import parse_formula
+from hltl.grammar import formula as f
+from hltl.grammar import parse_formula
 
 
 def test_equal_formulas_are_the_same_object():

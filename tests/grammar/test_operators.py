@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import formula as f
-from grammar.operators import by_spelling, operators, spellings, word_spellings
-from grammar.parser import lark_parser, parse_formula
+from hltl.grammar import formula as f
+from hltl.grammar.operators import by_spelling, operators, spellings, word_spellings
+from hltl.grammar.parser import lark_parser, parse_formula
 
 SHAPES = {0: "{op}", 1: "{op} a", 2: "a {op} b"}
 

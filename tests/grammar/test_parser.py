@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import FormulaSyntaxError, parse_formula, to_ascii
-from grammar import formula as f
-from grammar.parser import parse_statement
+from hltl.grammar import FormulaSyntaxError, parse_formula, to_ascii
+from hltl.grammar import formula as f
+from hltl.grammar.parser import parse_statement
 
 a, b, c = f.Atom("a"), f.Atom("b"), f.Atom("c")
 

@@ -6,11 +6,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from grammar.authoring.patterns import (fill, find_pattern, instantiate, not_adapted, pattern, patterns,
+from hltl.grammar.authoring.patterns import (fill, find_pattern, instantiate, not_adapted, pattern, patterns,
                                         recognise, template_text)
-from grammar.errors import HltlError
-from grammar.semantics import holds
-from grammar.vocabulary import Proposition, Vocabulary
+from hltl.grammar.errors import HltlError
+from hltl.grammar.semantics import holds
+from hltl.grammar.vocabulary import Proposition, Vocabulary
 
 REQUIRED = ("visit", "sequenced_visit", "ordered_visit", "strict_ordered_visit", "avoid", "avoid_while",
             "pick_place", "deliver", "guide", "response", "instant_reaction", "precedence", "absence_before",
@@ -46,7 +46,7 @@ def test_the_issues_patterns_are_there_with_their_holes():
     ("absence_before", {"p": "a", "q": "b"}, "F b -> (!a U b)"),
 ])
 def test_templates_fill_as_the_issue_writes_them(name, values, text):
-    from grammar.parser import parse_formula
+    from hltl.grammar.parser import parse_formula
 
     assert instantiate(pattern(name), values) is parse_formula(text)
 

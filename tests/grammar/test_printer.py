@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from hypothesis import given
 
-from grammar import length, parse_formula, to_ascii, to_latex, to_unicode
+from hltl.grammar import length, parse_formula, to_ascii, to_latex, to_unicode
 from tests.grammar.strategies import formulas
 
 

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar import FormulaSyntaxError, HltlError, SpecError, analyse, load_spec, parse_formula, to_ascii
+from hltl.grammar import FormulaSyntaxError, HltlError, SpecError, analyse, load_spec, parse_formula, to_ascii
 from tests.conftest import SPECS
 from tests.grammar.strategies import grammar_strings
 
@@ -79,14 +79,14 @@ def test_mutated_samples_raise_only_our_error(path):
 @settings(max_examples=100)
 @given(grammar_strings(start="start"))
 def test_statements_derived_from_the_grammar_parse(text):
-    from grammar.parser import parse_statement
+    from hltl.grammar.parser import parse_statement
 
     statement = parse_statement(text)
     assert statement.kind in ("spec", "macro") and statement.name
 
 
 def test_a_formula_too_deep_for_the_stack_is_an_input_error_not_a_crash():
-    from grammar import analyse
+    from hltl.grammar import analyse
 
     chain = " & ".join(f"F a{i}" for i in range(2000))
     analysis = analyse(f"root = {chain}\n", "deep.hltl")

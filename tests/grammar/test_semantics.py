@@ -6,9 +6,9 @@ import itertools
 
 from hypothesis import given
 
-from grammar import formula as f
-from grammar import load_spec, parse_formula
-from grammar.semantics import StateSpec, holds, output_word, output_words, satisfies
+from hltl.grammar import formula as f
+from hltl.grammar import load_spec, parse_formula
+from hltl.grammar.semantics import StateSpec, holds, output_word, output_words, satisfies
 from tests.conftest import ROOT
 from tests.grammar.strategies import formulas, traces
 

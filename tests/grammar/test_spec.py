@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from grammar import load_spec
+from hltl.grammar import load_spec
 from tests.conftest import ROOT
 
 

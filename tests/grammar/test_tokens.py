@@ -5,7 +5,7 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar.tokens import KINDS, classify
+from hltl.grammar.tokens import KINDS, classify
 from tests.conftest import ROOT
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from grammar.errors import HltlError
-from grammar.trace_file import read_trace
+from hltl.grammar.errors import HltlError
+from hltl.grammar.trace_file import read_trace
 
 LEAVES = ("phi2_1", "phi2_2")
 

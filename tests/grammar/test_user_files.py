@@ -6,9 +6,9 @@ import time
 
 import pytest
 
-from grammar.errors import HltlError
-from grammar.textfile import read_text
-from grammar.yamldoc import ALIAS_LIMIT, load_yaml
+from hltl.grammar.errors import HltlError
+from hltl.grammar.textfile import read_text
+from hltl.grammar.yamldoc import ALIAS_LIMIT, load_yaml
 
 
 def test_bytes_that_are_not_utf8_are_reported_at_their_line_and_column(tmp_path):
@@ -86,7 +86,7 @@ def test_a_key_can_be_pointed_at_as_well_as_its_value():
 def test_a_long_source_line_is_shown_around_its_column_not_whole():
     """A JSON file read as a study is one line of 900 characters: every error printed it whole
     (eight screen rows each); the excerpt is a window around the column, the caret under it."""
-    from grammar.errors import Diagnostic
+    from hltl.grammar.errors import Diagnostic
 
     line = "".join(f'"key{k}": {{"answer": 1}}, ' for k in range(40))
     column = line.index('"key30"') + 1

@@ -186,8 +186,8 @@ def read_answers(db) -> list[tuple]:
     order recorded, read-only; none while the database is not there yet.  ``db``: an SQLite
     file, read with sqlite3 itself (no store between the poll and the file), or a
     ``postgresql://`` URL."""
-    from studies.database import is_url, open_database
-    from studies.model import StudyError
+    from hltl.studies.database import is_url, open_database
+    from hltl.studies.model import StudyError
 
     if is_url(str(db)):
         try:

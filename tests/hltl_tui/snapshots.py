@@ -11,7 +11,7 @@ screen, so a review reads the text and a person can open the picture.
 - ``HLTL_UPDATE_SNAPSHOTS=1 pytest ...`` writes them instead of comparing; review the diff.
 - A mismatch leaves ``<name>.actual.txt`` / ``.actual.svg`` beside the stored files (ignored
   by git) to look at.
-- Live timings are masked at their one source, ``hltl_tui.durations`` (``masked_durations``),
+- Live timings are masked at their one source, ``hltl.tui.durations`` (``masked_durations``),
   so a run that took 0.31 s and one that took 0.29 s draw the same picture.
 """
 
@@ -46,7 +46,7 @@ def screen_text(app) -> str:
 @contextmanager
 def masked_durations():
     """Every duration the app shows reads ``#.## s`` / ``## ms`` meanwhile."""
-    from hltl_tui import durations
+    from hltl.tui import durations
 
     before, durations.MASKED = durations.MASKED, True
     try:

@@ -6,7 +6,7 @@ import asyncio
 
 import pytest
 
-from hltl_tui.app import Launch, make_app, parse_args
+from hltl.tui.app import Launch, make_app, parse_args
 
 
 def run(app, steps):
@@ -79,7 +79,7 @@ BROKEN_KEYS = [
 
 @pytest.mark.parametrize("text, said", BROKEN_KEYS)
 def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys, text, said):
-    from hltl_tui.app import main
+    from hltl.tui.app import main
 
     keys = tmp_path / "keys.yaml"
     if text is not None:
@@ -90,7 +90,7 @@ def test_a_broken_keys_file_stops_before_the_app_with_its_place(tmp_path, capsys
 
 
 def test_keys_textual_knows_are_accepted(tmp_path):
-    from hltl_tui.user_keys import load_keys
+    from hltl.tui.user_keys import load_keys
 
     keys = tmp_path / "keys.yaml"
     keys.write_text("plan.earlier: '['\nplan.later: right_square_bracket\nstudy.start: ctrl+n\n")
@@ -99,7 +99,7 @@ def test_keys_textual_knows_are_accepted(tmp_path):
 
 
 def test_a_broken_world_stops_before_the_app(tmp_path, capsys):
-    from hltl_tui.app import main
+    from hltl.tui.app import main
 
     binary = tmp_path / "w.yaml"
     binary.write_bytes(b"\xff\xfe\x00grid")
@@ -127,8 +127,8 @@ def small_spec(tmp_path):
 
 
 def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
-    from hltl_tui.screens.help import HelpScreen, key_rows
-    from hltl_tui.keymap import PLAN
+    from hltl.tui.screens.help import HelpScreen, key_rows
+    from hltl.tui.keymap import PLAN
 
     found = {}
 
@@ -149,8 +149,8 @@ def test_f1_opens_help_for_the_screen_in_front_and_closes_again(tmp_path):
 
 
 def test_the_editors_help_has_every_operator_in_every_spelling_the_grammar_accepts():
-    from hltl_tui.help_text import language_reference
-    from grammar.operators import operators
+    from hltl.tui.help_text import language_reference
+    from hltl.grammar.operators import operators
     from rich.console import Console
     import io
 
@@ -164,8 +164,8 @@ def test_the_editors_help_has_every_operator_in_every_spelling_the_grammar_accep
 
 
 def test_the_palette_lists_every_key_of_the_screen_with_its_key_and_quit_asks_first(tmp_path):
-    from hltl_tui.keymap import APP, EDITOR
-    from hltl_tui.screens.message import ConfirmDialog
+    from hltl.tui.keymap import APP, EDITOR
+    from hltl.tui.screens.message import ConfirmDialog
 
     spec = small_spec(tmp_path)
     found = {}
@@ -191,9 +191,9 @@ def test_the_palette_lists_every_key_of_the_screen_with_its_key_and_quit_asks_fi
 
 
 def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_them(tmp_path):
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
     from tests.hltl_tui.test_app_study import STUDY, _complete_by_script
-    from hltl_tui.screens.message import PathDialog
+    from hltl.tui.screens.message import PathDialog
 
     db, ours, theirs = tmp_path / "a.sqlite", tmp_path / "ours.csv", tmp_path / "theirs.csv"
     _complete_by_script(db, STUDY, "P-1")

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from hltl_tui.app import Launch
-from hltl_tui.screens.fixes import FixDialog
-from hltl_tui.screens.patterns import HoleForm, PatternPicker
+from hltl.tui.app import Launch
+from hltl.tui.screens.fixes import FixDialog
+from hltl.tui.screens.patterns import HoleForm, PatternPicker
 from tests.hltl_tui.test_app_editor import drive, panel, problems, scenario1_copy, settled, status, until
 
 TYPED = {"(": "left_parenthesis", " ": "space"}
@@ -76,7 +76,7 @@ def test_inserting_deliver_with_its_holes_gives_a_spec_that_checks(tmp_path):
     seen = {}
 
     async def steps(app, pilot):
-        from grammar.authoring.patterns import patterns
+        from hltl.grammar.authoring.patterns import patterns
 
         await settled(app, pilot)
         await checked(app, pilot, "@world office\nroot = F task\ntask = ", (2, 7))
@@ -106,7 +106,7 @@ def test_a_hole_form_refuses_a_name_the_world_has_not(tmp_path):
     seen = {}
 
     async def steps(app, pilot):
-        from grammar.authoring.patterns import pattern
+        from hltl.grammar.authoring.patterns import pattern
 
         await settled(app, pilot)
         app.push_screen(HoleForm(pattern("avoid"), app.screen.vocabulary, "root = F a\n"))
@@ -167,7 +167,7 @@ def test_a_new_task_from_a_pattern_is_wired_into_the_parent_and_checks(tmp_path)
     seen = {}
 
     async def steps(app, pilot):
-        from grammar.authoring.patterns import patterns
+        from hltl.grammar.authoring.patterns import patterns
 
         await settled(app, pilot)
         source = app.screen.query_one("#source")

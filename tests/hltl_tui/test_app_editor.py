@@ -7,7 +7,7 @@ import os
 import shutil
 from pathlib import Path
 
-from hltl_tui.app import Launch, make_app
+from hltl.tui.app import Launch, make_app
 from tests.conftest import ROOT
 
 SCENARIO1 = ROOT / "samples" / "specs" / "scenario1.hltl"
@@ -88,9 +88,9 @@ def test_opening_a_sample_shows_its_hierarchy_sizes_and_flat_comparison():
 
 
 def test_comparison_panel_matches_the_compare_command():
-    from grammar import load_spec
-    from hltl_tui import live
-    from planner.automata.sizes import compare
+    from hltl.grammar import load_spec
+    from hltl.tui import live
+    from hltl.planner.automata.sizes import compare
 
     spec = load_spec(SCENARIO1.read_text(), str(SCENARIO1))
     expected = compare(spec)
@@ -101,8 +101,8 @@ def test_comparison_panel_matches_the_compare_command():
 
 
 def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
-    from grammar import load_spec
-    from hltl_tui import live
+    from hltl.grammar import load_spec
+    from hltl.tui import live
 
     path = ROOT / "samples" / "specs" / "flat123.hltl"
     spec = load_spec(path.read_text(), str(path))  # one formula, the flat 1∧2∧3
@@ -117,8 +117,8 @@ def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
 
 
 def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
-    from grammar import load_spec
-    from hltl_tui import live
+    from hltl.grammar import load_spec
+    from hltl.tui import live
 
     path = ROOT / "samples" / "specs" / "scenario123.hltl"
     spec = load_spec(path.read_text(), str(path))
@@ -133,8 +133,8 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
 def test_a_stopped_build_says_which_limit_stopped_it_and_that_its_count_is_a_lower_bound():
     """The flat size read "> 5915", "> 27 (3.0 s, stopped)" or "> 3355" on three runs while the
     status said "sizes and flat comparison up to date"."""
-    from grammar import load_spec
-    from hltl_tui import live
+    from hltl.grammar import load_spec
+    from hltl.tui import live
 
     path = ROOT / "samples" / "specs" / "scenario123.hltl"
     spec = load_spec(path.read_text(), str(path))
@@ -184,8 +184,8 @@ def test_an_unknown_proposition_is_named_when_a_world_is_given(tmp_path):
 
 
 def test_results_of_an_older_text_are_dropped(tmp_path):
-    from hltl_tui import live
-    from hltl_tui.screens.editor import TextChecked
+    from hltl.tui import live
+    from hltl.tui.screens.editor import TextChecked
 
     seen = {}
 
@@ -202,7 +202,7 @@ def test_results_of_an_older_text_are_dropped(tmp_path):
 
 
 def test_while_the_engine_is_busy_the_old_figures_are_dimmed_and_the_status_says_why(tmp_path):
-    from hltl_tui.engine import ENGINE
+    from hltl.tui.engine import ENGINE
 
     seen = {}
 
@@ -375,9 +375,9 @@ def test_f5_right_after_typing_checks_the_text_on_screen_not_the_last_checked_on
 
 
 def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path):
-    from grammar import load_spec
-    from planner.automata import ltlf_to_dfa
-    from planner.automata.export import to_dot
+    from hltl.grammar import load_spec
+    from hltl.planner.automata import ltlf_to_dfa
+    from hltl.planner.automata.export import to_dot
 
     path = scenario1_copy(tmp_path)
     seen = {}
@@ -404,7 +404,7 @@ def test_enter_on_a_formula_row_shows_its_automaton_and_d_saves_its_dot(tmp_path
 
 
 def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(tmp_path):
-    from hltl_tui.widgets.spec_text import ERROR, STYLE_OF_KIND
+    from hltl.tui.widgets.spec_text import ERROR, STYLE_OF_KIND
 
     seen = {}
 
@@ -428,7 +428,7 @@ def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(
 
 
 def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
-    from hltl_tui.engine import ENGINE
+    from hltl.tui.engine import ENGINE
 
     seen = {}
 
@@ -455,7 +455,7 @@ def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
 
 def test_ctrl_o_with_a_mistyped_path_asks_instead_of_opening_a_starter(tmp_path):
     """A mistyped path silently opened the starter template."""
-    from hltl_tui.screens.message import ConfirmDialog, PathDialog
+    from hltl.tui.screens.message import ConfirmDialog, PathDialog
 
     mine = scenario1_copy(tmp_path)
     seen = {}
@@ -478,7 +478,7 @@ def test_ctrl_o_with_a_mistyped_path_asks_instead_of_opening_a_starter(tmp_path)
 
 def test_f12_saves_a_named_file_under_another_name_with_the_suffix(tmp_path):
     """A named file had no Save As, and save-as took a name without .hltl as it was."""
-    from hltl_tui.screens.message import PathDialog
+    from hltl.tui.screens.message import PathDialog
 
     mine = scenario1_copy(tmp_path)
     seen = {}
@@ -502,7 +502,7 @@ def test_f12_saves_a_named_file_under_another_name_with_the_suffix(tmp_path):
 
 def test_the_editor_follows_a_light_theme():
     """The editor stayed dark (monokai) under a light app theme."""
-    from hltl_tui.widgets.spec_text import editor_theme
+    from hltl.tui.widgets.spec_text import editor_theme
 
     seen = {}
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from hltl_tui.app import Launch
-from hltl_tui.screens.message import PathDialog
+from hltl.tui.app import Launch
+from hltl.tui.screens.message import PathDialog
 from tests.hltl_tui.test_app_editor import drive, scenario1_copy, settled, until
 
 

@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from hltl_tui.app import Launch
+from hltl.tui.app import Launch
 from tests.conftest import ROOT
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor import drive, settled, status, until
@@ -38,7 +38,7 @@ def scenario123(steps, size):
 @pytest.mark.parametrize("size", [(120, 36), (80, 24)], ids=lambda s: f"{s[0]}x{s[1]}")
 def test_the_sizes_table_shows_every_name_and_column_whole_on_first_paint(size):
     """At 120 columns the first row was cut, names read `phi2_` and the time column `ti`."""
-    from grammar import load_spec
+    from hltl.grammar import load_spec
 
     names = load_spec(SCENARIO123.read_text()).names
     seen = {}

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import shutil
 
-from grammar import load_spec
-from grammar.semantics import holds
-from hltl_tui.app import Launch
-from hltl_tui.cli.operands import letter_text
-from hltl_tui.widgets.spec_text import WARNING
+from hltl.grammar import load_spec
+from hltl.grammar.semantics import holds
+from hltl.tui.app import Launch
+from hltl.tui.cli.operands import letter_text
+from hltl.tui.widgets.spec_text import WARNING
 from tests.conftest import ROOT
 from tests.hltl_tui.test_app_editor import drive, problems, scenario1_copy, settled, until
 
@@ -73,7 +73,7 @@ def test_the_spec_under_the_cursor_shows_its_example_run_and_f9_its_counter_exam
 
 def test_compare_with_saved_after_an_edit_that_changes_the_meaning_shows_a_witness(tmp_path):
     """Must show: after an edit that changes the meaning, "compare with saved" shows a witness."""
-    from grammar.flatten import flatten
+    from hltl.grammar.flatten import flatten
 
     path = scenario1_copy(tmp_path)
     saved = flatten(load_spec(path.read_text())).formula
@@ -105,8 +105,8 @@ def test_compare_with_saved_after_an_edit_that_changes_the_meaning_shows_a_witne
 
 
 def test_compare_with_a_formula_says_the_flattening_means_the_same(tmp_path):
-    from grammar.flatten import flatten
-    from grammar.printer import to_ascii
+    from hltl.grammar.flatten import flatten
+    from hltl.grammar.printer import to_ascii
 
     path = scenario1_copy(tmp_path)
     typed = to_ascii(flatten(load_spec(path.read_text())).formula)
@@ -147,7 +147,7 @@ def test_semantic_warnings_are_listed_with_the_problems_and_underlined(tmp_path)
 def test_a_warning_check_past_its_budget_says_it_was_skipped(tmp_path, monkeypatch):
     from dataclasses import replace
 
-    from planner.reasoning import lint
+    from hltl.planner.reasoning import lint
 
     monkeypatch.setattr(lint, "LINT_LIMITS", replace(lint.LINT_LIMITS, max_states=1))
     path = tmp_path / "w.hltl"
@@ -164,7 +164,7 @@ def test_a_warning_check_past_its_budget_says_it_was_skipped(tmp_path, monkeypat
 
 def test_typing_cancels_the_work_on_the_older_text_at_once(tmp_path):
     """A check waiting for (or holding) the engine is stopped by the next key, not the next check."""
-    from hltl_tui.engine import ENGINE
+    from hltl.tui.engine import ENGINE
 
     path = scenario1_copy(tmp_path)
     seen = {}
@@ -194,7 +194,7 @@ def test_typing_cancels_the_work_on_the_older_text_at_once(tmp_path):
 
 
 def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_it(tmp_path):
-    from hltl_tui import live
+    from hltl.tui import live
 
     path = tmp_path / "flat1.hltl"
     shutil.copy(FLAT1, path)
@@ -220,8 +220,8 @@ def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_i
 
 def test_a_comparison_a_plan_stops_says_so(tmp_path):
     """A plan cancels the aids' workers too (they hold the engine); the panel does not wait forever."""
-    from hltl_tui.engine import ENGINE
-    from hltl_tui.screens.plan import PlanScreen
+    from hltl.tui.engine import ENGINE
+    from hltl.tui.screens.plan import PlanScreen
 
     path = scenario1_copy(tmp_path)
 

@@ -16,12 +16,12 @@ from dataclasses import replace
 from rich.console import Console
 from textual.worker import get_current_worker
 
-from hltl_tui.app import Launch, make_app
-from hltl_tui.engine import ENGINE, engine_turn
-from hltl_tui.screens.message import ErrorDialog
-from hltl_tui.plan_form import PlanRequest, read_form, task_defaults
-from hltl_tui.screens.plan import PlanScreen, Planned, Refused
-from hltl_tui.screens.study import StudyScreen
+from hltl.tui.app import Launch, make_app
+from hltl.tui.engine import ENGINE, engine_turn
+from hltl.tui.screens.message import ErrorDialog
+from hltl.tui.plan_form import PlanRequest, read_form, task_defaults
+from hltl.tui.screens.plan import PlanScreen, Planned, Refused
+from hltl.tui.screens.study import StudyScreen
 
 
 def run(app, steps, seen=None):
@@ -247,8 +247,8 @@ def test_given_start_cells_and_weight_reach_the_planner():
 # --- the rich views both faces use ---------------------------------------------------
 
 def small_plan():
-    from grammar import load_spec
-    from planner import bundled_world, make_problem, plan, robots_at
+    from hltl.grammar import load_spec
+    from hltl.planner import bundled_world, make_problem, plan, robots_at
 
     world = bundled_world("office")
     spec = load_spec("root = F a\na = F (d5 & default)")
@@ -262,7 +262,7 @@ def cell_of(rendered: str, world, cell) -> str:
 
 
 def test_map_marks_the_start_or_where_the_robot_is_at_t():
-    from hltl_tui.plan_view import grid_map, instant
+    from hltl.tui.plan_view import grid_map, instant
 
     problem, result = small_plan()
     plan, world = result.plan, problem.world
@@ -279,8 +279,8 @@ def test_map_marks_the_start_or_where_the_robot_is_at_t():
 
 
 def test_cli_prints_what_the_views_draw():
-    from hltl_tui.cli.plan import show_result
-    from hltl_tui.plan_view import grid_map, summary, timeline
+    from hltl.tui.cli.plan import show_result
+    from hltl.tui.plan_view import grid_map, summary, timeline
 
     problem, result = small_plan()
     printed, drawn = (Console(width=120, file=io.StringIO(), record=True) for _ in range(2))
@@ -291,14 +291,14 @@ def test_cli_prints_what_the_views_draw():
 
 
 def test_views_import_no_textual():
-    code = "import sys, hltl_tui.plan_view, hltl_tui.cli.plan; print('textual' in sys.modules)"
+    code = "import sys, hltl.tui.plan_view, hltl.tui.cli.plan; print('textual' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert done.stdout.strip() == "False", done.stderr
 
 
 def test_names_are_shown_as_written_not_as_markup():
-    from grammar import load_spec
-    from hltl_tui.plan_view import summary, timeline
+    from hltl.grammar import load_spec
+    from hltl.tui.plan_view import summary, timeline
     from textual.widgets._select import SelectCurrent
 
     problem, result = small_plan()
@@ -430,7 +430,7 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
 
 
 def test_a_planner_bug_is_an_internal_error_not_a_refusal(monkeypatch):
-    import planner
+    from hltl import planner
 
     def broken(*args, **kwargs):
         raise ValueError("a planner bug")

@@ -11,10 +11,10 @@ from types import SimpleNamespace
 
 import pytest
 
-from hltl_tui.app import Launch, make_app
-from hltl_tui.screens.message import PathDialog
-from hltl_tui.screens.plan import Planned
-from hltl_tui.widgets.plan_panels import ResultPane
+from hltl.tui.app import Launch, make_app
+from hltl.tui.screens.message import PathDialog
+from hltl.tui.screens.plan import Planned
+from hltl.tui.widgets.plan_panels import ResultPane
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_plan import fill, results, until
 
@@ -40,7 +40,7 @@ async def planned(app, pilot, seen):
 
 
 def cli_plan(*args: str) -> dict:
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     out = io.StringIO()
     with redirect_stdout(out):
@@ -175,9 +175,9 @@ def test_home_and_end_move_in_time_even_when_the_pane_scrolls():
 
 def test_robots_past_nine_have_marks_of_their_own():
     """r11 was drawn with its last digit, '1', like r1."""
-    from planner import bundled_world
+    from hltl.planner import bundled_world
 
-    from hltl_tui.plan_view import grid_map, legend
+    from hltl.tui.plan_view import grid_map, legend
 
     world = bundled_world("office")
     cells = list(world.unlabelled_cells)[:12]

@@ -8,15 +8,15 @@ import asyncio
 
 import pytest
 
-from hltl_tui.app import Launch, make_app
-from hltl_tui.screens.message import ConfirmDialog, ErrorDialog, PassphraseDialog
-from hltl_tui.screens.participant import ParticipantScreen
-from hltl_tui.screens.study import StudyScreen
-from hltl_tui.widgets.study_results import ResultsTable
-from studies import runner
-from studies.schema import load_study
-from grammar.errors import Diagnostic
-from studies.store import Store, StoreUnavailable
+from hltl.tui.app import Launch, make_app
+from hltl.tui.screens.message import ConfirmDialog, ErrorDialog, PassphraseDialog
+from hltl.tui.screens.participant import ParticipantScreen
+from hltl.tui.screens.study import StudyScreen
+from hltl.tui.widgets.study_results import ResultsTable
+from hltl.studies import runner
+from hltl.studies.schema import load_study
+from hltl.grammar.errors import Diagnostic
+from hltl.studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims
 from textual import events
 from textual.widgets import Input, OptionList, Static
@@ -858,14 +858,14 @@ def test_leaving_on_the_last_page_completes_the_session(tmp_path):
 def test_a_results_worker_replaced_by_a_newer_one_reports_nothing(tmp_path, monkeypatch):
     import time
 
-    from grammar.errors import Diagnostic
-    from studies.model import StudyError
+    from hltl.grammar.errors import Diagnostic
+    from hltl.studies.model import StudyError
 
     def slow_failure(store_path):
         time.sleep(0.2)
         raise StudyError(Diagnostic("not a study database: file is not a database", store_path))
 
-    monkeypatch.setattr("hltl_tui.screens.study.load_report", slow_failure)
+    monkeypatch.setattr("hltl.tui.screens.study.load_report", slow_failure)
     dialogs = []
 
     async def steps(app, screen, pilot):
@@ -880,7 +880,7 @@ def test_a_results_worker_replaced_by_a_newer_one_reports_nothing(tmp_path, monk
 
 
 def test_a_study_loader_that_crashes_leaves_no_loading_note_and_reload_works(tmp_path, monkeypatch):
-    from hltl_tui.screens import study as study_module
+    from hltl.tui.screens import study as study_module
 
     real = study_module.read_study
 
@@ -905,7 +905,7 @@ def test_a_study_loader_that_crashes_leaves_no_loading_note_and_reload_works(tmp
 
 def test_the_results_tab_shows_how_the_study_stands_and_follows_it_while_it_runs(tmp_path, monkeypatch):
     """Issue 13: the figures of hltl study status, refreshed while participants run elsewhere."""
-    from hltl_tui.screens import study as study_module
+    from hltl.tui.screens import study as study_module
 
     monkeypatch.setattr(study_module, "RESULTS_EVERY", 0.2)
     launch = launch_for(tmp_path)
@@ -930,7 +930,7 @@ def test_a_database_locked_by_another_program_does_not_freeze_the_start_panel(tm
     write lock, the whole app stood still for up to the busy timeout (30 s)."""
     import sqlite3
 
-    from studies import db_sqlite
+    from hltl.studies import db_sqlite
     from textual.widgets import TabbedContent
 
     monkeypatch.setattr(db_sqlite, "BUSY_SECONDS", 3.0)

@@ -11,9 +11,9 @@ from dataclasses import replace
 import pytest
 from textual.widgets import Button, Input
 
-from studies import runner
-from studies.schema import load_study
-from studies.store import Store
+from hltl.studies import runner
+from hltl.studies.schema import load_study
+from hltl.studies.store import Store
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor_layout import region_text
 from tests.hltl_tui.test_app_study import (STUDY, _complete_by_script, begin, dialog_text, edited, hand_back, launch_for,
@@ -250,7 +250,7 @@ def test_the_results_read_whole_at_80x24_a_long_task_name_folds(tmp_path):
 def resumed_item(tmp_path, size, answered: int):
     """The bundled study's participant screen at ``size``, resumed after ``answered`` answers of a
     session with a fixed order (seed 1), so the same item shows on every run."""
-    from studies.schema import bundled_path
+    from hltl.studies.schema import bundled_path
 
     with open(bundled_path(), encoding="utf-8") as bundled:
         study_text = bundled.read()
@@ -294,7 +294,7 @@ def test_study_start_panel_snapshot(tmp_path, monkeypatch):
 def test_the_database_is_named_from_the_current_folder_when_it_is_under_it(tmp_path, monkeypatch):
     """A file under the current folder read as a temporary-looking whole path, folded mid-name at
     80 columns ('.../answers.sql' over 'ite'); one elsewhere keeps its whole path."""
-    from hltl_tui.widgets.study_start import answers_place
+    from hltl.tui.widgets.study_start import answers_place
 
     (tmp_path / "here").mkdir()
     monkeypatch.chdir(tmp_path / "here")

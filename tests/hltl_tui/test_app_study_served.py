@@ -1,4 +1,4 @@
-"""The app one visitor of a served study gets (``hltl_tui.participant_app``), driven with pilot:
+"""The app one visitor of a served study gets (``hltl.tui.participant_app``), driven with pilot:
 the participant's screen and nothing else, from the door to the finish page (issue 13: the
 quit question named the researcher's file, and on the finish page ctrl+t, F1 and F2 opened
 researcher screens)."""
@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import asyncio
 
-from hltl_tui.participant_app import Visit, make_participant_app
-from hltl_tui.screens.message import ConfirmDialog
-from hltl_tui.screens.participant import ParticipantScreen
-from studies.runner import new_code
-from studies.store import Recruitment, Store
+from hltl.tui.participant_app import Visit, make_participant_app
+from hltl.tui.screens.message import ConfirmDialog
+from hltl.tui.screens.participant import ParticipantScreen
+from hltl.studies.runner import new_code
+from hltl.studies.store import Recruitment, Store
 from tests.hltl_tui.served import SERVED_STUDY
 from tests.hltl_tui.test_app_study import RESEARCHER_KEYS, screen_lines
 

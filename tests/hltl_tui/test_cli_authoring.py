@@ -10,7 +10,7 @@ from tests.hltl_tui.test_cli_language import hltl
 
 
 def test_patterns_json_lists_every_pattern_with_the_issues_keys():
-    from grammar.authoring.patterns import patterns
+    from hltl.grammar.authoring.patterns import patterns
 
     result = hltl("patterns", "--json")
     assert result.returncode == 0, result.stderr

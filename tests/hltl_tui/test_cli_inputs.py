@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from hltl_tui.cli.common import print_json
+from hltl.tui.cli.common import print_json
 from tests.hltl_tui.test_cli_language import hltl
 
 

@@ -15,7 +15,7 @@ ENV = {**os.environ, "COLUMNS": "200"}
 
 
 def hltl(*args: str, cwd=ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "hltl_tui.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "hltl.tui.cli", *args], capture_output=True,
                           text=True, cwd=cwd, env=ENV, timeout=120)
 
 
@@ -139,7 +139,7 @@ def test_eval_broken_trace_files(tmp_path):
 
 
 def test_check_loads_no_heavy_modules():
-    code = ("import sys; from hltl_tui.cli import main; main(['check', 'samples/specs/scenario1.hltl']); "
+    code = ("import sys; from hltl.tui.cli import main; main(['check', 'samples/specs/scenario1.hltl']); "
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'textual', 'pandas', 'matplotlib', 'networkx'}))")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=ENV)
     assert result.stdout.strip().endswith("[]"), result.stdout + result.stderr

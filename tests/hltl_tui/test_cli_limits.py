@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from hltl_tui.cli import main
-from hltl_tui.cli.common import positive_int, positive_seconds
+from hltl.tui.cli import main
+from hltl.tui.cli.common import positive_int, positive_seconds
 
 SPEC = "samples/specs/scenario3.hltl"
 COMMANDS = {  # a command line each option is given to

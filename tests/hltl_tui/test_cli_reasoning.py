@@ -6,11 +6,11 @@ import json
 
 import pytest
 
-from grammar import load_spec
-from grammar.parser import parse_formula
-from grammar.semantics import holds
-from hltl_tui.cli import main
-from planner.automata import clear_cache
+from hltl.grammar import load_spec
+from hltl.grammar.parser import parse_formula
+from hltl.grammar.semantics import holds
+from hltl.tui.cli import main
+from hltl.planner.automata import clear_cache
 from tests.planner.reasoning_fixtures import run_satisfies, sample
 
 
@@ -31,7 +31,7 @@ def test_example_of_a_hierarchy_has_steps_that_satisfy_it(capsys):
     spec = sample("scenario1")
     assert code == 0 and data["satisfies"] is True and set(data) == {"satisfies", "trace", "steps", "shortest"}
     assert [step["letter"] for step in data["steps"]] == data["trace"]
-    from planner.reasoning import Step
+    from hltl.planner.reasoning import Step
     assert run_satisfies(spec, [Step(s["spec"], frozenset(s["letter"])) for s in data["steps"]])
 
 

@@ -8,16 +8,16 @@ import sys
 
 import pytest
 
-from hltl_tui.app import Launch, parse_args
+from hltl.tui.app import Launch, parse_args
 from tests.conftest import ROOT
 from tests.hltl_tui.test_cli_language import hltl
 
 
-@pytest.mark.parametrize("module", ["hltl_tui.cli", "hltl_tui.app"])
+@pytest.mark.parametrize("module", ["hltl.tui.cli", "hltl.tui.app"])
 def test_both_commands_print_their_version(module):
     code = f"import sys; from {module} import main; sys.exit(main(['--version']))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
-    name = "hltl" if module == "hltl_tui.cli" else "hltl-tui"
+    name = "hltl" if module == "hltl.tui.cli" else "hltl-tui"
     assert done.returncode == 0 and done.stdout.startswith(f"{name} 0."), done
 
 

@@ -13,7 +13,7 @@ import time
 import aiohttp
 import pytest
 
-from studies.store import Store
+from hltl.studies.store import Store
 
 from tests.hltl_tui.served import ITEMS, SERVED_STUDY, AnswerWatch, Server, Visitor, alive, read_answers
 from tests.studies.conftest import hltl

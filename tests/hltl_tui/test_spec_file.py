@@ -7,8 +7,8 @@ import stat
 
 import pytest
 
-from grammar.textfile import write_whole
-from hltl_tui.spec_file import FileProblem, SpecFile
+from hltl.grammar.textfile import write_whole
+from hltl.tui.spec_file import FileProblem, SpecFile
 
 
 def test_write_whole_keeps_permissions_follows_links_and_leaves_no_partial_file(tmp_path):
@@ -68,7 +68,7 @@ def test_saved_as_records_what_the_disk_now_holds(tmp_path):
 
 
 def test_save_as_adds_the_suffix_to_a_bare_name_and_refuses_another(tmp_path):
-    from hltl_tui.spec_file import save_as_path
+    from hltl.tui.spec_file import save_as_path
 
     assert save_as_path(f"{tmp_path}/mine") == tmp_path / "mine.hltl"
     assert save_as_path(f"{tmp_path}/mine.hltl") == tmp_path / "mine.hltl"
@@ -77,7 +77,7 @@ def test_save_as_adds_the_suffix_to_a_bare_name_and_refuses_another(tmp_path):
 
 
 def test_a_missing_file_is_a_question_with_the_names_it_may_have_meant(tmp_path):
-    from hltl_tui.spec_file import missing_file_question
+    from hltl.tui.spec_file import missing_file_question
 
     (tmp_path / "scenario1.hltl").write_text("root = F a\n")
     assert missing_file_question(tmp_path / "scenario1.hltl") is None

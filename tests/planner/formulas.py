@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from grammar import formula as f
+from hltl.grammar import formula as f
 
 ATOMS = ("a", "b", "c")
 

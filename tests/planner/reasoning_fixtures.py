@@ -5,11 +5,11 @@ from __future__ import annotations
 import itertools
 from pathlib import Path
 
-from grammar import formula as f
-from grammar import load_spec
-from grammar.semantics import StateSpec, holds, satisfies
-from planner import parse_world
-from planner.reasoning.alphabet import letter_key
+from hltl.grammar import formula as f
+from hltl.grammar import load_spec
+from hltl.grammar.semantics import StateSpec, holds, satisfies
+from hltl.planner import parse_world
+from hltl.planner.reasoning.alphabet import letter_key
 
 SPECS = Path(__file__).resolve().parents[2] / "samples" / "specs"
 
@@ -65,7 +65,7 @@ def least_satisfying(formula: f.Formula, letters, max_length: int, violating: bo
 
 
 def run_satisfies(spec, steps, root: str | None = None) -> bool:
-    """``grammar.semantics.satisfies`` on a run of one state-specification per instant."""
+    """``hltl.grammar.semantics.satisfies`` on a run of one state-specification per instant."""
     formulas = {n: spec.formula(n) for n in spec.names}
     children = {n: spec.children(n) for n in spec.names}
     sequence = [[StateSpec(step.letter, step.spec)] for step in steps]

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from hltl_tui.cli import main
+from hltl.tui.cli import main
 
 SPECS = Path(__file__).resolve().parents[2] / "samples" / "specs"
 SCENARIO1 = str(SPECS / "scenario1.hltl")

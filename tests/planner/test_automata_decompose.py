@@ -10,11 +10,11 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from grammar.parser import parse_formula
-from planner.automata import ltlf_to_dfa, pairsets
-from planner.automata.decompose import decomposition_subset, per_state_decomposition
-from planner.scenario import bundled_scenarios, load_scenario
-from planner.transition import world_letters
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import ltlf_to_dfa, pairsets
+from hltl.planner.automata.decompose import decomposition_subset, per_state_decomposition
+from hltl.planner.scenario import bundled_scenarios, load_scenario
+from hltl.planner.transition import world_letters
 from tests.planner.formulas import formulas, task_conjunctions
 from tests.planner.test_automata_letters import ALL, A, B
 

@@ -6,10 +6,10 @@ import json
 
 from hypothesis import given, settings
 
-from grammar import semantics
-from grammar.parser import parse_formula
-from planner.automata import ltlf_to_dfa
-from planner.automata.export import as_dict, to_dot, to_hoa, to_json
+from hltl.grammar import semantics
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.automata.export import as_dict, to_dot, to_hoa, to_json
 from tests.planner.formulas import formulas
 
 KEYS = {"formula", "atoms", "states", "initial", "accepting", "transitions", "sink"}
@@ -59,8 +59,8 @@ def test_engine_imports_no_ui():
     import subprocess
     import sys
 
-    code = ("import sys, pkgutil, importlib, planner.automata as pa\n"
-            "for m in pkgutil.iter_modules(pa.__path__): importlib.import_module('planner.automata.' + m.name)\n"
-            "print(sorted(n for n in sys.modules if n.split('.')[0] in ('rich', 'textual', 'hltl_tui')))")
+    code = ("import sys, pkgutil, importlib, hltl.planner.automata as pa\n"
+            "for m in pkgutil.iter_modules(pa.__path__): importlib.import_module('hltl.planner.automata.' + m.name)\n"
+            "print(sorted(n for n in sys.modules if n.split('.')[0] in ('rich', 'textual') or n.startswith('hltl.tui')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -5,8 +5,8 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar.parser import parse_formula
-from planner.automata import ltlf_to_dfa
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import ltlf_to_dfa
 from tests.planner.formulas import formulas
 
 NONE, A, B, AB = frozenset(), frozenset("a"), frozenset("b"), frozenset("ab")

@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import pytest
 
-from grammar.flatten import flatten
-from grammar.parser import parse_formula
-from planner.automata import AutomatonTooLarge, clear_cache, limits, ltlf_to_dfa, mtbdd
-from planner.automata import terms as t
-from planner.automata.limits import Budget
-from planner.automata.minimise import minimise
-from planner.automata.progression import explore
-from planner.automata.sizes import build
+from hltl.grammar.flatten import flatten
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import AutomatonTooLarge, clear_cache, limits, ltlf_to_dfa, mtbdd
+from hltl.planner.automata import terms as t
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.minimise import minimise
+from hltl.planner.automata.progression import explore
+from hltl.planner.automata.sizes import build
 from tests.planner.test_automata_samples import spec
 
 SLICE = 8  # items per slice: the small samples then take many slices, as the big ones do

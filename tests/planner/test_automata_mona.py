@@ -17,10 +17,10 @@ from pathlib import Path
 import pytest
 from hypothesis import given, settings
 
-from grammar import formula as f
-from grammar import load_spec, semantics
-from grammar.parser import parse_formula
-from planner.automata import ltlf_to_dfa
+from hltl.grammar import formula as f
+from hltl.grammar import load_spec, semantics
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import ltlf_to_dfa
 from tests.planner.formulas import formulas
 
 if shutil.which("mona") is None and os.environ.get("HLTL_REQUIRE_MONA"):
@@ -110,7 +110,7 @@ def minimal_states(rows: list[list[int]], accepting: set[int], initial: int) -> 
 def sizes_under_mona_empty_word(formula: f.Formula, letters, mona_accepts_empty: bool) -> int:
     """Our minimal complete size for the language with the empty word decided as MONA does.
 
-    MONA (through ltlf2dfa) and ``grammar.semantics`` may read the empty trace
+    MONA (through ltlf2dfa) and ``hltl.grammar.semantics`` may read the empty trace
     differently (e.g. ``last``); away from it the languages must be equal.
     """
     ldfa = ltlf_to_dfa(formula).over_letters(letters)

@@ -12,16 +12,16 @@ from unittest import mock
 import pytest
 from hypothesis import given, settings
 
-from grammar.check import load_spec_file
-from grammar.parser import parse_formula
-from planner.automata import AutomatonTooLarge, clear_cache, ltlf_to_dfa, mtbdd
-from planner.automata import compile as compile_
-from planner.automata import terms as t
-from planner.automata.limits import Budget
-from planner.automata.minimise import minimise
-from planner.automata.product import intersect
-from planner.automata.progression import explore
-from planner.automata.refine import minimal
+from hltl.grammar.check import load_spec_file
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import AutomatonTooLarge, clear_cache, ltlf_to_dfa, mtbdd
+from hltl.planner.automata import compile as compile_
+from hltl.planner.automata import terms as t
+from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.minimise import minimise
+from hltl.planner.automata.product import intersect
+from hltl.planner.automata.progression import explore
+from hltl.planner.automata.refine import minimal
 from tests.planner.formulas import formulas, task_conjunctions
 
 
@@ -30,7 +30,7 @@ def explored(formula):
 
 
 def scalar_minimise(raw):
-    with mock.patch("planner.automata.minimise.ARRAYS_FROM", 10**9):
+    with mock.patch("hltl.planner.automata.minimise.ARRAYS_FROM", 10**9):
         return minimise(raw)
 
 
@@ -93,7 +93,7 @@ def test_a_fold_step_gives_back_its_product_nodes():
     product_nodes = mtbdd.node_count() - before
     expected = scalar_minimise(product).size
     assert mtbdd.keep_only(before, []) == [] and mtbdd.node_count() == before
-    with mock.patch("planner.automata.minimise.GIVE_BACK_FROM", 0):  # a small product here
+    with mock.patch("hltl.planner.automata.minimise.GIVE_BACK_FROM", 0):  # a small product here
         kept = compile_._step(result, part, Budget())
     made = [n for n in mtbdd.post_order(kept.trans) if n >= before]
     assert kept.size == expected < product.size
@@ -118,7 +118,7 @@ def test_older_automata_still_run_and_both_paths_build_the_same_nodes():
     assert any(answers) and not all(answers)
     new = ltlf_to_dfa(load_spec_file("samples/specs/flat12.hltl").formula("phi1_1"))  # steps given back
     assert new.num_states == 868 and [old.accepts(w) for w in words] == answers
-    with mock.patch("planner.automata.minimise.ARRAYS_FROM", 10**9):
+    with mock.patch("hltl.planner.automata.minimise.ARRAYS_FROM", 10**9):
         clear_cache()
         again = ltlf_to_dfa(load_spec_file("samples/specs/flat12.hltl").formula("phi1_1"))
     assert again._trans == new._trans  # scalar passes found the very nodes the arrays made

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from grammar import load_spec
-from grammar.flatten import flatten
-from planner.automata import ltlf_to_dfa
-from planner.automata.sizes import spec_builds, total
+from hltl.grammar import load_spec
+from hltl.grammar.flatten import flatten
+from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.automata.sizes import spec_builds, total
 
 SPECS = Path(__file__).resolve().parents[2] / "samples" / "specs"
 
@@ -42,9 +42,9 @@ def test_flat_sizes(name):
 def test_flat_123_size_and_words():
     """The minimal DFA of flat 1∧2∧3, and words read against the semantics: the shortest
     accepted word over the office's letters, and every word one letter off it."""
-    from grammar.semantics import holds
-    from planner.scenario import bundled_scenarios, load_scenario
-    from planner.transition import world_letters
+    from hltl.grammar.semantics import holds
+    from hltl.planner.scenario import bundled_scenarios, load_scenario
+    from hltl.planner.transition import world_letters
 
     formula = flatten(spec("scenario123")).formula
     dfa = ltlf_to_dfa(formula)
@@ -96,7 +96,7 @@ def test_every_sample_formula_compiles_within_limits(path):
 
 
 def test_limits_stop_cleanly():
-    from planner.automata import AutomatonTooLarge, clear_cache
+    from hltl.planner.automata import AutomatonTooLarge, clear_cache
 
     formula = flatten(spec("scenario3")).formula
     clear_cache()

@@ -7,9 +7,9 @@ import itertools
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar import semantics
-from grammar.parser import parse_formula
-from planner.automata import SINK, ltlf_to_dfa
+from hltl.grammar import semantics
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import SINK, ltlf_to_dfa
 from tests.planner.formulas import ATOMS, formulas, traces
 
 LETTERS = [frozenset(c) for n in range(3) for c in itertools.combinations(ATOMS[:2], n)]

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from planner import bundled_world, make_problem, parse_world, plan, robots_at
-from planner.floorplan import floor_data, floor_yaml, parse_wings
+from hltl.planner import bundled_world, make_problem, parse_world, plan, robots_at
+from hltl.planner.floorplan import floor_data, floor_yaml, parse_wings
 
 
 def test_the_bundled_four_times_floor_is_the_generators():
     from importlib import resources
 
-    text = resources.files("samples").joinpath("worlds", "office_2x2.yaml").read_text(encoding="utf-8")
+    text = resources.files("hltl.samples").joinpath("worlds", "office_2x2.yaml").read_text(encoding="utf-8")
     assert text == floor_yaml(2, 2)
 
 
@@ -44,7 +44,7 @@ def test_the_first_wing_keeps_the_office_names_in_the_top_left():
 
 
 def test_one_robot_per_wing_plans_scenario_1_on_the_floor():
-    from grammar.check import load_spec_file
+    from hltl.grammar.check import load_spec_file
 
     floor = bundled_world("office_2x2")
     spec = load_spec_file("samples/specs/scenario1.hltl")
@@ -64,7 +64,7 @@ def test_bad_wings_are_refused(text):
 
 
 def test_hltl_world_generate_writes_a_world_file(tmp_path):
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     out = tmp_path / "floor.yaml"
     assert main(["world", "generate", "--wings", "2x1", "-o", str(out)]) == 0

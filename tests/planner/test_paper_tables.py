@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from planner import paper_tables as pt
-from planner.planning import PlanOptions, plan
-from planner.problem import make_problem
-from planner.scenario import bundled_scenarios, load_scenario
+from hltl.planner import paper_tables as pt
+from hltl.planner.planning import PlanOptions, plan
+from hltl.planner.problem import make_problem
+from hltl.planner.scenario import bundled_scenarios, load_scenario
 from tests.planner.office_by_hand import scenario1_optimum, scenario2_optimum
 
 
@@ -131,7 +131,7 @@ def test_the_scalability_table_has_one_column_per_team_size():
     (pt.Figure("count", 21, 18), "21 (18)"),
 ])
 def test_figures_read_ours_first_and_the_papers_in_parentheses(figure, text):
-    from hltl_tui.paper_view import figure_text
+    from hltl.tui.paper_view import figure_text
 
     assert figure_text(figure).plain == text
 
@@ -139,7 +139,7 @@ def test_figures_read_ours_first_and_the_papers_in_parentheses(figure, text):
 def test_hltl_bench_paper_writes_the_table_as_json(capsys):
     import json
 
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     code = main(["bench", "paper", "--table", "scalability", "--repeat", "1", "--json"])
     out = capsys.readouterr().out
@@ -151,7 +151,7 @@ def test_hltl_bench_paper_writes_the_table_as_json(capsys):
 
 
 def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     with pytest.raises(SystemExit) as stop:
         main(["bench", "paper", "--table", "tab:heur"])
@@ -163,7 +163,7 @@ def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
 def test_a_wide_table_is_printed_in_parts_that_fit_the_terminal(width, parts):
     from rich.console import Console
 
-    from hltl_tui.paper_view import paper_tables
+    from hltl.tui.paper_view import paper_tables
 
     figure = pt.Figure("s", 0.0123, 242.0)
     columns = tuple(f"t {n}" for n in range(11))

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import load_spec
-from planner import (PlanOptions, PlanningError, bundled_scenarios, bundled_world, load_scenario,
+from hltl.grammar import load_spec
+from hltl.planner import (PlanOptions, PlanningError, bundled_scenarios, bundled_world, load_scenario,
                      make_problem, plan, robots_at, verify_plan)
 
 FAST = ["scenario1", "scenario2", "scenario3", "scenario1_seq", "scenario2_seq", "scenario3_seq",
@@ -98,7 +98,7 @@ def test_unknown_proposition_is_refused(office):
 
 
 def test_proposition_no_robot_can_make_true_is_refused(office):
-    from planner import parse_world
+    from hltl.planner import parse_world
 
     world = parse_world('grid: ["..#*"]\nregions: {far: [[4, 1]]}\n'
                         'actions: {initial_mode: x, transitions: [[x, wave, x]]}\n'
@@ -166,7 +166,7 @@ def test_too_big_flat_specs_stop_within_the_time_budget():
 def test_cancel_stops_the_decomposition_sets_too():
     import traceback
 
-    from planner.automata import clear_cache, ltlf_to_dfa
+    from hltl.planner.automata import clear_cache, ltlf_to_dfa
 
     clear_cache()  # an earlier test may have built (and cached) these automata in full
     scenario = load_scenario(bundled_scenarios()["flat13"])

@@ -14,12 +14,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar import load_spec
-from grammar.printer import to_ascii
-from planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_world, plan, robots_at
-from planner.heuristics.bound import LowerBound, cheapest_assignment, finish_costs
-from planner.hierarchy import compile_hierarchy
-from planner.transition import transition_system, world_letters
+from hltl.grammar import load_spec
+from hltl.grammar.printer import to_ascii
+from hltl.planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_world, plan, robots_at
+from hltl.planner.heuristics.bound import LowerBound, cheapest_assignment, finish_costs
+from hltl.planner.hierarchy import compile_hierarchy
+from hltl.planner.transition import transition_system, world_letters
 from tests.planner.test_plan_optimal import CASES, CORRIDOR, ROOM
 
 NONE = frozenset()
@@ -46,7 +46,7 @@ def test_the_bound_keeps_minmax_optimal(world_text, starts, spec_text, depth):
 
 
 def _office_pieces(name: str, robots):
-    from planner.automata import ltlf_to_dfa
+    from hltl.planner.automata import ltlf_to_dfa
 
     scenario = load_scenario(bundled_scenarios()[name])
     world = scenario.world
@@ -77,8 +77,8 @@ def test_the_bound_never_exceeds_the_optimum_on_the_office(seed):
     optimum = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=NONE, timeout=60))
     bounded = plan(make_problem(scenario.world, scenario.spec, robot), PlanOptions(heuristics=BOUND, timeout=60))
     _, hierarchy, systems, starts = _office_pieces("scenario1", robot)
-    from planner.task import PlanningTask
-    from planner.team import TeamModel
+    from hltl.planner.task import PlanningTask
+    from hltl.planner.team import TeamModel
 
     task = PlanningTask(scenario.world, hierarchy, systems, starts)
     start_node = TeamModel(task).initial_nodes()[0]
@@ -108,8 +108,8 @@ def test_cheapest_assignment_matches_brute_force(values):
 
 
 def test_a_cut_short_decomposition_set_is_a_subset_and_plans_still_verify():
-    from planner.automata import clear_cache, ltlf_to_dfa
-    from planner.automata.decompose import decomposition_set, decomposition_subset
+    from hltl.planner.automata import clear_cache, ltlf_to_dfa
+    from hltl.planner.automata.decompose import decomposition_set, decomposition_subset
 
     clear_cache()  # fresh automata: none has its exact decomposition set cached yet
     world = parse_world(CORRIDOR)
@@ -212,10 +212,10 @@ def test_every_bound_is_admissible_from_every_node_of_small_worlds(problem_parts
     exact cost still to pay, at any node the team model reaches."""
     from hypothesis import assume
 
-    from planner.automata import ltlf_to_dfa
-    from planner.heuristics.bound import bound_costs
-    from planner.task import PlanningTask
-    from planner.team import TeamModel
+    from hltl.planner.automata import ltlf_to_dfa
+    from hltl.planner.heuristics.bound import bound_costs
+    from hltl.planner.task import PlanningTask
+    from hltl.planner.team import TeamModel
 
     world, spec, robots = problem_parts
     hierarchy = compile_hierarchy(spec, world_letters(world), ltlf_to_dfa)
@@ -241,9 +241,9 @@ def test_every_bound_is_admissible_from_every_node_of_small_worlds(problem_parts
 
 @pytest.mark.parametrize("world_text, starts, spec_text, depth", CASES)
 def test_the_bound_at_the_start_is_at_most_the_brute_force_optimum(world_text, starts, spec_text, depth):
-    from planner.automata import ltlf_to_dfa
-    from planner.task import PlanningTask
-    from planner.team import TeamModel
+    from hltl.planner.automata import ltlf_to_dfa
+    from hltl.planner.task import PlanningTask
+    from hltl.planner.team import TeamModel
     from tests.planner.test_plan_optimal import brute_force
 
     world, spec = parse_world(world_text), load_spec(spec_text)
@@ -259,8 +259,8 @@ def test_the_bound_at_the_start_is_at_most_the_brute_force_optimum(world_text, s
 def test_a_star_with_the_bound_proves_the_office_optimum_worked_out_by_hand(name, robots):
     """On the office, the bound at the start never exceeds the optimum computed from the
     formulas with grid distances alone, and A* with it finds exactly that optimum."""
-    from planner.task import PlanningTask
-    from planner.team import TeamModel
+    from hltl.planner.task import PlanningTask
+    from hltl.planner.team import TeamModel
     from tests.planner.office_by_hand import scenario1_optimum, scenario2_optimum
 
     by_hand = {"scenario1": scenario1_optimum, "scenario2": scenario2_optimum}[name]
@@ -277,7 +277,7 @@ def test_a_star_with_the_bound_proves_the_office_optimum_worked_out_by_hand(name
 
 
 def test_bench_optimum_proves_each_seed_and_measures_the_planner_against_it():
-    from planner.bench import optimum_results
+    from hltl.planner.bench import optimum_results
     from tests.planner.office_by_hand import scenario1_optimum
 
     (row,) = optimum_results([("scenario1", 2)], seeds=range(2), timeout=60)

@@ -12,7 +12,7 @@ STEP_KEYS = {"cell", "mode", "action", "labels", "spec"}
 
 
 def hltl(*args: str, cwd=ROOT):
-    code = "import sys; from hltl_tui.cli import main; sys.exit(main(sys.argv[1:]))"
+    code = "import sys; from hltl.tui.cli import main; sys.exit(main(sys.argv[1:]))"
     return subprocess.run([sys.executable, "-c", code, *args], cwd=cwd,
                           capture_output=True, text=True, timeout=120)
 

@@ -11,8 +11,8 @@ import time
 
 import pytest
 
-from grammar import load_spec
-from planner import (PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_heuristics,
+from hltl.grammar import load_spec
+from hltl.planner import (PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_heuristics,
                      parse_world, plan, result_json, robots_at)
 
 # flat 1∧2∧3's automaton takes minutes (docs/automata.md), past a test's time; all others are planned
@@ -80,7 +80,7 @@ def test_a_robot_that_must_wait_in_a_mode_pays_for_what_it_does_meanwhile(heuris
     ("flat3", 2, "bound", 2.0),     # the bound's tables alone
 ])
 def test_the_timeout_is_one_budget_for_automata_tables_and_search(name, robots, heuristics, budget):
-    from planner.automata import clear_cache
+    from hltl.planner.automata import clear_cache
 
     clear_cache()
     scenario = load_scenario(bundled_scenarios()[name])
@@ -101,9 +101,9 @@ def test_hltl_plan_returns_within_its_timeout_plus_a_second():
 
 
 def test_a_plan_that_fails_verification_is_never_solved(monkeypatch):
-    import planner.planning
+    from hltl.planner import planning
 
-    monkeypatch.setattr(planner.planning, "verify_plan", lambda *args: ("a broken plan",))
+    monkeypatch.setattr(planning, "verify_plan", lambda *args: ("a broken plan",))
     scenario = load_scenario(bundled_scenarios()["scenario1"])
     problem = make_problem(scenario.world, scenario.spec, scenario.team(count=2, seed=0))
     result = plan(problem)

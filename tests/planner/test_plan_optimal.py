@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import load_spec
-from grammar.semantics import StateSpec, satisfies
-from planner import PlanOptions, make_problem, parse_world, plan, robots_at
-from planner.search import objective_value
+from hltl.grammar import load_spec
+from hltl.grammar.semantics import StateSpec, satisfies
+from hltl.planner import PlanOptions, make_problem, parse_world, plan, robots_at
+from hltl.planner.search import objective_value
 
 def _world_text(rows: list[str], a: tuple[int, int], b: tuple[int, int]) -> str:
     """A grid with regions a and b, and an action grab (only in a) followed by hold."""
@@ -107,7 +107,7 @@ def test_minmax_without_heuristics_is_optimal(world_text, starts, spec_text, dep
 
 @pytest.mark.parametrize("heuristics", ["all", "order", "switch", "automaton", "distance"])
 def test_each_heuristic_finds_verified_plans(heuristics):
-    from planner import parse_heuristics
+    from hltl.planner import parse_heuristics
 
     for world_text, starts, spec_text, _ in CASES:
         world = parse_world(world_text)

@@ -5,17 +5,17 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings
 
-from grammar import formula as f
-from grammar import load_spec
-from grammar.parser import parse_formula
-from grammar.semantics import holds
-from planner import PlanningError, bundled_world
-from planner.automata import clear_cache
-from planner.reasoning.alphabet import team_letters
-from planner.reasoning.equivalence import equivalence
-from planner.reasoning.examples import example
-from planner.reasoning.limits import Cancelled, Limits
-from planner.reasoning.runs import hierarchy_example, subtree
+from hltl.grammar import formula as f
+from hltl.grammar import load_spec
+from hltl.grammar.parser import parse_formula
+from hltl.grammar.semantics import holds
+from hltl.planner import PlanningError, bundled_world
+from hltl.planner.automata import clear_cache
+from hltl.planner.reasoning.alphabet import team_letters
+from hltl.planner.reasoning.equivalence import equivalence
+from hltl.planner.reasoning.examples import example
+from hltl.planner.reasoning.limits import Cancelled, Limits
+from hltl.planner.reasoning.runs import hierarchy_example, subtree
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, least_satisfying,
                                               least_trace, run_satisfies, sample)
@@ -173,8 +173,8 @@ def test_equivalence_witnesses_distinguish_and_equivalence_survives_brute_force(
 
 @pytest.mark.parametrize("name", HIERARCHIES)
 def test_the_root_bound_never_exceeds_a_run_found(name):
-    from planner.reasoning.limits import Check
-    from planner.reasoning.runs import _Runs
+    from hltl.planner.reasoning.limits import Check
+    from hltl.planner.reasoning.runs import _Runs
 
     spec = sample(name)
     runs = _Runs(spec, None, Check())
@@ -182,9 +182,9 @@ def test_the_root_bound_never_exceeds_a_run_found(name):
 
 
 def test_the_root_bound_drops_a_hierarchy_that_cannot_complete():
-    from planner.reasoning.bound import INF
-    from planner.reasoning.limits import Check
-    from planner.reasoning.runs import _Runs
+    from hltl.planner.reasoning.bound import INF
+    from hltl.planner.reasoning.limits import Check
+    from hltl.planner.reasoning.runs import _Runs
 
     runs = _Runs(load_spec("r = F a & F b\na = F x\nb = G false"), None, Check())
     assert runs.bound(runs.start()) == INF

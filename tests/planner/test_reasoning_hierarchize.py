@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from grammar import analyse
-from grammar import formula as f
-from grammar.flatten import flatten
-from grammar.parser import parse_formula
-from planner.automata import clear_cache, ltlf_to_dfa
-from planner.reasoning.hierarchize import hierarchize
-from planner.reasoning.limits import Check, Limits
-from planner.reasoning.traces import Part, shortest_trace
+from hltl.grammar import analyse
+from hltl.grammar import formula as f
+from hltl.grammar.flatten import flatten
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import clear_cache, ltlf_to_dfa
+from hltl.planner.reasoning.hierarchize import hierarchize
+from hltl.planner.reasoning.limits import Check, Limits
+from hltl.planner.reasoning.traces import Part, shortest_trace
 from tests.planner.reasoning_fixtures import sample
 
 
@@ -92,8 +92,8 @@ def test_any_formula_gets_a_spec_that_checks_and_flattens_back(text):
 
 
 def test_a_verdict_no_shows_the_witness():
-    from planner.reasoning.hierarchize import _text
-    from planner.reasoning.equivalence import Equivalence
+    from hltl.planner.reasoning.hierarchize import _text
+    from hltl.planner.reasoning.equivalence import Equivalence
 
     spec = sample("scenario1")
     text = _text(spec, "x", 20, None, 15, Equivalence(False, (frozenset({"a"}),), "second"), [])

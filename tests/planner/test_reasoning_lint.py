@@ -8,12 +8,12 @@ import pytest
 
 from hypothesis import given, settings
 
-from grammar import Definition, Spec, load_spec
-from planner import bundled_world
-from planner.automata import clear_cache
-from planner.reasoning.limits import Cancelled, Limits
-from planner.reasoning.examples import example
-from planner.reasoning.lint import KINDS, LINT_LIMITS, lint
+from hltl.grammar import Definition, Spec, load_spec
+from hltl.planner import bundled_world
+from hltl.planner.automata import clear_cache
+from hltl.planner.reasoning.limits import Cancelled, Limits
+from hltl.planner.reasoning.examples import example
+from hltl.planner.reasoning.lint import KINDS, LINT_LIMITS, lint
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
 

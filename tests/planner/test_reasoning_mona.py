@@ -13,9 +13,9 @@ import itertools
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from grammar import formula as f
-from grammar.semantics import holds
-from planner.reasoning import equivalence
+from hltl.grammar import formula as f
+from hltl.grammar.semantics import holds
+from hltl.planner.reasoning import equivalence
 from tests.planner.formulas import formulas
 # the same marks: skipped without mona, a failure without it when HLTL_REQUIRE_MONA is set
 from tests.planner.test_automata_mona import mona_dfa, pytestmark  # noqa: F401

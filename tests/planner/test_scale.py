@@ -7,9 +7,9 @@ import json
 
 import pytest
 
-from grammar import load_spec
-from planner import bundled_world
-from planner.scale import Trial, office_tasks, report, run_trials, trials
+from hltl.grammar import load_spec
+from hltl.planner import bundled_world
+from hltl.planner.scale import Trial, office_tasks, report, run_trials, trials
 
 SMALL = [Trial("tasks", "office", "tasks", 3, 4, 0), Trial("tasks", "office", "tasks", 6, 4, 1),
          Trial("robots", "office", "scenario1", 2, 3, 0)]
@@ -72,7 +72,7 @@ def test_the_report_writes_rows_plots_and_the_fitted_growth(tmp_path):
 
 
 def test_hltl_bench_scale_quick_plans_and_verifies_every_trial(tmp_path, capsys):
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     main(["bench", "scale", "--quick", "--jobs", "2", "--out", str(tmp_path), "--json"])
     (data,) = json.loads(capsys.readouterr().out)
@@ -82,8 +82,8 @@ def test_hltl_bench_scale_quick_plans_and_verifies_every_trial(tmp_path, capsys)
 
 
 def test_dask_without_the_extra_is_a_usage_error(monkeypatch, capsys):
-    import hltl_tui.cli.bench as bench
-    from hltl_tui.cli import main
+    import hltl.tui.cli.bench as bench
+    from hltl.tui.cli import main
 
     monkeypatch.setattr(bench, "_has_distributed", lambda: False)
     assert main(["bench", "scale", "--quick", "--dask", "tcp://nowhere:1"]) == 2
@@ -94,7 +94,7 @@ def test_the_printed_growth_names_each_axis_in_its_plural(capsys):
     """It printed 'growth against leafs'."""
     from types import SimpleNamespace
 
-    from hltl_tui.cli.bench import _scale_report
+    from hltl.tui.cli.bench import _scale_report
 
     fit = dict(factor=0.03, exponent=1.0, slope_s=0.032)
     growth = [dict(fit, per=per) for per in ("robot", "leaf", "free cell")]

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from planner.search import SearchLimits, dijkstra_search, objective_value
+from hltl.planner.search import SearchLimits, dijkstra_search, objective_value
 
 
 class Graph:

@@ -9,14 +9,14 @@ from contextlib import redirect_stdout
 
 import pytest
 
-from planner import bundled_scenarios, load_scenario
-from planner.errors import ScenarioError
-from planner.settings import DEFAULT_ROBOTS, DEFAULT_SEED, DEFAULT_TIMEOUT, Settings, settings_for
+from hltl.planner import bundled_scenarios, load_scenario
+from hltl.planner.errors import ScenarioError
+from hltl.planner.settings import DEFAULT_ROBOTS, DEFAULT_SEED, DEFAULT_TIMEOUT, Settings, settings_for
 from tests.conftest import ROOT
 
 
 def cli_plan(*args: str) -> dict:
-    from hltl_tui.cli import main
+    from hltl.tui.cli import main
 
     out = io.StringIO()
     with redirect_stdout(out):
@@ -40,7 +40,7 @@ def test_override_keeps_what_is_not_given_and_resamples_a_new_team():
 
 
 def test_the_help_says_the_defaults_the_planner_uses():
-    from hltl_tui.cli.plan import DEFAULTS_SAID
+    from hltl.tui.cli.plan import DEFAULTS_SAID
 
     assert DEFAULTS_SAID == {"robots": DEFAULT_ROBOTS, "seed": DEFAULT_SEED, "timeout": DEFAULT_TIMEOUT,
                              "omega": Settings().omega}

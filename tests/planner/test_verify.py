@@ -6,8 +6,8 @@ from dataclasses import replace
 
 import pytest
 
-from planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, plan, verify_plan
-from planner.plan import RobotStep
+from hltl.planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, plan, verify_plan
+from hltl.planner.plan import RobotStep
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +99,7 @@ def test_unknown_leaf_is_caught(solved):
 
 
 def _costs(plan_, world):
-    from planner.transition import step_cost
+    from hltl.planner.transition import step_cost
 
     costs = [0] * len(plan_.robots)
     for t in range(1, len(plan_.steps)):

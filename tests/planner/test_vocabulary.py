@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from grammar.errors import HltlError
-from planner.vocabulary import bundled_world_names, check_spec_text, choose_world, vocabulary
-from planner.world_format import bundled_world
+from hltl.grammar.errors import HltlError
+from hltl.planner.vocabulary import bundled_world_names, check_spec_text, choose_world, vocabulary
+from hltl.planner.world_format import bundled_world
 from tests.conftest import ROOT
 
 OFFICE = bundled_world("office")
@@ -63,10 +63,10 @@ def test_unknown_propositions_are_told_in_the_planners_words_with_a_fix():
 
 
 def test_what_the_editor_accepts_the_plan_screen_accepts(tmp_path):
-    from grammar.errors import SpecError
-    from hltl_tui import live
-    from hltl_tui.plan_form import EDITOR_SPEC, PlanRequest
-    from planner.settings import Settings
+    from hltl.grammar.errors import SpecError
+    from hltl.tui import live
+    from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest
+    from hltl.planner.settings import Settings
 
     def plan_request(text):
         settings = Settings(robots=1, seed=0, heuristics=frozenset(), timeout=5)

@@ -6,8 +6,8 @@ import re
 
 import pytest
 
-from planner import WorldError, bundled_world, parse_world
-from planner.transition import transition_system, world_letters
+from hltl.planner import WorldError, bundled_world, parse_world
+from hltl.planner.transition import transition_system, world_letters
 
 OFFICE_REGIONS = {
     "d1": (2, 7), "d2": (5, 7), "d3": (14, 7), "d4": (17, 7), "d5": (27, 7), "d6": (30, 7),

@@ -49,7 +49,7 @@ def silence_claims(db, seconds: float) -> None:
     (a frozen window, or a suspended laptop)."""
     from datetime import timedelta
 
-    from studies.claims import now
+    from hltl.studies.claims import now
 
     with sqlite3.connect(db) as connection:
         connection.execute("UPDATE claims SET seen_at = ?", ((now() - timedelta(seconds=seconds)).isoformat(),))
@@ -57,7 +57,7 @@ def silence_claims(db, seconds: float) -> None:
 
 def answer_all(store, record, session, *, seconds: float = 1.25) -> None:
     """Read every page and answer every item (preference: 'standard', others: option 0)."""
-    from studies import runner
+    from hltl.studies import runner
 
     while session.state in ("page", "item"):
         if session.state == "page":

@@ -25,9 +25,9 @@ import json
 import pytest
 from PIL import Image
 
-from studies.randomise import realise
-from studies.session import Answer
-from studies.store import Store
+from hltl.studies.randomise import realise
+from hltl.studies.session import Answer
+from hltl.studies.store import Store
 
 from tests.studies.conftest import hltl
 

@@ -6,8 +6,8 @@ import json
 
 import pytest
 
-from studies.model import StudyError
-from studies.runner import load_script
+from hltl.studies.model import StudyError
+from hltl.studies.runner import load_script
 
 from tests.studies.conftest import script_for
 

@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from studies.schema import bundled_path
+from hltl.studies.schema import bundled_path
 
 from tests.studies.conftest import ENV, hltl, hltl_command
 
@@ -170,7 +170,7 @@ def test_analyze_json_stays_json_with_an_infinite_time(tmp_path, answers_file):
 def test_interactive_run_with_typed_answers(tmp_path, study):
     """The rich prompts, fed through stdin: consent, pages and every item."""
     db = tmp_path / "s.db"
-    from studies.randomise import realise
+    from hltl.studies.randomise import realise
 
     lines = []
     for step in realise(study, 2):
@@ -201,9 +201,10 @@ def test_interactive_decline(tmp_path):
 
 
 def test_importing_studies_loads_no_ui_and_no_pandas():
-    code = ("import sys, studies, studies.model, studies.schema, studies.randomise, studies.session, "
-            "studies.store, studies.runner, studies.analysis, studies.figures; "
-            "studies.bundled_study(); "
+    code = ("import sys, hltl.studies, hltl.studies.model, hltl.studies.schema, hltl.studies.randomise, "
+            "hltl.studies.session, hltl.studies.store, hltl.studies.runner, hltl.studies.analysis, "
+            "hltl.studies.figures; "
+            "hltl.studies.bundled_study(); "
             "print(sorted(m for m in ('textual', 'rich', 'pandas', 'matplotlib') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"

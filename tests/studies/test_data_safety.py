@@ -15,8 +15,8 @@ from pathlib import Path
 
 import pytest
 
-from studies import runner
-from studies.store import Store, StoreUnavailable
+from hltl.studies import runner
+from hltl.studies.store import Store, StoreUnavailable
 
 from tests.studies.conftest import hltl, hltl_command
 from tests.studies.fixtures import answer_all
@@ -91,7 +91,7 @@ def test_outputs_never_replace_an_existing_file_without_force(finished_db, tmp_p
 
 def test_outputs_are_written_beside_and_renamed(tmp_path, monkeypatch):
     """A write that fails half-way leaves the old file and no partial one."""
-    from grammar import textfile
+    from hltl.grammar import textfile
 
     target = tmp_path / "answers.csv"
     target.write_text("old\n")
@@ -144,10 +144,10 @@ def test_readers_leave_a_file_that_is_not_a_study_database_untouched(tmp_path, k
 
 
 def test_the_app_readers_leave_a_foreign_database_untouched(tmp_path):
-    from hltl_tui.widgets.study_results import load_report
-    from hltl_tui.widgets.study_start import unfinished_codes
-    from studies.model import StudyError
-    from studies.schema import bundled_study
+    from hltl.tui.widgets.study_results import load_report
+    from hltl.tui.widgets.study_start import unfinished_codes
+    from hltl.studies.model import StudyError
+    from hltl.studies.schema import bundled_study
 
     db = foreign_database(tmp_path / "other.db")
     before = digest(db)
@@ -226,7 +226,7 @@ def as_nobody(job):
 
 
 def test_an_unprivileged_user_analyses_a_copy_in_a_folder_they_cannot_write(finished_db):
-    from studies.analysis import analyze, frame
+    from hltl.studies.analysis import analyze, frame
 
     folder = Path(tempfile.mkdtemp(prefix="hltl-readonly-"))
     try:
@@ -257,7 +257,7 @@ def test_an_unprivileged_user_analyses_a_copy_in_a_folder_they_cannot_write(fini
 
 def typed_answers(study, seed: int) -> list[str]:
     """What a participant types at the terminal for every page and item, in the realised order."""
-    from studies.randomise import realise
+    from hltl.studies.randomise import realise
 
     lines = []
     for step in realise(study, seed):
@@ -285,7 +285,7 @@ def test_a_participant_who_leaves_on_the_thank_you_page_is_counted(tmp_path, stu
 
 
 def test_the_last_answer_completes_the_session_but_not_before_a_consent_page(tmp_path):
-    from studies.schema import load_study
+    from hltl.studies.schema import load_study
 
     from tests.studies.fixtures import MINIMAL
 
@@ -319,7 +319,7 @@ def test_ending_a_session_the_last_answer_completed_is_fine_and_lets_the_claim_g
 def test_the_docs_name_every_table_and_column_the_database_has(tmp_path):
     """What is stored about a participant and a machine is what docs/studies.md says: every
     table, every column (the claims' host name and process id included), and how many tables."""
-    text = (ROOT / "docs" / "studies.md").read_text(encoding="utf-8")
+    text = (ROOT / "docs" / "hltl.studies.md").read_text(encoding="utf-8")
     section = text.split("## The database", 1)[1].split("\n## ", 1)[0]
     with Store(tmp_path / "s.db") as store:
         tables = [row["name"] for row in store.db.all(

@@ -7,9 +7,9 @@ from collections import Counter
 import pytest
 from hypothesis import assume, given, strategies as st
 
-from studies.model import Group, Item, Study, StudyError
-from studies.randomise import adjacent_clashes, count_spaced_orders, realise, spaced_order
-from studies.session import Session
+from hltl.studies.model import Group, Item, Study, StudyError
+from hltl.studies.randomise import adjacent_clashes, count_spaced_orders, realise, spaced_order
+from hltl.studies.session import Session
 
 from tests.studies.fixtures import FakeClock
 
@@ -121,7 +121,7 @@ def _tiny_study(limit=None) -> Study:
         Item("c1", "choice", "t2", "Which?", ("one", "two", "three"), correct=1, form="standard",
              formula="F a", time_limit=limit),
     )
-    from studies.model import Page
+    from hltl.studies.model import Page
 
     pages = (Page("consent", "consent", "Hi", "Agree?"), Page("bye", "instructions", "Bye", "Thanks"))
     return Study("tiny", "Tiny", "1", ("a",), pages, items, (Group("g", ("p1", "c1")),),

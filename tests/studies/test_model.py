@@ -7,11 +7,11 @@ import textwrap
 
 import pytest
 
-from grammar import load_spec, parse_formula
-from grammar.formula import atoms
-from grammar.semantics import StateSpec, holds, satisfies
-from studies.model import StudyError
-from studies.schema import load_study
+from hltl.grammar import load_spec, parse_formula
+from hltl.grammar.formula import atoms
+from hltl.grammar.semantics import StateSpec, holds, satisfies
+from hltl.studies.model import StudyError
+from hltl.studies.schema import load_study
 
 from tests.studies.fixtures import MINIMAL
 
@@ -212,7 +212,7 @@ def test_error_in_a_folded_formula_points_to_its_file_line():
 def test_the_example_in_the_docs_is_a_valid_study():
     from pathlib import Path
 
-    text = (Path(__file__).parents[2] / "docs" / "studies.md").read_text(encoding="utf-8")
+    text = (Path(__file__).parents[2] / "docs" / "hltl.studies.md").read_text(encoding="utf-8")
     example = text.split("```yaml\n", 1)[1].split("```", 1)[0]
     study = load_study(example, filename="docs/studies.md")
     assert [i.kind for i in study.items] == ["preference", "choice", "choice", "trace", "attention"]
@@ -301,7 +301,7 @@ def test_the_intro_explains_the_operators_in_the_notation_the_items_use(study):
     shows both in ASCII (the intro once explained F, G, U while items showed ◇, □, 𝒰)."""
     from dataclasses import replace
 
-    from hltl_tui.study_view import operator_rows, readable
+    from hltl.tui.study_view import operator_rows, readable
 
     intro = study.page("intro")
     assert intro.operators and study.notation == "unicode"

@@ -12,9 +12,9 @@ from dataclasses import replace
 
 import pytest
 
-from studies import runner
-from studies.database import SCHEMA_VERSION
-from studies.store import Store, StoreConflict
+from hltl.studies import runner
+from hltl.studies.database import SCHEMA_VERSION
+from hltl.studies.store import Store, StoreConflict
 
 from tests.studies.conftest import hltl, hltl_command, script_for
 from tests.studies.fixtures import silence_claims
@@ -77,7 +77,7 @@ def test_codes_are_unique_and_pseudonymous(tmp_path, study):
 
 
 def test_resume_refuses_a_changed_study_file(tmp_path, study):
-    from studies.schema import load_study
+    from hltl.studies.schema import load_study
 
     with Store(tmp_path / "s.db") as store:
         runner.start(store, study, code="P1")
@@ -204,7 +204,7 @@ def _claims(db) -> list[tuple]:
 
 
 def test_a_session_open_in_one_window_is_refused_in_another_until_the_first_closes(tmp_path, study):
-    from studies.claims import SessionInUse
+    from hltl.studies.claims import SessionInUse
 
     db = tmp_path / "s.db"
     first, second = Store(db), Store(db)
@@ -225,7 +225,7 @@ def test_a_session_open_in_one_window_is_refused_in_another_until_the_first_clos
 
 
 def test_a_silent_window_is_taken_over_and_its_later_answers_are_refused(tmp_path, study):
-    from studies.claims import STALE_SECONDS, SessionInUse
+    from hltl.studies.claims import STALE_SECONDS, SessionInUse
 
     db = tmp_path / "s.db"
     with Store(db) as first, Store(db) as second:
@@ -245,7 +245,7 @@ def test_a_silent_window_is_taken_over_and_its_later_answers_are_refused(tmp_pat
 
 
 def test_a_killed_process_not_yet_reaped_does_not_hold_its_claim():
-    from studies.claims import _process_runs
+    from hltl.studies.claims import _process_runs
 
     process = subprocess.Popen(["sleep", "30"])
     try:
@@ -262,7 +262,7 @@ def test_a_killed_process_not_yet_reaped_does_not_hold_its_claim():
 def test_a_claim_from_a_clock_running_ahead_does_not_hold_the_session_for_ever(tmp_path, study):
     from datetime import timedelta
 
-    from studies.claims import now
+    from hltl.studies.claims import now
 
     db = tmp_path / "s.db"
     with Store(db) as first:
@@ -278,7 +278,7 @@ def test_a_claim_from_a_clock_running_ahead_does_not_hold_the_session_for_ever(t
 def test_an_item_answered_twice_through_one_store_is_a_study_error_and_not_recorded_twice(tmp_path, study):
     """The last guard, under the claims: two sessions over one store (one process) still give
     each item one answer."""
-    from studies.model import StudyError
+    from hltl.studies.model import StudyError
 
     db = tmp_path / "s.db"
     with Store(db) as store:
@@ -311,7 +311,7 @@ def test_claims_are_renewed_while_the_store_is_open_and_end_with_the_session(tmp
 
 
 def _fresh(db) -> bool:
-    from studies.claims import Claim, now
+    from hltl.studies.claims import Claim, now
 
     with sqlite3.connect(db) as connection:
         connection.row_factory = sqlite3.Row
@@ -333,7 +333,7 @@ def _version_1_database(tmp_path, study, code: str):
 
 
 def test_a_version_1_database_gains_claims_and_keeps_its_answers(tmp_path, study):
-    from studies import store as store_module
+    from hltl.studies import store as store_module
 
     db = _version_1_database(tmp_path, study, "P4")
     with Store(db) as store:
@@ -366,12 +366,12 @@ def test_the_cli_refuses_a_session_open_elsewhere_with_exit_1(tmp_path, study, a
 
 def test_a_database_that_cannot_be_written_says_so_and_is_not_called_no_study_database(tmp_path,
                                                                                        monkeypatch):
-    from studies.model import StudyError
+    from hltl.studies.model import StudyError
 
     def read_only(self):
         raise sqlite3.OperationalError("attempt to write a readonly database")
 
-    monkeypatch.setattr("studies.db_sqlite.SqliteDatabase.begin", read_only)  # creating the tables fails
+    monkeypatch.setattr("hltl.studies.db_sqlite.SqliteDatabase.begin", read_only)  # creating the tables fails
     with pytest.raises(StudyError) as caught:
         Store(tmp_path / "s.db")
     message = caught.value.diagnostics[0].message
