@@ -7,6 +7,8 @@ meets it, from a folder of their own that holds a ``grammar.py`` and a ``samples
 from __future__ import annotations
 
 import ast
+import importlib.metadata
+import re
 import subprocess
 import sys
 import tomllib
@@ -96,3 +98,27 @@ def test_importing_every_module_loads_nothing_outside_the_namespace(tmp_path):
     done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True,
                           timeout=120, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def declared_distributions() -> set[str]:
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    requirements = list(project["dependencies"])
+    for extra in project.get("optional-dependencies", {}).values():
+        requirements += extra
+    return {canonical(re.split(r"[\s\[<>=!~;]", requirement, maxsplit=1)[0]) for requirement in requirements}
+
+
+def canonical(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def test_every_third_party_import_of_the_code_is_declared():
+    distributions = importlib.metadata.packages_distributions()
+    imported = set()
+    for folder in PACKAGES:
+        for path in (ROOT / folder).rglob("*.py"):
+            imported |= {module.split(".")[0] for module in imported_modules(path)}
+    third_party = {name for name in imported if name not in sys.stdlib_module_names and name != "hltl"}
+    undeclared = {name: distributions.get(name) for name in third_party
+                  if not {canonical(d) for d in distributions.get(name, [name])} & declared_distributions()}
+    assert undeclared == {}
