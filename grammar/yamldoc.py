@@ -1,7 +1,8 @@
 """YAML documents that remember where each value was written, read safely.
 
-Worlds, scenarios, studies and keys files are YAML a person writes, and their
-loaders report mistakes at the line and column of the offending value.  This
+Worlds, scenarios, studies, traces and keys files are YAML a person writes (answers
+files are JSON, read here too), and their loaders report mistakes at the line and
+column of the offending value.  This
 module turns PyYAML's node tree into plain data plus a ``path -> node`` table,
 where a path is the tuple of mapping keys and list indices leading to a value.
 
@@ -13,13 +14,14 @@ part of (a cycle), aliases that expand past :data:`ALIAS_LIMIT` values (a
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass, field
 
 import yaml
 
 from hltl.grammar.errors import Diagnostic, HltlError
 
-__all__ = ["YamlDoc", "load_yaml", "render_path", "ALIAS_LIMIT"]
+__all__ = ["YamlDoc", "load_yaml", "load_json", "render_path", "ALIAS_LIMIT"]
 
 ALIAS_LIMIT = 100_000  # values that aliases may add in all; a real file needs a few hundred
 
@@ -96,6 +98,43 @@ def load_yaml(text: str, filename: str, kind: type[HltlError]) -> YamlDoc:
         raise kind(Diagnostic("the YAML nests too deeply to read (hundreds of levels); "
                               "flatten it", filename)) from None
     return YamlDoc(data, filename, lines, nodes, keys)
+
+
+def load_json(text: str, filename: str, kind: type[HltlError]) -> YamlDoc:
+    """A JSON document with the positions of its values, read as JSON reads it.
+
+    The values are Python's ``json``'s (``1e5``, ``NaN`` and ``Infinity`` are numbers,
+    which YAML 1.1 would read as text); the positions are YAML's, since JSON is YAML's
+    flow style, and a key given twice is refused as in YAML."""
+    lines = tuple(text.splitlines())
+    repeated: list[str] = []
+    try:
+        data = json.loads(text, object_pairs_hook=lambda pairs: _remember_repeats(pairs, repeated))
+    except json.JSONDecodeError as error:
+        source = lines[error.lineno - 1] if 0 < error.lineno <= len(lines) else ""
+        raise kind(Diagnostic(f"not valid JSON: {error.msg}", filename, error.lineno, error.colno,
+                              source)) from None
+    except RecursionError:
+        raise kind(Diagnostic("the JSON nests too deeply to read (hundreds of levels)", filename)) from None
+    try:  # a tab in JSON can only be whitespace between tokens, where YAML wants a space
+        located = load_yaml(text.replace("\t", " "), filename, kind)
+    except HltlError as refused:
+        if repeated and "given twice" in refused.diagnostics[0].message:
+            raise  # at its place
+        # JSON PyYAML cannot read (a key over 1,024 characters): no positions
+        if repeated:
+            raise kind(Diagnostic(f"'{repeated[0]}' is given twice in one mapping; keep one", filename)) from None
+        return YamlDoc(data, filename, lines)
+    return YamlDoc(data, filename, lines, located.nodes, located.keys)
+
+
+def _remember_repeats(pairs: list[tuple[str, object]], repeated: list[str]) -> dict:
+    seen: set[str] = set()
+    for key, _ in pairs:
+        if key in seen:
+            repeated.append(key)
+        seen.add(key)
+    return dict(pairs)
 
 
 class _Refused(Exception):
