@@ -35,7 +35,7 @@ def test_a_misspelt_key_in_a_trace_file_is_refused_not_run_without_it(tmp_path):
     trace.write_text("steps:\n  - [{labels: a, lef: phi2_1}]\n")
     result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
     assert result.returncode == 1 and "not satisfied" not in result.stdout
-    assert "t.yaml:2:18: error: unknown key 'lef'; did you mean 'leaf'?" in result.stderr
+    assert "t.yaml:2:18: error: steps[0][0]: unknown key 'lef' (did you mean 'leaf'?)" in result.stderr
     assert "Traceback" not in result.stderr
 
 
