@@ -21,7 +21,8 @@ from pathlib import Path
 
 from hltl.grammar.check import load_spec_file
 from hltl.grammar.textfile import read_text
-from hltl.grammar.yamldoc import YamlDoc, load_yaml
+from hltl.grammar.yamlcheck import Problems, is_a, wrong_type
+from hltl.grammar.yamldoc import load_yaml
 from hltl.planner.errors import ScenarioError
 from hltl.planner.problem import Robot, robots_at
 from hltl.planner.world import Cell, World
@@ -29,8 +30,8 @@ from hltl.planner.world_format import load_world
 
 __all__ = ["Scenario", "load_scenario", "bundled_scenarios"]
 
-_KEYS = {"name", "description", "world", "spec", "robots", "planner"}
-_ROBOT_KEYS = {"count", "seed", "group", "starts"}
+_KEYS = ("name", "description", "world", "spec", "robots", "planner")
+_ROBOT_KEYS = ("count", "seed", "group", "starts")
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,19 +64,21 @@ def bundled_scenarios() -> dict[str, Path]:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read a scenario file and what it names; errors point at the offending line."""
+    """Read a scenario file and what it names; errors point at the offending line (every problem
+    of the scenario file at once; the world and spec files it names report their own)."""
     path = Path(path)
     doc = load_yaml(read_text(path, ScenarioError), str(path), ScenarioError)
+    problems = Problems(doc, ScenarioError)
     data = doc.data
-    if not isinstance(data, dict):
-        raise doc.error(ScenarioError, (), "a scenario file must be a mapping (world, spec, robots)")
-    for key in data:
-        if key not in _KEYS:
-            raise doc.error(ScenarioError, (key,), f"unknown key '{key}' (expected: {', '.join(sorted(_KEYS))})")
-    world = load_world(_named_file(doc, path, "world"))
-    spec = load_spec_file(_named_file(doc, path, "spec"))
-    count, seed, starts, group = _robots(doc, data.get("robots") or {})
-    planner = _planner(doc, data.get("planner") or {})
+    if not problems.expect((), data, dict, "a mapping (world, spec, robots)"):
+        problems.raise_any()
+    problems.keys(data, (), _KEYS, required=("world", "spec"))
+    files = {key: _named_file(problems, path, data, key) for key in ("world", "spec") if key in data}
+    count, seed, starts, group = _robots(problems, data.get("robots") or {})
+    planner = _planner(problems, data.get("planner") or {})
+    problems.raise_any()
+    world = load_world(files["world"])
+    spec = load_spec_file(files["spec"])
     scenario = Scenario(str(data.get("name", path.stem)), world, spec, count, seed, starts, group,
                         dict(planner), str(data.get("description", "")))
     if starts is not None:
@@ -83,34 +86,33 @@ def load_scenario(path: str | Path) -> Scenario:
     return scenario
 
 
-def _named_file(doc: YamlDoc, path: Path, key: str) -> Path:
-    value = doc.data.get(key)
+def _named_file(problems: Problems, path: Path, data: dict, key: str) -> Path | None:
+    value = data[key]
     if not isinstance(value, str) or not value:
-        raise doc.error(ScenarioError, (key,), f"'{key}' must name a file (relative to the scenario)")
+        problems.add((key,), wrong_type("a file name (relative to the scenario)", value))
+        return None
     target = (path.parent / value).resolve()
     if not target.is_file():
-        raise doc.error(ScenarioError, (key,), f"no such file: {value} (looked in {path.parent})")
+        problems.add((key,), f"no such file: {value} (looked in {path.parent})")
+        return None
     return target
 
 
-def _planner(doc: YamlDoc, planner) -> dict:
+def _planner(problems: Problems, planner) -> dict:
     """The ``planner:`` defaults, each checked at its line (a bad one would fail every run later)."""
     from hltl.planner.settings import PLANNER_KEYS
 
-    if not isinstance(planner, dict):
-        raise doc.error(ScenarioError, ("planner",), "'planner' must be a mapping of option defaults")
+    if problems.mapping(("planner",), planner, PLANNER_KEYS, what="a mapping of option defaults") is None:
+        return {}
     for key, value in planner.items():
-        if key not in PLANNER_KEYS:
-            raise doc.error(ScenarioError, ("planner", key), f"unknown key '{key}' "
-                            f"(expected: {', '.join(PLANNER_KEYS)})")
-        problem = _planner_value(key, value)
+        problem = _planner_value(key, value) if key in PLANNER_KEYS else None
         if problem:
-            raise doc.error(ScenarioError, ("planner", key), f"'{key}' {problem}, not {value!r}")
+            problems.add(("planner", key), wrong_type(problem, value))
     return dict(planner)
 
 
 def _planner_value(key: str, value) -> str | None:
-    """Why ``value`` cannot be the default of ``key``, or None."""
+    """What ``value`` must be to be the default of ``key``, when it is not."""
     from hltl.planner.planning import parse_heuristics
 
     number = isinstance(value, (int, float)) and not isinstance(value, bool)
@@ -118,37 +120,38 @@ def _planner_value(key: str, value) -> str | None:
         try:
             parse_heuristics(str(value))
         except ValueError as error:
-            return f"must be all, none or a list of heuristics ({error})"
+            return f"all, none or a list of heuristics ({error})"
     elif key == "objective" and value not in ("sum", "minmax"):
-        return "must be sum or minmax"
+        return "sum or minmax"
     elif key == "weight" and not (number and value >= 0):
-        return "must be a number of at least 0"
+        return "a number of at least 0"
     elif key == "omega" and not (number and 0 <= value <= 1):
-        return "must be a number between 0 and 1"
+        return "a number between 0 and 1"
     elif key == "timeout" and not (number and value > 0):
-        return "must be a positive number of seconds"
+        return "a positive number of seconds"
     return None
 
 
-def _robots(doc: YamlDoc, robots):
-    if not isinstance(robots, dict):
-        raise doc.error(ScenarioError, ("robots",), "'robots' must be a mapping (count, seed, starts, group)")
-    for key in robots:
-        if key not in _ROBOT_KEYS:
-            raise doc.error(ScenarioError, ("robots", key), f"unknown key '{key}' "
-                            f"(expected: {', '.join(sorted(_ROBOT_KEYS))})")
+def _robots(problems: Problems, robots):
+    path = ("robots",)
+    if problems.mapping(path, robots, _ROBOT_KEYS, what="a mapping (count, seed, starts, group)") is None:
+        return 1, 0, None, None
     starts = robots.get("starts")
     if starts is not None:
         ok = isinstance(starts, list) and starts and all(
-            isinstance(c, list) and len(c) == 2 and all(isinstance(v, int) for v in c) for c in starts)
-        if not ok:
-            raise doc.error(ScenarioError, ("robots", "starts"), "'starts' must be a list of [x, y] cells")
-        starts = tuple((c[0], c[1]) for c in starts)
+            isinstance(c, list) and len(c) == 2 and all(is_a(v, int) for v in c) for c in starts)
+        if ok:
+            starts = tuple((c[0], c[1]) for c in starts)
+        else:
+            problems.add(path + ("starts",), wrong_type("a list of [x, y] cells", starts))
+            starts = None
     count = robots.get("count", len(starts) if starts else 1)
-    if not isinstance(count, int) or count < 1:
-        raise doc.error(ScenarioError, ("robots", "count"), "'count' must be a positive integer")
+    if not (is_a(count, int) and count >= 1):
+        problems.add(path + ("count",), wrong_type("a positive integer", count))
     seed = robots.get("seed", 0)
-    if seed is not None and not isinstance(seed, int):
-        raise doc.error(ScenarioError, ("robots", "seed"), "'seed' must be an integer")
+    if seed is not None and not is_a(seed, int):
+        problems.add(path + ("seed",), wrong_type("an integer", seed))
     group = robots.get("group")
+    if group is not None and not is_a(group, str):
+        problems.add(path + ("group",), wrong_type("a group name", group))
     return count, seed, starts, group

@@ -25,6 +25,7 @@ from pathlib import Path
 from hltl.grammar.check import did_you_mean
 from hltl.grammar.errors import Diagnostic
 from hltl.grammar.textfile import read_text
+from hltl.grammar.yamlcheck import Problems, is_a, unknown_name, wrong_type
 from hltl.grammar.yamldoc import YamlDoc, load_yaml
 from hltl.planner.errors import WorldError
 from hltl.planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
@@ -32,8 +33,8 @@ from hltl.planner.world import OBSTACLE, FREE, ActionModel, RobotGroup, World
 __all__ = ["load_world", "find_world", "bundled_world", "bundled_world_names", "parse_world", "read_world"]
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_KEYS = {"name", "description", "grid", "regions", "actions", "groups"}
-_ACTION_KEYS = {"initial_mode", "default", "default_mode", "no_default_from", "transitions", "only_in"}
+_KEYS = ("name", "description", "grid", "regions", "actions", "groups")
+_ACTION_KEYS = ("initial_mode", "default", "default_mode", "no_default_from", "transitions", "only_in")
 
 
 def load_world(path: str | Path) -> World:
@@ -72,173 +73,194 @@ def parse_world(text: str, *, filename: str = "<world>") -> World:
 
 
 def read_world(doc: YamlDoc) -> World:
+    """The world ``doc`` describes; every problem in it is raised at once, in file order."""
+    problems = Problems(doc, WorldError)
     data = doc.data
-    _expect(doc, (), data, dict, "a world file must be a mapping (name, grid, regions, actions)")
-    _no_unknown(doc, (), data, _KEYS)
-    rows = _rows(doc, data)
-    world = World(
-        name=str(data.get("name", "world")),
-        rows=rows,
-        regions=(),
-        actions=_action_model(doc, data),
-        groups=(),
-        description=str(data.get("description", "")),
-        source=doc.filename,
-    )
-    regions = _regions(doc, data, world)
-    world = World(world.name, rows, regions, world.actions, (), world.description, doc.filename)
-    _check_marked_cells(doc, world)
-    groups = _groups(doc, data, world.actions)
-    return World(world.name, rows, regions, world.actions, groups, world.description, doc.filename)
+    if not problems.expect((), data, dict, "a mapping (name, grid, regions, actions)"):
+        problems.raise_any()
+    problems.keys(data, (), _KEYS, required=("grid", "actions"), what=_HOLDS)
+    rows = _rows(problems, data.get("grid"))
+    actions = _action_model(problems, data)
+    name, description = str(data.get("name", "world")), str(data.get("description", ""))
+    grid = World(name, rows, (), actions, (), description, doc.filename) if rows else None
+    before = len(problems.diagnostics)
+    regions = _regions(problems, data, grid)
+    if grid and len(problems.diagnostics) == before:  # a region cell refused would leave its mark alone
+        _check_marked_cells(problems, World(name, rows, regions, actions, (), description, doc.filename))
+    groups = _groups(problems, data, actions)
+    problems.raise_any()
+    return World(name, rows, regions, actions, groups, description, doc.filename)
 
 
-def _fail(doc: YamlDoc, path, message: str) -> WorldError:
-    return doc.error(WorldError, path, message)
+_HOLDS = {"grid": "rows of the map, top row first", "actions": "the action model"}
 
 
-def _expect(doc, path, value, kind, message):
-    if not isinstance(value, kind) or isinstance(value, bool) and kind is not bool:
-        raise _fail(doc, path, message)
+def _name(problems: Problems, path, value) -> str | None:
+    if isinstance(value, str) and _NAME.match(value):
+        return value
+    problems.add(path, wrong_type("a name (letters, digits, _)", value))
+    return None
 
 
-def _no_unknown(doc, path, mapping: dict, allowed: set[str]) -> None:
-    for key in mapping:
-        if key not in allowed:
-            raise _fail(doc, path + (key,), f"unknown key '{key}' (expected one of: {', '.join(sorted(allowed))})")
-
-
-def _name(doc, path, value, what: str) -> str:
-    if not isinstance(value, str) or not _NAME.match(value):
-        raise _fail(doc, path, f"{what} must be a name (letters, digits, _), got {value!r}")
-    return value
-
-
-def _rows(doc, data) -> tuple[str, ...]:
-    if "grid" not in data:
-        raise _fail(doc, (), "missing key 'grid' (rows of the map, top row first)")
-    grid = data["grid"]
+def _rows(problems: Problems, grid) -> tuple[str, ...] | None:
+    """The grid's rows, or None when they cannot make a grid."""
+    if grid is None:
+        return None
     if isinstance(grid, str):
         grid = [line.strip() for line in grid.strip().splitlines()]
-    _expect(doc, ("grid",), grid, list, "'grid' must be a list of rows")
+    if not problems.expect(("grid",), grid, list, "a list of rows"):
+        return None
     if not grid:
-        raise _fail(doc, ("grid",), "'grid' has no rows")
+        problems.add(("grid",), "the grid has no rows")
+        return None
+    good = True
     for i, row in enumerate(grid):
-        _expect(doc, ("grid", i), row, str, "each grid row must be a string")
-        if len(row) != len(grid[0]):
-            raise _fail(doc, ("grid", i), f"row has {len(row)} cells, the first row has {len(grid[0])}")
-    if all(ch == OBSTACLE for row in grid for ch in row):
-        raise _fail(doc, ("grid",), "the grid has no free cell")
-    return tuple(grid)
+        if not problems.expect(("grid", i), row, str, "a row of cells (text)"):
+            good = False
+        elif isinstance(grid[0], str) and len(row) != len(grid[0]):
+            problems.add(("grid", i), f"row has {len(row)} cells, the first row has {len(grid[0])}")
+            good = False
+    if good and all(ch == OBSTACLE for row in grid for ch in row):
+        problems.add(("grid",), "the grid has no free cell")
+        good = False
+    return tuple(grid) if good else None
 
 
-def _cell(doc, path, value, world: World) -> tuple[int, int]:
-    ok = isinstance(value, list) and len(value) == 2 and all(
-        isinstance(v, int) and not isinstance(v, bool) for v in value)
+def _cell(problems: Problems, path, value, grid: World | None) -> tuple[int, int] | None:
+    ok = isinstance(value, list) and len(value) == 2 and all(is_a(v, int) for v in value)
     if not ok:
-        raise _fail(doc, path, f"a cell is [x, y] with integers, got {value!r}")
+        problems.add(path, wrong_type("a cell [x, y] of integers", value))
+        return None
     cell = (value[0], value[1])
-    if not world.in_grid(cell):
-        raise _fail(doc, path, f"cell {list(cell)} is outside the {world.width} x {world.height} grid")
-    if not world.is_free(cell):
-        raise _fail(doc, path, f"cell {list(cell)} is an obstacle")
+    if grid is None:  # no grid to place it on (reported already)
+        return cell
+    if not grid.in_grid(cell):
+        problems.add(path, f"cell {list(cell)} is outside the {grid.width} x {grid.height} grid")
+        return None
+    if not grid.is_free(cell):
+        problems.add(path, f"cell {list(cell)} is an obstacle")
+        return None
     return cell
 
 
-def _regions(doc, data, world: World):
+def _regions(problems: Problems, data, grid: World | None):
     regions = data.get("regions", {}) or {}
-    _expect(doc, ("regions",), regions, dict, "'regions' must map region names to lists of cells")
+    if not problems.expect(("regions",), regions, dict, "a mapping of region names to lists of cells"):
+        return ()
     out = []
     for name, cells in regions.items():
         path = ("regions", name)
-        _name(doc, path, name, "a region name")
-        _expect(doc, path, cells, list, f"region '{name}' needs a list of [x, y] cells")
+        _name(problems, path, name)
+        if not problems.expect(path, cells, list, "a list of [x, y] cells"):
+            continue
         if not cells:
-            raise _fail(doc, path, f"region '{name}' has no cells")
-        out.append((name, frozenset(_cell(doc, path + (i,), c, world) for i, c in enumerate(cells))))
+            problems.add(path, "has no cells")
+        found = [_cell(problems, path + (i,), c, grid) for i, c in enumerate(cells)]
+        out.append((name, frozenset(c for c in found if c is not None)))
     return tuple(out)
 
 
-def _check_marked_cells(doc, world: World) -> None:
+def _check_marked_cells(problems: Problems, world: World) -> None:
     """A cell drawn with a mark other than '.' must belong to a region (catches typos)."""
     for y in range(world.height, 0, -1):
         row_index = world.height - y
         for x in range(1, world.width + 1):
             ch = world.char((x, y))
             if ch not in (OBSTACLE, FREE) and not world.regions_at((x, y)):
-                raise _fail(doc, ("grid", row_index),
-                            f"cell [{x}, {y}] is marked '{ch}' but belongs to no region")
+                problems.add(("grid", row_index), f"cell [{x}, {y}] is marked '{ch}' but belongs to no region")
 
 
-def _action_model(doc, data) -> ActionModel:
+_NO_ACTIONS = ActionModel("x", "default", (), ())
+
+
+def _action_model(problems: Problems, data) -> ActionModel:
+    """The action model (an empty one where it cannot be read, so the rest can still be checked)."""
+    path = ("actions",)
     spec = data.get("actions")
-    if spec is None:
-        raise _fail(doc, (), "missing key 'actions' (the action model)")
-    _expect(doc, ("actions",), spec, dict, "'actions' must be a mapping")
-    _no_unknown(doc, ("actions",), spec, _ACTION_KEYS)
-    initial = _name(doc, ("actions", "initial_mode"), spec.get("initial_mode"), "'initial_mode'")
-    default = _name(doc, ("actions", "default"), spec.get("default", "default"), "'default'")
-    edges = _edges(doc, spec, default)
-    default_mode = _name(doc, ("actions", "default_mode"), spec.get("default_mode", initial), "'default_mode'")
+    if spec is None or problems.mapping(path, spec, _ACTION_KEYS, required=("initial_mode",)) is None:
+        return _NO_ACTIONS
+    initial = _name(problems, path + ("initial_mode",), spec["initial_mode"]) if "initial_mode" in spec else None
+    default = _name(problems, path + ("default",), spec.get("default", "default"))
+    edges = _edges(problems, spec, default)
+    default_mode = _name(problems, path + ("default_mode",), spec.get("default_mode", initial)) \
+        if "default_mode" in spec else initial
+    if initial is None or default is None or default_mode is None:
+        return _NO_ACTIONS
     modes = {m for e in edges for m in (e[0], e[2])} | {initial, default_mode}
     blocked = spec.get("no_default_from", []) or []
-    _expect(doc, ("actions", "no_default_from"), blocked, list, "'no_default_from' must be a list of modes")
+    if not problems.expect(path + ("no_default_from",), blocked, list, "a list of modes"):
+        blocked = []
     for i, mode in enumerate(blocked):
         if mode not in modes:
-            raise _fail(doc, ("actions", "no_default_from", i), f"unknown mode '{mode}'")
+            problems.add(path + ("no_default_from", i), unknown_name("mode", mode, modes))
     edges += tuple((m, default, default_mode) for m in sorted(modes) if m not in blocked)
-    only_in = _only_in(doc, spec, {e[1] for e in edges}, data)
+    only_in = _only_in(problems, spec, {e[1] for e in edges}, data)
     return ActionModel(initial, default, edges, only_in)
 
 
-def _edges(doc, spec, default: str) -> tuple[tuple[str, str, str], ...]:
+def _edges(problems: Problems, spec, default: str | None) -> tuple[tuple[str, str, str], ...]:
+    path = ("actions", "transitions")
     raw = spec.get("transitions", []) or []
-    _expect(doc, ("actions", "transitions"), raw, list, "'transitions' must be a list of [mode, action, mode]")
+    if not problems.expect(path, raw, list, "a list of [mode, action, next mode]"):
+        return ()
     edges = []
     for i, edge in enumerate(raw):
-        path = ("actions", "transitions", i)
+        here = path + (i,)
         if not (isinstance(edge, list) and len(edge) == 3):
-            raise _fail(doc, path, f"a transition is [mode, action, next mode], got {edge!r}")
-        edge = tuple(_name(doc, path + (j,), v, "a mode or action") for j, v in enumerate(edge))
-        if edge[1] == default:
-            raise _fail(doc, path + (1,), f"'{default}' edges come from default_mode/no_default_from")
-        edges.append(edge)
+            problems.add(here, wrong_type("a transition [mode, action, next mode]", edge))
+            continue
+        named = tuple(_name(problems, here + (j,), v) for j, v in enumerate(edge))
+        if None in named:
+            continue
+        if named[1] == default:
+            problems.add(here + (1,), f"'{default}' edges come from default_mode/no_default_from")
+            continue
+        edges.append(named)
     return tuple(edges)
 
 
-def _only_in(doc, spec, actions: set[str], data) -> tuple[tuple[str, frozenset[str]], ...]:
+def _only_in(problems: Problems, spec, actions: set[str], data) -> tuple[tuple[str, frozenset[str]], ...]:
+    path = ("actions", "only_in")
     raw = spec.get("only_in", {}) or {}
-    _expect(doc, ("actions", "only_in"), raw, dict, "'only_in' must map actions to lists of regions")
-    region_names = set((data.get("regions") or {}).keys())
+    if not problems.expect(path, raw, dict, "a mapping of actions to lists of regions"):
+        return ()
+    regions = data.get("regions")
+    region_names = set(regions) if isinstance(regions, dict) else set()
     out = []
-    for action, regions in raw.items():
-        path = ("actions", "only_in", action)
+    for action, where in raw.items():
+        here = path + (action,)
         if action not in actions:
-            raise _fail(doc, path, f"unknown action '{action}'")
-        _expect(doc, path, regions, list, f"'{action}' needs a list of regions")
-        for i, region in enumerate(regions):
+            problems.add(here, unknown_name("action", action, actions), key=True)
+            continue
+        if not problems.expect(here, where, list, "a list of regions"):
+            continue
+        for i, region in enumerate(where):
             if region not in region_names:
-                raise _fail(doc, path + (i,), f"unknown region '{region}'")
-        out.append((action, frozenset(regions)))
+                problems.add(here + (i,), unknown_name("region", region, region_names))
+        out.append((action, frozenset(where)))
     return tuple(out)
 
 
-def _groups(doc, data, model: ActionModel) -> tuple[RobotGroup, ...]:
+def _groups(problems: Problems, data, model: ActionModel) -> tuple[RobotGroup, ...]:
     raw = data.get("groups")
     if raw is None:
         return (RobotGroup("robot", model.actions),)
-    _expect(doc, ("groups",), raw, dict, "'groups' must map group names to `all` or lists of actions")
+    if not problems.expect(("groups",), raw, dict, "a mapping of group names to `all` or lists of actions"):
+        return ()
     if not raw:
-        raise _fail(doc, ("groups",), "'groups' is empty")
+        problems.add(("groups",), "names no group (leave 'groups' out for one group with every action)")
     out = []
     for name, actions in raw.items():
         path = ("groups", name)
-        _name(doc, path, name, "a group name")
+        _name(problems, path, name)
         if actions == "all":
             out.append(RobotGroup(name, model.actions))
             continue
-        _expect(doc, path, actions, list, f"group '{name}' needs `all` or a list of actions")
-        for i, action in enumerate(actions):
-            if action not in model.actions:
-                raise _fail(doc, path + (i,), f"unknown action '{action}'")
+        if not problems.expect(path, actions, list, "`all` or a list of actions"):
+            continue
+        if model is not _NO_ACTIONS:
+            for i, action in enumerate(actions):
+                if action not in model.actions:
+                    problems.add(path + (i,), unknown_name("action", action, model.actions))
         out.append(RobotGroup(name, frozenset(actions) | {model.default}))
     return tuple(out)

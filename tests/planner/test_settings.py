@@ -53,10 +53,12 @@ def test_a_spec_on_a_world_plans_the_shared_default_team():
 
 
 @pytest.mark.parametrize("text, words", [
-    ("planner: {heuristics: fast}\n", "'heuristics' must be all, none or a list"),
-    ("planner: {omega: 2}\n", "'omega' must be a number between 0 and 1"),
-    ("planner: {speed: 3}\n", "unknown key 'speed'"),
-    ("planner: {timeout: 0}\n", "'timeout' must be a positive number"),
+    ("planner: {heuristics: fast}\n", "planner.heuristics: must be all, none or a list"),
+    ("planner: {omega: 2}\n", "planner.omega: must be a number between 0 and 1, not 2"),
+    ("planner: {speed: 3}\n", "planner: unknown key 'speed'; expected one of: heuristics, objective, "
+     "weight, omega, timeout"),
+    ("planner: {timeout: 0}\n", "planner.timeout: must be a positive number"),
+    ("planner: {objectiv: sum}\n", "planner: unknown key 'objectiv' (did you mean 'objective'?)"),
 ])
 def test_a_scenarios_planner_defaults_are_checked_at_their_line(tmp_path, text, words):
     scenario = tmp_path / "s.yaml"
@@ -66,3 +68,34 @@ def test_a_scenarios_planner_defaults_are_checked_at_their_line(tmp_path, text, 
         load_scenario(scenario)
     place = raised.value.diagnostics[0]
     assert words in place.message and place.line == base.split("planner:")[0].count("\n") + 1
+
+
+def _scenario_problems(tmp_path, text: str) -> list[str]:
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(text.replace("../", f"{ROOT}/samples/"))
+    with pytest.raises(ScenarioError) as raised:
+        load_scenario(scenario)
+    return [d.render().splitlines()[0].removeprefix(f"{scenario}:") for d in raised.value.diagnostics]
+
+
+def test_a_misspelt_scenario_key_is_named_with_the_key_it_resembles(tmp_path):
+    text = (ROOT / "samples/scenarios/scenario1.yaml").read_text().replace("robots:", "robot:")
+    assert _scenario_problems(tmp_path, text) == [
+        "6:1: error: unknown key 'robot' (did you mean 'robots'?); expected one of: name, description, world, "
+        "spec, robots, planner"]
+
+
+def test_a_scenario_value_of_the_wrong_type_says_what_it_must_be(tmp_path):
+    text = (ROOT / "samples/scenarios/scenario1.yaml").read_text().replace("count: 6 ", "count: six")
+    assert _scenario_problems(tmp_path, text) == [
+        '7:10: error: robots.count: must be a positive integer, not "six"']
+
+
+def test_every_problem_in_a_scenario_is_reported_together_in_file_order(tmp_path):
+    text = ("name: s\nspec: 7\nrobots: {count: 2, sead: 1}\nplanner: {omega: 2}\n")
+    assert _scenario_problems(tmp_path, text) == [
+        "1:1: error: missing key 'world'",
+        "2:7: error: spec: must be a file name (relative to the scenario), not 7",
+        "3:20: error: robots: unknown key 'sead' (did you mean 'seed'?); expected one of: count, seed, group, "
+        "starts",
+        "4:18: error: planner.omega: must be a number between 0 and 1, not 2"]

@@ -109,17 +109,21 @@ def test_tiny_world_loads():
 @pytest.mark.parametrize("text, message, line", [
     ("grid: [1\n", "not valid YAML", 2),
     ("- 1\n", "must be a mapping", 1),
-    (TINY.replace("name: tiny", "nmae: tiny"), "unknown key 'nmae'", 1),
+    (TINY.replace("name: tiny", "nmae: tiny"), "unknown key 'nmae' (did you mean 'name'?); expected one of: "
+     "name, description, grid, regions, actions, groups", 1),
     (TINY.replace('"..."', '".."'), "row has 2 cells", 4),
     (TINY.replace("a: [[3, 2]]", "a: [[1, 2]]"), "is an obstacle", 6),
     (TINY.replace("a: [[3, 2]]", "a: [[9, 2]]"), "outside the 3 x 2 grid", 6),
     (TINY.replace("a: [[3, 2]]", "a: [[3, 1]]"), "marked '*' but belongs to no region", 3),
-    (TINY.replace("a: [[3, 2]]", "a: [3, 2]"), "a cell is [x, y]", 6),
+    (TINY.replace("a: [[3, 2]]", "a: [3, 2]"), "regions.a[0]: must be a cell [x, y] of integers, not 3", 6),
     (TINY.replace("    grab: [a]", "    grab: [b]"), "unknown region 'b'", 13),
     (TINY.replace("    grab: [a]", "    drop: [a]"), "unknown action 'drop'", 13),
-    (TINY.replace("- [h, hold, h]", "- [h, hold]"), "a transition is [mode, action, next mode]", 11),
+    (TINY.replace("- [h, hold, h]", "- [h, hold]"), "must be a transition [mode, action, next mode], not [", 11),
     (TINY.replace("- [h, hold, h]", "- [h, default, x]"), "'default' edges come from", 11),
-    (TINY.replace("  initial_mode: x\n", ""), "'initial_mode' must be a name", 8),
+    (TINY.replace("  initial_mode: x\n", ""), "actions: missing key 'initial_mode'", 8),
+    (TINY.replace("initial_mode: x", "initial_mode: 7"),
+     "actions.initial_mode: must be a name (letters, digits, _), not 7", 8),
+    (TINY.replace("    grab: [a]", "    grab: [aa]"), "unknown region 'aa' (did you mean 'a'?)", 13),
     (TINY + "groups:\n  g1: [fly]\n", "unknown action 'fly'", 15),
 ])
 def test_loader_errors_have_positions(text, message, line):
@@ -129,3 +133,24 @@ def test_loader_errors_have_positions(text, message, line):
     assert diagnostic.file == "w.yaml"
     assert diagnostic.line == line
     assert "w.yaml:" in caught.value.render()
+
+
+def test_every_problem_in_a_world_file_is_reported_together_in_file_order():
+    text = (TINY.replace("name: tiny", "nmae: tiny").replace("a: [[3, 2]]", "a: [[3, 2]]\n  b: [[2, 9]]")
+            .replace("initial_mode: x", "initial_mode: [x]"))
+    with pytest.raises(WorldError) as caught:
+        parse_world(text, filename="w.yaml")
+    assert [d.render().splitlines()[0] for d in caught.value.diagnostics] == [
+        "w.yaml:1:1: error: unknown key 'nmae' (did you mean 'name'?); expected one of: name, description, "
+        "grid, regions, actions, groups",
+        "w.yaml:7:7: error: regions.b[0]: cell [2, 9] is outside the 3 x 2 grid",
+        'w.yaml:9:17: error: actions.initial_mode: must be a name (letters, digits, _), not ["x"]']
+
+
+def test_a_grid_that_cannot_be_read_still_lets_the_rest_of_the_file_be_checked():
+    text = TINY.replace('"..."', "7").replace("    grab: [a]", "    drop: [a]")
+    with pytest.raises(WorldError) as caught:
+        parse_world(text, filename="w.yaml")
+    assert [(d.line, d.message) for d in caught.value.diagnostics] == [
+        (4, "grid[1]: must be a row of cells (text), not 7"),
+        (13, "actions.only_in: unknown action 'drop'")]
