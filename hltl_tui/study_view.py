@@ -27,7 +27,7 @@ def read_study(path: str | None):
     """The checked study in ``path``, or the bundled paper study (None); HltlError says what is
     wrong.  How ``hltl study`` and the app's study screen both load a study."""
     from hltl.grammar.textfile import read_text
-    from hltl.studies.schema import bundled_study, load_study
+    from hltl.studies.study_file import bundled_study, load_study
 
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
 

@@ -13,6 +13,6 @@ by :mod:`hltl.studies.db_postgres`.
 """
 
 from hltl.studies.model import Item, Page, Study, StudyError
-from hltl.studies.schema import bundled_study, load_study
+from hltl.studies.study_file import bundled_study, load_study
 
 __all__ = ["Item", "Page", "Study", "StudyError", "bundled_study", "load_study"]

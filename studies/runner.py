@@ -9,16 +9,15 @@ the session moves on: a failed write leaves the session at the same item.
 
 from __future__ import annotations
 
-import json
 import math
-import re
 import secrets
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from hltl.grammar.check import did_you_mean
 from hltl.grammar.errors import Diagnostic
+from hltl.grammar.yamlcheck import Problems, unknown_name, wrong_type
+from hltl.grammar.yamldoc import load_json
 
 from hltl.studies.claims import SessionInUse
 from hltl.studies.model import Study, StudyError
@@ -163,16 +162,18 @@ class Scripted:
 def load_script(text: str, study: Study, *, filename: str = "<answers>") -> Scripted:
     """Read ``{item id: {"answer": ..., "seconds": ...}}``; every problem is reported at once,
     before anything is recorded (a half-played script would leave the session running)."""
-    data = _answers_json(text, filename)
-    problems, answers = [], {}
-    for key, entry in data.items():
-        found = _entry_problems(key, entry, study)
-        line, column = _key_position(text, key) if found else (0, 0)
-        problems += [Diagnostic(p, filename, line, column, _source_line(text, line)) for p in found]
-        if not found:
+    doc = load_json(text, filename, StudyError)
+    problems = Problems(doc, StudyError)
+    if not problems.expect((), doc.data, dict, f"a JSON object: item id -> {_ENTRY_SHAPE}"):
+        problems.raise_any()
+    ids = [item.id for item in study.items]
+    answers = {}
+    for key, entry in doc.data.items():
+        if key not in ids:
+            problems.add((key,), unknown_name("item id", key, ids), key=True)
+        elif problems.expect((key,), entry, dict, _ENTRY_SHAPE) and _entry_checked(problems, key, entry, study):
             answers[key] = (entry["answer"], float(entry["seconds"]))
-    if problems:
-        raise StudyError(problems)
+    problems.raise_any()
     return Scripted(answers, filename)
 
 
@@ -180,55 +181,18 @@ _ENTRY_KEYS = ("answer", "seconds")
 _ENTRY_SHAPE = '{"answer": ..., "seconds": ...}'
 
 
-def _answers_json(text: str, filename: str) -> dict:
-    """The file's object; NaN and Infinity are let through, to be refused with their entry.
-    A key given twice is refused: JSON would keep the last one without a word."""
-    repeated: list[tuple[str, dict]] = []  # (key, the object it is repeated in)
-
-    def pairs(items: list[tuple[str, object]]) -> dict:
-        made, seen = dict(items), set()
-        for key, _ in items:
-            if key in seen:
-                repeated.append((key, made))
-            seen.add(key)
-        return made
-
-    try:
-        data = json.loads(text, object_pairs_hook=pairs)
-    except json.JSONDecodeError as error:
-        raise StudyError(Diagnostic(f"not valid JSON: {error.msg}", filename, error.lineno,
-                                    error.colno, _source_line(text, error.lineno))) from None
-    except RecursionError:
-        raise StudyError(Diagnostic("the JSON nests too deeply to read (an answers file is "
-                                    f"{_ENTRY_SHAPE} per item, two levels)", filename)) from None
-    if repeated:
-        raise StudyError([_given_twice(text, filename, data, key, where) for key, where in repeated])
-    if not isinstance(data, dict):
-        raise StudyError(Diagnostic(f"an answers file is a JSON object: item id -> {_ENTRY_SHAPE}",
-                                    filename))
-    return data
-
-
-def _entry_problems(key: str, entry, study: Study) -> list[str]:
-    """Everything wrong with one entry; none: it can be played."""
-    ids = [item.id for item in study.items]
-    if key not in ids:
-        return [f"unknown item id '{key}'" + did_you_mean(key, ids)]
-    if not isinstance(entry, dict):
-        return [f"'{key}': expected {_ENTRY_SHAPE}"]
-    problems = [f"'{key}': unknown key '{name}'" + (did_you_mean(name, _ENTRY_KEYS)
-                                                    or f" (expected {_ENTRY_SHAPE})")
-                for name in entry if name not in _ENTRY_KEYS]
-    problems += [f"'{key}': \"{name}\" is missing (expected {_ENTRY_SHAPE})" for name in _ENTRY_KEYS
-                 if name not in entry]
+def _entry_checked(problems: Problems, key: str, entry: dict, study: Study) -> bool:
+    """Whether the entry of item ``key`` can be played; what is wrong with it goes to ``problems``."""
+    before = len(problems.diagnostics)
+    problems.keys(entry, (key,), _ENTRY_KEYS, required=_ENTRY_KEYS)
     if "seconds" in entry and not _valid_seconds(entry["seconds"]):
-        problems.append(f"'{key}': seconds must be a finite number >= 0, not {_shown(entry['seconds'])}")
+        problems.add((key, "seconds"), wrong_type("a finite number >= 0", entry["seconds"]))
     if "answer" in entry:
         try:
             normalise_answer(study.item(key), entry["answer"])
         except StudyError as error:
-            problems.append(error.diagnostics[0].message)
-    return problems
+            problems.add((key, "answer"), error.diagnostics[0].message.removeprefix(f"item '{key}': "))
+    return len(problems.diagnostics) == before
 
 
 def _valid_seconds(value) -> bool:
@@ -239,48 +203,6 @@ def _valid_seconds(value) -> bool:
         return math.isfinite(float(value)) and value >= 0
     except OverflowError:  # an integer too large to store as a float
         return False
-
-
-def _shown(value) -> str:
-    """A value as the file spells it (NaN, Infinity), cut short to keep the message one line."""
-    text = json.dumps(value, ensure_ascii=False)
-    return text if len(text) <= 40 else text[:37] + "..."
-
-
-def _key_position(text: str, key: str) -> tuple[int, int]:
-    """Line and column of ``"key":`` in the text (json gives none); (0, 0) unless found once."""
-    found = _key_matches(text, key)
-    return _position(text, found[0].start()) if len(found) == 1 else (0, 0)
-
-
-def _given_twice(text: str, filename: str, data, key: str, where: dict) -> Diagnostic:
-    """An item id at its last spelling (the one JSON would have kept, silently); a key inside
-    an entry at that entry's item id."""
-    if where is data:
-        found = _key_matches(text, key)
-        line, column = _position(text, found[-1].start()) if found else (0, 0)
-        message = f"'{key}' is given twice; keep one of them"
-    else:
-        item = next((name for name, entry in data.items() if entry is where), "?") \
-            if isinstance(data, dict) else "?"
-        line, column = _key_position(text, item)
-        message = f"'{item}': '{key}' is given twice; keep one of them"
-    return Diagnostic(message, filename, line, column, _source_line(text, line))
-
-
-def _key_matches(text: str, key: str) -> list[re.Match]:
-    pattern = r'(?<!\\)' + re.escape(json.dumps(key, ensure_ascii=False)) + r"\s*:"
-    return list(re.finditer(pattern, text))
-
-
-def _position(text: str, offset: int) -> tuple[int, int]:
-    line_start = text.rfind("\n", 0, offset) + 1
-    return text.count("\n", 0, offset) + 1, offset - line_start + 1
-
-
-def _source_line(text: str, line: int) -> str:
-    lines = text.splitlines()
-    return lines[line - 1] if 0 < line <= len(lines) else ""
 
 
 def run_script(store: Store, record: SessionRecord, session: Session, script: Scripted, *,

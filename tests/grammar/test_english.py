@@ -22,7 +22,7 @@ EXPECTED = yaml.safe_load((ROOT / "tests" / "grammar" / "data" / "readings.yaml"
 
 def study_formulas():
     """(key, form, text) of every formula of the bundled study, keyed as in readings.yaml."""
-    from hltl.studies.schema import bundled_study
+    from hltl.studies.study_file import bundled_study
 
     for item in bundled_study().items:
         pairs = item.forms or (((item.form, item.formula),) if item.formula else ())

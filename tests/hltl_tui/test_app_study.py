@@ -14,7 +14,7 @@ from hltl.tui.screens.participant import ParticipantScreen
 from hltl.tui.screens.study import StudyScreen
 from hltl.tui.widgets.study_results import ResultsTable
 from hltl.studies import runner
-from hltl.studies.schema import load_study
+from hltl.studies.study_file import load_study
 from hltl.grammar.errors import Diagnostic
 from hltl.studies.store import Store, StoreUnavailable
 from tests.studies.fixtures import MINIMAL, FakeClock, silence_claims

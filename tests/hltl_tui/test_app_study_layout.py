@@ -12,7 +12,7 @@ import pytest
 from textual.widgets import Button, Input
 
 from hltl.studies import runner
-from hltl.studies.schema import load_study
+from hltl.studies.study_file import load_study
 from hltl.studies.store import Store
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
 from tests.hltl_tui.test_app_editor_layout import region_text
@@ -250,7 +250,7 @@ def test_the_results_read_whole_at_80x24_a_long_task_name_folds(tmp_path):
 def resumed_item(tmp_path, size, answered: int):
     """The bundled study's participant screen at ``size``, resumed after ``answered`` answers of a
     session with a fixed order (seed 1), so the same item shows on every run."""
-    from hltl.studies.schema import bundled_path
+    from hltl.studies.study_file import bundled_path
 
     with open(bundled_path(), encoding="utf-8") as bundled:
         study_text = bundled.read()

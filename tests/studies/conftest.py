@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from hltl.studies.schema import bundled_study
+from hltl.studies.study_file import bundled_study
 
 CLI = "import sys; from hltl.tui.cli import main; sys.exit(main(sys.argv[1:]))"
 ENV = {**os.environ, "COLUMNS": "200"}  # rich wraps messages at 80 columns otherwise

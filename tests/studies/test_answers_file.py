@@ -27,19 +27,35 @@ def test_seconds_must_be_present_finite_and_spelt_right(study):
             '  "task5": {"answer": 7, "seconds": 1e999}\n'
             '}\n')
     assert _problems(study, text) == [
-        "a.json:2:3: error: 'task1': seconds must be a finite number >= 0, not NaN",
-        "a.json:3:3: error: 'task2': seconds must be a finite number >= 0, not Infinity",
-        """a.json:4:3: error: 'task3': "seconds" is missing (expected {"answer": ..., "seconds": ...})""",
-        "a.json:5:3: error: 'task4': unknown key 'secs'; did you mean 'seconds'?",
-        """a.json:5:3: error: 'task4': "seconds" is missing (expected {"answer": ..., "seconds": ...})""",
-        "a.json:6:3: error: 'task5': seconds must be a finite number >= 0, not Infinity",
-        "a.json:6:3: error: item 'task5': a preference answer is 'standard' or 'hierarchical', not 7",
+        "a.json:2:46: error: task1.seconds: must be a finite number >= 0, not NaN",
+        "a.json:3:46: error: task2.seconds: must be a finite number >= 0, not Infinity",
+        "a.json:4:12: error: task3: missing key 'seconds'",
+        "a.json:5:12: error: task4: missing key 'seconds'",
+        "a.json:5:35: error: task4: unknown key 'secs' (did you mean 'seconds'?); "
+        "expected one of: answer, seconds",
+        "a.json:6:23: error: task5.answer: a preference answer is 'standard' or 'hierarchical', not 7",
+        "a.json:6:37: error: task5.seconds: must be a finite number >= 0, not Infinity",
     ]
 
 
-def test_a_problem_in_an_entry_whose_id_is_written_twice_elsewhere_has_no_line(study):
+def test_an_unknown_item_id_and_a_wrong_entry_are_reported_together_at_their_places(study):
+    text = '{\n  "taks1": {"answer": "standard", "seconds": 2},\n  "task2": [1, 2]\n}\n'
+    assert _problems(study, text) == [
+        "a.json:2:3: error: unknown item id 'taks1' (did you mean 'task1'?)",
+        'a.json:3:12: error: task2: must be {"answer": ..., "seconds": ...}, not [1, 2]']
+
+
+def test_a_problem_in_an_entry_whose_id_is_written_again_elsewhere_has_its_own_line(study):
     text = '{"task1": {"answer": "standard", "seconds": -1}, "x": {"task1": 1}}'
-    assert _problems(study, text)[0] == "a.json: error: 'task1': seconds must be a finite number >= 0, not -1"
+    assert _problems(study, text)[0] == "a.json:1:45: error: task1.seconds: must be a finite number >= 0, not -1"
+
+
+def test_a_tab_indented_file_keeps_its_columns(study):
+    text = '{\n\t"task1": {"answer": "standard", "sekonds": 2}\n}\n'
+    assert _problems(study, text) == [
+        "a.json:2:11: error: task1: missing key 'seconds'",
+        "a.json:2:34: error: task1: unknown key 'sekonds' (did you mean 'seconds'?); "
+        "expected one of: answer, seconds"]
 
 
 def test_huge_numbers_and_strings_are_not_seconds(study):
@@ -62,5 +78,4 @@ def test_an_item_or_key_given_twice_is_refused_at_its_second_spelling(study):
             '  "task1": {"answer": "hierarchical", "seconds": 3}\n'
             '}\n')
     assert _problems(study, text) == [
-        "a.json:3:3: error: 'task2': 'answer' is given twice; keep one of them",
-        "a.json:4:3: error: 'task1' is given twice; keep one of them"]
+        "a.json:3:35: error: 'answer' is given twice in one mapping (first on line 3); keep one"]

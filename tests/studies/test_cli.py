@@ -9,7 +9,7 @@ import sys
 
 import pytest
 
-from hltl.studies.schema import bundled_path
+from hltl.studies.study_file import bundled_path
 
 from tests.studies.conftest import ENV, hltl, hltl_command
 
@@ -38,7 +38,7 @@ def test_check_the_bundled_study():
 @pytest.mark.parametrize("text, words", [
     ("study: [\n", "not valid YAML"),
     (BROKEN_FORMULA, "items[0].forms.standard:"),
-    ("- just a list\n", "a study file is a mapping"),
+    ("- just a list\n", "the file must be a mapping with the keys study, propositions"),
 ])
 def test_check_reports_bad_files(tmp_path, text, words):
     path = tmp_path / "bad.yaml"
@@ -96,9 +96,9 @@ def test_bad_answers_files_are_refused_before_anything_is_recorded(tmp_path, ans
         "typo.json": {**script, "task2": {"answer": "standard", "secs": 4}},
     }
     messages = {"unknown.json": "unknown item id 'task55'", "value.json": "option index 0..3",
-                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "seconds must be",
-                "nan.json": "not NaN", "inf.json": "not Infinity", "missing.json": '"seconds" is missing',
-                "typo.json": "unknown key 'secs'; did you mean 'seconds'?"}
+                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "task2.seconds: must be",
+                "nan.json": "not NaN", "inf.json": "not Infinity", "missing.json": "task2: missing key 'seconds'",
+                "typo.json": "unknown key 'secs' (did you mean 'seconds'?)"}
     for name, data in cases.items():
         path = tmp_path / name
         path.write_text(json.dumps(data))
@@ -201,7 +201,7 @@ def test_interactive_decline(tmp_path):
 
 
 def test_importing_studies_loads_no_ui_and_no_pandas():
-    code = ("import sys, hltl.studies, hltl.studies.model, hltl.studies.schema, hltl.studies.randomise, "
+    code = ("import sys, hltl.studies, hltl.studies.model, hltl.studies.study_file, hltl.studies.randomise, "
             "hltl.studies.session, hltl.studies.store, hltl.studies.runner, hltl.studies.analysis, "
             "hltl.studies.figures; "
             "hltl.studies.bundled_study(); "

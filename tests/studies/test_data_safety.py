@@ -147,7 +147,7 @@ def test_the_app_readers_leave_a_foreign_database_untouched(tmp_path):
     from hltl.tui.widgets.study_results import load_report
     from hltl.tui.widgets.study_start import unfinished_codes
     from hltl.studies.model import StudyError
-    from hltl.studies.schema import bundled_study
+    from hltl.studies.study_file import bundled_study
 
     db = foreign_database(tmp_path / "other.db")
     before = digest(db)
@@ -285,7 +285,7 @@ def test_a_participant_who_leaves_on_the_thank_you_page_is_counted(tmp_path, stu
 
 
 def test_the_last_answer_completes_the_session_but_not_before_a_consent_page(tmp_path):
-    from hltl.studies.schema import load_study
+    from hltl.studies.study_file import load_study
 
     from tests.studies.fixtures import MINIMAL
 

@@ -11,7 +11,7 @@ from hltl.grammar import load_spec, parse_formula
 from hltl.grammar.formula import atoms
 from hltl.grammar.semantics import StateSpec, holds, satisfies
 from hltl.studies.model import StudyError
-from hltl.studies.schema import load_study
+from hltl.studies.study_file import load_study
 
 from tests.studies.fixtures import MINIMAL
 
@@ -152,15 +152,15 @@ def test_unknown_proposition_in_standard_form():
 
 
 @pytest.mark.parametrize("change, path, words", [
-    (("kind: choice", "kind: choise"), "items[1].kind", "item kind must be one of"),
+    (("kind: choice", "kind: choise"), "items[1].kind", "must be an item kind: one of preference"),
     (("correct: 0", "correct: 5"), "items[1].correct", "index"),
-    (("prompt: Do p", "promt: Do p"), "items[0].promt", "did you mean 'prompt'"),
-    (("items: [pref, obj]", "items: [pref, obj, nope]"), "groups[0].items[2]", "no item 'nope'"),
+    (("prompt: Do p", "promt: Do p"), "items[0]", "unknown key 'promt' (did you mean 'prompt'?); expected one of"),
+    (("items: [pref, obj]", "items: [pref, obj, nope]"), "groups[0].items[2]", "unknown item 'nope'"),
     (("flow: [consent, g]", "flow: [consent]"), "flow", "group 'g' is not in the flow"),
     (("kind: consent", "kind: welcome"), "pages[0].kind", "page kind"),
     (("{id: g, items: [pref, obj]}", "{id: g, items: [pref]}"), "items[1]", "'obj.standard' is in no group"),
 ])
-def test_schema_errors_name_the_path(change, path, words):
+def test_study_file_errors_name_the_path(change, path, words):
     errors = _errors(MINIMAL.replace(*change))
     assert any(e.message.startswith(path + ":") and words in e.message and e.line > 0 for e in errors), \
         [e.render() for e in errors]
@@ -171,6 +171,20 @@ def test_an_item_in_no_group_is_reported_at_its_own_entry():
     lost = [e for e in errors if "in no group" in e.message]  # obj.standard and obj.hierarchical
     assert len(lost) == 2
     assert {e.source_line.strip() for e in lost} == {"- id: obj"}  # not the first item's line
+
+
+def test_a_value_of_the_wrong_type_says_what_it_must_be():
+    (error,) = _errors(MINIMAL.replace("prompt: Do p, then q.", "prompt: [Do p]"))
+    assert (error.line, error.column, error.message) == (8, 13, 'items[0].prompt: must be text, not ["Do p"]')
+
+
+def test_two_problems_in_a_study_file_come_together_in_file_order_with_their_places():
+    text = MINIMAL.replace("prompt: Do p", "promt: Do p").replace("correct: 0", "correct: yes")
+    assert [d.render().splitlines()[0] for d in _errors(text)] == [
+        "my.yaml:6:5: error: items[0]: missing key 'prompt'",
+        "my.yaml:8:5: error: items[0]: unknown key 'promt' (did you mean 'prompt'?); expected one of: id, kind, "
+        "task, prompt, forms, time_limit",
+        "my.yaml:19:14: error: items[1].correct: must be the index (from 0) of the right option, 0..1, not true"]
 
 
 def test_all_problems_are_reported_at_once():
@@ -212,7 +226,7 @@ def test_error_in_a_folded_formula_points_to_its_file_line():
 def test_the_example_in_the_docs_is_a_valid_study():
     from pathlib import Path
 
-    text = (Path(__file__).parents[2] / "docs" / "hltl.studies.md").read_text(encoding="utf-8")
+    text = (Path(__file__).parents[2] / "docs" / "studies.md").read_text(encoding="utf-8")
     example = text.split("```yaml\n", 1)[1].split("```", 1)[0]
     study = load_study(example, filename="docs/studies.md")
     assert [i.kind for i in study.items] == ["preference", "choice", "choice", "trace", "attention"]
@@ -286,10 +300,10 @@ def test_notation_and_completion_are_read_from_the_study_section():
 
 
 @pytest.mark.parametrize("change, words", [
-    ("notation: latex", "'notation' is one of unicode, ascii"),
-    ("completion: {url: 'panel.example/return'}", "'url' must be a web address"),
+    ("notation: latex", 'study.notation: must be one of unicode, ascii, not "latex"'),
+    ("completion: {url: 'panel.example/return'}", "study.completion.url: must be a web address"),
     ("completion: {}", "needs a 'code', a 'url' or both"),
-    ("completion: {code: A, link: B}", "unknown key 'link'"),
+    ("completion: {code: A, link: B}", "study.completion: unknown key 'link'; expected one of: code, url"),
 ])
 def test_bad_notation_and_completion_are_refused_at_their_place(change, words):
     errors = _errors(MINIMAL.replace("version: 1}", f"version: 1, {change}}}"))

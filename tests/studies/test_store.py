@@ -77,7 +77,7 @@ def test_codes_are_unique_and_pseudonymous(tmp_path, study):
 
 
 def test_resume_refuses_a_changed_study_file(tmp_path, study):
-    from hltl.studies.schema import load_study
+    from hltl.studies.study_file import load_study
 
     with Store(tmp_path / "s.db") as store:
         runner.start(store, study, code="P1")

@@ -13,7 +13,7 @@ from hltl.studies.claims import STALE_SECONDS, SessionInUse, now
 from hltl.studies.copying import checksums, copy_study
 from hltl.studies.database import open_database
 from hltl.studies.model import StudyError
-from hltl.studies.schema import load_study
+from hltl.studies.study_file import load_study
 from hltl.studies.status import status_report
 from hltl.studies.store import Recruitment, Store, StoreConflict
 
@@ -181,7 +181,7 @@ def test_several_writers_at_once_lose_and_duplicate_nothing(store_target, minima
 
 
 def test_status_counts_sessions_orders_and_arms(store_target):
-    from hltl.studies.schema import bundled_study
+    from hltl.studies.study_file import bundled_study
 
     study = bundled_study()
     with Store(store_target) as store:
