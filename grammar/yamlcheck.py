@@ -12,13 +12,14 @@ problem is worded once, here::
     missing key 'grid' (rows of the map, top row first)
     robots.count: must be an integer, not "six"
 
-Why a small helper over ``YamlDoc`` and not typed models (pydantic): the formats
+Why a small helper over ``YamlDoc`` and not typed models (pydantic 2): the formats
 check more than shapes (cells on the grid, formulas that parse, items in one group
-each), so the models would only replace the first few lines of each reader, while
-pydantic's messages ("Extra inputs are not permitted", no did-you-mean) would need
-rewording and its error locations mapping back to positions, for a compiled
-dependency that triples the import time of ``hltl check``.  What the readers share
-is this: a wording, a did-you-mean and a collector, fifty lines.
+each), so models would replace only the first lines of each reader, while pydantic's
+messages ("Extra inputs are not permitted", "Input should be a valid integer", no
+did-you-mean) would need rewording and its error locations mapping back to positions;
+and it is a compiled dependency of about 10 MB whose import and one model took about
+as long as importing the whole world reader (0.9 s against 1.1 s, measured on a busy
+machine).  What the readers share is this: a wording, a did-you-mean and a collector.
 """
 
 from __future__ import annotations
