@@ -1,4 +1,5 @@
-"""Study definitions: the YAML schema, its validation, and the frozen objects it yields.
+"""Study definitions: the frozen objects a study file yields (:mod:`hltl.studies.study_file`
+reads and checks the file).
 
 A study file has six top-level keys (``docs/studies.md`` has the full format)::
 
@@ -9,7 +10,7 @@ A study file has six top-level keys (``docs/studies.md`` has the full format)::
     groups:       [{id, items, shuffle, no_adjacent_same_task, counterbalance_forms}]
     flow:         [page or group ids, in the order a participant meets them]
 
-Every problem is reported at once as a :class:`StudyError` whose diagnostics
+The reader reports every problem at once as a :class:`StudyError` whose diagnostics
 name the file, the path in the document (``items[4].forms.hierarchical``) and,
 from the YAML node marks, the line and column.  Formulas are checked with the
 language core: a standard form with ``hltl.grammar.parser.parse_formula``, a
