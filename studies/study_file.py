@@ -177,8 +177,8 @@ def _completion(report, value) -> Completion:
 def _propositions(report, value) -> list[str]:
     names = []
     for index, name in enumerate(_list(report, value, ("propositions",), "names")):
-        if not isinstance(name, str) or not name.isidentifier():
-            report.add(("propositions", index), f"'{name}' is not a proposition name")
+        if not (isinstance(name, str) and name.isidentifier()):
+            report.add(("propositions", index), wrong_type("a proposition name (letters, digits, _)", name))
         else:
             names.append(name)
     return names
@@ -228,9 +228,14 @@ def _items(report, value, propositions, default_limit) -> tuple[list[Item], dict
 
 
 def _forms(report, entry, path, propositions, need_both: bool) -> list[tuple[str, str]]:
-    forms = entry.get("forms")
-    if not isinstance(forms, dict) or not forms:
-        report.add(path, missing_key("forms", "a mapping with 'standard' and/or 'hierarchical'"))
+    forms, what = entry.get("forms"), "a mapping with 'standard' and/or 'hierarchical'"
+    if forms is None:
+        report.add(path, missing_key("forms", what))
+        return []
+    if not report.expect(path + ("forms",), forms, dict, what):
+        return []
+    if not forms:
+        report.add(path + ("forms",), "names no form (give 'standard' and/or 'hierarchical')")
         return []
     report.keys(forms, path + ("forms",), FORMS)
     if need_both:
@@ -309,7 +314,7 @@ def _trace(report, entry, path, propositions, common):
         stated = entry.get("satisfies")
         if stated is not None and stated is not truth:
             report.add(path + ("satisfies",), f"says {str(stated).lower()}, but the trace "
-                      f"{'satisfies' if truth else 'does not satisfy'} the formula")
+                       f"{'satisfies' if truth else 'does not satisfy'} the formula")
     return [Item(**common, options=TRACE_OPTIONS, correct=None if truth is None else int(not truth),
                  form="standard", formula=text, trace=tuple(steps))]
 
@@ -331,7 +336,7 @@ def _check_standard(report, path, text, propositions):
         unknown = sorted(atoms(formula) - set(propositions))
         if unknown:
             report.add(path, f"unknown proposition{'s' * (len(unknown) > 1)} {', '.join(unknown)} "
-                      "(not in 'propositions')")
+                       "(not in 'propositions')")
     return formula
 
 
@@ -358,7 +363,7 @@ def _groups(report, value, items, item_paths) -> list[Group]:
     groups = []
     for _, entry, path in _entries(report, value, ("groups",), "a group"):
         report.keys(entry, path, ("id", "items", "shuffle", "no_adjacent_same_task",
-                                       "counterbalance_forms"))
+                                  "counterbalance_forms"))
         members = []
         for j, ref in enumerate(_list(report, entry.get("items"), path + ("items",), "item ids")):
             ids = choice_bases.get(ref) or ([ref] if ref in by_id else None)
@@ -378,7 +383,7 @@ def _groups(report, value, items, item_paths) -> list[Group]:
     for item in items:
         if item.id not in used:
             report.add(item_paths.get(item.id, ("items",)), f"item '{item.id}' is in no group, so nobody "
-                      "would see it")
+                       "would see it")
     return groups
 
 
@@ -392,7 +397,7 @@ def _check_spacing(report, path, group: Group, by_id) -> None:
     most = max((tasks.count(t) for t in set(tasks)), default=0)
     if most > (len(group.items) + 1) // 2:
         report.add(path + ("no_adjacent_same_task",), f"cannot be met: {most} of the "
-                  f"{len(group.items)} items share one task")
+                   f"{len(group.items)} items share one task")
 
 
 def _flow(report, value, pages, groups) -> list[str]:
@@ -400,7 +405,7 @@ def _flow(report, value, pages, groups) -> list[str]:
     flow = []
     for index, ref in enumerate(_list(report, value, ("flow",), "page and group ids")):
         if ref not in known:
-            report.add(("flow", index), f"no page or group '{ref}'")
+            report.add(("flow", index), unknown_name("page or group", ref, known))
         elif ref in flow:
             report.add(("flow", index), f"'{ref}' appears twice")
         else:
@@ -418,7 +423,7 @@ def _ids_unique(report, data) -> None:
         if thing_id in seen:
             line, _ = report.doc.position(seen[thing_id])
             report.add(path, f"id '{thing_id}' is used twice (also {render_path(seen[thing_id][:2])}, "
-                      f"line {line})")
+                       f"line {line})")
         else:
             seen[thing_id] = path
 
