@@ -48,35 +48,34 @@ def valid_key(key: str) -> bool:
 
 
 def load_keys(path: str | Path) -> tuple[tuple[str, str], ...]:
-    """The (binding id, keys) pairs of a keys file; raises ``HltlError`` at the first mistake."""
-    from hltl.grammar.check import did_you_mean
+    """The (binding id, keys) pairs of a keys file; raises ``HltlError`` with every mistake in it."""
     from hltl.grammar.errors import HltlError
     from hltl.grammar.textfile import read_text
+    from hltl.grammar.yamlcheck import Problems, unknown_name, wrong_type
     from hltl.grammar.yamldoc import load_yaml
 
     doc = load_yaml(read_text(path), str(path), HltlError)
     if doc.data is None:
         return ()
-    if not isinstance(doc.data, dict):
-        raise doc.error(HltlError, (), "a keys file maps binding ids to keys, e.g. 'editor.save: ctrl+w'")
+    problems = Problems(doc, HltlError)
+    if not problems.expect((), doc.data, dict, "a mapping of binding ids to keys, e.g. 'editor.save: ctrl+w'"):
+        problems.raise_any()
     known = known_ids()
     for name, keys in doc.data.items():
         if name not in known:
-            raise doc.error(HltlError, (name,), f"no binding '{name}'{did_you_mean(str(name), known)}",
-                            key=True)
-        if not isinstance(keys, str) or not keys.strip() or not all(
+            problems.add((name,), unknown_name("binding", name, known), key=True)
+        elif not isinstance(keys, str) or not keys.strip() or not all(
                 valid_key(k.strip()) for k in keys.split(",")):
-            raise doc.error(HltlError, (name,), f"'{name}' needs keys such as 'ctrl+w', 'f5' or 'f5,ctrl+g', "
-                                                f"not {keys!r}")
+            problems.add((name,), wrong_type("keys such as 'ctrl+w', 'f5' or 'f5,ctrl+g'", keys))
+    problems.raise_any()
     chosen = {name: keys.replace(" ", "") for name, keys in doc.data.items()}
-    _refuse_clashes(doc, chosen)
+    _refuse_clashes(problems, chosen)
+    problems.raise_any()
     return tuple(chosen.items())
 
 
-def _refuse_clashes(doc, chosen: dict[str, str]) -> None:
+def _refuse_clashes(problems, chosen: dict[str, str]) -> None:
     """Two bindings live at once on one key: the user's choice would silently hide one."""
-    from hltl.grammar.errors import HltlError
-
     defaults = {k.id: k.keys for keys in _scopes().values() for k in keys}
     changed = {name for name, keys in chosen.items() if keys != defaults[name]}
     for scope, keys in _scopes().items():
@@ -86,5 +85,5 @@ def _refuse_clashes(doc, chosen: dict[str, str]) -> None:
                 other = owner.setdefault(key, k.id)
                 if other != k.id and (k.id in changed or other in changed):
                     mine = k.id if k.id in changed else other
-                    raise doc.error(HltlError, (mine,), f"'{key}' would do both '{other}' and '{k.id}' "
-                                                        f"on the {scope} screen; choose another key")
+                    problems.add((mine,), f"'{key}' would do both '{other}' and '{k.id}' on the {scope} "
+                                          "screen; choose another key")

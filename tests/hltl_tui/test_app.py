@@ -63,11 +63,14 @@ def test_a_keys_file_remaps_a_binding(tmp_path):
 
 
 BROKEN_KEYS = [
-    ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "did you mean 'editor.save'"]),
+    ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "unknown binding 'editor.sav' (did you mean "
+                                                "'editor.save'?)"]),
     ("editor.save: [ctrl+w\n", ["not valid YAML"]),
-    ("editor.save: 'ctrl w'\n", ["needs keys such as"]),
+    ("editor.save: 'ctrl w'\n", ['editor.save: must be keys such as', 'not "ctrl w"']),
     (None, ["keys.yaml: error: no such file"]),  # no file at all
-    ("editor.save: ctrl+zz\n", ["needs keys such as"]),
+    ("editor.save: ctrl+zz\n", ["must be keys such as"]),
+    ("editor.sav: ctrl+w\neditor.open: 7\n", ["keys.yaml:1:1: error: unknown binding 'editor.sav'",
+                                              "keys.yaml:2:14: error: editor.open: must be keys such as"]),
     ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["keys.yaml:2:1", "given twice"]),
     ("editor.save: &a [*a]\n", ["keys.yaml:1:", "cycle"]),
     ('l0: &l0 ["k", "k", "k", "k", "k", "k", "k", "k", "k", "k"]\n'
