@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import difflib
 import json
+from dataclasses import replace
 
 from hltl.grammar.errors import Diagnostic, HltlError
 from hltl.grammar.yamldoc import Path, YamlDoc, render_path
@@ -94,20 +95,17 @@ class Problems:
     def add_inner(self, path: Path, inner: Diagnostic) -> None:
         """A diagnostic about the text of the scalar at ``path`` (a formula), moved into the file."""
         moved = self.doc.inner_diagnostic(path, inner)
-        self.diagnostics.append(Diagnostic(_about(path, inner.message), moved.file,
-                                           moved.line, moved.column, moved.source_line))
+        self.diagnostics.append(replace(moved, message=_about(path, inner.message)))
 
-    def keys(self, mapping: dict, path: Path, allowed, *, required=(), what: dict | None = None) -> bool:
+    def keys(self, mapping: dict, path: Path, allowed, *, required=(), holds: dict | None = None) -> None:
         """Report each key of ``mapping`` not ``allowed`` (at the key) and each ``required`` one
-        missing (at the mapping; ``what`` says what a key holds); true when there was none."""
-        before = len(self.diagnostics)
+        missing (at the mapping; ``holds`` says what a key holds)."""
         for key in mapping:
             if key not in allowed:
                 self.add(path + (key,), unknown_key(key, allowed), key=True)
         for key in required:
             if key not in mapping:
-                self.add(path, missing_key(key, (what or {}).get(key, "")))
-        return len(self.diagnostics) == before
+                self.add(path, missing_key(key, (holds or {}).get(key, "")))
 
     def expect(self, path: Path, value, kind, what: str) -> bool:
         """Whether ``value`` (at ``path``) is a ``kind``; if not, say it must be ``what``."""
@@ -121,7 +119,7 @@ class Problems:
         """``value`` when it is a mapping (its keys checked), else None after saying so."""
         if not self.expect(path, value, dict, what):
             return None
-        self.keys(value, path, allowed, required=required, what=holds)
+        self.keys(value, path, allowed, required=required, holds=holds)
         return value
 
     def raise_any(self) -> None:

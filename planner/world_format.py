@@ -78,7 +78,7 @@ def read_world(doc: YamlDoc) -> World:
     data = doc.data
     if not problems.expect((), data, dict, "a mapping (name, grid, regions, actions)"):
         problems.raise_any()
-    problems.keys(data, (), _KEYS, required=("grid", "actions"), what=_HOLDS)
+    problems.keys(data, (), _KEYS, required=("grid", "actions"), holds=_HOLDS)
     rows = _rows(problems, data.get("grid"))
     actions = _action_model(problems, data)
     name, description = str(data.get("name", "world")), str(data.get("description", ""))
