@@ -16,7 +16,7 @@ The rules (Def. of H-LTL_f, plus what a file format needs):
 
 Directive lines (``@world office``) are checked here too: a known directive,
 given once, with a value.  What a world directive names is the planner's to
-resolve (``hltl.planner.vocabulary``).  Problems with an obvious repair carry it
+resolve (``hltl.planner.world_check``).  Problems with an obvious repair carry it
 (``Diagnostic.fixes``, made by :mod:`hltl.grammar.authoring.fixes`).
 """
 

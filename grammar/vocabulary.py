@@ -1,7 +1,7 @@
 """The words a spec may use: a world's propositions and what each one is.
 
 The language does not know worlds; the planner does, and builds a
-:class:`Vocabulary` from one (``hltl.planner.vocabulary.vocabulary``).  Everything
+:class:`Vocabulary` from one (``hltl.planner.world_check.vocabulary``).  Everything
 that asks "is this a known proposition, and what is it?" -- the checker,
 completion, the English readings, ``hltl pattern`` -- asks a Vocabulary, so a
 proposition is decided once.

@@ -87,12 +87,12 @@ def app_world(chosen: str | None, new_file: bool) -> str | None:
 
 
 def check(text: str, filename: str, world: str | None = None):
-    """``text`` checked against its ``@world``, else ``world`` (``hltl.planner.vocabulary.Checked``).
+    """``text`` checked against its ``@world``, else ``world`` (``hltl.planner.world_check.Checked``).
 
     The plan screen checks the text it is handed with the same call, so what the
     editor accepts can be planned, and the other way round.
     """
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     return check_spec_text(text, filename, fallback=world)
 

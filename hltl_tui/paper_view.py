@@ -5,7 +5,7 @@ from __future__ import annotations
 from rich.table import Table
 from rich.text import Text
 
-from hltl.planner.paper_tables import Figure, PaperTable
+from hltl.planner.bench.paper_tables import Figure, PaperTable
 
 __all__ = ["paper_table", "paper_tables", "figure_text"]
 

@@ -170,7 +170,7 @@ class PlanRequest:
         editor checks it against (one decision for both screens)."""
         from hltl.grammar.errors import Diagnostic, SpecError
         from hltl.planner import PlanningError, bundled_scenarios, load_scenario
-        from hltl.planner.vocabulary import check_spec_text
+        from hltl.planner.world_check import check_spec_text
 
         if self.source != EDITOR_SPEC:
             scenario = load_scenario(bundled_scenarios()[self.source])

@@ -80,10 +80,10 @@ def make_problem(world: World, spec, robots: tuple[Robot, ...]) -> Problem:
     """A checked problem; raises ``PlanningError`` naming the first bad proposition.
 
     Unknown propositions are told as the checker tells them (one vocabulary decides,
-    ``hltl.planner.vocabulary``), for specs that were not checked against this world.
+    ``hltl.planner.world_check``), for specs that were not checked against this world.
     """
     from hltl.grammar.check import did_you_mean
-    from hltl.planner.vocabulary import vocabulary
+    from hltl.planner.world_check import vocabulary
 
     words = vocabulary(world)
     unknown = words.unknown(spec.atoms)

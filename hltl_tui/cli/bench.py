@@ -1,10 +1,10 @@
 """``hltl bench KIND``: speed benchmarks (medians over repeats), rendered as a table or JSON.
 
-Kinds: ``automata`` (hltl.planner.automata.bench), ``plan`` (hltl.planner.bench; seeds = --repeat,
+Kinds: ``automata`` (hltl.planner.bench.automata), ``plan`` (hltl.planner.bench.plans; seeds = --repeat,
 --quick skips 30 robots), ``optimum`` (proven optima of scenarios 1-3 and 1'-3' with 2
-robots, 1-3 with 6, against the planner's costs; seeds = --repeat, --timeout per proof),
-``paper`` (planner.paper_tables: the paper's tables measured again, --table picks one),
-``scale`` (planner.scale: robots, tasks and floors past the paper's sizes; seeds = --repeat
+robots, 1-3 with 6, against the planner's costs, hltl.planner.bench.optimum; seeds = --repeat, --timeout per proof),
+``paper`` (hltl.planner.bench.paper_tables: the paper's tables measured again, --table picks one),
+``scale`` (hltl.planner.bench.scale: robots, tasks and floors past the paper's sizes; seeds = --repeat
 (3), --quick for CI, --jobs K processes or --dask ADDRESS, CSV and PNGs in --out).  Each kind is a function returning results with ``as_dict`` and
 ``ok``: target rows (``name``, ``median_s``, ``target_s``) or paper tables; add one to
 ``KINDS`` to extend.
@@ -30,26 +30,26 @@ def _progress(args):
 
 
 def _automata(args):
-    from hltl.planner.automata import bench
+    from hltl.planner.bench import automata
 
-    return bench.run(repeat=args.repeat, big_repeat=args.big_repeat, flat=not args.quick,
+    return automata.run(repeat=args.repeat, big_repeat=args.big_repeat, flat=not args.quick,
                      limit_s=args.limit, progress=_progress(args))
 
 
 def _plan(args):
-    from hltl.planner import bench
+    from hltl.planner.bench import plans
 
-    return bench.target_results(seeds=range(args.repeat), quick=args.quick, progress=_progress(args))
+    return plans.target_results(seeds=range(args.repeat), quick=args.quick, progress=_progress(args))
 
 
 def _optimum(args):
-    from hltl.planner import bench
+    from hltl.planner.bench import plans
 
-    return bench.optimum_results(seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
+    return plans.optimum_results(seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
 
 
 def _paper(args):
-    from hltl.planner.paper_tables import TABLES
+    from hltl.planner.bench.paper_tables import TABLES
 
     names = PAPER_TABLES if args.table == "all" else (args.table,)
     return [TABLES[name](seeds=range(args.repeat), timeout=args.timeout, progress=_progress(args))
@@ -59,7 +59,7 @@ def _paper(args):
 def _scale(args):
     from pathlib import Path
 
-    from hltl.planner import scale
+    from hltl.planner.bench import scale
 
     def progress(done: int, total: int, result) -> None:
         _progress(args)(f"{done}/{total} {result.sweep}: {result.world}, {result.robots} robots, "
@@ -128,7 +128,7 @@ def _has_distributed() -> bool:
 
 
 def _scale_report(report) -> None:
-    from hltl.planner.scale import PLURAL
+    from hltl.planner.bench.scale import PLURAL
 
     _table(report.rows)
     for fit in report.growth:

@@ -1,7 +1,7 @@
 """``hltl check FILE...``: validate specs; report levels, leaves and lengths; semantic warnings; apply quick fixes.
 
 A file is checked against the world ``--world`` gives, else the one its ``@world``
-line names (``hltl.planner.vocabulary`` decides, as for the editor and ``hltl plan``).
+line names (``hltl.planner.world_check`` decides, as for the editor and ``hltl plan``).
 ``--fix`` prints, per file, the unified diff of the first fix of each problem (fixes
 that overlap are applied one at a time, checking again in between); ``--write``
 writes the fixed text.  Exit 0 when every (fixed) text checks, 1 otherwise.
@@ -73,7 +73,7 @@ def run(args) -> int:
 
 def _checker(path: str, args):
     """``text -> Checked`` for one file, with the world the command line gives (if any)."""
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     names = vocabulary_of(args)
     return lambda text: check_spec_text(text, path, world=getattr(args, "world", None), names=names)

@@ -46,7 +46,7 @@ def world_named(value: str | None):
     """The world ``value`` names on the command line, as ``hltl check --world`` reads it."""
     if not value:
         return None
-    from hltl.planner.vocabulary import choose_world
+    from hltl.planner.world_check import choose_world
 
     return choose_world("", "<command line>", world=value).world
 
@@ -56,7 +56,7 @@ def vocabulary_named(value: str | None):
     world = world_named(value)
     if world is None:
         return None
-    from hltl.planner.vocabulary import vocabulary
+    from hltl.planner.world_check import vocabulary
 
     return vocabulary(world)
 
@@ -89,7 +89,7 @@ def read_spec(path: str, world: str | None = None):
     else its ``@world`` line; what ``hltl check`` refuses is refused here too."""
     from hltl.grammar import SpecError
     from hltl.grammar.textfile import read_text
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     checked = check_spec_text(read_text(path), str(path), world=world)
     if not checked.ok:

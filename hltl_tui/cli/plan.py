@@ -117,7 +117,7 @@ def _spec_on_world(path: str, given: str | None):
     """The world and the spec checked against it, as the editor and the plan screen decide."""
     from hltl.grammar.errors import SpecError
     from hltl.grammar.textfile import read_text
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     checked = check_spec_text(read_text(path), path, world=given)
     if not checked.ok:

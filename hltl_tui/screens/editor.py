@@ -48,7 +48,7 @@ MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
 class TextChecked(Message):
-    """The check of the text of ``generation`` (``hltl.planner.vocabulary.Checked``), the text itself,
+    """The check of the text of ``generation`` (``hltl.planner.world_check.Checked``), the text itself,
     and the English reading of each spec (name -> text) when it checks."""
 
     def __init__(self, generation: int, text: str, checked, rows, seconds: float, readings=None):
@@ -103,7 +103,7 @@ class EditorScreen(MeaningAids, Screen):
         self.analysed_text: str | None = None
         self.rows = ()
         self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
-        self.choice = None  # the world the shown check used (planner.vocabulary.WorldChoice)
+        self.choice = None  # the world the shown check used (planner.world_check.WorldChoice)
         self.readings: dict[str, str] = {}  # spec -> English, for the text last checked
         self._scheduled_text: str | None = None
         self._pause_timer = None
@@ -490,7 +490,7 @@ class EditorScreen(MeaningAids, Screen):
 
     def _completions(self, explicit: bool = False):
         from hltl.grammar.authoring.completion import complete
-        from hltl.planner.vocabulary import bundled_world_names
+        from hltl.planner.world_check import bundled_world_names
 
         return complete(self.source.text, self.source.cursor_location, self.vocabulary, explicit=explicit,
                         worlds=bundled_world_names())
@@ -627,7 +627,7 @@ class EditorScreen(MeaningAids, Screen):
 
     def _world_chosen(self, answer: str | None) -> None:
         from hltl.grammar import HltlError
-        from hltl.planner.vocabulary import choose_world
+        from hltl.planner.world_check import choose_world
 
         if not answer:
             return

@@ -6,7 +6,7 @@ would carry it) and every other leaf reads the empty letter, as in the paper's o
 
 1. *whole leaves*: a move works on one leaf along its own least example until it completes
    (or idles one instant); A* on the instants, guided by a lower bound on the instants the
-   root still needs (``bound``).  Runs of hierarchies whose parents order or combine complete
+   root still needs (``root_bound``).  Runs of hierarchies whose parents order or combine complete
    children are found here at once;
 2. *single instants*, breadth first, when whole leaves do not reach the root (a parent that
    needs two children to finish on neighbouring instants, say).  This search is complete:
@@ -29,7 +29,7 @@ from hltl.grammar.spec import Spec
 from hltl.planner.errors import PlanningError
 from hltl.planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
 from hltl.planner.reasoning.alphabet import letter_key, own_letters
-from hltl.planner.reasoning.bound import INF, RootBound
+from hltl.planner.reasoning.root_bound import INF, RootBound
 from hltl.planner.reasoning.examples import Example, Step
 from hltl.planner.reasoning.limits import Check, Limits, Undecided
 from hltl.planner.transition import Letters, world_letters

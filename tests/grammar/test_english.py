@@ -32,7 +32,7 @@ def study_formulas():
 
 @pytest.mark.parametrize("path", SPECS, ids=lambda p: p.stem)
 def test_every_bundled_spec_reads_as_written_by_hand(path):
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     checked = check_spec_text(path.read_text(encoding="utf-8"), str(path))
     found = {r.spec: r.english for r in read_spec(checked.analysis.spec, checked.choice.vocabulary)}

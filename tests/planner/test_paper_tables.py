@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from hltl.planner import paper_tables as pt
+from hltl.planner.bench import paper_tables as pt
 from hltl.planner.planning import PlanOptions, plan
 from hltl.planner.problem import make_problem
 from hltl.planner.scenario import bundled_scenarios, load_scenario

@@ -277,7 +277,7 @@ def test_a_star_with_the_bound_proves_the_office_optimum_worked_out_by_hand(name
 
 
 def test_bench_optimum_proves_each_seed_and_measures_the_planner_against_it():
-    from hltl.planner.bench import optimum_results
+    from hltl.planner.bench.plans import optimum_results
     from tests.planner.office_by_hand import scenario1_optimum
 
     (row,) = optimum_results([("scenario1", 2)], seeds=range(2), timeout=60)

@@ -182,7 +182,7 @@ def test_the_root_bound_never_exceeds_a_run_found(name):
 
 
 def test_the_root_bound_drops_a_hierarchy_that_cannot_complete():
-    from hltl.planner.reasoning.bound import INF
+    from hltl.planner.reasoning.root_bound import INF
     from hltl.planner.reasoning.limits import Check
     from hltl.planner.reasoning.runs import _Runs
 

@@ -9,7 +9,7 @@ import pytest
 
 from hltl.grammar import load_spec
 from hltl.planner import bundled_world
-from hltl.planner.scale import Trial, office_tasks, report, run_trials, trials
+from hltl.planner.bench.scale import Trial, office_tasks, report, run_trials, trials
 
 SMALL = [Trial("tasks", "office", "tasks", 3, 4, 0), Trial("tasks", "office", "tasks", 6, 4, 1),
          Trial("robots", "office", "scenario1", 2, 3, 0)]

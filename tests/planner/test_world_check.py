@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from hltl.grammar.errors import HltlError
-from hltl.planner.vocabulary import bundled_world_names, check_spec_text, choose_world, vocabulary
+from hltl.planner.world_check import bundled_world_names, check_spec_text, choose_world, vocabulary
 from hltl.planner.world_format import bundled_world
 from tests.conftest import ROOT
 

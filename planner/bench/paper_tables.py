@@ -20,7 +20,7 @@ import statistics
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 
-from hltl.planner.bench import BenchRun, run_scenario
+from hltl.planner.bench.plans import BenchRun, run_scenario
 from hltl.planner.planning import PlanOptions, parse_heuristics
 from hltl.planner.scenario import Scenario, bundled_scenarios, load_scenario
 

@@ -182,8 +182,8 @@ OPTIMUM_CASES = tuple((name, 2) for name in ("scenario1", "scenario1_seq", "scen
 def optimum_results(cases=OPTIMUM_CASES, *, seeds=range(5), timeout: float = 60.0,
                     progress=None) -> list[TargetResult]:
     """Per scenario and team size: the optimum proven for every seed within ``timeout``
-    (``hltl.planner.optimum``), the planner's mean cost against it, and any gap left."""
-    from hltl.planner.optimum import prove_optimum
+    (``hltl.planner.bench.optimum``), the planner's mean cost against it, and any gap left."""
+    from hltl.planner.bench.optimum import prove_optimum
 
     files = bundled_scenarios()
     out = []

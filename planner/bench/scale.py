@@ -308,7 +308,7 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
 
 @dataclass(frozen=True)
 class ScaleReport:
-    rows: tuple            # planner.bench.TargetResult per sweep and size
+    rows: tuple            # bench.plans.TargetResult per sweep and size
     growth: tuple[dict, ...]
     csv: str
     plots: tuple[str, ...]
@@ -326,7 +326,7 @@ class ScaleReport:
 def report(results: list[TrialResult], out: Path) -> ScaleReport:
     """Rows (median time per size, the issue's targets where it sets one), the fitted growth,
     and the CSV and PNG files written to ``out``."""
-    from hltl.planner.bench import TargetResult
+    from hltl.planner.bench.plans import TargetResult
 
     out.mkdir(parents=True, exist_ok=True)
     rows = []
