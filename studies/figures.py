@@ -1,10 +1,12 @@
-"""The paper's two figures from an analysis report, as PNG files (matplotlib, Agg backend).
+"""The paper's two figures from an analysis report, as PNG files (matplotlib).
 
 - ``preferences.png``: the count of preferences per task (standard vs hierarchical);
 - ``objective.png``: accuracy and mean response time per task, by formalism.
 
-matplotlib is imported inside the functions, so importing this module is cheap.  Each file
-is written whole (beside its place, then renamed), so a crash never leaves half a figure.
+matplotlib is imported inside the functions, so importing this module is cheap.  The figures
+are ``matplotlib.figure.Figure`` objects, never pyplot's: they need no backend (and so never
+switch the one a face chose) and hold no global state to close.  Each file is written whole
+(beside its place, then renamed), so a crash never leaves half a figure.
 """
 
 from __future__ import annotations
@@ -22,13 +24,10 @@ COLOURS = {"standard": "#8c8c8c", "hierarchical": "#1f77b4"}
 LABELS = {"standard": "standard LTL$_f$", "hierarchical": "H-LTL$_f$"}
 
 
-def _pyplot():
-    import matplotlib
+def _figure(**options):
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg", force=True)
-    import matplotlib.pyplot as plt
-
-    return plt
+    return Figure(**options)
 
 
 def figure_paths(directory: str | Path) -> tuple[Path, Path]:
@@ -43,10 +42,9 @@ def write_figures(report: dict, directory: str | Path) -> list[Path]:
     return [preference_figure(report, preferences), objective_figure(report, objective)]
 
 
-def _save(plt, figure, path: str | Path) -> Path:
+def _save(figure, path: str | Path) -> Path:
     out = io.BytesIO()
     figure.savefig(out, dpi=150, format="png")
-    plt.close(figure)
     write_whole(path, out.getvalue())
     return Path(path)
 
@@ -75,20 +73,19 @@ def _legend(figure, axis) -> None:
 
 
 def preference_figure(report: dict, path: str | Path) -> Path:
-    plt = _pyplot()
     rows = [r for r in report["per_task"] if r["kind"] == "preference"]
     tasks = [r["task"] for r in rows]
     counts = {form: [r["counts"][form] for r in rows] for form in ("standard", "hierarchical")}
-    figure, axis = plt.subplots(figsize=(7, 3.8), layout="constrained")
+    figure = _figure(figsize=(7, 3.8), layout="constrained")
+    axis = figure.subplots()
     _bars(axis, tasks, counts, "participants preferring", "{:.0f}")
     axis.set_title(f"Preferences per task ({report['valid_participants']} valid participants)", fontsize=10)
     axis.yaxis.get_major_locator().set_params(integer=True)
     _legend(figure, axis)
-    return _save(plt, figure, path)
+    return _save(figure, path)
 
 
 def objective_figure(report: dict, path: str | Path) -> Path:
-    plt = _pyplot()
     rows = [r for r in report["per_task"] if r["kind"] == "choice"]
     tasks = sorted({r["task"] for r in rows}, key=[r["task"] for r in rows].index)
     by = {(r["task"], r["form"]): r for r in rows}
@@ -96,7 +93,8 @@ def objective_figure(report: dict, path: str | Path) -> Path:
     def column(key: str, form: str) -> list:
         return [by.get((t, form), {}).get(key) for t in tasks]
 
-    figure, (left, right) = plt.subplots(1, 2, figsize=(9, 3.8), layout="constrained")
+    figure = _figure(figsize=(9, 3.8), layout="constrained")
+    left, right = figure.subplots(1, 2)
     _bars(left, tasks, {f: column("accuracy", f) for f in ("standard", "hierarchical")},
           "accuracy (%)", "{:.0f}")
     left.set_title("Accuracy per task", fontsize=10)
@@ -104,4 +102,4 @@ def objective_figure(report: dict, path: str | Path) -> Path:
           "mean response time (s)", "{:.1f}")
     right.set_title("Response time per task", fontsize=10)
     _legend(figure, left)
-    return _save(plt, figure, path)
+    return _save(figure, path)

@@ -272,11 +272,9 @@ def fit_growth(results: list[TrialResult], sweep: str) -> dict | None:
 
 
 def plot(results: list[TrialResult], out: Path) -> list[Path]:
-    """One PNG per sweep: runtime, expanded nodes, peak memory and cost against its size."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    """One PNG per sweep: runtime, expanded nodes, peak memory and cost against its size
+    (a ``Figure`` of its own, not pyplot's, so no backend is chosen or switched here)."""
+    from matplotlib.figure import Figure
 
     paths = []
     for sweep, (_, label) in SWEEP_AXIS.items():
@@ -284,7 +282,8 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
         if not points:
             continue
         sizes = [size for size, _ in points]
-        figure, axes = plt.subplots(2, 2, figsize=(9, 6.5))
+        figure = Figure(figsize=(9, 6.5))
+        axes = figure.subplots(2, 2)
         for ax, (key, title) in zip(axes.flat, [("runtime_s", "runtime (s, median)"),
                                                 ("expanded", "expanded nodes (median)"),
                                                 ("peak_mb", "peak memory (MB, median)"),
@@ -299,7 +298,6 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
         figure.tight_layout()
         path = out / f"scale_{sweep}.png"
         figure.savefig(path, dpi=100)
-        plt.close(figure)
         paths.append(path)
     return paths
 
