@@ -10,18 +10,12 @@
 
 The search never imports a face; results are dataclasses (``PlanResult``,
 ``Plan``) and user errors are ``HltlError`` subclasses (``WorldError``,
-``ScenarioError``, ``PlanningError``).
+``ScenarioError``, ``PlanningError``).  Importing this package imports none of its modules:
+each name above is imported when first used, so ``import hltl.planner.automata`` loads the
+engine alone.  The experiments (``hltl bench``) are :mod:`hltl.planner.bench`.
 """
 
-from hltl.planner.errors import PlanningError, ScenarioError, WorldError
-from hltl.planner.plan import Plan, PlanResult, RobotStep, result_json
-from hltl.planner.planning import PlanOptions, parse_heuristics, plan
-from hltl.planner.problem import Problem, Robot, make_problem, robots_at
-from hltl.planner.scenario import Scenario, bundled_scenarios, load_scenario
-from hltl.planner.heuristics import DEFAULT as HEURISTICS
-from hltl.planner.verify import verify_plan
-from hltl.planner.world import World
-from hltl.planner.world_format import bundled_world, load_world, parse_world
+from hltl.grammar.lazy import export_lazily
 
 __all__ = [
     "PlanningError", "ScenarioError", "WorldError", "Plan", "PlanResult", "RobotStep",
@@ -29,3 +23,14 @@ __all__ = [
     "robots_at", "Scenario", "bundled_scenarios", "load_scenario", "HEURISTICS", "verify_plan",
     "World", "bundled_world", "load_world", "parse_world",
 ]
+export_lazily(__name__, {
+    "errors": ("PlanningError", "ScenarioError", "WorldError"),
+    "plan": ("Plan", "PlanResult", "RobotStep", "result_json"),
+    "planning": ("PlanOptions", "parse_heuristics", "plan"),
+    "problem": ("Problem", "Robot", "make_problem", "robots_at"),
+    "scenario": ("Scenario", "bundled_scenarios", "load_scenario"),
+    "settings": ("HEURISTICS",),
+    "verify": ("verify_plan",),
+    "world": ("World",),
+    "world_format": ("bundled_world", "load_world", "parse_world"),
+})

@@ -12,7 +12,10 @@ by :mod:`hltl.studies.db_postgres`.
 7
 """
 
-from hltl.studies.model import Item, Page, Study, StudyError
-from hltl.studies.schema import bundled_study, load_study
+from hltl.grammar.lazy import export_lazily
 
 __all__ = ["Item", "Page", "Study", "StudyError", "bundled_study", "load_study"]
+export_lazily(__name__, {
+    "model": ("Item", "Page", "Study", "StudyError"),
+    "schema": ("bundled_study", "load_study"),
+})

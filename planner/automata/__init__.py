@@ -13,12 +13,16 @@ Modules, one job each: ``terms`` (state formulas), ``mtbdd`` (symbolic
 transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
 ``compile`` (entry point, compositional path), ``dfa`` (the symbolic DFA),
 ``letters`` and ``decompose`` (explicit alphabet, decomposition sets, progress),
-``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals), ``bench``.
+``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals); its benchmark is
+``hltl.planner.bench.automata``.  The names above are imported when first used.
 """
 
-from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
-from hltl.planner.automata.dfa import DFA, SINK, Sizes
-from hltl.planner.automata.letters import LetterDFA
-from hltl.planner.automata.limits import AutomatonTooLarge
+from hltl.grammar.lazy import export_lazily
 
 __all__ = ["ltlf_to_dfa", "clear_cache", "DFA", "LetterDFA", "AutomatonTooLarge", "Sizes", "SINK"]
+export_lazily(__name__, {
+    "compile": ("ltlf_to_dfa", "clear_cache"),
+    "dfa": ("DFA", "Sizes", "SINK"),
+    "letters": ("LetterDFA",),
+    "limits": ("AutomatonTooLarge",),
+})

@@ -12,13 +12,17 @@ ask from a worker thread while a person types:
 
 Shared pieces: ``limits`` (budgets, :class:`Undecided`, :class:`Cancelled`), ``alphabet``
 (letter order, letters of a world), ``traces`` (searching products of automata on the fly),
-``bound`` (how many instants a hierarchy's root still needs, to guide runs).
+``root_bound`` (how many instants a hierarchy's root still needs, to guide runs).  The names
+above are imported when first used.
 """
 
-from hltl.planner.reasoning.equivalence import Equivalence, equivalence
-from hltl.planner.reasoning.examples import Example, Step, example
-from hltl.planner.reasoning.limits import Cancelled, Limits, Undecided
-from hltl.planner.reasoning.runs import hierarchy_example, subtree
+from hltl.grammar.lazy import export_lazily
 
 __all__ = ["Limits", "Undecided", "Cancelled", "Example", "Step", "example", "hierarchy_example",
            "subtree", "Equivalence", "equivalence"]
+export_lazily(__name__, {
+    "limits": ("Limits", "Undecided", "Cancelled"),
+    "examples": ("Example", "Step", "example"),
+    "runs": ("hierarchy_example", "subtree"),
+    "equivalence": ("Equivalence", "equivalence"),
+})
