@@ -4,7 +4,8 @@ Each subcommand lives in its own module of this package, exposing ``SUMMARY`` (i
 line in ``hltl --help``), ``DETAILS`` (its own help's description), ``arguments(parser)``
 and ``run(args)`` (a command group such as ``study`` sets a handler per subcommand
 instead); :func:`build_parser` makes the parsers.  A module imports what it needs
-(lark, networkx, pandas, textual...) inside its handler, so ``hltl check`` starts fast.
+(lark, networkx, pandas, textual...) inside its handler, so ``hltl --help`` and ``hltl check``
+start fast (tests/test_architecture.py checks that no textual is loaded).
 
 Exit codes: 0 success, 1 errors in the input, 2 usage errors.
 """

@@ -8,7 +8,6 @@
 
 from __future__ import annotations
 
-from hltl.grammar.check import load_spec_file
 from hltl.tui.cli.common import (EXIT_INPUT, EXIT_OK, file_or_formula, positive_int,
                                  positive_seconds, print_json)
 
@@ -46,6 +45,7 @@ def _exporting(args) -> bool:
 def _targets(args) -> dict:
     """Name -> formula to compile (one entry unless a whole spec's table is wanted)."""
     from hltl.grammar import Diagnostic, HltlError, parse_formula
+    from hltl.grammar.check import load_spec_file
 
     if args.formula is not None:
         return {"formula": parse_formula(args.formula)}

@@ -7,7 +7,6 @@ over the limit shows as "> N states" with the time spent.
 
 from __future__ import annotations
 
-from hltl.grammar.check import load_spec_file
 from hltl.tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
 
 
@@ -27,6 +26,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from hltl.grammar.check import load_spec_file
     from hltl.planner.automata.sizes import compare
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1

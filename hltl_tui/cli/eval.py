@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from hltl.grammar.check import load_spec_file
 from hltl.grammar.textfile import read_text
 from hltl.tui.cli.common import EXIT_OK, print_json
 
@@ -21,6 +20,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from hltl.grammar.check import load_spec_file
     from hltl.grammar.semantics import output_words
     from hltl.grammar.trace_file import read_trace
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from hltl.grammar.check import load_spec_file
 from hltl.tui.cli.common import EXIT_OK
 
 
@@ -20,6 +19,7 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from hltl.grammar.check import load_spec_file
     from hltl.grammar.flatten import flatten
 
     spec = load_spec_file(args.file)
