@@ -29,9 +29,9 @@ def export_lazily(package: str, homes: Mapping[str, Iterable[str]]) -> None:
     re-exports either: the name stays the function.
     """
     module = sys.modules[package]
-    module.__class__ = _Face
     module.__dict__["_lazy_homes"] = {name: f"{package}.{home}" for home, names in homes.items()
                                       for name in names}
+    module.__class__ = _Face
 
 
 class _Face(types.ModuleType):
