@@ -1,4 +1,4 @@
-"""The editor's reasoning aids (issue 12): what the text means, answered from the automata.
+"""The editor's reasoning aids: what the text means, answered from the automata, not guessed from its syntax.
 
 - semantic warnings (``hltl.planner.reasoning.lint``) with the checker's problems, underlined;
 - the example run of the spec under the cursor as a timeline, F9 for its counter-example;

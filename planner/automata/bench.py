@@ -1,10 +1,12 @@
 """Automata benchmarks: medians of cold builds over the bundled sample specs.
 
-Measured against the targets of issue 3: every formula of a hierarchical
-sample spec under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms,
-flat scenarios 1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s,
-flat 1∧2∧3 built (issue 14: under 10 minutes; 126,480 states) or stopped cleanly at the
-limit.  Each repeat starts cold (``clear_cache``).  Returns data; the CLI renders it.
+Measured against the engine's speed targets (what keeps the editor's live checks
+and the planner's start interactive): every formula of a hierarchical sample spec
+under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms, flat scenarios
+1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s, flat 1∧2∧3 built
+(126,480 states, under 10 minutes: the largest sample must finish) or stopped
+cleanly at the limit.  Each repeat starts cold (``clear_cache``).  Returns data;
+the CLI renders it.
 """
 
 from __future__ import annotations

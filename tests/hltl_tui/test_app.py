@@ -214,7 +214,7 @@ def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_th
 
 
 def test_the_editors_help_says_how_to_leave_the_text_and_those_keys_do_it(tmp_path):
-    """The ways out of the editor (Escape, shift+tab) were undocumented (issue 15, found 11)."""
+    """The ways out of the editor (Escape, shift+tab) are in its help, and they work: a key nobody can find is no way out."""
     spec = small_spec(tmp_path)
     found = {}
 

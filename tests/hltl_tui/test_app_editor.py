@@ -78,7 +78,7 @@ def test_opening_a_sample_shows_its_hierarchy_sizes_and_flat_comparison():
         seen["title"] = app.screen.sub_title
 
     drive(Launch(spec=str(SCENARIO1), world="office"), steps)
-    # Sizes from issue 3's table: scenario 1 is 15 states / 43 transitions over its formulas.
+    # The engine's reference sizes (docs/automata.md): scenario 1 is 15 states / 43 transitions.
     assert seen["rows"]["total"][1] == "15 / 43"
     assert set(seen["rows"]) == {"phi1_1", "phi2_1", "phi2_2", "total"}
     assert seen["root"].startswith("phi1_1  L1 · composite")

@@ -1,4 +1,5 @@
-"""The editor's conventions (issue 15): find, go to line, comment toggle, each one undo."""
+"""The editor's conventions (the keys other editors taught people): find, go to line, comment
+toggle, each one undo."""
 
 from __future__ import annotations
 

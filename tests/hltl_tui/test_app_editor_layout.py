@@ -1,4 +1,4 @@
-"""The editor at every terminal size (issue 15, round 2): the sizes table, the problems panel,
+"""The editor at every terminal size (nothing cut off or overlapping from 80x24 up): the sizes table, the problems panel,
 the comparison panel, the footer, and the snapshots of scenario123."""
 
 from __future__ import annotations

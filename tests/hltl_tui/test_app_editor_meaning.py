@@ -1,4 +1,4 @@
-"""The editor's reasoning aids (issue 12) as a person uses them: the example run of the spec
+"""The editor's reasoning aids (answers from the automata) as a person uses them: the example run of the spec
 under the cursor, semantic warnings with the problems, comparisons, hierarchize."""
 
 from __future__ import annotations

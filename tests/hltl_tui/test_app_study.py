@@ -614,8 +614,9 @@ def test_mid_session_the_researcher_keys_do_nothing_and_quitting_needs_the_passp
 
 
 def test_after_declining_a_participant_reaches_no_results_and_no_other_code(tmp_path):
-    """Issue 17 item 10: after 'I do not agree' ctrl+t showed every result, F1/F2 worked, and
-    the start panel listed the other unfinished codes, one of which ctrl+r resumed."""
+    """A participant who declines reaches nothing of the researcher's: the researcher's keys
+    (ctrl+t, F1, F2, ctrl+r...) leave the finish page as it is, and it names no other code and no
+    result; the researcher, handed the screen back, sees the unfinished codes again."""
     launch = launch_for(tmp_path)
     study = load_study(STUDY)
     with Store(launch.store) as store:
@@ -840,7 +841,8 @@ def test_declining_after_some_answers_says_how_many_stay_recorded(tmp_path):
 
 
 def test_leaving_on_the_last_page_completes_the_session(tmp_path):
-    """Issue 17 item 6: the last answer completes the session; the last page may go unread."""
+    """The last answer completes the session, so a participant who leaves on the last page
+    (which may go unread) still counts as finished."""
     launch = launch_for(tmp_path)
 
     async def steps(app, screen, pilot):
@@ -904,7 +906,8 @@ def test_a_study_loader_that_crashes_leaves_no_loading_note_and_reload_works(tmp
 
 
 def test_the_results_tab_shows_how_the_study_stands_and_follows_it_while_it_runs(tmp_path, monkeypatch):
-    """Issue 13: the figures of hltl study status, refreshed while participants run elsewhere."""
+    """The results tab shows the figures of hltl study status, refreshed while participants run
+    elsewhere, so the researcher needs no second terminal."""
     from hltl.tui.screens import study as study_module
 
     monkeypatch.setattr(study_module, "RESULTS_EVERY", 0.2)

@@ -1,5 +1,5 @@
-"""The study screens at every terminal size (issue 15, the last round): the researcher's start
-panel (found 10), the footer, the results tab, the participant's item, and the snapshots of a
+"""The study screens at every terminal size (nothing cut off or overlapping from 80x24 up): the
+researcher's start panel, the footer, the results tab, the participant's item, and the snapshots of a
 study item at 80x24, 120x36 and 200x50 and of the start panel at 80x24."""
 
 from __future__ import annotations

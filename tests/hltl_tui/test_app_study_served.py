@@ -1,7 +1,7 @@
 """The app one visitor of a served study gets (``hltl.tui.participant_app``), driven with pilot:
-the participant's screen and nothing else, from the door to the finish page (issue 13: the
-quit question named the researcher's file, and on the finish page ctrl+t, F1 and F2 opened
-researcher screens)."""
+the participant's screen and nothing else, from the door to the finish page (a visitor never
+sees the researcher's file or screens: not in the quit question, not through ctrl+t, F1 or F2
+on the finish page)."""
 
 from __future__ import annotations
 

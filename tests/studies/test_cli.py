@@ -257,7 +257,7 @@ def test_declining_after_some_answers_says_they_stay_recorded(tmp_path):
     assert "declined" in result.stdout and "the 2 answers given before stay in the database" in result.stdout
 
 
-# --- command-line values and messages (issue 17) -----------------------------------------------
+# --- command-line values and messages: a bad value gets one line naming it ----------------------
 
 
 @pytest.mark.parametrize("args, words", [
@@ -317,7 +317,7 @@ def test_bytes_that_are_not_utf8_are_reported_at_their_line_and_column(tmp_path,
     _no_traceback(result)
 
 
-# --- status and copy (issue 13) -----------------------------------------------------------------
+# --- status and copy: what a running study looks like -------------------------------------------
 
 
 def test_status_json_counts_sessions_and_participants(tmp_path, answers_file):

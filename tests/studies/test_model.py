@@ -218,7 +218,7 @@ def test_the_example_in_the_docs_is_a_valid_study():
     assert [i.kind for i in study.items] == ["preference", "choice", "choice", "trace", "attention"]
 
 
-# --- what a study file must not get past (issue 17) ---------------------------------------------
+# --- what a study file must not get past: it fails at load, not mid-session ---------------------
 
 
 @pytest.mark.parametrize("limit", [".nan", ".inf", "-.inf", "0", "-3", "1e400"])
@@ -273,7 +273,7 @@ def test_a_choice_form_id_used_twice_points_at_the_second_entry():
     assert [e.line for e in errors] == [20] and "'obj.standard'" in errors[0].message
 
 
-# --- the study section's notation and completion (issue 13) ---------------------------------------
+# --- the study section's notation and completion, as the editor offers them ---------------------
 
 
 def test_notation_and_completion_are_read_from_the_study_section():
