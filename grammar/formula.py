@@ -271,16 +271,7 @@ def conjoin(parts: tuple[Formula, ...]) -> Formula:
     return And(tuple(parts))
 
 
-def disjoin(parts: tuple[Formula, ...]) -> Formula:
-    """The disjunction of ``parts``: FALSE for none, the part itself for one."""
-    if not parts:
-        return FALSE
-    if len(parts) == 1:
-        return parts[0]
-    return Or(tuple(parts))
-
-
-__all__ += ["conjoin", "disjoin"]
+__all__ += ["conjoin"]
 
 
 def rebuild(node: Formula, children: tuple[Formula, ...]) -> Formula:

@@ -81,9 +81,6 @@ class Vocabulary:
         found = self._by_name.get(name)
         return found.detail if found else ""
 
-    def of_kind(self, kind: str) -> tuple[str, ...]:
-        return tuple(p.name for p in self.propositions if p.kind == kind)
-
     def unknown(self, names: Iterable[str]) -> tuple[str, ...]:
         """The names this world does not have, sorted."""
         return tuple(sorted(set(names) - self.names))

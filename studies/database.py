@@ -175,10 +175,6 @@ class Database:
                 raise
             raise ours from None
 
-    def unavailable(self, error: Exception) -> StoreUnavailable:
-        return StoreUnavailable(Diagnostic(f"the database cannot do this now: {error}".strip(),
-                                           shown_target(self.target)))
-
     def not_ours(self, why: str) -> StudyError:
         return StudyError(Diagnostic(f"not a study database ({why})", shown_target(self.target)))
 

@@ -229,9 +229,6 @@ class Store:
     def has_session(self, code: str) -> bool:
         return self.db.one("SELECT 1 AS found FROM sessions WHERE participant = ?", (code,)) is not None
 
-    def study_source(self, sha256: str) -> str:
-        return self.db.one("SELECT source FROM studies WHERE sha256 = ?", (sha256,))["source"]
-
     def finish(self, record: SessionRecord, status: str = "completed") -> None:
         """Mark the session ended (if its last answer did not already) and let its claim go."""
         with self.db.transaction():

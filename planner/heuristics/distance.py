@@ -54,21 +54,15 @@ class DistanceToGo(Estimate):
     def __call__(self, node: Node) -> float:
         return self._value(node)
 
-    def estimate(self, leaf: int, q: int, robots: tuple[int, ...], also: int | None = None) -> int:
-        """The nearest robot's relaxed cost to complete ``leaf`` from ``q``; ``also``: a cell
-        where some robot will be (see :meth:`end_cell`), counted as a robot's cell too."""
-        return self._nearest(leaf, q, self.cells(robots), also)
-
     def cells(self, robots: tuple[int, ...]) -> tuple[int, ...]:
         """The robots' cells (as cell indices)."""
         if self._shared is not None:
             return tuple(map(self._shared.__getitem__, robots))
         return tuple(cells[s] for cells, s in zip(self.cell_of, robots))
 
-    def _nearest(self, leaf: int, q: int, cells: tuple[int, ...], also: int | None) -> int:
-        row = self.completion(leaf).cost[q]
-        best = min(map(row.__getitem__, cells))
-        return best if also is None else min(best, row[also])
+    def _nearest(self, leaf: int, q: int, cells: tuple[int, ...]) -> int:
+        """The relaxed cost to complete ``leaf`` from ``q`` for the robot nearest to it."""
+        return min(map(self.completion(leaf).cost[q].__getitem__, cells))
 
     def end_cell(self, leaf: int, q: int, robot: int, state: int) -> int | None:
         """Where ``robot`` in ``state`` ends ``leaf`` from ``q`` on its cheapest way (None: never)."""
@@ -119,7 +113,7 @@ class DistanceToGo(Estimate):
             if done >> i & 1:
                 return 0
             if i < num_leaves:
-                return 0 if done & lineage[i] else self._nearest(i, qs[i], cells, None)
+                return 0 if done & lineage[i] else self._nearest(i, qs[i], cells)
             kids = specs[i].children
             return min((sum(ahead(kids[b]) for b in bits) for bits in sufficient[i][qs[i]]), default=0)
 
