@@ -48,11 +48,10 @@ class DistanceToGo(Estimate):
         self._tables: dict[int, Completion] = {}
         self._idle: dict[tuple[int, ...], dict] = {}  # the other robots' cells -> their nearest per (leaf, q)
         plain = all(len(options) <= 1 for per_state in self.sufficient.values() for options in per_state)
-        self._value = self._summed if plain else self._through_tree
-        self.__call__ = self._value  # what build() picks up: one call less per node
+        self.cost_to_go = self._summed if plain else self._through_tree  # chosen once per task
 
     def __call__(self, node: Node) -> float:
-        return self._value(node)
+        return self.cost_to_go(node)
 
     def cells(self, robots: tuple[int, ...]) -> tuple[int, ...]:
         """The robots' cells (as cell indices)."""
