@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import threading
 import weakref
-from typing import ClassVar, Iterator
+from typing import Iterator
 
 __all__ = [
     "Formula", "Constant", "TrueF", "FalseF", "Last", "Atom", "Unary", "Not",
@@ -45,10 +45,9 @@ class _Interned(type):
 
 
 class Formula(metaclass=_Interned):
-    """Base of all formula nodes; subclasses define ``SYMBOL`` and operands."""
+    """Base of all formula nodes; subclasses define their operands (spellings are the grammar's)."""
 
     __slots__ = ("__weakref__",)
-    SYMBOL: ClassVar[str] = ""
 
     @property
     def children(self) -> tuple["Formula", ...]:
@@ -80,19 +79,16 @@ class Constant(Formula):
 
 class TrueF(Constant):
     __slots__ = ()
-    SYMBOL = "true"
 
 
 class FalseF(Constant):
     __slots__ = ()
-    SYMBOL = "false"
 
 
 class Last(Constant):
     """Holds exactly at the final instant of the trace."""
 
     __slots__ = ()
-    SYMBOL = "last"
 
 
 class Atom(Formula):
@@ -127,31 +123,26 @@ class Unary(Formula):
 
 class Not(Unary):
     __slots__ = ()
-    SYMBOL = "!"
 
 
 class Next(Unary):
     """Strong next: there is a next instant and the operand holds there."""
 
     __slots__ = ()
-    SYMBOL = "X"
 
 
 class WeakNext(Unary):
     """Weak next: if there is a next instant, the operand holds there."""
 
     __slots__ = ()
-    SYMBOL = "N"
 
 
 class Eventually(Unary):
     __slots__ = ()
-    SYMBOL = "F"
 
 
 class Always(Unary):
     __slots__ = ()
-    SYMBOL = "G"
 
 
 class Binary(Formula):
@@ -173,27 +164,22 @@ class Binary(Formula):
 
 class Until(Binary):
     __slots__ = ()
-    SYMBOL = "U"
 
 
 class Release(Binary):
     __slots__ = ()
-    SYMBOL = "R"
 
 
 class WeakUntil(Binary):
     __slots__ = ()
-    SYMBOL = "W"
 
 
 class Implies(Binary):
     __slots__ = ()
-    SYMBOL = "->"
 
 
 class Equiv(Binary):
     __slots__ = ()
-    SYMBOL = "<->"
 
 
 class NAry(Formula):
@@ -219,12 +205,10 @@ class NAry(Formula):
 
 class And(NAry):
     __slots__ = ()
-    SYMBOL = "&"
 
 
 class Or(NAry):
     __slots__ = ()
-    SYMBOL = "|"
 
 
 TRUE = TrueF()

@@ -36,14 +36,15 @@ SPECS = sorted((Path(__file__).resolve().parents[2] / "samples" / "specs").glob(
 # ltlf2dfa has no W: a W b = (a U b) | G a.  N is WX.
 _UNARY = {f.Not: "!", f.Next: "X", f.WeakNext: "WX", f.Eventually: "F", f.Always: "G"}
 _BINARY = {f.Until: "U", f.Release: "R", f.Implies: "->", f.Equiv: "<->"}
+_CONSTANT = {f.TrueF: "true", f.FalseF: "false", f.Last: "last"}
 
 
 def to_ltlf2dfa(node: f.Formula, names: dict[str, str]) -> str:
     """Fully parenthesised ltlf2dfa syntax; atoms renamed to p0, p1, ..."""
     if isinstance(node, f.Atom):
         return names.setdefault(node.name, f"p{len(names)}")
-    if isinstance(node, (f.TrueF, f.FalseF, f.Last)):
-        return node.SYMBOL
+    if isinstance(node, f.Constant):
+        return _CONSTANT[type(node)]
     if type(node) in _UNARY:
         return f"{_UNARY[type(node)]}({to_ltlf2dfa(node.operand, names)})"
     if isinstance(node, f.WeakUntil):
