@@ -67,7 +67,7 @@ class Operator:
 
 @lru_cache(maxsize=1)
 def _read_grammar() -> dict[str, Operator]:
-    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.lark_grammar import lark_parser
 
     lark = lark_parser()
     found: dict[str, list[str]] = {}

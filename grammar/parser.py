@@ -1,7 +1,6 @@
 """Parsing formulas and statements with the lark grammar ``hltl.lark``.
 
-The grammar is loaded once (through package resources, so a wheel works like a
-checkout).  Lark's exceptions never leave this module: they become
+The grammar is loaded once (:mod:`hltl.grammar.lark_grammar`).  Lark's exceptions never leave this module: they become
 :class:`~hltl.grammar.errors.FormulaSyntaxError` with plain-word messages such as
 "expected a formula after '&'".
 """
@@ -9,17 +8,16 @@ checkout).  Lark's exceptions never leave this module: they become
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-from importlib import resources
 
-from lark import Lark, Token, Transformer, Tree, v_args
+from lark import Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from hltl.grammar import formula as f
 from hltl.grammar.errors import Diagnostic, FormulaSyntaxError
+from hltl.grammar.lark_grammar import lark_parser
 from hltl.grammar.operators import word_spellings
 
-__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text", "lark_parser"]
+__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence"]
 
 
 @dataclass(frozen=True)
@@ -44,22 +42,6 @@ class Statement:
     level_column: int = 0
     uses: tuple[Occurrence, ...] = ()
     conjuncts: tuple[tuple[int, int], ...] = ()  # (line, column) of each of f.conjuncts(formula)
-
-
-def grammar_text() -> str:
-    return resources.files("hltl.grammar").joinpath("hltl.lark").read_text(encoding="utf-8")
-
-
-@lru_cache(maxsize=1)
-def lark_parser() -> Lark:
-    """The grammar's LALR parser, built once; its lexer is what the editor colours with."""
-    return Lark(
-        grammar_text(),
-        parser="lalr",
-        start=["start", "formula_only"],
-        propagate_positions=True,
-        maybe_placeholders=False,
-    )
 
 
 @v_args(inline=True)

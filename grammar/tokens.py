@@ -33,7 +33,7 @@ def classify(line: str) -> tuple[tuple[int, int, str], ...]:
     [('L2', 'level'), (':', 'punctuation'), ('a', 'definition'), ('=', 'punctuation'), \
 ('F', 'temporal'), ('x', 'name'), ('# note', 'comment')]
     """
-    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.lark_grammar import lark_parser
     from hltl.grammar.source import is_directive
 
     if is_directive(line):

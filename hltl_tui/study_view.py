@@ -58,7 +58,7 @@ def operator_rows(study) -> list[tuple[str, str]]:
     the table an instructions page with ``operators: true`` shows, so the intro explains the
     symbols the items show."""
     from hltl.grammar.operators import by_spelling, operators
-    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.lark_grammar import lark_parser
 
     used = set()
     for text in _formula_texts(study):

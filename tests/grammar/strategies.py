@@ -45,7 +45,7 @@ def grammar_strings(start: str = "formula_only", max_depth: int = 8):
     ``max_depth``, takes only the alternatives that end soonest.  Every token is
     written with spaces around it, so ``X X true`` does not lex as the name ``XX``.
     """
-    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.lark_grammar import lark_parser
 
     lark = lark_parser()
     alternatives: dict[str, list] = {}

@@ -6,7 +6,8 @@ import pytest
 
 from hltl.grammar import formula as f
 from hltl.grammar.operators import by_spelling, operators, spellings, word_spellings
-from hltl.grammar.parser import lark_parser, parse_formula
+from hltl.grammar.lark_grammar import lark_parser
+from hltl.grammar.parser import parse_formula
 
 SHAPES = {0: "{op}", 1: "{op} a", 2: "a {op} b"}
 
