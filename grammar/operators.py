@@ -70,18 +70,29 @@ def _read_grammar() -> dict[str, Operator]:
     from hltl.grammar.lark_grammar import lark_parser
 
     lark = lark_parser()
+    expansions: dict[str, list] = {}
+    for rule in lark.rules:
+        expansions.setdefault(rule.origin.name, []).append(rule.expansion)
     found: dict[str, list[str]] = {}
     for rule in lark.rules:
-        if rule.alias not in _ABOUT:
-            continue
-        for symbol in rule.expansion:
-            if symbol.is_term and symbol.name not in ("NAME", "LEVEL"):
-                spelling = lark.get_terminal(symbol.name).pattern.value
-                found.setdefault(rule.alias, [])
-                if spelling not in found[rule.alias]:
-                    found[rule.alias].append(spelling)
+        if rule.alias in _ABOUT:
+            spellings = found.setdefault(rule.alias, [])
+            for spelling in _terminals(lark, rule.expansion, expansions):
+                if spelling not in spellings:
+                    spellings.append(spelling)
     return {alias: Operator(alias, *_ABOUT[alias][:2], tuple(found[alias]), _ABOUT[alias][2])
             for alias in _ABOUT if alias in found}
+
+
+def _terminals(lark, expansion, expansions: dict[str, list], seen: frozenset[str] = frozenset()):
+    """The operator spellings in one alternative, in written order, through the helper rules
+    lark makes for a repetition (``(op operand)+`` in a chain becomes ``__conj_plus_1``)."""
+    for symbol in expansion:
+        if symbol.is_term and symbol.name not in ("NAME", "LEVEL"):
+            yield lark.get_terminal(symbol.name).pattern.value
+        elif not symbol.is_term and symbol.name.startswith("__") and symbol.name not in seen:
+            for inner in expansions[symbol.name]:
+                yield from _terminals(lark, inner, expansions, seen | {symbol.name})
 
 
 def operators() -> "MappingProxyType[str, Operator]":

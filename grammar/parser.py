@@ -1,6 +1,9 @@
 """Parsing formulas and statements with the lark grammar ``hltl.lark``.
 
-The grammar is loaded once (:mod:`hltl.grammar.lark_grammar`).  Lark's exceptions never leave this module: they become
+The grammar is loaded once (:mod:`hltl.grammar.lark_grammar`).  Its rules give
+an ``&`` or ``|`` chain as one node with every operand and a bracketed chain as
+an operand of its own, so the tree alone decides the formula's shape.  Lark's
+exceptions never leave this module: they become
 :class:`~hltl.grammar.errors.FormulaSyntaxError` with plain-word messages such as
 "expected a formula after '&'".
 """
@@ -100,37 +103,6 @@ class _ToFormula(Transformer):
         return x
 
 
-def _flatten_chains(tree: Tree) -> Tree:
-    """Merge left-nested ``and_``/``or_`` nodes that came from one unparenthesised chain."""
-    for kind in ("and_", "or_"):
-        for node in tree.iter_subtrees():
-            if node.data == kind and isinstance(node.children[0], Tree) and node.children[0].data == kind \
-                    and not _parenthesised(node.children[0]):
-                inner = node.children[0]
-                node.children = list(inner.children) + node.children[1:]
-    return tree
-
-
-def _parenthesised(node: Tree) -> bool:
-    return bool(getattr(node, "_paren", False))
-
-
-def _mark_parentheses(text: str, tree: Tree) -> None:
-    """Mark sub-trees whose source text is wrapped in parentheses."""
-    for node in tree.iter_subtrees():
-        if node.data in ("and_", "or_") and not node.meta.empty:
-            start, end = node.meta.start_pos, node.meta.end_pos
-            before = text[:start].rstrip()
-            after = text[end:].lstrip()
-            if before.endswith("(") and after.startswith(")"):
-                node._paren = True
-
-
-def _to_formula(text: str, tree: Tree) -> f.Formula:
-    _mark_parentheses(text, tree)
-    return _ToFormula().transform(_flatten_chains(tree))
-
-
 def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     """Parse one formula (no definition), e.g. ``"F a & G !b"``.
 
@@ -139,8 +111,7 @@ def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     'p & (carry U d10)'
     """
     try:
-        tree = lark_parser().parse(text, start="formula_only")
-        return _to_formula(text, tree)
+        return _ToFormula().transform(lark_parser().parse(text, start="formula_only"))
     except UnexpectedInput as error:
         raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line=1)) from None
     except RecursionError:
@@ -183,7 +154,7 @@ def _statement(text: str, filename: str, first_line: int) -> Statement:
         Occurrence(str(tok), tok.line + first_line - 1, tok.column)
         for tok in body.scan_values(lambda v: isinstance(v, Token) and v.type == "NAME")
     )
-    formula = _to_formula(text, body)
+    formula = _ToFormula().transform(body)
     conjuncts = tuple((line + first_line - 1, column) for line, column in _conjunct_positions(body))
     return Statement(kind, str(name_token), formula, name_token.line + first_line - 1,
                      name_token.column, level, level_column, uses, conjuncts)

@@ -32,6 +32,11 @@ def test_spellings_keep_the_grammar_order_ascii_first():
     assert operators()["weak_next"].unicode == "N"  # no Unicode spelling: the ASCII one
 
 
+def test_chain_spellings_are_read_through_the_grammars_repetition_rule():
+    assert operators()["and_"].spellings == ("&", "&&", "∧")
+    assert operators()["or_"].spellings == ("|", "||", "∨")
+
+
 def test_word_spellings_are_the_operators_that_look_like_names():
     assert {"F", "G", "X", "N", "WX", "U", "R", "W", "true", "false", "last"} == set(word_spellings())
     assert isinstance(parse_formula("F true"), f.Eventually)

@@ -88,8 +88,19 @@ def test_statements_derived_from_the_grammar_parse(text):
 def test_a_formula_too_deep_for_the_stack_is_an_input_error_not_a_crash():
     from hltl.grammar import analyse
 
-    chain = " & ".join(f"F a{i}" for i in range(2000))
+    chain = " U ".join(f"F a{i}" for i in range(2000))  # U groups to the right: 2000 levels deep
     analysis = analyse(f"root = {chain}\n", "deep.hltl")
     assert not analysis.ok
     assert "nests too deeply" in analysis.diagnostics[0].message
     assert analysis.diagnostics[0].location() == "deep.hltl:1:1"
+
+
+def test_a_long_conjunction_is_one_node_not_a_nesting():
+    """A chain of & is read as one node however long (the grammar's repetition rule), so only
+    real nesting meets the stack's limit."""
+    from hltl.grammar import load_spec
+
+    text = "root = " + " & ".join(f"F a{i}" for i in range(2000)) + "\n"
+    spec = load_spec(text, "long.hltl")
+    assert len(spec.formula("root").operands) == 2000
+    assert spec.definition("root").conjunct_position(1999) == (1, text.index("F a1999") + 1)
