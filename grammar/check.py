@@ -18,6 +18,13 @@ Directive lines (``@world office``) are checked here too: a known directive,
 given once, with a value.  What a world directive names is the planner's to
 resolve (``hltl.planner.vocabulary``).  Problems with an obvious repair carry it
 (``Diagnostic.fixes``, made by :mod:`hltl.grammar.authoring.fixes`).
+
+The hierarchy's cycle and root checks walk the parents by hand rather than ask
+networkx: once rule 3 has run each specification has at most one parent, so a
+cycle is a walk up the parents, while importing networkx (some 460 modules) costs
+about twice what importing this module, lark included, does; ``hltl check`` and
+the editor's live checks would pay it for a dozen lines.  :attr:`Spec.tree` gives
+the checked hierarchy to networkx for analysis.
 """
 
 from __future__ import annotations
