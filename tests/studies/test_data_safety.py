@@ -319,7 +319,7 @@ def test_ending_a_session_the_last_answer_completed_is_fine_and_lets_the_claim_g
 def test_the_docs_name_every_table_and_column_the_database_has(tmp_path):
     """What is stored about a participant and a machine is what docs/studies.md says: every
     table, every column (the claims' host name and process id included), and how many tables."""
-    text = (ROOT / "docs" / "hltl.studies.md").read_text(encoding="utf-8")
+    text = (ROOT / "docs" / "studies.md").read_text(encoding="utf-8")
     section = text.split("## The database", 1)[1].split("\n## ", 1)[0]
     with Store(tmp_path / "s.db") as store:
         tables = [row["name"] for row in store.db.all(
