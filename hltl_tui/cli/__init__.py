@@ -49,6 +49,23 @@ def _usage(parser: argparse.ArgumentParser):
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``hltl ARGV`` and return its exit code, a usage error's 2 included: argparse's
+    ``SystemExit`` stops here, so a caller in the same process (a test, a notebook) gets a number."""
+    try:
+        return _run(argv)
+    except SystemExit as stop:
+        return _exit_code(stop)
+
+
+def _exit_code(stop: SystemExit) -> int:
+    """The exit code ``sys.exit`` would give: None is 0, a message is printed and is 1."""
+    if stop.code is None or isinstance(stop.code, int):
+        return stop.code or 0
+    print(stop.code, file=sys.stderr)
+    return 1
+
+
+def _run(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "handler", None):

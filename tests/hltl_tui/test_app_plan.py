@@ -6,8 +6,6 @@ from __future__ import annotations
 import asyncio
 import io
 import re
-import subprocess
-import sys
 import threading
 import time
 from contextlib import contextmanager
@@ -22,6 +20,7 @@ from hltl.tui.screens.message import ErrorDialog
 from hltl.tui.plan_form import PlanRequest, read_form, task_defaults
 from hltl.tui.screens.plan import PlanScreen, Planned, Refused
 from hltl.tui.screens.study import StudyScreen
+from tests.cli import python
 
 
 def run(app, steps, seen=None):
@@ -292,7 +291,7 @@ def test_cli_prints_what_the_views_draw():
 
 def test_views_import_no_textual():
     code = "import sys, hltl.tui.plan_view, hltl.tui.cli.plan; print('textual' in sys.modules)"
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    done = python("-c", code)
     assert done.stdout.strip() == "False", done.stderr
 
 

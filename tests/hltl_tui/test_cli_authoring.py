@@ -6,14 +6,13 @@ import json
 
 import pytest
 
-from tests.hltl_tui.test_cli_language import hltl
+from tests.cli import hltl
 
 
 def test_patterns_json_lists_every_pattern_with_the_issues_keys():
     from hltl.grammar.authoring.patterns import patterns
 
     result = hltl("patterns", "--json")
-    assert result.returncode == 0, result.stderr
     listed = json.loads(result.stdout)
     assert [entry["name"] for entry in listed] == list(patterns())
     assert all({"name", "category", "description", "holes", "template"} <= set(e) for e in listed)
@@ -24,17 +23,16 @@ def test_patterns_json_lists_every_pattern_with_the_issues_keys():
 
 def test_patterns_table_names_the_patterns_without_a_finite_trace_meaning():
     result = hltl("patterns")
-    assert result.returncode == 0 and "strict_ordered_visit" in result.stdout and "patrolling" in result.stdout
+    assert "strict_ordered_visit" in result.stdout and "patrolling" in result.stdout
 
 
 def test_pattern_prints_a_formula_every_command_reads(tmp_path):
     result = hltl("pattern", "deliver", "from=p", "to=d10", "action=carry", "--world", "office")
-    assert result.returncode == 0, result.stderr
     formula = result.stdout.strip()
     assert "\n" not in formula
     spec = tmp_path / "d.hltl"
     spec.write_text(f"@world office\nroot = F task\ntask = {formula}\n")
-    assert hltl("check", str(spec)).returncode == 0
+    hltl("check", str(spec))
     assert hltl("pattern", "visit", "l=d5,d7").stdout.strip() == "F d5 & F d7"
 
 
@@ -45,23 +43,22 @@ def test_pattern_prints_a_formula_every_command_reads(tmp_path):
     (("deliver", "from=p", "to=d1O", "action=carry", "--world", "office"), "no proposition 'd1O'"),
 ])
 def test_pattern_refuses_bad_input_with_exit_1(args, words):
-    result = hltl("pattern", *args)
-    assert result.returncode == 1 and words in result.stderr and "Traceback" not in result.stderr
+    result = hltl("pattern", *args, check_rc=1)
+    assert words in result.stderr and "Traceback" not in result.stderr
 
 
 def test_pattern_with_a_malformed_hole_is_a_usage_error():
-    assert hltl("pattern", "visit", "l").returncode == 2
+    hltl("pattern", "visit", "l", check_rc=2)
 
 
 def test_pattern_refuses_a_hole_given_twice_rather_than_dropping_a_value():
-    result = hltl("pattern", "visit", "l=d5", "l=d7")
-    assert result.returncode == 2 and result.stdout == ""
+    result = hltl("pattern", "visit", "l=d5", "l=d7", check_rc=2)
+    assert result.stdout == ""
     assert "hole 'l' is given twice (a list is one value: l=d5,d7)" in result.stderr
 
 
 def test_explain_reads_the_hierarchy_top_down():
     result = hltl("explain", "samples/specs/scenario2.hltl")
-    assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert lines[0] == "phi1_1: Do *phi2_1*, *phi2_2* and *phi2_3*, in any order."
     assert lines[1].startswith("phi2_1: Deliver from p to d10 with carry")
@@ -72,8 +69,8 @@ def test_explain_json_and_a_formula():
     assert one == [{"spec": "phi1_1", "english": "Do *phi2_1* and *phi2_2*, in any order."}]
     alone = json.loads(hltl("explain", "--formula", "G (a -> F b)", "--json").stdout)
     assert alone == [{"spec": None, "english": "Whenever a holds, b holds then or later."}]
-    wrong = hltl("explain", "samples/specs/scenario1.hltl", "--spec", "phi2_3")
-    assert wrong.returncode == 1 and "did you mean" in wrong.stderr
+    wrong = hltl("explain", "samples/specs/scenario1.hltl", "--spec", "phi2_3", check_rc=1)
+    assert "did you mean" in wrong.stderr
 
 
 BROKEN = "@world office\nroot = F a & F b\na = F (d5 & X dispse\nb = F g\nc = F d7\n"
@@ -84,20 +81,18 @@ def test_check_fix_prints_the_diff_and_write_applies_it(tmp_path):
     path = tmp_path / "broken.hltl"
     path.write_text(BROKEN)
     shown = hltl("check", str(path), "--fix")
-    assert shown.returncode == 0, shown.stderr
     assert "-a = F (d5 & X dispse" in shown.stdout and "+a = F (d5 & X dispose)" in shown.stdout
     assert path.read_text() == BROKEN  # --fix alone writes nothing
     written = hltl("check", str(path), "--fix", "--write")
-    assert written.returncode == 0 and path.read_text() == FIXED
-    assert hltl("check", str(path)).returncode == 0
+    assert path.read_text() == FIXED
+    hltl("check", str(path))
 
 
 def test_check_fix_exits_1_when_the_fixed_text_still_has_problems(tmp_path):
     path = tmp_path / "hopeless.hltl"
     path.write_text("root = F (a &\n")
-    result = hltl("check", str(path), "--fix", "--json")
-    record = json.loads(result.stdout)
-    assert result.returncode == 1 and not record["ok"] and record["fixed"]["applied"] == []
+    record = json.loads(hltl("check", str(path), "--fix", "--json", check_rc=1).stdout)
+    assert not record["ok"] and record["fixed"]["applied"] == []
 
 
 def test_check_fix_json_gives_the_fixes_as_data(tmp_path):
@@ -107,44 +102,42 @@ def test_check_fix_json_gives_the_fixes_as_data(tmp_path):
     assert record["ok"] and record["fixed"]["written"] is False
     titles = [fix["title"] for fix in record["fixed"]["applied"]]
     assert titles[0].startswith("Close the parenthesis") and "Change 'dispse' to 'dispose'" in titles
-    plain = json.loads(hltl("check", str(path), "--json").stdout)
+    plain = json.loads(hltl("check", str(path), "--json", check_rc=1).stdout)
     assert plain["errors"][0]["fixes"][0]["edits"][0]["text"] == ")"
 
 
 def test_write_without_fix_is_a_usage_error(tmp_path):
     path = tmp_path / "a.hltl"
     path.write_text("root = F a\na = F x\n")
-    assert hltl("check", str(path), "--write").returncode == 2
+    hltl("check", str(path), "--write", check_rc=2)
 
 
 def test_check_honours_the_world_directive(tmp_path):
     path = tmp_path / "w.hltl"
     path.write_text("@world office\nroot = F a\na = F kitchn\n")
-    result = hltl("check", str(path))
-    assert result.returncode == 1 and "the world 'office' has no proposition 'kitchn'" in result.stderr
-    assert hltl("check", str(path), "--vocabulary", "kitchn").returncode == 0  # the command line first
+    result = hltl("check", str(path), check_rc=1)
+    assert "the world 'office' has no proposition 'kitchn'" in result.stderr
+    hltl("check", str(path), "--vocabulary", "kitchn")  # the command line first
 
 
 def test_the_other_commands_read_files_with_the_directive(tmp_path):
     flat = hltl("flatten", "samples/specs/scenario1.hltl")
-    assert flat.returncode == 0 and "@world office" in flat.stdout
+    assert "@world office" in flat.stdout
     again = tmp_path / "flat.hltl"
     again.write_text(flat.stdout)
-    assert hltl("check", str(again)).returncode == 0
+    hltl("check", str(again))
     for args in (("automaton", "samples/specs/scenario1.hltl"), ("compare", "samples/specs/scenario1.hltl"),
                  ("explain", "samples/specs/study_task5.hltl")):
         result = hltl(*args)
-        assert result.returncode == 0, (args, result.stderr)
 
 
 def test_explain_of_a_formula_checks_its_names_against_the_world():
-    result = hltl("explain", "--formula", "F (d5 & X dispse)", "--world", "office")
-    assert result.returncode == 1 and "Traceback" not in result.stderr
+    result = hltl("explain", "--formula", "F (d5 & X dispse)", "--world", "office", check_rc=1)
+    assert "Traceback" not in result.stderr
     assert "unknown proposition 'dispse' in world 'office'; did you mean 'dispose'?" in result.stderr
 
 
 @pytest.mark.parametrize("command", ["explain", "example"])
 def test_a_misspelt_spec_name_gets_a_did_you_mean(command):
-    result = hltl(command, "samples/specs/scenario1.hltl", "--spec", "phi2_x")
-    assert result.returncode == 1
+    result = hltl(command, "samples/specs/scenario1.hltl", "--spec", "phi2_x", check_rc=1)
     assert "no spec named 'phi2_x'; did you mean 'phi2_2'?" in result.stderr

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from hltl.tui.cli.common import print_json
-from tests.hltl_tui.test_cli_language import hltl
+from tests.cli import hltl
 
 
 def _strict(text: str):
@@ -25,16 +25,16 @@ def test_print_json_writes_nan_and_infinities_as_null(capsys):
 
 @pytest.mark.parametrize("option, value", [("--vocabulary", ""), ("--vocabulary", " , "), ("--world", "")])
 def test_an_empty_vocabulary_is_a_usage_error_not_the_check_turned_off(option, value):
-    result = hltl("check", "samples/specs/scenario1.hltl", option, value)
-    assert result.returncode == 2 and f"argument {option}:" in result.stderr
+    result = hltl("check", "samples/specs/scenario1.hltl", option, value, check_rc=2)
+    assert f"argument {option}:" in result.stderr
     assert "names no propositions" in result.stderr or "is empty" in result.stderr
 
 
 def test_a_misspelt_key_in_a_trace_file_is_refused_not_run_without_it(tmp_path):
     trace = tmp_path / "t.yaml"
     trace.write_text("steps:\n  - [{labels: a, lef: phi2_1}]\n")
-    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
-    assert result.returncode == 1 and "not satisfied" not in result.stdout
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace), check_rc=1)
+    assert "not satisfied" not in result.stdout
     assert "t.yaml:2:18: error: unknown key 'lef'; did you mean 'leaf'?" in result.stderr
     assert "Traceback" not in result.stderr
 
@@ -44,7 +44,7 @@ def test_a_misspelt_key_in_a_trace_file_is_refused_not_run_without_it(tmp_path):
     ("example", "--formula", "F d5"), ("explain", "--formula", "F d5"), ("pattern", "avoid", "l=d5"),
 ])
 def test_a_misspelt_world_on_the_command_line_gets_a_did_you_mean(command):
-    result = hltl(*command, "--world", "offce")
-    assert result.returncode == 1 and "Traceback" not in result.stderr
+    result = hltl(*command, "--world", "offce", check_rc=1)
+    assert "Traceback" not in result.stderr
     assert result.stderr.startswith("offce: error: no bundled world 'offce'; did you mean 'office'? "
                                     "(bundled: office, office_2x2; or a world file)"), result.stderr

@@ -3,25 +3,15 @@
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 
 import pytest
 
-from tests.conftest import ROOT, SPECS
-
-ENV = {**os.environ, "COLUMNS": "200"}
-
-
-def hltl(*args: str, cwd=ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "hltl.tui.cli", *args], capture_output=True,
-                          text=True, cwd=cwd, env=ENV, timeout=120)
+from tests.cli import hltl, python
+from tests.conftest import SPECS
 
 
 def test_check_every_sample():
-    result = hltl("check", *map(str, SPECS))
-    assert result.returncode == 0, result.stderr
+    result = hltl("check", *SPECS)
     assert result.stdout.count("✓") == len(SPECS)
 
 
@@ -40,8 +30,7 @@ def test_check_json_schema():
 def test_check_shows_semantic_warnings_without_changing_ok_or_the_exit_code(tmp_path):
     path = tmp_path / "w.hltl"
     path.write_text("r = F a & F b\na = F x & G !y & F (x & X z)\nb = F (d5 & d7)\n")
-    result = hltl("check", "--world", "office", "--json", str(path))
-    assert result.returncode == 1  # x, y, z are not the office's propositions: an error, no lint
+    hltl("check", "--world", "office", "--json", str(path), check_rc=1)  # x, y, z are not the office's propositions: an error, no lint
     result = hltl("check", "--json", str(path))
     report = json.loads(result.stdout)
     assert result.returncode == 0 and report["ok"]
@@ -74,37 +63,33 @@ def test_broken_input_gets_a_positioned_message_and_exit_1(kind, tmp_path):
     text, line, column, words = BROKEN[kind]
     path = tmp_path / "broken.hltl"
     path.write_text(text)
-    result = hltl("check", str(path))
-    assert result.returncode == 1
+    result = hltl("check", str(path), check_rc=1)
     assert f"broken.hltl:{line}:{column}: error:" in result.stderr and words in result.stderr
     assert "Traceback" not in result.stderr
-    report = json.loads(hltl("check", "--json", str(path)).stdout)
+    report = json.loads(hltl("check", "--json", str(path), check_rc=1).stdout)
     assert not report["ok"] and {"line": line, "column": column} .items() <= report["errors"][0].items()
 
 
 def test_unknown_proposition_against_a_vocabulary():
     result = hltl("check", "--vocabulary", "d5,g,default,carrybin,dispose,emptybin",
-                  "samples/specs/scenario1.hltl")
-    assert result.returncode == 1
+                  "samples/specs/scenario1.hltl", check_rc=1)
     assert "unknown proposition 'public'" in result.stderr
 
 
 def test_missing_file_and_usage_errors():
-    missing = hltl("check", "no/such.hltl")
-    assert missing.returncode == 1 and "no such file" in missing.stderr
-    assert hltl("check").returncode == 2
-    assert hltl("frobnicate").returncode == 2
+    assert "no such file" in hltl("check", "no/such.hltl", check_rc=1).stderr
+    assert "the following arguments are required: FILE" in hltl("check", check_rc=2).stderr
+    assert "invalid choice: 'frobnicate'" in hltl("frobnicate", check_rc=2).stderr
 
 
 def test_flatten_prints_a_spec_that_checks_again(tmp_path):
     result = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "phi2_1")
-    assert result.returncode == 0
     assert "phi2_1 = F (m1 & photo) & F (m4 & photo) & F (m6 & photo) & G (!meeting -> !camera)" in result.stdout
     path = tmp_path / "flat.hltl"
     path.write_text(result.stdout)
-    assert hltl("check", str(path)).returncode == 0
-    unknown = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "nope")
-    assert unknown.returncode == 1 and "no specification named 'nope'" in unknown.stderr
+    hltl("check", str(path))
+    unknown = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "nope", check_rc=1)
+    assert "no specification named 'nope'" in unknown.stderr
 
 
 def test_eval_the_papers_worked_example(tmp_path):
@@ -131,24 +116,24 @@ def test_eval_a_state_specification_sequence(tmp_path):
 def test_eval_broken_trace_files(tmp_path):
     trace = tmp_path / "t.yaml"
     trace.write_text("steps:\n  - [{labels: [a], leaf: nope}]\n")
-    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
-    assert result.returncode == 1 and "t.yaml:2:6" in result.stderr and "not a leaf" in result.stderr
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace), check_rc=1)
+    assert "t.yaml:2:6" in result.stderr and "not a leaf" in result.stderr
     trace.write_text("steps: [\n")
-    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace))
-    assert result.returncode == 1 and "not valid YAML" in result.stderr
+    result = hltl("eval", "samples/specs/expressiveness.hltl", "--trace", str(trace), check_rc=1)
+    assert "not valid YAML" in result.stderr
 
 
 def test_check_loads_no_heavy_modules():
     code = ("import sys; from hltl.tui.cli import main; main(['check', 'samples/specs/scenario1.hltl']); "
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'textual', 'pandas', 'matplotlib', 'networkx'}))")
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env=ENV)
+    result = python("-c", code)  # a fresh interpreter: this one has loaded them all
     assert result.stdout.strip().endswith("[]"), result.stdout + result.stderr
 
 
 def test_empty_traces_and_leaf_nodes_are_input_errors(tmp_path):
     empty = tmp_path / "empty.yaml"
     empty.write_text("[]\n")
-    result = hltl("eval", "samples/specs/scenario1.hltl", "--trace", str(empty))
-    assert result.returncode == 1 and "the trace is empty" in result.stderr
-    leaf = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "phi3_1")
-    assert leaf.returncode == 1 and "'phi3_1' is a leaf" in leaf.stderr
+    result = hltl("eval", "samples/specs/scenario1.hltl", "--trace", str(empty), check_rc=1)
+    assert "the trace is empty" in result.stderr
+    leaf = hltl("flatten", "samples/specs/scenario3.hltl", "--nodes", "phi3_1", check_rc=1)
+    assert "'phi3_1' is a leaf" in leaf.stderr

@@ -31,9 +31,7 @@ SECONDS = [("automaton", "--timeout"), ("compare", "--timeout"), ("plan", "--tim
 
 def _usage_error(capsys, argv: list[str]) -> str:
     """The one-line message of a command line argparse refuses (exit 2)."""
-    with pytest.raises(SystemExit) as stop:
-        main(argv)
-    assert stop.value.code == 2
+    assert main(argv) == 2
     return capsys.readouterr().err.strip().splitlines()[-1]
 
 

@@ -95,9 +95,7 @@ def test_example_bad_input(capsys, tmp_path):
     assert "unknown proposition 'dd7' in world 'office'; did you mean 'd7'?" in capsys.readouterr().err
     assert main(["example", "samples/specs/scenario1.hltl", "--spec", "nope"]) == 1
     assert "no spec named 'nope'" in capsys.readouterr().err
-    with pytest.raises(SystemExit) as stop:
-        main(["example", "samples/specs/scenario1.hltl", "--formula", "F a"])
-    assert stop.value.code == 2
+    assert main(["example", "samples/specs/scenario1.hltl", "--formula", "F a"]) == 2
 
 
 @pytest.mark.parametrize("argv, expected, code", [
@@ -146,9 +144,7 @@ def test_equiv_past_the_limits_still_finds_a_difference(capsys):
 
 
 def test_equiv_usage_and_human_output(capsys):
-    with pytest.raises(SystemExit) as stop:
-        main(["equiv", "--formula", "F a"])
-    assert stop.value.code == 2
+    assert main(["equiv", "--formula", "F a"]) == 2
     assert main(["equiv", "--formula", "F (a & F b)", "--formula", "F a & F b"]) == 4
     out = capsys.readouterr().out
     assert "this trace satisfies F a & F b but not F (a & F b)" in out and "0  {b}" in out
@@ -175,9 +171,7 @@ def test_hierarchize_json_and_a_hierarchy_input(capsys):
     assert load_spec(data["text"]).root == data["root"]
     code, data = run_json(capsys, "hierarchize", "--formula", "F a & F (b & X c)")
     assert code == 0 and set(data["specs"]) == {"mission", "a_task", "b_c"}
-    with pytest.raises(SystemExit) as stop:
-        main(["hierarchize"])
-    assert stop.value.code == 2
+    assert main(["hierarchize"]) == 2
 
 
 @pytest.mark.parametrize("command", [("example",), ("hierarchize",), ("equiv", "--formula", "F d5")])

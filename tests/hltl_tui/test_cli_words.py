@@ -3,20 +3,17 @@ idea, and --version on both."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 
 from hltl.tui.app import Launch, parse_args
 from tests.conftest import ROOT
-from tests.hltl_tui.test_cli_language import hltl
+from tests.cli import hltl, python
 
 
 @pytest.mark.parametrize("module", ["hltl.tui.cli", "hltl.tui.app"])
 def test_both_commands_print_their_version(module):
     code = f"import sys; from {module} import main; sys.exit(main(['--version']))"
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    done = python("-c", code)
     name = "hltl" if module == "hltl.tui.cli" else "hltl-tui"
     assert done.returncode == 0 and done.stdout.startswith(f"{name} 0."), done
 
@@ -28,15 +25,15 @@ def test_the_study_database_is_db_and_the_study_file_is_study_on_both():
     study = str(ROOT / "studies" / "data" / "paper.yaml")
     by_option, first = hltl("study", "check", "--study", study), hltl("study", "check", study)
     assert by_option.returncode == first.returncode == 0 and by_option.stdout == first.stdout
-    both = hltl("study", "check", study, "--study", "other.yaml")
-    assert both.returncode == 2 and "two study files" in both.stderr
+    both = hltl("study", "check", study, "--study", "other.yaml", check_rc=2)
+    assert "two study files" in both.stderr
     for command in ("run", "analyze", "export"):
         assert "--db DB" in hltl("study", command, "--help").stdout
 
 
 def test_a_spec_with_children_is_composite_in_the_cli_as_in_the_app():
     done = hltl("check", str(ROOT / "samples" / "specs" / "scenario1.hltl"))
-    assert done.returncode == 0 and "composite" in done.stdout and "non-leaf" not in done.stdout
+    assert "composite" in done.stdout and "non-leaf" not in done.stdout
 
 
 @pytest.mark.parametrize("command", [("check", "x.hltl"), ("plan", "x.hltl")])

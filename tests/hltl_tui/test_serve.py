@@ -16,7 +16,7 @@ import pytest
 from hltl.studies.store import Store
 
 from tests.hltl_tui.served import ITEMS, SERVED_STUDY, AnswerWatch, Server, Visitor, alive, read_answers
-from tests.studies.conftest import hltl
+from tests.cli import hltl_process as hltl  # `hltl serve` as a process: it listens, and sets its environment
 
 SETTLE = 0.45  # a little over the participant screen's 0.3 s: keys sooner are taken as a double press
 

@@ -53,12 +53,8 @@ def test_input_errors_exit_1_with_one_message(capsys, argv, expected):
 
 
 def test_usage_errors_exit_2(capsys):
-    with pytest.raises(SystemExit) as stop:
-        main(["automaton"])
-    assert stop.value.code == 2
-    with pytest.raises(SystemExit) as stop:
-        main(["automaton", SCENARIO1, "--json", "--dot"])
-    assert stop.value.code == 2
+    assert main(["automaton"]) == 2
+    assert main(["automaton", SCENARIO1, "--json", "--dot"]) == 2
 
 
 def test_limit_reports_more_than(capsys):

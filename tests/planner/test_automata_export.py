@@ -56,11 +56,10 @@ def test_dot_and_hoa_shapes():
 
 
 def test_engine_imports_no_ui():
-    import subprocess
-    import sys
+    from tests.cli import python
 
     code = ("import sys, pkgutil, importlib, hltl.planner.automata as pa\n"
             "for m in pkgutil.iter_modules(pa.__path__): importlib.import_module('hltl.planner.automata.' + m.name)\n"
             "print(sorted(n for n in sys.modules if n.split('.')[0] in ('rich', 'textual') or n.startswith('hltl.tui')))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = python("-c", code, check_rc=0)
     assert out.stdout.strip() == "[]"

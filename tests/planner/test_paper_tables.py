@@ -153,9 +153,7 @@ def test_hltl_bench_paper_writes_the_table_as_json(capsys):
 def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
     from hltl.tui.cli import main
 
-    with pytest.raises(SystemExit) as stop:
-        main(["bench", "paper", "--table", "tab:heur"])
-    assert stop.value.code == 2
+    assert main(["bench", "paper", "--table", "tab:heur"]) == 2
     assert "invalid choice: 'tab:heur'" in capsys.readouterr().err
 
 

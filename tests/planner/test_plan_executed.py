@@ -92,12 +92,12 @@ def test_the_timeout_is_one_budget_for_automata_tables_and_search(name, robots, 
 
 
 def test_hltl_plan_returns_within_its_timeout_plus_a_second():
-    from tests.planner.test_plan_cli import hltl
+    from tests.cli import hltl
 
     started = time.perf_counter()
-    done = hltl("plan", "flat12", "--robots", "2", "--heuristics", "none", "--timeout", "3", "--json")
+    done = hltl("plan", "flat12", "--robots", "2", "--heuristics", "none", "--timeout", "3", "--json", check_rc=3)
     assert time.perf_counter() - started < 4
-    assert done.returncode == 3 and '"status": "timeout"' in done.stdout
+    assert '"status": "timeout"' in done.stdout
 
 
 def test_a_plan_that_fails_verification_is_never_solved(monkeypatch):

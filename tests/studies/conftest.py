@@ -1,30 +1,13 @@
-"""Fixtures for the studies tests: the bundled study, answers files, the CLI in a subprocess."""
+"""Fixtures for the studies tests: the bundled study, answers files, a store of each kind."""
 
 from __future__ import annotations
 
 import json
-import os
-import subprocess
-import sys
 
 import pytest
 
 from hltl.studies.schema import bundled_study
-
-CLI = "import sys; from hltl.tui.cli import main; sys.exit(main(sys.argv[1:]))"
-ENV = {**os.environ, "COLUMNS": "200"}  # rich wraps messages at 80 columns otherwise
-
-
-def hltl_command(*args) -> list[str]:
-    return [sys.executable, "-c", CLI, *map(str, args)]
-
-
-def hltl(*args, check_rc: int | None = 0, timeout: float = 60) -> subprocess.CompletedProcess:
-    """Run ``hltl ARGS`` in a fresh interpreter; assert its exit code unless ``check_rc`` is None."""
-    result = subprocess.run(hltl_command(*args), capture_output=True, text=True, timeout=timeout, env=ENV)
-    if check_rc is not None:
-        assert result.returncode == check_rc, (result.returncode, result.stdout, result.stderr)
-    return result
+from tests.cli import ENV, hltl_command  # noqa: F401  (tests/hltl_tui/served.py imports them from here)
 
 
 def script_for(study, *, seconds: float = 5.0) -> dict:

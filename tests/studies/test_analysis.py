@@ -29,7 +29,7 @@ from hltl.studies.randomise import realise
 from hltl.studies.session import Answer
 from hltl.studies.store import Store
 
-from tests.studies.conftest import hltl
+from tests.cli import hltl
 
 PREFERENCES = {"P1": "HHHHHSS", "P2": "HHHHHHH", "P3": "HHHSHHH", "P4": "SSSSSSS", "P5": "SSSSSSS"}
 CORRECT = {  # (standard, hierarchical) objective tasks answered correctly

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import json
 import sqlite3
-import subprocess
-import sys
 
 import pytest
 
 from hltl.studies.schema import bundled_path
 
-from tests.studies.conftest import ENV, hltl, hltl_command
+from tests.cli import hltl, hltl_process, python
 
 BROKEN_FORMULA = """\
 study: {id: s, title: T, version: 1}
@@ -180,9 +178,8 @@ def test_interactive_run_with_typed_answers(tmp_path, study):
             lines.append("A")
         else:
             lines.append("1")
-    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "I1", "--seed", 2),
-                            input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
+    result = hltl_process("study", "run", "--db", db, "--participant", "I1", "--seed", 2,
+                          stdin="\n".join(lines) + "\n", check_rc=0)
     assert "done, thank you" in result.stdout and "question 20 of 20" in result.stdout
     with sqlite3.connect(db) as connection:
         rows = dict(connection.execute("SELECT item, answer FROM answers").fetchall())
@@ -193,9 +190,8 @@ def test_interactive_run_with_typed_answers(tmp_path, study):
 
 def test_interactive_decline(tmp_path):
     db = tmp_path / "s.db"
-    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "D1"),
-                            input="n\n", capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0 and "declined" in result.stdout
+    result = hltl_process("study", "run", "--db", db, "--participant", "D1", stdin="n\n", check_rc=0)
+    assert "declined" in result.stdout
     with sqlite3.connect(db) as connection:
         assert connection.execute("SELECT status FROM sessions").fetchall() == [("declined",)]
 
@@ -206,7 +202,7 @@ def test_importing_studies_loads_no_ui_and_no_pandas():
             "hltl.studies.figures; "
             "hltl.studies.bundled_study(); "
             "print(sorted(m for m in ('textual', 'rich', 'pandas', 'matplotlib') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    out = python("-c", code, check_rc=0).stdout
     assert out.strip() == "[]"
 
 
@@ -233,9 +229,8 @@ flow: [consent, intro, g]
 def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
     study_path, db = tmp_path / "markup.yaml", tmp_path / "s.db"
     study_path.write_text(MARKUP_STUDY, encoding="utf-8")
-    asked = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "M1"),
-                           input="y\n\n1\n2\n", capture_output=True, text=True, timeout=60)
-    assert asked.returncode == 0, asked.stderr
+    asked = hltl_process("study", "run", study_path, "--db", db, "--participant", "M1", stdin="y\n\n1\n2\n",
+                         check_rc=0)
     for shown in ("Markup [b]study[/b] [/]", "Hello [/]", "Do you agree [Enter]", "p at [/] some [Enter] point",
                   "Does this run [/] complete it?", "1. [/]", "2. press [Enter]"):
         assert shown in asked.stdout, shown
@@ -251,9 +246,8 @@ def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
 def test_declining_after_some_answers_says_they_stay_recorded(tmp_path):
     study_path, db = tmp_path / "late.yaml", tmp_path / "s.db"
     study_path.write_text(MARKUP_STUDY.replace("flow: [consent, intro, g]", "flow: [intro, g, consent]"))
-    result = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "L1"),
-                            input="\n1\n1\nn\n", capture_output=True, text=True, timeout=60, env=ENV)
-    assert result.returncode == 0, result.stderr
+    result = hltl_process("study", "run", study_path, "--db", db, "--participant", "L1", stdin="\n1\n1\nn\n",
+                          check_rc=0)
     assert "declined" in result.stdout and "the 2 answers given before stay in the database" in result.stdout
 
 

@@ -9,7 +9,6 @@ import os
 import re
 import shutil
 import sqlite3
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -18,7 +17,7 @@ import pytest
 from hltl.studies import runner
 from hltl.studies.store import Store, StoreUnavailable
 
-from tests.studies.conftest import hltl, hltl_command
+from tests.cli import hltl, hltl_process
 from tests.studies.fixtures import answer_all
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,16 +39,15 @@ def digest(path) -> str:
 
 
 @pytest.mark.parametrize("spelling", ["{db}", "./{name}", "{db}-wal", "{db}-shm", "link", "hard"])
-def test_export_refuses_to_write_over_the_database_however_it_is_named(finished_db, spelling,
-                                                                        monkeypatch):
-    monkeypatch.chdir(finished_db.parent)
+def test_export_refuses_to_write_over_the_database_however_it_is_named(finished_db, spelling):
     if spelling == "link":
         (finished_db.parent / "link").symlink_to(finished_db)
     if spelling == "hard":
         os.link(finished_db, finished_db.parent / "hard")
     out = spelling.format(db=finished_db, name=finished_db.name)
     before = digest(finished_db)
-    result = hltl("study", "export", "--db", finished_db, "--csv", out, "--force", check_rc=1)
+    result = hltl("study", "export", "--db", finished_db, "--csv", out, "--force", check_rc=1,
+                  cwd=finished_db.parent)
     assert "is the study database" in result.stderr and "Traceback" not in result.stderr
     assert digest(finished_db) == before
     with Store(finished_db, create=False) as store:
@@ -271,9 +269,8 @@ def typed_answers(study, seed: int) -> list[str]:
 def test_a_participant_who_leaves_on_the_thank_you_page_is_counted(tmp_path, study):
     db = tmp_path / "s.db"
     lines = typed_answers(study, 3)[:-1]  # everything but the Enter on the last page, 'thanks'
-    left = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "T1", "--seed", 3),
-                          input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=60)
-    assert left.returncode == 130, left.stderr  # the window closed (end of input) on the last page
+    hltl_process("study", "run", "--db", db, "--participant", "T1", "--seed", 3, stdin="\n".join(lines) + "\n",
+                 check_rc=130)  # the window closed (end of input) on the last page
     report = json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
     assert report["participants"] == 1
     with Store(db, create=False) as store:

@@ -16,7 +16,8 @@ from hltl.studies import runner
 from hltl.studies.database import SCHEMA_VERSION
 from hltl.studies.store import Store, StoreConflict
 
-from tests.studies.conftest import hltl, hltl_command, script_for
+from tests.cli import hltl, hltl_command
+from tests.studies.conftest import script_for
 from tests.studies.fixtures import silence_claims
 
 
