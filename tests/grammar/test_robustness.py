@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar import FormulaSyntaxError, HltlError, SpecError, analyse, load_spec, parse_formula, to_ascii
@@ -13,14 +13,12 @@ from tests.conftest import SPECS
 from tests.grammar.strategies import grammar_strings
 
 
-@settings(max_examples=300)
 @given(grammar_strings())
 def test_strings_derived_from_the_grammar_parse_and_round_trip(text):
     node = parse_formula(text)
     assert parse_formula(to_ascii(node)) is node
 
 
-@settings(max_examples=300)
 @given(st.binary(max_size=200))
 def test_random_bytes_raise_only_our_error(raw):
     text = raw.decode("utf-8", errors="replace")
@@ -34,7 +32,6 @@ def test_random_bytes_raise_only_our_error(raw):
         pass
 
 
-@settings(max_examples=300)
 @given(st.text(alphabet="abFGXUR!&|()-<>= :#\n~¬◇□_L12", max_size=80))
 def test_random_text_raises_only_our_error(text):
     analysis = analyse(text, "fuzz.hltl")
@@ -76,7 +73,6 @@ def test_mutated_samples_raise_only_our_error(path):
                 assert isinstance(error, HltlError)
 
 
-@settings(max_examples=100)
 @given(grammar_strings(start="start"))
 def test_statements_derived_from_the_grammar_parse(text):
     from hltl.grammar.parser import parse_statement

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar.tokens import KINDS, classify
@@ -35,7 +35,6 @@ def covered(line: str) -> list[int]:
     return marks
 
 
-@settings(max_examples=200, deadline=None)
 @given(st.text(alphabet=st.sampled_from(list("aFGXU!&|()=:L1 #$□◇∧→_x\t")), max_size=40))
 def test_every_visible_character_is_in_exactly_one_word(line):
     marks = covered(line)

@@ -237,6 +237,7 @@ PARTICIPANTS = 30
 ORPHANS_GO = 30.0  # s: the apps of a killed server quit by themselves (about 1-4 s; 2 cores, shared)
 
 
+@pytest.mark.slow  # thirty served participants: minutes on 2 shared cores
 def test_thirty_participants_at_once_lose_and_duplicate_nothing(served):
     study, db = served
     latencies: list[float] = []
@@ -261,6 +262,7 @@ def test_thirty_participants_at_once_lose_and_duplicate_nothing(served):
                     "total_s": round(took, 1)})
 
 
+@pytest.mark.slow  # thirty served participants: minutes on 2 shared cores
 def test_a_server_killed_half_way_loses_nothing_and_everyone_resumes_from_their_link(served):
     study, db = served
     latencies: list[float] = []

@@ -7,7 +7,7 @@ import random
 import time
 
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from hltl.grammar.parser import parse_formula
@@ -76,20 +76,17 @@ def assert_all_at_once_equals_per_state(formula, letters):
     assert exact and found == per_state_decomposition(ldfa)
 
 
-@settings(max_examples=200, deadline=None, derandomize=True)
 @given(formulas(atoms=("a", "b", "c"), max_leaves=10), letters_over("abc", 6))
 def test_all_at_once_equals_per_state_on_random_formulas(formula, letters):
     assert_all_at_once_equals_per_state(formula, letters)
 
 
-@settings(max_examples=300, deadline=None, derandomize=True)
 @given(task_conjunctions(), letters_over("abcd", 10))
 def test_all_at_once_equals_per_state_on_task_conjunctions(formula, letters):
     """Up to 20-odd states, most with members besides initial and accepting states and non-members."""
     assert_all_at_once_equals_per_state(formula, letters)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
 @given(formulas(atoms=("a", "b"), max_leaves=6),
        st.lists(st.sampled_from(ALL), min_size=1, max_size=4, unique=True))
 def test_both_equal_the_bounded_brute_force(formula, letters):

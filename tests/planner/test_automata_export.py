@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar import semantics
 from hltl.grammar.parser import parse_formula
@@ -23,7 +23,6 @@ def run_json(data: dict, word) -> bool:
     return state in data["accepting"]
 
 
-@settings(max_examples=100, deadline=None, derandomize=True)
 @given(formulas(atoms=("a", "b"), max_leaves=8))
 def test_json_is_complete_deterministic_and_equivalent(formula):
     dfa = ltlf_to_dfa(formula)

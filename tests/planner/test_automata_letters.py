@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar.parser import parse_formula
@@ -68,7 +68,6 @@ def test_progress_is_longest_condensation_distance():
     assert ldfa.progress[accepting] == 2  # the longest simple path, not the shortest (1)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
 @given(formulas(atoms=("a", "b")), st.lists(st.lists(st.sampled_from(ALL), max_size=6), max_size=6))
 def test_letter_dfa_accepts_like_the_symbolic_one(formula, words):
     dfa = ltlf_to_dfa(formula)

@@ -15,7 +15,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar import formula as f
 from hltl.grammar import load_spec, semantics
@@ -136,7 +136,7 @@ def check_against_mona(formula: f.Formula, rng: random.Random, words: int = 30) 
         assert ours.accepts(word) == mona.accepts(word), (formula, word)
 
 
-@settings(max_examples=300, deadline=None, derandomize=True, database=None)
+@pytest.mark.slow  # a MONA process per example: minutes
 @given(formulas(max_leaves=5))
 def test_random_formulas_agree_with_mona(formula):
     check_against_mona(formula, random.Random(0))

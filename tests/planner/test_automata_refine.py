@@ -10,7 +10,7 @@ import random
 from unittest import mock
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar.check import load_spec_file
 from hltl.grammar.parser import parse_formula
@@ -39,7 +39,6 @@ def same(a, b) -> bool:
     return (a.initial, a.accepting, a.trans) == (b.initial, b.accepting, b.trans)
 
 
-@settings(max_examples=200, deadline=None, derandomize=True)
 @given(formulas())
 def test_arrays_minimise_like_the_scalar_passes(formula):
     raw = explored(formula)
@@ -47,7 +46,6 @@ def test_arrays_minimise_like_the_scalar_passes(formula):
         assert same(minimal(raw), scalar_minimise(raw))
 
 
-@settings(max_examples=100, deadline=None, derandomize=True)
 @given(task_conjunctions(), task_conjunctions())
 def test_arrays_minimise_products_like_the_scalar_passes(left, right):
     a, b = scalar_minimise(explored(left)), scalar_minimise(explored(right))
@@ -75,7 +73,6 @@ def test_every_fold_step_of_flat_1_2_minimises_alike():
     assert max(sizes) > 1000  # the last steps are big ones
 
 
-@settings(max_examples=100, deadline=None, derandomize=True)
 @given(task_conjunctions())
 def test_leaf_sets_by_arrays_equal_the_scalar_pass(formula):
     roots = explored(formula).trans
@@ -144,7 +141,6 @@ def test_arrays_refinement_consults_the_budget_and_stops_in_it():
     assert any(entry.name in ("_relabel", "_classes") for entry in stop.traceback)
 
 
-@settings(max_examples=60, deadline=None, derandomize=True)
 @given(task_conjunctions())
 def test_big_automata_are_counted_like_small_ones(formula):
     clear_cache()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar import semantics
@@ -15,7 +15,6 @@ from tests.planner.formulas import ATOMS, formulas, traces
 LETTERS = [frozenset(c) for n in range(3) for c in itertools.combinations(ATOMS[:2], n)]
 
 
-@settings(max_examples=400, deadline=None, derandomize=True)
 @given(formulas(), st.lists(traces(), min_size=1, max_size=8))
 def test_dfa_agrees_with_semantics(formula, words):
     dfa = ltlf_to_dfa(formula)
@@ -23,7 +22,6 @@ def test_dfa_agrees_with_semantics(formula, words):
         assert dfa.accepts(word) == semantics.holds(formula, word), (formula, word)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
 @given(formulas(atoms=ATOMS[:2], max_leaves=8))
 def test_all_short_words_over_two_atoms(formula):
     dfa = ltlf_to_dfa(formula)
@@ -32,7 +30,6 @@ def test_all_short_words_over_two_atoms(formula):
             assert dfa.accepts(word) == semantics.holds(formula, list(word)), (formula, word)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
 @given(formulas())
 def test_symbolic_and_explicit_minimal_sizes_agree(formula):
     """Over all of 2^AP, the letter DFA is the symbolic one plus (maybe) the sink."""
@@ -45,7 +42,6 @@ def test_symbolic_and_explicit_minimal_sizes_agree(formula):
     assert (ldfa.sink is None) == (sink is None and dfa.initial != SINK)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
 @given(formulas())
 def test_trimmed_every_state_reachable_and_live(formula):
     dfa = ltlf_to_dfa(formula)

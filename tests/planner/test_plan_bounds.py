@@ -11,7 +11,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar import load_spec
@@ -97,7 +97,6 @@ def _assignment_brute_force(values):
     return best
 
 
-@settings(max_examples=60, deadline=None)
 @given(st.integers(1, 4).flatmap(lambda robots: st.lists(
     st.lists(st.integers(0, 30), min_size=robots, max_size=robots), min_size=0, max_size=4)))
 def test_cheapest_assignment_matches_brute_force(values):
@@ -205,7 +204,6 @@ def small_problems(draw):
     return world, load_spec(text), robots_at(world, starts)
 
 
-@settings(max_examples=40, deadline=None)
 @given(small_problems())
 def test_every_bound_is_admissible_from_every_node_of_small_worlds(problem_parts):
     """The bound (singles, chains of leaves, their assignment to robots) never exceeds the

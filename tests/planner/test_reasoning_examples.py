@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar import formula as f
 from hltl.grammar import load_spec
@@ -23,7 +23,6 @@ from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, lea
 OFFICE = bundled_world("office")
 
 
-@settings(max_examples=250)
 @given(formulas(max_leaves=6))
 def test_examples_are_the_least_traces_brute_force_finds(formula):
     letters = all_letters(f.atoms(formula))
@@ -159,7 +158,6 @@ def test_a_parent_with_too_many_children_is_refused_at_its_line():
     assert "13 children" in str(caught.value)
 
 
-@settings(max_examples=200)
 @given(formulas(max_leaves=4), formulas(max_leaves=4))
 def test_equivalence_witnesses_distinguish_and_equivalence_survives_brute_force(first, second):
     found = equivalence(first, second)

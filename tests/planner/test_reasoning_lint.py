@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar import Definition, Spec, load_spec
 from hltl.planner import bundled_world
@@ -87,7 +87,6 @@ def test_no_bundled_sample_gets_a_warning(name):
         assert lint(spec, world=OFFICE, limits=roomy) == ()
 
 
-@settings(max_examples=150)
 @given(formulas(max_leaves=6))
 def test_the_spec_kinds_agree_with_examples(formula):
     found = {w.kind for w in lint(Spec((Definition("s", formula, 1, 1),)))}

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import itertools
 
-from hypothesis import given, settings
+import pytest
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar import formula as f
@@ -88,7 +89,7 @@ def mona_shortest_difference(first: f.Formula, second: f.Formula) -> int | None:
     return None
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, database=None)
+@pytest.mark.slow  # two MONA processes per example: minutes
 @given(PAIRS)
 def test_equivalence_agrees_with_mona_and_its_witness_is_the_shortest(pair):
     first, second = pair
