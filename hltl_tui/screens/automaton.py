@@ -23,6 +23,19 @@ class AutomatonDialog(ModalScreen[None]):
     """
 
     BINDINGS = [Binding("escape,enter", "dismiss", "Close"), Binding("d", "save_dot", "Save DOT")]
+    DEFAULT_CSS = """
+    AutomatonDialog #automaton-dialog {
+        width: 90%;
+        height: 85%;
+        border: thick $primary 60%;
+        background: $surface;
+        padding: 1 2;
+    }
+    AutomatonDialog #automaton-hint {
+        color: $text-muted;
+        margin-top: 1;
+    }
+    """
 
     def __init__(self, title: str, drawing, dot: str | None, dot_path: Path):
         super().__init__(classes="dialog")

@@ -16,6 +16,12 @@ class FixDialog(ModalScreen):
     """Pick one of ``problem.fixes``; the dialog's result is the Fix (None: closed)."""
 
     BINDINGS = [Binding("escape", "dismiss_none", "Close")]
+    DEFAULT_CSS = """
+    FixDialog #fix-list {
+        height: auto;
+        max-height: 10;
+    }
+    """
 
     def __init__(self, problem):
         super().__init__(classes="dialog")

@@ -36,6 +36,22 @@ class HelpScreen(ModalScreen[None]):
     """Help for ``mode`` (None: a dialog or another screen, then only the app's keys)."""
 
     BINDINGS = [Binding("escape,f1,q", "dismiss", "Close")]
+    DEFAULT_CSS = """
+    HelpScreen #help-dialog {
+        width: 100;
+        max-width: 95%;
+        height: 90%;
+        border: thick $primary 60%;
+        background: $surface;
+        padding: 0 1;
+    }
+    HelpScreen #help-body {
+        height: 1fr;
+    }
+    HelpScreen #help-text {
+        height: auto;
+    }
+    """
 
     def __init__(self, mode: str | None, under):
         super().__init__(classes="dialog")

@@ -39,6 +39,18 @@ class PatternPicker(ModalScreen):
     """The pattern library; Enter picks the highlighted pattern, Escape closes."""
 
     BINDINGS = [Binding("escape", "dismiss_none", "Close")]
+    DEFAULT_CSS = """
+    PatternPicker #pattern-body {
+        height: 24;
+    }
+    PatternPicker #pattern-list {
+        width: 40;
+    }
+    PatternPicker #pattern-about {
+        width: 1fr;
+        padding: 0 1;
+    }
+    """
 
     def __init__(self, title: str):
         super().__init__(classes="dialog")
@@ -77,6 +89,20 @@ class HoleForm(ModalScreen):
     """
 
     BINDINGS = [Binding("escape", "dismiss_none", "Cancel")]
+    DEFAULT_CSS = """
+    HoleForm #hole-fields {
+        height: auto;
+        max-height: 24;
+    }
+    HoleForm .hole-hint {
+        color: $text-muted;
+        height: auto;
+    }
+    HoleForm #hole-errors {
+        color: $error;
+        height: auto;
+    }
+    """
 
     def __init__(self, chosen, vocabulary, context: str, specs=()):
         super().__init__(classes="dialog")

@@ -23,6 +23,19 @@ _KIND_STYLE = {"region": "green", "action": "magenta", "spec": "bold cyan", "mac
 class CompletionPopup(OptionList, can_focus=False):
     """Candidates for the word at the cursor; ``completions`` is what it shows (or None)."""
 
+    # It floats over the panels (the screen has an overlay layer); ``show`` places it.
+    DEFAULT_CSS = """
+    CompletionPopup {
+        layer: overlay;
+        position: absolute;
+        width: 64;
+        max-width: 90%;
+        border: round $accent;
+        background: $surface;
+        padding: 0;
+    }
+    """
+
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.completions = None

@@ -22,6 +22,25 @@ __all__ = ["FindBar"]
 class FindBar(Horizontal):
     """Find in ``text_area`` (the screen's SpecTextArea)."""
 
+    DEFAULT_CSS = """
+    FindBar {
+        height: 1;
+        background: $boost;
+    }
+    FindBar Label {
+        padding: 0 1;
+    }
+    FindBar #find-input {
+        width: 1fr;
+    }
+    FindBar #find-count {
+        width: auto;
+        min-width: 10;
+        padding: 0 1;
+        color: $text-muted;
+    }
+    """
+
     BINDINGS = [Binding("escape", "close", "Close find", show=False),
                 Binding("down", "step(1)", "Next match", show=False),
                 Binding("up", "step(-1)", "Previous match", show=False)]

@@ -27,6 +27,31 @@ WIDE = 150  # ... and to put the summary beside the timeline
 class PlanForm(VerticalScroll, can_focus=False):
     """Task, team and options; one compact row per field, so the whole form fits 24 rows."""
 
+    DEFAULT_CSS = """
+    PlanForm #plan-buttons {
+        height: 1;
+        margin-bottom: 1;
+    }
+    PlanForm #plan-buttons Button {
+        min-width: 10;
+        margin-right: 1;
+    }
+    PlanForm #plan-form-errors {
+        height: auto;
+        color: $error;
+    }
+    PlanForm #plan-fields {
+        grid-size: 2;
+        grid-columns: 10 1fr;
+        grid-rows: 1;
+        grid-gutter: 0 1;
+        height: auto;
+    }
+    PlanForm #plan-fields Label {
+        color: $text-muted;
+    }
+    """
+
     def __init__(self, tasks: list[str], **kwargs):
         super().__init__(**kwargs)
         self._tasks = tasks
@@ -84,6 +109,77 @@ class ResultPane(VerticalScroll, can_focus=False, inherit_bindings=False):
     """
 
     ALLOW_MAXIMIZE = True
+    # What matters at t first: the map (focused after a plan) and its legend, the instant table
+    # beside the map where both fit (else under it: -stacked), the timeline folded onto more
+    # lines (never cut), then the summary.  A run on its way dims the result (-stale).
+    DEFAULT_CSS = """
+    ResultPane.-stale {
+        opacity: 50%;
+    }
+    ResultPane #plan-title {
+        text-style: bold;
+    }
+    ResultPane #plan-description {
+        color: $text-muted;
+    }
+    ResultPane #plan-summary, ResultPane #plan-timeline, ResultPane #plan-description {
+        height: auto;
+    }
+    ResultPane #plan-more {
+        height: auto;
+        margin-top: 1;
+    }
+    ResultPane #plan-more.-stacked {
+        layout: vertical;
+    }
+    ResultPane #plan-timeline {
+        width: auto;
+        max-width: 100%;
+    }
+    ResultPane #plan-summary {
+        width: 1fr;
+        padding: 0 0 0 2;
+    }
+    ResultPane #plan-more.-stacked #plan-summary {
+        width: 100%;
+        padding: 1 0 0 0;
+    }
+    ResultPane #plan-problem {
+        height: auto;
+        border: round $warning 60%;
+        padding: 0 1;
+        margin: 1 0;
+    }
+    ResultPane #plan-now {
+        height: auto;
+        margin-top: 1;
+    }
+    ResultPane #plan-now.-stacked {
+        layout: vertical;
+    }
+    ResultPane #plan-map {
+        width: auto;
+        height: auto;
+        border: round $primary 50%;
+        padding: 0 1;
+    }
+    ResultPane #plan-map:focus {
+        border: round $accent;
+    }
+    ResultPane #plan-legend {
+        height: auto;
+        color: $text-muted;
+    }
+    ResultPane #plan-instant {
+        width: 1fr;
+        height: auto;
+        padding: 0 0 0 2;
+    }
+    ResultPane #plan-now.-stacked #plan-instant {
+        width: 100%;
+        padding: 1 0 0 0;
+    }
+    """
     BINDINGS = [Binding("up", "scroll_up", show=False), Binding("down", "scroll_down", show=False),
                 Binding("pageup", "page_up", show=False), Binding("pagedown", "page_down", show=False)]
 

@@ -82,6 +82,26 @@ class ResultsTable(Static):
 
 
 class ResultsPanel(VerticalScroll):
+    """How the study stands, the summary, then the analysis' two tables."""
+
+    DEFAULT_CSS = """
+    ResultsPanel #results-summary {
+        height: auto;
+        margin: 1 0;
+    }
+    ResultsPanel #results-overview, ResultsPanel #results-tasks {
+        height: auto;
+        margin-bottom: 1;
+        padding: 0 1;
+        border: round $primary 50%;
+    }
+    ResultsPanel #results-status {
+        height: auto;
+        margin-top: 1;
+        color: $text-muted;
+    }
+    """
+
     def compose(self) -> ComposeResult:
         yield Static("", id="results-status", markup=False)
         yield Static("Open this tab or press F5 to compute the results.", id="results-summary",

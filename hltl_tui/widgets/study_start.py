@@ -89,6 +89,51 @@ class StartPanel(VerticalScroll):
     """In order of what a researcher needs at 80x24: the study, the code with Start and Resume,
     the unfinished sessions, the passphrase; the notes last (the panel scrolls)."""
 
+    # One row a field (compact inputs and buttons, as the plan form), the unfinished sessions
+    # under the code they fill in.
+    DEFAULT_CSS = """
+    StartPanel #study-which, StartPanel #study-where {
+        height: auto;
+    }
+    StartPanel #study-where {
+        margin-bottom: 1;
+    }
+    StartPanel #study-code-row, StartPanel #study-lock-row {
+        height: 1;
+        margin-bottom: 1;
+    }
+    StartPanel #study-code-row Label, StartPanel #study-lock-row Label {
+        width: 23;
+    }
+    StartPanel #study-code {
+        width: 25;
+    }
+    StartPanel #study-passphrase {
+        width: 36;
+    }
+    StartPanel #study-code-row Button {
+        width: auto;
+        min-width: 8;
+        margin-left: 2;
+    }
+    StartPanel #study-unfinished {
+        height: auto;
+        max-height: 8;
+        max-width: 72;
+        margin-bottom: 1;
+        border: round $primary 50%;
+    }
+    StartPanel #study-lock-note {
+        height: auto;
+        color: $text-muted;
+        margin-bottom: 1;
+    }
+    StartPanel #study-note {
+        height: auto;
+        color: $text-muted;
+    }
+    """
+
     def __init__(self, store_path: str, **kwargs):
         super().__init__(**kwargs)
         self.store_path = store_path

@@ -71,6 +71,42 @@ def item_body(item, step, notation: str = "unicode") -> Group:
 class StepView(Vertical):
     """One step at a time: progress, countdown, the step's text, its options or buttons."""
 
+    DEFAULT_CSS = """
+    StepView #study-progress {
+        height: auto;  /* at 80 columns the code and the saving note take a second line */
+        color: $text-muted;
+    }
+    StepView #study-countdown {
+        height: 1;
+        text-style: bold;
+        color: $warning;
+    }
+    StepView #study-body {
+        height: auto;
+        max-height: 75%;
+        border: round $primary 50%;
+        padding: 0 1;
+    }
+    StepView #study-options {
+        height: auto;
+        max-height: 12;
+        margin-top: 1;
+    }
+    StepView #study-error {
+        height: auto;
+        color: $error;
+        text-style: bold;
+    }
+    StepView #study-page-buttons {
+        height: auto;
+        margin-top: 1;
+    }
+    StepView #study-page-buttons Button {
+        width: auto;
+        margin-right: 2;
+    }
+    """
+
     def compose(self) -> ComposeResult:
         yield Static(id="study-progress", markup=False)
         yield Static(id="study-countdown", markup=False)
