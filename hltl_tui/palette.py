@@ -15,6 +15,7 @@ from textual.app import SystemCommand
 from textual.binding import Binding
 
 from hltl.tui.keymap import APP, SCREEN_KEYS
+from hltl.tui.screens.base import StudioScreen
 
 __all__ = ["commands"]
 
@@ -25,7 +26,8 @@ def commands(app, screen):
     for action, (description, keys) in _actions(app, screen, mode).items():
         shown = ", ".join(keys)
         yield SystemCommand(f"{description}  ({shown})", f"key: {shown}", partial(app.run_action, action, screen))
-    yield from getattr(screen, "palette_commands", lambda: ())()
+    if isinstance(screen, StudioScreen):
+        yield from screen.palette_commands()
     yield from exports(app)
     yield SystemCommand("Theme", "Change the colours (the editor follows light and dark)", app.action_change_theme)
     yield SystemCommand("Screenshot", "Save an SVG picture of the screen",

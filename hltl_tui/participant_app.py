@@ -42,6 +42,7 @@ def make_participant_app(visit: Visit):
     from textual.widgets import Static
 
     from hltl.grammar.errors import HltlError
+    from hltl.tui.screens.base import StudioScreen
     from hltl.tui.screens.participant import ParticipantScreen
     from hltl.tui.study_view import read_study
 
@@ -98,10 +99,9 @@ def make_participant_app(visit: Visit):
             self.push_screen(DoorScreen(f"{text}\n\nYou can close this page."))
 
         def action_request_quit(self) -> None:
-            quit_here = getattr(self.screen, "request_quit", None)
-            if quit_here is not None:
-                quit_here()
-            elif not isinstance(self.screen, ParticipantScreen):
+            if isinstance(self.screen, StudioScreen) and self.screen.owns_quit:
+                self.screen.request_quit()
+            else:  # the door, or a dialog over the participant's screen
                 self.exit(0)
 
     return ParticipantApp()

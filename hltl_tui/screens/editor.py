@@ -23,13 +23,13 @@ from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
-from textual.screen import Screen
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.tui import durations, live
 from hltl.tui.engine import Cancelled, engine_turn
 from hltl.tui.keymap import EDITOR, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.screens.editor_meaning import MeaningAids
 from hltl.tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl.tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
@@ -86,7 +86,7 @@ class AutomatonReady(Message):
         self.name, self.drawing, self.dot = name, drawing, dot
 
 
-class EditorScreen(MeaningAids, Screen):
+class EditorScreen(MeaningAids, StudioScreen):
     """One spec file: its text, what it means, and what is wrong with it."""
 
     BINDINGS = bindings(EDITOR)

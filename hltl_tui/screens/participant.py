@@ -23,11 +23,11 @@ from dataclasses import dataclass
 from textual import work
 from textual.app import ComposeResult
 from textual.containers import Vertical
-from textual.screen import Screen
 from textual.widgets import Button, ContentSwitcher, Footer, Header, OptionList, Static
 
 from hltl.grammar.errors import HltlError
 from hltl.tui.keymap import PARTICIPANT, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.study_view import declined_line, describe, finish_lines
 from hltl.tui.widgets.study_step import StepView, answer_value
 from hltl.studies import runner
@@ -51,8 +51,9 @@ class Left:
     released: threading.Event | None = None  # set once the session's store (and its claim) is let go
 
 
-class ParticipantScreen(Screen[Left]):
+class ParticipantScreen(StudioScreen[Left]):
     BINDINGS = bindings(PARTICIPANT)
+    owns_quit = True  # at the terminal the researcher's passphrase; served, the participant's choice
     # An answer this soon (s) after its item appeared is the second half of a double press
     # meant for the item before: ignored.  Wall time, not the session's clock (tests fake it).
     settle_seconds = 0.3

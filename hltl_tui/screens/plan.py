@@ -25,7 +25,6 @@ from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal
 from textual.message import Message
-from textual.screen import Screen
 from textual.widgets import Button, Footer, Header, Input, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
@@ -33,6 +32,7 @@ from hltl.grammar.errors import HltlError
 from hltl.tui import durations
 from hltl.tui.engine import ENGINE, Cancelled, engine_turn
 from hltl.tui.keymap import PLAN, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.live import DEFAULT_WORLD
 from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_defaults
 from hltl.tui.screens.message import report_error
@@ -72,7 +72,7 @@ class Refused(Message):
 
 # --- the screen ----------------------------------------------------------------------
 
-class PlanScreen(Screen):
+class PlanScreen(StudioScreen):
     BINDINGS = bindings(PLAN)
 
     def __init__(self, launch):

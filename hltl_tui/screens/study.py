@@ -14,12 +14,12 @@ import time
 from textual import on, work
 from textual.app import ComposeResult
 from textual.message import Message
-from textual.screen import Screen
 from textual.widgets import Button, Footer, Header, Input, TabbedContent, TabPane
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.grammar.errors import HltlError
 from hltl.tui.keymap import STUDY, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.screens.message import report_error
 from hltl.tui.study_view import describe, read_study
 from hltl.tui.widgets.study_results import ResultsPanel, load_report, load_status
@@ -32,7 +32,7 @@ __all__ = ["StudyScreen"]
 RESULTS_EVERY = 5.0  # seconds between refreshes of the Results tab while it shows
 
 
-class StudyScreen(Screen):
+class StudyScreen(StudioScreen):
     BINDINGS = bindings(STUDY)
     # An answer this soon (s) after its item appeared is the second half of a double press
     # meant for the item before: ignored (handed to each participant's screen).

@@ -35,6 +35,28 @@ def test_modes_switch_by_key_and_ctrl_q_quits():
     assert app.return_code == 0
 
 
+def test_the_app_class_starts_without_arguments_as_textual_run_starts_it(tmp_path, monkeypatch):
+    """``textual run hltl.tui.app:StudioApp`` makes ``StudioApp()``: a new file on the editor, and every
+    mode's screen answers the app's questions (keys it refuses, unsaved work) as a StudioScreen."""
+    from hltl.tui.app import StudioApp
+    from hltl.tui.screens.base import StudioScreen
+
+    monkeypatch.chdir(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        seen["title"] = app.screen.sub_title
+        await pilot.press("f3", "f4", "f2")
+        seen["screens"] = dict(app.mode_screens)
+        seen["unsaved"] = app.unsaved_work()
+
+    app = run(StudioApp(), steps)
+    assert seen["title"] == "untitled.hltl"
+    assert set(seen["screens"]) == {"editor", "plan", "study"}
+    assert all(isinstance(screen, StudioScreen) for screen in seen["screens"].values())
+    assert seen["unsaved"] == []
+
+
 def test_launch_from_the_command_line():
     launch = parse_args(["x.hltl", "--world", "office", "--mode", "plan"])
     assert launch == Launch(spec="x.hltl", world="office", mode="plan")
