@@ -254,27 +254,11 @@ class EditorScreen(MeaningAids, StudioScreen):
                              self._go_to)
 
     def _go_to(self, answer: str | None) -> None:
-        from hltl.tui.editing import line_and_column
-
-        if not answer:
-            return
-        place = line_and_column(answer, self.source.document.line_count)
-        if isinstance(place, str):
-            self.notify(place, severity="warning", markup=False)
-            return
-        self._place_cursor(place[0] + 1, place[1] + 1)
-        self.source.scroll_cursor_visible(center=True)
+        if answer:
+            self.source.go_to(answer)
 
     def action_toggle_comment(self) -> None:
-        """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
-        from hltl.tui.editing import toggle_comment
-
-        selection = self.source.selection
-        first, last = sorted((selection.start[0], selection.end[0]))
-        lines = self.source.document.lines[first:last + 1]
-        changed = toggle_comment(list(lines))
-        if changed != lines:
-            self.source.replace("\n".join(changed), (first, 0), (last, len(lines[-1])))
+        self.source.action_toggle_comment()
 
     # --- live checking -------------------------------------------------------
 
@@ -359,6 +343,7 @@ class EditorScreen(MeaningAids, StudioScreen):
             return
         self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
         self.choice = message.checked.choice
+        self.source.vocabulary = self.choice.vocabulary  # what completion offers
         self.readings = message.readings
         self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
         self._show_reading()
@@ -447,7 +432,7 @@ class EditorScreen(MeaningAids, StudioScreen):
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:
         row = event.node.data
         if row is not None and row.line > 0:
-            self._place_cursor(row.line, 1)
+            self.source.place_cursor(row.line, 1)
 
     def action_next_problem(self) -> None:
         diagnostics = (*self.analysis.diagnostics, *self.warnings) if self.analysis else ()
@@ -457,12 +442,8 @@ class EditorScreen(MeaningAids, StudioScreen):
             return
         self._problem_index = (self._problem_index + 1) % len(located)
         problem = located[self._problem_index]
-        self._place_cursor(problem.line, problem.column)
+        self.source.place_cursor(problem.line, problem.column)
         self._status(f"problem {self._problem_index + 1} of {len(located)}: {problem.message}")
-
-    def _place_cursor(self, line: int, column: int) -> None:
-        self.source.focus()
-        self.source.cursor_location = (line - 1, max(column - 1, 0))
 
     def action_plan(self) -> None:
         """Hand the text on screen to the plan screen, checked now if typing outran the worker."""
@@ -482,43 +463,10 @@ class EditorScreen(MeaningAids, StudioScreen):
     @property
     def vocabulary(self):
         """The vocabulary of the world the last check used (None: no world)."""
-        return self.choice.vocabulary if self.choice is not None else None
-
-    @property
-    def popup(self) -> CompletionPopup:
-        return self.query_one(CompletionPopup)
-
-    def _completions(self, explicit: bool = False):
-        from hltl.grammar.authoring.completion import complete
-        from hltl.planner.vocabulary import bundled_world_names
-
-        return complete(self.source.text, self.source.cursor_location, self.vocabulary, explicit=explicit,
-                        worlds=bundled_world_names())
-
-    @on(SpecTextArea.CompletionWanted)
-    def _offer_completions(self) -> None:
-        self._show_completions(self._completions())
+        return self.source.vocabulary
 
     def action_complete(self) -> None:
-        """Complete the word at the cursor even before a letter is typed (everything when empty)."""
-        self.source.focus()
-        self._show_completions(self._completions(explicit=True))
-
-    def _show_completions(self, found) -> None:
-        if found.candidates:
-            self.popup.show(found, self.source.cursor_screen_offset)
-        else:
-            self.popup.hide()
-
-    @on(SpecTextArea.CompletionChosen)
-    def _take_completion(self) -> None:
-        chosen = self.popup.chosen()
-        self.popup.hide()
-        if chosen is None:
-            return
-        found = self._completions(explicit=True)  # the word as it is now
-        row = self.source.cursor_location[0]
-        self.source.replace(chosen.text, (row, found.start), (row, found.end))
+        self.source.action_complete()
 
     @on(TextArea.SelectionChanged, "#source")
     def _cursor_moved(self) -> None:
@@ -571,14 +519,8 @@ class EditorScreen(MeaningAids, StudioScreen):
 
         if fix is None:
             return
-        self.replace_whole(apply(self.source.text, fix))
+        self.source.replace_whole(apply(self.source.text, fix))
         self.notify(fix.title, markup=False)
-
-    def replace_whole(self, after: str) -> None:
-        """Make the text ``after`` by replacing only the span that differs: one edit, one undo."""
-        before = self.source.text
-        start, end, inserted = _changed_span(before, after)
-        self.source.replace(inserted, _location(before, start), _location(before, end))
 
     def action_insert_pattern(self) -> None:
         """A pattern, its holes filled, inserted at the cursor."""
@@ -649,20 +591,3 @@ class EditorScreen(MeaningAids, StudioScreen):
                             self.action_choose_world)
         yield from self.meaning_commands()
 
-
-def _changed_span(before: str, after: str) -> tuple[int, int, str]:
-    """The smallest (start, end) of ``before`` that, replaced by the returned text, gives ``after``."""
-    start = 0
-    while start < min(len(before), len(after)) and before[start] == after[start]:
-        start += 1
-    end_before, end_after = len(before), len(after)
-    while end_before > start and end_after > start and before[end_before - 1] == after[end_after - 1]:
-        end_before -= 1
-        end_after -= 1
-    return start, end_before, after[start:end_after]
-
-
-def _location(text: str, offset: int) -> tuple[int, int]:
-    """The (row, column) of a character offset."""
-    row = text.count("\n", 0, offset)
-    return row, offset - (text.rfind("\n", 0, offset) + 1)

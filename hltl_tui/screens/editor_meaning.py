@@ -301,7 +301,7 @@ class MeaningAids:
         after = replace_definition(message.text, message.name, block)
         if after is None:
             return
-        self.replace_whole(after)
+        self.source.replace_whole(after)
         self.notify(f"{message.name} hierarchized: {len(proposal.spec.names)} specs; flattening equivalent to "
                     f"the input: {proposal.verdict} (ctrl+z takes it back)", markup=False)
 

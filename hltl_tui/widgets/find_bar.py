@@ -2,7 +2,8 @@
 
 Enter (or down) selects the next match in the text, up the one before, both wrapping
 around; Escape closes the bar and gives the text its focus back, with the match selected.
-The matches come from ``hltl.tui.editing.matches``; the text area only shows them.
+The text area finds and selects the matches (``SpecTextArea.step_match``); the bar
+holds the word and says which match is selected.
 """
 
 from __future__ import annotations
@@ -12,9 +13,9 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal
 from textual.widgets import Input, Label, Static
-from textual.widgets.text_area import Selection
 
 from hltl.tui.editing import matches
+from hltl.tui.widgets.spec_text import SpecTextArea
 
 __all__ = ["FindBar"]
 
@@ -45,7 +46,7 @@ class FindBar(Horizontal):
                 Binding("down", "step(1)", "Next match", show=False),
                 Binding("up", "step(-1)", "Previous match", show=False)]
 
-    def __init__(self, text_area, **kwargs):
+    def __init__(self, text_area: SpecTextArea, **kwargs):
         super().__init__(**kwargs)
         self.text_area = text_area
         self._at = -1  # the match selected last (index into the matches of the text now)
@@ -76,26 +77,16 @@ class FindBar(Horizontal):
         self._say(len(self._found()), None)
 
     def action_step(self, step: int) -> None:
-        found = self._found()
-        if not found:
-            self._say(0, None)
-            return
-        if self._at < 0:  # the first match at or after the cursor (before it, going back)
-            cursor = self.text_area.cursor_location
-            after = [i for i, (start, _) in enumerate(found) if start >= cursor]
-            self._at = (after[0] if after else 0) if step > 0 else (after[0] - 1 if after else -1) % len(found)
-        else:
-            self._at = (self._at + step) % len(found)
-        start, end = found[self._at]
-        self.text_area.selection = Selection(start, end)
-        self.text_area.scroll_cursor_visible(center=True)
-        self._say(len(found), self._at)
+        count, at = self.text_area.step_match(self.query_one(Input).value, self._at, step)
+        if at is not None:
+            self._at = at
+        self._say(count, at)
 
     def action_close(self) -> None:
         self.display = False
         self.text_area.focus()
 
-    def _found(self):
+    def _found(self) -> list:
         return matches(self.text_area.text, self.query_one(Input).value)
 
     def _say(self, count: int, at: int | None) -> None:

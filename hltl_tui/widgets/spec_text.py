@@ -6,9 +6,13 @@ instead (byte offsets per line, as Textual expects) and adds two more styles,
 ``hltl.error`` for the place of each problem the checker reported and
 ``hltl.warning`` for each semantic warning (``hltl.planner.reasoning.lint``).
 
-While the completion popup (``popup``) is open, the keys it needs (up, down, Tab,
-Enter, Escape) go to it; every other key closes it.  Typing a letter of a word
-asks the screen for completions (``CompletionWanted``).
+It does its own text work too, each change one edit (one undo takes it back): completion
+of the word at the cursor (``hltl.grammar.authoring.completion``, with the ``vocabulary``
+of the world the last check used), stepping through the matches of a word for the find
+bar, going to a line, toggling comments, and replacing the whole text by a changed one
+(quick fixes, hierarchize).  While the completion popup (``popup``) is open, the keys it
+needs (up, down, Tab, Enter, Escape) go to it; every other key closes it; typing a letter
+of a word completes it.
 """
 
 from __future__ import annotations
@@ -19,8 +23,11 @@ from rich.style import Style
 from textual import events
 from textual._text_area_theme import TextAreaTheme
 from textual.binding import Binding
-from textual.message import Message
 from textual.widgets import TextArea
+from textual.widgets.text_area import Selection
+
+from hltl.tui.editing import line_and_column, matches, toggle_comment
+from hltl.tui.widgets.completion import CompletionPopup
 
 __all__ = ["SpecTextArea", "STYLE_OF_KIND", "ERROR", "WARNING", "theme_for", "editor_theme"]
 
@@ -70,19 +77,14 @@ class SpecTextArea(TextArea):
         Binding("ctrl+shift+end", "text_end(True)", "Select to the end", show=False),
     ]
 
-    class CompletionWanted(Message):
-        """A word is being typed (or the popup's word changed): complete it."""
-
-    class CompletionChosen(Message):
-        """Tab or Enter took the popup's highlighted candidate."""
-
     def __init__(self, text: str = "", **kwargs):
         super().__init__(text, soft_wrap=False, tab_behavior="indent", show_line_numbers=True,
                          highlight_cursor_line=True, **kwargs)
         for name in BASES:
             self.register_theme(editor_theme(name))
         self.theme = "hltl-dark"
-        self.popup = None  # the screen's CompletionPopup
+        self.popup: CompletionPopup | None = None  # the screen's (it floats over every panel)
+        self.vocabulary = None  # the world's words completion offers (planner.vocabulary), None: no world
 
     def on_mount(self) -> None:
         self._follow(self.app.current_theme)
@@ -101,14 +103,90 @@ class SpecTextArea(TextArea):
             elif event.key == "escape":
                 popup.hide()
             else:
-                self.post_message(self.CompletionChosen())
+                self.call_next(self._take_completion)
             return
         await super()._on_key(event)
         typed = event.character is not None and (event.character.isalnum() or event.character in "_@")
         if typed or (event.key == "backspace" and popup is not None and popup.is_open):
-            self.post_message(self.CompletionWanted())
+            self.call_next(self._offer_completions)
         elif popup is not None and popup.is_open:
             popup.hide()
+
+    # --- completion -------------------------------------------------------------------------
+
+    def _completions(self, explicit: bool = False):
+        from hltl.grammar.authoring.completion import complete
+        from hltl.planner.vocabulary import bundled_world_names
+
+        return complete(self.text, self.cursor_location, self.vocabulary, explicit=explicit,
+                        worlds=bundled_world_names())
+
+    def action_complete(self) -> None:
+        """Complete the word at the cursor even before a letter is typed (everything when empty)."""
+        self.focus()
+        self._offer_completions(explicit=True)
+
+    def _offer_completions(self, explicit: bool = False) -> None:
+        found = self._completions(explicit)
+        if found.candidates:
+            self.popup.show(found, self.cursor_screen_offset)
+        else:
+            self.popup.hide()
+
+    def _take_completion(self) -> None:
+        """Tab or Enter: the popup's highlighted candidate replaces the word as it is now."""
+        chosen = self.popup.chosen()
+        self.popup.hide()
+        if chosen is None:
+            return
+        found = self._completions(explicit=True)
+        row = self.cursor_location[0]
+        self.replace(chosen.text, (row, found.start), (row, found.end))
+
+    # --- find, go to line, comment toggle, whole-text changes -------------------------------
+
+    def step_match(self, needle: str, at: int, step: int) -> tuple[int, int | None]:
+        """Select the match ``step`` after match ``at`` (-1: the first at or after the cursor,
+        before it going back), wrapping around; (how many matches, which one is selected)."""
+        found = matches(self.text, needle)
+        if not found:
+            return 0, None
+        if at < 0:
+            after = [i for i, (start, _) in enumerate(found) if start >= self.cursor_location]
+            at = (after[0] if after else 0) if step > 0 else (after[0] - 1 if after else -1) % len(found)
+        else:
+            at = (at + step) % len(found)
+        self.selection = Selection(*found[at])
+        self.scroll_cursor_visible(center=True)
+        return len(found), at
+
+    def go_to(self, answer: str) -> None:
+        """Put the cursor where ``LINE`` or ``LINE:COLUMN`` says, or say why there is no such place."""
+        place = line_and_column(answer, self.document.line_count)
+        if isinstance(place, str):
+            self.notify(place, severity="warning", markup=False)
+            return
+        self.place_cursor(place[0] + 1, place[1] + 1)
+        self.scroll_cursor_visible(center=True)
+
+    def place_cursor(self, line: int, column: int) -> None:
+        """Focus the text with the cursor at ``line``:``column`` (1-based, as diagnostics say)."""
+        self.focus()
+        self.cursor_location = (line - 1, max(column - 1, 0))
+
+    def action_toggle_comment(self) -> None:
+        """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
+        first, last = sorted((self.selection.start[0], self.selection.end[0]))
+        lines = self.document.lines[first:last + 1]
+        changed = toggle_comment(list(lines))
+        if changed != lines:
+            self.replace("\n".join(changed), (first, 0), (last, len(lines[-1])))
+
+    def replace_whole(self, after: str) -> None:
+        """Make the text ``after`` by replacing only the span that differs: one edit, one undo."""
+        before = self.text
+        start, end, inserted = _changed_span(before, after)
+        self.replace(inserted, _location(before, start), _location(before, end))
 
     def action_text_start(self, select: bool = False) -> None:
         self.move_cursor((0, 0), select=select)
@@ -167,3 +245,21 @@ def _word_end(line: str, column: int) -> int:
 
 def _in_word(ch: str) -> bool:
     return ch.isalnum() or ch == "_"
+
+
+def _changed_span(before: str, after: str) -> tuple[int, int, str]:
+    """The smallest (start, end) of ``before`` that, replaced by the returned text, gives ``after``."""
+    start = 0
+    while start < min(len(before), len(after)) and before[start] == after[start]:
+        start += 1
+    end_before, end_after = len(before), len(after)
+    while end_before > start and end_after > start and before[end_before - 1] == after[end_after - 1]:
+        end_before -= 1
+        end_after -= 1
+    return start, end_before, after[start:end_after]
+
+
+def _location(text: str, offset: int) -> tuple[int, int]:
+    """The (row, column) of a character offset."""
+    row = text.count("\n", 0, offset)
+    return row, offset - (text.rfind("\n", 0, offset) + 1)
