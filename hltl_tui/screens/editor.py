@@ -17,12 +17,17 @@ are in ``editor_meaning``.
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+from rich.console import RenderableType
 
 from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
+from textual.reactive import var
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
@@ -40,6 +45,10 @@ from hltl.tui.widgets.meaning import ChangePanel, RunPanel
 from hltl.tui.widgets.problems import ProblemsPanel
 from hltl.tui.widgets.spec_text import SpecTextArea
 
+if TYPE_CHECKING:
+    from hltl.planner.automata.sizes import Comparison
+    from hltl.planner.vocabulary import Checked
+
 __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
@@ -47,43 +56,46 @@ MAX_EDGES_SHOWN = 500  # rows of an automaton's edge table in its dialog
 MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
+@dataclass
 class TextChecked(Message):
-    """The check of the text of ``generation`` (``hltl.planner.vocabulary.Checked``), the text itself,
-    and the English reading of each spec (name -> text) when it checks."""
+    """The check of the text of ``generation``, the text itself, and the English reading of each
+    spec (name -> text) when it checks."""
 
-    def __init__(self, generation: int, text: str, checked, rows, seconds: float, readings=None):
-        super().__init__()
-        self.generation, self.text, self.checked, self.rows, self.seconds = (
-            generation, text, checked, rows, seconds)
-        self.readings = readings or {}
+    generation: int
+    text: str
+    checked: Checked
+    rows: tuple  # the hierarchy's rows (live.hierarchy_rows), empty when the text does not check
+    seconds: float
+    readings: dict[str, str] = field(default_factory=dict)
 
     @property
     def analysis(self):
         return self.checked.analysis
 
 
+@dataclass
 class SizesReady(Message):
     """Every formula's automaton size for the text of ``generation``."""
 
-    def __init__(self, generation: int, measured):
-        super().__init__()
-        self.generation, self.measured = generation, measured
+    generation: int
+    measured: live.Measured
 
 
+@dataclass
 class ComparisonReady(Message):
     """The flat comparison for the text of ``generation``."""
 
-    def __init__(self, generation: int, comparison):
-        super().__init__()
-        self.generation, self.comparison = generation, comparison
+    generation: int
+    comparison: Comparison
 
 
+@dataclass
 class AutomatonReady(Message):
-    """One formula's automaton, drawn (and as DOT) by the worker that built it."""
+    """One formula's automaton, drawn (and as DOT, None when too big) by the worker that built it."""
 
-    def __init__(self, name: str, drawing, dot: str | None):
-        super().__init__()
-        self.name, self.drawing, self.dot = name, drawing, dot
+    name: str
+    drawing: RenderableType
+    dot: str | None
 
 
 class EditorScreen(MeaningAids, StudioScreen):
@@ -94,16 +106,19 @@ class EditorScreen(MeaningAids, StudioScreen):
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-normal"), (160, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (30, "-normal-height"), (45, "-tall")]
 
+    # The check on display (hltl.grammar Analysis; a new check is shown even when it equals the
+    # last one) and the world it used (planner.vocabulary.WorldChoice): their watchers show them.
+    analysis = var(None, init=False, always_update=True)
+    choice = var(None, init=False)
+
     def __init__(self, launch):
         super().__init__()
         self.launch = launch
         self.file = SpecFile(None, live.STARTER)
         self.generation = 0
-        self.analysis = None
-        self.analysed_text: str | None = None
-        self.rows = ()
+        self.analysed_text: str | None = None  # the text ``analysis`` is of
+        self.rows = ()  # the hierarchy of that text (live.hierarchy_rows)
         self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
-        self.choice = None  # the world the shown check used (planner.vocabulary.WorldChoice)
         self.readings: dict[str, str] = {}  # spec -> English, for the text last checked
         self._scheduled_text: str | None = None
         self._pause_timer = None
@@ -341,25 +356,30 @@ class EditorScreen(MeaningAids, StudioScreen):
     def on_text_checked(self, message: TextChecked) -> None:
         if message.generation != self.generation:
             return
-        self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
+        self.analysed_text, self.rows, self.readings = message.text, message.rows, message.readings
         self.choice = message.checked.choice
-        self.source.vocabulary = self.choice.vocabulary  # what completion offers
-        self.readings = message.readings
-        self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
-        self._show_reading()
-        self._problem_index = -1
-        self.warnings = ()
-        self._show_problems(message.analysis.diagnostics, message.analysis.ok)
-        if message.text == self.source.text:  # places in an older text would point at the wrong words
-            self.source.show_problems((d.line, d.column) for d in message.analysis.diagnostics)
-        self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
-        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
-            panel.set_class(True, "-stale")  # until this text's figures arrive
-        self.show_run()
+        self.analysis = message.analysis
         count = len(message.analysis.diagnostics)
         verdict = "ok" if message.analysis.ok else f"{count} problem{'s' * (count != 1)}"
         self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
                      + (" · sizing automata…" if message.analysis.ok else ""))
+
+    def watch_choice(self, choice) -> None:
+        self.query_one("#world", Static).update(f"checked against {choice.describe()}")
+        self.source.vocabulary = choice.vocabulary
+
+    def watch_analysis(self, analysis) -> None:
+        """A new check: its problems, hierarchy and reading; the figures of the older text dimmed."""
+        self._show_reading()
+        self._problem_index = -1
+        self.warnings = ()
+        self._show_problems(analysis.diagnostics, analysis.ok)
+        if self.analysed_text == self.source.text:  # places in an older text would point at the wrong words
+            self.source.show_problems((d.line, d.column) for d in analysis.diagnostics)
+        self.query_one(HierarchyTree).show(self.rows, analysis.spec)
+        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
+            panel.set_class(True, "-stale")  # until this text's figures arrive
+        self.show_run()
 
     def on_sizes_ready(self, message: SizesReady) -> None:
         if message.generation != self.generation:

@@ -14,6 +14,9 @@ hook is its worker's: typing cancels the work of the older text (``stop_meaning`
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 from rich.text import Text
 from textual import work
 from textual.message import Message
@@ -25,54 +28,76 @@ from hltl.tui.screens.message import PathDialog, report_error
 from hltl.tui.widgets.meaning import ChangePanel, RunPanel
 from hltl.tui.widgets.problems import ProblemsPanel
 
+if TYPE_CHECKING:
+    from hltl.grammar.check import Analysis
+    from hltl.planner.vocabulary import WorldChoice
+    from hltl.tui.spec_file import SpecFile
+    from hltl.tui.widgets.spec_text import SpecTextArea
+    from hltl.planner.reasoning.equivalence import Equivalence
+    from hltl.planner.reasoning.examples import Example
+    from hltl.planner.reasoning.hierarchize import Proposal
+
 __all__ = ["MeaningAids", "WarningsReady", "ExampleReady", "ExamplesDone", "MeaningCompared", "ProposalReady"]
 
 GROUPS = ("example", "meaning")  # the aids' own workers (the live worker's group is "live")
 
 
+@dataclass
 class WarningsReady(Message):
     """The semantic warnings of the text of ``generation``."""
 
-    def __init__(self, generation: int, warnings):
-        super().__init__()
-        self.generation, self.warnings = generation, warnings
+    generation: int
+    warnings: tuple  # of Diagnostic
 
 
+@dataclass
 class ExampleReady(Message):
     """An example run (``violating``: a counter-example) of spec ``name`` of the text of ``generation``."""
 
-    def __init__(self, generation: int, name: str, violating: bool, example):
-        super().__init__()
-        self.generation, self.name, self.violating, self.example = generation, name, violating, example
+    generation: int
+    name: str
+    violating: bool
+    example: Example | None  # None: there is none (or none was found in time)
 
 
+@dataclass
 class ExamplesDone(Message):
     """The live worker found what examples its budget allowed; the others come on demand."""
 
-    def __init__(self, generation: int):
-        super().__init__()
-        self.generation = generation
+    generation: int
 
 
+@dataclass
 class MeaningCompared(Message):
     """The equivalence of the text (``first``) with the saved version or a formula (``second``)."""
 
-    def __init__(self, found, first: str, second: str, saved: bool, world_name: str | None):
-        super().__init__()
-        self.found, self.first, self.second, self.saved, self.world_name = found, first, second, saved, world_name
+    found: Equivalence
+    first: str
+    second: str
+    saved: bool
+    world_name: str | None
 
 
+@dataclass
 class ProposalReady(Message):
     """A hierarchy proposed for the flat spec ``name`` of ``text``."""
 
-    def __init__(self, text: str, name: str, proposal):
-        super().__init__()
-        self.text, self.name, self.proposal = text, name, proposal
+    text: str
+    name: str
+    proposal: Proposal
 
 
 class MeaningAids:
-    """Mixed into ``EditorScreen``: needs its ``source``, ``analysis``, ``analysed_text``,
-    ``generation``, ``choice``, ``file`` and ``fallback_world``."""
+    """Mixed into ``EditorScreen`` (before its screen class); what it reads of the editor is
+    declared here, the editor defines it."""
+
+    source: SpecTextArea  # the text
+    analysis: Analysis | None  # the check on display, of ``analysed_text``
+    analysed_text: str | None
+    generation: int  # of the text on screen; answers about older texts are dropped
+    choice: WorldChoice | None  # the world the check used
+    file: SpecFile  # the file the text comes from (the saved version to compare with)
+    fallback_world: str | None  # the world for a text without an @world line
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)

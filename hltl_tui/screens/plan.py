@@ -18,13 +18,16 @@ no dialog follows when the user comes back (the panel has the message).
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.text import Text
 from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal
 from textual.message import Message
+from textual.reactive import var
 from textual.widgets import Button, Footer, Header, Input, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
@@ -38,6 +41,9 @@ from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_default
 from hltl.tui.screens.message import report_error
 from hltl.tui.widgets.plan_panels import PlanForm, ResultPane
 
+if TYPE_CHECKING:
+    from hltl.planner import PlanResult
+
 __all__ = ["PlanScreen"]
 
 PROGRESS_EVERY = 0.1      # seconds between progress reports from the worker
@@ -46,34 +52,38 @@ PLAY_STEP = 0.4           # seconds per instant while the plan plays
 
 # --- messages from the worker --------------------------------------------------------
 
+@dataclass
 class Planned(Message):
     """The planner's answer (solved, infeasible, timeout or cancelled) for run ``run``."""
 
-    def __init__(self, run: int, problem, result):
-        super().__init__()
-        self.run, self.problem, self.result = run, problem, result
+    run: int
+    problem: object  # the planned problem (None: cancelled before it was built)
+    result: PlanResult
 
 
+@dataclass
 class EngineHeld(Message):
     """Run ``run`` holds the engine since ``at`` (``time.monotonic``): its clock starts there."""
 
-    def __init__(self, run: int, at: float):
-        super().__init__()
-        self.run, self.at = run, at
+    run: int
+    at: float
 
 
+@dataclass
 class Refused(Message):
     """The inputs of run ``run`` could not be planned: the error says where and why."""
 
-    def __init__(self, run: int, error: HltlError):
-        super().__init__()
-        self.run, self.error = run, error
+    run: int
+    error: HltlError
 
 
 # --- the screen ----------------------------------------------------------------------
 
 class PlanScreen(StudioScreen):
     BINDINGS = bindings(PLAN)
+    # The instant on display (tests and users read it in the instant table's title); its watcher
+    # draws the plan there, again too when a new plan starts at the same instant.
+    t = var(0, init=False, always_update=True)
 
     def __init__(self, launch):
         super().__init__()
@@ -87,7 +97,6 @@ class PlanScreen(StudioScreen):
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
         self._shown = None            # (problem, result) on display
         self._worker: Worker | None = None
-        self._t = 0
         self._defaults = None         # the chosen task's settings (Settings), once read
         self._shown_stem = "plan"     # a name for files saved from the result on display
         self._playing = False
@@ -322,17 +331,16 @@ class PlanScreen(StudioScreen):
 
     def _show(self, title: str, shown, problem: str | None) -> None:
         """A finished run: title, summary, the problem panel if any, map and timeline if a plan."""
-        self._shown, self._t = shown, 0
+        self._shown = shown
         self._pause()
-        result = None if shown is None else shown[1]
-        self.query_one(ResultPane).show(title, self._description, result, problem)
-        if result is not None and result.plan is not None:
-            self._draw_instant()
+        self.query_one(ResultPane).show(title, self._description, None if shown is None else shown[1], problem)
+        self.t = 0
         self.refresh_bindings()
 
-    def _draw_instant(self) -> None:
-        problem, result = self._shown
-        self.query_one(ResultPane).draw(problem, result.plan, self._t)
+    def watch_t(self, t: int) -> None:
+        if self._plan_shown() is not None:
+            problem, result = self._shown
+            self.query_one(ResultPane).draw(problem, result.plan, t)
 
     # --- the time scrubber ---------------------------------------------------------
 
@@ -354,18 +362,18 @@ class PlanScreen(StudioScreen):
             # no instant named: the keys step on while paused, the instant table's title says t
             self._status(f"paused · {self._key('plan.play')} plays on from the instant shown")
             return
-        if self._t >= plan.horizon:
+        if self.t >= plan.horizon:
             self._go_to(0)
         self._playing = True
         self._player.resume()
-        self._status(f"playing from t = {self._t} · {self._key('plan.play')} pauses")
+        self._status(f"playing from t = {self.t} · {self._key('plan.play')} pauses")
 
     def _play_step(self) -> None:
         plan = self._plan_shown()
-        if plan is None or self._t >= plan.horizon:
+        if plan is None or self.t >= plan.horizon:
             self._pause()
             return
-        self._go_to(self._t + 1)
+        self._go_to(self.t + 1)
 
     def _pause(self) -> None:
         self._playing = False
@@ -389,7 +397,7 @@ class PlanScreen(StudioScreen):
         form.display = not form.display
 
     def action_step(self, delta: int) -> None:
-        self._go_to(self._t + delta)
+        self._go_to(self.t + delta)
 
     def action_step_to(self, t: int) -> None:
         """Show instant ``t``; a negative ``t`` counts from the end, as in Python."""
@@ -401,16 +409,10 @@ class PlanScreen(StudioScreen):
         """Show instant ``t``, held within the plan (stepping past either end stays there)."""
         plan = self._plan_shown()
         if plan is not None:
-            self._t = min(max(t, 0), plan.horizon)
-            self._draw_instant()
+            self.t = min(max(t, 0), plan.horizon)
 
     def _plan_shown(self):
         return None if self._shown is None else self._shown[1].plan
-
-    @property
-    def t(self) -> int:
-        """The instant on display (tests and users read it in the instant table's title)."""
-        return self._t
 
     # --- small helpers -------------------------------------------------------------
 

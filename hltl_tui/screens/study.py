@@ -10,6 +10,9 @@ analysis run in thread workers.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from textual import on, work
 from textual.app import ComposeResult
@@ -27,6 +30,9 @@ from hltl.tui.widgets.study_start import StartPanel, unfinished_codes
 from hltl.studies import runner
 from hltl.studies.session import monotonic_ms
 
+if TYPE_CHECKING:
+    from hltl.studies.model import Study
+
 __all__ = ["StudyScreen"]
 
 RESULTS_EVERY = 5.0  # seconds between refreshes of the Results tab while it shows
@@ -41,21 +47,20 @@ class StudyScreen(StudioScreen):
     # handed the screen back (Enter on the passphrase, or a double press): ignored.
     start_settle_seconds = 0.5
 
+    @dataclass
     class StudyLoaded(Message):
-        def __init__(self, study, problem: str = ""):
-            super().__init__()
-            self.study, self.problem = study, problem  # study None: the problem says why
+        study: Study | None  # None: the problem says why
+        problem: str = ""
 
+    @dataclass
     class ResultsReady(Message):
-        def __init__(self, outcome: dict | str, status: list[str] = ()):
-            super().__init__()
-            self.outcome = outcome  # a report, or a sentence saying why there is none
-            self.status = status  # how the study stands (hltl study status), line by line
+        outcome: dict | str  # a report, or a sentence saying why there is none
+        status: Sequence[str] = ()  # how the study stands (hltl study status), line by line
 
+    @dataclass
     class WorkFailed(Message):
-        def __init__(self, title: str, text: str):
-            super().__init__()
-            self.title, self.text = title, text
+        title: str
+        text: str
 
     def __init__(self, launch):
         super().__init__()
