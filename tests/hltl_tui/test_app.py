@@ -36,9 +36,10 @@ def test_modes_switch_by_key_and_ctrl_q_quits():
 
 
 def test_the_app_class_starts_without_arguments_as_textual_run_starts_it(tmp_path, monkeypatch):
-    """``textual run hltl.tui.app:StudioApp`` makes ``StudioApp()``: a new file on the editor, and every
-    mode's screen answers the app's questions (keys it refuses, unsaved work) as a StudioScreen."""
-    from hltl.tui.app import StudioApp
+    """``textual run hltl.tui.studio:StudioApp`` makes ``StudioApp()``: a new file on the editor,
+    and every mode's screen answers the app's questions (keys it refuses, unsaved work) as a
+    StudioScreen."""
+    from hltl.tui.studio import StudioApp
     from hltl.tui.screens.base import StudioScreen
 
     monkeypatch.chdir(tmp_path)
