@@ -17,19 +17,24 @@ are in ``editor_meaning``.
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+from rich.console import RenderableType
 
 from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
-from textual.screen import Screen
+from textual.reactive import var
 from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.tui import durations, live
 from hltl.tui.engine import Cancelled, engine_turn
 from hltl.tui.keymap import EDITOR, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.screens.editor_meaning import MeaningAids
 from hltl.tui.screens.message import ConfirmDialog, PathDialog, report_error
 from hltl.tui.spec_file import FileProblem, SpecFile, missing_file_question, save_as_path
@@ -40,6 +45,10 @@ from hltl.tui.widgets.meaning import ChangePanel, RunPanel
 from hltl.tui.widgets.problems import ProblemsPanel
 from hltl.tui.widgets.spec_text import SpecTextArea
 
+if TYPE_CHECKING:
+    from hltl.planner.automata.sizes import Comparison
+    from hltl.planner.world_check import Checked
+
 __all__ = ["EditorScreen"]
 
 PAUSE = 0.3  # seconds of no typing before the text is checked again
@@ -47,46 +56,49 @@ MAX_EDGES_SHOWN = 500  # rows of an automaton's edge table in its dialog
 MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 
 
+@dataclass
 class TextChecked(Message):
-    """The check of the text of ``generation`` (``hltl.planner.world_check.Checked``), the text itself,
-    and the English reading of each spec (name -> text) when it checks."""
+    """The check of the text of ``generation``, the text itself, and the English reading of each
+    spec (name -> text) when it checks."""
 
-    def __init__(self, generation: int, text: str, checked, rows, seconds: float, readings=None):
-        super().__init__()
-        self.generation, self.text, self.checked, self.rows, self.seconds = (
-            generation, text, checked, rows, seconds)
-        self.readings = readings or {}
+    generation: int
+    text: str
+    checked: Checked
+    rows: tuple  # the hierarchy's rows (live.hierarchy_rows), empty when the text does not check
+    seconds: float
+    readings: dict[str, str] = field(default_factory=dict)
 
     @property
     def analysis(self):
         return self.checked.analysis
 
 
+@dataclass
 class SizesReady(Message):
     """Every formula's automaton size for the text of ``generation``."""
 
-    def __init__(self, generation: int, measured):
-        super().__init__()
-        self.generation, self.measured = generation, measured
+    generation: int
+    measured: live.Measured
 
 
+@dataclass
 class ComparisonReady(Message):
     """The flat comparison for the text of ``generation``."""
 
-    def __init__(self, generation: int, comparison):
-        super().__init__()
-        self.generation, self.comparison = generation, comparison
+    generation: int
+    comparison: Comparison
 
 
+@dataclass
 class AutomatonReady(Message):
-    """One formula's automaton, drawn (and as DOT) by the worker that built it."""
+    """One formula's automaton, drawn (and as DOT, None when too big) by the worker that built it."""
 
-    def __init__(self, name: str, drawing, dot: str | None):
-        super().__init__()
-        self.name, self.drawing, self.dot = name, drawing, dot
+    name: str
+    drawing: RenderableType
+    dot: str | None
 
 
-class EditorScreen(MeaningAids, Screen):
+class EditorScreen(MeaningAids, StudioScreen):
     """One spec file: its text, what it means, and what is wrong with it."""
 
     BINDINGS = bindings(EDITOR)
@@ -94,16 +106,19 @@ class EditorScreen(MeaningAids, Screen):
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (100, "-normal"), (160, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (30, "-normal-height"), (45, "-tall")]
 
+    # The check on display (hltl.grammar Analysis; a new check is shown even when it equals the
+    # last one) and the world it used (planner.world_check.WorldChoice): their watchers show them.
+    analysis = var(None, init=False, always_update=True)
+    choice = var(None, init=False)
+
     def __init__(self, launch):
         super().__init__()
         self.launch = launch
         self.file = SpecFile(None, live.STARTER)
         self.generation = 0
-        self.analysis = None
-        self.analysed_text: str | None = None
-        self.rows = ()
+        self.analysed_text: str | None = None  # the text ``analysis`` is of
+        self.rows = ()  # the hierarchy of that text (live.hierarchy_rows)
         self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
-        self.choice = None  # the world the shown check used (planner.world_check.WorldChoice)
         self.readings: dict[str, str] = {}  # spec -> English, for the text last checked
         self._scheduled_text: str | None = None
         self._pause_timer = None
@@ -254,27 +269,11 @@ class EditorScreen(MeaningAids, Screen):
                              self._go_to)
 
     def _go_to(self, answer: str | None) -> None:
-        from hltl.tui.editing import line_and_column
-
-        if not answer:
-            return
-        place = line_and_column(answer, self.source.document.line_count)
-        if isinstance(place, str):
-            self.notify(place, severity="warning", markup=False)
-            return
-        self._place_cursor(place[0] + 1, place[1] + 1)
-        self.source.scroll_cursor_visible(center=True)
+        if answer:
+            self.source.go_to(answer)
 
     def action_toggle_comment(self) -> None:
-        """Comment out the lines of the selection (the cursor's line), or uncomment them: one edit."""
-        from hltl.tui.editing import toggle_comment
-
-        selection = self.source.selection
-        first, last = sorted((selection.start[0], selection.end[0]))
-        lines = self.source.document.lines[first:last + 1]
-        changed = toggle_comment(list(lines))
-        if changed != lines:
-            self.source.replace("\n".join(changed), (first, 0), (last, len(lines[-1])))
+        self.source.action_toggle_comment()
 
     # --- live checking -------------------------------------------------------
 
@@ -357,24 +356,30 @@ class EditorScreen(MeaningAids, Screen):
     def on_text_checked(self, message: TextChecked) -> None:
         if message.generation != self.generation:
             return
-        self.analysis, self.analysed_text, self.rows = message.analysis, message.text, message.rows
+        self.analysed_text, self.rows, self.readings = message.text, message.rows, message.readings
         self.choice = message.checked.choice
-        self.readings = message.readings
-        self.query_one("#world", Static).update(f"checked against {self.choice.describe()}")
-        self._show_reading()
-        self._problem_index = -1
-        self.warnings = ()
-        self._show_problems(message.analysis.diagnostics, message.analysis.ok)
-        if message.text == self.source.text:  # places in an older text would point at the wrong words
-            self.source.show_problems((d.line, d.column) for d in message.analysis.diagnostics)
-        self.query_one(HierarchyTree).show(message.rows, message.analysis.spec)
-        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
-            panel.set_class(True, "-stale")  # until this text's figures arrive
-        self.show_run()
+        self.analysis = message.analysis
         count = len(message.analysis.diagnostics)
         verdict = "ok" if message.analysis.ok else f"{count} problem{'s' * (count != 1)}"
         self._status(f"checked in {durations.milliseconds(message.seconds)}: {verdict}"
                      + (" · sizing automata…" if message.analysis.ok else ""))
+
+    def watch_choice(self, choice) -> None:
+        self.query_one("#world", Static).update(f"checked against {choice.describe()}")
+        self.source.vocabulary = choice.vocabulary
+
+    def watch_analysis(self, analysis) -> None:
+        """A new check: its problems, hierarchy and reading; the figures of the older text dimmed."""
+        self._show_reading()
+        self._problem_index = -1
+        self.warnings = ()
+        self._show_problems(analysis.diagnostics, analysis.ok)
+        if self.analysed_text == self.source.text:  # places in an older text would point at the wrong words
+            self.source.show_problems((d.line, d.column) for d in analysis.diagnostics)
+        self.query_one(HierarchyTree).show(self.rows, analysis.spec)
+        for panel in (self.query_one(SizesTable), self.query_one(ComparisonPanel), self.query_one(RunPanel)):
+            panel.set_class(True, "-stale")  # until this text's figures arrive
+        self.show_run()
 
     def on_sizes_ready(self, message: SizesReady) -> None:
         if message.generation != self.generation:
@@ -447,7 +452,7 @@ class EditorScreen(MeaningAids, Screen):
     def _jump_to_definition(self, event: Tree.NodeSelected) -> None:
         row = event.node.data
         if row is not None and row.line > 0:
-            self._place_cursor(row.line, 1)
+            self.source.place_cursor(row.line, 1)
 
     def action_next_problem(self) -> None:
         diagnostics = (*self.analysis.diagnostics, *self.warnings) if self.analysis else ()
@@ -457,12 +462,8 @@ class EditorScreen(MeaningAids, Screen):
             return
         self._problem_index = (self._problem_index + 1) % len(located)
         problem = located[self._problem_index]
-        self._place_cursor(problem.line, problem.column)
+        self.source.place_cursor(problem.line, problem.column)
         self._status(f"problem {self._problem_index + 1} of {len(located)}: {problem.message}")
-
-    def _place_cursor(self, line: int, column: int) -> None:
-        self.source.focus()
-        self.source.cursor_location = (line - 1, max(column - 1, 0))
 
     def action_plan(self) -> None:
         """Hand the text on screen to the plan screen, checked now if typing outran the worker."""
@@ -482,43 +483,10 @@ class EditorScreen(MeaningAids, Screen):
     @property
     def vocabulary(self):
         """The vocabulary of the world the last check used (None: no world)."""
-        return self.choice.vocabulary if self.choice is not None else None
-
-    @property
-    def popup(self) -> CompletionPopup:
-        return self.query_one(CompletionPopup)
-
-    def _completions(self, explicit: bool = False):
-        from hltl.grammar.authoring.completion import complete
-        from hltl.planner.world_check import bundled_world_names
-
-        return complete(self.source.text, self.source.cursor_location, self.vocabulary, explicit=explicit,
-                        worlds=bundled_world_names())
-
-    @on(SpecTextArea.CompletionWanted)
-    def _offer_completions(self) -> None:
-        self._show_completions(self._completions())
+        return self.source.vocabulary
 
     def action_complete(self) -> None:
-        """Complete the word at the cursor even before a letter is typed (everything when empty)."""
-        self.source.focus()
-        self._show_completions(self._completions(explicit=True))
-
-    def _show_completions(self, found) -> None:
-        if found.candidates:
-            self.popup.show(found, self.source.cursor_screen_offset)
-        else:
-            self.popup.hide()
-
-    @on(SpecTextArea.CompletionChosen)
-    def _take_completion(self) -> None:
-        chosen = self.popup.chosen()
-        self.popup.hide()
-        if chosen is None:
-            return
-        found = self._completions(explicit=True)  # the word as it is now
-        row = self.source.cursor_location[0]
-        self.source.replace(chosen.text, (row, found.start), (row, found.end))
+        self.source.action_complete()
 
     @on(TextArea.SelectionChanged, "#source")
     def _cursor_moved(self) -> None:
@@ -571,14 +539,8 @@ class EditorScreen(MeaningAids, Screen):
 
         if fix is None:
             return
-        self.replace_whole(apply(self.source.text, fix))
+        self.source.replace_whole(apply(self.source.text, fix))
         self.notify(fix.title, markup=False)
-
-    def replace_whole(self, after: str) -> None:
-        """Make the text ``after`` by replacing only the span that differs: one edit, one undo."""
-        before = self.source.text
-        start, end, inserted = _changed_span(before, after)
-        self.source.replace(inserted, _location(before, start), _location(before, end))
 
     def action_insert_pattern(self) -> None:
         """A pattern, its holes filled, inserted at the cursor."""
@@ -649,20 +611,3 @@ class EditorScreen(MeaningAids, Screen):
                             self.action_choose_world)
         yield from self.meaning_commands()
 
-
-def _changed_span(before: str, after: str) -> tuple[int, int, str]:
-    """The smallest (start, end) of ``before`` that, replaced by the returned text, gives ``after``."""
-    start = 0
-    while start < min(len(before), len(after)) and before[start] == after[start]:
-        start += 1
-    end_before, end_after = len(before), len(after)
-    while end_before > start and end_after > start and before[end_before - 1] == after[end_after - 1]:
-        end_before -= 1
-        end_after -= 1
-    return start, end_before, after[start:end_after]
-
-
-def _location(text: str, offset: int) -> tuple[int, int]:
-    """The (row, column) of a character offset."""
-    row = text.count("\n", 0, offset)
-    return row, offset - (text.rfind("\n", 0, offset) + 1)
