@@ -9,8 +9,8 @@ flattened standard formula under tight limits (:func:`compare_flat`, the
 slowest, last).  The screen runs them in a worker thread; everything here is
 immutable and UI-free, so tests call it directly.
 
-The reasoning steps run under ``hltl.planner.reasoning`` limits whose cancel hook is
-the worker's: typing stops the work nobody wants any more.
+Every step runs under a ``hltl.grammar.budget.Budget`` whose cancel hook is the worker's:
+typing stops the work nobody wants any more (it raises ``Stopped``).
 """
 
 from __future__ import annotations
@@ -18,7 +18,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-__all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
+from hltl.grammar.budget import Budget
+
+__all__ = ["LiveBudgets", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure",
+           "compare_flat",
            "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
            "comparison_status", "warnings", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
            "flat_formula", "REASONING_SECONDS"]
@@ -35,21 +38,22 @@ L2: task1 = F (d5 & X (carrybin U dispose))
 
 
 @dataclass(frozen=True)
-class Limits:
-    """How far a live build may go before it reports "> N states" instead of a size."""
+class LiveBudgets:
+    """How far the editor's builds may go before they report "> N states" instead of a size:
+    the budget of each formula's build and the flat formula's (each build gets its own
+    afresh, with the worker's cancel hook)."""
 
-    seconds_per_formula: float
-    flat_seconds: float
-    flat_states: int
-
-
-LIVE = Limits(seconds_per_formula=2.0, flat_seconds=3.0, flat_states=50_000)
-THOROUGH = Limits(seconds_per_formula=60.0, flat_seconds=120.0, flat_states=1_000_000)
+    per_formula: Budget
+    flat: Budget
 
 
-def worst_case_seconds(spec, limits: Limits) -> float:
+LIVE = LiveBudgets(per_formula=Budget(2.0), flat=Budget(3.0, 50_000))
+THOROUGH = LiveBudgets(per_formula=Budget(60.0), flat=Budget(120.0, 1_000_000))
+
+
+def worst_case_seconds(spec, limits: LiveBudgets) -> float:
     """How long building ``spec`` under ``limits`` can take at most (every formula, then the flat one)."""
-    return limits.seconds_per_formula * len(spec.names) + limits.flat_seconds
+    return limits.per_formula.seconds * len(spec.names) + limits.flat.seconds
 
 
 @dataclass(frozen=True)
@@ -119,7 +123,7 @@ _STOPPED: dict = {}  # (formula, seconds) -> the Build that stopped at that limi
 _STOPPED_KEPT = 64
 
 
-def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
+def measure(spec, limits: LiveBudgets = LIVE, cancel=None) -> Measured:
     """A Build per formula of ``spec``; a formula over its time limit shows how far it got.
 
     Finished automata are cached by the engine; a formula that ran out of time is
@@ -131,10 +135,10 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     builds = {}
     for name in spec.names:
         formula = spec.formula(name)
-        key = (formula, limits.seconds_per_formula)
+        key = (formula, limits.per_formula.seconds)
         found = _STOPPED.get(key)
         if found is None:
-            found = build(formula, timeout=limits.seconds_per_formula, cancel=cancel)
+            found = build(formula, limits.per_formula.again(cancel=cancel))
             if found.stopped:
                 if len(_STOPPED) >= _STOPPED_KEPT:
                     _STOPPED.pop(next(iter(_STOPPED)))
@@ -143,7 +147,7 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     return Measured(builds, time.perf_counter() - started)
 
 
-def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | None = None):
+def compare_flat(spec, limits: LiveBudgets = LIVE, cancel=None, measured: Measured | None = None):
     """The Table 2 comparison of ``spec`` with its flat formula, both sides within ``limits``.
 
     The hierarchical side is ``measured`` (the sizes just shown) or measured now.
@@ -151,8 +155,7 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
     from hltl.planner.automata.sizes import compare
 
     measured = measured or measure(spec, limits, cancel)
-    return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
-                   builds=measured.builds)
+    return compare(spec, limits.flat.again(cancel=cancel), builds=measured.builds)
 
 
 # --- reasoning: warnings and example runs (planner.reasoning) ---------------------------
@@ -167,10 +170,10 @@ def warnings(checked, text: str, cancel=None) -> tuple:
     (a check that does not finish is a warning of kind ``skipped`` that names the limit)."""
     from dataclasses import replace
 
-    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
+    from hltl.planner.reasoning.lint import LINT_BUDGET, lint
 
-    limits = replace(LINT_LIMITS, cancel=cancel)
-    return lint(checked.analysis.spec, world=checked.choice.world, limits=limits, source=text)
+    budget = replace(LINT_BUDGET, cancel=cancel)
+    return lint(checked.analysis.spec, world=checked.choice.world, budget=budget, source=text)
 
 
 def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,
@@ -181,14 +184,15 @@ def example_of(spec, name: str, world=None, violating: bool = False, seconds: fl
     A hierarchy the search refuses (a parent with too many children) gives an Example
     without a trace whose ``limit`` says why.
     """
+    from hltl.grammar.budget import Budget
     from hltl.planner.errors import PlanningError
-    from hltl.planner.reasoning import Example, Limits as Budget, example, hierarchy_example, subtree
+    from hltl.planner.reasoning import Example, example, hierarchy_example, subtree
 
-    limits = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
+    budget = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
     if spec.is_leaf(name):
-        return example(spec.formula(name), violating=violating, world=world, limits=limits)
+        return example(spec.formula(name), violating=violating, world=world, budget=budget)
     try:
-        return hierarchy_example(subtree(spec, name), violating=violating, world=world, limits=limits)
+        return hierarchy_example(subtree(spec, name), violating=violating, world=world, budget=budget)
     except PlanningError as error:
         return Example(None, None, "undecided", error.diagnostics[0].message)
 

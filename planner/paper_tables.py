@@ -192,12 +192,13 @@ LABELS = {"scenario1": "1", "scenario2": "2", "scenario3": "3", "scenario12": "1
 def comparison(*, seeds=range(3), timeout: float = 20.0, robots: int = 6, names=tuple(COMPARISON_PAPER),
                max_states: int = 50_000, progress: Progress | None = None) -> PaperTable:
     """Lengths, automaton sizes, plan times and costs of each scenario, flat and hierarchical."""
+    from hltl.grammar.budget import Budget
     from hltl.planner.automata.sizes import compare
 
     rows, verified = [], True
     for name in names:
         hier = _scenario(name)
-        sizes = compare(hier.spec, max_states=max_states, timeout=timeout)
+        sizes = compare(hier.spec, Budget(timeout, max_states))
         paper = COMPARISON_PAPER.get(name, (None,) * 8)
         hier_runs = _sample(hier, name, seeds=seeds, robots=robots, heuristics="all", timeout=timeout,
                             progress=progress)
@@ -255,6 +256,7 @@ GRANULARITY = (  # specs flattened (ours: phiL_i is the paper's phi_i^L), the pa
 def granularity(*, seeds=range(3), timeout: float = 20.0, robots: int = 6,
                 progress: Progress | None = None) -> PaperTable:
     """Scenario 1∧2∧3 planned with more and more of its non-leaf specs flattened."""
+    from hltl.grammar.budget import Budget
     from hltl.grammar.flatten import flatten
     from hltl.planner.automata.sizes import spec_builds, total
 
@@ -263,7 +265,7 @@ def granularity(*, seeds=range(3), timeout: float = 20.0, robots: int = 6,
     for flattened, paper_a, paper_t, paper_c in GRANULARITY:
         spec = flatten(base.spec, flattened).spec if flattened else base.spec
         label = ", ".join(flattened) or "none"
-        sizes = total(spec_builds(spec, timeout=timeout).values())
+        sizes = total(spec_builds(spec, Budget(timeout)).values())
         if sizes is None:
             why = f"no automaton within {timeout:g} s"
             rows.append((label, (Figure("size", None, paper_a, why), Figure("s", None, paper_t, why),

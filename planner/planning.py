@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import partial
 
+from hltl.grammar.budget import Budget, Stopped
 from hltl.planner import heuristics
 from hltl.planner.extract import extract_plans
 from hltl.planner.heuristics import parse_heuristics
@@ -11,7 +13,7 @@ from hltl.planner.heuristics.order import leaf_precedence
 from hltl.planner.hierarchy import compile_hierarchy
 from hltl.planner.plan import PlanResult
 from hltl.planner.problem import Problem
-from hltl.planner.search import Deadline, SearchLimits, Stopped, dijkstra_search, objective_value, pareto_search
+from hltl.planner.search import dijkstra_search, objective_value, pareto_search, status_of
 from hltl.planner.task import PlanningTask
 from hltl.planner.team import TeamModel
 from hltl.planner.transition import transition_system, world_letters
@@ -36,33 +38,33 @@ class PlanOptions:
 
 
 def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None, progress=None,
-         to_dfa=None) -> PlanResult:
+         to_dfa=None, diagrams=None) -> PlanResult:
     """Search the hierarchical team models and return a verified plan or why there is none.
 
     ``options.timeout`` is one budget for everything: automata, heuristic tables and
     search.  ``to_dfa(formula)`` builds automata (default: ``hltl.planner.automata.ltlf_to_dfa``
-    within what is left of the budget); ``cancel()`` is polled and
-    ``progress(expanded, generated)`` called during the search.
+    within what is left of the budget, in ``diagrams``: an ``automata.Manager``, by default
+    the shared one); ``cancel()`` is polled throughout and ``progress(expanded, generated)``
+    called during the search.
     """
-    clock = Deadline(options.timeout, cancel)
+    clock = Budget(options.timeout, cancel=cancel)
     common = dict(objective=options.objective, omega=options.omega)
-    from hltl.planner.automata.limits import AutomatonTooLarge
-
     try:
-        hierarchy = _compile(problem, options, clock, to_dfa)
-    except AutomatonTooLarge as error:  # out of time (or cancelled) building the automata
-        status = "cancelled" if error.cancelled else "timeout"
+        hierarchy = _compile(problem, options, clock, to_dfa, diagrams)
+    except Stopped as stop:  # out of time (or cancelled) building the automata
+        status = "cancelled" if stop.cancelled else "timeout"
         return PlanResult(status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
-                          message=_automata_stopped(error), **common)
+                          message=_automata_stopped(stop), **common)
     world, robots = problem.world, problem.robots
     systems = tuple(transition_system(world, world.group(r.group)) for r in robots)
     starts = tuple(ts.start(world, r.start) for ts, r in zip(systems, robots))
-    task = PlanningTask(world, hierarchy, systems, starts, clock.check)
+    task = PlanningTask(world, hierarchy, systems, starts, partial(clock.check, "tables"))
     try:
         found = _search(task, options, clock, progress)
     except Stopped as stop:  # while the heuristics built their tables
-        return PlanResult(stop.status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
-                          message=f"{stop.status} while the heuristics built their tables", **common)
+        status = status_of(stop)
+        return PlanResult(status, None, expanded=0, generated=0, runtime_s=clock.elapsed(),
+                          message=f"{status} while the heuristics built their tables", **common)
     # exact for the team models: nothing pruned, no estimate above the cost, every hand-over point kept
     exact = heuristics.exact(options.heuristics) and all(t.decomposition_exact for t in hierarchy.specs)
     common.update(expanded=found.expanded, generated=found.generated,
@@ -74,34 +76,32 @@ def plan(problem: Problem, options: PlanOptions = PlanOptions(), *, cancel=None,
     return _laid_out(problem, task, found, clock, common)
 
 
-def _compile(problem: Problem, options: PlanOptions, clock: "Deadline", to_dfa):
-    from hltl.planner.automata.limits import Budget
+def _compile(problem: Problem, options: PlanOptions, clock: Budget, to_dfa, diagrams):
+    from hltl.planner.automata import ltlf_to_dfa
+    from hltl.planner.automata.construction import PHASE
 
-    if to_dfa is None:
-        from hltl.planner.automata import ltlf_to_dfa
-
-        def to_dfa(formula):  # each automaton gets what is left of the one budget
-            return ltlf_to_dfa(formula, timeout=clock.remaining(), cancel=clock.cancel)
-    budget = Budget(timeout=clock.remaining(), cancel=clock.cancel)
-    return compile_hierarchy(problem.spec, world_letters(problem.world), to_dfa, check=lambda: budget.check(0),
+    if to_dfa is None:  # each automaton gets what is left of the one budget
+        to_dfa = partial(ltlf_to_dfa, budget=clock, diagrams=diagrams)
+    clock.check(PHASE)  # cached automata cost nothing, but the caller may have given up already
+    return compile_hierarchy(problem.spec, world_letters(problem.world), to_dfa, check=partial(clock.check, PHASE),
                              decomposition_seconds=options.decomposition_seconds)
 
 
-def _search(task: PlanningTask, options: PlanOptions, clock: "Deadline", progress):
+def _search(task: PlanningTask, options: PlanOptions, clock: Budget, progress):
     used = options.heuristics
     weights = {"automaton": options.weight, "distance": options.distance_weight,
                "bound": 1.0 if options.objective == "sum" else 1 - options.omega}
     prunes, guide = heuristics.build(used, task, weights)
     model = TeamModel(task, prunes)
-    limits = SearchLimits(clock.remaining(), options.max_expanded, clock.cancel, progress, options.below)
+    limits = dict(budget=clock, max_expanded=options.max_expanded, progress=progress, below=options.below)
     admissible = heuristics.admissible(used)
     if options.objective != "sum" and admissible:  # exact min-max (A* with bound)
-        return pareto_search(model, task.num_robots, omega=options.omega, guide=guide, limits=limits)
+        return pareto_search(model, task.num_robots, omega=options.omega, guide=guide, **limits)
     return dijkstra_search(model, task.num_robots, objective=options.objective, omega=options.omega,
-                           guide=guide, limits=limits, reopen=admissible)
+                           guide=guide, reopen=admissible, **limits)
 
 
-def _laid_out(problem: Problem, task: PlanningTask, found, clock: "Deadline", common: dict) -> PlanResult:
+def _laid_out(problem: Problem, task: PlanningTask, found, clock: Budget, common: dict) -> PlanResult:
     """The cheapest layout of the searched path that verifies (the most parallel among equals);
     never "solved" without one.  Waits a robot pays for (``hltl.planner.idle``) can make a layout
     dearer than the search's cost."""
@@ -158,14 +158,14 @@ def _why(found, options: PlanOptions, seconds: float) -> str:
             f"{found.generated} generated nodes, {found.runtime_s:.2f} s of search ({seconds:.2f} s in all)")
 
 
-def _automata_stopped(error) -> str:
-    from hltl.planner.automata.limits import stopped_by
+def _automata_stopped(stop: Stopped) -> str:
+    from hltl.planner.automata.construction import stopped_by
 
-    if error.cancelled:
-        return f"cancelled while building the automata ({error.seconds:.1f} s)"
-    if error.states_reached == 0:  # stopped in the decomposition sets, not in a construction
-        return (f"the time budget ran out after {error.seconds:.1f} s while computing decomposition "
+    if stop.cancelled:
+        return f"cancelled while building the automata ({stop.seconds:.1f} s)"
+    if stop.states_reached == 0:  # stopped in the decomposition sets, not in a construction
+        return (f"the time budget ran out after {stop.seconds:.1f} s while computing decomposition "
                 "sets (for an automaton too big to take all its states at once)")
     # No state limit is set here: a construction stops for time or the memory guard.
-    return (f"building the automata was {stopped_by(error.limit)} after {error.seconds:.1f} s "
-            f"({error.states_reached} states reached)")
+    return (f"building the automata was {stopped_by(stop.reason)} after {stop.seconds:.1f} s "
+            f"({stop.states_reached} states reached)")

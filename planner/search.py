@@ -2,7 +2,10 @@
 
 The search touches only ``task.initial_nodes()``, ``task.is_goal(node)``,
 ``task.successors(node) -> [(node, robot, cost)]`` (a switch: robot None, cost 0), so tests can pass in toy
-tasks; ``guide(node)``, when given, is added to a node's cost in its priority.  Costs are kept
+tasks; ``guide(node)``, when given, is added to a node's cost in its priority.  The search answers to
+a :class:`~hltl.grammar.budget.Budget` (time, cancel hook), read every ``CHECK_EVERY`` expansions; a
+task or guide may raise :class:`~hltl.grammar.budget.Stopped` in the middle of its own work, to the
+same effect.  Costs are kept
 per robot, which the min-max objective needs; ties break towards the costlier (deeper) node, then on a counter.
 """
 
@@ -10,52 +13,23 @@ from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import count
 
-__all__ = ["SearchLimits", "SearchOutcome", "Deadline", "Stopped", "dijkstra_search", "pareto_search", "objective_value"]
+from hltl.grammar.budget import Budget, Stopped
+
+__all__ = ["SearchOutcome", "dijkstra_search", "pareto_search", "objective_value", "status_of", "PHASE"]
 
 CHECK_EVERY = 512  # expansions between clock, cancel and progress checks
+PHASE = "search"
+_UNLIMITED = Budget()
+Progress = Callable[[int, int], None] | None  # called with (expanded, generated) now and then
 
 
-@dataclass(frozen=True)
-class SearchLimits:
-    timeout: float | None = None      # seconds of wall time
-    max_expanded: int | None = None   # node budget
-    cancel: object = None             # callable -> bool: stop when it returns True
-    progress: object = None           # callable(expanded, generated)
-    below: float | None = None        # only nodes whose priority is below this (A*: cheaper plans)
-
-
-class Deadline:
-    """One time budget shared by every phase of a plan (automata, tables, search), and the
-    cancel hook; ``check()`` raises :class:`Stopped` once either says stop."""
-
-    def __init__(self, seconds: float | None, cancel=None):
-        self.started = time.perf_counter()
-        self.at = None if seconds is None else self.started + seconds
-        self.cancel = cancel
-
-    def elapsed(self) -> float:
-        return time.perf_counter() - self.started
-
-    def remaining(self) -> float | None:
-        return None if self.at is None else max(0.0, self.at - time.perf_counter())
-
-    def check(self) -> None:
-        if self.cancel is not None and self.cancel():
-            raise Stopped("cancelled")
-        if self.at is not None and time.perf_counter() > self.at:
-            raise Stopped("timeout")
-
-
-class Stopped(Exception):
-    """Raised by a task or guide that ran out of time (``status`` "timeout") or was cancelled
-    ("cancelled") in the middle of its own work; the search returns that status."""
-
-    def __init__(self, status: str):
-        super().__init__(status)
-        self.status = status
+def status_of(stop: Stopped) -> str:
+    """The search status a stop gives: "cancelled", "node-budget" (a state limit) or "timeout"."""
+    return {"cancelled": "cancelled", "states": "node-budget"}.get(stop.reason, "timeout")
 
 
 @dataclass(frozen=True)
@@ -85,8 +59,13 @@ def objective_value(costs, objective: str = "sum", omega: float = 0.9) -> float:
 
 
 def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: float = 0.9,
-                    guide=None, limits: SearchLimits = SearchLimits(), reopen: bool = False) -> SearchOutcome:
+                    guide=None, budget: Budget = _UNLIMITED, max_expanded: int | None = None,
+                    progress: Progress = None, below: float | None = None,
+                    reopen: bool = False) -> SearchOutcome:
     """Cheapest path to a goal node (with ``guide``: a best-first search by cost + guide).
+
+    Stops ("node-budget") before expanding more than ``max_expanded`` nodes; ``below``: only
+    nodes whose priority is below it are searched (A*: plans cheaper than that).
 
     Min-max without a guide is searched exactly (:func:`pareto_search`): the mixed
     value of a path's end says too little about its future, the cost vector does.
@@ -94,9 +73,9 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
     an admissible guide then stays optimal even where the guide is not consistent.
     """
     if objective != "sum" and guide is None:
-        return pareto_search(task, num_robots, omega=omega, limits=limits)
+        return pareto_search(task, num_robots, omega=omega, budget=budget, max_expanded=max_expanded,
+                             progress=progress, below=below)
     started = time.perf_counter()
-    deadline = None if limits.timeout is None else started + limits.timeout
     tie = count()
     zero = (0,) * num_robots
     best: dict = {}       # node -> per-robot costs of the best known path
@@ -123,18 +102,19 @@ def dijkstra_search(task, num_robots: int, *, objective: str = "sum", omega: flo
             closed.add(node)
             if task.is_goal(node):
                 return outcome("solved", node, priority)
-            stop = _budget(limits, deadline, expanded, generated)
-            if stop:
-                return outcome(stop, bound=priority)
+            if max_expanded is not None and expanded >= max_expanded:
+                return outcome("node-budget", bound=priority)
+            if not (expanded + 1) % CHECK_EVERY:
+                _check(budget, progress, expanded + 1, generated)
             expanded += 1
-            generated += _expand(task, node, best, parent, closed, heap, tie, guide, limits, reopen,
+            generated += _expand(task, node, best, parent, closed, heap, tie, guide, below, reopen,
                                  objective, omega)
     except Stopped as stop:
-        return outcome(stop.status, bound=priority)
-    return outcome("infeasible", bound=limits.below)
+        return outcome(status_of(stop), bound=priority)
+    return outcome("infeasible", bound=below)
 
 
-def _expand(task, node, best, parent, closed, heap, tie, guide, limits, reopen, objective, omega) -> int:
+def _expand(task, node, best, parent, closed, heap, tie, guide, below, reopen, objective, omega) -> int:
     """Push every successor of ``node`` reached more cheaply than before; returns how many."""
     minmax = objective != "sum"
     costs = best[node]
@@ -158,14 +138,15 @@ def _expand(task, node, best, parent, closed, heap, tie, guide, limits, reopen, 
         depth = -value  # among equal priorities, prefer the node that has done more
         if guide:
             value += guide(succ)
-        if limits.below is not None and value >= limits.below:
+        if below is not None and value >= below:
             continue
         heapq.heappush(heap, (value, depth, next(tie), succ))
     return generated
 
 
-def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
-                  limits: SearchLimits = SearchLimits()) -> SearchOutcome:
+def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None, budget: Budget = _UNLIMITED,
+                  max_expanded: int | None = None, progress: Progress = None,
+                  below: float | None = None) -> SearchOutcome:
     """Optimal min-max search: labels ``(node, per-robot costs)``, kept unless dominated.
 
     The mixed value ``omega * max + (1 - omega) * sum`` never decreases along a
@@ -174,9 +155,9 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
     every robot: whatever follows it, follows the other at most as dearly.
     ``guide`` must then be an admissible, consistent estimate of the value still
     to come (A*), such as ``hltl.planner.heuristics.bound.LowerBound`` scaled by ``1 - omega``.
+    The limits are :func:`dijkstra_search`'s.
     """
     started = time.perf_counter()
-    deadline = None if limits.timeout is None else started + limits.timeout
     tie = count()
     zero = (0,) * num_robots
     labels: dict = {}   # node -> cost vectors of labels not dominated so far
@@ -208,17 +189,18 @@ def pareto_search(task, num_robots: int, *, omega: float = 0.9, guide=None,
             done.add((node, costs))
             if task.is_goal(node):
                 return outcome("solved", (node, costs), priority)
-            stop = _budget(limits, deadline, expanded, generated)
-            if stop:
-                return outcome(stop, bound=priority)
+            if max_expanded is not None and expanded >= max_expanded:
+                return outcome("node-budget", bound=priority)
+            if not (expanded + 1) % CHECK_EVERY:
+                _check(budget, progress, expanded + 1, generated)
             expanded += 1
-            generated += _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega)
+            generated += _extend(task, node, costs, labels, parent, heap, tie, guide, below, omega)
     except Stopped as stop:
-        return outcome(stop.status, bound=priority)
-    return outcome("infeasible", bound=limits.below)
+        return outcome(status_of(stop), bound=priority)
+    return outcome("infeasible", bound=below)
 
 
-def _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega) -> int:
+def _extend(task, node, costs, labels, parent, heap, tie, guide, below, omega) -> int:
     """Push the labels that ``node`` with ``costs`` leads to and no other label dominates."""
     generated = 0
     for succ, robot, cost in task.successors(node):
@@ -229,7 +211,7 @@ def _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega) 
             continue
         mixed = objective_value(new, "minmax", omega)
         priority = mixed + guide(succ) if guide else mixed
-        if limits.below is not None and priority >= limits.below:
+        if below is not None and priority >= below:
             continue
         known[:] = [old for old in known if not all(b <= a for a, b in zip(old, new))] + [new]
         parent[(succ, new)] = (node, costs)
@@ -237,23 +219,11 @@ def _extend(task, node, costs, labels, parent, heap, tie, guide, limits, omega) 
     return generated
 
 
-def _budget(limits: SearchLimits, deadline, expanded: int, generated: int) -> str | None:
-    """Before expanding one more node: the node budget, and every so often clock and cancel."""
-    if limits.max_expanded is not None and expanded >= limits.max_expanded:
-        return "node-budget"
-    if (expanded + 1) % CHECK_EVERY == 0:
-        return _check(limits, deadline, expanded + 1, generated)
-    return None
-
-
-def _check(limits: SearchLimits, deadline, expanded: int, generated: int) -> str | None:
-    if limits.progress is not None:
-        limits.progress(expanded, generated)
-    if limits.cancel is not None and limits.cancel():
-        return "cancelled"
-    if deadline is not None and time.perf_counter() > deadline:
-        return "timeout"
-    return None
+def _check(budget: Budget, progress: Progress, expanded: int, generated: int) -> None:
+    """Every CHECK_EVERY expansions: report progress, then read the budget (raises Stopped)."""
+    if progress is not None:
+        progress(expanded, generated)
+    budget.check(PHASE, expanded)
 
 
 def _path(parent: dict, node) -> tuple:

@@ -26,7 +26,7 @@ class PlanningTask:
     hierarchy: Hierarchy
     systems: tuple[TransitionSystem, ...]  # per robot
     starts: tuple[int, ...]                # per robot: its start state id
-    check: Callable[[], None] | None = None  # raises planner.search.Stopped past the plan's budget
+    check: Callable[[], None] | None = None  # raises hltl.grammar.budget.Stopped past the plan's budget
 
     @property
     def num_robots(self) -> int:

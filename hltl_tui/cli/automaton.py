@@ -61,11 +61,12 @@ def _targets(args) -> dict:
 
 
 def _compile(formula, args):
-    from hltl.planner.automata import AutomatonTooLarge, ltlf_to_dfa
+    from hltl.grammar.budget import Budget, Stopped
+    from hltl.planner.automata import ltlf_to_dfa
 
     try:
-        return ltlf_to_dfa(formula, max_states=args.max_states, timeout=args.timeout)
-    except AutomatonTooLarge as error:
+        return ltlf_to_dfa(formula, Budget(args.timeout, args.max_states))
+    except Stopped as error:
         from rich.console import Console
 
         Console(stderr=True).print(f"[bold red]automaton too large:[/] {error}")
@@ -96,13 +97,14 @@ def _size_table(targets: dict, args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from hltl.planner.automata.limits import stopped_by
+    from hltl.grammar.budget import Budget
+    from hltl.planner.automata.construction import stopped_by
     from hltl.planner.automata.sizes import build, total
 
     table = Table("spec", "states", "transitions", "no loops", "ms", title=args.file)
     builds = {}
     for name, formula in targets.items():
-        builds[name] = b = build(formula, max_states=args.max_states, timeout=args.timeout)
+        builds[name] = b = build(formula, Budget(args.timeout, args.max_states))
         if b.stopped:
             table.add_row(name, f"> {b.states_reached} ({stopped_by(b.limit)})", "-", "-",
                           f"{b.seconds * 1000:.1f}")

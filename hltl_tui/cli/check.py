@@ -81,10 +81,10 @@ def _checker(path: str, args):
 
 def _linter(args):
     """``(spec, text, world) -> warnings`` under the options' time limit."""
-    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
+    from hltl.planner.reasoning.lint import LINT_BUDGET, lint
 
-    limits = replace(LINT_LIMITS, seconds=args.lint_timeout)
-    return lambda spec, text, world: lint(spec, world=world, limits=limits, source=text)
+    budget = replace(LINT_BUDGET, seconds=args.lint_timeout)
+    return lambda spec, text, world: lint(spec, world=world, budget=budget, source=text)
 
 
 def _check_file(path: str, args, lint, show: bool) -> dict:

@@ -27,10 +27,11 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from hltl.grammar.budget import Budget
     from hltl.planner.automata.sizes import compare
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
-    found = compare(spec, max_states=args.max_states, timeout=args.timeout, cold=True)
+    found = compare(spec, Budget(args.timeout, args.max_states), cold=True)
     hier, std = found.hierarchical, found.standard
     row = {
         "file": args.file,
@@ -57,7 +58,7 @@ def _sizes(b) -> dict:
 
 def _cell(sizes: dict) -> str:
     if sizes["states"] is None:
-        from hltl.planner.automata.limits import stopped_by
+        from hltl.planner.automata.construction import stopped_by
 
         return f"> {sizes['states_reached']} states ({stopped_by(sizes['stopped_by'])})"
     return f"{sizes['states']} / {sizes['transitions']} ({sizes['transitions_no_loops']})"

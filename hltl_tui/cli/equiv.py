@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 
 from hltl.tui.cli.common import EXIT_OK, print_json
-from hltl.tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, limits_of,
+from hltl.tui.cli.operands import (EXIT_NONE, add_world_and_limits, letter_text, budget_of,
                                    read_formula, read_spec, trace_data, world_of)
 
 EXIT_DIFFERENT = 4
@@ -52,7 +52,7 @@ def run(args) -> int:
 
     world, specs = _world_and_specs(args)
     (label_a, a), (label_b, b) = (_formula(kind, value, world, specs) for kind, value in args.operands)
-    found = equivalence(a, b, world=world, limits=limits_of(args))
+    found = equivalence(a, b, world=world, budget=budget_of(args))
     if args.json:
         print_json(_as_data(found))
     else:

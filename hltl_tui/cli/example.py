@@ -12,7 +12,7 @@ when the limits were met first).
 from __future__ import annotations
 
 from hltl.tui.cli.common import EXIT_OK, file_or_formula, print_json
-from hltl.tui.cli.operands import (EXIT_NONE, add_file_or_formula, add_world_and_limits, letter_text, limits_of,
+from hltl.tui.cli.operands import (EXIT_NONE, add_file_or_formula, add_world_and_limits, letter_text, budget_of,
                                    read_formula, read_spec, spec_named, trace_data, world_of)
 
 WHY = {
@@ -58,7 +58,7 @@ def _find(args):
     file's world is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
     from hltl.planner.reasoning import example, hierarchy_example, subtree
 
-    options = dict(violating=args.violating, limits=limits_of(args))
+    options = dict(violating=args.violating, budget=budget_of(args))
     if args.formula is not None:
         world = world_of(args)
         return args.formula, example(read_formula(args.formula, world), world=world, **options), False, world

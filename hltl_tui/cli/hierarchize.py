@@ -11,7 +11,7 @@ proposal is printed.
 from __future__ import annotations
 
 from hltl.tui.cli.common import EXIT_OK, file_or_formula, print_json
-from hltl.tui.cli.operands import (add_file_or_formula, add_world_and_limits, limits_of, read_formula,
+from hltl.tui.cli.operands import (add_file_or_formula, add_world_and_limits, budget_of, read_formula,
                                    read_spec, trace_data, world_of)
 
 
@@ -33,7 +33,7 @@ def run(args) -> int:
 
     file_or_formula(args)
     formula, macros, source, world, directive = _input(args)
-    found = hierarchize(formula, macros=macros, world=world, limits=limits_of(args), source=source)
+    found = hierarchize(formula, macros=macros, world=world, budget=budget_of(args), source=source)
     text = with_directive(found.text, directive)
     if args.json:
         print_json({**_as_data(found), "text": text})

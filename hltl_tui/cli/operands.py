@@ -61,10 +61,11 @@ def vocabulary_named(value: str | None):
     return vocabulary(world)
 
 
-def limits_of(args):
-    from hltl.planner.reasoning import Limits
+def budget_of(args):
+    """The budget ``--timeout`` and ``--max-states`` give, counted from now."""
+    from hltl.grammar.budget import Budget
 
-    return Limits(seconds=args.timeout, max_states=args.max_states)
+    return Budget(args.timeout, args.max_states)
 
 
 def read_formula(text: str, world=None):

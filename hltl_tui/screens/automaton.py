@@ -19,7 +19,7 @@ class AutomatonDialog(ModalScreen[None]):
     """States and guarded edges of one DFA; ``d`` saves its DOT (next to the spec unless told).
 
     The drawing and the DOT text are made by the worker that built the automaton
-    (they read the engine's tables); ``dot`` is None when it is too big to offer.
+    (they read its decision diagrams); ``dot`` is None when it is too big to offer.
     """
 
     BINDINGS = [Binding("escape,enter", "dismiss", "Close"), Binding("d", "save_dot", "Save DOT")]

@@ -28,7 +28,6 @@ from textual.widgets import DataTable, Footer, Header, Static, TextArea, Tree
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.tui import durations, live
-from hltl.tui.engine import Cancelled, engine_turn
 from hltl.tui.keymap import EDITOR, bindings
 from hltl.tui.screens.editor_meaning import MeaningAids
 from hltl.tui.screens.message import ConfirmDialog, PathDialog, report_error
@@ -108,8 +107,6 @@ class EditorScreen(MeaningAids, Screen):
         self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
-        self._live_worker = None  # the check of the text on screen, while it runs
-        self._size_again = False  # a plan took the engine before this text was sized
 
     # --- layout --------------------------------------------------------------
 
@@ -292,15 +289,14 @@ class EditorScreen(MeaningAids, Screen):
 
     def _stop_work(self) -> None:
         """Typing: what the workers were finding out about the older text is no longer wanted."""
-        self._live_worker = None  # so its cancellation is not taken for a plan's
         self.workers.cancel_group(self, "live")
         self.stop_meaning()
 
-    def _recheck_now(self, limits: live.Limits = live.LIVE) -> None:
+    def _recheck_now(self, limits: live.LiveBudgets = live.LIVE) -> None:
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")
-        self._live_worker = self._live(self.source.text, self.file.name, self.fallback_world, self.generation,
+        self._live(self.source.text, self.file.name, self.fallback_world, self.generation,
                                        limits, self.source.cursor_location[0])
 
     def action_compare(self) -> None:
@@ -313,18 +309,14 @@ class EditorScreen(MeaningAids, Screen):
         self.notify(f"building with the long limits (at most {seconds / 60:.0f} min); typing stops it")
 
     @work(thread=True, exclusive=True, group="live", exit_on_error=False)
-    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.Limits,
+    def _live(self, text: str, filename: str, world: str | None, generation: int, limits: live.LiveBudgets,
               row: int = 0) -> None:
-        from hltl.planner.automata import AutomatonTooLarge
-        from hltl.planner.reasoning import Cancelled as Stopped
+        from hltl.grammar.budget import Stopped
 
         worker = get_current_worker()
 
         def cancelled() -> bool:
             return worker.is_cancelled
-
-        def waiting() -> None:
-            self.app.call_from_thread(self._status, "checked · waiting for the engine (a plan is running)…")
 
         started = time.perf_counter()
         checked = live.check(text, filename, world)
@@ -335,20 +327,16 @@ class EditorScreen(MeaningAids, Screen):
         if not analysis.ok or cancelled():
             return
         try:
-            with engine_turn(cancelled, waiting):
-                measured = live.measure(analysis.spec, limits, cancelled)
-                self.post_message(SizesReady(generation, measured))
-                self.reason(checked, text, generation, cancelled, row)
-                comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
-                self.post_message(ComparisonReady(generation, comparison))
-        except (Cancelled, Stopped, AutomatonTooLarge):
+            measured = live.measure(analysis.spec, limits, cancelled)
+            self.post_message(SizesReady(generation, measured))
+            self.reason(checked, text, generation, cancelled, row)
+            comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
+            self.post_message(ComparisonReady(generation, comparison))
+        except Stopped:
             return  # a newer text replaced this one
 
     def on_worker_state_changed(self, event: Worker.StateChanged) -> None:
-        if event.worker is self._live_worker and event.state == WorkerState.CANCELLED:
-            self._size_again = True  # stopped by a plan, not replaced by a newer text
-            self._status("sizing stopped: a plan needed the engine; sizes again when you come back")
-        elif event.state == WorkerState.CANCELLED and event.worker.group in ("example", "meaning"):
+        if event.state == WorkerState.CANCELLED and event.worker.group in ("example", "meaning"):
             self.meaning_worker_cancelled(event.worker.group)
         if event.worker.group in ("live", "automaton", "example", "meaning") and event.state == WorkerState.ERROR:
             self._status(f"{event.worker.group} failed; see the message")
@@ -390,11 +378,7 @@ class EditorScreen(MeaningAids, Screen):
         self._status(live.comparison_status(message.comparison))
 
     def on_screen_resume(self) -> None:
-        if self._size_again:
-            self._size_again = False
-            self._recheck_now()
-        else:
-            self.show_run()  # an example a plan stopped is asked for again
+        self.show_run()  # an example stopped meanwhile is asked for again
 
     # --- one automaton -------------------------------------------------------
 
@@ -408,22 +392,21 @@ class EditorScreen(MeaningAids, Screen):
 
     @work(thread=True, exclusive=True, group="automaton", exit_on_error=False)
     def _build_automaton(self, name: str, formula) -> None:
-        """Build, draw and export under the engine lock: drawing reads the engine's tables too."""
+        """Build, draw and export (drawing only reads the diagrams: no lock needed)."""
+        from hltl.grammar.budget import Stopped
         from hltl.tui.automaton_view import automaton_view
-        from hltl.planner.automata import AutomatonTooLarge, ltlf_to_dfa
+        from hltl.planner.automata import ltlf_to_dfa
         from hltl.planner.automata.export import to_dot
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
         try:
-            with engine_turn(cancelled):
-                dfa = ltlf_to_dfa(formula, timeout=live.LIVE.seconds_per_formula, cancel=cancelled)
-                drawing = automaton_view(name, formula, dfa, max_edges=MAX_EDGES_SHOWN)
-                dot = to_dot(dfa) if dfa.sizes().transitions <= MAX_DOT_EDGES else None
-        except Cancelled:
-            return
-        except AutomatonTooLarge as error:
-            self.app.call_from_thread(self._status, f"{name}: {error}")
+            dfa = ltlf_to_dfa(formula, live.LIVE.per_formula.again(cancel=cancelled))
+            drawing = automaton_view(name, formula, dfa, max_edges=MAX_EDGES_SHOWN)
+            dot = to_dot(dfa) if dfa.sizes().transitions <= MAX_DOT_EDGES else None
+        except Stopped as stop:
+            if not stop.cancelled:
+                self.app.call_from_thread(self._status, f"{name}: {stop}")
             return
         self.post_message(AutomatonReady(name, drawing, dot))
 

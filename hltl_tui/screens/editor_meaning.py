@@ -8,8 +8,8 @@
 Warnings and the examples come from the live worker (``EditorScreen._live``), between the
 sizes and the flat comparison, the spec under the cursor first; an example not reached
 within ``live.EXAMPLES_SECONDS`` is found on demand by a worker of its own.  Every check
-holds the engine (``engine_turn``) and runs under ``hltl.planner.reasoning`` limits whose cancel
-hook is its worker's: typing cancels the work of the older text (``stop_meaning``).
+runs under a ``hltl.grammar.budget.Budget`` whose cancel hook is its worker's: typing cancels
+the work of the older text (``stop_meaning``).
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ from textual.message import Message
 from textual.worker import get_current_worker
 
 from hltl.tui import live, run_view
-from hltl.tui.engine import Cancelled, engine_turn
 from hltl.tui.screens.message import PathDialog, report_error
 from hltl.tui.widgets.meaning import ChangePanel, RunPanel
 from hltl.tui.widgets.problems import ProblemsPanel
@@ -107,14 +106,14 @@ class MeaningAids:
             panel.set_class(True, "-stale")
 
     def meaning_worker_cancelled(self, group: str) -> None:
-        """An aid's worker was stopped (typing, or a plan that needed the engine): say so, ask again later."""
+        """An aid's worker was stopped (typing): say so, ask again later."""
         if group == "example":
             self._asked = self._run_shown = None  # asked again when the panel is drawn next
         elif group == "meaning" and self._comparing:
             self._comparing = False
             panel = self.query_one(ChangePanel)
-            panel.show(str(panel.border_title), Text("stopped before an answer (the text changed, or a plan "
-                                                     "needed the engine): ask again", style="dim"))
+            panel.show(str(panel.border_title), Text("stopped before an answer (the text changed): ask again",
+                                                     style="dim"))
 
     # --- warnings -------------------------------------------------------------------------
 
@@ -170,14 +169,13 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="example", exit_on_error=False)
     def _example_alone(self, generation: int, spec, name: str, violating: bool, world) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
+        from hltl.grammar.budget import Stopped
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
         try:
-            with engine_turn(cancelled):
-                found = live.example_of(spec, name, world, violating, cancel=cancelled)
-        except (Cancelled, Stopped):
+            found = live.example_of(spec, name, world, violating, cancel=cancelled)
+        except Stopped:
             return
         self.post_message(ExampleReady(generation, name, violating, found))
 
@@ -235,17 +233,15 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _compare(self, first, second, first_label: str, second_label: str, saved: bool) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
-        from hltl.planner.reasoning import Limits, equivalence
+        from hltl.grammar.budget import Budget, Stopped
+        from hltl.planner.reasoning import equivalence
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
         world = self.choice.world
-        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
         try:
-            with engine_turn(cancelled):
-                found = equivalence(first, second, world=world, limits=limits)
-        except (Cancelled, Stopped):
+            found = equivalence(first, second, world=world, budget=Budget(live.REASONING_SECONDS, cancel=cancelled))
+        except Stopped:
             return
         self.post_message(MeaningCompared(found, first_label, second_label, saved,
                                           world.name if world is not None else None))
@@ -272,18 +268,16 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _hierarchize(self, text: str, spec, world) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
-        from hltl.planner.reasoning import Limits
+        from hltl.grammar.budget import Budget, Stopped
         from hltl.planner.reasoning.hierarchize import hierarchize
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
-        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
+        budget = Budget(live.REASONING_SECONDS, cancel=cancelled)
         try:
-            with engine_turn(cancelled):
-                proposal = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, world=world,
-                                       limits=limits, source=self.file.name)
-        except (Cancelled, Stopped):
+            proposal = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, world=world,
+                                   budget=budget, source=self.file.name)
+        except Stopped:
             return
         self.post_message(ProposalReady(text, spec.root, proposal))
 

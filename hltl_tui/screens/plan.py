@@ -3,12 +3,13 @@
 The form on the left says what to plan (a bundled scenario, or the editor's spec
 on the launch world), the pane on the right shows the result the way ``hltl plan``
 prints it, plus one instant ``t`` that the user moves with the keys in
-``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
-cancelled, reports progress to the status line and posts its result as a message.
+``keymap.PLAN``.  The search runs in a thread worker; it can be cancelled (the
+worker's cancel hook is the plan's budget's), reports progress to the status line
+and posts its result as a message.
 
-The engine is shared with the editor's background builds: a run first stops the
-editor's live checks, says so while it waits for the engine, and starts its clock
-(the planner's timeout) only once it holds it.  A cancelled run leaves the previous
+Plans build their automata in decision diagrams of their own (an ``automata.Manager``
+the screen holds), so the editor's background builds never hold a run up and a run
+never stops them; its clock (the planner's timeout) starts with it.  A cancelled run leaves the previous
 result on display.  What went wrong is kept in the result pane's panel; a dialog
 shows it too, but only while this screen is in front: a run that ends while the
 user is on another screen (the study, say) only leaves a brief notice there, and
@@ -31,7 +32,6 @@ from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.grammar.errors import HltlError
 from hltl.tui import durations
-from hltl.tui.engine import ENGINE, Cancelled, engine_turn
 from hltl.tui.keymap import PLAN, bindings
 from hltl.tui.live import DEFAULT_WORLD
 from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_defaults
@@ -54,8 +54,8 @@ class Planned(Message):
         self.run, self.problem, self.result = run, problem, result
 
 
-class EngineHeld(Message):
-    """Run ``run`` holds the engine since ``at`` (``time.monotonic``): its clock starts there."""
+class RunStarted(Message):
+    """Run ``run`` started at ``at`` (``time.monotonic``): its clock starts there."""
 
     def __init__(self, run: int, at: float):
         super().__init__()
@@ -83,7 +83,8 @@ class PlanScreen(Screen):
         self.spec_world: str | None = None  # the editor's world for a spec without an @world line
         self._run = 0                 # the newest run; older runs' messages are stale
         self._active: PlanRequest | None = None
-        self._started: float | None = None  # when the newest run got the engine (None: not yet)
+        self._started: float | None = None  # when the newest run started (None: not yet)
+        self._diagrams = None         # the plans' own decision diagrams (a Manager), made on the first run
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
         self._shown = None            # (problem, result) on display
         self._worker: Worker | None = None
@@ -155,7 +156,6 @@ class PlanScreen(Screen):
             return
         self._run += 1
         self._active, self._started, self._counts = request, None, (0, 0)
-        self._stop_live_checks()
         self.query_one("#plan-cancel", Button).disabled = False
         if self._shown is None:
             self.query_one("#plan-title", Static).update(f"Planning {request.describe()} …")
@@ -165,13 +165,6 @@ class PlanScreen(Screen):
         self.refresh_bindings()
         self._show_running()
         self._worker = self._plan(request, self._run)
-
-    def _stop_live_checks(self) -> None:
-        """Cancel the editor's live checks and reasoning aids so they let go of the engine soon
-        (they poll for it)."""
-        for worker in self.app.workers:
-            if worker.group in ("live", "example", "meaning"):
-                worker.cancel()
 
     @on(Button.Pressed, "#plan-run")
     @on(Input.Submitted)
@@ -204,29 +197,26 @@ class PlanScreen(Screen):
 
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def _plan(self, request: PlanRequest, run: int) -> None:
-        """Build and solve the problem under the engine lock; post what came of it."""
-        from hltl.planner import PlanOptions, PlanResult, plan
+        """Build and solve the problem in the plans' own diagrams (the editor's builds never
+        hold it up); post what came of it."""
+        from hltl.planner import plan
+        from hltl.planner.automata import Manager
 
         worker = get_current_worker()
 
         def cancelled() -> bool:
             return worker.is_cancelled
 
-        started = time.perf_counter()
+        if self._diagrams is None:
+            self._diagrams = Manager()
+        self.post_message(RunStarted(run, time.monotonic()))
         try:
-            with engine_turn(cancelled):
-                self.post_message(EngineHeld(run, time.monotonic()))
-                try:
-                    problem, options = request.build()
-                except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
-                    self.post_message(Refused(run, error))
-                    return
-                result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled))
-        except Cancelled:
-            result = PlanResult("cancelled", None, request.objective, PlanOptions.omega, 0, 0,
-                                time.perf_counter() - started,
-                                message="cancelled while waiting for the engine")
-            problem = None
+            problem, options = request.build()
+        except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
+            self.post_message(Refused(run, error))
+            return
+        result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled),
+                      diagrams=self._diagrams)
         self.post_message(Planned(run, problem, result))
 
     def _reporter(self, run: int, cancelled):
@@ -249,20 +239,16 @@ class PlanScreen(Screen):
             self._counts = (expanded, generated)
             self._show_running()
 
-    def on_engine_held(self, message: EngineHeld) -> None:
+    def on_run_started(self, message: RunStarted) -> None:
         if message.run == self._run and self._active is not None:
             self._started = message.at
             self._show_running()
 
     def _show_running(self) -> None:
-        """The status while a run is on: waiting for the engine, or its clock and progress."""
+        """The status while a run is on: its clock and progress."""
         if self._active is None:
             return
         run, cancels = self._active, f"{self._key('plan.cancel')} cancels"
-        if self._started is None and ENGINE.locked():  # held by someone else (or just now by this run)
-            self._status(f"waiting for the engine (another build is running)… · {run.describe()} · "
-                         f"{cancels}")
-            return
         expanded, generated = self._counts
         elapsed = 0.0 if self._started is None else time.monotonic() - self._started
         self._status(f"planning {run.describe()} · {durations.seconds(elapsed, 1)} of {run.timeout:g} s · {expanded:,} "

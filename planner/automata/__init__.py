@@ -10,15 +10,16 @@
 ((0, 1, 2), 2)
 
 Modules, one job each: ``terms`` (state formulas), ``mtbdd`` (symbolic
-transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
+transitions, their ``Manager``), ``construction`` (one build's manager, budget and
+memory guard), ``progression`` (formula -> DFA), ``minimise``, ``product``,
 ``compile`` (entry point, compositional path), ``dfa`` (the symbolic DFA),
 ``letters`` and ``decompose`` (explicit alphabet, decomposition sets, progress),
 ``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals), ``bench``.
 """
 
-from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
+from hltl.planner.automata.compile import SHARED, clear_cache, ltlf_to_dfa
 from hltl.planner.automata.dfa import DFA, SINK, Sizes
 from hltl.planner.automata.letters import LetterDFA
-from hltl.planner.automata.limits import AutomatonTooLarge
+from hltl.planner.automata.mtbdd import Manager
 
-__all__ = ["ltlf_to_dfa", "clear_cache", "DFA", "LetterDFA", "AutomatonTooLarge", "Sizes", "SINK"]
+__all__ = ["ltlf_to_dfa", "clear_cache", "SHARED", "Manager", "DFA", "LetterDFA", "Sizes", "SINK"]

@@ -16,9 +16,10 @@ from dataclasses import asdict, dataclass
 from importlib import resources
 
 from hltl.grammar import load_spec
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.flatten import flatten
 from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
-from hltl.planner.automata.limits import AutomatonTooLarge, stopped_by
+from hltl.planner.automata.construction import stopped_by
 
 __all__ = ["Result", "run", "sample_specs"]
 
@@ -105,12 +106,12 @@ def _flat(specs: dict, repeat: int, big_repeat: int, limit_s: float, max_states:
         clear_cache()
         started = time.perf_counter()
         try:
-            dfa = ltlf_to_dfa(formula, timeout=limit_s, max_states=max_states)
+            dfa = ltlf_to_dfa(formula, Budget(limit_s, max_states))
             results.append(Result("flat scenario123", time.perf_counter() - started, limit_s,
                                   dfa.num_states, _reference_note("scenario123", dfa.num_states)))
-        except AutomatonTooLarge as error:
-            results.append(Result("flat scenario123", error.seconds, None, None,
-                                  f"> {error.states_reached} states, {stopped_by(error.limit)}"))
+        except Stopped as stop:
+            results.append(Result("flat scenario123", stop.seconds, None, None,
+                                  f"> {stop.states_reached} states, {stopped_by(stop.reason)}"))
     return results
 
 

@@ -14,60 +14,62 @@ from __future__ import annotations
 import gc
 import threading
 from collections import OrderedDict
-from contextlib import contextmanager
 from collections.abc import Callable
+from contextlib import contextmanager, suppress
 
 from hltl.grammar import formula as f
-from hltl.planner.automata import mtbdd
+from hltl.grammar.budget import Budget
 from hltl.planner.automata import terms as t
+from hltl.planner.automata.construction import PHASE, Construction
 from hltl.planner.automata.dfa import DFA
-from hltl.planner.automata.limits import Budget
 from hltl.planner.automata.minimise import minimise
+from hltl.planner.automata.mtbdd import Manager
 from hltl.planner.automata.product import intersect
-from hltl.planner.automata import progression
 from hltl.planner.automata.progression import explore
 from hltl.planner.automata.raw import Raw
 
-__all__ = ["ltlf_to_dfa", "clear_cache"]
+__all__ = ["ltlf_to_dfa", "clear_cache", "SHARED"]
 
-_CACHE: "OrderedDict[f.Formula, DFA]" = OrderedDict()
-_PARTS: "OrderedDict[t.Term, Raw]" = OrderedDict()
+# The diagrams of every caller that brings no manager of its own: its memos cache the
+# automata compiled there, so the editor, the planner and the reasoning aids share them.
+SHARED = Manager()
 _CACHE_SIZE = 512
 _MANY_YOUNG = 100_000  # objects allocated and kept since the last collection
-_LOCK = threading.RLock()
+_WAIT = 0.05  # seconds between two readings of the budget while another construction runs
+_UNLIMITED = Budget()
 
 
 def ltlf_to_dfa(
     formula: f.Formula,
+    budget: Budget = _UNLIMITED,
     *,
-    max_states: int | None = None,
-    timeout: float | None = None,
     progress: Callable[[int], None] | None = None,
-    cancel: Callable[[], bool] | None = None,
+    diagrams: Manager | None = None,
 ) -> DFA:
     """The minimal trimmed DFA of an LTL_f formula, with symbolic guards.
 
     Parameters
     ----------
     formula : grammar.formula.Formula
-    max_states : int, optional
-        Stop when a construction step (progression or one product) reaches
-        more states than this, before minimisation.
-    timeout : float, optional
-        Seconds; checked while states are created and every few thousand
-        diagram nodes of each minimisation pass.
+    budget : hltl.grammar.budget.Budget, optional
+        ``max_states`` stops a construction step (progression or one product) that
+        reaches more states, before minimisation; ``seconds`` (from the budget's start)
+        is read while states are created and every few thousand diagram nodes of each
+        minimisation pass, and so is ``cancel``, also while waiting for another thread's
+        construction in the same manager.
     progress : callable, optional
         Called now and then with the number of states of the current step.
-    cancel : callable, optional
-        Polled now and then; returning True stops the construction.
+    diagrams : mtbdd.Manager, optional
+        Where to build (default ``SHARED``).  One construction at a time builds in a
+        manager; constructions in two managers run side by side.
 
     Raises
     ------
-    AutomatonTooLarge
-        At a limit (``states_reached``, ``seconds`` say how far it got).
+    hltl.grammar.budget.Stopped
+        At a limit (``reason``; ``states_reached``, ``seconds`` say how far it got).
 
-    Results are cached per formula (and shared by later calls whatever their
-    limits).  The empty word is accepted exactly when ``hltl.grammar.semantics``
+    Results are cached per formula in the manager (and shared by later calls whatever
+    their budget).  The empty word is accepted exactly when ``hltl.grammar.semantics``
     says the formula holds on the empty trace.
 
     Examples
@@ -79,29 +81,60 @@ def ltlf_to_dfa(
     >>> dfa.accepts([{"b"}, {"a"}])
     True
     """
-    found = _CACHE.get(formula)
+    diagrams = SHARED if diagrams is None else diagrams
+    cache = diagrams.memo("automata", OrderedDict)
+    found = cache.get(formula)
     if found is not None:
-        _CACHE.move_to_end(formula)
+        with suppress(KeyError):  # dropped meanwhile by another thread's construction
+            cache.move_to_end(formula)
         return found
-    with _LOCK, _no_gc():  # the memos are shared: one construction at a time
-        budget = Budget(max_states, timeout, progress, cancel)
-        dfa = DFA(formula, _compile(t.nnf(formula), budget))
-        _remember(_CACHE, formula, dfa)
-    return dfa
+    with _holding(diagrams, budget), _collector_paused():
+        found = cache.get(formula)  # built meanwhile by the construction waited for
+        if found is None:
+            work = Construction(diagrams, budget, progress)
+            found = DFA(formula, _compile(t.nnf(formula), work), diagrams)
+            _remember(cache, formula, found)
+        else:
+            cache.move_to_end(formula)
+    return found
 
 
 @contextmanager
-def _no_gc():
-    """Pause the cyclic garbage collector: construction allocates millions of small tuples
-    (no cycles), and collections over the growing heap took 60% of the time of big builds."""
-    enabled = gc.isenabled()
-    gc.disable()
+def _holding(diagrams: Manager, budget: Budget):
+    """The manager's lock for one construction; waiting for it, the budget still counts
+    (a worker that is cancelled meanwhile stops waiting)."""
+    lock = diagrams.lock
+    if not lock.acquire(blocking=False):
+        while not lock.acquire(timeout=_WAIT):
+            budget.check(PHASE)
     try:
         yield
     finally:
-        if enabled:
-            _age_young_objects()
-            gc.enable()
+        lock.release()
+
+
+_PAUSES = [0]  # constructions running with the collector paused
+_PAUSES_LOCK = threading.Lock()
+
+
+@contextmanager
+def _collector_paused():
+    """Pause the cyclic garbage collector while any construction runs: construction allocates
+    millions of small tuples (no cycles), and collections over the growing heap took 60% of
+    the time of big builds.  The collector is the process's, so the last one out resumes it."""
+    with _PAUSES_LOCK:
+        if not _PAUSES[0]:
+            _PAUSES.append(gc.isenabled())
+            gc.disable()
+        _PAUSES[0] += 1
+    try:
+        yield
+    finally:
+        with _PAUSES_LOCK:
+            _PAUSES[0] -= 1
+            if not _PAUSES[0] and _PAUSES.pop():
+                _age_young_objects()
+                gc.enable()
 
 
 def _age_young_objects() -> None:
@@ -112,16 +145,13 @@ def _age_young_objects() -> None:
         gc.unfreeze()
 
 
-def clear_cache() -> None:
+def clear_cache(diagrams: Manager | None = None) -> None:
     """Forget compiled automata and construction memos (benchmarks time cold builds so).
 
     DFAs already handed out stay valid: their diagram nodes are never freed.
     """
-    with _LOCK:
-        _CACHE.clear()
-        _PARTS.clear()
-        progression.clear_memos()
-        t.clear_memos()
+    (SHARED if diagrams is None else diagrams).clear_memos()
+    t.clear_memos()
 
 
 def _remember(cache: OrderedDict, key, value) -> None:
@@ -130,30 +160,31 @@ def _remember(cache: OrderedDict, key, value) -> None:
         cache.popitem(last=False)
 
 
-def _compile(term: t.Term, budget: Budget) -> Raw:
+def _compile(term: t.Term, work: Construction) -> Raw:
     if term.op != t.OP_AND:
-        return _part(term, budget)
-    parts = sorted((_part(conjunct, budget) for conjunct in term.args), key=lambda raw: raw.size)
+        return _part(term, work)
+    parts = sorted((_part(conjunct, work) for conjunct in term.args), key=lambda raw: raw.size)
     result = parts[0]
     for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
-        result = _step(result, part, budget)
+        result = _step(result, part, work)
     return result
 
 
-def _step(result: Raw, part: Raw, budget: Budget) -> Raw:
+def _step(result: Raw, part: Raw, work: Construction) -> Raw:
     """The product of ``result`` and ``part``, minimised; the product's own nodes are given
-    back to the store (a big product has millions, its minimal automaton far fewer)."""
-    mark = mtbdd.node_count()
+    back to the manager (a big product has millions, its minimal automaton far fewer)."""
+    mark = work.diagrams.node_count()
     try:
-        return minimise(intersect(result, part, budget), budget, drop_from=mark)
+        return minimise(intersect(result, part, work), work, drop_from=mark)
     except BaseException:  # stopped at a limit: nothing is kept
-        mtbdd.keep_only(mark, [])
+        work.diagrams.keep_only(mark, [])
         raise
 
 
-def _part(term: t.Term, budget: Budget) -> Raw:
-    found = _PARTS.get(term)
+def _part(term: t.Term, work: Construction) -> Raw:
+    parts = work.diagrams.memo("parts", OrderedDict)
+    found = parts.get(term)
     if found is None:
-        found = minimise(explore(term, budget), budget)
-        _remember(_PARTS, term, found)
+        found = minimise(explore(term, work), work)
+        _remember(parts, term, found)
     return found

@@ -43,13 +43,16 @@ class DFA:
         The formula's atoms, sorted; letters are read on these only.
     num_states, initial, accepting
         As usual; ``accepting`` is a frozenset of state ids.
+    diagrams : mtbdd.Manager
+        The manager whose nodes the transition diagrams are.
     """
 
-    __slots__ = ("formula", "atoms", "num_states", "initial", "accepting", "_trans",
+    __slots__ = ("formula", "atoms", "num_states", "initial", "accepting", "diagrams", "_trans",
                  "_atom_set", "_letter_cache", "_targets", "__weakref__")
 
-    def __init__(self, formula: f.Formula, raw: Raw):
+    def __init__(self, formula: f.Formula, raw: Raw, diagrams: mtbdd.Manager):
         object.__setattr__(self, "formula", formula)
+        object.__setattr__(self, "diagrams", diagrams)
         object.__setattr__(self, "atoms", tuple(sorted(f.atoms(formula))))
         object.__setattr__(self, "_atom_set", frozenset(self.atoms))
         object.__setattr__(self, "num_states", raw.size)
@@ -71,7 +74,7 @@ class DFA:
         """Successor of ``state`` on ``letter`` (a set of names); SINK stays SINK."""
         if state == SINK:
             return SINK
-        return mtbdd.evaluate(self._trans[state], letter)
+        return self.diagrams.evaluate(self._trans[state], letter)
 
     def accepts(self, word: Sequence[Collection[str]]) -> bool:
         """Whether the word (a sequence of sets of names, maybe empty) is accepted.
@@ -93,8 +96,8 @@ class DFA:
     def diagram(self, state: int) -> int:
         """The transition diagram of ``state``: an ``mtbdd`` node, letter -> state (or SINK).
 
-        Read it with ``mtbdd.var/low/high/value`` only: building diagrams belongs to the
-        engine, under its lock.
+        Read it with ``diagrams.atom/low/high/value`` only: building diagrams belongs to the
+        engine, under the manager's lock.
         """
         return self._trans[state]
 
@@ -105,7 +108,7 @@ class DFA:
     def _all_targets(self, tick: mtbdd.Tick = None) -> tuple[frozenset[int], ...]:
         """Every state's targets, found once: a pass over all diagrams (``tick`` as in mtbdd)."""
         if self._targets is None:
-            object.__setattr__(self, "_targets", tuple(mtbdd.leaf_sets(list(self._trans), tick=tick)))
+            object.__setattr__(self, "_targets", tuple(self.diagrams.leaf_sets(list(self._trans), tick=tick)))
         return self._targets
 
     def edges(self) -> Iterator[tuple[int, int, f.Formula]]:
@@ -113,7 +116,7 @@ class DFA:
         memos: dict[int, dict] = {}  # per target: shared by the states that lead there
         for q in range(self.num_states):
             for target in sorted(self.targets(q), key=lambda s: (s == SINK, s)):
-                yield q, target, guards.guard(self._trans[q], target, memos.setdefault(target, {}))
+                yield q, target, guards.guard(self.diagrams, self._trans[q], target, memos.setdefault(target, {}))
 
     @property
     def needs_sink(self) -> bool:
@@ -130,7 +133,7 @@ class DFA:
         """
         pairs = loops = 0
         if self._targets is None and self.num_states >= mtbdd.MANY_ROOTS:  # counted, not kept
-            for source, target in mtbdd.leaf_pairs(self._trans, tick):
+            for source, target in self.diagrams.leaf_pairs(self._trans, tick):
                 pairs += int((target != SINK).sum())
                 loops += int((target == source).sum())
             return Sizes(self.num_states, pairs, pairs - loops)

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from hltl.grammar import formula as f
-from hltl.planner.automata import mtbdd
+from hltl.planner.automata.mtbdd import Manager
 
 __all__ = ["guard"]
 
 
-def guard(transition: int, target, memo: dict | None = None) -> f.Formula:
+def guard(diagrams: Manager, transition: int, target, memo: dict | None = None) -> f.Formula:
     """The letters that the diagram ``transition`` sends to ``target``, as a formula.
 
     If-then-else over the diagram's tests (compact, no cubes), a test dropped where both
@@ -20,12 +20,12 @@ def guard(transition: int, target, memo: dict | None = None) -> f.Formula:
     found = memo.get(transition)
     if found is not None:
         return found
-    if mtbdd.is_leaf(transition):
-        result = f.TRUE if mtbdd.value(transition) == target else f.FALSE
+    if diagrams.is_leaf(transition):
+        result = f.TRUE if diagrams.value(transition) == target else f.FALSE
     else:
-        lo = guard(mtbdd.low(transition), target, memo)
-        hi = guard(mtbdd.high(transition), target, memo)
-        result = lo if lo is hi else _ite(f.Atom(mtbdd.var(transition)), hi, lo)
+        lo = guard(diagrams, diagrams.low(transition), target, memo)
+        hi = guard(diagrams, diagrams.high(transition), target, memo)
+        result = lo if lo is hi else _ite(f.Atom(diagrams.atom(transition)), hi, lo)
     memo[transition] = result
     return result
 

@@ -15,16 +15,16 @@ from __future__ import annotations
 from functools import partial
 
 from hltl.planner.automata import mtbdd
-from hltl.planner.automata.limits import Budget
-from hltl.planner.automata.mtbdd import Tick
+from hltl.planner.automata.construction import Construction
+from hltl.planner.automata.mtbdd import Manager, Tick
 from hltl.planner.automata.raw import SINK, Raw
 
 __all__ = ["minimise", "successors"]
 
 
-def successors(raw: Raw, order: list[int] | None = None, tick: Tick = None) -> list[list[int]]:
+def successors(diagrams: Manager, raw: Raw, order: list[int] | None = None, tick: Tick = None) -> list[list[int]]:
     """Per state, the distinct successor states (SINK excluded)."""
-    sets = mtbdd.leaf_sets(raw.trans, order, tick)
+    sets = diagrams.leaf_sets(raw.trans, order, tick)
     return [[s for s in targets if s != SINK] for part in mtbdd.slices(sets, tick) for targets in part]
 
 
@@ -46,14 +46,15 @@ def _live(raw: Raw, succ: list[list[int]], tick: Tick) -> list[bool]:
     return live
 
 
-def _refine(trans: list[int], accepting: list[bool], states: list[int], order, tick: Tick) -> dict[int, int]:
+def _refine(diagrams: Manager, trans: list[int], accepting: list[bool], states: list[int], order,
+            tick: Tick) -> dict[int, int]:
     """Class of each state in ``states`` (the live ones) under language equivalence."""
     roots = [trans[q] for q in states]
     cls = {q: int(accepting[q]) for q in states}
     count = len(set(cls.values()))
     dead = dict.fromkeys(range(-1, len(trans)), SINK)  # SINK and states outside ``states``
     while True:
-        relabelled = mtbdd.relabel_all(order, dead | cls, tick)
+        relabelled = diagrams.relabel_all(order, dead | cls, tick)
         keys: dict[tuple[int, int], int] = {}
         new = {q: keys.setdefault((cls[q], relabelled[root]), len(keys)) for q, root in zip(states, roots)}
         if len(keys) == count:
@@ -61,10 +62,10 @@ def _refine(trans: list[int], accepting: list[bool], states: list[int], order, t
         cls, count = new, len(keys)
 
 
-def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = None) -> Raw:
+def minimise(raw: Raw, work: Construction, drop_from: int | None = None) -> Raw:
     """The minimal trimmed DFA of the same language (initial SINK when it is empty).
 
-    Every pass checks ``budget`` every ``mtbdd.TICK_EVERY`` items (numpy passes: every
+    Every pass checks ``work``'s budget every ``mtbdd.TICK_EVERY`` items (numpy passes: every
     atom of a round): one pass over a big product takes seconds, and a time limit must
     stop it within milliseconds.  From ``ARRAYS_FROM`` states on, classes are refined over
     flat arrays (``refine``), which is faster there and adds no nodes to the store.
@@ -73,18 +74,18 @@ def minimise(raw: Raw, budget: Budget | None = None, drop_from: int | None = Non
     given back (by the scalar passes only when they are ``GIVE_BACK_FROM`` or more); the
     result's nodes are then the only ones from there on, and ``raw`` must not be read again.
     """
-    tick = None if budget is None else partial(budget.check, raw.size)
+    diagrams, tick = work.diagrams, partial(work.tick, raw.size)
     if raw.initial != SINK and raw.size >= ARRAYS_FROM:
         from hltl.planner.automata.refine import minimal  # numpy: loaded for big automata only
 
-        return minimal(raw, tick, drop_from)  # drops before it makes the result's nodes
+        return minimal(diagrams, raw, tick, drop_from)  # drops before it makes the result's nodes
     result = Raw([], [], SINK)
     if raw.initial != SINK:
-        cls = _classes_by_passes(raw, tick)
+        cls = _classes_by_passes(diagrams, raw, tick)
         if cls[raw.initial] is not None:
-            result = _quotient(raw, cls, tick)
-    if drop_from is not None and mtbdd.node_count() - drop_from >= GIVE_BACK_FROM:
-        result = Raw(mtbdd.keep_only(drop_from, result.trans), result.accepting, result.initial)
+            result = _quotient(diagrams, raw, cls, tick)
+    if drop_from is not None and diagrams.node_count() - drop_from >= GIVE_BACK_FROM:
+        result = Raw(diagrams.keep_only(drop_from, result.trans), result.accepting, result.initial)
     return result
 
 
@@ -94,20 +95,20 @@ ARRAYS_FROM = 256  # states: from here on the arrays are faster (265: 0.01 s aga
 GIVE_BACK_FROM = 100_000
 
 
-def _classes_by_passes(raw: Raw, tick: Tick) -> list[int | None]:
+def _classes_by_passes(diagrams: Manager, raw: Raw, tick: Tick) -> list[int | None]:
     """Class of each state, None for those that cannot accept."""
-    order = mtbdd.post_order(raw.trans, tick)
+    order = diagrams.post_order(raw.trans, tick)
     if max(len(order), raw.size) <= mtbdd.TICK_EVERY:
         tick = None  # every pass takes one slice: ``tick`` would never be called
-    succ = successors(raw, order, tick)
+    succ = successors(diagrams, raw, order, tick)
     live = _live(raw, succ, tick)
     if not live[raw.initial]:
         return [None] * raw.size
-    cls = _refine(raw.trans, raw.accepting, [q for q in range(raw.size) if live[q]], order, tick)
+    cls = _refine(diagrams, raw.trans, raw.accepting, [q for q in range(raw.size) if live[q]], order, tick)
     return [cls.get(q) for q in range(raw.size)]
 
 
-def _quotient(raw: Raw, cls: list[int | None], tick: Tick) -> Raw:
+def _quotient(diagrams: Manager, raw: Raw, cls: list[int | None], tick: Tick) -> Raw:
     """One state per class, numbered in the order of their first members (the initial state's
     class first), with the diagram of that member relabelled."""
     number: dict[int, int] = {}
@@ -118,6 +119,6 @@ def _quotient(raw: Raw, cls: list[int | None], tick: Tick) -> Raw:
             first.append(q)
     relabel = lambda s: SINK if s == SINK or cls[s] is None else number[cls[s]]  # noqa: E731
     memo: dict = {}
-    trans = [mtbdd.map_leaves(raw.trans[q], relabel, memo)
+    trans = [diagrams.map_leaves(raw.trans[q], relabel, memo)
              for part in mtbdd.slices(first, tick) for q in part]
     return Raw(trans, [raw.accepting[q] for q in first])

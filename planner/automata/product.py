@@ -7,26 +7,26 @@ minimises the result.
 
 from __future__ import annotations
 
-from hltl.planner.automata import mtbdd
-from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.construction import Construction
 from hltl.planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["intersect"]
 
 
-def intersect(a: Raw, b: Raw, budget: Budget) -> Raw:
+def intersect(a: Raw, b: Raw, work: Construction) -> Raw:
     """The product automaton of ``a`` and ``b`` accepting the intersection."""
     if a.initial == SINK or b.initial == SINK:
         return Raw([], [], SINK)
-    numbering = Numbering((a.initial, b.initial), budget)
+    numbering = Numbering((a.initial, b.initial), work)
 
     def pair(x: int, y: int) -> int:
         return SINK if x == SINK or y == SINK else numbering((x, y))
 
     memo: dict = {}
+    apply = work.diagrams.apply
     trans: list[int] = []
     pairs = numbering.keys
     while len(trans) < len(pairs):
         x, y = pairs[len(trans)]
-        trans.append(mtbdd.apply(pair, a.trans[x], b.trans[y], memo))
+        trans.append(apply(pair, a.trans[x], b.trans[y], memo))
     return Raw(trans, [a.accepting[x] and b.accepting[y] for x, y in pairs])

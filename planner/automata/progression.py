@@ -5,7 +5,7 @@ the term that the rest of the word must satisfy.  ``unfold(t)`` computes this
 for all letters at once, as a decision diagram over the atoms whose terminals
 are the successor terms: literals become tests, temporal operators unfold one
 step (``a U b = b | (a & X (a U b))``) and ``X``/``N`` obligations become
-terminals.  Conjunction and disjunction are ``mtbdd.apply`` with the term
+terminals.  Conjunction and disjunction are ``Manager.apply`` with the term
 constructors as terminal operation, so successors come out simplified.
 
 Why progression: states are hash-consed formulas, so each distinct obligation
@@ -15,21 +15,12 @@ the symbolic diagrams avoid enumerating ``2^|AP|`` letters.
 
 from __future__ import annotations
 
-from hltl.planner.automata import mtbdd
 from hltl.planner.automata import terms as t
-from hltl.planner.automata.limits import Budget
+from hltl.planner.automata.construction import Construction
+from hltl.planner.automata.mtbdd import Manager
 from hltl.planner.automata.raw import SINK, Numbering, Raw
 
-__all__ = ["unfold", "explore", "clear_memos"]
-
-_UNFOLD: dict[t.Term, int] = {}
-_AND_MEMO: dict = {}
-_OR_MEMO: dict = {}
-
-
-def clear_memos() -> None:
-    for memo in (_UNFOLD, _AND_MEMO, _OR_MEMO):
-        memo.clear()
+__all__ = ["Unfolding", "explore"]
 
 
 def _and(x: t.Term, y: t.Term) -> t.Term:
@@ -40,60 +31,68 @@ def _or(x: t.Term, y: t.Term) -> t.Term:
     return t.mk_or((x, y))
 
 
-def conj(a: int, b: int) -> int:
-    return mtbdd.apply(_and, a, b, _AND_MEMO)
+class Unfolding:
+    """Unfolding in one manager's diagrams; its memos are the manager's (they index its nodes)."""
+
+    __slots__ = ("diagrams", "_unfolded", "_and_memo", "_or_memo")
+
+    def __init__(self, diagrams: Manager):
+        self.diagrams = diagrams
+        self._unfolded: dict[t.Term, int] = diagrams.memo("unfold")
+        self._and_memo, self._or_memo = diagrams.memo("and"), diagrams.memo("or")
+
+    def conj(self, a: int, b: int) -> int:
+        return self.diagrams.apply(_and, a, b, self._and_memo)
+
+    def disj(self, a: int, b: int) -> int:
+        return self.diagrams.apply(_or, a, b, self._or_memo)
+
+    def __call__(self, term: t.Term) -> int:
+        """Diagram: letter -> successor term, for a non-empty suffix starting with that letter."""
+        found = self._unfolded.get(term)
+        if found is None:
+            found = self._unfolded[term] = self._unfold(term)
+        return found
+
+    def _unfold(self, term: t.Term) -> int:
+        op, args, d, unfold = term.op, term.args, self.diagrams, self
+        if op in (t.OP_TRUE, t.OP_MORE):
+            return d.leaf(t.TRUE)
+        if op in (t.OP_FALSE, t.OP_END):
+            return d.leaf(t.FALSE)
+        if op == t.OP_LIT:
+            name, positive = args
+            return d.literal(name, t.FALSE, t.TRUE) if positive else d.literal(name, t.TRUE, t.FALSE)
+        if op == t.OP_X:  # a next instant must exist
+            return d.leaf(t.mk_and((t.MORE, args[0])))
+        if op == t.OP_N:  # ... if there is one
+            return d.leaf(t.mk_or((t.END, args[0])))
+        if op in (t.OP_AND, t.OP_OR):
+            combine = self.conj if op == t.OP_AND else self.disj
+            result = unfold(args[0])
+            for part in args[1:]:
+                result = combine(result, unfold(part))
+            return result
+        again = d.leaf(term)  # the operator itself at the next instant (its own `end` is right)
+        if op == t.OP_F:
+            return self.disj(unfold(args[0]), again)
+        if op == t.OP_G:
+            return self.conj(unfold(args[0]), again)
+        left, right = unfold(args[0]), unfold(args[1])
+        if op in (t.OP_U, t.OP_W):
+            return self.disj(right, self.conj(left, again))
+        if op == t.OP_R:
+            return self.conj(right, self.disj(left, again))
+        raise TypeError(f"unknown term {term!r}")
 
 
-def disj(a: int, b: int) -> int:
-    return mtbdd.apply(_or, a, b, _OR_MEMO)
-
-
-def unfold(term: t.Term) -> int:
-    """Diagram: letter -> successor term, for a non-empty suffix starting with that letter."""
-    found = _UNFOLD.get(term)
-    if found is None:
-        found = _UNFOLD[term] = _unfold(term)
-    return found
-
-
-def _unfold(term: t.Term) -> int:
-    op, args = term.op, term.args
-    if op in (t.OP_TRUE, t.OP_MORE):
-        return mtbdd.leaf(t.TRUE)
-    if op in (t.OP_FALSE, t.OP_END):
-        return mtbdd.leaf(t.FALSE)
-    if op == t.OP_LIT:
-        name, positive = args
-        return mtbdd.literal(name, t.FALSE, t.TRUE) if positive else mtbdd.literal(name, t.TRUE, t.FALSE)
-    if op == t.OP_X:  # a next instant must exist
-        return mtbdd.leaf(t.mk_and((t.MORE, args[0])))
-    if op == t.OP_N:  # ... if there is one
-        return mtbdd.leaf(t.mk_or((t.END, args[0])))
-    if op in (t.OP_AND, t.OP_OR):
-        combine = conj if op == t.OP_AND else disj
-        result = unfold(args[0])
-        for part in args[1:]:
-            result = combine(result, unfold(part))
-        return result
-    again = mtbdd.leaf(term)  # the operator itself at the next instant (its own `end` is right)
-    if op == t.OP_F:
-        return disj(unfold(args[0]), again)
-    if op == t.OP_G:
-        return conj(unfold(args[0]), again)
-    left, right = unfold(args[0]), unfold(args[1])
-    if op in (t.OP_U, t.OP_W):
-        return disj(right, conj(left, again))
-    if op == t.OP_R:
-        return conj(right, disj(left, again))
-    raise TypeError(f"unknown term {term!r}")
-
-
-def explore(start: t.Term, budget: Budget) -> Raw:
+def explore(start: t.Term, work: Construction) -> Raw:
     """All states reachable from ``start``; FALSE becomes the SINK terminal."""
     start = t.canonical(start)
     if start is t.FALSE:
         return Raw([], [], SINK)
-    numbering = Numbering(start, budget)
+    numbering = Numbering(start, work)
+    unfold, map_leaves = Unfolding(work.diagrams), work.diagrams.map_leaves
 
     def state_of(term: t.Term) -> int:
         term = t.canonical(term)
@@ -102,5 +101,5 @@ def explore(start: t.Term, budget: Budget) -> Raw:
     trans: list[int] = []
     while len(trans) < len(numbering.keys):
         diagram = unfold(numbering.keys[len(trans)])
-        trans.append(mtbdd.map_leaves(diagram, state_of, {}))
+        trans.append(map_leaves(diagram, state_of, {}))
     return Raw(trans, [term.end for term in numbering.keys])

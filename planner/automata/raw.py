@@ -28,17 +28,17 @@ class Raw:
 class Numbering:
     """Numbers states by their keys (terms, pairs) in the order they are first met."""
 
-    __slots__ = ("number", "keys", "budget")
+    __slots__ = ("number", "keys", "charge")
 
-    def __init__(self, first, budget):
+    def __init__(self, first, work):
         self.number = {first: 0}
         self.keys = [first]
-        self.budget = budget
+        self.charge = work.charge  # the construction's: a limit stops the numbering
 
     def __call__(self, key) -> int:
         found = self.number.get(key)
         if found is None:
             found = self.number[key] = len(self.keys)
             self.keys.append(key)
-            self.budget.charge(len(self.keys))
+            self.charge(len(self.keys))
         return found

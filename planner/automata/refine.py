@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from hltl.planner.automata import mtbdd
-from hltl.planner.automata.mtbdd import Tick
+from hltl.planner.automata.mtbdd import Manager, Tick
 from hltl.planner.automata.raw import SINK, Raw
 
 __all__ = ["minimal"]
@@ -29,27 +29,27 @@ __all__ = ["minimal"]
 _SHIFT = 1 << 31  # pairs of numbers below 2**31 packed into one int64
 
 
-def minimal(raw: Raw, tick: Tick = None, drop_from: int | None = None) -> Raw:
+def minimal(diagrams: Manager, raw: Raw, tick: Tick = None, drop_from: int | None = None) -> Raw:
     """The minimal trimmed DFA of ``raw`` (states numbered as ``minimise`` numbers them).
 
     With ``drop_from``, the store's nodes from that number on are given back once read (the
     product being minimised), before the minimal automaton's nodes are made.
     """
-    flat = mtbdd.flatten(raw.trans, tick)
+    flat = diagrams.flatten(raw.trans, tick)
     n = raw.size
     leaf_state = np.array([n if v == SINK else v for v in flat.values], dtype=np.int64)
     by_atom = [np.flatnonzero(flat.var == rank) for rank in range(len(flat.names) - 1, -1, -1)]
     cls = _classes(flat, leaf_state, raw.accepting, by_atom, tick)
     live = np.flatnonzero(cls[:n] != cls[n])
     if drop_from is not None:
-        mtbdd.keep_only(drop_from, [])
+        diagrams.keep_only(drop_from, [])
     if not live.size or live[0] != raw.initial:
         return Raw([], [], SINK)
     _, first = np.unique(cls[live], return_index=True)
     first = live[np.sort(first)]  # the first member of each class, in state order
     number = np.full(cls.max() + 1, SINK, dtype=np.int64)
     number[cls[first]] = np.arange(first.size)
-    trans = _diagrams(flat, by_atom, number[cls][leaf_state], first, tick)
+    trans = _diagrams(diagrams, flat, by_atom, number[cls][leaf_state], first, tick)
     return Raw(trans, [raw.accepting[q] for q in first.tolist()])
 
 
@@ -99,17 +99,19 @@ def _relabel(flat: mtbdd.Flat, by_atom: list[np.ndarray], relabelled: np.ndarray
     return made
 
 
-def _diagrams(flat: mtbdd.Flat, by_atom, terminal: np.ndarray, first: np.ndarray, tick: Tick) -> list[int]:
+def _diagrams(diagrams: Manager, flat: mtbdd.Flat, by_atom, terminal: np.ndarray, first: np.ndarray,
+              tick: Tick) -> list[int]:
     """Store nodes of the diagrams at ``first`` with ``terminal`` (state numbers, SINK) at the
     terminals: one relabelling, then every distinct new node made once, children first."""
     relabelled = np.empty(flat.var.size, dtype=np.int64)
     relabelled[flat.var < 0] = terminal + 1  # numbers 0 (SINK) .. states
     count = int(terminal.max(initial=SINK)) + 2
     made = _relabel(flat, by_atom, relabelled, count, tick)
-    store = [mtbdd.leaf(v) for v in range(SINK, count - 1)]  # number -> store node
+    store = [diagrams.leaf(v) for v in range(SINK, count - 1)]  # number -> store node
     for rank, keys in zip(range(len(flat.names) - 1, -1, -1), made):
         name = flat.names[rank]
         lo, hi = np.divmod(keys, _SHIFT)
         for part in mtbdd.slices(list(zip(lo.tolist(), hi.tolist())), tick):
-            store.extend(mtbdd.node(name, store[a], store[b]) for a, b in part)
+            node = diagrams.node
+            store.extend(node(name, store[a], store[b]) for a, b in part)
     return [store[r] for r in relabelled[flat.roots[first]].tolist()]

@@ -18,6 +18,7 @@ does the rest.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from itertools import count
 
 from hltl.grammar import formula as f
 
@@ -31,7 +32,8 @@ __all__ = [
 OP_TRUE, OP_FALSE, OP_END, OP_MORE, OP_LIT = 0, 1, 2, 3, 4
 OP_X, OP_N, OP_U, OP_R, OP_W, OP_F, OP_G, OP_AND, OP_OR = 5, 6, 7, 8, 9, 10, 11, 12, 13
 
-_TABLE: dict[tuple, "Term"] = {}
+_TABLE: dict[tuple, "Term"] = {}  # interned process-wide: terms are values, like formulas
+_UIDS = count()
 
 
 class Term:
@@ -41,7 +43,7 @@ class Term:
 
     def __init__(self, op: int, args: tuple, end: bool):
         self.op, self.args, self.end = op, args, end
-        self.uid = len(_TABLE)
+        self.uid = next(_UIDS)
 
     def __repr__(self) -> str:
         return f"<Term {show(self)}>"
@@ -50,8 +52,8 @@ class Term:
 def _make(op: int, args: tuple, end: bool) -> Term:
     key = (op, args)
     term = _TABLE.get(key)
-    if term is None:
-        term = _TABLE[key] = Term(op, args, end)
+    if term is None:  # two threads may race here: setdefault keeps one term (atomic, as is next())
+        term = _TABLE.setdefault(key, Term(op, args, end))
     return term
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
 
-from hltl.planner.automata import DFA, mtbdd
+from hltl.planner.automata import DFA, Manager
 from hltl.planner.transition import world_letters
 from hltl.planner.world import RobotGroup, World
 
@@ -44,11 +44,11 @@ def sorted_letters(letters: Iterable[Letter]) -> tuple[Letter, ...]:
     return tuple(sorted(set(letters), key=letter_key))
 
 
-def cheapest_letters(cursors: tuple[int, ...], memo: dict) -> dict[tuple, Key]:
+def cheapest_letters(diagrams: Manager, cursors: tuple[int, ...], memo: dict) -> dict[tuple, Key]:
     """For diagrams read side by side, each reachable tuple of terminal values with the key
     of the cheapest letter reaching it.
 
-    ``cursors`` are diagram nodes (``FIXED_SINK`` for an automaton in its sink, which
+    ``cursors`` are nodes of ``diagrams`` (``FIXED_SINK`` for an automaton in its sink, which
     stays there).  Atoms a path does not test are false in its letter.  Diagrams test atoms
     in name order, so a letter's names come out sorted and the cheapest letter of a branch is
     the cheapest of its sub-branch with the tested atom put in front.  ``memo`` may be shared
@@ -57,14 +57,15 @@ def cheapest_letters(cursors: tuple[int, ...], memo: dict) -> dict[tuple, Key]:
     found = memo.get(cursors)
     if found is not None:
         return found
-    top = min((mtbdd.var(c) for c in cursors if c != FIXED_SINK and not mtbdd.is_leaf(c)), default=None)
+    atom = diagrams.atom
+    top = min((atom(c) for c in cursors if c != FIXED_SINK and not diagrams.is_leaf(c)), default=None)
     if top is None:
-        found = {tuple(FIXED_SINK if c == FIXED_SINK else mtbdd.value(c) for c in cursors): (0, ())}
+        found = {tuple(FIXED_SINK if c == FIXED_SINK else diagrams.value(c) for c in cursors): (0, ())}
     else:
-        low = tuple(_branch(c, top, mtbdd.low) for c in cursors)
-        high = tuple(_branch(c, top, mtbdd.high) for c in cursors)
-        found = dict(cheapest_letters(low, memo))
-        for values, (count, names) in cheapest_letters(high, memo).items():
+        low = tuple(_branch(diagrams, c, top, diagrams.low) for c in cursors)
+        high = tuple(_branch(diagrams, c, top, diagrams.high) for c in cursors)
+        found = dict(cheapest_letters(diagrams, low, memo))
+        for values, (count, names) in cheapest_letters(diagrams, high, memo).items():
             key = (count + 1, (top,) + names)
             if values not in found or key < found[values]:
                 found[values] = key
@@ -76,15 +77,17 @@ def own_letters(dfas: Iterable[DFA]) -> tuple[Letter, ...]:
     """The empty letter and, for each state of each automaton alone, its cheapest letter to
     each successor: few letters that still make every single move of every automaton."""
     found: set[Letter] = {frozenset()}
-    memo: dict = {}
+    memos: dict[Manager, dict] = {}  # a memo per manager: nodes of two managers never mix
     for dfa in dfas:
+        memo = memos.setdefault(dfa.diagrams, {})
         for q in range(dfa.num_states):
-            found.update(frozenset(names) for _, names in cheapest_letters((dfa.diagram(q),), memo).values())
+            reached = cheapest_letters(dfa.diagrams, (dfa.diagram(q),), memo)
+            found.update(frozenset(names) for _, names in reached.values())
     return sorted_letters(found)
 
 
-def _branch(cursor: int, atom: str, side) -> int:
-    if cursor == FIXED_SINK or mtbdd.is_leaf(cursor) or mtbdd.var(cursor) != atom:
+def _branch(diagrams: Manager, cursor: int, atom: str, side) -> int:
+    if cursor == FIXED_SINK or diagrams.is_leaf(cursor) or diagrams.atom(cursor) != atom:
         return cursor
     return side(cursor)
 

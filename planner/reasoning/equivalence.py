@@ -17,8 +17,9 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.planner.reasoning.alphabet import Trace, team_letters, trace_key
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.reasoning.traces import Part, any_trace, shortest_trace
 from hltl.planner.world import World
 
@@ -42,7 +43,7 @@ class Equivalence:
 
 
 def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = None,
-                limits: Limits = Limits()) -> Equivalence:
+                budget: Budget | None = None) -> Equivalence:
     """Whether ``first`` and ``second`` agree on every non-empty trace, with a witness if not.
 
     >>> from hltl.grammar.parser import parse_formula
@@ -55,16 +56,17 @@ def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = No
     started = time.perf_counter()
     if _same_conjuncts(first, second):
         return Equivalence(True, seconds=time.perf_counter() - started)
-    check = Check(limits)
+    budget = budget or default_budget()
     letters = None if world is None else team_letters(world)
     try:
-        a, b = check.dfa(first), check.dfa(second)
-        only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, check)
-        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, check)
-    except Undecided as stop:
-        found = _greedy_witness(first, second, letters, limits)
+        a, b = automaton(first, budget), automaton(second, budget)
+        only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, budget)
+        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, budget)
+    except Stopped as stop:
+        limit = limit_met(stop, budget)
+        found = _greedy_witness(first, second, letters, budget.again())
         if found is None:
-            return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
+            return Equivalence(None, limit=limit, seconds=time.perf_counter() - started)
         return Equivalence(False, *found, shortest=False, seconds=time.perf_counter() - started)
     found = [(t, side) for t, side in ((only_first, "first"), (only_second, "second")) if t is not None]
     if not found:
@@ -77,17 +79,16 @@ def _same_conjuncts(first: f.Formula, second: f.Formula) -> bool:
     return frozenset(f.conjuncts(first)) == frozenset(f.conjuncts(second))
 
 
-def _greedy_witness(first: f.Formula, second: f.Formula, letters, limits: Limits):
+def _greedy_witness(first: f.Formula, second: f.Formula, letters, budget: Budget):
     """(trace, side) satisfying one formula and falsifying a conjunct of the other, or None."""
-    check = Check(limits)
     try:
         for this, other, side in ((first, second, "first"), (second, first, "second")):
             mine = f.conjuncts(this)
-            parts = [Part(check.dfa(c)) for c in mine]
+            parts = [Part(automaton(c, budget)) for c in mine]
             for conjunct in (c for c in f.conjuncts(other) if c not in mine):  # those cannot fail
-                trace = any_trace(parts + [Part(check.dfa(conjunct), negated=True)], letters, check)
+                trace = any_trace(parts + [Part(automaton(conjunct, budget), negated=True)], letters, budget)
                 if trace is not None:
                     return trace, side
-    except Undecided:
-        pass
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
     return None

@@ -16,8 +16,9 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.planner.reasoning.alphabet import Letter, Trace, team_letters, trace_key
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
 from hltl.planner.world import World
 
@@ -56,7 +57,7 @@ class Example:
 
 
 def example(formula: f.Formula, *, violating: bool = False, world: World | None = None,
-            limits: Limits = Limits()) -> Example:
+            budget: Budget | None = None) -> Example:
     """The shortest non-empty trace satisfying ``formula`` (``violating``: falsifying it).
 
     >>> from hltl.grammar.parser import parse_formula
@@ -67,43 +68,43 @@ def example(formula: f.Formula, *, violating: bool = False, world: World | None 
     'unsatisfiable'
     """
     started = time.perf_counter()
-    check = Check(limits)
+    budget = budget or default_budget()
     letters = None if world is None else team_letters(world)
     try:
-        found = _search(formula, violating, letters, check)
+        found = _search(formula, violating, letters, budget)
         if found is None:
-            return Example(None, None, _why_none(formula, violating, world, limits),
+            return Example(None, None, _why_none(formula, violating, world, budget),
                            seconds=time.perf_counter() - started)
-    except Undecided as stop:
-        return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
+    except Stopped as stop:
+        return Example(None, None, "undecided", limit_met(stop, budget), seconds=time.perf_counter() - started)
     trace, shortest = found
     return Example(not violating, trace, shortest=shortest, seconds=time.perf_counter() - started)
 
 
-def _search(formula, violating: bool, letters, check: Check) -> tuple[Trace, bool] | None:
+def _search(formula, violating: bool, letters, budget: Budget) -> tuple[Trace, bool] | None:
     """(trace, shortest?) or None when there is none."""
     pieces = f.conjuncts(formula) if violating else _disjuncts(formula)
     if len(pieces) > 1:  # least over the pieces, each with its own small automaton
-        found = [t for t in (_least(piece, violating, letters, check) for piece in pieces) if t]
+        found = [t for t in (_least(piece, violating, letters, budget) for piece in pieces) if t]
         return (min(found, key=trace_key), True) if found else None
     try:
-        trace = _least(formula, violating, letters, check)
-    except Undecided:
-        if violating or len(f.conjuncts(formula)) < 2:
+        trace = _least(formula, violating, letters, budget)
+    except Stopped as stop:
+        if stop.cancelled or violating or len(f.conjuncts(formula)) < 2:
             raise
-        return _greedy(formula, letters, check)
+        return _greedy(formula, letters, budget)
     return None if trace is None else (trace, True)
 
 
-def _least(formula, violating: bool, letters, check: Check) -> Trace | None:
-    return shortest_trace([Part(check.dfa(formula), violating)], letters, check)
+def _least(formula, violating: bool, letters, budget: Budget) -> Trace | None:
+    return shortest_trace([Part(automaton(formula, budget), violating)], letters, budget)
 
 
-def _greedy(formula, letters, check: Check) -> tuple[Trace, bool] | None:
+def _greedy(formula, letters, budget: Budget) -> tuple[Trace, bool] | None:
     """Over the conjuncts' automata, with a fresh budget: the whole automaton met the limit."""
-    check = Check(check.limits)
-    parts = [Part(check.dfa(c)) for c in f.conjuncts(formula)]
-    trace = any_trace(parts, letters, check)
+    budget = budget.again()
+    parts = [Part(automaton(c, budget)) for c in f.conjuncts(formula)]
+    trace = any_trace(parts, letters, budget)
     return None if trace is None else (trace, False)
 
 
@@ -113,16 +114,17 @@ def _disjuncts(formula: f.Formula) -> tuple[f.Formula, ...]:
     return (formula,)
 
 
-def _why_none(formula, violating: bool, world, limits: Limits) -> str:
+def _why_none(formula, violating: bool, world, budget: Budget) -> str:
     """No trace over the letters searched: is it the formula, or the world's letters?
 
-    Undecided in general, it is at least unsatisfiable in the world.
+    undecided in general, it is at least unsatisfiable in the world.
     """
     if violating:
         return "valid"
     if world is None:
         return "unsatisfiable"
     try:
-        return "unsatisfiable-in-world" if satisfiable(formula, None, Check(limits)) else "unsatisfiable"
-    except Undecided:
+        return "unsatisfiable-in-world" if satisfiable(formula, None, budget.again()) else "unsatisfiable"
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
         return "unsatisfiable-in-world"

@@ -24,12 +24,13 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.flatten import flatten
 from hltl.grammar.operators import word_spellings
 from hltl.grammar.printer import to_ascii
 from hltl.grammar.spec import Definition, Spec
 from hltl.planner.reasoning.equivalence import Equivalence, equivalence
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.world import World
 
 __all__ = ["Proposal", "hierarchize"]
@@ -59,7 +60,7 @@ class Proposal:
 
 
 def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), world: World | None = None,
-                limits: Limits = Limits(), source: str = "the input") -> Proposal:
+                budget: Budget | None = None, source: str = "the input") -> Proposal:
     """A hierarchical spec for ``formula`` (as written: macro references kept, ``macros`` given).
 
     >>> from hltl.grammar.parser import parse_formula
@@ -68,14 +69,15 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     ('mission', ('p_d1', 'p_d2'), 'yes')
     """
     started = time.perf_counter()
+    budget = budget or default_budget()  # each check below gets it afresh
     expand = Spec((), macros).expand
     shape = _Shape(formula, expand)
-    spec, notes = _propose(shape, macros, world, limits)
-    verdict = equivalence(flatten(spec).formula, expand(formula), world=world, limits=limits)
+    spec, notes = _propose(shape, macros, world, budget)
+    verdict = equivalence(flatten(spec).formula, expand(formula), world=world, budget=budget.again())
     if world is not None:
         notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
-    before, before_limit = _states([expand(formula)], limits)
-    after, _ = _states([spec.formula(n) for n in spec.names], limits)
+    before, before_limit = _states([expand(formula)], budget.again())
+    after, _ = _states([spec.formula(n) for n in spec.names], budget.again())
     text = _text(spec, source, before, before_limit, after, verdict, notes)
     return Proposal(spec, text, before, after, verdict, tuple(notes), before_limit,
                     time.perf_counter() - started)
@@ -144,7 +146,7 @@ def _kind(conjunct: f.Formula) -> str:
     return "other"
 
 
-def _propose(shape: _Shape, macros, world, limits: Limits) -> tuple[Spec, list[str]]:
+def _propose(shape: _Shape, macros, world, budget: Budget) -> tuple[Spec, list[str]]:
     """The spec with the orderings as sequencing, if its flattening is equivalent; else merged."""
     notes: list[str] = []
     if shape.orderings:
@@ -155,7 +157,7 @@ def _propose(shape: _Shape, macros, world, limits: Limits) -> tuple[Spec, list[s
         else:
             candidate = _build(shape, macros, chains)
             checked = equivalence(flatten(candidate).formula,
-                                  f.conjoin(shape.expanded), world=world, limits=limits)
+                                  f.conjoin(shape.expanded), world=world, budget=budget.again())
             if checked.equivalent:
                 return candidate, notes
             notes.append(_why_not_sequenced(shape, checked))
@@ -274,13 +276,12 @@ class _Names:
         return candidate
 
 
-def _states(formulas, limits: Limits) -> tuple[int | None, str | None]:
+def _states(formulas, budget: Budget) -> tuple[int | None, str | None]:
     """Summed states of the formulas' minimal DFAs, or (None, the limit met)."""
-    check = Check(limits)
     try:
-        return sum(check.dfa(x).num_states for x in formulas), None
-    except Undecided as stop:
-        return None, stop.limit
+        return sum(automaton(x, budget).num_states for x in formulas), None
+    except Stopped as stop:
+        return None, limit_met(stop, budget)
 
 
 def _text(spec: Spec, source: str, before, before_limit, after, verdict: Equivalence, notes) -> str:

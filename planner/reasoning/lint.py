@@ -16,7 +16,7 @@ Otherwise each top-level conjunct may get one of
 ``vacuous``                 an implication whose premise never holds (in the world).
 
 World kinds concern leaves: a non-leaf's propositions are its children.  Every check runs
-under its own :class:`~hltl.planner.reasoning.limits.Limits`; one that does not finish is
+under its own :class:`~hltl.grammar.budget.Budget` (the one given, afresh); one that does not finish is
 reported as kind ``skipped`` with the limit it met, and the spec's remaining checks are
 left out, so a spec costs a few budgets at most.  Deciding that something is fine only
 needs a trace (found greedily over the conjuncts' small automata); only a warning needs a
@@ -28,24 +28,25 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.errors import Diagnostic
 from hltl.grammar.printer import to_ascii
 from hltl.grammar.spec import Spec
 from hltl.planner.reasoning.alphabet import physical_letters, team_letters
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, limit_met
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable
 from hltl.planner.world import World
 
-__all__ = ["lint", "KINDS", "LINT_LIMITS"]
+__all__ = ["lint", "KINDS", "LINT_BUDGET"]
 
 KINDS = ("unsatisfiable", "unsatisfiable-in-world", "unreachable-by-team", "valid",
          "redundant-conjunct", "vacuous", "skipped")
 # Per check.  `make run` lints every bundled spec: 0.3 s for all of them, the slowest (flat
 # 1∧2∧3, 13 conjuncts) 0.1 s; a check that needs a search to the end stops within a second.
-LINT_LIMITS = Limits(seconds=1.0, max_states=50_000)
+LINT_BUDGET = Budget(seconds=1.0, max_states=50_000)
 
 
-def lint(spec: Spec, *, world: World | None = None, limits: Limits = LINT_LIMITS,
+def lint(spec: Spec, *, world: World | None = None, budget: Budget = LINT_BUDGET,
          source: str | None = None) -> tuple[Diagnostic, ...]:
     """Every semantic warning of ``spec``, in file order (``source``: its text, for carets).
 
@@ -57,7 +58,7 @@ def lint(spec: Spec, *, world: World | None = None, limits: Limits = LINT_LIMITS
     lines = source.splitlines() if source else []
     found: list[Diagnostic] = []
     for name in spec.names:
-        found.extend(_SpecLint(spec, name, world if spec.is_leaf(name) else None, limits, lines).run())
+        found.extend(_SpecLint(spec, name, world if spec.is_leaf(name) else None, budget, lines).run())
     return tuple(found)
 
 
@@ -68,8 +69,8 @@ class _Skip(Exception):
 class _SpecLint:
     """The checks of one spec, in the order of how basic their findings are."""
 
-    def __init__(self, spec: Spec, name: str, world: World | None, limits: Limits, lines: list[str]):
-        self.spec, self.name, self.world, self.limits, self.lines = spec, name, world, limits, lines
+    def __init__(self, spec: Spec, name: str, world: World | None, budget: Budget, lines: list[str]):
+        self.spec, self.name, self.world, self.budget, self.lines = spec, name, world, budget, lines
         self.definition = spec.definition(name)
         self.formula = spec.formula(name)
         self.written = f.conjuncts(self.definition.formula)
@@ -92,12 +93,13 @@ class _SpecLint:
         self.found.append(Diagnostic(message, self.spec.filename, line, column, source,
                                      severity="warning", spec=self.name, kind=kind))
 
-    def decide(self, question: str, answer: Callable[[Check], bool], conjunct: int | None = None) -> bool:
+    def decide(self, question: str, answer: Callable[[Budget], bool], conjunct: int | None = None) -> bool:
         """``answer`` under a fresh budget; at its limit, a ``skipped`` warning and no more checks."""
+        budget = self.budget.again()
         try:
-            return answer(Check(self.limits))
-        except Undecided as stop:
-            self.warn("skipped", f"could not decide whether {question} within {stop.limit}; "
+            return answer(budget)
+        except Stopped as stop:
+            self.warn("skipped", f"could not decide whether {question} within {limit_met(stop, budget)}; "
                       f"further checks of '{self.name}' left out", conjunct)
             raise _Skip from None
 
@@ -115,8 +117,8 @@ class _SpecLint:
             return True
         return False
 
-    def _valid(self, check: Check) -> bool:
-        return all(any_trace([Part(check.dfa(c), negated=True)], None, check) is None
+    def _valid(self, budget: Budget) -> bool:
+        return all(any_trace([Part(automaton(c, budget), negated=True)], None, budget) is None
                    for c in self.conjuncts)
 
     def _world_kinds(self) -> bool:
@@ -158,9 +160,9 @@ class _SpecLint:
                           f"'{self.name}' means the same", i)
         return set(range(len(self.conjuncts))) - set(kept)
 
-    def _implied(self, others: Sequence[int], i: int, check: Check) -> bool:
-        parts = [Part(check.dfa(self.conjuncts[j])) for j in others]
-        return any_trace(parts + [Part(check.dfa(self.conjuncts[i]), negated=True)], None, check) is None
+    def _implied(self, others: Sequence[int], i: int, budget: Budget) -> bool:
+        parts = [Part(automaton(self.conjuncts[j], budget)) for j in others]
+        return any_trace(parts + [Part(automaton(self.conjuncts[i], budget), negated=True)], None, budget) is None
 
     def _fewest(self, others: list[int], i: int) -> list[int]:
         """Drop the others not needed to imply conjunct ``i`` (as far as the budget allows)."""
@@ -168,9 +170,10 @@ class _SpecLint:
         for j in others:
             trial = [k for k in needed if k != j]
             try:
-                if trial and self._implied(trial, i, Check(self.limits)):
+                if trial and self._implied(trial, i, self.budget.again()):
                     needed = trial
-            except Undecided:
+            except Stopped as stop:
+                limit_met(stop, self.budget)  # raised again when cancelled
                 break
         return needed
 

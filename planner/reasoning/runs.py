@@ -23,15 +23,17 @@ import heapq
 import itertools
 import time
 from dataclasses import dataclass
+from functools import partial
 
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.errors import Diagnostic
 from hltl.grammar.spec import Spec
 from hltl.planner.errors import PlanningError
 from hltl.planner.hierarchy import MAX_CHILDREN, Hierarchy, compile_hierarchy
 from hltl.planner.reasoning.alphabet import letter_key, own_letters
 from hltl.planner.reasoning.bound import INF, RootBound
+from hltl.planner.reasoning.checking import PHASE, automaton, default_budget, limit_met
 from hltl.planner.reasoning.examples import Example, Step
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
 from hltl.planner.transition import Letters, world_letters
 from hltl.planner.world import World
 
@@ -53,7 +55,7 @@ def _below(spec: Spec, name: str):
 
 
 def hierarchy_example(spec: Spec, *, violating: bool = False, world: World | None = None,
-                      limits: Limits = Limits()) -> Example:
+                      budget: Budget | None = None) -> Example:
     """A run of ``spec``'s hierarchy satisfying its root (``violating``: never satisfying it).
 
     Letters are the world's (one robot's step) or, without a world, sets of a leaf's
@@ -65,29 +67,30 @@ def hierarchy_example(spec: Spec, *, violating: bool = False, world: World | Non
     [('a', ['x']), ('b', ['y'])]
     """
     started = time.perf_counter()
+    budget = budget or default_budget()
     try:
-        run = _Runs(spec, world, Check(limits))
+        run = _Runs(spec, world, budget)
         moves = run.violation() if violating else run.satisfaction()
         if moves is None:
-            return Example(None, None, _why_none(spec, violating, world, limits),
+            return Example(None, None, _why_none(spec, violating, world, budget),
                            seconds=time.perf_counter() - started)
-    except Undecided as stop:
-        return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
+    except Stopped as stop:
+        return Example(None, None, "undecided", limit_met(stop, budget), seconds=time.perf_counter() - started)
     steps = tuple(run.step(move) for move in moves)
     return Example(not violating, tuple(s.letter for s in steps), steps=steps, shortest=violating,
                    seconds=time.perf_counter() - started)
 
 
-def _why_none(spec: Spec, violating: bool, world, limits: Limits) -> str:
+def _why_none(spec: Spec, violating: bool, world, budget: Budget) -> str:
     """No run over the letters searched: is it the hierarchy, or the world's letters?
 
-    Undecided without the world, it is at least unsatisfiable in the world.
+    undecided without the world, it is at least unsatisfiable in the world.
     """
     if violating:
         return "valid"
     if world is None:
         return "unsatisfiable"
-    anywhere = hierarchy_example(spec, limits=limits)
+    anywhere = hierarchy_example(spec, budget=budget.again())
     return "unsatisfiable" if anywhere.reason == "unsatisfiable" else "unsatisfiable-in-world"
 
 
@@ -111,11 +114,12 @@ class _Node:
 class _Runs:
     """The hierarchy's tables, the letters a worked-on leaf may take, and the two searches."""
 
-    def __init__(self, spec: Spec, world: World | None, check: Check):
+    def __init__(self, spec: Spec, world: World | None, budget: Budget):
         _refuse_wide_parents(spec)
-        self.check = check
-        self.letters = world_letters(world) if world is not None else _formula_letters(spec, check)
-        self.h: Hierarchy = compile_hierarchy(spec, self.letters, check.dfa, check=check.tick,
+        self.budget = budget
+        self.letters = world_letters(world) if world is not None else _formula_letters(spec, budget)
+        self.h: Hierarchy = compile_hierarchy(spec, self.letters, partial(automaton, budget=budget),
+                                              check=partial(budget.check, PHASE),
                                               decomposition_seconds=0.0)
         ids = sorted(range(len(self.letters)), key=lambda i: letter_key(self.letters.sets[i]))
         self.worked = tuple(i for i in ids if i or world is None)  # a robot's step has an action
@@ -164,7 +168,7 @@ class _Runs:
             if node.states in seen:
                 continue
             seen.add(node.states)
-            self.check.charge(len(seen))
+            self.budget.charge(len(seen), PHASE)
             for moves, states, done in self._leaf_moves(node.states):
                 child, total = _Node(states, moves, node), cost + len(moves)
                 if done and (best is None or total < best[0]):
@@ -221,7 +225,7 @@ class _Runs:
                         return child.run()
                     if states not in seen and self.bound(states) < INF:
                         seen.add(states)
-                        self.check.charge(len(seen))
+                        self.budget.charge(len(seen), PHASE)
                         following.append(child)
             layer = following
         return None
@@ -263,6 +267,6 @@ def _path_back(parents: dict, start: int, p: int, last: int) -> tuple[int, ...]:
     return tuple(reversed(path))
 
 
-def _formula_letters(spec: Spec, check: Check) -> Letters:
+def _formula_letters(spec: Spec, budget: Budget) -> Letters:
     """The empty letter first (idle leaves read it), then each leaf state's cheapest letters."""
-    return Letters(own_letters(check.dfa(spec.formula(name)) for name in spec.leaves))
+    return Letters(own_letters(automaton(spec.formula(name), budget) for name in spec.leaves))

@@ -11,7 +11,7 @@ is accepted are dead), so "A and not B" needs no new automaton.  Two searches:
   any accepted trace, found fast when the parts are many (a flat spec's conjuncts).
 
 Both return None when no non-empty trace exists (they searched everything), and raise
-``Undecided`` at the check's limits.
+``Stopped`` at the budget's limits.
 """
 
 from __future__ import annotations
@@ -23,9 +23,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget
 from hltl.planner.automata import DFA, SINK
 from hltl.planner.reasoning.alphabet import FIXED_SINK, Letter, Trace, cheapest_letters, own_letters
-from hltl.planner.reasoning.limits import Check
+from hltl.planner.reasoning.checking import PHASE, automaton
 
 __all__ = ["Part", "shortest_trace", "any_trace", "satisfiable"]
 
@@ -98,6 +99,10 @@ class _Space:
         self.initial = tuple(v.initial for v in self.views)
         self._moves: dict[tuple, tuple] = {}
         self._memo: dict = {}
+        managers = {p.dfa.diagrams for p in parts}
+        if letters is None and len(managers) > 1:
+            raise ValueError("the automata of a product must share one diagram manager")
+        self._diagrams = next(iter(managers), None)
 
     def accepting(self, states: tuple) -> bool:
         return all(v.accepting[q] for v, q in zip(self.views, states))
@@ -118,7 +123,7 @@ class _Space:
 
     def _symbolic(self, states: tuple):
         cursors = tuple(v.cursors[q] for v, q in zip(self.views, states))
-        reached = cheapest_letters(cursors, self._memo)
+        reached = cheapest_letters(self._diagrams, cursors, self._memo)
         for values, (_, names) in sorted(reached.items(), key=lambda item: item[1]):
             yield frozenset(names), tuple(v.state(x) for v, x in zip(self.views, values))
 
@@ -145,7 +150,7 @@ class _Node:
         return tuple(reversed(letters))
 
 
-def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
+def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: Budget) -> Trace | None:
     """The shortest non-empty trace all ``parts`` accept, least letter by letter among those.
 
     ``letters`` None: any set of the parts' atoms; else exactly these, in ``letter_key``
@@ -154,11 +159,11 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, ch
 
     >>> from hltl.grammar.parser import parse_formula
     >>> from hltl.planner.automata import ltlf_to_dfa
-    >>> from hltl.planner.reasoning.limits import Check
+    >>> from hltl.planner.reasoning.checking import PHASE, automaton
     >>> a, b = ltlf_to_dfa(parse_formula("X a")), ltlf_to_dfa(parse_formula("G !b"))
-    >>> [sorted(x) for x in shortest_trace([Part(a), Part(b)], None, Check())]
+    >>> [sorted(x) for x in shortest_trace([Part(a), Part(b)], None, Budget())]
     [[], ['a']]
-    >>> shortest_trace([Part(a), Part(a, negated=True)], None, Check()) is None
+    >>> shortest_trace([Part(a), Part(a, negated=True)], None, Budget()) is None
     True
     """
     space = _Space(parts, letters)
@@ -166,7 +171,7 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, ch
     while layer:
         following = []
         for node in layer:
-            for child in _unseen_children(space, node, seen, check):
+            for child in _unseen_children(space, node, seen, budget):
                 if space.accepting(child.states):
                     return child.trace()
                 following.append(child)
@@ -174,7 +179,7 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, ch
     return None
 
 
-def any_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
+def any_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: Budget) -> Trace | None:
     """Some non-empty trace all ``parts`` accept (greedy: states nearest acceptance first).
 
     Over all letters (``letters`` None) the parts' own cheapest letters are tried first: a
@@ -183,40 +188,40 @@ def any_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: 
     give none is the search run again over all letters, to the end.
     """
     if letters is None and len(parts) > 1:
-        found = _greedy(parts, own_letters(p.dfa for p in parts), check)
+        found = _greedy(parts, own_letters(p.dfa for p in parts), budget)
         if found is not None:
             return found
-    return _greedy(parts, letters, check)
+    return _greedy(parts, letters, budget)
 
 
-def _greedy(parts: Sequence[Part], letters: tuple[Letter, ...] | None, check: Check) -> Trace | None:
+def _greedy(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: Budget) -> Trace | None:
     space = _Space(parts, letters)
     order = itertools.count()
     heap = [(0.0, next(order), _Node(space.initial, None, None))]
     seen: set[tuple] = set()
     while heap:
         node = heapq.heappop(heap)[2]
-        for child in _unseen_children(space, node, seen, check):
+        for child in _unseen_children(space, node, seen, budget):
             if space.accepting(child.states):
                 return child.trace()
             heapq.heappush(heap, (space.distance(child.states), next(order), child))
     return None
 
 
-def _unseen_children(space: _Space, node: _Node, seen: set, check: Check):
+def _unseen_children(space: _Space, node: _Node, seen: set, budget: Budget):
     """The successors of ``node`` not met before (now marked met), counted against the budget."""
     for letter, states in space.moves(node.states):
         if states not in seen:
             seen.add(states)
-            check.charge(len(seen))
+            budget.charge(len(seen), PHASE)
             yield _Node(states, letter, node)
 
 
-def satisfiable(formula: f.Formula, letters: tuple[Letter, ...] | None, check: Check) -> bool:
+def satisfiable(formula: f.Formula, letters: tuple[Letter, ...] | None, budget: Budget) -> bool:
     """Whether a non-empty trace over ``letters`` satisfies ``formula``.
 
     Its top-level conjuncts are compiled apart and searched as a product: deciding this for
     a flat spec needs no automaton of the whole formula, only a trace.
     """
-    parts = [Part(check.dfa(c)) for c in f.conjuncts(formula)]
-    return any_trace(parts, letters, check) is not None
+    parts = [Part(automaton(c, budget)) for c in f.conjuncts(formula)]
+    return any_trace(parts, letters, budget) is not None

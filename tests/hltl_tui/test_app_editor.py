@@ -7,6 +7,7 @@ import os
 import shutil
 from pathlib import Path
 
+from hltl.grammar.budget import Budget
 from hltl.tui.app import Launch, make_app
 from tests.conftest import ROOT
 
@@ -106,7 +107,7 @@ def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
 
     path = ROOT / "samples" / "specs" / "flat123.hltl"
     spec = load_spec(path.read_text(), str(path))  # one formula, the flat 1∧2∧3
-    quick = live.Limits(seconds_per_formula=0.3, flat_seconds=0.3, flat_states=2_000)
+    quick = live.LiveBudgets(Budget(0.3), Budget(0.3, 2_000))
     measured = live.measure(spec, quick)
     found = live.compare_flat(spec, quick, measured=measured)
     assert all(b.stopped for b in measured.builds.values())
@@ -122,7 +123,7 @@ def test_live_limits_stop_a_huge_flat_automaton_and_say_how_far_it_got():
 
     path = ROOT / "samples" / "specs" / "scenario123.hltl"
     spec = load_spec(path.read_text(), str(path))
-    quick = live.Limits(seconds_per_formula=2.0, flat_seconds=0.5, flat_states=2_000)
+    quick = live.LiveBudgets(Budget(2.0), Budget(0.5, 2_000))
     found = live.compare_flat(spec, quick)
     assert found.standard.stopped
     described = live.describe_build(found.standard)  # 2,000 states or 0.5 s, whichever first
@@ -138,8 +139,8 @@ def test_a_stopped_build_says_which_limit_stopped_it_and_that_its_count_is_a_low
 
     path = ROOT / "samples" / "specs" / "scenario123.hltl"
     spec = load_spec(path.read_text(), str(path))
-    by_states = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=60.0, flat_states=300))
-    by_time = live.compare_flat(spec, live.Limits(seconds_per_formula=5.0, flat_seconds=0.3, flat_states=10**9))
+    by_states = live.compare_flat(spec, live.LiveBudgets(Budget(5.0), Budget(60.0, 300)))
+    by_time = live.compare_flat(spec, live.LiveBudgets(Budget(5.0), Budget(0.3, 10**9)))
     assert by_states.standard.limit == "states" and by_time.standard.limit == "time"
     assert live.describe_build(by_states.standard) == "> 300 states (state limit)"
     reached = by_time.standard.states_reached
@@ -201,28 +202,26 @@ def test_results_of_an_older_text_are_dropped(tmp_path):
     assert seen["problems"] == "no problems"
 
 
-def test_while_the_engine_is_busy_the_old_figures_are_dimmed_and_the_status_says_why(tmp_path):
-    from hltl.tui.engine import ENGINE
+def test_while_the_diagrams_are_busy_the_old_figures_are_dimmed_until_the_new_ones_come(tmp_path):
+    from hltl.planner.automata import SHARED, clear_cache
 
     seen = {}
 
     async def steps(app, pilot):
         await settled(app, pilot)
-        ENGINE.acquire()  # as a running plan would
-        try:
+        clear_cache()  # nothing built yet: the sizes must wait for the diagrams
+        with SHARED.lock:  # as another construction in the shared diagrams would hold them
             app.screen.query_one("#source").load_text("root = F a & F b\na = F x\nb = G y\n")
-            await until(pilot, lambda: "waiting for the engine" in status(app), "the waiting note")
+            await until(pilot, lambda: "sizing automata" in status(app), "the check, then the sizing")
             seen["stale"] = app.screen.query_one("#sizes").has_class("-stale")
             seen["tree"] = [str(n.label).split()[0] for n in app.screen.query_one("#hierarchy").root.children]
-        finally:
-            ENGINE.release()
         await until(pilot, lambda: "up to date" in status(app), "the new figures")
         seen["rows"] = set(table_rows(app))
         seen["fresh"] = not app.screen.query_one("#sizes").has_class("-stale")
 
     drive(Launch(spec=str(SCENARIO1)), steps)
     assert seen["stale"] and seen["fresh"]
-    assert seen["tree"] == ["a", "b"]  # the check itself does not wait for the engine
+    assert seen["tree"] == ["a", "b"]  # the check itself does not wait for the diagrams
     assert seen["rows"] == {"root", "a", "b", "total"}
 
 
@@ -425,32 +424,6 @@ def test_words_are_coloured_by_kind_and_problems_underlined_until_the_next_edit(
     underlined = [line[start:end] for start, end, style in seen["line0"] if style == ERROR]
     assert underlined == ["kitchn"]
     assert seen["after_edit"] == []  # an edit moves words: old places are forgotten
-
-
-def test_sizing_stopped_by_a_plan_resumes_when_the_user_comes_back(tmp_path):
-    from hltl.tui.engine import ENGINE
-
-    seen = {}
-
-    async def steps(app, pilot):
-        await settled(app, pilot)
-        ENGINE.acquire()  # a plan is starting
-        try:
-            app.screen.query_one("#source").load_text("root = F a & F b\na = F x\nb = G y\n")
-            await until(pilot, lambda: "waiting for the engine" in status(app), "the wait")
-            for worker in app.workers:
-                if worker.group == "live":
-                    worker.cancel()  # what the plan screen does before it runs
-            await until(pilot, lambda: "sizing stopped" in status(app), "the stop note")
-        finally:
-            ENGINE.release()
-        await pilot.press("f3")  # to the plan screen and back
-        await pilot.press("f2")
-        await until(pilot, lambda: "up to date" in status(app), "sizes again")
-        seen["rows"] = set(table_rows(app))
-
-    drive(Launch(spec=str(SCENARIO1)), steps)
-    assert seen["rows"] == {"root", "a", "b", "total"}
 
 
 def test_ctrl_o_with_a_mistyped_path_asks_instead_of_opening_a_starter(tmp_path):

@@ -149,7 +149,7 @@ def test_a_warning_check_past_its_budget_says_it_was_skipped(tmp_path, monkeypat
 
     from hltl.planner.reasoning import lint
 
-    monkeypatch.setattr(lint, "LINT_LIMITS", replace(lint.LINT_LIMITS, max_states=1))
+    monkeypatch.setattr(lint, "LINT_BUDGET", replace(lint.LINT_BUDGET, max_states=1))
     path = tmp_path / "w.hltl"
     path.write_text("@world none\nroot = F a & F b\na = F (x & X (y U z))\nb = G (y -> F z)\n")
     seen = {}
@@ -163,8 +163,8 @@ def test_a_warning_check_past_its_budget_says_it_was_skipped(tmp_path, monkeypat
 
 
 def test_typing_cancels_the_work_on_the_older_text_at_once(tmp_path):
-    """A check waiting for (or holding) the engine is stopped by the next key, not the next check."""
-    from hltl.tui.engine import ENGINE
+    """A check waiting for (or holding) the diagrams is stopped by the next key, not the next check."""
+    from hltl.planner.automata import SHARED, clear_cache
 
     path = scenario1_copy(tmp_path)
     seen = {}
@@ -172,26 +172,22 @@ def test_typing_cancels_the_work_on_the_older_text_at_once(tmp_path):
     async def steps(app, pilot):
         await settled(app, pilot)
         source = app.screen.query_one("#source")
-        ENGINE.acquire()
-        try:
+        clear_cache()  # nothing built yet: the check must build, so it waits for the diagrams
+        with SHARED.lock:  # another construction holds the diagrams
             source.load_text(path.read_text() + "\n# a\n")
             await until(pilot, lambda: any(w.group == "live" and w.is_running for w in app.workers), "the check")
             worker = next(w for w in app.workers if w.group == "live" and w.is_running)
-            await until(pilot, lambda: "waiting for the engine" in str(app.screen.query_one("#status").render()),
-                        "the check waiting for the engine")
+            await until(pilot, lambda: "sizing automata" in str(app.screen.query_one("#status").render()),
+                        "the check waiting for the diagrams")
             source.insert("#", (0, 0))
             await pilot.pause(0.05)  # well before the next check starts (0.3 s)
             seen["cancelled"] = worker.is_cancelled
-            seen["status"] = str(app.screen.query_one("#status").render())
-            seen["size_again"] = app.screen._size_again
-        finally:
-            ENGINE.release()
         await settled(app, pilot)
+        seen["status"] = str(app.screen.query_one("#status").render())
 
     drive(Launch(spec=str(path)), steps)
-    assert seen["cancelled"] and not seen["size_again"]  # not taken for a plan's stop
-    assert "sizing stopped" not in seen["status"]
-
+    assert seen["cancelled"]
+    assert "up to date" in seen["status"]  # the newest text was sized once the diagrams were free
 
 def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_it(tmp_path):
     from hltl.tui import live
@@ -218,23 +214,25 @@ def test_hierarchize_replaces_a_flat_spec_by_the_proposal_and_one_undo_reverts_i
     assert seen["undone"] == original
 
 
-def test_a_comparison_a_plan_stops_says_so(tmp_path):
-    """A plan cancels the aids' workers too (they hold the engine); the panel does not wait forever."""
-    from hltl.tui.engine import ENGINE
-    from hltl.tui.screens.plan import PlanScreen
+def test_a_comparison_typing_stops_says_so(tmp_path):
+    """Typing cancels the aids' workers too, even while they wait for the diagrams; the panel
+    does not wait forever."""
+    from hltl.planner.automata import SHARED, clear_cache
 
     path = scenario1_copy(tmp_path)
 
     async def steps(app, pilot):
         await settled(app, pilot)
-        ENGINE.acquire()  # a plan is starting
-        try:
+        source = app.screen.query_one("#source")  # a change of meaning: deciding it needs automata
+        source.load_text(path.read_text().replace("X (d5 & default)))", "X (d5 & default))) & F emptybin"))
+        await until(pilot, lambda: app.screen.analysed_text == source.text
+                    and "up to date" in str(app.screen.query_one("#status").render()), "the edit checked")
+        clear_cache()  # nothing built yet: the comparison must build, so it waits for the diagrams
+        with SHARED.lock:  # another construction holds the diagrams
             await pick(app, pilot, "Compare with saved version")
             await until(pilot, lambda: any(w.group == "meaning" and w.is_running for w in app.workers),
-                        "the comparison waiting for the engine")
-            PlanScreen._stop_live_checks(app.screen)  # what the plan screen does before it runs
+                        "the comparison waiting for the diagrams")
+            source.insert("#", (0, 0))
             await until(pilot, lambda: "stopped before an answer" in shown(app, "#changes"), "the stop note")
-        finally:
-            ENGINE.release()
 
     drive(Launch(spec=str(path)), steps)

@@ -14,10 +14,8 @@ from contextlib import contextmanager
 from dataclasses import replace
 
 from rich.console import Console
-from textual.worker import get_current_worker
 
 from hltl.tui.app import Launch, make_app
-from hltl.tui.engine import ENGINE, engine_turn
 from hltl.tui.screens.message import ErrorDialog
 from hltl.tui.plan_form import PlanRequest, read_form, task_defaults
 from hltl.tui.screens.plan import PlanScreen, Planned, Refused
@@ -77,13 +75,18 @@ def results(seen, kind):
 
 
 @contextmanager
-def engine_busy():
-    """The engine held by the test, as a long build of the editor's would hold it."""
-    assert ENGINE.acquire(timeout=10), "the engine stayed busy"
+def runs_held(monkeypatch):
+    """Plan runs wait before they read their task until the block ends (as a slow start would)."""
+    go, build = threading.Event(), PlanRequest.build
+
+    def held(request):
+        go.wait(30)
+        return build(request)
+    monkeypatch.setattr(PlanRequest, "build", held)
     try:
         yield
     finally:
-        ENGINE.release()
+        go.set()
 
 
 def statuses(screen) -> list[tuple[float, str]]:
@@ -103,7 +106,7 @@ def cancelled(seen) -> bool:
 
 
 def planning(app) -> bool:
-    """A plan worker has started (it may still be waiting for the engine)."""
+    """A plan worker has started."""
     return any(worker.group == "plan" and worker.is_running for worker in app.workers)
 
 
@@ -156,6 +159,7 @@ def test_editor_spec_naming_an_unknown_proposition_is_reported_and_the_app_goes_
         await until(pilot, lambda: isinstance(app.screen, ErrorDialog) and app.screen.query("#dialog-text"))
         found["dialog"] = text(app.screen.query_one("#dialog-text"))
         await pilot.press("escape")
+        await until(pilot, lambda: not isinstance(app.screen, ErrorDialog))  # popped a moment later
         found["mode"], found["panel"] = app.current_mode, text(app.screen.query_one("#plan-problem"))
         fill(app, source="scenario1", robots="2")
         await pilot.press("ctrl+g")
@@ -324,65 +328,35 @@ def test_names_are_shown_as_written_not_as_markup():
 
 # --- sharing the engine, dialogs, cancelling, errors that are bugs ---------------------
 
-def test_a_plan_waits_for_a_busy_engine_says_so_and_starts_its_clock_when_it_gets_it():
+def test_a_plan_builds_in_diagrams_of_its_own_so_a_busy_editor_never_holds_it_up():
+    from hltl.planner.automata import SHARED, clear_cache
+
     seen, found = [], {}
 
     async def steps(app, pilot):
         await pilot.pause()
         quick(app)
-        fill(app, timeout="0.5")  # shorter than the wait: the wait must not count against it
+        fill(app, timeout="5")
         shown = statuses(app.screen)
-        with engine_busy():
+        clear_cache()  # the shared diagrams hold no automaton the plan could reuse
+        with SHARED.lock:  # as a long build of the editor's would hold them, all the plan long
             await pilot.press("ctrl+g")
-            await until(pilot, lambda: len([s for _, s in shown if s.startswith("waiting")]) >= 3)
-            found["waiting"] = status(app)
-            released = time.monotonic()
-        await until(pilot, lambda: results(seen, Planned))
-        found["clock"] = [(at - released, line) for at, line in shown if line.startswith("planning")]
+            await until(pilot, lambda: results(seen, Planned), seconds=30)
+        found["shown"] = [line for _, line in shown]
 
     run(make_app(Launch(mode="plan")), steps, seen)
-    assert found["waiting"].startswith("waiting for the engine (another build is running)…")
-    assert "scenario1" in found["waiting"] and "s of" not in found["waiting"]
     assert results(seen, Planned)[-1].result.status == "solved"
-    for since_release, line in found["clock"]:  # the clock never counts the wait
-        elapsed = float(re.search(r"· ([\d.]+) s of", line).group(1))
-        assert elapsed <= since_release + 0.05, line
+    assert not any(line.startswith("waiting") for line in found["shown"])
 
 
-def test_a_plan_stops_the_editors_live_checks_so_it_gets_the_engine_soon():
-    seen, holding = [], threading.Event()
-
-    def live_check():  # a long build, as the editor's on a huge spec: it lets go when cancelled
-        worker = get_current_worker()
-        with engine_turn(lambda: worker.is_cancelled):
-            holding.set()
-            deadline = time.monotonic() + 30
-            while not worker.is_cancelled and time.monotonic() < deadline:
-                time.sleep(0.01)
-
-    async def steps(app, pilot):
-        await pilot.pause()
-        await app.workers.wait_for_complete()  # the editor's own check of its starter text
-        app.screen.run_worker(live_check, thread=True, group="live", exit_on_error=False)
-        await until(pilot, holding.is_set)
-        app.switch_mode("plan")
-        await pilot.pause()
-        quick(app)
-        await pilot.press("ctrl+g")
-        await until(pilot, lambda: results(seen, Planned), seconds=5)
-
-    run(make_app(Launch(mode="editor")), steps, seen)
-    assert results(seen, Planned)[-1].result.status == "solved"
-
-
-def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dialog(tmp_path):
+def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dialog(tmp_path, monkeypatch):
     seen, found, notices = [], {}, []
 
     async def steps(app, pilot):
         await pilot.pause()
         notify = app.notify
         app.notify = lambda message, **how: (notices.append(message), notify(message, **how))
-        with engine_busy():
+        with runs_held(monkeypatch):
             app.plan_spec("root = F a\na = F (d5 & teleport)\n", "bad.hltl", "office")
             await until(pilot, lambda: planning(app))
             app.switch_mode("study")  # in front of a participant, say
@@ -400,7 +374,7 @@ def test_a_refusal_that_ends_on_another_screen_stays_in_the_panel_without_a_dial
     assert len(notices) == 1 and notices[0].startswith("Cannot plan bad.hltl")
 
 
-def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
+def test_cancelling_keeps_the_previous_plan_at_the_same_instant(monkeypatch):
     seen, found = [], {}
 
     async def steps(app, pilot):
@@ -411,13 +385,13 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant():
         await pilot.press("]", "]")
         screen = app.screen
         before = [text(screen.query_one(f"#plan-{part}")) for part in ("title", "summary", "map", "instant")]
-        with engine_busy():
+        with runs_held(monkeypatch):
             fill(app, robots="3")
             press_while_busy(app, "ctrl+g")
             await until(pilot, lambda: planning(app))
             press_while_busy(app, "escape")
-            await until(pilot, lambda: cancelled(seen))
-            await pilot.pause()
+        await until(pilot, lambda: cancelled(seen))
+        await pilot.pause()
         found["same"] = before == [text(screen.query_one(f"#plan-{part}"))
                                    for part in ("title", "summary", "map", "instant")]
         found["t"], found["status"] = screen.t, status(app)

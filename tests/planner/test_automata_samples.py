@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from hltl.grammar import load_spec
+from hltl.grammar.budget import Budget
 from hltl.grammar.flatten import flatten
 from hltl.planner.automata import ltlf_to_dfa
 from hltl.planner.automata.sizes import spec_builds, total
@@ -91,20 +92,22 @@ QUICK_SPECS = [p for p in sorted(SPECS.glob("*.hltl")) if p.stem != "flat123"]
 def test_every_sample_formula_compiles_within_limits(path):
     loaded = load_spec(path.read_text(encoding="utf-8"), filename=str(path))
     for name in loaded.names:
-        dfa = ltlf_to_dfa(loaded.formula(name), timeout=30)
+        dfa = ltlf_to_dfa(loaded.formula(name), Budget(seconds=30))
         assert dfa.num_states >= 1
 
 
 def test_limits_stop_cleanly():
-    from hltl.planner.automata import AutomatonTooLarge, clear_cache
+    from hltl.grammar.budget import Stopped
+    from hltl.planner.automata import clear_cache
 
     formula = flatten(spec("scenario3")).formula
     clear_cache()
-    with pytest.raises(AutomatonTooLarge) as stop:
-        ltlf_to_dfa(formula, max_states=30)
+    with pytest.raises(Stopped) as stop:
+        ltlf_to_dfa(formula, Budget(max_states=30))
     assert stop.value.states_reached == 30 and "> 30 states (stopped by the state limit" in str(stop.value)
-    with pytest.raises(AutomatonTooLarge) as stop:
-        ltlf_to_dfa(formula, cancel=lambda: True)
-    assert stop.value.cancelled and stop.value.limit == "cancelled"
+    assert stop.value.reason == "states" and stop.value.phase == "automata"
+    with pytest.raises(Stopped) as stop:
+        ltlf_to_dfa(formula, Budget(cancel=lambda: True))
+    assert stop.value.cancelled and stop.value.reason == "cancelled"
     seen = []
     assert ltlf_to_dfa(formula, progress=seen.append).num_states == 200

@@ -7,6 +7,7 @@ from hypothesis import given, settings
 
 from hltl.grammar import formula as f
 from hltl.grammar import load_spec
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.parser import parse_formula
 from hltl.grammar.semantics import holds
 from hltl.planner import PlanningError, bundled_world
@@ -14,7 +15,6 @@ from hltl.planner.automata import clear_cache
 from hltl.planner.reasoning.alphabet import team_letters
 from hltl.planner.reasoning.equivalence import equivalence
 from hltl.planner.reasoning.examples import example
-from hltl.planner.reasoning.limits import Cancelled, Limits
 from hltl.planner.reasoning.runs import hierarchy_example, subtree
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import (SPECS, all_letters, lab_world, least_satisfying,
@@ -92,7 +92,7 @@ def test_counter_example_of_a_conjunction_is_the_least_of_its_conjuncts():
 def test_a_big_conjunction_past_the_limit_gets_a_greedy_example():
     clear_cache()
     formula = sample("flat2").formula("phi1_1")
-    found = example(formula, limits=Limits(max_states=30))  # the whole automaton has 53 states
+    found = example(formula, budget=Budget(max_states=30))  # the whole automaton has 53 states
     assert found.trace is not None and not found.shortest
     assert holds(formula, found.trace)
 
@@ -100,10 +100,11 @@ def test_a_big_conjunction_past_the_limit_gets_a_greedy_example():
 def test_limits_and_cancel():
     clear_cache()  # built automata are reused whatever the limits
     formula = sample("flat3").formula("phi1_1")
-    stopped = example(formula, limits=Limits(max_states=2))
+    stopped = example(formula, budget=Budget(max_states=2))
     assert (stopped.reason, stopped.limit) == ("undecided", "the state limit (2 states)")
-    with pytest.raises(Cancelled):
-        example(parse_formula("F (x & X y) & G !zz & F (q U r)"), limits=Limits(cancel=lambda: True))
+    with pytest.raises(Stopped) as stop:
+        example(parse_formula("F (x & X y) & G !zz & F (q U r)"), budget=Budget(cancel=lambda: True))
+    assert stop.value.cancelled
 
 
 HIERARCHIES = [p.stem for p in sorted(SPECS.glob("*.hltl")) if len(sample(p.stem).names) > 1]
@@ -173,19 +174,19 @@ def test_equivalence_witnesses_distinguish_and_equivalence_survives_brute_force(
 
 @pytest.mark.parametrize("name", HIERARCHIES)
 def test_the_root_bound_never_exceeds_a_run_found(name):
-    from hltl.planner.reasoning.limits import Check
+    from hltl.planner.reasoning.checking import default_budget
     from hltl.planner.reasoning.runs import _Runs
 
     spec = sample(name)
-    runs = _Runs(spec, None, Check())
+    runs = _Runs(spec, None, default_budget())
     assert 1 <= runs.bound(runs.start()) <= len(hierarchy_example(spec).steps)
 
 
 def test_the_root_bound_drops_a_hierarchy_that_cannot_complete():
     from hltl.planner.reasoning.bound import INF
-    from hltl.planner.reasoning.limits import Check
+    from hltl.planner.reasoning.checking import default_budget
     from hltl.planner.reasoning.runs import _Runs
 
-    runs = _Runs(load_spec("r = F a & F b\na = F x\nb = G false"), None, Check())
+    runs = _Runs(load_spec("r = F a & F b\na = F x\nb = G false"), None, default_budget())
     assert runs.bound(runs.start()) == INF
     assert hierarchy_example(load_spec("r = F a & F b\na = F x\nb = G false")).reason == "unsatisfiable"

@@ -6,11 +6,11 @@ import pytest
 
 from hltl.grammar import analyse
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget
 from hltl.grammar.flatten import flatten
 from hltl.grammar.parser import parse_formula
 from hltl.planner.automata import clear_cache, ltlf_to_dfa
 from hltl.planner.reasoning.hierarchize import hierarchize
-from hltl.planner.reasoning.limits import Check, Limits
 from hltl.planner.reasoning.traces import Part, shortest_trace
 from tests.planner.reasoning_fixtures import sample
 
@@ -23,7 +23,7 @@ def propose(name: str, **options):
 def same_language(a: f.Formula, b: f.Formula) -> bool:
     """Equivalence on the automata alone (no shortcut through equal conjuncts)."""
     da, db = ltlf_to_dfa(a), ltlf_to_dfa(b)
-    return all(shortest_trace([Part(x), Part(y, negated=True)], None, Check()) is None
+    return all(shortest_trace([Part(x), Part(y, negated=True)], None, Budget()) is None
                for x, y in ((da, db), (db, da)))
 
 
@@ -74,7 +74,7 @@ def test_orderings_stay_inside_a_leaf_when_sequencing_would_change_the_meaning()
 
 def test_an_unchecked_sequencing_is_not_proposed():
     clear_cache()  # built automata are reused whatever the limits
-    _, found = propose("study_task4_standard", limits=Limits(max_states=1))
+    _, found = propose("study_task4_standard", budget=Budget(max_states=1))
     assert "could not be checked within the state limit" in found.notes[0]
     assert found.states_before is None and "input not built (the state limit" in found.text
     assert found.verdict == "yes"  # the merged proposal has the input's very conjuncts

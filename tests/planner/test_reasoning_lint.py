@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given, settings
 
 from hltl.grammar import Definition, Spec, load_spec
+from hltl.grammar.budget import Budget, Stopped
 from hltl.planner import bundled_world
 from hltl.planner.automata import clear_cache
-from hltl.planner.reasoning.limits import Cancelled, Limits
 from hltl.planner.reasoning.examples import example
-from hltl.planner.reasoning.lint import KINDS, LINT_LIMITS, lint
+from hltl.planner.reasoning.lint import KINDS, LINT_BUDGET, lint
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
 
@@ -67,10 +67,11 @@ def test_world_kinds_are_for_leaves_and_vacuity_uses_the_team():
 
 def test_a_check_past_its_limit_is_skipped_and_says_which_limit():
     clear_cache()  # built automata are reused whatever the limits
-    (warning,) = lint(load_spec("s = F (x & X y) & G (z -> X w)"), limits=Limits(max_states=1))
+    (warning,) = lint(load_spec("s = F (x & X y) & G (z -> X w)"), budget=Budget(max_states=1))
     assert warning.kind == "skipped" and "the state limit (1 states)" in warning.message
-    with pytest.raises(Cancelled):
-        lint(load_spec("s = F x"), limits=Limits(cancel=lambda: True))
+    with pytest.raises(Stopped) as stop:
+        lint(load_spec("s = F x"), budget=Budget(cancel=lambda: True))
+    assert stop.value.cancelled
 
 
 def test_kinds_are_the_issues_list():
@@ -81,10 +82,10 @@ def test_kinds_are_the_issues_list():
 @pytest.mark.parametrize("name", [p.stem for p in sorted(SPECS.glob("*.hltl"))])
 def test_no_bundled_sample_gets_a_warning(name):
     spec = sample(name)
-    roomy = replace(LINT_LIMITS, seconds=30.0)  # all take well under the default; not on a busy machine
-    assert lint(spec, limits=roomy) == ()
+    roomy = replace(LINT_BUDGET, seconds=30.0)  # all take well under the default; not on a busy machine
+    assert lint(spec, budget=roomy) == ()
     if spec.atoms <= OFFICE.propositions:
-        assert lint(spec, world=OFFICE, limits=roomy) == ()
+        assert lint(spec, world=OFFICE, budget=roomy) == ()
 
 
 @settings(max_examples=150)

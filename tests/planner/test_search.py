@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from hltl.planner.search import SearchLimits, dijkstra_search, objective_value
+from hltl.grammar.budget import Budget
+from hltl.planner.search import dijkstra_search, objective_value
 
 
 class Graph:
@@ -58,7 +59,7 @@ def test_guide_changes_order_not_feasibility():
 
 def test_budgets():
     chain = Graph({i: [(i + 1, 0, 1)] for i in range(10_000)}, goals=[10_000])
-    assert dijkstra_search(chain, 1, limits=SearchLimits(max_expanded=50)).status == "node-budget"
-    assert dijkstra_search(chain, 1, limits=SearchLimits(timeout=0.0)).status == "timeout"
-    assert dijkstra_search(chain, 1, limits=SearchLimits(cancel=lambda: True)).status == "cancelled"
+    assert dijkstra_search(chain, 1, max_expanded=50).status == "node-budget"
+    assert dijkstra_search(chain, 1, budget=Budget(seconds=0.0)).status == "timeout"
+    assert dijkstra_search(chain, 1, budget=Budget(cancel=lambda: True)).status == "cancelled"
     assert dijkstra_search(chain, 1).costs == (10_000,)
