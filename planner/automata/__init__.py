@@ -10,7 +10,8 @@
 ((0, 1, 2), 2)
 
 Modules, one job each: ``terms`` (state formulas), ``mtbdd`` (symbolic
-transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
+transitions, their ``Manager``), ``construction`` (one build's manager, budget and
+memory guard), ``progression`` (formula -> DFA), ``minimise``, ``product``,
 ``compile`` (entry point, compositional path), ``dfa`` (the symbolic DFA),
 ``letters`` and ``decompose`` (explicit alphabet, decomposition sets, progress),
 ``guards`` and ``export`` (JSON, DOT, HOA), ``sizes`` (spec totals); its benchmark is
@@ -19,10 +20,10 @@ transitions), ``progression`` (formula -> DFA), ``minimise``, ``product``,
 
 from hltl.grammar.lazy import export_lazily
 
-__all__ = ["ltlf_to_dfa", "clear_cache", "DFA", "LetterDFA", "AutomatonTooLarge", "Sizes", "SINK"]
+__all__ = ["ltlf_to_dfa", "clear_cache", "SHARED", "Manager", "DFA", "LetterDFA", "Sizes", "SINK"]
 export_lazily(__name__, {
-    "compile": ("ltlf_to_dfa", "clear_cache"),
+    "compile": ("ltlf_to_dfa", "clear_cache", "SHARED"),
+    "mtbdd": ("Manager",),
     "dfa": ("DFA", "Sizes", "SINK"),
     "letters": ("LetterDFA",),
-    "limits": ("AutomatonTooLarge",),
 })
