@@ -75,9 +75,11 @@ class Store:
     renew_seconds = RENEW_SECONDS  # how often this store's claims are renewed
     stale_seconds = STALE_SECONDS  # how long another window's claim may stay silent and live
 
-    def __init__(self, target: str | Path, *, create: bool = True):
+    def __init__(self, target: str | Path, *, create: bool = True, holder: Holder | None = None):
+        """``holder``: whose claims this store takes (default: its own); the processes of one
+        web server share one, so any of them may record the answers of a session another took."""
         self.path = str(target)
-        self.holder = Holder.here()
+        self.holder = holder or Holder.here()
         self._heartbeat: Heartbeat | None = None  # started by the first claim
         self.db = open_database(self.path, create=create)
 
@@ -125,6 +127,15 @@ class Store:
         row = self.db.one("SELECT * FROM recruitment WHERE participant = ?", (code,))
         return Recruitment() if row is None else Recruitment(
             row["panel_participant"], row["panel_study"], row["panel_session"])
+
+    def code_for_panel(self, panel_participant: str, panel_study: str) -> str | None:
+        """The code a recruitment panel's participant (``PROLIFIC_PID``) was first given for its
+        study (``STUDY_ID``): the earliest recorded, where there are two; None: not seen yet."""
+        if not self.db.has_table("recruitment"):
+            return None
+        row = self.db.one("SELECT participant FROM recruitment WHERE panel_participant = ? AND panel_study = ? "
+                          "ORDER BY recorded_at, participant LIMIT 1", (panel_participant, panel_study))
+        return None if row is None else row["participant"]
 
     def _new_participant(self, code: str) -> None:
         taken = self.codes_like(code)

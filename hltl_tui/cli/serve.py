@@ -1,4 +1,4 @@
-"""``hltl serve study``: participants take a study in their browser (textual-serve).
+"""``hltl serve study``: participants take a study in their browser (HTML pages, ``hltl.tui.web``).
 
 Prints one line ``serving <URL>`` once it accepts connections and runs until Ctrl-C or
 SIGTERM.  A study file that does not check, or a database that cannot be opened, stops
@@ -15,15 +15,16 @@ from hltl.tui.cli.common import (DB_HELP, EXIT_INPUT, EXIT_OK, EXIT_USAGE, posit
                                  whole_number)
 
 SUMMARY = "serve a study to participants' browsers"
-DETAILS = "Serve the participant's screen of a study in browsers."
+DETAILS = "Serve a study to participants as web pages."
 
 
 def arguments(parser) -> None:
     commands = parser.add_subparsers(dest="serve_command", metavar="WHAT")
     study = commands.add_parser(
-        "study", help="a study: links URL?participant=CODE, each visitor their own app",
+        "study", help="a study as web pages: links URL?participant=CODE",
         description="Serve a study: URL/?participant=CODE starts or resumes that code; URL/ alone "
-        "issues a fresh code (recording PROLIFIC_PID, STUDY_ID and SESSION_ID if the link has them).")
+        "asks consent and then issues a fresh code (recording PROLIFIC_PID, STUDY_ID and SESSION_ID if the "
+        "link has them; the same PROLIFIC_PID and STUDY_ID get their first code back).")
     study.add_argument("file", nargs="?", metavar="FILE", help="study definition (default: the bundled study)")
     study.add_argument("--db", required=True, metavar="DB", help=DB_HELP + " (created if missing)")
     study.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, "
@@ -31,13 +32,16 @@ def arguments(parser) -> None:
     study.add_argument("--port", type=whole_number(1, 65535), default=8000, help="port (default 8000)")
     study.add_argument("--public-url", type=_public_url, metavar="URL",
                        help="the address participants use, if not http://HOST:PORT (a proxy in front)")
-    study.add_argument("--max-sessions", type=positive_int, default=30, metavar="N",
-                       help="at most N participants' apps at once; more get 'try again in a minute' (default 30)")
+    study.add_argument("--max-sessions", type=positive_int, default=300, metavar="N",
+                       help="at most N sessions in progress at once (seen in the last 10 minutes); newcomers "
+                       "over it get 'try again in a minute' (default 300)")
+    study.add_argument("--workers", type=whole_number(1, 64), default=1, metavar="N",
+                       help="server processes sharing the database (default 1)")
     study.set_defaults(handler=_serve)
 
 
 def _public_url(text: str) -> str:
-    """The address participants' links start with: the page's websocket is derived from it."""
+    """The address participants' links start with (the pages' own links are relative)."""
     from urllib.parse import urlsplit
 
     try:
@@ -51,21 +55,18 @@ def _public_url(text: str) -> str:
 
 
 def _serve(args) -> int:
-    import asyncio
-
     from hltl.grammar.errors import HltlError
-    from hltl.tui.study_view import read_study
     from hltl.studies.store import Store
+    from hltl.tui.study_view import read_study
 
     try:
-        import textual_serve  # noqa: F401
+        from hltl.tui.web.server import serve
     except ImportError:
-        print("hltl serve: error: serving needs textual-serve: pip install 'hltl-tui[serve]'", file=sys.stderr)
+        print("hltl serve: error: serving needs starlette, jinja2 and uvicorn: pip install 'hltl-tui[serve]'",
+              file=sys.stderr)
         return EXIT_INPUT
-    from hltl.tui.serving import StudyServer, loopback
-
     try:
-        study = read_study(args.file)
+        read_study(args.file)
         Store(args.db).close()  # reachable, and a study database (created if new)
     except HltlError as error:
         print_error(error)
@@ -74,12 +75,16 @@ def _serve(args) -> int:
         print(f"hltl serve: warning: listening on {args.host}: other machines can reach this study. "
               "Put an HTTPS proxy in front (links carry participant codes) and give --public-url.",
               file=sys.stderr)
-    server = StudyServer(study, args.db, study_path=args.file, host=args.host, port=args.port,
-                         public_url=args.public_url, max_sessions=args.max_sessions)
     try:
-        asyncio.run(server.serve(announce=lambda line: print(line, flush=True)))
+        serve(args.file, args.db, host=args.host, port=args.port, max_sessions=args.max_sessions,
+              workers=args.workers, public_url=args.public_url or f"http://{args.host}:{args.port}",
+              announce=lambda line: print(line, flush=True))
     except OSError as error:  # the port is taken, the address is not this machine's
         print(f"hltl serve: error: cannot listen on {args.host}:{args.port}: {error.strerror or error}",
               file=sys.stderr)
         return EXIT_INPUT
     return EXIT_OK
+
+
+def loopback(host: str) -> bool:
+    return host in ("localhost", "::1") or host.startswith("127.")

@@ -1,40 +1,46 @@
-"""Helpers for the served-study tests: a real ``hltl serve study`` on a loopback port, and
-visitors scripted over its websocket (the protocol textual-serve's page speaks).
+"""Helpers for the served-study tests: the study they serve, a real ``hltl serve study`` on a
+loopback port (a subprocess, up once it prints ``serving <URL>``), and a participant who
+takes part through the pages' forms over HTTP (what a browser without JavaScript does).
 
 Every wait is bounded; every server started here is stopped (or was killed) by the test
-that started it, and its app processes are checked to be gone.
+that started it.
 """
 
 from __future__ import annotations
 
-import asyncio
-import os
+import html
 import re
 import signal
 import socket
 import sqlite3
 import subprocess
-import time
 from pathlib import Path
-
-import aiohttp
 
 from tests.studies.conftest import ENV, hltl_command
 from tests.studies.fixtures import MINIMAL
 
-__all__ = ["Server", "Visitor", "free_port", "app_processes", "alive", "AnswerWatch", "read_answers", "SERVED_STUDY",
-           "ITEMS"]
+__all__ = ["Server", "Participant", "free_port", "read_answers", "SERVED_STUDY", "ITEMS", "TIMED_STUDY"]
 
 # The served tests' study: the studies tests' minimal one (consent, then items that option 1
-# answers, nothing after), with a completion code and an attention check.
+# answers, nothing after), with an instructions page showing the operators, a completion code
+# and an attention check.
 SERVED_STUDY = MINIMAL.replace(
     "study: {id: s, title: T, version: 1}",
     "study: {id: served, title: Served study, version: 1, completion: {code: C0MPL3TE, "
     "url: 'https://panel.example/done'}}").replace(
+    "  - {id: consent, kind: consent, title: Hello, text: Do you agree}",
+    "  - {id: consent, kind: consent, title: Hello, text: Do you agree}\n"
+    "  - {id: intro, kind: instructions, title: How to read the formulas, operators: true, text: Read on.}").replace(
     "groups:\n  - {id: g, items: [pref, obj]}",
     "  - {id: att, kind: attention, prompt: Pick the first option., options: [first, second], correct: 0}\n"
-    "groups:\n  - {id: g, items: [pref, obj, att]}")
-ITEMS = 4
+    "groups:\n  - {id: g, items: [pref, obj, att]}").replace("flow: [consent, g]", "flow: [consent, intro, g]")
+ITEMS = 4  # pref, obj in both forms, att
+# One timed trace item after consent: the countdown and "time's up".
+TIMED_STUDY = SERVED_STUDY.replace(
+    "  - {id: att, kind: attention,",
+    "  - {id: run, kind: trace, prompt: 'Does this run complete the task?', formula: F (p & F q), "
+    "trace: [[p], [], [q]], time_limit: 2}\n  - {id: att, kind: attention,").replace(
+    "items: [pref, obj, att]", "items: [run, pref, obj, att]")
 
 
 def free_port() -> int:
@@ -43,38 +49,10 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
-def app_processes(server_pid: int) -> list[int]:
-    """The participant app processes the server started (its children)."""
-    found = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rpartition(")")[2].split()
-        except OSError:
-            continue
-        if int(fields[1]) == server_pid and "participant_app" in _cmdline(stat.parent):
-            found.append(int(stat.parent.name))
-    return found
-
-
-def _cmdline(proc: Path) -> str:
-    try:
-        return (proc / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-    except OSError:
-        return ""
-
-
-def alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
-
-
 class Server:
     """``hltl serve study STUDY --db DB`` in a subprocess, up once it prints ``serving <URL>``."""
 
-    def __init__(self, study: Path, db: Path, *, max_sessions: int = 30, extra=(), public_path: str = ""):
+    def __init__(self, study: Path, db, *, max_sessions: int = 300, extra=(), public_path: str = ""):
         self.study, self.db, self.port = study, db, free_port()
         self.url = f"http://127.0.0.1:{self.port}/"  # where it listens
         self.public_url = f"http://127.0.0.1:{self.port}{public_path}/"  # where participants' links point
@@ -83,6 +61,7 @@ class Server:
         self.args = ("serve", "study", study, "--db", db, "--port", self.port, "--max-sessions",
                      max_sessions, *extra)
         self.process = None
+        self.log = ""
 
     def start(self, timeout: float = 60) -> "Server":
         import select
@@ -97,14 +76,13 @@ class Server:
             raise AssertionError(f"the server did not start: {line!r} {err[-2000:]}")
         return self
 
-    def kill(self) -> list[int]:
-        """kill -9 the server; the app processes it had (to check they go too)."""
-        children = app_processes(self.process.pid)
-        os.kill(self.process.pid, signal.SIGKILL)
+    def kill(self) -> None:
+        self.process.send_signal(signal.SIGKILL)
         self.process.wait(timeout=30)
-        return children
+        self._collect()
 
-    def stop(self, timeout: float = 30) -> None:
+    def stop(self, timeout: float = 30) -> int | None:
+        """SIGTERM, as a service manager stops it; its exit code."""
         if self.process is not None and self.process.poll() is None:
             self.process.send_signal(signal.SIGTERM)
             try:
@@ -113,6 +91,13 @@ class Server:
                 self.process.kill()
                 self.process.wait()
         if self.process is not None:
+            self._collect()
+            return self.process.returncode
+        return None
+
+    def _collect(self) -> None:
+        if not self.process.stdout.closed:
+            self.log = self.process.stderr.read()
             self.process.stdout.close()
             self.process.stderr.close()
 
@@ -123,59 +108,62 @@ class Server:
         self.stop()
 
 
-class Visitor:
-    """One browser tab, scripted: opens a link, types keys, keeps what the app drew."""
+class Participant:
+    """One participant's browser without JavaScript: follows redirects, posts the page's form.
 
-    def __init__(self, http: aiohttp.ClientSession, link: str):
+    ``http``: an httpx client (or Starlette's TestClient) whose base URL is the study's."""
+
+    def __init__(self, http, link: str = "./"):
         self.http, self.link = http, link
-        self.code = None
-        self.socket = None
-        self.screen = bytearray()  # everything the app sent (escape sequences and text)
-        self.said: list = []  # textual-serve's own messages to the page (["open_url", {...}], ...)
-        self._reader = None
+        self.page, self.status = "", 0
 
-    async def open(self, *, timeout: float = 60) -> "Visitor":
-        """Through the door to the app's first picture (bounded)."""
-        response = await self.http.get(self.link)
-        page = await response.text()
-        assert response.status == 200, (response.status, page)
-        self.link = str(response.url)  # after the door's redirect: the participant's own link
-        self.code = re.search(r"participant=([^&]+)", self.link).group(1)
-        websocket = re.search(r'data-session-websocket-url="([^"]+)"', page).group(1)
-        self.socket = await self.http.ws_connect(websocket + "?width=110&height=36")
-        self._reader = asyncio.create_task(self._read())
-        await self.until(lambda: len(self.screen) > 0, timeout)
+    def open(self, link: str | None = None) -> "Participant":
+        response = self.http.get(link or self.link, follow_redirects=True)
+        self._took(response)
         return self
 
-    async def _read(self) -> None:
-        async for message in self.socket:
-            if message.type == aiohttp.WSMsgType.BINARY:
-                self.screen.extend(message.data)
-            elif message.type == aiohttp.WSMsgType.TEXT:
-                self.said.append(message.json())
+    def post(self, action: str, **fields) -> "Participant":
+        response = self.http.post(action, data={"token": self.token, **fields}, follow_redirects=True)
+        self._took(response)
+        return self
+
+    def _took(self, response) -> None:
+        self.page, self.status = response.text, response.status_code
+        if "participant=" in str(response.url):
+            self.link = "./?" + str(response.url).split("?", 1)[1]
+
+    @property
+    def code(self) -> str | None:
+        found = re.search(r"participant=([A-Z0-9-]+)", self.link)
+        return found.group(1) if found else None
+
+    @property
+    def token(self) -> str:
+        return html.unescape(re.search(r'name="token" value="([^"]+)"', self.page).group(1))
+
+    @property
+    def heading(self) -> str:
+        return html.unescape(re.search(r"<h1[^>]*>(.*?)</h1>", self.page, re.S).group(1))
 
     def shows(self, words: str) -> bool:
-        return words.encode() in self.screen
+        return words in html.unescape(self.page)
 
-    async def until(self, condition, timeout: float = 30) -> None:
-        deadline = time.monotonic() + timeout
-        while not condition():
-            assert time.monotonic() < deadline, f"{self.code}: not there after {timeout} s"
-            if self.socket is not None and self.socket.closed and not condition():
-                raise ConnectionError(f"{self.code}: the page closed")
-            await asyncio.sleep(0.05)
+    def agree(self) -> "Participant":
+        return self.post("page", choice="agree")
 
-    async def press(self, key: str) -> float:
-        """Type ``key``; the wall time it left (for key-to-answer figures)."""
-        sent = time.time()
-        await self.socket.send_json(["stdin", key])
-        return sent
+    def answer(self, choice: int = 0) -> "Participant":
+        return self.post("answer", choice=str(choice))
 
-    async def close(self) -> None:
-        if self.socket is not None:
-            await self.socket.close()
-        if self._reader is not None:
-            self._reader.cancel()
+    def take_part(self) -> "Participant":
+        """From the consent page to the end: agree, read on, option 1 everywhere."""
+        if self.shows("I agree"):
+            self.agree()
+        while self.status == 200 and ('action="answer"' in self.page or 'value="next"' in self.page):
+            if 'value="next"' in self.page:
+                self.post("page", choice="next")
+            else:
+                self.answer(0)
+        return self
 
 
 ANSWERS = "SELECT participant, item, answer, seconds, answered_at FROM answers ORDER BY id"
@@ -184,8 +172,7 @@ ANSWERS = "SELECT participant, item, answer, seconds, answered_at FROM answers O
 def read_answers(db) -> list[tuple]:
     """Every answer committed so far (participant, item, answer, seconds, answered_at), in the
     order recorded, read-only; none while the database is not there yet.  ``db``: an SQLite
-    file, read with sqlite3 itself (no store between the poll and the file), or a
-    ``postgresql://`` URL."""
+    file or a ``postgresql://`` URL."""
     from hltl.studies.database import is_url, open_database
     from hltl.studies.model import StudyError
 
@@ -200,43 +187,5 @@ def read_answers(db) -> list[tuple]:
             database.close()
     if not Path(db).exists():
         return []
-    try:
-        with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=5) as connection:
-            return connection.execute(ANSWERS).fetchall()
-    except sqlite3.Error:
-        return []
-
-
-class AnswerWatch:
-    """Polls the study database (read-only, every ``every`` s) and notes when each answer
-    first became visible: the moment another connection could read it, committed."""
-
-    def __init__(self, db, every: float = 0.025):
-        self.db, self.every = db, every
-        self.seen: dict[tuple[str, str], float] = {}  # (participant, item) -> wall time seen
-        self.rows: dict[tuple[str, str], tuple] = {}
-        self._task = None
-
-    async def __aenter__(self) -> "AnswerWatch":
-        self._task = asyncio.create_task(self._poll())
-        return self
-
-    async def __aexit__(self, *exc) -> None:
-        self._task.cancel()
-
-    async def _poll(self) -> None:
-        while True:
-            rows = await asyncio.to_thread(self._read)
-            at = time.time()
-            for row in rows:
-                key = (row[0], row[1])
-                if key not in self.seen:
-                    self.seen[key], self.rows[key] = at, row
-            await asyncio.sleep(self.every)
-
-    def _read(self) -> list[tuple]:
-        return read_answers(self.db)
-
-    def count(self, code: str) -> int:
-        return sum(1 for participant, _ in self.seen if participant == code)
-
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=5) as connection:
+        return connection.execute(ANSWERS).fetchall()

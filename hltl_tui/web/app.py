@@ -1,0 +1,305 @@
+"""The participant's pages: Starlette routes over :class:`hltl.tui.web.engine.Engine`.
+
+- ``GET /`` is the door and every page: ``?participant=CODE`` shows where that code
+  stands (``&step=N`` names a page before its next item, so a reload shows the same
+  page); without a code a recruitment panel's participant (``PROLIFIC_PID`` +
+  ``STUDY_ID``) seen before is sent to their first code, anyone else sees the consent
+  page, and nothing is stored until consent is given or refused.
+- ``POST page`` leaves a page (consent: agree, decline, "are you sure?"), ``POST answer``
+  records an answer; both answer with a redirect (303) to ``./?participant=CODE``.
+  Every form carries a token the server signed (:mod:`hltl.tui.web.tokens`): a form
+  without one (another site's) or with a forged one is refused (400); an answer from a
+  page that is no longer current is not recorded and the current page is shown.
+- All links are relative, so a proxy may serve the study under a path.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import re
+import secrets
+from urllib.parse import urlencode
+
+from jinja2 import Environment, PackageLoader, select_autoescape
+from starlette.applications import Starlette
+from starlette.requests import Request
+from starlette.responses import HTMLResponse, RedirectResponse, Response
+from starlette.routing import Mount, Route
+from starlette.staticfiles import StaticFiles
+
+from hltl.grammar.errors import HltlError
+from hltl.studies.claims import SessionInUse
+from hltl.studies.store import Recruitment, StoreUnavailable, valid_code
+from hltl.tui.study_view import finish_lines
+from hltl.tui.web.engine import Engine, Standing
+from hltl.tui.web.steps import item_view, page_view
+from hltl.tui.web.tokens import Signer, wall_ms
+
+__all__ = ["make_app", "from_environment", "PANEL_KEYS", "STUDY_ENV", "DB_ENV", "SECRET_ENV", "MAX_ENV"]
+
+PANEL_KEYS = ("PROLIFIC_PID", "STUDY_ID", "SESSION_ID")  # a recruitment panel's ids in a link
+STUDY_ENV, DB_ENV, SECRET_ENV, MAX_ENV = ("HLTL_SERVE_STUDY", "HLTL_SERVE_DB", "HLTL_SERVE_SECRET",
+                                          "HLTL_SERVE_MAX_SESSIONS")
+MAX_FORM_BYTES = 4096  # a page's form is a token and two short values
+_PANEL_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
+_PLAIN = re.compile(r"^[\x20-\x7e]{0,600}$")  # form values are ours: printable ASCII, short
+HEADERS = {"Cache-Control": "no-store", "X-Frame-Options": "DENY", "Referrer-Policy": "no-referrer",
+           "Content-Security-Policy": "default-src 'self'; frame-ancestors 'none'; form-action 'self'"}
+TIMED_OUT = "Time's up: that question closed, and the study goes on with the next one."
+log = logging.getLogger("hltl.serve")
+
+
+class Refused(Exception):
+    """A request answered with a notice page (status, title, text)."""
+
+    def __init__(self, status: int, title: str, text: str, headers: dict | None = None):
+        super().__init__(title)
+        self.status, self.title, self.text, self.headers = status, title, text, headers or {}
+
+
+BAD_LINK = "This link is not valid"
+BUSY = Refused(503, "The study is busy", "Many people are taking part right now. Please try again in a "
+               "minute: your link stays valid.", {"Retry-After": "60"})
+UNREACHABLE = Refused(503, "The study cannot be reached", "The study's database cannot be reached right "
+                      "now. Please try again in a minute: your link stays valid.", {"Retry-After": "60"})
+EXPIRED = Refused(400, "This page has expired", "This form was not sent by this study's page. Open your "
+                  "study link again to continue.")
+
+
+def make_app(study, db: str, *, secret: bytes, max_sessions: int = 300) -> Starlette:
+    """The ASGI app of one server process (one store connection, opened at startup)."""
+    pages = Pages(study, db, secret, max_sessions)
+    return Starlette(routes=[Route("/", pages.door), Route("/page", pages.page, methods=["POST"]),
+                             Route("/answer", pages.answer, methods=["POST"]),
+                             Mount("/static", StaticFiles(packages=[("hltl.tui.web", "static")]))],
+                     lifespan=pages.lifespan)
+
+
+def from_environment() -> Starlette:
+    """The app as each uvicorn worker builds it (``factory=True``): the study, database and
+    secret come from the environment the server set (a URL's password stays out of argv)."""
+    from hltl.tui.study_view import read_study
+
+    return make_app(read_study(os.environ.get(STUDY_ENV) or None), os.environ[DB_ENV],
+                    secret=bytes.fromhex(os.environ[SECRET_ENV]), max_sessions=int(os.environ.get(MAX_ENV, 300)))
+
+
+class Pages:
+    def __init__(self, study, db: str, secret: bytes, max_sessions: int):
+        self.study, self.db, self.secret, self.max_sessions = study, db, secret, max_sessions
+        self.signer = Signer(secret)
+        self.engine: Engine | None = None
+        self.templates = Environment(loader=PackageLoader("hltl.tui.web", "templates"),
+                                     autoescape=select_autoescape(default=True), trim_blocks=True, lstrip_blocks=True)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(self, _app):
+        """One store connection per process, opened as it starts, closed (claims let go) as it stops."""
+        self.engine = Engine(self.study, self.db, self.secret, max_sessions=self.max_sessions)
+        try:
+            yield
+        finally:
+            self.engine.close()
+
+    # --- GET: the door and every page --------------------------------------------------------
+    async def door(self, request: Request) -> Response:
+        try:
+            return await self._door(request)
+        except Refused as refused:
+            return self.notice(refused)
+
+    async def _door(self, request: Request) -> Response:
+        query = request.query_params
+        recruitment = panel(query)
+        asked = _number(query.get("step"))
+        code = query.get("participant")
+        engine = self.engine
+        async with self.guarded():
+            if code is None:
+                found = await engine.call(engine.panel_code, recruitment)
+                if found is not None:  # the same panel participant: their first session back
+                    return see(found)
+                return await self._fresh(request, None, recruitment, asked)
+            if not valid_code(code):
+                raise Refused(400, BAD_LINK, "The participant code in this link is not valid: check that "
+                              "you copied the whole link.")
+            found = await engine.call(engine.known, code)
+            if found is None:
+                raise Refused(404, "Unknown participant code", "There is no participant with the code in "
+                              "this link. Check that you copied the whole link, or ask the researcher.")
+            here = await engine.call(engine.stand, found, asked)
+            if here.status == "fresh":
+                return await self._fresh(request, found, recruitment, asked)
+        if here.status != "running":
+            return self.ended(here)
+        return self.step(request, here)
+
+    async def _fresh(self, request: Request, code: str | None, recruitment: Recruitment, asked) -> Response:
+        """Before any session: the leading pages up to consent (a study without consent starts
+        at once); over the cap, "try again in a minute"."""
+        engine = self.engine
+        if await engine.call(engine.full, code):
+            raise BUSY
+        if not engine.lead:
+            return see(await engine.call(engine.begin, code, recruitment, agree=True))
+        position = asked if asked is not None and asked < len(engine.lead) else 0
+        token = self.signer.sign(k="lead", c=code or "", p=list(_panel_values(recruitment)), s=position)
+        page = self.study.page(engine.lead[position].id)
+        return self.render("page.html", page_view(self.study, page), token=token,
+                           confirming=request.query_params.get("confirm") == "1")
+
+    def step(self, request: Request, here: Standing) -> Response:
+        session, position = here.session, here.position
+        step = here.record.steps[position] if position < len(here.record.steps) else None
+        notice = TIMED_OUT if request.query_params.get("notice") == "timeout" else None
+        if step is None:  # every item answered, the session not yet closed: close it now
+            return see(here.code)
+        if step.kind == "page":
+            token = self.signer.sign(k="page", c=here.code, s=position)
+            return self.render("page.html", page_view(self.study, self.study.page(step.id)),
+                               token=token, notice=notice, confirming=request.query_params.get("confirm") == "1")
+        item = self.study.item(step.id)
+        sent = self.engine.first_shown(here.record, position, wall_ms())
+        answered, total = session.progress()
+        view = item_view(self.study, item, step)
+        remaining = None if item.time_limit is None else max(int(item.time_limit * 1000) - (wall_ms() - sent), 0)
+        token = self.signer.sign(k="item", c=here.code, s=position, i=item.id, t=sent)
+        missing = request.query_params.get("missing") == "1"
+        return self.render("item.html", view, token=token, notice=notice, number=answered + 1,
+                           total=total, remaining_ms=remaining,
+                           error="Choose one of the options, then Next." if missing else None)
+
+    def ended(self, here: Standing) -> Response:
+        completion = self.study.completion if here.status == "completed" else None
+        if here.status == "declined":
+            text = ["You chose not to take part. Thank you for your time: nothing more is asked of you, "
+                    "and you can close this page."]
+        else:
+            text = [finish_lines(here.status, None, None)]
+        return self.render("end.html", {"kind": "end"}, status=here.status, text=text,
+                           completion=completion)
+
+    # --- POST: leaving a page ----------------------------------------------------------------
+    async def page(self, request: Request) -> Response:
+        try:
+            form, token = await self.posted(request, ("page", "lead"))
+            choice = form.get("choice", "next")
+            if choice not in ("next", "agree", "decline", "sure", "back"):
+                raise Refused(400, "This form is not valid", "Open your study link again to continue.")
+            async with self.guarded():
+                return await self._leave(token, choice)
+        except Refused as refused:
+            return self.notice(refused)
+
+    async def _leave(self, token: dict, choice: str) -> Response:
+        engine, code, position = self.engine, token["c"] or None, token["s"]
+        recruitment = Recruitment(*(value or None for value in token.get("p", (None,) * 3)))
+        if choice in ("decline", "back"):
+            return see(code, step=position, confirm=choice == "decline", panel=recruitment)
+        if token["k"] == "lead":
+            consent = self.study.page(engine.lead[position].id).kind == "consent"
+            if not consent:
+                return see(code, step=position + 1, panel=recruitment)
+            if choice != "sure" and await engine.call(engine.full, code):
+                raise BUSY
+            code = await engine.call(engine.begin, code, recruitment, agree=choice != "sure")
+            return see(code, step=position + 1 if choice != "sure" else None)
+        if choice == "sure":
+            await engine.call(engine.decline, code, position)
+            return see(code)
+        here = await engine.call(engine.stand, code, position)
+        return see(code, step=position + 1 if here.status == "running" and here.position == position else None)
+
+    # --- POST: an answer ---------------------------------------------------------------------
+    async def answer(self, request: Request) -> Response:
+        try:
+            form, token = await self.posted(request, ("item",))
+            timed_out = form.get("timeout") == "1"
+            choice = _number(form.get("choice"))
+            item = self.study.item(token["i"])
+            count = 2 if item.kind == "preference" else len(item.options)
+            if choice is None and not timed_out:
+                return see(token["c"], step=token["s"], missing=True)
+            if choice is not None and choice >= count:
+                raise Refused(400, "This answer is not valid", "Open your study link again to continue.")
+            engine, code, position = self.engine, token["c"], token["s"]
+            seconds = max(wall_ms() - int(token["t"]), 0) / 1000.0
+            async with self.guarded():
+                outcome = await engine.call(lambda: engine.give(code, position, item.id, choice,
+                                                                seconds=seconds, timed_out=timed_out))
+            return see(code, notice="timeout" if outcome == "timed out" else None)
+        except Refused as refused:
+            return self.notice(refused)
+
+    # --- shared ------------------------------------------------------------------------------
+    async def posted(self, request: Request, kinds: tuple[str, ...]) -> tuple[dict, dict]:
+        """The form's values and its verified token; Refused for anything not from our page."""
+        length = request.headers.get("content-length")
+        if length is None or not length.isdigit() or int(length) > MAX_FORM_BYTES:
+            raise Refused(413, "This form is too large", "Open your study link again to continue.")
+        async with request.form(max_files=0, max_fields=10) as form:
+            values = {key: value for key, value in form.items() if isinstance(value, str)}
+        if any(not _PLAIN.match(value) for value in values.values()):
+            raise Refused(400, "This form is not valid", "Open your study link again to continue.")
+        token = self.signer.read(values.get("token"))
+        if token is None or token.get("k") not in kinds:
+            raise EXPIRED
+        return values, token
+
+    @contextlib.asynccontextmanager
+    async def guarded(self):
+        """The store's troubles as pages: unreachable (503), a session another computer holds
+        (409), a code in two spellings (409)."""
+        try:
+            yield
+        except StoreUnavailable:
+            raise UNREACHABLE from None
+        except SessionInUse:
+            raise Refused(409, "Your session is open elsewhere", "Your session is open on another "
+                          "computer. Continue there, or close it and open your link here again.") from None
+        except HltlError as error:
+            raise Refused(409, "This link needs the researcher", "\n".join(
+                d.message for d in error.diagnostics)) from None
+
+    def render(self, template: str, view: dict, *, status_code: int = 200, headers: dict | None = None,
+               **extra) -> HTMLResponse:
+        page = self.templates.get_template(template).render(study=self.study, view=view, **extra)
+        return HTMLResponse(page, status_code=status_code, headers={**HEADERS, **(headers or {})})
+
+    def notice(self, refused: Refused) -> HTMLResponse:
+        return self.render("notice.html", {"kind": "notice"}, status_code=refused.status,
+                           headers=refused.headers, heading=refused.title, text=refused.text)
+
+
+def see(code: str | None, *, step: int | None = None, confirm: bool = False, missing: bool = False,
+        notice: str | None = None, panel: Recruitment | None = None) -> RedirectResponse:
+    """303 to the participant's page (relative: a proxy may serve the study under a path)."""
+    query = {"participant": code} if code else dict(zip(PANEL_KEYS, _panel_values(panel or Recruitment())))
+    query = {key: value for key, value in query.items() if value}
+    query.update({key: value for key, value in (("step", step), ("confirm", 1 if confirm else None),
+                                                ("missing", 1 if missing else None), ("notice", notice))
+                  if value is not None})
+    return RedirectResponse("./?" + urlencode(query), status_code=303, headers={"Cache-Control": "no-store"})
+
+
+def panel(query) -> Recruitment:
+    values = [query.get(key) for key in PANEL_KEYS]
+    bad = [key for key, value in zip(PANEL_KEYS, values) if value is not None and not _PANEL_ID.match(value)]
+    if bad:
+        raise Refused(400, BAD_LINK, f"The link's {', '.join(bad)} is not valid: check that you copied the "
+                      "whole link.")
+    return Recruitment(*values)
+
+
+def _panel_values(recruitment: Recruitment) -> tuple:
+    return recruitment.participant, recruitment.study, recruitment.session
+
+
+def _number(text: str | None) -> int | None:
+    return int(text) if text is not None and text.isdigit() and len(text) <= 6 else None
+
+
+def new_secret() -> str:
+    return secrets.token_hex(32)

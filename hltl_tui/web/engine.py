@@ -1,0 +1,159 @@
+"""One server process's way into the study: its store, and the engine's moves per request.
+
+Each worker process holds one store connection; requests reach it one at a time, in a
+thread (``Engine.call``), so a slow commit never holds up the event loop.  Nothing about
+a participant lives only here: where they stand is rebuilt from the store on every
+request, so any worker (or a restarted server) serves any link.  All workers of a server
+share one claim holder (from the server's secret): a session claimed by one may be
+recorded by another, while a lab machine's terminal holding it is still refused.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import logging
+import os
+import socket
+import time
+from dataclasses import dataclass
+
+from hltl.studies import runner
+from hltl.studies.claims import Holder
+from hltl.studies.runner import AlreadyAnswered
+from hltl.studies.session import Session
+from hltl.studies.store import Recruitment, SessionRecord, Store
+
+from hltl.tui.web.steps import answer_value, lead_pages, standing
+
+__all__ = ["Engine", "Standing", "ACTIVE_SECONDS"]
+
+ACTIVE_SECONDS = 600.0  # a session seen this recently is "in progress" (for --max-sessions)
+log = logging.getLogger("hltl.serve")
+
+
+@dataclass(frozen=True)
+class Standing:
+    """Where a link's code stands: ``status`` is "fresh" (no session yet: the leading pages),
+    "running" (with its session and the position to show) or the session's end."""
+
+    code: str
+    status: str
+    record: SessionRecord | None = None
+    session: Session | None = None
+    position: int = 0
+
+
+class Engine:
+    def __init__(self, study, db: str, secret: bytes, *, max_sessions: int):
+        self.study, self.max_sessions = study, max_sessions
+        token = hashlib.sha256(b"claims:" + secret).hexdigest()[:16]
+        self.store = Store(db, holder=Holder(token, socket.gethostname(), os.getpid()))
+        self.lead = lead_pages(study)
+        self._lock = asyncio.Lock()
+        self._claimed: set[int] = set()  # sessions this process has claimed (once is enough)
+        self._active: dict[str, float] = {}  # code -> when last seen (monotonic s)
+        self._shown: dict[tuple[int, int], int] = {}  # (session, position) -> first sent (wall ms)
+
+    async def call(self, job, *args, **keywords):
+        """``job(*args, **keywords)`` in a thread, one at a time (the process's one connection)."""
+        async with self._lock:
+            return await asyncio.to_thread(job, *args, **keywords)
+
+    def close(self) -> None:
+        self.store.close()
+
+    # --- in progress ----------------------------------------------------------------------
+    def full(self, code: str | None = None) -> bool:
+        """No room for one more session in progress (a code already in progress has its room)."""
+        horizon = time.monotonic() - ACTIVE_SECONDS
+        self._active = {c: at for c, at in self._active.items() if at > horizon}
+        return code not in self._active and len(self._active) >= self.max_sessions
+
+    def _seen(self, code: str) -> None:
+        self._active[code] = time.monotonic()
+
+    def first_shown(self, record: SessionRecord, position: int, now_ms: int) -> int:
+        """When this step was first sent (by this process): a reload does not restart its clock."""
+        if len(self._shown) > 50_000:
+            self._shown.clear()
+        return self._shown.setdefault((record.id, position), now_ms)
+
+    # --- the moves (each runs in the store's thread) -----------------------------------------
+    def known(self, code: str) -> str | None:
+        """The stored spelling of a link's code (StudyError: two spellings), None: unknown."""
+        found = runner.resolve_code(self.store, code, exact_wins=False)
+        return found if self.store.codes_like(found) else None
+
+    def panel_code(self, recruitment: Recruitment) -> str | None:
+        if not (recruitment.participant and recruitment.study):
+            return None
+        return self.store.code_for_panel(recruitment.participant, recruitment.study)
+
+    def stand(self, code: str, asked: int | None = None) -> Standing:
+        """Where ``code`` (stored spelling) stands now, its session claimed by this server."""
+        if not self.store.has_session(code):
+            return Standing(code, "fresh")
+        record = self.store.session(code)
+        if record.status != "running":
+            self._active.pop(code, None)
+            return Standing(code, record.status, record)
+        if record.id not in self._claimed:
+            record, session = runner.resume(self.store, self.study, code)
+            self._claimed.add(record.id)
+        else:
+            session = Session(self.study, record.steps, answered=self.store.answered_items(record.id))
+        self._seen(code)
+        position = standing(self.study, record.steps, session.position, asked)
+        while session.position < position:  # pages read (or consent given) since the last answer
+            session.continue_page(agree=True)
+        return Standing(code, "running", record, session, position)
+
+    def begin(self, code: str | None, recruitment: Recruitment, *, agree: bool) -> str:
+        """The consent given (or refused) on the leading pages: the session is made now, or the
+        code's existing session kept (a second tab, a replayed form)."""
+        code = code or self.panel_code(recruitment)
+        if code is None:
+            code = runner.new_code()
+            self.store.issue(code, recruitment)
+        if self.store.has_session(code):
+            return code
+        entered = runner.enter(self.store, self.study, code)
+        self._claimed.add(entered.record.id)
+        if agree:
+            self._seen(code)
+            log.info("join %s", code)
+        else:
+            self.store.finish(entered.record, "declined")
+            log.info("decline %s", code)
+        return code
+
+    def decline(self, code: str, position: int) -> None:
+        """A consent page met later in the session refused (only from the page it is at)."""
+        here = self.stand(code, position)
+        if here.status == "running" and here.position == position:
+            self.store.finish(here.record, "declined")
+            self._active.pop(code, None)
+            log.info("decline %s", code)
+
+    def give(self, code: str, position: int, item_id: str, choice: int | None, *, seconds: float,
+             timed_out: bool) -> str:
+        """Record option ``choice`` (from 0, as shown), posted from the page of ``item_id`` at
+        ``position`` ``seconds`` after it was first sent: "recorded", "timed out",
+        "stale" (that page is no longer the current one: not recorded) or the session's end."""
+        here = self.stand(code, position)
+        if here.status != "running":
+            return here.status
+        session = here.session
+        if session.position != position or session.item is None or session.item.id != item_id:
+            return "stale"
+        try:
+            value = None if timed_out else answer_value(session.item, session.current, choice)
+            answer = runner.give(self.store, here.record, session, value, seconds=seconds, timed_out=timed_out)
+        except AlreadyAnswered:
+            return "stale"  # a replayed form, or another tab a moment sooner
+        if session.state == "done":
+            runner.finish_if_done(self.store, here.record, session)
+            self._active.pop(code, None)
+            log.info("finish %s", code)
+        return "timed out" if answer.timed_out else "recorded"
