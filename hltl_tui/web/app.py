@@ -20,6 +20,7 @@ import logging
 import os
 import re
 import secrets
+import time
 from urllib.parse import urlencode
 
 from jinja2 import Environment, PackageLoader, select_autoescape
@@ -214,6 +215,9 @@ class Pages:
 
     # --- POST: an answer ---------------------------------------------------------------------
     async def answer(self, request: Request) -> Response:
+        """Record the answer; the redirect's ``Server-Timing: commit`` says how long from the
+        request's arrival to the answer committed (what the load test reports)."""
+        arrived = time.perf_counter()
         try:
             form, token = await self.posted(request, ("item",))
             timed_out = form.get("timeout") == "1"
@@ -229,7 +233,9 @@ class Pages:
             async with self.guarded():
                 outcome = await engine.call(lambda: engine.give(code, position, item.id, choice,
                                                                 seconds=seconds, timed_out=timed_out))
-            return see(code, notice="timeout" if outcome == "timed out" else None)
+            moved = see(code, notice="timeout" if outcome == "timed out" else None)
+            moved.headers["Server-Timing"] = f"commit;dur={(time.perf_counter() - arrived) * 1000:.1f}"
+            return moved
         except Refused as refused:
             return self.notice(refused)
 

@@ -1,28 +1,36 @@
-"""A participant in a real browser: Debian's chromium, headless, driven by playwright with the
-system executable (no browser download).  The test reads the screen as the app drew it (the
-websocket's bytes through pyte, a terminal emulator) to know where to click and what is shown.
+"""Participants in a real browser: Debian's chromium, headless, driven by playwright with the
+system executable (no browser download), against a real ``hltl serve study``.
 
-Without chromium the test is skipped, unless ``HLTL_REQUIRE_CHROMIUM`` is set (CI), which makes
-that a failure.
+A whole study by mouse at four screens (1280x800 at DPR 1 and 2, a phone 390x844 at DPR 3
+with touch, 200 % zoom as 640x400 at DPR 2): on every page type nothing is wider than the
+window, every option is inside it, and at DPR 2 and on the phone a screenshot is saved
+(``HLTL_SCREENSHOTS``, else the test's folder).  axe-core (axe-playwright-python) finds no violation on any page type.  A
+whole study by keyboard only, focus on the first control of every page, and a reload that
+resumes.  Without chromium the test is skipped, unless ``HLTL_REQUIRE_CHROMIUM`` is set (CI).
 """
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
-import sqlite3
-import time
 from pathlib import Path
 
 import pytest
 
-from tests.hltl_tui.served import SERVED_STUDY, Server
+from tests.hltl_tui.served import ITEMS, TIMED_STUDY, Server, read_answers
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 # Root needs --no-sandbox; the network is closed, so nothing may phone home.
 CHROMIUM_ARGS = ["--no-sandbox", "--headless=new", "--disable-gpu", "--disable-background-networking",
                  "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-dev-shm-usage"]
+SCREENS = {"desktop": dict(viewport={"width": 1280, "height": 800}, device_scale_factor=1),
+           "retina": dict(viewport={"width": 1280, "height": 800}, device_scale_factor=2),
+           "phone": dict(viewport={"width": 390, "height": 844}, device_scale_factor=3, is_mobile=True,
+                         has_touch=True),
+           "zoom200": dict(viewport={"width": 640, "height": 400}, device_scale_factor=2)}
+PICTURED = ("retina", "phone")  # the screens whose pages are saved as pictures
+BROWSER_STUDY = TIMED_STUDY.replace("time_limit: 2}", "time_limit: 60}")
+ALL_ITEMS = ITEMS + 1
 
 if not Path(CHROMIUM).exists():
     if os.environ.get("HLTL_REQUIRE_CHROMIUM"):
@@ -30,128 +38,130 @@ if not Path(CHROMIUM).exists():
     pytest.skip("chromium not installed (apt-get install chromium)", allow_module_level=True)
 
 
-class Screen:
-    """What the app drew in the page's terminal, as text with positions (pyte emulates it)."""
-
-    def __init__(self):
-        self.data = bytearray()
-        self.size = (80, 24)  # columns, rows: what the page's terminal told the app
-        self.current = None
-
-    def attach(self, websocket) -> None:
-        """The page's (new) terminal connection: what it draws from now on is the screen."""
-        self.data.clear()
-        self.current = websocket
-        websocket.on("framereceived", lambda payload: self.data.extend(payload)
-                     if isinstance(payload, bytes) and websocket is self.current else None)
-        websocket.on("framesent", self._sent)
-
-    def _sent(self, payload) -> None:
-        if isinstance(payload, str) and payload.startswith('["resize"'):
-            size = json.loads(payload)[1]
-            self.size = (size["width"], size["height"])
-
-    def lines(self) -> list[str]:
-        import pyte
-
-        screen = pyte.Screen(*self.size)
-        pyte.ByteStream(screen).feed(bytes(self.data))
-        return screen.display
-
-    def find(self, words: str) -> tuple[int, int] | None:
-        """(column, row) of ``words`` on screen, or None."""
-        for row, line in enumerate(self.lines()):
-            if words in line:
-                return line.index(words), row
-        return None
-
-
-def wait(page, condition, what: str, timeout: float = 60.0):
-    """``condition()`` once true; playwright's own wait in between, so its events (the
-    websocket frames) are taken in meanwhile."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        found = condition()
-        if found:
-            return found
-        page.wait_for_timeout(100)
-    raise AssertionError(f"not seen within {timeout} s: {what}")  # pragma: no cover
-
-
-def answers(db) -> list[tuple[str, str, str | None]]:
-    """(item, answer, the form a preference item showed first) of every answer, in order."""
-    if not Path(db).exists():
-        return []
-    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as connection:
-        return connection.execute("SELECT item, answer, first FROM answers ORDER BY id").fetchall()
-
-
-def test_a_participant_answers_in_chromium_reloads_mid_study_and_resumes(tmp_path):
+@pytest.fixture(scope="module")
+def browser():
     from playwright.sync_api import sync_playwright
 
-    study, db = tmp_path / "served.yaml", tmp_path / "served.db"
-    study.write_text(SERVED_STUDY, encoding="utf-8")
-    shot = tmp_path / "item-page.png"
-    screen = Screen()
-    with Server(study, db) as server, sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        try:
-            page = browser.new_page(viewport={"width": 1100, "height": 700})
-            page.on("websocket", screen.attach)
-            page.goto(server.url)
-            first = screen.current
-            link = page.url
-            assert "participant=P-" in link  # a fresh code, in the link the participant keeps
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        yield launched
+        launched.close()
 
-            def press(key: str, then: str) -> None:
-                """Type ``key`` as a person does: again if nothing happened (a key that came while
-                the app was still starting, or in the step's first instant, counts for nothing)."""
-                given = len(answers(db))
-                for attempt in range(3):
-                    page.keyboard.press(key)
-                    try:
-                        wait(page, lambda: screen.find(then) or len(answers(db)) > given, then, timeout=20)
-                        break
-                    except AssertionError:
-                        if attempt == 2:
-                            raise AssertionError(f"{then!r} not shown\n" + "\n".join(screen.lines())
-                                                 + f"\n{answers(db)}") from None
-                wait(page, lambda: screen.find(then), then)
 
-            wait(page, lambda: screen.find("I agree"), "the consent page")
-            page.focus(".xterm-helper-textarea")
-            page.wait_for_timeout(500)  # the step settles: a key sooner is taken as a double press
-            press("Enter", "Question 1 of 4")
-            page.wait_for_timeout(500)
-            press("2", "Question 2 of 4")  # the keyboard: the second formula shown
-            page.wait_for_timeout(500)
-            column, row = wait(page, lambda: screen.find("1. p happens"), "the options")
-            box = page.locator(".xterm-screen").bounding_box()
-            columns, rows = screen.size
-            page.mouse.click(box["x"] + (column + 2.5) * box["width"] / columns,
-                             box["y"] + (row + 0.5) * box["height"] / rows)  # the mouse: option 1
-            wait(page, lambda: screen.find("Question 3 of 4"), "the third item")
-            page.screenshot(path=str(shot))
-            page.reload()  # mid-study: the link takes over from its own earlier app
-            wait(page, lambda: screen.current is not first and screen.find("Question 3 of 4")
-                 and screen.find("1. p happens"), "the third item again, after the reload")
-            page.focus(".xterm-helper-textarea")
-            page.wait_for_timeout(500)
-            press("1", "Question 4 of 4")
-            assert page.url == link
-        finally:
-            browser.close()
-    given = answers(db)
-    assert len(given) == 3 and given[0][0] == "pref" and given[1][0].startswith("obj.")
-    shown_second = {"standard": "hierarchical", "hierarchical": "standard"}[given[0][2]]
-    assert given[0][1] == shown_second and given[1][1] == "0" and given[2][1] == "0"  # key 2, click 1, key 1
-    from PIL import Image
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("browser")
+    study = folder / "served.yaml"
+    study.write_text(BROWSER_STUDY, encoding="utf-8")
+    with Server(study, folder / "served.db") as running:
+        yield running
 
-    with Image.open(shot) as image:
-        assert image.size == (1100, 700)
-        colours = image.convert("RGB").getcolors(maxcolors=1_000_000)
-        assert len(colours) > 20, "the screenshot is blank"  # text, borders and highlights
-    print(f"\nscreenshot of an item page: {shot}")
-    keep = os.environ.get("HLTL_SCREENSHOT")
-    if keep:
-        shutil.copy(shot, keep)
+
+OUTSIDE = """() => [...document.querySelectorAll("label.option, button, a.button")].filter(control => {
+    control.scrollIntoView({block: "nearest", inline: "nearest"});
+    const box = control.getBoundingClientRect();
+    return box.left < -1 || box.right > innerWidth + 1 || box.top < -1 || box.bottom > innerHeight + 1;  // 1 px: rounding
+}).map(control => control.textContent.trim())"""
+
+
+def fits(page) -> None:
+    """Nothing wider than the window; every option and button inside it once scrolled to."""
+    width = page.evaluate("innerWidth")
+    assert page.evaluate("document.scrollingElement.scrollWidth") <= width
+    assert page.evaluate("document.documentElement.scrollWidth") <= width
+    assert page.evaluate(OUTSIDE) == []
+
+
+def enter(page) -> None:
+    with page.expect_navigation():
+        page.keyboard.press("Enter")
+
+
+def focused(page) -> str:
+    return page.evaluate("document.activeElement.outerHTML")
+
+
+def check(page, name: str, shots: Path, *, axe=None, violations=None) -> None:
+    """One page type seen: it fits, its first control has the focus, its picture is kept, axe."""
+    page.wait_for_load_state("load")
+    fits(page)
+    if page.locator("form#step-form").count():
+        assert "autofocus" in focused(page), (name, focused(page))
+    if shots is not None:
+        page.screenshot(path=str(shots / f"{name}.png"), full_page=True)
+    if axe is not None:
+        result = axe.run(page).response
+        assert len(result["passes"]) > 10, name  # axe did look (its rules ran on the page)
+        violations.extend((name, v["id"], v["impact"], v["help"]) for v in result["violations"])
+
+
+@pytest.mark.parametrize("screen", SCREENS)
+def test_a_whole_study_by_mouse_fits_every_screen_with_no_accessibility_violation(browser, server, screen,
+                                                                                   tmp_path):
+    from axe_playwright_python.sync_playwright import Axe
+
+    shots = None
+    if screen in PICTURED:
+        shots = Path(os.environ.get("HLTL_SCREENSHOTS") or tmp_path) / screen
+        shots.mkdir(parents=True, exist_ok=True)
+    axe, violations = (Axe(), []) if screen == "desktop" else (None, None)
+    context = browser.new_context(**SCREENS[screen])
+    page = context.new_page()
+    touch = screen == "phone"
+
+    def tap(target, *, goes: bool = True) -> None:
+        """Click (or tap) ``target``; a button's page is loaded before the test looks on."""
+        press = target.tap if touch else target.click
+        if not goes:
+            press()
+            return
+        with page.expect_navigation():
+            press()
+
+    page.goto(server.url + f"?PROLIFIC_PID=mouse{screen}&STUDY_ID=s1")
+    check(page, "consent", shots, axe=axe, violations=violations)
+    tap(page.get_by_role("button", name="I do not agree"))
+    check(page, "are-you-sure", shots, axe=axe, violations=violations)
+    tap(page.get_by_role("button", name="No, go back"))
+    tap(page.get_by_role("button", name="I agree"))
+    check(page, "instructions", shots, axe=axe, violations=violations)
+    tap(page.get_by_role("button", name="Next"))
+    for number in range(1, ALL_ITEMS + 1):
+        assert page.get_by_role("heading", level=1).inner_text() == f"Question {number} of {ALL_ITEMS}"
+        check(page, f"question-{number}", shots, axe=axe, violations=violations)
+        tap(page.locator("label.option").first, goes=False)
+        tap(page.get_by_role("button", name="Next"))
+    assert page.get_by_role("heading", level=1).inner_text() == "Thank you"
+    check(page, "finish", shots, axe=axe, violations=violations)
+    page.goto(server.url + "?participant=P-NOBODY")
+    check(page, "unknown-code", shots, axe=axe, violations=violations)
+    context.close()
+    assert not violations, violations
+
+
+def test_a_whole_study_by_keyboard_only_and_a_reload_mid_way_resumes(browser, server):
+    context = browser.new_context(**SCREENS["desktop"])
+    page = context.new_page()
+    page.goto(server.url + "?PROLIFIC_PID=keys&STUDY_ID=s1")
+    assert "I agree" in focused(page)
+    enter(page)  # agree
+    assert "Next" in focused(page)
+    enter(page)  # past the instructions
+    code = page.url.split("participant=")[1].split("&")[0]
+    for number in range(1, ALL_ITEMS + 1):
+        assert page.get_by_role("heading", level=1).inner_text() == f"Question {number} of {ALL_ITEMS}"
+        assert 'type="radio"' in focused(page)
+        if number == 2:
+            page.reload()
+            assert page.get_by_role("heading", level=1).inner_text() == f"Question 2 of {ALL_ITEMS}"
+        if number == 3:  # Tab to the second option, Space chooses it: the browser's own keys
+            page.keyboard.press("ArrowDown")
+            page.keyboard.press("Space")
+        else:
+            page.keyboard.press("1")
+        enter(page)
+    assert page.get_by_role("heading", level=1).inner_text() == "Thank you"
+    assert "completion-link" in focused(page)
+    context.close()
+    mine = [row for row in read_answers(server.db) if row[0] == code]
+    assert [row[2] for row in mine][0] == "0" and len(mine) == ALL_ITEMS

@@ -1,0 +1,83 @@
+"""Simulated participants for ``test_serve_load.py``: each Locust user is one participant who
+consents and answers every item of the study through the pages' forms, thinking 1-3 s
+(``HLTL_LOAD_THINK``: 2 s on average) per item, and is done at the finish page.  A refused connection (the
+server restarting) is waited out and tried again, as a participant reloads, not counted a
+failure; the server's own time from an answer's arrival to its commit (its
+``Server-Timing`` header) is reported as the request type ``commit``.
+"""
+
+from __future__ import annotations
+
+import html
+import itertools
+import os
+import random
+import re
+import time
+
+from locust import HttpUser, between, events, task
+
+TOKEN = re.compile(r'name="token" value="([^"]+)"')
+COMMIT = re.compile(r"commit;dur=([0-9.]+)")
+USERS = int(os.environ.get("HLTL_LOAD_USERS", "300"))
+THINK = float(os.environ.get("HLTL_LOAD_THINK", "2.0"))  # seconds per item, on average
+numbers = itertools.count()
+finished = []
+
+
+class Participant(HttpUser):
+    wait_time = between(0, 0)
+
+    def on_start(self):
+        self.number = next(numbers)
+        self.link = f"/?PROLIFIC_PID=load{self.number}&STUDY_ID=load"
+
+    def page(self, name: str):
+        """GET the participant's link until it answers (a restarting server refuses a while)."""
+        while True:
+            with self.client.get(self.link, name=name, catch_response=True) as response:
+                if response.status_code == 200:
+                    if "participant=" in response.url:
+                        self.link = "/?" + response.url.split("?", 1)[1].split("&notice")[0]
+                    return response.text
+                response.success()  # refused while the server restarts: a reload, not a failure
+            time.sleep(1.0)
+
+    def post(self, action: str, name: str, fields: dict) -> bool:
+        """POST a form (no redirect followed); False: refused, the page is fetched again."""
+        try:
+            with self.client.post("/" + action, data=fields, name=name, allow_redirects=False,
+                                  catch_response=True) as response:
+                if response.status_code != 303:
+                    response.success() if response.status_code == 0 else response.failure(
+                        f"{response.status_code}")
+                    return False
+                self.link = "/" + response.headers["location"].lstrip("./").split("&notice")[0]
+                timing = COMMIT.search(response.headers.get("server-timing", ""))
+                if timing:
+                    events.request.fire(request_type="commit", name="answer", response_time=float(timing.group(1)),
+                                        response_length=0, exception=None, context={})
+                return True
+        except Exception:  # noqa: BLE001 - connection refused mid-restart: fetch the page again
+            return False
+
+    @task
+    def take_part(self):
+        text = self.page("page")
+        while True:
+            token = TOKEN.search(text)
+            if "Thank you" in text:
+                finished.append(self.number)
+                if len(finished) >= USERS:
+                    self.environment.runner.quit()
+                while True:  # done: wait for the others (a stopped user would be replaced by a new one)
+                    time.sleep(5)
+            fields = {"token": html.unescape(token.group(1))}
+            if 'action="answer"' in text:
+                time.sleep(random.uniform(THINK / 2, THINK * 1.5))
+                fields["choice"] = "0"
+                self.post("answer", "answer", fields)
+            else:
+                fields["choice"] = "agree" if "I agree" in text else "next"
+                self.post("page", "consent", fields)
+            text = self.page("page")

@@ -1,0 +1,85 @@
+"""Load with a real tool: Locust (headless, on loopback) runs simulated participants through
+a 20-item study against one ``hltl serve study``, with SQLite and with PostgreSQL: nothing
+lost or duplicated, every session completed, the server's time from an answer's arrival to
+its commit at p95 under 150 ms (Locust's own end-to-end figures print beside it, ``-s``).
+300 participants in the slow suite (with the time asserted); ``make test`` runs 10 who think
+0.2 s (nothing timed)."""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hltl.studies.store import Store
+
+from tests.hltl_tui.served import Server, read_answers
+
+LOCUSTFILE = Path(__file__).with_name("locustfile.py")
+ITEMS = 20
+
+
+def load_study() -> str:
+    """A consent page and 20 items: ten choice items, each in both forms."""
+    items = "\n".join(
+        f"  - {{id: c{k}, kind: choice, forms: {{standard: F p, hierarchical: \"root = F a\\na = F p\"}}, "
+        f"options: [p happens, q happens], correct: 0}}" for k in range(ITEMS // 2))
+    ids = ", ".join(f"c{k}" for k in range(ITEMS // 2))
+    return ("study: {id: load, title: Load study, version: 1, completion: {code: DONE}}\n"
+            "propositions: [p, q]\npages:\n  - {id: consent, kind: consent, title: Hello, text: Do you agree}\n"
+            f"items:\n{items}\ngroups:\n  - {{id: g, items: [{ids}], shuffle: true}}\nflow: [consent, g]\n")
+
+
+def swarm(server: Server, users: int, folder: Path, seconds: int, think: float) -> dict[str, dict]:
+    """Run Locust headless against ``server``; its figures per request name (from its CSV)."""
+    prefix = folder / "locust"
+    env = {**os.environ, "HLTL_LOAD_USERS": str(users), "HLTL_LOAD_THINK": str(think)}
+    subprocess.run([sys.executable, "-m", "locust", "-f", str(LOCUSTFILE), "--headless", "--host",
+                    server.url.rstrip("/"), "-u", str(users), "-r", str(max(users // 10, 1)), "-t", f"{seconds}s",
+                    "--csv", str(prefix), "--only-summary", "--loglevel", "WARNING"],
+                   check=False, env=env, timeout=seconds + 120, capture_output=True)
+    with open(f"{prefix}_stats.csv", newline="") as stats:
+        return {f"{row['Type']} {row['Name']}": row for row in csv.DictReader(stats)}
+
+
+def check_load(tmp_path: Path, db, users: int, seconds: int, *, think: float = 2.0) -> dict[str, dict]:
+    study = tmp_path / "load.yaml"
+    study.write_text(load_study(), encoding="utf-8")
+    with Server(study, db, max_sessions=users) as server:
+        figures = swarm(server, users, tmp_path, seconds, think)
+    answers = read_answers(db)
+    assert len(answers) == users * ITEMS and len({(row[0], row[1]) for row in answers}) == users * ITEMS
+    with Store(db, create=False) as store:
+        assert [s["status"] for s in store.sessions()] == ["completed"] * users
+    report(figures, users, db)
+    assert all(int(row["Failure Count"]) == 0 for row in figures.values()), figures
+    return figures
+
+
+def report(figures: dict[str, dict], users: int, db) -> None:
+    kind = "PostgreSQL" if str(db).startswith("postgresql") else "SQLite"
+    print(f"\n{kind}, {users} participants:")
+    for name, row in figures.items():
+        print(f"  {name:22} n={row['Request Count']:>6} failures={row['Failure Count']} p50={row['50%']} ms "
+              f"p95={row['95%']} ms p99={row['99%']} ms")
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def db(request, tmp_path):
+    if request.param == "postgresql":
+        return request.getfixturevalue("postgres_cluster").new_database()
+    return tmp_path / "load.db"
+
+
+def test_ten_quick_participants_lose_and_duplicate_nothing(tmp_path):
+    check_load(tmp_path, tmp_path / "load.db", 10, 120, think=0.2)
+
+
+@pytest.mark.slow
+def test_three_hundred_participants_lose_and_duplicate_nothing_and_commit_within_150_ms(tmp_path, db):
+    figures = check_load(tmp_path, db, 300, 300)
+    assert float(figures["commit answer"]["95%"]) < 150
