@@ -155,8 +155,8 @@ class Pages:
         session, position = here.session, here.position
         step = here.record.steps[position] if position < len(here.record.steps) else None
         notice = TIMED_OUT if request.query_params.get("notice") == "timeout" else None
-        if step is None:  # every item answered, the session not yet closed: close it now
-            return see(here.code)
+        if step is None:  # nothing left to show (a study without items): its end
+            return self.ended(Standing(here.code, "completed"))
         if step.kind == "page":
             token = self.signer.sign(k="page", c=here.code, s=position)
             return self.render("page.html", page_view(self.study, self.study.page(step.id)),

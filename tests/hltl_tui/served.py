@@ -52,8 +52,9 @@ def free_port() -> int:
 class Server:
     """``hltl serve study STUDY --db DB`` in a subprocess, up once it prints ``serving <URL>``."""
 
-    def __init__(self, study: Path, db, *, max_sessions: int = 300, extra=(), public_path: str = ""):
-        self.study, self.db, self.port = study, db, free_port()
+    def __init__(self, study: Path, db, *, max_sessions: int = 300, extra=(), public_path: str = "",
+                 port: int | None = None):
+        self.study, self.db, self.port = study, db, port or free_port()
         self.url = f"http://127.0.0.1:{self.port}/"  # where it listens
         self.public_url = f"http://127.0.0.1:{self.port}{public_path}/"  # where participants' links point
         if public_path:

@@ -34,14 +34,23 @@ def load_study() -> str:
             f"items:\n{items}\ngroups:\n  - {{id: g, items: [{ids}], shuffle: true}}\nflow: [consent, g]\n")
 
 
-def swarm(server: Server, users: int, folder: Path, seconds: int, think: float) -> dict[str, dict]:
-    """Run Locust headless against ``server``; its figures per request name (from its CSV)."""
+def swarm(server: Server, users: int, folder: Path, seconds: int, think: float, *, meanwhile=None) -> dict[str, dict]:
+    """Run Locust headless against ``server`` (``meanwhile()`` runs as it does); its figures per
+    request name (from its CSV)."""
     prefix = folder / "locust"
     env = {**os.environ, "HLTL_LOAD_USERS": str(users), "HLTL_LOAD_THINK": str(think)}
-    subprocess.run([sys.executable, "-m", "locust", "-f", str(LOCUSTFILE), "--headless", "--host",
-                    server.url.rstrip("/"), "-u", str(users), "-r", str(max(users // 10, 1)), "-t", f"{seconds}s",
-                    "--csv", str(prefix), "--only-summary", "--loglevel", "WARNING"],
-                   check=False, env=env, timeout=seconds + 120, capture_output=True)
+    locust = subprocess.Popen([sys.executable, "-m", "locust", "-f", str(LOCUSTFILE), "--headless", "--host",
+                               server.url.rstrip("/"), "-u", str(users), "-r", str(max(users // 10, 1)),
+                               "-t", f"{seconds}s", "--csv", str(prefix), "--only-summary", "--loglevel", "WARNING"],
+                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        if meanwhile is not None:
+            meanwhile()
+        locust.wait(timeout=seconds + 120)
+    finally:
+        if locust.poll() is None:
+            locust.kill()
+            locust.wait()
     with open(f"{prefix}_stats.csv", newline="") as stats:
         return {f"{row['Type']} {row['Name']}": row for row in csv.DictReader(stats)}
 
@@ -83,3 +92,41 @@ def test_ten_quick_participants_lose_and_duplicate_nothing(tmp_path):
 def test_three_hundred_participants_lose_and_duplicate_nothing_and_commit_within_150_ms(tmp_path, db):
     figures = check_load(tmp_path, db, 300, 300)
     assert float(figures["commit answer"]["95%"]) < 150
+
+
+@pytest.mark.slow
+def test_a_server_killed_half_way_loses_nothing_and_everyone_resumes_from_their_link(tmp_path):
+    """kill -9 once half the answers are in, a new server on the same port: the participants'
+    refused connections are waited out and retried, every session completes, nothing is lost."""
+    import time
+
+    users, db = 100, tmp_path / "load.db"
+    study = tmp_path / "load.yaml"
+    study.write_text(load_study(), encoding="utf-8")
+    server = Server(study, db).start()
+    kept = []
+
+    def kill_half_way() -> None:
+        deadline = time.monotonic() + 240
+        while len(read_answers(db)) < users * ITEMS // 2:
+            assert time.monotonic() < deadline, "half the answers did not come in time"
+            time.sleep(0.2)
+        server.kill()
+        kept.extend(read_answers(db))
+        time.sleep(2.0)  # participants meet refused connections meanwhile
+        kept.append(Server(study, db, port=server.port).start())
+
+    try:
+        figures = swarm(server, users, tmp_path, 400, 1.0, meanwhile=kill_half_way)
+    finally:
+        for running in kept[-1:]:
+            if isinstance(running, Server):
+                running.stop()
+    before = kept[:-1]
+    answers = read_answers(db)
+    assert set(before) <= set(answers) and len(before) >= users * ITEMS // 2
+    assert len(answers) == users * ITEMS and len({(row[0], row[1]) for row in answers}) == users * ITEMS
+    with Store(db, create=False) as store:
+        assert [s["status"] for s in store.sessions()] == ["completed"] * users
+    report(figures, users, db)
+    assert all(int(row["Failure Count"]) == 0 for row in figures.values()), figures
