@@ -60,11 +60,11 @@ def check_load(tmp_path: Path, db, users: int, seconds: int, *, think: float = 2
     study.write_text(load_study(), encoding="utf-8")
     with Server(study, db, max_sessions=users) as server:
         figures = swarm(server, users, tmp_path, seconds, think)
+    report(figures, users, db)  # first: the figures say why when the checks below fail
     answers = read_answers(db)
     assert len(answers) == users * ITEMS and len({(row[0], row[1]) for row in answers}) == users * ITEMS
     with Store(db, create=False) as store:
         assert [s["status"] for s in store.sessions()] == ["completed"] * users
-    report(figures, users, db)
     assert all(int(row["Failure Count"]) == 0 for row in figures.values()), figures
     return figures
 
@@ -90,7 +90,7 @@ def test_ten_quick_participants_lose_and_duplicate_nothing(tmp_path):
 
 @pytest.mark.slow
 def test_three_hundred_participants_lose_and_duplicate_nothing_and_commit_within_150_ms(tmp_path, db):
-    figures = check_load(tmp_path, db, 300, 300)
+    figures = check_load(tmp_path, db, 300, 900)  # bounded; about 90 s on an idle 2-core machine
     assert float(figures["commit answer"]["95%"]) < 150
 
 
