@@ -15,6 +15,7 @@ import random
 import re
 import time
 
+import gevent
 from locust import HttpUser, between, events, task
 
 TOKEN = re.compile(r'name="token" value="([^"]+)"')
@@ -68,8 +69,8 @@ class Participant(HttpUser):
             token = TOKEN.search(text)
             if "Thank you" in text:
                 finished.append(self.number)
-                if len(finished) >= USERS:
-                    self.environment.runner.quit()
+                if len(finished) >= USERS:  # the last one done: stop the run (from a greenlet of its own,
+                    gevent.spawn(self.environment.runner.quit)  # which quitting does not kill)
                 while True:  # done: wait for the others (a stopped user would be replaced by a new one)
                     time.sleep(5)
             fields = {"token": html.unescape(token.group(1))}
