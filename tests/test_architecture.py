@@ -226,7 +226,7 @@ def test_library_code_never_chooses_a_matplotlib_backend():
 
 # --- the Textual rule (docs/app.md) ---------------------------------------------------------
 
-TEXTUAL_ALLOWED = {"app.py", "studio.py", "participant_app.py", "palette.py", "keymap.py", "user_keys.py",
+TEXTUAL_ALLOWED = {"app.py", "studio.py", "palette.py", "keymap.py", "user_keys.py",
                    "screens", "widgets"}  # the app's own modules, under hltl_tui/
 
 
