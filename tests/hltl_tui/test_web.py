@@ -10,7 +10,7 @@ import re
 import pytest
 from starlette.testclient import TestClient
 
-from hltl.studies.schema import load_study
+from hltl.studies.study_file import load_study
 from hltl.studies.store import Store
 from hltl.tui.web.app import make_app
 
