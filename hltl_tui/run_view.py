@@ -15,7 +15,7 @@ from hltl.tui import durations
 from hltl.tui.cli.example import WHY, WHY_RUN
 from hltl.tui.cli.operands import letter_text
 
-__all__ = ["timeline", "example_view", "change_view", "what_changed"]
+__all__ = ["timeline", "example_view", "change_view"]
 
 
 def timeline(trace, steps=None) -> Table:
@@ -50,29 +50,16 @@ def example_view(name: str, found, violating: bool, world_name: str | None, comp
     return Group(head, timeline(found.trace, found.steps))
 
 
-def what_changed(found, first: str, second: str) -> str:
-    """The verdict of an equivalence in words: what a run the two disagree on means."""
-    if found.equivalent is None:
-        return f"undecided: the limits were met first ({found.limit})"
-    if found.equivalent:
-        return f"same meaning: {first} and {second} accept the same runs"
-    accepted_by, rejected_by = (first, second) if found.satisfied_by == "first" else (second, first)
-    return f"what changed: this run is accepted by {accepted_by}, rejected by {rejected_by}"
+def change_view(found, reading: str, first: str, second: str, world_name: str | None):
+    """The comparison with the saved version or a typed formula, in ``hltl equiv``'s words:
+    how each side is read, the verdict, and its witness (checked by the semantics)."""
+    from hltl.planner.reasoning.equivalence import verdict_words
 
-
-def change_view(found, first: str, second: str, saved: bool, world_name: str | None):
-    """The comparison with the saved version (``saved``) or a typed formula, and its witness."""
-    if saved and found.equivalent is False:
-        verdict = ("what changed: this run is now accepted (it was rejected before)"
-                   if found.satisfied_by == "first" else
-                   "what changed: this run is now rejected (it was accepted before)")
-    else:
-        verdict = what_changed(found, first, second)
     style = "green" if found.equivalent else ("yellow" if found.equivalent is False else "dim")
-    parts = [Text(verdict, style=style)]
+    parts = [Text(reading, style="dim"), Text(verdict_words(found, first, second, world_name), style=style)]
     if found.witness is not None:
         where = f" of world {world_name}" if world_name else ""
-        shortest = "the shortest such run" if found.shortest else "a run found greedily (maybe not the shortest)"
+        shortest = "the shortest such trace" if found.shortest else "a trace found greedily (maybe not the shortest)"
         parts += [Text(f"{shortest}{where}, {len(found.witness)} instant{'s' * (len(found.witness) != 1)}:",
                        style="dim"), timeline(found.witness)]
     return Group(*parts)

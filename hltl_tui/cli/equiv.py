@@ -1,7 +1,8 @@
 """``hltl equiv A B``: are two formulas or specs equivalent? If not, the shortest witness.
 
-    hltl equiv A.hltl B.hltl            specs are compared by their flattening
-    hltl equiv --formula F A.hltl       formulas and files mixed, in the order given
+    hltl equiv A.hltl B.hltl            specs mean what `hltl eval` says (Alg. 1)
+    hltl equiv --formula F A.hltl       a formula means the LTL_f formula on the whole trace
+    hltl equiv A.hltl B.hltl --flattened   files read as their flattenings (formulas)
     hltl equiv ... [--world W] [--json]
 
 Exit 0 equivalent, 4 not equivalent, 3 undecided within the limits (1 bad input, 2 usage).
@@ -31,16 +32,20 @@ class _Operand(argparse.Action):
 
 
 SUMMARY = "decide whether two formulas or specs are equivalent, with a witness"
-DETAILS = ("Decide exactly, through minimal DFAs, whether A and B (formulas given with "
-           "--formula, or spec files compared by their flattening, in the order given) agree on "
-           "every non-empty trace; when they differ, print the shortest trace one satisfies and "
-           "the other does not. Exit 0 equivalent, 4 not, 3 undecided within the limits.")
+DETAILS = ("Decide exactly, through minimal DFAs, whether A and B (spec files or formulas given "
+           "with --formula, in the order given) agree on every non-empty trace; when they differ, "
+           "print the shortest trace one satisfies and the other does not, checked by the semantics "
+           "on both. A spec file means what `hltl eval` says of it (Alg. 1: satisfied once its root "
+           "completes, whatever follows); a formula means the formula on the whole trace; --flattened "
+           "reads files as their flattenings. Exit 0 equivalent, 4 not, 3 undecided within the limits.")
 
 
 def arguments(parser) -> None:
     parser.add_argument("files", nargs="*", metavar="FILE", action=_Operand, help=".hltl spec files")
     parser.add_argument("--formula", metavar="TEXT", action=_Operand, dest="files",
                         help="a formula operand (may be given twice)")
+    parser.add_argument("--flattened", action="store_true",
+                        help="read spec files as their flattenings (formulas on whole traces), not as Alg. 1")
     parser.add_argument("--json", action="store_true", help="machine-readable output")
     add_world_and_limits(parser, timeout=10.0)
 
@@ -49,14 +54,17 @@ def run(args) -> int:
     if len(args.operands) != 2:
         args._parser.error(f"give two operands (files or --formula TEXT), not {len(args.operands)}")
     from hltl.planner.reasoning import equivalence
+    from hltl.planner.reasoning.equivalence import reading_words
 
     world, specs = _world_and_specs(args)
-    (label_a, a), (label_b, b) = (_formula(kind, value, world, specs) for kind, value in args.operands)
+    (label_a, a), (label_b, b) = (_operand(kind, value, world, specs, args.flattened)
+                                  for kind, value in args.operands)
     found = equivalence(a, b, world=world, limits=limits_of(args))
+    reading = reading_words((label_a, a), (label_b, b))
     if args.json:
-        print_json(_as_data(found))
+        print_json({"reading": reading, **_as_data(found)})
     else:
-        _print(label_a, label_b, found, world)
+        _print(reading, label_a, label_b, found, world)
     if found.equivalent is None:
         return EXIT_NONE
     return EXIT_OK if found.equivalent else EXIT_DIFFERENT
@@ -93,29 +101,27 @@ def _name(world) -> str:
     return "no world" if world is None else f"world '{world.name}'"
 
 
-def _formula(kind: str, value: str, world, specs: dict):
+def _operand(kind: str, value: str, world, specs: dict, flattened: bool):
+    """(label, operand): a formula on whole traces, a file as Alg. 1 reads it (or its flattening)."""
     if kind == "formula":
         return value, read_formula(value, world)
+    if not flattened:
+        return value, specs[value]
     from hltl.grammar.flatten import flatten
+    from hltl.planner.reasoning.meaning import WholeTrace
 
-    return value, flatten(specs[value]).formula
+    return f"{value} (flattened)", WholeTrace(flatten(specs[value]).formula)
 
 
-def _print(label_a: str, label_b: str, found, world) -> None:
+def _print(reading: str, label_a: str, label_b: str, found, world) -> None:
     from rich.console import Console
     from rich.markup import escape
 
+    from hltl.planner.reasoning.equivalence import verdict_words
+
     console = Console(highlight=False, soft_wrap=True)
-    seconds = f"({found.seconds * 1000:.0f} ms)"
-    traces = "non-empty trace" if world is None else f"non-empty trace of world '{world.name}'"
-    if found.equivalent is None:
-        console.print(f"undecided: the limits were met first ({found.limit}) {seconds}")
-    elif found.equivalent:
-        console.print(f"equivalent: every {traces} satisfies both or neither {seconds}")
-    else:
-        first, second = (label_a, label_b) if found.satisfied_by == "first" else (label_b, label_a)
-        which = "this trace" if found.shortest else "this trace (found greedily, maybe not the shortest)"
-        console.print(f"not equivalent {seconds}: {which} satisfies {escape(first)} but not "
-                      f"{escape(second)}:")
-        for t, letter in enumerate(found.witness):
-            console.print(f"  {t}  {escape(letter_text(letter))}")
+    console.print(f"[dim]{escape(reading)}[/]")
+    verdict = verdict_words(found, label_a, label_b, None if world is None else world.name)
+    console.print(f"{escape(verdict)} ({found.seconds * 1000:.0f} ms)" + (":" if found.witness else ""))
+    for t, letter in enumerate(found.witness or ()):
+        console.print(f"  {t}  {escape(letter_text(letter))}")

@@ -3,8 +3,11 @@
     hltl hierarchize FILE [--world W] [--json]        a flat spec (a hierarchy: its flattening)
     hltl hierarchize --formula F [--world W] [--json]
 
-Prints a valid .hltl file whose comment header gives the automaton sizes before and after and
-whether its flattening is equivalent to the input (yes, no or undecided).  Exit 0 whenever a
+Prints a valid .hltl file whose comment header gives the automaton sizes before and after,
+whether its flattening is equivalent to the input, and whether the proposal (read as `hltl
+eval` reads it, Alg. 1) means the same as the formula read as a spec file and as the formula
+on whole traces (yes, no or undecided, with a witness), and which safety constraints now end
+with a leaf.  Exit 0 whenever a
 proposal is printed.
 """
 
@@ -19,8 +22,10 @@ SUMMARY = "propose a hierarchical spec for a standard formula"
 DETAILS = ("Propose an H-LTL_f spec for a standard formula: eventualities become leaves "
            "under a root F a & F b & ..., safety constraints go with the leaves that use their "
            "propositions, orderings become sequencing where the flattening stays equivalent. The "
-           "header gives automaton sizes before and after and whether the proposal's flattening is "
-           "equivalent to the input (yes, no or undecided).")
+           "header gives automaton sizes before and after, whether the proposal's flattening is "
+           "equivalent to the input, whether the proposal (Alg. 1) means the same as the formula read "
+           "as a spec file and as the formula on whole traces (each with a witness when not), and "
+           "which safety constraints now bind only until a leaf completes.")
 
 
 def arguments(parser) -> None:
@@ -86,8 +91,17 @@ def _as_data(found) -> dict:
         "equivalent": found.equivalence.equivalent,
         "verdict": found.verdict,
         "witness": trace_data(found.equivalence.witness),
+        "same_as_spec_file": _relation(found.as_spec_file),
+        "same_on_whole_traces": _relation(found.on_whole_traces),
+        "bindings": list(found.bindings),
         "notes": list(found.notes),
     }
+
+
+def _relation(found) -> dict:
+    """One relation of the proposal (Alg. 1) to the input: yes/no/undecided and the witness."""
+    return {"equivalent": found.equivalent, "witness": trace_data(found.witness),
+            "satisfied_by": {"first": "proposal", "second": "input"}.get(found.satisfied_by)}
 
 
 def _ascii(spec, name: str) -> str:

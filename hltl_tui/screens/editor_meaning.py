@@ -2,8 +2,9 @@
 
 - semantic warnings (``hltl.planner.reasoning.lint``) with the checker's problems, underlined;
 - the example run of the spec under the cursor as a timeline, F9 for its counter-example;
-- palette commands: compare the text with its saved version or with a typed formula by
-  their flattenings, the witness as a timeline; hierarchize a flat spec (one edit, one undo).
+- palette commands: compare the text with its saved version or with a typed formula, read
+  as ``hltl equiv`` reads them (the text as Alg. 1, a formula on whole traces), in its
+  words, the witness as a timeline; hierarchize a flat spec (one edit, one undo).
 
 Warnings and the examples come from the live worker (``EditorScreen._live``), between the
 sizes and the flat comparison, the spec under the cursor first; an example not reached
@@ -57,9 +58,9 @@ class ExamplesDone(Message):
 class MeaningCompared(Message):
     """The equivalence of the text (``first``) with the saved version or a formula (``second``)."""
 
-    def __init__(self, found, first: str, second: str, saved: bool, world_name: str | None):
+    def __init__(self, found, reading: str, first: str, second: str, world_name: str | None):
         super().__init__()
-        self.found, self.first, self.second, self.saved, self.world_name = found, first, second, saved, world_name
+        self.found, self.reading, self.first, self.second, self.world_name = found, reading, first, second, world_name
 
 
 class ProposalReady(Message):
@@ -192,7 +193,7 @@ class MeaningAids:
         return self.analysis
 
     def action_compare_saved(self) -> None:
-        """What the edits since the last save changed, by the flattenings' runs."""
+        """What the edits since the last save changed: a trace one version satisfies (Alg. 1)."""
         analysis = self._text_that_checks("Comparing with the saved version")
         if analysis is None:
             return
@@ -204,12 +205,11 @@ class MeaningAids:
             report_error(self, "The saved version does not check", "\n".join(d.render() for d in saved.diagnostics))
             return
         self._show_comparing("compared with the saved version")
-        self._compare(live.flat_formula(analysis.spec), live.flat_formula(saved.spec), "the text on screen",
-                      "the saved version", True)
+        self._compare(analysis.spec, saved.spec, "the text on screen", "the saved version")
 
     def action_compare_formula(self) -> None:
         if self._text_that_checks("Comparing with a formula") is not None:
-            self.app.push_screen(PathDialog("Compare the spec's flattening with the formula:", ""),
+            self.app.push_screen(PathDialog("Compare the spec (Alg. 1) with the formula (on whole traces):", ""),
                                  self._formula_typed)
 
     def _formula_typed(self, answer: str | None) -> None:
@@ -225,7 +225,7 @@ class MeaningAids:
             report_error(self, "That formula cannot be read", error.render())
             return
         self._show_comparing(f"compared with {answer}")
-        self._compare(live.flat_formula(analysis.spec), formula, "the text on screen", "the formula", False)
+        self._compare(analysis.spec, formula, "the text on screen", "the formula")
 
     def _show_comparing(self, title: str) -> None:
         panel = self.query_one(ChangePanel)
@@ -234,9 +234,10 @@ class MeaningAids:
         self._comparing = True
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
-    def _compare(self, first, second, first_label: str, second_label: str, saved: bool) -> None:
+    def _compare(self, first, second, first_label: str, second_label: str) -> None:
         from hltl.planner.reasoning import Cancelled as Stopped
         from hltl.planner.reasoning import Limits, equivalence
+        from hltl.planner.reasoning.equivalence import reading_words
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
@@ -247,14 +248,15 @@ class MeaningAids:
                 found = equivalence(first, second, world=world, limits=limits)
         except (Cancelled, Stopped):
             return
-        self.post_message(MeaningCompared(found, first_label, second_label, saved,
+        reading = reading_words((first_label, first), (second_label, second))
+        self.post_message(MeaningCompared(found, reading, first_label, second_label,
                                           world.name if world is not None else None))
 
     def on_meaning_compared(self, message: MeaningCompared) -> None:
         self._comparing = False
         panel = self.query_one(ChangePanel)
-        panel.show(str(panel.border_title), run_view.change_view(message.found, message.first, message.second,
-                                                                 message.saved, message.world_name))
+        panel.show(str(panel.border_title), run_view.change_view(message.found, message.reading, message.first,
+                                                                 message.second, message.world_name))
 
     # --- hierarchize the flat spec under the cursor ----------------------------------------
 
@@ -290,6 +292,7 @@ class MeaningAids:
     def on_proposal_ready(self, message: ProposalReady) -> None:
         """The proposal replaces the spec's statement, as one edit (one undo reverts it)."""
         from hltl.grammar.spec import Spec
+        from hltl.planner.reasoning.hierarchize import yes_no
         from hltl.tui.editing import replace_definition
 
         if message.text != self.source.text:
@@ -303,15 +306,20 @@ class MeaningAids:
             return
         self.replace_whole(after)
         self.notify(f"{message.name} hierarchized: {len(proposal.spec.names)} specs; flattening equivalent to "
-                    f"the input: {proposal.verdict} (ctrl+z takes it back)", markup=False)
+                    f"the input: {proposal.verdict}; same as the formula read as a spec file (Alg. 1): "
+                    f"{yes_no(proposal.as_spec_file)}; same as the formula on whole traces: "
+                    f"{yes_no(proposal.on_whole_traces)} (the header says more; ctrl+z takes it back)",
+                    markup=False)
 
     def meaning_commands(self):
         """The aids' palette commands (they have no key)."""
         from textual.app import SystemCommand
 
-        yield SystemCommand("Compare with saved version", "what the edits changed: a run one accepts and the "
-                            "other rejects (by the flattenings)", self.action_compare_saved)
-        yield SystemCommand("Compare with a formula…", "the spec's flattening against a formula you type, with "
-                            "the shortest run that tells them apart", self.action_compare_formula)
-        yield SystemCommand("Hierarchize formula under cursor", "replace a flat spec by a proposed hierarchy "
-                            "whose flattening is checked equivalent (one undo reverts it)", self.action_hierarchize)
+        yield SystemCommand("Compare with saved version", "what the edits changed: a trace one version "
+                            "satisfies and the other does not (each read as hltl eval reads it, Alg. 1)",
+                            self.action_compare_saved)
+        yield SystemCommand("Compare with a formula…", "the spec (Alg. 1) against a formula you type (on whole "
+                            "traces), with the shortest trace that tells them apart", self.action_compare_formula)
+        yield SystemCommand("Hierarchize formula under cursor", "replace a flat spec by a proposed hierarchy, "
+                            "its header saying whether it means the same (one undo reverts it)",
+                            self.action_hierarchize)

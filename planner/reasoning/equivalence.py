@@ -1,14 +1,17 @@
-"""Equivalence of two formulas, decided exactly, with the shortest trace that tells them apart.
+"""Equivalence of two operands, decided exactly, with the shortest trace that tells them apart.
 
-``A`` and ``B`` are equivalent when they agree on every non-empty trace (over all letters,
-or the world's).  Decided on their minimal DFAs: the product with one part negated has an
+An operand is a formula (read on the whole trace) or a spec (read as ``hltl eval`` reads it,
+Alg. 1), as ``meaning`` says: ``A`` and ``B`` are equivalent when they agree on every
+non-empty trace (over all letters, or the world's).  Decided on their minimal DFAs (a
+spec's is its hierarchy's cascade): the product with one part negated has an
 accepted trace exactly when one formula accepts what the other rejects, so the shortest of
 the traces of ``A and not B`` and ``not A and B`` is the shortest witness, and the formula
 that accepts it is named.  Two conjunctions of the same conjuncts (in any order, repeated or
 not) are equivalent without any automaton: that decides flat specs whose automata are out
 of reach.  When the automata are out of reach otherwise, a witness is still searched over
 the conjuncts' small automata (``A`` and the negation of one conjunct of ``B``, and the other
-way round), greedily: it proves the difference, but is not claimed shortest.
+way round), greedily: it proves the difference, but is not claimed shortest.  Every
+witness is evaluated on both operands by ``grammar.semantics`` before it is returned.
 """
 
 from __future__ import annotations
@@ -18,7 +21,9 @@ from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
 from hltl.planner.reasoning.alphabet import Trace, team_letters, trace_key
+from hltl.grammar.spec import Spec
 from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.meaning import Meaning, WholeTrace, meaning_of
 from hltl.planner.reasoning.traces import Part, any_trace, shortest_trace
 from hltl.planner.world import World
 
@@ -30,7 +35,7 @@ class Equivalence:
     """The verdict: ``equivalent`` True/False, or None when undecided (``limit`` says why).
 
     When they differ, ``witness`` is the shortest distinguishing trace and ``satisfied_by``
-    "first" or "second" the formula that accepts it.
+    "first" or "second" the operand that accepts it (checked by the semantics).
     """
 
     equivalent: bool | None
@@ -41,9 +46,14 @@ class Equivalence:
     seconds: float = field(default=0.0, compare=False)
 
 
-def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = None,
+Operand = Meaning | f.Formula | Spec
+
+
+def equivalence(first: Operand, second: Operand, *, world: World | None = None,
                 limits: Limits = Limits()) -> Equivalence:
     """Whether ``first`` and ``second`` agree on every non-empty trace, with a witness if not.
+
+    A formula is read on the whole trace, a spec as a hierarchy (``meaning.meaning_of``).
 
     >>> from hltl.grammar.parser import parse_formula
     >>> found = equivalence(parse_formula("F (a & F b)"), parse_formula("F a & F b"))
@@ -53,24 +63,36 @@ def equivalence(first: f.Formula, second: f.Formula, *, world: World | None = No
     True
     """
     started = time.perf_counter()
-    if _same_conjuncts(first, second):
+    first, second = meaning_of(first), meaning_of(second)
+    formulas = isinstance(first, WholeTrace) and isinstance(second, WholeTrace)
+    if formulas and _same_conjuncts(first.formula, second.formula):
         return Equivalence(True, seconds=time.perf_counter() - started)
     check = Check(limits)
     letters = None if world is None else team_letters(world)
     try:
-        a, b = check.dfa(first), check.dfa(second)
+        a, b = first.dfa(check), second.dfa(check)
         only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, check)
         only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, check)
     except Undecided as stop:
-        found = _greedy_witness(first, second, letters, limits)
+        found = _greedy_witness(first.formula, second.formula, letters, limits) if formulas else None
         if found is None:
             return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
-        return Equivalence(False, *found, shortest=False, seconds=time.perf_counter() - started)
+        return _checked(first, second, Equivalence(False, *found, shortest=False,
+                                                   seconds=time.perf_counter() - started))
     found = [(t, side) for t, side in ((only_first, "first"), (only_second, "second")) if t is not None]
     if not found:
         return Equivalence(True, seconds=time.perf_counter() - started)
     witness, side = min(found, key=lambda pair: trace_key(pair[0]))
-    return Equivalence(False, witness, side, seconds=time.perf_counter() - started)
+    return _checked(first, second, Equivalence(False, witness, side, seconds=time.perf_counter() - started))
+
+
+def _checked(first: Meaning, second: Meaning, found: Equivalence) -> Equivalence:
+    """``found``, once the semantics agree that its witness satisfies exactly the side it names."""
+    verdicts = (first.satisfied(found.witness), second.satisfied(found.witness))
+    if verdicts != ((True, False) if found.satisfied_by == "first" else (False, True)):
+        raise AssertionError(f"the automata and the semantics disagree on {found.witness!r}: "
+                             f"first {verdicts[0]}, second {verdicts[1]}")
+    return found
 
 
 def _same_conjuncts(first: f.Formula, second: f.Formula) -> bool:
@@ -91,3 +113,24 @@ def _greedy_witness(first: f.Formula, second: f.Formula, letters, limits: Limits
     except Undecided:
         pass
     return None
+
+
+# --- the verdict in words: one wording for the CLI, the editor's comparisons and their panels ---
+
+
+def reading_words(first: tuple[str, Operand], second: tuple[str, Operand]) -> str:
+    """How each operand is read (``meaning.RULE``), as every comparison's header says it."""
+    (label_a, a), (label_b, b) = first, second
+    return f"reading {label_a} as {meaning_of(a).reading}; {label_b} as {meaning_of(b).reading}"
+
+
+def verdict_words(found: Equivalence, first: str, second: str, world_name: str | None = None) -> str:
+    """The verdict in one line: equivalent, or which operand the witness satisfies."""
+    traces = "non-empty trace" if world_name is None else f"non-empty trace of world '{world_name}'"
+    if found.equivalent is None:
+        return f"undecided: the limits were met first ({found.limit})"
+    if found.equivalent:
+        return f"equivalent: every {traces} satisfies both or neither"
+    accepted, rejected = (first, second) if found.satisfied_by == "first" else (second, first)
+    which = "this trace" if found.shortest else "this trace (found greedily, maybe not the shortest)"
+    return f"not equivalent: {which} satisfies {accepted} but not {rejected}"

@@ -13,7 +13,11 @@ The paper names this an open challenge; this is a first answer, checked rather t
   equivalent to the input; otherwise the two leaves become one, the ordering inside.
 
 The proposal's flattening (``hltl.grammar.flatten``) is then compared with the input
-(``equivalence``): the verdict is yes, no or undecided, never claimed without deciding.
+(``equivalence``): the verdict is yes, no or undecided, never claimed without deciding.  So
+is what the proposal *means* (Alg. 1, on its cascade automaton) against the formula read two
+ways (``meaning.RULE``): as a one-spec file (satisfied once some prefix satisfies it) and on
+the whole trace.  A hierarchy is satisfied once its root completes, so a safety constraint
+put in a leaf binds only until that leaf completes; each such constraint is named.
 Automaton sizes before (the input's minimal DFA) and after (summed over the proposal's
 formulas) say what the hierarchy saves.
 """
@@ -30,9 +34,10 @@ from hltl.grammar.printer import to_ascii
 from hltl.grammar.spec import Definition, Spec
 from hltl.planner.reasoning.equivalence import Equivalence, equivalence
 from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.meaning import WholeTrace, one_spec_file
 from hltl.planner.world import World
 
-__all__ = ["Proposal", "hierarchize"]
+__all__ = ["Proposal", "hierarchize", "yes_no", "RELATIONS"]
 
 
 @dataclass(frozen=True)
@@ -48,6 +53,9 @@ class Proposal:
     states_before: int | None
     states_after: int | None
     equivalence: Equivalence
+    as_spec_file: Equivalence  # the proposal (Alg. 1) against the formula as a one-spec file
+    on_whole_traces: Equivalence  # the proposal (Alg. 1) against the formula on whole traces
+    bindings: tuple[str, ...] = ()  # each safety constraint that now ends with leaves
     notes: tuple[str, ...] = ()
     before_limit: str | None = None
     seconds: float = field(default=0.0, compare=False)
@@ -55,7 +63,11 @@ class Proposal:
     @property
     def verdict(self) -> str:
         """``yes``, ``no`` or ``undecided``: is the flattening equivalent to the input?"""
-        return {True: "yes", False: "no", None: "undecided"}[self.equivalence.equivalent]
+        return yes_no(self.equivalence)
+
+
+def yes_no(found: Equivalence) -> str:
+    return {True: "yes", False: "no", None: "undecided"}[found.equivalent]
 
 
 def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), world: World | None = None,
@@ -71,14 +83,36 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     expand = Spec((), macros).expand
     shape = _Shape(formula, expand)
     spec, notes = _propose(shape, macros, world, limits)
-    verdict = equivalence(flatten(spec).formula, expand(formula), world=world, limits=limits)
+    whole = expand(formula)
+    verdict = equivalence(flatten(spec).formula, whole, world=world, limits=limits)
+    as_file = equivalence(spec, one_spec_file(whole), world=world, limits=limits)
+    on_traces = equivalence(spec, WholeTrace(whole), world=world, limits=limits)
     if world is not None:
         notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
-    before, before_limit = _states([expand(formula)], limits)
+    bindings = _bindings(shape, spec)
+    before, before_limit = _states([whole], limits)
     after, _ = _states([spec.formula(n) for n in spec.names], limits)
-    text = _text(spec, source, before, before_limit, after, verdict, notes)
-    return Proposal(spec, text, before, after, verdict, tuple(notes), before_limit,
-                    time.perf_counter() - started)
+    text = _text(spec, source, before, before_limit, after, (verdict, as_file, on_traces),
+                 bindings + tuple(notes))
+    return Proposal(spec, text, before, after, verdict, as_file, on_traces, bindings, tuple(notes),
+                    before_limit, time.perf_counter() - started)
+
+
+def _bindings(shape: "_Shape", spec: Spec) -> tuple[str, ...]:
+    """"`G !c` binds until a and b complete": each safety conjunct of the input that sits in
+    leaves of a hierarchy (it binds until each of those leaves completes, not to the end)."""
+    if len(spec.names) == 1:
+        return ()
+    found = []
+    for written, kind in zip(shape.written, shape.kind):
+        if kind != "safety":
+            continue
+        holders = [leaf for leaf in spec.leaves if written in f.conjuncts(spec.definition(leaf).formula)]
+        if holders:
+            names = " and ".join(holders) if len(holders) < 3 else ", ".join(holders[:-1]) + " and " + holders[-1]
+            found.append(f"`{to_ascii(written)}` binds until {names} complete{'s' * (len(holders) == 1)}, "
+                         "not to the end of the trace")
+    return tuple(found)
 
 
 class _Shape:
@@ -283,19 +317,26 @@ def _states(formulas, limits: Limits) -> tuple[int | None, str | None]:
         return None, stop.limit
 
 
-def _text(spec: Spec, source: str, before, before_limit, after, verdict: Equivalence, notes) -> str:
+RELATIONS = ("flattening equivalent to the input",
+             "same as the formula read as a spec file (Alg. 1)",
+             "same as the formula on whole traces")
+
+
+def _text(spec: Spec, source: str, before, before_limit, after, verdicts, notes) -> str:
     count = len(spec.names)
     before_text = f"{before}" if before is not None else f"not built ({before_limit})"
     after_text = f"{after}" if after is not None else "not built"
     lines = [f"# Proposed by hltl hierarchize for {source}.",
              f"# automaton states: input {before_text}; proposal {after_text} "
              f"(summed over its {count} formula{'s' * (count != 1)})",
-             "# flattening equivalent to the input: "
-             + {True: "yes", False: "no", None: "undecided"}[verdict.equivalent]]
-    if verdict.equivalent is False:
-        lines.append(f"# they differ on {_trace_text(verdict.witness)} (satisfied by the "
-                     f"{'input' if verdict.satisfied_by == 'second' else 'flattening'})")
-    elif verdict.equivalent is None:
-        lines.append(f"# (not decided within {verdict.limit})")
+             "# the proposal means what `hltl eval` says of it (Alg. 1: satisfied once its root completes)"]
+    sides = (("flattening", "input"), ("proposal", "formula as a spec file"), ("proposal", "formula"))
+    for relation, verdict, (mine, theirs) in zip(RELATIONS, verdicts, sides):
+        lines.append(f"# {relation}: {yes_no(verdict)}")
+        if verdict.equivalent is False:
+            lines.append(f"#   they differ on {_trace_text(verdict.witness)} (satisfied by the "
+                         f"{theirs if verdict.satisfied_by == 'second' else mine} only)")
+        elif verdict.equivalent is None:
+            lines.append(f"#   (not decided within {verdict.limit})")
     lines += [f"# {note}" for note in notes]
     return "\n".join(lines) + "\n\n" + spec.to_text()

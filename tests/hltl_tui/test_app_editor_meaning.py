@@ -7,6 +7,7 @@ import shutil
 
 from hltl.grammar import load_spec
 from hltl.grammar.semantics import holds
+from hltl.planner.reasoning.meaning import spec_satisfied
 from hltl.tui.app import Launch
 from hltl.tui.cli.operands import letter_text
 from hltl.tui.widgets.spec_text import WARNING
@@ -73,22 +74,18 @@ def test_the_spec_under_the_cursor_shows_its_example_run_and_f9_its_counter_exam
 
 def test_compare_with_saved_after_an_edit_that_changes_the_meaning_shows_a_witness(tmp_path):
     """Must show: after an edit that changes the meaning, "compare with saved" shows a witness."""
-    from hltl.grammar.flatten import flatten
-
     path = scenario1_copy(tmp_path)
-    saved = flatten(load_spec(path.read_text())).formula
     edited_text = path.read_text().replace("F (d5 & default & X", "F (d7 & default & X")
-    edited = flatten(load_spec(edited_text)).formula
     seen = {}
 
     async def steps(app, pilot):
         await settled(app, pilot)
         await pick(app, pilot, "Compare with saved version")
-        await until(pilot, lambda: "same meaning" in shown(app, "#changes"), "the unchanged verdict")
+        await until(pilot, lambda: "equivalent: every" in shown(app, "#changes"), "the unchanged verdict")
         app.screen.query_one("#source").load_text(edited_text)
         await until(pilot, lambda: app.screen.analysed_text == edited_text, "the check of the edit")
         await pick(app, pilot, "Compare with saved version")
-        await until(pilot, lambda: "what changed" in shown(app, "#changes"), "the witness")
+        await until(pilot, lambda: "not equivalent" in shown(app, "#changes"), "the witness")
         seen["drawn"] = shown(app, "#changes")
         seen["title"] = app.screen.query_one("#changes").border_title
 
@@ -98,13 +95,16 @@ def test_compare_with_saved_after_an_edit_that_changes_the_meaning_shows_a_witne
     rows = [line.split(None, 1) for line in drawn.splitlines() if line.strip()[:1].isdigit()]
     witness = [frozenset(p.strip() for p in letter.strip()[1:-1].split(",") if p.strip()) for _, letter in rows]
     assert witness, drawn
-    now, before = holds(edited, witness), holds(saved, witness)
-    assert now != before  # the run tells the two versions apart, under the semantics
-    said = "is now accepted (it was rejected before)" if now else "is now rejected (it was accepted before)"
-    assert said in drawn
+    now, before = spec_satisfied(load_spec(edited_text), witness), spec_satisfied(load_spec(path.read_text()), witness)
+    assert now != before  # the trace tells the two versions apart, as hltl eval reads them
+    said = ("satisfies the text on screen but not the saved version" if now else
+            "satisfies the saved version but not the text on screen")
+    assert said in " ".join(drawn.split()), drawn
+    assert "reading the text on screen as a hierarchy (Alg. 1" in " ".join(drawn.split())
 
 
-def test_compare_with_a_formula_says_the_flattening_means_the_same(tmp_path):
+def test_compare_with_a_formula_reads_the_spec_as_eval_does(tmp_path):
+    """Scenario 1's flattening binds ``notpublic`` to the end; the hierarchy, until phi2_1 completes."""
     from hltl.grammar.flatten import flatten
     from hltl.grammar.printer import to_ascii
 
@@ -117,7 +117,9 @@ def test_compare_with_a_formula_says_the_flattening_means_the_same(tmp_path):
         await until(pilot, lambda: type(app.screen).__name__ == "PathDialog", "the formula dialog")
         app.screen.query_one("#path").value = typed
         await pilot.press("enter")
-        await until(pilot, lambda: "same meaning" in shown(app, "#changes"), "the verdict")
+        await until(pilot, lambda: "not equivalent" in shown(app, "#changes"), "the verdict")
+        said = " ".join(shown(app, "#changes").split())
+        assert "this trace satisfies the text on screen but not the formula" in said, said
 
     drive(Launch(spec=str(path)), steps)
 

@@ -9,6 +9,7 @@ import pytest
 from hltl.grammar import load_spec
 from hltl.grammar.parser import parse_formula
 from hltl.grammar.semantics import holds
+from hltl.planner.reasoning.meaning import spec_satisfied
 from hltl.tui.cli import main
 from hltl.planner.automata import clear_cache
 from tests.planner.reasoning_fixtures import run_satisfies, sample
@@ -114,6 +115,7 @@ def test_example_bad_input(capsys, tmp_path):
 def test_equiv_verdicts_and_exit_codes(capsys, argv, expected, code):
     found, data = run_json(capsys, "equiv", *argv)
     assert found == code
+    assert data.pop("reading").startswith("reading ")
     if expected is not None:
         assert data == expected
     if data["witness"] is not None and argv[0] == "--formula" and argv[2] == "--formula":
@@ -138,7 +140,7 @@ def test_equiv_undecided_exits_3(capsys):
 
 def test_equiv_past_the_limits_still_finds_a_difference(capsys):
     found, data = run_json(capsys, "equiv", "samples/specs/flat123.hltl", "samples/specs/flat12.hltl",
-                           "--max-states", "5000")  # flat 1∧2∧3 has no automaton within that
+                           "--flattened", "--max-states", "5000")  # flat 1∧2∧3 has no automaton within that
     assert found == 4 and data["satisfied_by"] == "second" and data["shortest"] is False
     trace = [frozenset(x) for x in data["witness"]]
     assert holds(sample("flat12").formula("phi1_1"), trace)
@@ -152,24 +154,42 @@ def test_equiv_usage_and_human_output(capsys):
     assert main(["equiv", "--formula", "F (a & F b)", "--formula", "F a & F b"]) == 4
     out = capsys.readouterr().out
     assert "this trace satisfies F a & F b but not F (a & F b)" in out and "0  {b}" in out
+    assert out.startswith("reading F (a & F b) as the formula on the whole trace; F a & F b as the formula")
+
+
+def test_equiv_reads_files_as_eval_does_and_says_so(capsys):
+    """Issue 21's reproduction: a leaf's G binds until the leaf completes, so these differ."""
+    found, data = run_json(capsys, "equiv", "samples/specs/scenario1.hltl", "samples/specs/flat1.hltl")
+    assert found == 4 and data["satisfied_by"] == "first"
+    assert "scenario1.hltl as a hierarchy (Alg. 1: once its root completes)" in data["reading"]
+    assert "flat1.hltl as a spec file (Alg. 1: once some prefix satisfies it)" in data["reading"]
+    trace = [frozenset(x) for x in data["witness"]]
+    assert spec_satisfied(sample("scenario1"), trace) and not spec_satisfied(sample("flat1"), trace)
+    found, data = run_json(capsys, "equiv", "samples/specs/scenario1.hltl", "samples/specs/flat1.hltl",
+                           "--flattened")
+    assert found == 0 and "scenario1.hltl (flattened) as the formula on the whole trace" in data["reading"]
 
 
 def test_hierarchize_prints_a_spec_that_checks(capsys, tmp_path):
     assert main(["hierarchize", "samples/specs/flat2.hltl"]) == 0
     text = capsys.readouterr().out
     assert text.startswith("# Proposed by hltl hierarchize for samples/specs/flat2.hltl.\n"
-                           "# automaton states: input 53; proposal 23 (summed over its 4 formulas)\n"
-                           "# flattening equivalent to the input: yes\n")
+                           "# automaton states: input 53; proposal 23 (summed over its 4 formulas)\n")
+    assert "# flattening equivalent to the input: yes\n" in text
+    assert "# same as the formula read as a spec file (Alg. 1): yes\n" in text
+    assert "# same as the formula on whole traces: no\n" in text
     path = tmp_path / "proposal.hltl"
     path.write_text(text)
     assert main(["check", str(path)]) == 0
-    assert main(["equiv", str(path), "samples/specs/flat2.hltl"]) == 0
+    assert main(["equiv", str(path), "samples/specs/flat2.hltl", "--flattened"]) == 0
+    assert main(["equiv", str(path), "samples/specs/flat2.hltl"]) == 0  # flat2 read as a spec file
     capsys.readouterr()
 
 
 def test_hierarchize_json_and_a_hierarchy_input(capsys):
     code, data = run_json(capsys, "hierarchize", "samples/specs/scenario1.hltl", "--world", "office")
     assert code == 0 and data["verdict"] == "yes" and data["equivalent"] is True and data["witness"] is None
+    assert data["same_as_spec_file"]["equivalent"] is not None and data["bindings"]
     assert (data["states_before"], data["states_after"]) == (20, 15)
     assert data["specs"][data["root"]]["children"] == ["d5_default_carrybin", "g_emptybin_d5"]
     assert load_spec(data["text"]).root == data["root"]

@@ -96,5 +96,8 @@ def test_a_verdict_no_shows_the_witness():
     from hltl.planner.reasoning.equivalence import Equivalence
 
     spec = sample("scenario1")
-    text = _text(spec, "x", 20, None, 15, Equivalence(False, (frozenset({"a"}),), "second"), [])
-    assert "# flattening equivalent to the input: no\n# they differ on {a} (satisfied by the input)" in text
+    no, yes = Equivalence(False, (frozenset({"a"}),), "second"), Equivalence(True)
+    text = _text(spec, "x", 20, None, 15, (no, yes, Equivalence(False, (frozenset({"b"}),), "first")), [])
+    assert "# flattening equivalent to the input: no\n#   they differ on {a} (satisfied by the input only)" in text
+    assert "# same as the formula read as a spec file (Alg. 1): yes\n" in text
+    assert "# same as the formula on whole traces: no\n#   they differ on {b} (satisfied by the proposal only)" in text

@@ -1,0 +1,87 @@
+"""``equivalence`` on spec files reads them as ``hltl eval`` does (Alg. 1): the bundled pairs.
+
+Every witness is re-checked here by the semantics (``spec_satisfied``: the output words of a
+plain trace), on both sides; ``equivalence`` itself refuses to return one they disagree on.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from hltl.grammar.flatten import flatten
+from hltl.grammar.parser import parse_formula
+from hltl.planner.reasoning import Limits, equivalence
+from hltl.planner.reasoning.hierarchize import hierarchize
+from hltl.planner.reasoning.meaning import Hierarchy, WholeTrace, one_spec_file, spec_satisfied
+from tests.planner.reasoning_fixtures import sample
+
+# (first, second, equivalent under Alg. 1, equivalent by the flattenings; None: not checked
+# here, a sequence's flattening by substitution has a big automaton)
+PAIRS = [
+    ("scenario1", "flat1", False, True), ("scenario1_seq", "flat1", False, None),
+    ("scenario1", "scenario1_seq", False, None),
+    ("scenario2", "flat2", True, True), ("scenario2_seq", "flat2", False, None),
+    ("scenario2", "scenario2_seq", False, None),
+    ("scenario3", "flat3", False, True), ("scenario3_seq", "flat3", False, None),
+    ("scenario3", "scenario3_seq", False, None),
+    ("study_task4", "study_task4_standard", False, None),
+    ("study_task5", "study_task5_standard", False, None),
+    ("example1", "example1_standard", False, None),
+    ("example1_fine", "example1_standard", False, None),
+]
+BIG_PAIRS = [("scenario12", "flat12"), ("scenario13", "flat13"), ("scenario23", "flat23")]
+LIMITS = Limits(seconds=120, max_states=2_000_000)
+
+
+def _checked_verdict(a: str, b: str, flattened: bool = False):
+    first, second = sample(a), sample(b)
+    if flattened:
+        found = equivalence(WholeTrace(flatten(first).formula), WholeTrace(flatten(second).formula), limits=LIMITS)
+        return found.equivalent
+    found = equivalence(first, second, limits=LIMITS)
+    if found.equivalent is False:
+        trace = found.witness
+        said = (spec_satisfied(first, trace), spec_satisfied(second, trace))
+        assert said == ((True, False) if found.satisfied_by == "first" else (False, True))
+    return found.equivalent
+
+
+@pytest.mark.parametrize("a, b, alg1, flat", PAIRS, ids=lambda x: str(x))
+def test_bundled_pairs_under_alg1_and_by_their_flattenings(a, b, alg1, flat):
+    assert _checked_verdict(a, b) is alg1
+    if flat is not None:
+        assert _checked_verdict(a, b, flattened=True) is flat
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("a, b", BIG_PAIRS)
+def test_big_bundled_pairs_are_decided_and_witnesses_check(a, b):
+    assert _checked_verdict(a, b) is not None
+
+
+def test_a_one_spec_file_is_satisfied_once_some_prefix_satisfies_it():
+    formula = parse_formula("F a & G !c")
+    found = equivalence(one_spec_file(formula), formula)
+    assert found.equivalent is False and found.satisfied_by == "first"
+    assert [sorted(x) for x in found.witness] == [["a"], ["c"]]
+    assert Hierarchy(one_spec_file(formula)).satisfied(found.witness)
+
+
+def test_hierarchize_says_both_relations_and_names_the_constraints_that_end():
+    found = hierarchize(parse_formula("F a & F b & G !c"))
+    assert found.verdict == "yes" and found.as_spec_file.equivalent is True
+    assert found.on_whole_traces.equivalent is False and found.on_whole_traces.satisfied_by == "first"
+    assert spec_satisfied(found.spec, found.on_whole_traces.witness)
+    assert found.bindings == ("`G !c` binds until a_task and b_task complete, not to the end of the trace",)
+    assert "# same as the formula on whole traces: no\n#   they differ on {a, b} {c}" in found.text
+
+
+@pytest.mark.parametrize("name, as_file", [("flat1", False), ("flat2", True), ("flat3", False)])
+def test_hierarchize_on_the_flat_scenarios(name, as_file):
+    spec = sample(name)
+    found = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, limits=LIMITS)
+    assert found.verdict == "yes" and found.as_spec_file.equivalent is as_file
+    assert found.on_whole_traces.equivalent is False and found.bindings
+    for relation in (found.as_spec_file, found.on_whole_traces):
+        if relation.witness is not None:
+            assert spec_satisfied(found.spec, relation.witness) == (relation.satisfied_by == "first")
