@@ -3,8 +3,10 @@
     hltl example FILE [--spec NAME] [--violating] [--world W] [--json]
     hltl example --formula F [--violating] [--world W] [--json]
 
-A leaf (or a formula) gets the shortest non-empty trace; a non-leaf spec (the root by
-default) gets a run of its whole hierarchy, one leaf worked on per instant.  Exit 3 when
+A formula gets the shortest non-empty trace that satisfies it on the whole trace; a spec
+of a file (the root by default) the shortest plain trace on which the hierarchy under it is
+satisfied as `hltl eval` says (Alg. 1: once its root completes), with the specs completing
+at each instant, decided on the hierarchy's own automaton and checked by eval.  Exit 3 when
 there is none (JSON ``reason``: unsatisfiable, valid, unsatisfiable-in-world, or undecided
 when the limits were met first).
 """
@@ -21,19 +23,21 @@ WHY = {
     "valid": "every trace satisfies it",
     "undecided": "undecided",
 }
-WHY_RUN = {  # the same for a hierarchy's runs
-    "unsatisfiable": "no run with one leaf worked on per instant satisfies it",
-    "unsatisfiable-in-world": "no such run the world can produce satisfies it (some other run does)",
-    "valid": "every run satisfies it (its root completes at once)",
+WHY_RUN = {  # the same for a spec read as `hltl eval` reads it (Alg. 1)
+    "unsatisfiable": "its root completes on no trace",
+    "unsatisfiable-in-world": "its root completes on no trace the world can produce (on some other trace it does)",
+    "valid": "its root completes on every trace",
     "undecided": "undecided",
 }
 
 
 SUMMARY = "the shortest run satisfying (or violating) a formula or spec"
-DETAILS = ("Find the shortest non-empty trace that satisfies a formula or a leaf spec "
+DETAILS = ("Find the shortest non-empty trace that satisfies a formula on the whole trace "
            "(with --violating: that does not), letters with fewer propositions first, then "
-           "alphabetical; for a non-leaf spec (default: the root) a run of its whole hierarchy, one "
-           "leaf worked on per instant, whose output word satisfies it. Exit 3 when none exists.")
+           "alphabetical; for a spec of a file (default: the root) the shortest trace on which the "
+           "hierarchy under it is satisfied as `hltl eval` says (Alg. 1: once its root completes; "
+           "with --violating: its root never completes), with the specs completing at each instant. "
+           "Exit 3 when none exists.")
 
 
 def arguments(parser) -> None:
@@ -56,7 +60,7 @@ def run(args) -> int:
 def _find(args):
     """(label, what was found, whether it is a hierarchy's run, the world of its letters): a
     file's world is ``--world``, else its ``@world`` line, as ``hltl check`` decides it."""
-    from hltl.planner.reasoning import example, hierarchy_example, subtree
+    from hltl.planner.reasoning import example, spec_example, subtree
 
     options = dict(violating=args.violating, limits=limits_of(args))
     if args.formula is not None:
@@ -64,16 +68,14 @@ def _find(args):
         return args.formula, example(read_formula(args.formula, world), world=world, **options), False, world
     spec, choice = read_spec(args.file, args.world)
     name = spec_named(spec, args.spec, args.file)
-    label = f"{name} ({args.file})"
-    if spec.is_leaf(name):
-        return label, example(spec.formula(name), world=choice.world, **options), False, choice.world
-    return label, hierarchy_example(subtree(spec, name), world=choice.world, **options), True, choice.world
+    found = spec_example(subtree(spec, name), world=choice.world, **options)
+    return f"{name} ({args.file})", found, True, choice.world
 
 
 def _as_data(found) -> dict:
     data = {"satisfies": found.satisfies, "trace": trace_data(found.trace)}
     if found.steps is not None:
-        data["steps"] = [{"spec": s.spec, "letter": sorted(s.letter)} for s in found.steps]
+        data["steps"] = [{"completes": list(s.completes), "letter": sorted(s.letter)} for s in found.steps]
     if found.found:
         data["shortest"] = found.shortest
     else:
@@ -94,13 +96,13 @@ def _print(label: str, found, violating: bool, world, runs: bool) -> None:
         why = (WHY_RUN if runs else WHY)[found.reason] + (f" within {found.limit}" if found.limit else "")
         console.print(f"{escape(label)}: no {'counter-example' if violating else 'example'}: {why} ({seconds})")
         return
-    kind = ("a shortest run" if found.shortest else "a run") if runs else \
-        ("the shortest trace" if found.shortest else "a trace (found greedily, maybe not the shortest)")
+    kind = "the shortest trace" if found.shortest else "a trace (found greedily, maybe not the shortest)"
     where = f" in world '{world.name}'" if world is not None else ""
-    table = Table("t", "leaf", "letter") if runs else Table("t", "letter")
+    table = Table("t", "completes", "letter") if runs else Table("t", "letter")
     for t, letter in enumerate(found.trace):
-        cells = [str(t), found.steps[t].spec or "(none)"] if runs else [str(t)]
+        cells = [str(t), ", ".join(found.steps[t].completes)] if runs else [str(t)]
         table.add_row(*cells, escape(letter_text(letter)))
-    console.print(f"{escape(label)}: {kind} that {'violates' if violating else 'satisfies'} it{where}, "
+    reading = " (as `hltl eval` reads it, Alg. 1)" if runs else " (on the whole trace)"
+    console.print(f"{escape(label)}: {kind} that {'violates' if violating else 'satisfies'} it{reading}{where}, "
                   f"{len(found.trace)} instant{'s' * (len(found.trace) != 1)} ({seconds})")
     console.print(table)

@@ -4,7 +4,7 @@ One module per aid, each a pure function returning frozen dataclasses, never pri
 check under a budget (:class:`Limits`: seconds, states, a cancel hook) so that the editor can
 ask from a worker thread while a person types:
 
-``examples``      the shortest trace satisfying (violating) a formula;
+``examples``      the shortest trace satisfying (violating) a formula, or a spec as eval reads it;
 ``runs``          an example run of a whole hierarchy (a state-specification sequence);
 ``lint``          semantic warnings: unsatisfiable, valid, redundant conjuncts, vacuity, ...;
 ``equivalence``   equivalence decided exactly, with the shortest distinguishing trace;
@@ -16,9 +16,9 @@ Shared pieces: ``limits`` (budgets, :class:`Undecided`, :class:`Cancelled`), ``a
 """
 
 from hltl.planner.reasoning.equivalence import Equivalence, equivalence
-from hltl.planner.reasoning.examples import Example, Step, example
+from hltl.planner.reasoning.examples import Example, Step, example, spec_example
 from hltl.planner.reasoning.limits import Cancelled, Limits, Undecided
 from hltl.planner.reasoning.runs import hierarchy_example, subtree
 
-__all__ = ["Limits", "Undecided", "Cancelled", "Example", "Step", "example", "hierarchy_example",
+__all__ = ["Limits", "Undecided", "Cancelled", "Example", "Step", "example", "spec_example", "hierarchy_example",
            "subtree", "Equivalence", "equivalence"]

@@ -16,22 +16,27 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
-from hltl.planner.reasoning.alphabet import Letter, Trace, team_letters, trace_key
+from hltl.planner.reasoning.alphabet import Letter, Trace, sorted_letters, team_letters, trace_key
+from hltl.grammar.spec import Spec
 from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.meaning import Hierarchy, completions, spec_satisfied
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
 from hltl.planner.world import World
 
-__all__ = ["Step", "Example", "example", "REASONS"]
+__all__ = ["Step", "Example", "example", "spec_example", "REASONS"]
 
 REASONS = ("unsatisfiable", "valid", "unsatisfiable-in-world", "undecided")
 
 
 @dataclass(frozen=True)
 class Step:
-    """One instant of a hierarchy's run: the leaf worked on (None: none) and its letter."""
+    """One instant of a hierarchy's run: the leaf worked on (None: none) and its letter;
+    on a plain trace (every leaf reads every letter) ``completes`` names the specs that
+    complete at that instant (Alg. 1's output words)."""
 
     spec: str | None
     letter: Letter
+    completes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -78,6 +83,75 @@ def example(formula: f.Formula, *, violating: bool = False, world: World | None 
         return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
     trace, shortest = found
     return Example(not violating, trace, shortest=shortest, seconds=time.perf_counter() - started)
+
+
+def spec_example(spec: Spec, *, violating: bool = False, world: World | None = None,
+                 limits: Limits = Limits()) -> Example:
+    """The shortest plain trace on which ``spec`` is satisfied as ``hltl eval`` says (Alg. 1:
+    its root completes; ``violating``: it never does), decided on the hierarchy's automaton
+    and checked by the semantics before it is returned.  ``steps`` say which specs complete
+    at each instant.
+
+    >>> from hltl.grammar import load_spec
+    >>> found = spec_example(load_spec("r = F (a & F b)\\na = F x & G !y\\nb = F y"))
+    >>> [(sorted(step.letter), step.completes) for step in found.steps]
+    [(['x'], ('a',)), (['y'], ('b', 'r'))]
+    """
+    started = time.perf_counter()
+    meaning = Hierarchy(spec)
+    check = Check(limits)
+    letters = None if world is None else team_letters(world)
+    try:
+        trace = shortest_trace([Part(meaning.dfa(check), violating)], letters, check)
+        if trace is None:
+            reason = "valid" if violating else _why_none_of(meaning, world, limits)
+            return Example(None, None, reason, seconds=time.perf_counter() - started)
+        shortest = True
+        if meaning.satisfied(trace) == violating:
+            raise AssertionError(f"the hierarchy's automaton and `hltl eval` disagree on {trace!r}")
+    except Undecided as stop:
+        trace = _without_the_automaton(spec, violating, world, limits)
+        if trace is None:
+            return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
+        shortest = False
+    words = completions(spec, trace)
+    steps = tuple(Step(None, letter, tuple(name for name in spec.post_order() if words[name][t]))
+                  for t, letter in enumerate(trace))
+    return Example(not violating, trace, steps=steps, shortest=shortest, seconds=time.perf_counter() - started)
+
+
+def _without_the_automaton(spec: Spec, violating: bool, world, limits: Limits) -> Trace | None:
+    """When the hierarchy's automaton is out of reach, a trace found otherwise that `hltl eval`
+    confirms, or None: a counter-example among one-letter traces; an example of a one-spec file
+    greedily over its conjuncts; of a hierarchy, the letters of a run working one leaf per
+    instant (``runs``), when every leaf reading all of them still completes the root."""
+    from hltl.planner.errors import PlanningError
+    from hltl.planner.reasoning.runs import hierarchy_example
+
+    if violating:
+        letters = team_letters(world) if world is not None else sorted_letters(
+            [frozenset(), frozenset(spec.atoms), *(frozenset({a}) for a in spec.atoms)])
+        return next(((x,) for x in letters if not spec_satisfied(spec, (x,))), None)
+    if spec.is_leaf(spec.root):
+        found = example(spec.formula(spec.root), world=world, limits=limits)
+    else:
+        try:
+            found = hierarchy_example(spec, world=world, limits=limits)
+        except PlanningError:
+            return None
+    return found.trace if found.trace is not None and spec_satisfied(spec, found.trace) else None
+
+
+def _why_none_of(meaning: Hierarchy, world, limits: Limits) -> str:
+    """No trace of the world's letters satisfies it: does any trace at all?"""
+    if world is None:
+        return "unsatisfiable"
+    check = Check(limits)
+    try:
+        anywhere = shortest_trace([Part(meaning.dfa(check))], None, check)
+    except Undecided:
+        return "unsatisfiable-in-world"
+    return "unsatisfiable" if anywhere is None else "unsatisfiable-in-world"
 
 
 def _search(formula, violating: bool, letters, check: Check) -> tuple[Trace, bool] | None:

@@ -24,7 +24,7 @@ from hltl.planner.automata.cascade import hierarchy_dfa, spec_hierarchy
 from hltl.planner.reasoning.limits import Check
 
 __all__ = ["RULE", "Meaning", "Hierarchy", "WholeTrace", "meaning_of", "spec_satisfied",
-           "one_spec_file"]
+           "one_spec_file", "completions"]
 
 RULE = ("a spec file means what `hltl eval` says of it (Alg. 1: satisfied once its root completes, "
         "whatever follows; a one-spec file once some prefix satisfies its formula); a formula means "
@@ -101,12 +101,16 @@ def meaning_of(operand: "Meaning | f.Formula | Spec") -> Meaning:
 
 def spec_satisfied(spec: Spec, trace: Sequence[Collection[str]]) -> bool:
     """What ``hltl eval`` says of a plain trace: every leaf reads every letter (Alg. 1)."""
+    return any(completions(spec, trace)[spec.root])
+
+
+def completions(spec: Spec, trace: Sequence[Collection[str]]) -> dict[str, list[bool]]:
+    """Each spec's output word on a plain trace (Alg. 1): whether it completes at each instant."""
     order = spec.post_order()
     leaves = [name for name in order if spec.is_leaf(name)]
     sequence = [[StateSpec(frozenset(letter), leaf) for leaf in leaves] for letter in trace]
-    words = output_words({name: spec.formula(name) for name in order},
-                         {name: spec.children(name) for name in order}, spec.root, sequence)
-    return any(words[spec.root])
+    return output_words({name: spec.formula(name) for name in order},
+                        {name: spec.children(name) for name in order}, spec.root, sequence)
 
 
 def one_spec_file(formula: f.Formula, name: str = "phi") -> Spec:

@@ -67,8 +67,9 @@ def test_the_spec_under_the_cursor_shows_its_example_run_and_f9_its_counter_exam
     assert counter.satisfies is False and not holds(formula, list(counter.trace))
     drawn = seen["drawn"].splitlines()
     rows = [line.split(None, 1) for line in drawn if line.strip()[:1].isdigit()]
-    assert [(int(t), letter.strip()) for t, letter in rows] == \
+    assert [(int(t), rest[rest.index("{"):].strip()) for t, rest in rows] == \
         [(t, letter_text(letter)) for t, letter in enumerate(example.trace)]  # time -> letter, in order
+    assert rows[-1][1].split()[0] == "phi2_1" and "completes" in seen["drawn"]  # it completes at the end
     assert "world office" in seen["drawn"] and "violates phi2_1" in seen["counter_drawn"]
 
 

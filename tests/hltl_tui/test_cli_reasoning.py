@@ -12,7 +12,7 @@ from hltl.grammar.semantics import holds
 from hltl.planner.reasoning.meaning import spec_satisfied
 from hltl.tui.cli import main
 from hltl.planner.automata import clear_cache
-from tests.planner.reasoning_fixtures import run_satisfies, sample
+from tests.planner.reasoning_fixtures import sample
 
 
 def run_json(capsys, *argv: str) -> tuple[int, dict]:
@@ -27,19 +27,20 @@ def test_example_of_a_formula(capsys):
     assert code == 0 and data["satisfies"] is False and not holds(parse_formula("F (a & X b)"), [set()])
 
 
-def test_example_of_a_hierarchy_has_steps_that_satisfy_it(capsys):
+def test_example_of_a_hierarchy_is_a_trace_eval_says_satisfies_it(capsys):
     code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--world", "office")
     spec = sample("scenario1")
     assert code == 0 and data["satisfies"] is True and set(data) == {"satisfies", "trace", "steps", "shortest"}
     assert [step["letter"] for step in data["steps"]] == data["trace"]
-    from hltl.planner.reasoning import Step
-    assert run_satisfies(spec, [Step(s["spec"], frozenset(s["letter"])) for s in data["steps"]])
+    assert spec_satisfied(spec, data["trace"]) and data["steps"][-1]["completes"][-1] == "phi1_1"
+    code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--violating")
+    assert code == 0 and not spec_satisfied(spec, data["trace"]) and len(data["trace"]) == 1
 
 
 def test_example_of_a_leaf_spec_is_its_formulas(capsys):
     code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--spec", "phi2_1")
-    assert code == 0 and "steps" not in data
     assert holds(sample("scenario1").formula("phi2_1"), [frozenset(x) for x in data["trace"]])
+    assert code == 0 and data["steps"][-1]["completes"] == ["phi2_1"]
 
 
 @pytest.mark.parametrize("argv, reason", [
@@ -60,8 +61,9 @@ def test_no_example_exits_3_with_the_reason(capsys, argv, reason):
 def test_example_human_output_is_a_timeline(capsys):
     assert main(["example", "samples/specs/scenario1.hltl", "--world", "none"]) == 0
     out = capsys.readouterr().out
-    assert "phi1_1 (samples/specs/scenario1.hltl): a run that satisfies it, 4 instants" in out
-    assert "phi2_1" in out and "{d5, default}" in out
+    assert ("phi1_1 (samples/specs/scenario1.hltl): the shortest trace that satisfies it "
+            "(as `hltl eval` reads it, Alg. 1), 2 instants") in out
+    assert "completes" in out and "phi2_1, phi2_2, phi1_1" in out and "{d5, default, g}" in out
 
 
 def test_a_files_world_line_gives_the_letters_as_the_editor_shows_them(capsys, tmp_path):
@@ -69,7 +71,7 @@ def test_a_files_world_line_gives_the_letters_as_the_editor_shows_them(capsys, t
     the editor, reading the file's @world office, showed the office's 7-instant run."""
     assert main(["example", "samples/specs/scenario1.hltl"]) == 0
     out = capsys.readouterr().out
-    assert "a run that satisfies it in world 'office', 7 instants" in out
+    assert "satisfies it (as `hltl eval` reads it, Alg. 1) in world 'office', 5 instants" in out
     code, data = run_json(capsys, "example", "samples/specs/flat2.hltl")
     assert code == 0 and all(len(set(letter) & {"d5", "d7", "d10", "p"}) <= 1 for letter in data["trace"])
     assert main(["equiv", "--formula", "F (d5 & dd7)", "samples/specs/flat1.hltl"]) == 1
