@@ -21,7 +21,7 @@ from dataclasses import dataclass
 __all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
            "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
            "comparison_status", "warnings", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
-           "flat_formula", "REASONING_SECONDS"]
+           "flat_formula", "flat_meaning", "REASONING_SECONDS"]
 
 DEFAULT_WORLD = "office"  # the world of a new file when the app was given none
 
@@ -153,6 +153,16 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
     measured = measured or measure(spec, limits, cancel)
     return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
                    builds=measured.builds)
+
+
+def flat_meaning(spec, limits: Limits = LIVE, cancel=None):
+    """Whether ``spec`` (Alg. 1) means what its flat formula means, as ``hltl compare`` says it
+    (``(spec, Equivalence)``, for ``equivalence.flat_words``), within the flat side's limits."""
+    from hltl.planner.reasoning import Limits as Budget
+    from hltl.planner.reasoning.equivalence import against_flattening
+
+    budget = Budget(seconds=limits.flat_seconds, max_states=limits.flat_states, cancel=cancel)
+    return spec, against_flattening(spec, limits=budget)
 
 
 # --- reasoning: warnings and example runs (planner.reasoning) ---------------------------

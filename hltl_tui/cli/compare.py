@@ -2,7 +2,9 @@
 
 Length and automaton size of the hierarchical spec (summed over its formulas)
 against its flattened standard formula, with build times.  A flat automaton
-over the limit shows as "> N states" with the time spent.
+over the limit shows as "> N states" with the time spent.  Then whether the two mean the
+same (the spec as `hltl eval` reads it, the flat formula on whole traces), in `hltl
+equiv`'s words, with a witness when not; the editor's flat comparison says the same.
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ from hltl.tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_j
 SUMMARY = "hierarchical spec vs its flattened standard formula (Table 2)"
 DETAILS = ("Compare formula length, automaton size (states/transitions, rejecting sink "
            "left out) and build time of a hierarchical spec, summed over its formulas, with those of "
-           "its flattened standard formula.")
+           "its flattened standard formula; then say whether they mean the same (the spec as `hltl "
+           "eval` reads it, Alg. 1; the flat formula on whole traces), as `hltl equiv` says it.")
 
 
 def arguments(parser) -> None:
@@ -23,14 +26,21 @@ def arguments(parser) -> None:
                         help="stop the flat automaton above N states (default 100000)")
     parser.add_argument("--timeout", type=positive_seconds, default=120.0, metavar="S",
                         help="stop the flat automaton after S seconds (default 120)")
+    parser.add_argument("--meaning-timeout", type=positive_seconds, default=10.0, metavar="S",
+                        help="stop deciding whether the two mean the same after S seconds (default 10)")
     parser.add_argument("--json", action="store_true", help="print the figures as JSON")
 
 
 def run(args) -> int:
     from hltl.planner.automata.sizes import compare
+    from hltl.planner.reasoning.equivalence import FLAT_LABELS, against_flattening, flat_words
+    from hltl.planner.reasoning.limits import Limits
+    from hltl.tui.cli.equiv import print_verdict, verdict_data
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
     found = compare(spec, max_states=args.max_states, timeout=args.timeout, cold=True)
+    meaning = against_flattening(spec, limits=Limits(seconds=args.meaning_timeout, max_states=args.max_states))
+    reading, _ = flat_words(spec, meaning)
     hier, std = found.hierarchical, found.standard
     row = {
         "file": args.file,
@@ -41,9 +51,10 @@ def run(args) -> int:
         "flat_exact": found.flat_exact,
     }
     if args.json:
-        print_json(row)
+        print_json({**row, "meaning": {"reading": reading, **verdict_data(meaning, ("spec", "flat"))}})
     else:
         _print(row, std, found.notes)
+        print_verdict(reading, *FLAT_LABELS, meaning, None)
     return EXIT_OK
 
 

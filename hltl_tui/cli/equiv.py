@@ -62,17 +62,18 @@ def run(args) -> int:
     found = equivalence(a, b, world=world, limits=limits_of(args))
     reading = reading_words((label_a, a), (label_b, b))
     if args.json:
-        print_json({"reading": reading, **_as_data(found)})
+        print_json({"reading": reading, **verdict_data(found)})
     else:
-        _print(reading, label_a, label_b, found, world)
+        print_verdict(reading, label_a, label_b, found, world)
     if found.equivalent is None:
         return EXIT_NONE
     return EXIT_OK if found.equivalent else EXIT_DIFFERENT
 
 
-def _as_data(found) -> dict:
+def verdict_data(found, sides: tuple[str, str] = ("first", "second")) -> dict:
+    """The verdict as JSON; ``satisfied_by`` names the side as ``sides`` say."""
     data = {"equivalent": found.equivalent, "witness": trace_data(found.witness),
-            "satisfied_by": found.satisfied_by}
+            "satisfied_by": dict(zip(("first", "second"), sides)).get(found.satisfied_by)}
     if found.witness is not None:
         data["shortest"] = found.shortest
     if found.equivalent is None:
@@ -113,7 +114,9 @@ def _operand(kind: str, value: str, world, specs: dict, flattened: bool):
     return f"{value} (flattened)", WholeTrace(flatten(specs[value]).formula)
 
 
-def _print(reading: str, label_a: str, label_b: str, found, world) -> None:
+def print_verdict(reading: str, label_a: str, label_b: str, found, world) -> None:
+    """How each side is read, the verdict and its witness, as ``hltl equiv`` (and ``hltl
+    compare``, for a spec against its flat formula) prints them."""
     from rich.console import Console
     from rich.markup import escape
 

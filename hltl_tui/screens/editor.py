@@ -71,11 +71,11 @@ class SizesReady(Message):
 
 
 class ComparisonReady(Message):
-    """The flat comparison for the text of ``generation``."""
+    """The flat comparison for the text of ``generation``: the figures, and what the two mean."""
 
-    def __init__(self, generation: int, comparison):
+    def __init__(self, generation: int, comparison, meaning=None):
         super().__init__()
-        self.generation, self.comparison = generation, comparison
+        self.generation, self.comparison, self.meaning = generation, comparison, meaning
 
 
 class AutomatonReady(Message):
@@ -340,7 +340,8 @@ class EditorScreen(MeaningAids, Screen):
                 self.post_message(SizesReady(generation, measured))
                 self.reason(checked, text, generation, cancelled, row)
                 comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
-                self.post_message(ComparisonReady(generation, comparison))
+                meaning = live.flat_meaning(analysis.spec, limits, cancelled)
+                self.post_message(ComparisonReady(generation, comparison, meaning))
         except (Cancelled, Stopped, AutomatonTooLarge):
             return  # a newer text replaced this one
 
@@ -386,7 +387,7 @@ class EditorScreen(MeaningAids, Screen):
     def on_comparison_ready(self, message: ComparisonReady) -> None:
         if message.generation != self.generation:
             return
-        self.query_one(ComparisonPanel).show(message.comparison)
+        self.query_one(ComparisonPanel).show(message.comparison, message.meaning)
         self._status(live.comparison_status(message.comparison))
 
     def on_screen_resume(self) -> None:

@@ -72,13 +72,15 @@ class SizesTable(DataTable):
 class ComparisonPanel(Static, can_focus=True):
     """Table 2's comparison for the text on screen; it takes the focus so it can be maximised."""
 
-    def show(self, comparison) -> None:
-        self.update(comparison_table(comparison))
+    def show(self, comparison, meaning=None) -> None:
+        self.update(comparison_table(comparison, meaning))
         self.set_class(False, "-stale")
 
 
-def comparison_table(found):
-    """Table 2's columns for this spec, with a word on what the flat side means."""
+def comparison_table(found, meaning=None):
+    """Table 2's columns for this spec, with a word on what the flat side means, and (given
+    ``meaning``, ``live.flat_meaning``'s answer) whether the two mean the same, as ``hltl
+    compare`` says it."""
     from rich.console import Group
     from rich.table import Table
     from rich.text import Text
@@ -106,4 +108,10 @@ def comparison_table(found):
         notes.append(Text("≥ and > are lower bounds: a build stopped at a live limit (a time limit stops at a "
                           "count that depends on the machine's load); ctrl+r builds again with long limits",
                           style="dim"))
+    if meaning is not None:
+        from hltl.planner.reasoning.equivalence import FLAT_LABELS, flat_words
+        from hltl.tui import run_view
+
+        spec, verdict = meaning
+        notes.append(run_view.change_view(verdict, flat_words(spec, verdict)[0], *FLAT_LABELS, None))
     return Group(table, *notes, Text("flat: " + flat_text, style="dim"))

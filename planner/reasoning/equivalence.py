@@ -27,7 +27,7 @@ from hltl.planner.reasoning.meaning import Meaning, WholeTrace, meaning_of
 from hltl.planner.reasoning.traces import Part, any_trace, shortest_trace
 from hltl.planner.world import World
 
-__all__ = ["Equivalence", "equivalence"]
+__all__ = ["Equivalence", "equivalence", "against_flattening", "FLAT_LABELS", "flat_words"]
 
 
 @dataclass(frozen=True)
@@ -134,3 +134,25 @@ def verdict_words(found: Equivalence, first: str, second: str, world_name: str |
     accepted, rejected = (first, second) if found.satisfied_by == "first" else (second, first)
     which = "this trace" if found.shortest else "this trace (found greedily, maybe not the shortest)"
     return f"not equivalent: {which} satisfies {accepted} but not {rejected}"
+
+
+# --- a spec against its flat formula: hltl compare and the editor's flat comparison panel ---
+
+FLAT_LABELS = ("the spec", "its flat formula")
+
+
+def against_flattening(spec: Spec, *, world: World | None = None, limits: Limits = Limits()) -> Equivalence:
+    """Whether ``spec`` (Alg. 1) means what its flattening means on whole traces: the verdict
+    ``hltl compare`` and the editor's flat comparison print beside the figures (first: the spec)."""
+    from hltl.grammar.flatten import flatten
+
+    return equivalence(spec, WholeTrace(flatten(spec).formula), world=world, limits=limits)
+
+
+def flat_words(spec: Spec, found: Equivalence, world_name: str | None = None) -> tuple[str, str]:
+    """(how each side is read, the verdict): ``hltl equiv``'s words with :data:`FLAT_LABELS`."""
+    from hltl.grammar.flatten import flatten
+
+    first, second = FLAT_LABELS
+    reading = reading_words((first, spec), (second, flatten(spec).formula))
+    return reading, verdict_words(found, first, second, world_name)

@@ -100,6 +100,27 @@ def test_comparison_panel_matches_the_compare_command():
     assert found.standard.sizes.states == 20
 
 
+def test_comparison_panel_says_what_hltl_compare_says_of_the_meaning(capsys):
+    """Must show: the flat comparison panel and `hltl compare` say the same thing in the same words."""
+    from rich.console import Console
+
+    from hltl.grammar import load_spec
+    from hltl.tui import live
+    from hltl.tui.cli import main
+    from hltl.tui.widgets.insight import comparison_table
+
+    spec = load_spec(SCENARIO1.read_text(), str(SCENARIO1))
+    console = Console(width=400, record=True)
+    console.print(comparison_table(live.compare_flat(spec), live.flat_meaning(spec)))
+    panel = console.export_text()
+    assert main(["compare", str(SCENARIO1)]) == 0
+    said = capsys.readouterr().out.splitlines()
+    reading = next(line for line in said if line.startswith("reading the spec as"))
+    verdict = next(line for line in said if line.startswith("not equivalent:"))
+    assert reading in panel and verdict.split(" (")[0] in panel
+    assert verdict.startswith("not equivalent: this trace satisfies the spec but not its flat formula")
+
+
 def test_live_limits_bound_both_sides_of_a_huge_flat_spec():
     from hltl.grammar import load_spec
     from hltl.tui import live
