@@ -7,7 +7,9 @@ Prints a valid .hltl file whose comment header gives the automaton sizes before 
 whether its flattening is equivalent to the input, and whether the proposal (read as `hltl
 eval` reads it, Alg. 1) means the same as the formula read as a spec file and as the formula
 on whole traces (yes, no or undecided, with a witness), and which safety constraints now end
-with a leaf.  Exit 0 whenever a
+with a leaf.  Where a safety constraint sits in some leaves only, a second proposal follows
+as comments (JSON ``binding``): every leaf keeps every safety constraint, so it binds until
+the root completes.  Exit 0 whenever a
 proposal is printed.
 """
 
@@ -79,6 +81,13 @@ def with_directive(text: str, directive: str | None) -> str:
 
 
 def _as_data(found) -> dict:
+    data = _proposal_data(found)
+    if found.binding is not None:
+        data["binding"] = _proposal_data(found.binding)
+    return data
+
+
+def _proposal_data(found) -> dict:
     spec = found.spec
     return {
         "text": found.text,

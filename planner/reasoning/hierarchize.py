@@ -20,12 +20,17 @@ the whole trace.  A hierarchy is satisfied once its root completes, so a safety 
 put in a leaf binds only until that leaf completes; each such constraint is named.
 Automaton sizes before (the input's minimal DFA) and after (summed over the proposal's
 formulas) say what the hierarchy saves.
+
+Where a safety constraint sits in some leaves only, a second proposal follows, as comments
+under the first (so the output stays one file): the same hierarchy with every safety
+conjunct in every leaf, so it binds until the root completes, with the same three relations
+(what remains different: nothing binds after the root completes).
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from hltl.grammar import formula as f
 from hltl.grammar.flatten import flatten
@@ -58,6 +63,7 @@ class Proposal:
     bindings: tuple[str, ...] = ()  # each safety constraint that now ends with leaves
     notes: tuple[str, ...] = ()
     before_limit: str | None = None
+    binding: "Proposal | None" = None  # the second proposal: safety constraints in every leaf
     seconds: float = field(default=0.0, compare=False)
 
     @property
@@ -84,18 +90,54 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     shape = _Shape(formula, expand)
     spec, notes = _propose(shape, macros, world, limits)
     whole = expand(formula)
+    if world is not None:
+        notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
+    before, before_limit = _states([whole], limits)
+    first = _judged(spec, shape, whole, world, limits, source, (before, before_limit), tuple(notes))
+    binding = _binding_spec(shape, spec)
+    if binding is None:
+        return replace(first, seconds=time.perf_counter() - started)
+    second = _judged(binding, shape, whole, world, limits, source, (before, before_limit), tuple(notes) + (
+        "every leaf keeps the safety constraints, so each binds until the root completes "
+        "(Def. 1 allows no propositions in a composite); after the root completes nothing binds",))
+    text = first.text + "\n" + _commented(second.text)
+    return replace(first, text=text, binding=second, seconds=time.perf_counter() - started)
+
+
+def _judged(spec: Spec, shape: "_Shape", whole: f.Formula, world, limits: Limits, source: str,
+            before_sizes, notes: tuple[str, ...]) -> Proposal:
+    """``spec`` as a proposal for ``whole``: its sizes and its three relations to the input."""
     verdict = equivalence(flatten(spec).formula, whole, world=world, limits=limits)
     as_file = equivalence(spec, one_spec_file(whole), world=world, limits=limits)
     on_traces = equivalence(spec, WholeTrace(whole), world=world, limits=limits)
-    if world is not None:
-        notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
     bindings = _bindings(shape, spec)
-    before, before_limit = _states([whole], limits)
+    before, before_limit = before_sizes
     after, _ = _states([spec.formula(n) for n in spec.names], limits)
-    text = _text(spec, source, before, before_limit, after, (verdict, as_file, on_traces),
-                 bindings + tuple(notes))
-    return Proposal(spec, text, before, after, verdict, as_file, on_traces, bindings, tuple(notes),
-                    before_limit, time.perf_counter() - started)
+    text = _text(spec, source, before, before_limit, after, (verdict, as_file, on_traces), bindings + notes)
+    return Proposal(spec, text, before, after, verdict, as_file, on_traces, bindings, notes, before_limit)
+
+
+def _binding_spec(shape: "_Shape", spec: Spec) -> Spec | None:
+    """The proposal with every safety conjunct of the input in every leaf, or None when that
+    changes nothing (no safety conjunct, one leaf, or each already everywhere)."""
+    safety = [c for c, kind in zip(shape.written, shape.kind) if kind == "safety"]
+    if not safety or len(spec.leaves) < 2:
+        return None
+    definitions = []
+    for d in spec.definitions:
+        mine = f.conjuncts(d.formula)
+        missing = tuple(c for c in safety if c not in mine) if spec.is_leaf(d.name) else ()
+        definitions.append(replace(d, formula=f.conjoin(mine + missing)) if missing else d)
+    if all(a is b for a, b in zip(definitions, spec.definitions)):
+        return None
+    return Spec(tuple(definitions), spec.macros)
+
+
+def _commented(text: str) -> str:
+    """The second proposal as comments, so the output stays one valid file (the first)."""
+    lines = ["# --- a second proposal: the safety constraints bind as long as the hierarchy runs ---"]
+    lines += [line if line.startswith("#") else f"# {line}" if line else "#" for line in text.splitlines()]
+    return "\n".join(lines) + "\n"
 
 
 def _bindings(shape: "_Shape", spec: Spec) -> tuple[str, ...]:

@@ -101,3 +101,30 @@ def test_a_verdict_no_shows_the_witness():
     assert "# flattening equivalent to the input: no\n#   they differ on {a} (satisfied by the input only)" in text
     assert "# same as the formula read as a spec file (Alg. 1): yes\n" in text
     assert "# same as the formula on whole traces: no\n#   they differ on {b} (satisfied by the proposal only)" in text
+
+
+@pytest.mark.parametrize("name", ["flat1", "flat3"])
+def test_a_second_proposal_keeps_the_safety_constraints_binding_while_the_hierarchy_runs(name):
+    from hltl.grammar.semantics import holds
+    from hltl.planner.reasoning.meaning import spec_satisfied
+
+    flat, found = propose(name, limits=Limits(seconds=60))  # a loaded machine must not make it undecided
+    second = found.binding
+    assert found.as_spec_file.equivalent is False and second.as_spec_file.equivalent is True
+    assert second.verdict == "yes" and second.on_whole_traces.equivalent is False
+    witness = second.on_whole_traces.witness  # what remains: nothing binds once the root completes
+    assert spec_satisfied(second.spec, witness) and not holds(flat.formula(flat.root), witness)
+    safety = [c for c in f.conjuncts(flat.definition(flat.root).formula) if isinstance(flat.expand(c), f.Always)]
+    for leaf in second.spec.leaves:
+        assert set(safety) <= set(f.conjuncts(second.spec.definition(leaf).formula))
+    assert analyse(second.text, "second.hltl").ok
+    printed = analyse(found.text, "proposal.hltl").spec  # the second comes as comments: one file
+    assert {n: printed.formula(n) for n in printed.names} == {n: found.spec.formula(n) for n in found.spec.names}
+    assert "# --- a second proposal: the safety constraints bind as long as the hierarchy runs ---" in found.text
+    assert "# " + second.text.splitlines()[-1] in found.text.splitlines()
+
+
+def test_no_second_proposal_when_every_leaf_already_keeps_the_constraints():
+    found = hierarchize(parse_formula("F a & F b & G !c"))
+    assert found.binding is None and "second proposal" not in found.text
+    assert hierarchize(parse_formula("F a & F b")).binding is None
