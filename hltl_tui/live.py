@@ -174,13 +174,15 @@ REASONING_SECONDS = 5.0  # an equivalence or a hierarchy asked for from the pale
 
 def warnings(checked, text: str, cancel=None) -> tuple:
     """The semantic warnings of a text that checks, on its world, under lint's limits per check
-    (a check that does not finish is a warning of kind ``skipped`` that names the limit)."""
+    (a check that does not finish is a warning of kind ``skipped`` that names the limit), then
+    the information notes (``ends-with-leaf``, severity "note")."""
     from dataclasses import replace
 
-    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
+    from hltl.planner.reasoning.lint import LINT_LIMITS, lint, notes
 
     limits = replace(LINT_LIMITS, cancel=cancel)
-    return lint(checked.analysis.spec, world=checked.choice.world, limits=limits, source=text)
+    spec = checked.analysis.spec
+    return lint(spec, world=checked.choice.world, limits=limits, source=text) + notes(spec, text)
 
 
 def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,

@@ -17,7 +17,7 @@ from pathlib import Path
 from hltl.grammar.errors import Diagnostic
 from hltl.grammar.textfile import read_text
 from hltl.tui.cli.common import (EXIT_INPUT, EXIT_OK, EXIT_USAGE, positive_seconds, print_error, print_json,
-                                 print_warnings, vocabulary_of)
+                                 print_notes, print_warnings, vocabulary_of)
 
 
 SUMMARY = "validate .hltl spec files"
@@ -101,13 +101,17 @@ def _check_file(path: str, args, lint, show: bool) -> dict:
     analysis = checked.analysis
     if args.fix:
         return _fix_file(path, text, check, args, show)
+    from hltl.planner.reasoning.lint import notes
+
     warnings = lint(analysis.spec, text, checked.choice.world) if analysis.ok else ()
+    found_notes = notes(analysis.spec, text) if analysis.ok else ()
     if show and analysis.diagnostics:
         print_error(HltlError(analysis.diagnostics))
     elif show:
         _print_tree(path, analysis.spec, checked.choice)
         print_warnings(warnings)
-    return summary(path, analysis.spec, analysis.diagnostics, checked.choice, warnings)
+        print_notes(found_notes)
+    return summary(path, analysis.spec, analysis.diagnostics, checked.choice, warnings, found_notes)
 
 
 def _fix_file(path: str, text: str, check, args, show: bool) -> dict:
@@ -146,7 +150,7 @@ def unified_diff(path: str, before: str, after: str) -> str:
     return "".join(line if line.endswith("\n") else line + "\n" for line in lines)
 
 
-def summary(path: str, spec, diagnostics, choice=None, warnings=()) -> dict:
+def summary(path: str, spec, diagnostics, choice=None, warnings=(), notes=()) -> dict:
     """The ``--json`` record of one file (``world``: the name checked against, or null)."""
     from hltl.grammar import length
     from hltl.grammar.printer import to_ascii
@@ -171,6 +175,7 @@ def summary(path: str, spec, diagnostics, choice=None, warnings=()) -> dict:
         "errors": [d.as_dict() for d in diagnostics],
         "world": choice.world.name if choice is not None and choice.world is not None else None,
         "warnings": [w.as_dict() for w in warnings],
+        "notes": [n.as_dict() for n in notes],  # information (ends-with-leaf), not warnings
     }
 
 

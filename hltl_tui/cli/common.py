@@ -92,6 +92,11 @@ def print_warnings(warnings) -> None:
     _print_diagnostics(warnings, "bold yellow")
 
 
+def print_notes(notes) -> None:
+    """Information notes (lint's ``notes``) on stderr, dimmed: nothing to fix."""
+    _print_diagnostics(notes, "dim")
+
+
 def _print_diagnostics(diagnostics, style: str) -> None:
     from rich.console import Console
     from rich.markup import escape

@@ -8,12 +8,21 @@ gets the most basic kind that applies, in this order, and then no other:
 ``unsatisfiable-in-world``  none the world can produce (one robot's step: the regions of a
                             cell and one action allowed where the step starts);
 ``unreachable-by-team``     the world could, but it needs an action no robot group has;
-``valid``                   every trace satisfies it: it constrains nothing.
+``valid``                   every trace satisfies it: it constrains nothing;
+``completes-immediately``   a leaf satisfied by one letter where none of its propositions
+                            holds (one the world allows): it completes at the first instant
+                            where nothing it names happens (Alg. 1), so it enforces nothing.
 
 Otherwise each top-level conjunct may get one of
 
+``valid``                   the conjunct alone is satisfied by every trace;
 ``redundant-conjunct``      implied by the other conjuncts (they are named);
-``vacuous``                 an implication whose premise never holds (in the world).
+``vacuous``                 an implication whose premise never holds (in the world): ``a ->
+                            b``, and ``!a | b`` (``!(a & b) | F c``: premise ``a & b``).
+
+:func:`notes` are information, not warnings (the paper's scenarios do it on purpose):
+``ends-with-leaf``          a safety conjunct in a leaf with siblings binds only until that
+                            leaf completes, while its siblings go on.
 
 World kinds concern leaves: a non-leaf's propositions are its children.  Every check runs
 under its own :class:`~hltl.planner.reasoning.limits.Limits`; one that does not finish is
@@ -30,16 +39,18 @@ from collections.abc import Callable, Sequence
 from hltl.grammar import formula as f
 from hltl.grammar.errors import Diagnostic
 from hltl.grammar.printer import to_ascii
+from hltl.grammar.semantics import holds
 from hltl.grammar.spec import Spec
 from hltl.planner.reasoning.alphabet import physical_letters, team_letters
 from hltl.planner.reasoning.limits import Check, Limits, Undecided
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable
 from hltl.planner.world import World
 
-__all__ = ["lint", "KINDS", "LINT_LIMITS"]
+__all__ = ["lint", "notes", "KINDS", "NOTE_KINDS", "LINT_LIMITS"]
 
 KINDS = ("unsatisfiable", "unsatisfiable-in-world", "unreachable-by-team", "valid",
-         "redundant-conjunct", "vacuous", "skipped")
+         "completes-immediately", "redundant-conjunct", "vacuous", "skipped")
+NOTE_KINDS = ("ends-with-leaf",)
 # Per check.  `make run` lints every bundled spec: 0.3 s for all of them, the slowest (flat
 # 1∧2∧3, 13 conjuncts) 0.1 s; a check that needs a search to the end stops within a second.
 LINT_LIMITS = Limits(seconds=1.0, max_states=50_000)
@@ -113,7 +124,20 @@ class _SpecLint:
         if self.decide(f"'{name}' is valid", self._valid):
             self.warn("valid", f"every trace satisfies '{name}': it constrains nothing")
             return True
+        if self.spec.is_leaf(name) and self._completes_immediately():
+            where = "" if self.world is None else f" the world '{self.world.name}' allows"
+            self.warn("completes-immediately", f"'{name}' is satisfied by one instant{where} where none of "
+                      f"{_quoted(sorted(f.atoms(formula)))} holds: it completes at the first such instant "
+                      "(Alg. 1), so its constraints are never enforced")
+            return True
         return False
+
+    def _completes_immediately(self) -> bool:
+        """One letter naming none of the leaf's propositions (a world's, under a world) satisfies it."""
+        atoms = f.atoms(self.formula)
+        if self.world is not None and not any(not (letter & atoms) for letter in team_letters(self.world)):
+            return False
+        return holds(self.formula, [frozenset()])
 
     def _valid(self, check: Check) -> bool:
         return all(any_trace([Part(check.dfa(c), negated=True)], None, check) is None
@@ -140,15 +164,28 @@ class _SpecLint:
 
     # --- conjunct by conjunct ---------------------------------------------------------
     def _per_conjunct(self) -> None:
-        redundant = self._redundant() if len(self.conjuncts) > 1 else set()
+        valid = self._valid_conjuncts() if len(self.conjuncts) > 1 else set()
+        redundant = self._redundant(valid) if len(self.conjuncts) - len(valid) > 1 else set()
         for i, conjunct in enumerate(self.conjuncts):
-            if i not in redundant:
+            if i not in redundant | valid:
                 self._vacuous(i, conjunct)
 
-    def _redundant(self) -> set[int]:
-        """Conjuncts implied by the others still kept, last first (a repeat is the later one)."""
-        kept = list(range(len(self.conjuncts)))
-        for i in reversed(range(len(self.conjuncts))):
+    def _valid_conjuncts(self) -> set[int]:
+        """Conjuncts every trace satisfies, each a ``valid`` warning (not "implied by another")."""
+        found = set()
+        for i, conjunct in enumerate(self.conjuncts):
+            if self.decide(f"conjunct {i + 1} is valid",
+                           lambda c: any_trace([Part(c.dfa(conjunct), negated=True)], None, c) is None, i):
+                found.add(i)
+                self.warn("valid", f"conjunct {i + 1} '{to_ascii(self.written[i])}' is satisfied by every "
+                          "trace: it constrains nothing", i)
+        return found
+
+    def _redundant(self, valid: set[int]) -> set[int]:
+        """Conjuncts implied by the others still kept, last first (a repeat is the later one);
+        the ``valid`` ones are left out on both sides."""
+        kept = [i for i in range(len(self.conjuncts)) if i not in valid]
+        for i in reversed(list(kept)):
             others = [j for j in kept if j != i]
             if self.decide(f"conjunct {i + 1} is implied by the others",
                            lambda c: self._implied(others, i, c), i):
@@ -156,7 +193,7 @@ class _SpecLint:
                 self.warn("redundant-conjunct", f"conjunct {i + 1} '{to_ascii(self.written[i])}' is "
                           f"implied by {self._named(self._fewest(others, i))}; without it "
                           f"'{self.name}' means the same", i)
-        return set(range(len(self.conjuncts))) - set(kept)
+        return set(range(len(self.conjuncts))) - set(kept) - valid
 
     def _implied(self, others: Sequence[int], i: int, check: Check) -> bool:
         parts = [Part(check.dfa(self.conjuncts[j])) for j in others]
@@ -181,13 +218,52 @@ class _SpecLint:
     def _vacuous(self, i: int, conjunct: f.Formula) -> None:
         letters = None if self.world is None else team_letters(self.world)
         where = "" if self.world is None else f" in the world '{self.world.name}'"
-        for node in dict.fromkeys(n for n in f.subformulas(conjunct) if isinstance(n, f.Implies)):
-            premise = f.Eventually(node.left)
+        for node, premise in _implications(conjunct):
+            eventually = f.Eventually(premise)
             if not self.decide(f"the premise of '{to_ascii(node)}' can hold",
-                               lambda c: satisfiable(premise, letters, c), i):
-                self.warn("vacuous", f"the premise '{to_ascii(node.left)}' of '{to_ascii(node)}' never "
+                               lambda c: satisfiable(eventually, letters, c), i):
+                self.warn("vacuous", f"the premise '{to_ascii(premise)}' of '{to_ascii(node)}' never "
                           f"holds{where}: the implication is vacuously true", i)
                 return
+
+
+def _implications(formula: f.Formula):
+    """(node, premise) of every implication-shaped node: ``p -> q``, and ``!p | q`` (``!p1 |
+    !p2 | q``: premise ``p1 & p2``), each once."""
+    for node in dict.fromkeys(f.subformulas(formula)):
+        if isinstance(node, f.Implies):
+            yield node, node.left
+        elif isinstance(node, f.Or):
+            negated = [op.operand for op in node.operands if isinstance(op, f.Not)]
+            if negated and len(negated) < len(node.operands):
+                yield node, f.conjoin(tuple(negated))
+
+
+def notes(spec: Spec, source: str | None = None) -> tuple[Diagnostic, ...]:
+    """``ends-with-leaf`` notes (severity "note"): each safety conjunct (``G ...``) of a leaf
+    that has siblings, which binds only until that leaf completes while they go on (Alg. 1).
+
+    >>> from hltl.grammar import load_spec
+    >>> [(n.spec, n.kind, n.severity) for n in notes(load_spec("r = F a & F b\\na = F x & G !y\\nb = F y"))]
+    [('a', 'ends-with-leaf', 'note')]
+    """
+    lines = source.splitlines() if source else []
+    parents = {kid: name for name in spec.names for kid in spec.children(name)}
+    found = []
+    for leaf in spec.leaves:
+        siblings = [k for k in spec.children(parents[leaf]) if k != leaf] if leaf in parents else []
+        if not siblings:
+            continue
+        d = spec.definition(leaf)
+        for i, written in enumerate(f.conjuncts(d.formula)):
+            if isinstance(spec.expand(written), f.Always):
+                line, column = d.conjunct_position(i)
+                text = lines[line - 1] if 0 < line <= len(lines) else ""
+                found.append(Diagnostic(
+                    f"'{to_ascii(written)}' binds only until '{leaf}' completes (Alg. 1), not while "
+                    f"{_quoted(siblings)} go{'es' * (len(siblings) == 1)} on", spec.filename, line, column, text, severity="note",
+                    spec=leaf, kind="ends-with-leaf"))
+    return tuple(found)
 
 
 def _missing_actions(world: World) -> set[str]:

@@ -142,7 +142,8 @@ def test_semantic_warnings_are_listed_with_the_problems_and_underlined(tmp_path)
 
     drive(Launch(spec=str(path)), steps)
     said = seen["problems"]
-    assert "3:11: warning (redundant-conjunct):" in said and "4:1: warning (unsatisfiable):" in said
+    assert "3:11: warning (valid):" in said and "4:1: warning (unsatisfiable):" in said
+    assert "3:11: note: 'G (x | !x)' binds only until 'a' completes" in said  # information, not a warning
     assert "error" not in said
     assert {"G", "b"} <= seen["underlined"]  # the redundant conjunct, the unsatisfiable spec
 

@@ -28,8 +28,10 @@ def test_check_every_sample():
 def test_check_json_schema():
     result = hltl("check", "--json", "samples/specs/scenario3.hltl")
     report = json.loads(result.stdout)
-    assert set(report) == {"file", "ok", "root", "specs", "errors", "warnings", "world"}
+    assert set(report) == {"file", "ok", "root", "specs", "errors", "warnings", "notes", "world"}
     assert report["ok"] and report["root"] == "phi1_1" and report["errors"] == report["warnings"] == []
+    assert {n["kind"] for n in report["notes"]} == {"ends-with-leaf"}  # information: safety ends with a leaf
+    assert sorted(n["spec"] for n in report["notes"]) == ["phi2_2", "phi3_1", "phi3_2", "phi3_3"]
     assert report["world"] == "office"  # the file's @world line
     assert report["specs"]["phi2_1"] == {
         "level": 2, "leaf": False, "children": ["phi3_1", "phi3_2", "phi3_3"], "length": 5,

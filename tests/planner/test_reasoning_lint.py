@@ -13,7 +13,7 @@ from hltl.planner import bundled_world
 from hltl.planner.automata import clear_cache
 from hltl.planner.reasoning.limits import Cancelled, Limits
 from hltl.planner.reasoning.examples import example
-from hltl.planner.reasoning.lint import KINDS, LINT_LIMITS, lint
+from hltl.planner.reasoning.lint import KINDS, LINT_LIMITS, lint, notes
 from tests.planner.formulas import formulas
 from tests.planner.reasoning_fixtures import SPECS, lab_world, sample
 
@@ -36,6 +36,14 @@ def kinds(text: str, world=None, **options) -> list[tuple[str, str, int, int]]:
     ("s = G !a & F b\n  & G !a", None, [("s", "redundant-conjunct", 2, 5)]),  # the repeat, not both
     ("s = F (g & dispose) & G (carry -> !d2)", lab_world(), [("s", "vacuous", 1, 23)]),
     ("s = F (x & ((y & !y) -> z))", None, [("s", "vacuous", 1, 5)]),
+    # issue 21, section 2: a leaf that completes at once; every implication shape; a valid conjunct
+    ("r = F a & F guard\na = F x\nguard = G (y -> !z)", None, [("guard", "completes-immediately", 3, 1)]),
+    ("s = G (carry -> !public)", OFFICE, [("s", "completes-immediately", 1, 1)]),
+    ("s = F x & F (y & (!(b & !b) | z))", None, [("s", "vacuous", 1, 11)]),
+    ("s = F d5 & G (!(d5 & d7) | F camera)", OFFICE, [("s", "vacuous", 1, 12)]),
+    ("s = F d5 & (d5 & d7 -> F camera)", OFFICE, [("s", "vacuous", 1, 13)]),
+    ("s = F x & G (x | !x)", None, [("s", "valid", 1, 11)]),  # not "implied by conjunct 1"
+    ("s = F x & G (!(a & !a) | F c)", None, [("s", "valid", 1, 11)]),
 ])
 def test_every_kind_on_a_fixture(text, world, expected):
     assert kinds(text, world) == expected
@@ -75,7 +83,36 @@ def test_a_check_past_its_limit_is_skipped_and_says_which_limit():
 
 def test_kinds_are_the_issues_list():
     assert KINDS == ("unsatisfiable", "unsatisfiable-in-world", "unreachable-by-team", "valid",
-                     "redundant-conjunct", "vacuous", "skipped")
+                     "completes-immediately", "redundant-conjunct", "vacuous", "skipped")
+
+
+def test_a_leaf_that_needs_something_to_happen_does_not_complete_immediately():
+    assert kinds("r = F a & F b\na = F x & G (y -> !z)\nb = F y") == []
+    assert kinds("s = F a | G !b") == [("s", "completes-immediately", 1, 1)]  # {} satisfies G !b
+
+
+def test_a_safety_conjunct_in_a_leaf_with_siblings_gets_an_information_note():
+    text = "r = F a & F b\na = F x & G !y\nb = F y"
+    (note,) = notes(load_spec(text, "t.hltl"), text)
+    assert (note.severity, note.spec, note.kind, note.line, note.column) == ("note", "a", "ends-with-leaf", 2, 11)
+    assert note.message == "'G !y' binds only until 'a' completes (Alg. 1), not while 'b' goes on"
+    assert notes(load_spec("a = F x & G !y")) == () and kinds(text) == []  # a note, not a warning
+
+
+# Which bundled samples get the note (the paper's scenarios keep safety constraints in leaves)
+NOTED = {"scenario1": ["phi2_1"], "scenario1_seq": ["phi2_1"], "scenario2": ["phi2_1", "phi2_2", "phi2_3"],
+         "scenario2_seq": ["phi2_1", "phi2_2", "phi2_3"], "scenario3": ["phi2_2", "phi3_1", "phi3_2", "phi3_3"],
+         "scenario3_seq": ["phi2_2", "phi3_1", "phi3_2", "phi3_3"],
+         "scenario12": ["phi3_1", "phi3_3", "phi3_4", "phi3_5"],
+         "scenario13": ["phi3_1", "phi3_4", "phi4_1", "phi4_2", "phi4_3"],
+         "scenario23": ["phi3_1", "phi3_2", "phi3_3", "phi3_5", "phi4_1", "phi4_2", "phi4_3"],
+         **{name: ["phi3_1", "phi3_3", "phi3_4", "phi3_5", "phi3_7", "phi4_1", "phi4_2", "phi4_3"]
+            for name in ("scenario123", "scenario1or2and3", "scenario1or2or3")}}
+
+
+def test_the_bundled_scenarios_that_get_the_ends_with_leaf_note():
+    found = {p.stem: sorted({n.spec for n in notes(sample(p.stem))}) for p in sorted(SPECS.glob("*.hltl"))}
+    assert {name: specs for name, specs in found.items() if specs} == NOTED
 
 
 @pytest.mark.parametrize("name", [p.stem for p in sorted(SPECS.glob("*.hltl"))])
@@ -90,8 +127,10 @@ def test_no_bundled_sample_gets_a_warning(name):
 @settings(max_examples=150)
 @given(formulas(max_leaves=6))
 def test_the_spec_kinds_agree_with_examples(formula):
-    found = {w.kind for w in lint(Spec((Definition("s", formula, 1, 1),)))}
+    warnings = lint(Spec((Definition("s", formula, 1, 1),)))
+    found = {w.kind for w in warnings}
     assert ("unsatisfiable" in found) == (example(formula).reason == "unsatisfiable")
-    if "unsatisfiable" not in found:
-        assert ("valid" in found) == (example(formula, violating=True).reason == "valid")
+    if "unsatisfiable" not in found:  # the spec valid, not one conjunct of it
+        spec_valid = any(w.kind == "valid" and w.message.startswith("every trace") for w in warnings)
+        assert spec_valid == (example(formula, violating=True).reason == "valid")
     assert found <= set(KINDS) - {"unsatisfiable-in-world", "unreachable-by-team", "skipped"}
