@@ -239,6 +239,8 @@ class _Checker:
                 elif use.name in counted:
                     self.report(f"'{use.name}' appears more than once in '{st.name}'; "
                                 "each specification is used once", use.line, use.column)
+                elif use.name in parent_of and (cycle := _cycle_closed_by(st.name, use.name, parent_of)):
+                    self.report("cycle of specifications: " + " -> ".join(cycle), use.line, use.column)
                 elif use.name in parent_of:
                     other = parent_of[use.name]
                     self.report(f"'{use.name}' is already used by '{other.name}' (line {other.line}); "
@@ -249,6 +251,8 @@ class _Checker:
         self._check_cycles_and_root(definitions, parent_of)
 
     def _check_cycles_and_root(self, definitions, parent_of) -> None:
+        """Cycles of single parents, then the root (a use that closes a cycle through a second
+        parent was reported as that cycle where it occurs)."""
         reported: set[str] = set()
         for st in definitions:
             path, node = [st.name], st.name
@@ -354,3 +358,18 @@ def _defined_name(text: str) -> str | None:
 
     match = re.match(r"\s*(?:L[0-9]+\s*:)?\s*([A-Za-z_][A-Za-z0-9_]*)\s*:?=", text)
     return match.group(1) if match else None
+
+
+def _cycle_closed_by(user: str, used: str, parent_of: dict) -> list[str] | None:
+    """When ``user`` lies below ``used`` (through the parents seen so far), the cycle its use
+    of ``used`` closes, from ``used`` down and back (``a -> b -> a``); else None."""
+    path, node = [user], user
+    while node != used:
+        if node not in parent_of:
+            return None
+        node = parent_of[node].name
+        if node in path:
+            return None
+        path.append(node)
+    return list(reversed(path)) + [used]
+

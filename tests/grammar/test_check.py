@@ -55,9 +55,11 @@ def test_a_spec_used_twice_in_its_parent():
 
 def test_cycles():
     assert problems("a = F b\nb = F a\n") == [(1, 1, "cycle of specifications: a -> b -> a")]
-    # A cycle hanging below a root shows up as a second parent.
-    assert problems("r = F a\na = F b\nb = F a\n") == [
-        (3, 7, "'a' is already used by 'r' (line 1); each specification has exactly one parent")]
+    # A cycle hanging below a root is a cycle too, named where it closes (issue 21, section 4),
+    # not "a second parent"
+    assert problems("r = F a\na = F b\nb = F a\n") == [(3, 7, "cycle of specifications: a -> b -> a")]
+    assert problems("r = F a\na = F b\nb = F c\nc = F a & F b2\nb2 = F x\n") == [
+        (4, 7, "cycle of specifications: a -> b -> c -> a")]
 
 
 def test_self_use():
