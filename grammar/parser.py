@@ -1,7 +1,9 @@
 """Parsing formulas and statements with the lark grammar ``hltl.lark``.
 
-The grammar is loaded once (through package resources, so a wheel works like a
-checkout).  Lark's exceptions never leave this module: they become
+The grammar is loaded once (:mod:`hltl.grammar.lark_grammar`).  Its rules give
+an ``&`` or ``|`` chain as one node with every operand and a bracketed chain as
+an operand of its own, so the tree alone decides the formula's shape.  Lark's
+exceptions never leave this module: they become
 :class:`~hltl.grammar.errors.FormulaSyntaxError` with plain-word messages such as
 "expected a formula after '&'".
 """
@@ -9,17 +11,16 @@ checkout).  Lark's exceptions never leave this module: they become
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-from importlib import resources
 
-from lark import Lark, Token, Transformer, Tree, v_args
+from lark import Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from hltl.grammar import formula as f
 from hltl.grammar.errors import Diagnostic, FormulaSyntaxError
+from hltl.grammar.lark_grammar import lark_parser
 from hltl.grammar.operators import word_spellings
 
-__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence", "grammar_text", "lark_parser"]
+__all__ = ["parse_formula", "parse_statement", "Statement", "Occurrence"]
 
 
 @dataclass(frozen=True)
@@ -44,22 +45,6 @@ class Statement:
     level_column: int = 0
     uses: tuple[Occurrence, ...] = ()
     conjuncts: tuple[tuple[int, int], ...] = ()  # (line, column) of each of f.conjuncts(formula)
-
-
-def grammar_text() -> str:
-    return resources.files("hltl.grammar").joinpath("hltl.lark").read_text(encoding="utf-8")
-
-
-@lru_cache(maxsize=1)
-def lark_parser() -> Lark:
-    """The grammar's LALR parser, built once; its lexer is what the editor colours with."""
-    return Lark(
-        grammar_text(),
-        parser="lalr",
-        start=["start", "formula_only"],
-        propagate_positions=True,
-        maybe_placeholders=False,
-    )
 
 
 @v_args(inline=True)
@@ -118,37 +103,6 @@ class _ToFormula(Transformer):
         return x
 
 
-def _flatten_chains(tree: Tree) -> Tree:
-    """Merge left-nested ``and_``/``or_`` nodes that came from one unparenthesised chain."""
-    for kind in ("and_", "or_"):
-        for node in tree.iter_subtrees():
-            if node.data == kind and isinstance(node.children[0], Tree) and node.children[0].data == kind \
-                    and not _parenthesised(node.children[0]):
-                inner = node.children[0]
-                node.children = list(inner.children) + node.children[1:]
-    return tree
-
-
-def _parenthesised(node: Tree) -> bool:
-    return bool(getattr(node, "_paren", False))
-
-
-def _mark_parentheses(text: str, tree: Tree) -> None:
-    """Mark sub-trees whose source text is wrapped in parentheses."""
-    for node in tree.iter_subtrees():
-        if node.data in ("and_", "or_") and not node.meta.empty:
-            start, end = node.meta.start_pos, node.meta.end_pos
-            before = text[:start].rstrip()
-            after = text[end:].lstrip()
-            if before.endswith("(") and after.startswith(")"):
-                node._paren = True
-
-
-def _to_formula(text: str, tree: Tree) -> f.Formula:
-    _mark_parentheses(text, tree)
-    return _ToFormula().transform(_flatten_chains(tree))
-
-
 def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     """Parse one formula (no definition), e.g. ``"F a & G !b"``.
 
@@ -157,8 +111,7 @@ def parse_formula(text: str, *, filename: str = "<formula>") -> f.Formula:
     'p & (carry U d10)'
     """
     try:
-        tree = lark_parser().parse(text, start="formula_only")
-        return _to_formula(text, tree)
+        return _ToFormula().transform(lark_parser().parse(text, start="formula_only"))
     except UnexpectedInput as error:
         raise FormulaSyntaxError(_diagnostic(error, text, filename, first_line=1)) from None
     except RecursionError:
@@ -201,7 +154,7 @@ def _statement(text: str, filename: str, first_line: int) -> Statement:
         Occurrence(str(tok), tok.line + first_line - 1, tok.column)
         for tok in body.scan_values(lambda v: isinstance(v, Token) and v.type == "NAME")
     )
-    formula = _to_formula(text, body)
+    formula = _ToFormula().transform(body)
     conjuncts = tuple((line + first_line - 1, column) for line, column in _conjunct_positions(body))
     return Statement(kind, str(name_token), formula, name_token.line + first_line - 1,
                      name_token.column, level, level_column, uses, conjuncts)

@@ -1,7 +1,7 @@
 """The words a spec may use: a world's propositions and what each one is.
 
 The language does not know worlds; the planner does, and builds a
-:class:`Vocabulary` from one (``hltl.planner.vocabulary.vocabulary``).  Everything
+:class:`Vocabulary` from one (``hltl.planner.world_check.vocabulary``).  Everything
 that asks "is this a known proposition, and what is it?" -- the checker,
 completion, the English readings, ``hltl pattern`` -- asks a Vocabulary, so a
 proposition is decided once.
@@ -80,9 +80,6 @@ class Vocabulary:
     def detail(self, name: str) -> str:
         found = self._by_name.get(name)
         return found.detail if found else ""
-
-    def of_kind(self, kind: str) -> tuple[str, ...]:
-        return tuple(p.name for p in self.propositions if p.kind == kind)
 
     def unknown(self, names: Iterable[str]) -> tuple[str, ...]:
         """The names this world does not have, sorted."""

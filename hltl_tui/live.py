@@ -9,8 +9,8 @@ flattened standard formula under tight limits (:func:`compare_flat`, the
 slowest, last).  The screen runs them in a worker thread; everything here is
 immutable and UI-free, so tests call it directly.
 
-The reasoning steps run under ``hltl.planner.reasoning`` limits whose cancel hook is
-the worker's: typing stops the work nobody wants any more.
+Every step runs under a ``hltl.grammar.budget.Budget`` whose cancel hook is the worker's:
+typing stops the work nobody wants any more (it raises ``Stopped``).
 """
 
 from __future__ import annotations
@@ -18,7 +18,10 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-__all__ = ["Limits", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure", "compare_flat",
+from hltl.grammar.budget import Budget
+
+__all__ = ["LiveBudgets", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure",
+           "compare_flat",
            "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
            "comparison_status", "warnings", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
            "flat_formula", "flat_meaning", "REASONING_SECONDS"]
@@ -35,21 +38,22 @@ L2: task1 = F (d5 & X (carrybin U dispose))
 
 
 @dataclass(frozen=True)
-class Limits:
-    """How far a live build may go before it reports "> N states" instead of a size."""
+class LiveBudgets:
+    """How far the editor's builds may go before they report "> N states" instead of a size:
+    the budget of each formula's build and the flat formula's (each build gets its own
+    afresh, with the worker's cancel hook)."""
 
-    seconds_per_formula: float
-    flat_seconds: float
-    flat_states: int
-
-
-LIVE = Limits(seconds_per_formula=2.0, flat_seconds=3.0, flat_states=50_000)
-THOROUGH = Limits(seconds_per_formula=60.0, flat_seconds=120.0, flat_states=1_000_000)
+    per_formula: Budget
+    flat: Budget
 
 
-def worst_case_seconds(spec, limits: Limits) -> float:
+LIVE = LiveBudgets(per_formula=Budget(2.0), flat=Budget(3.0, 50_000))
+THOROUGH = LiveBudgets(per_formula=Budget(60.0), flat=Budget(120.0, 1_000_000))
+
+
+def worst_case_seconds(spec, limits: LiveBudgets) -> float:
     """How long building ``spec`` under ``limits`` can take at most (every formula, then the flat one)."""
-    return limits.seconds_per_formula * len(spec.names) + limits.flat_seconds
+    return limits.per_formula.seconds * len(spec.names) + limits.flat.seconds
 
 
 @dataclass(frozen=True)
@@ -87,12 +91,12 @@ def app_world(chosen: str | None, new_file: bool) -> str | None:
 
 
 def check(text: str, filename: str, world: str | None = None):
-    """``text`` checked against its ``@world``, else ``world`` (``hltl.planner.vocabulary.Checked``).
+    """``text`` checked against its ``@world``, else ``world`` (``hltl.planner.world_check.Checked``).
 
     The plan screen checks the text it is handed with the same call, so what the
     editor accepts can be planned, and the other way round.
     """
-    from hltl.planner.vocabulary import check_spec_text
+    from hltl.planner.world_check import check_spec_text
 
     return check_spec_text(text, filename, fallback=world)
 
@@ -119,7 +123,7 @@ _STOPPED: dict = {}  # (formula, seconds) -> the Build that stopped at that limi
 _STOPPED_KEPT = 64
 
 
-def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
+def measure(spec, limits: LiveBudgets = LIVE, cancel=None) -> Measured:
     """A Build per formula of ``spec``; a formula over its time limit shows how far it got.
 
     Finished automata are cached by the engine; a formula that ran out of time is
@@ -131,10 +135,10 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     builds = {}
     for name in spec.names:
         formula = spec.formula(name)
-        key = (formula, limits.seconds_per_formula)
+        key = (formula, limits.per_formula.seconds)
         found = _STOPPED.get(key)
         if found is None:
-            found = build(formula, timeout=limits.seconds_per_formula, cancel=cancel)
+            found = build(formula, limits.per_formula.again(cancel=cancel))
             if found.stopped:
                 if len(_STOPPED) >= _STOPPED_KEPT:
                     _STOPPED.pop(next(iter(_STOPPED)))
@@ -143,7 +147,7 @@ def measure(spec, limits: Limits = LIVE, cancel=None) -> Measured:
     return Measured(builds, time.perf_counter() - started)
 
 
-def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | None = None):
+def compare_flat(spec, limits: LiveBudgets = LIVE, cancel=None, measured: Measured | None = None):
     """The Table 2 comparison of ``spec`` with its flat formula, both sides within ``limits``.
 
     The hierarchical side is ``measured`` (the sizes just shown) or measured now.
@@ -151,18 +155,15 @@ def compare_flat(spec, limits: Limits = LIVE, cancel=None, measured: Measured | 
     from hltl.planner.automata.sizes import compare
 
     measured = measured or measure(spec, limits, cancel)
-    return compare(spec, max_states=limits.flat_states, timeout=limits.flat_seconds, cancel=cancel,
-                   builds=measured.builds)
+    return compare(spec, limits.flat.again(cancel=cancel), builds=measured.builds)
 
 
-def flat_meaning(spec, limits: Limits = LIVE, cancel=None):
+def flat_meaning(spec, limits: LiveBudgets = LIVE, cancel=None):
     """Whether ``spec`` (Alg. 1) means what its flat formula means, as ``hltl compare`` says it
-    (``(spec, Equivalence)``, for ``equivalence.flat_words``), within the flat side's limits."""
-    from hltl.planner.reasoning import Limits as Budget
+    (``(spec, Equivalence)``, for ``equivalence.flat_words``), within the flat side's budget."""
     from hltl.planner.reasoning.equivalence import against_flattening
 
-    budget = Budget(seconds=limits.flat_seconds, max_states=limits.flat_states, cancel=cancel)
-    return spec, against_flattening(spec, limits=budget)
+    return spec, against_flattening(spec, budget=limits.flat.again(cancel=cancel))
 
 
 # --- reasoning: warnings and example runs (planner.reasoning) ---------------------------
@@ -178,11 +179,11 @@ def warnings(checked, text: str, cancel=None) -> tuple:
     the information notes (``ends-with-leaf``, severity "note")."""
     from dataclasses import replace
 
-    from hltl.planner.reasoning.lint import LINT_LIMITS, lint, notes
+    from hltl.planner.reasoning.lint import LINT_BUDGET, lint, notes
 
-    limits = replace(LINT_LIMITS, cancel=cancel)
+    budget = replace(LINT_BUDGET, cancel=cancel)
     spec = checked.analysis.spec
-    return lint(spec, world=checked.choice.world, limits=limits, source=text) + notes(spec, text)
+    return lint(spec, world=checked.choice.world, budget=budget, source=text) + notes(spec, text)
 
 
 def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,
@@ -190,10 +191,10 @@ def example_of(spec, name: str, world=None, violating: bool = False, seconds: fl
     """An example run (``violating``: a counter-example) of the spec ``name``, as ``hltl
     example`` finds it: the shortest trace on which the hierarchy under ``name`` is satisfied
     as ``hltl eval`` says (``hltl.planner.reasoning.Example``)."""
-    from hltl.planner.reasoning import Limits as Budget, spec_example, subtree
+    from hltl.planner.reasoning import spec_example, subtree
 
-    limits = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
-    return spec_example(subtree(spec, name), violating=violating, world=world, limits=limits)
+    budget = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
+    return spec_example(subtree(spec, name), violating=violating, world=world, budget=budget)
 
 
 def examples(spec, first: str | None, world=None, cancel=None, seconds: float = EXAMPLES_SECONDS):

@@ -27,7 +27,7 @@ def read_study(path: str | None):
     """The checked study in ``path``, or the bundled paper study (None); HltlError says what is
     wrong.  How ``hltl study`` and the app's study screen both load a study."""
     from hltl.grammar.textfile import read_text
-    from hltl.studies.schema import bundled_study, load_study
+    from hltl.studies.study_file import bundled_study, load_study
 
     return bundled_study() if path is None else load_study(read_text(path), filename=path)
 
@@ -58,7 +58,7 @@ def operator_rows(study) -> list[tuple[str, str]]:
     the table an instructions page with ``operators: true`` shows, so the intro explains the
     symbols the items show."""
     from hltl.grammar.operators import by_spelling, operators
-    from hltl.grammar.parser import lark_parser
+    from hltl.grammar.lark_grammar import lark_parser
 
     used = set()
     for text in _formula_texts(study):

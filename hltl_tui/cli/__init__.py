@@ -4,7 +4,8 @@ Each subcommand lives in its own module of this package, exposing ``SUMMARY`` (i
 line in ``hltl --help``), ``DETAILS`` (its own help's description), ``arguments(parser)``
 and ``run(args)`` (a command group such as ``study`` sets a handler per subcommand
 instead); :func:`build_parser` makes the parsers.  A module imports what it needs
-(lark, networkx, pandas, textual...) inside its handler, so ``hltl check`` starts fast.
+(lark, networkx, pandas, textual...) inside its handler, so ``hltl --help`` and ``hltl check``
+start fast (tests/test_architecture.py checks that no textual is loaded).
 
 Exit codes: 0 success, 1 errors in the input, 2 usage errors.
 """
@@ -49,6 +50,23 @@ def _usage(parser: argparse.ArgumentParser):
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``hltl ARGV`` and return its exit code, a usage error's 2 included: argparse's
+    ``SystemExit`` stops here, so a caller in the same process (a test, a notebook) gets a number."""
+    try:
+        return _run(argv)
+    except SystemExit as stop:
+        return _exit_code(stop)
+
+
+def _exit_code(stop: SystemExit) -> int:
+    """The exit code ``sys.exit`` would give: None is 0, a message is printed and is 1."""
+    if stop.code is None or isinstance(stop.code, int):
+        return stop.code or 0
+    print(stop.code, file=sys.stderr)
+    return 1
+
+
+def _run(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "handler", None):

@@ -9,7 +9,6 @@ equiv`'s words, with a witness when not; the editor's flat comparison says the s
 
 from __future__ import annotations
 
-from hltl.grammar.check import load_spec_file
 from hltl.tui.cli.common import EXIT_OK, positive_int, positive_seconds, print_json
 
 
@@ -32,14 +31,15 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from hltl.grammar.check import load_spec_file
+    from hltl.grammar.budget import Budget
     from hltl.planner.automata.sizes import compare
     from hltl.planner.reasoning.equivalence import FLAT_LABELS, against_flattening, flat_words
-    from hltl.planner.reasoning.limits import Limits
     from hltl.tui.cli.equiv import print_verdict, verdict_data
 
     spec = load_spec_file(args.file)  # bad input raises HltlError; main() prints it and exits 1
-    found = compare(spec, max_states=args.max_states, timeout=args.timeout, cold=True)
-    meaning = against_flattening(spec, limits=Limits(seconds=args.meaning_timeout, max_states=args.max_states))
+    found = compare(spec, Budget(args.timeout, args.max_states), cold=True)
+    meaning = against_flattening(spec, budget=Budget(args.meaning_timeout, args.max_states))
     reading, _ = flat_words(spec, meaning)
     hier, std = found.hierarchical, found.standard
     row = {
@@ -68,7 +68,7 @@ def _sizes(b) -> dict:
 
 def _cell(sizes: dict) -> str:
     if sizes["states"] is None:
-        from hltl.planner.automata.limits import stopped_by
+        from hltl.planner.automata.construction import stopped_by
 
         return f"> {sizes['states_reached']} states ({stopped_by(sizes['stopped_by'])})"
     return f"{sizes['states']} / {sizes['transitions']} ({sizes['transitions_no_loops']})"

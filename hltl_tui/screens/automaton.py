@@ -19,10 +19,23 @@ class AutomatonDialog(ModalScreen[None]):
     """States and guarded edges of one DFA; ``d`` saves its DOT (next to the spec unless told).
 
     The drawing and the DOT text are made by the worker that built the automaton
-    (they read the engine's tables); ``dot`` is None when it is too big to offer.
+    (they read its decision diagrams); ``dot`` is None when it is too big to offer.
     """
 
     BINDINGS = [Binding("escape,enter", "dismiss", "Close"), Binding("d", "save_dot", "Save DOT")]
+    DEFAULT_CSS = """
+    AutomatonDialog #automaton-dialog {
+        width: 90%;
+        height: 85%;
+        border: thick $primary 60%;
+        background: $surface;
+        padding: 1 2;
+    }
+    AutomatonDialog #automaton-hint {
+        color: $text-muted;
+        margin-top: 1;
+    }
+    """
 
     def __init__(self, title: str, drawing, dot: str | None, dot_path: Path):
         super().__init__(classes="dialog")

@@ -1,4 +1,4 @@
-"""The editor's reasoning aids (issue 12): what the text means, answered from the automata.
+"""The editor's reasoning aids: what the text means, answered from the automata, not guessed from its syntax.
 
 - semantic warnings (``hltl.planner.reasoning.lint``) with the checker's problems, underlined;
 - the example run of the spec under the cursor as a timeline, F9 for its counter-example;
@@ -9,11 +9,14 @@
 Warnings and the examples come from the live worker (``EditorScreen._live``), between the
 sizes and the flat comparison, the spec under the cursor first; an example not reached
 within ``live.EXAMPLES_SECONDS`` is found on demand by a worker of its own.  Every check
-holds the engine (``engine_turn``) and runs under ``hltl.planner.reasoning`` limits whose cancel
-hook is its worker's: typing cancels the work of the older text (``stop_meaning``).
+runs under a ``hltl.grammar.budget.Budget`` whose cancel hook is its worker's: typing cancels
+the work of the older text (``stop_meaning``).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from rich.text import Text
 from textual import work
@@ -21,59 +24,80 @@ from textual.message import Message
 from textual.worker import get_current_worker
 
 from hltl.tui import live, run_view
-from hltl.tui.engine import Cancelled, engine_turn
 from hltl.tui.screens.message import PathDialog, report_error
 from hltl.tui.widgets.meaning import ChangePanel, RunPanel
 from hltl.tui.widgets.problems import ProblemsPanel
+
+if TYPE_CHECKING:
+    from hltl.grammar.check import Analysis
+    from hltl.planner.world_check import WorldChoice
+    from hltl.tui.spec_file import SpecFile
+    from hltl.tui.widgets.spec_text import SpecTextArea
+    from hltl.planner.reasoning.equivalence import Equivalence
+    from hltl.planner.reasoning.examples import Example
+    from hltl.planner.reasoning.hierarchize import Proposal
 
 __all__ = ["MeaningAids", "WarningsReady", "ExampleReady", "ExamplesDone", "MeaningCompared", "ProposalReady"]
 
 GROUPS = ("example", "meaning")  # the aids' own workers (the live worker's group is "live")
 
 
+@dataclass
 class WarningsReady(Message):
     """The semantic warnings of the text of ``generation``."""
 
-    def __init__(self, generation: int, warnings):
-        super().__init__()
-        self.generation, self.warnings = generation, warnings
+    generation: int
+    warnings: tuple  # of Diagnostic
 
 
+@dataclass
 class ExampleReady(Message):
     """An example run (``violating``: a counter-example) of spec ``name`` of the text of ``generation``."""
 
-    def __init__(self, generation: int, name: str, violating: bool, example):
-        super().__init__()
-        self.generation, self.name, self.violating, self.example = generation, name, violating, example
+    generation: int
+    name: str
+    violating: bool
+    example: Example | None  # None: there is none (or none was found in time)
 
 
+@dataclass
 class ExamplesDone(Message):
     """The live worker found what examples its budget allowed; the others come on demand."""
 
-    def __init__(self, generation: int):
-        super().__init__()
-        self.generation = generation
+    generation: int
 
 
+@dataclass
 class MeaningCompared(Message):
     """The equivalence of the text (``first``) with the saved version or a formula (``second``)."""
 
-    def __init__(self, found, reading: str, first: str, second: str, world_name: str | None):
-        super().__init__()
-        self.found, self.reading, self.first, self.second, self.world_name = found, reading, first, second, world_name
+    found: Equivalence
+    reading: str  # how each side is read (equivalence.reading_words)
+    first: str
+    second: str
+    world_name: str | None
 
 
+@dataclass
 class ProposalReady(Message):
     """A hierarchy proposed for the flat spec ``name`` of ``text``."""
 
-    def __init__(self, text: str, name: str, proposal):
-        super().__init__()
-        self.text, self.name, self.proposal = text, name, proposal
+    text: str
+    name: str
+    proposal: Proposal
 
 
 class MeaningAids:
-    """Mixed into ``EditorScreen``: needs its ``source``, ``analysis``, ``analysed_text``,
-    ``generation``, ``choice``, ``file`` and ``fallback_world``."""
+    """Mixed into ``EditorScreen`` (before its screen class); what it reads of the editor is
+    declared here, the editor defines it."""
+
+    source: SpecTextArea  # the text
+    analysis: Analysis | None  # the check on display, of ``analysed_text``
+    analysed_text: str | None
+    generation: int  # of the text on screen; answers about older texts are dropped
+    choice: WorldChoice | None  # the world the check used
+    file: SpecFile  # the file the text comes from (the saved version to compare with)
+    fallback_world: str | None  # the world for a text without an @world line
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
@@ -108,14 +132,14 @@ class MeaningAids:
             panel.set_class(True, "-stale")
 
     def meaning_worker_cancelled(self, group: str) -> None:
-        """An aid's worker was stopped (typing, or a plan that needed the engine): say so, ask again later."""
+        """An aid's worker was stopped (typing): say so, ask again later."""
         if group == "example":
             self._asked = self._run_shown = None  # asked again when the panel is drawn next
         elif group == "meaning" and self._comparing:
             self._comparing = False
             panel = self.query_one(ChangePanel)
-            panel.show(str(panel.border_title), Text("stopped before an answer (the text changed, or a plan "
-                                                     "needed the engine): ask again", style="dim"))
+            panel.show(str(panel.border_title), Text("stopped before an answer (the text changed): ask again",
+                                                     style="dim"))
 
     # --- warnings -------------------------------------------------------------------------
 
@@ -171,14 +195,13 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="example", exit_on_error=False)
     def _example_alone(self, generation: int, spec, name: str, violating: bool, world) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
+        from hltl.grammar.budget import Stopped
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
         try:
-            with engine_turn(cancelled):
-                found = live.example_of(spec, name, world, violating, cancel=cancelled)
-        except (Cancelled, Stopped):
+            found = live.example_of(spec, name, world, violating, cancel=cancelled)
+        except Stopped:
             return
         self.post_message(ExampleReady(generation, name, violating, found))
 
@@ -235,18 +258,16 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _compare(self, first, second, first_label: str, second_label: str) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
-        from hltl.planner.reasoning import Limits, equivalence
+        from hltl.grammar.budget import Budget, Stopped
+        from hltl.planner.reasoning import equivalence
         from hltl.planner.reasoning.equivalence import reading_words
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
         world = self.choice.world
-        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
         try:
-            with engine_turn(cancelled):
-                found = equivalence(first, second, world=world, limits=limits)
-        except (Cancelled, Stopped):
+            found = equivalence(first, second, world=world, budget=Budget(live.REASONING_SECONDS, cancel=cancelled))
+        except Stopped:
             return
         reading = reading_words((first_label, first), (second_label, second))
         self.post_message(MeaningCompared(found, reading, first_label, second_label,
@@ -274,18 +295,16 @@ class MeaningAids:
 
     @work(thread=True, exclusive=True, group="meaning", exit_on_error=False)
     def _hierarchize(self, text: str, spec, world) -> None:
-        from hltl.planner.reasoning import Cancelled as Stopped
-        from hltl.planner.reasoning import Limits
+        from hltl.grammar.budget import Budget, Stopped
         from hltl.planner.reasoning.hierarchize import hierarchize
 
         worker = get_current_worker()
         cancelled = lambda: worker.is_cancelled  # noqa: E731
-        limits = Limits(seconds=live.REASONING_SECONDS, cancel=cancelled)
+        budget = Budget(live.REASONING_SECONDS, cancel=cancelled)
         try:
-            with engine_turn(cancelled):
-                proposal = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, world=world,
-                                       limits=limits, source=self.file.name)
-        except (Cancelled, Stopped):
+            proposal = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, world=world,
+                                   budget=budget, source=self.file.name)
+        except Stopped:
             return
         self.post_message(ProposalReady(text, spec.root, proposal))
 
@@ -304,7 +323,7 @@ class MeaningAids:
         after = replace_definition(message.text, message.name, block)
         if after is None:
             return
-        self.replace_whole(after)
+        self.source.replace_whole(after)
         self.notify(f"{message.name} hierarchized: {len(proposal.spec.names)} specs; flattening equivalent to "
                     f"the input: {proposal.verdict}; same as the formula read as a spec file (Alg. 1): "
                     f"{yes_no(proposal.as_spec_file)}; same as the formula on whole traces: "

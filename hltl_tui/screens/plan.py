@@ -3,12 +3,13 @@
 The form on the left says what to plan (a bundled scenario, or the editor's spec
 on the launch world), the pane on the right shows the result the way ``hltl plan``
 prints it, plus one instant ``t`` that the user moves with the keys in
-``keymap.PLAN``.  The search runs in a thread worker holding the engine; it can be
-cancelled, reports progress to the status line and posts its result as a message.
+``keymap.PLAN``.  The search runs in a thread worker; it can be cancelled (the
+worker's cancel hook is the plan's budget's), reports progress to the status line
+and posts its result as a message.
 
-The engine is shared with the editor's background builds: a run first stops the
-editor's live checks, says so while it waits for the engine, and starts its clock
-(the planner's timeout) only once it holds it.  A cancelled run leaves the previous
+Plans build their automata in decision diagrams of their own (an ``automata.Manager``
+the screen holds), so the editor's background builds never hold a run up and a run
+never stops them; its clock (the planner's timeout) starts with it.  A cancelled run leaves the previous
 result on display.  What went wrong is kept in the result pane's panel; a dialog
 shows it too, but only while this screen is in front: a run that ends while the
 user is on another screen (the study, say) only leaves a brief notice there, and
@@ -18,25 +19,30 @@ no dialog follows when the user comes back (the panel has the message).
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.text import Text
 from textual import on, work
 from textual.app import ComposeResult
 from textual.containers import Horizontal
 from textual.message import Message
-from textual.screen import Screen
+from textual.reactive import var
 from textual.widgets import Button, Footer, Header, Input, Select, Static
 from textual.worker import Worker, WorkerState, get_current_worker
 
 from hltl.grammar.errors import HltlError
 from hltl.tui import durations
-from hltl.tui.engine import ENGINE, Cancelled, engine_turn
 from hltl.tui.keymap import PLAN, bindings
+from hltl.tui.screens.base import StudioScreen
 from hltl.tui.live import DEFAULT_WORLD
 from hltl.tui.plan_form import EDITOR_SPEC, PlanRequest, read_form, task_defaults
 from hltl.tui.screens.message import report_error
 from hltl.tui.widgets.plan_panels import PlanForm, ResultPane
+
+if TYPE_CHECKING:
+    from hltl.planner import PlanResult
 
 __all__ = ["PlanScreen"]
 
@@ -46,34 +52,38 @@ PLAY_STEP = 0.4           # seconds per instant while the plan plays
 
 # --- messages from the worker --------------------------------------------------------
 
+@dataclass
 class Planned(Message):
     """The planner's answer (solved, infeasible, timeout or cancelled) for run ``run``."""
 
-    def __init__(self, run: int, problem, result):
-        super().__init__()
-        self.run, self.problem, self.result = run, problem, result
+    run: int
+    problem: object  # the planned problem (None: cancelled before it was built)
+    result: PlanResult
 
 
-class EngineHeld(Message):
-    """Run ``run`` holds the engine since ``at`` (``time.monotonic``): its clock starts there."""
+@dataclass
+class RunStarted(Message):
+    """Run ``run`` started at ``at`` (``time.monotonic``): its clock starts there."""
 
-    def __init__(self, run: int, at: float):
-        super().__init__()
-        self.run, self.at = run, at
+    run: int
+    at: float
 
 
+@dataclass
 class Refused(Message):
     """The inputs of run ``run`` could not be planned: the error says where and why."""
 
-    def __init__(self, run: int, error: HltlError):
-        super().__init__()
-        self.run, self.error = run, error
+    run: int
+    error: HltlError
 
 
 # --- the screen ----------------------------------------------------------------------
 
-class PlanScreen(Screen):
+class PlanScreen(StudioScreen):
     BINDINGS = bindings(PLAN)
+    # The instant on display (tests and users read it in the instant table's title); its watcher
+    # draws the plan there, again too when a new plan starts at the same instant.
+    t = var(0, init=False, always_update=True)
 
     def __init__(self, launch):
         super().__init__()
@@ -83,11 +93,11 @@ class PlanScreen(Screen):
         self.spec_world: str | None = None  # the editor's world for a spec without an @world line
         self._run = 0                 # the newest run; older runs' messages are stale
         self._active: PlanRequest | None = None
-        self._started: float | None = None  # when the newest run got the engine (None: not yet)
+        self._started: float | None = None  # when the newest run started (None: not yet)
+        self._diagrams = None         # the plans' own decision diagrams (a Manager), made on the first run
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
         self._shown = None            # (problem, result) on display
         self._worker: Worker | None = None
-        self._t = 0
         self._defaults = None         # the chosen task's settings (Settings), once read
         self._shown_stem = "plan"     # a name for files saved from the result on display
         self._playing = False
@@ -155,7 +165,6 @@ class PlanScreen(Screen):
             return
         self._run += 1
         self._active, self._started, self._counts = request, None, (0, 0)
-        self._stop_live_checks()
         self.query_one("#plan-cancel", Button).disabled = False
         if self._shown is None:
             self.query_one("#plan-title", Static).update(f"Planning {request.describe()} …")
@@ -165,13 +174,6 @@ class PlanScreen(Screen):
         self.refresh_bindings()
         self._show_running()
         self._worker = self._plan(request, self._run)
-
-    def _stop_live_checks(self) -> None:
-        """Cancel the editor's live checks and reasoning aids so they let go of the engine soon
-        (they poll for it)."""
-        for worker in self.app.workers:
-            if worker.group in ("live", "example", "meaning"):
-                worker.cancel()
 
     @on(Button.Pressed, "#plan-run")
     @on(Input.Submitted)
@@ -204,29 +206,26 @@ class PlanScreen(Screen):
 
     @work(thread=True, exclusive=True, group="plan", exit_on_error=False)
     def _plan(self, request: PlanRequest, run: int) -> None:
-        """Build and solve the problem under the engine lock; post what came of it."""
-        from hltl.planner import PlanOptions, PlanResult, plan
+        """Build and solve the problem in the plans' own diagrams (the editor's builds never
+        hold it up); post what came of it."""
+        from hltl.planner import plan
+        from hltl.planner.automata import Manager
 
         worker = get_current_worker()
 
         def cancelled() -> bool:
             return worker.is_cancelled
 
-        started = time.perf_counter()
+        if self._diagrams is None:
+            self._diagrams = Manager()
+        self.post_message(RunStarted(run, time.monotonic()))
         try:
-            with engine_turn(cancelled):
-                self.post_message(EngineHeld(run, time.monotonic()))
-                try:
-                    problem, options = request.build()
-                except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
-                    self.post_message(Refused(run, error))
-                    return
-                result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled))
-        except Cancelled:
-            result = PlanResult("cancelled", None, request.objective, PlanOptions.omega, 0, 0,
-                                time.perf_counter() - started,
-                                message="cancelled while waiting for the engine")
-            problem = None
+            problem, options = request.build()
+        except HltlError as error:  # the spec or the team cannot be planned; anything else is a bug
+            self.post_message(Refused(run, error))
+            return
+        result = plan(problem, options, cancel=cancelled, progress=self._reporter(run, cancelled),
+                      diagrams=self._diagrams)
         self.post_message(Planned(run, problem, result))
 
     def _reporter(self, run: int, cancelled):
@@ -249,20 +248,16 @@ class PlanScreen(Screen):
             self._counts = (expanded, generated)
             self._show_running()
 
-    def on_engine_held(self, message: EngineHeld) -> None:
+    def on_run_started(self, message: RunStarted) -> None:
         if message.run == self._run and self._active is not None:
             self._started = message.at
             self._show_running()
 
     def _show_running(self) -> None:
-        """The status while a run is on: waiting for the engine, or its clock and progress."""
+        """The status while a run is on: its clock and progress."""
         if self._active is None:
             return
         run, cancels = self._active, f"{self._key('plan.cancel')} cancels"
-        if self._started is None and ENGINE.locked():  # held by someone else (or just now by this run)
-            self._status(f"waiting for the engine (another build is running)… · {run.describe()} · "
-                         f"{cancels}")
-            return
         expanded, generated = self._counts
         elapsed = 0.0 if self._started is None else time.monotonic() - self._started
         self._status(f"planning {run.describe()} · {durations.seconds(elapsed, 1)} of {run.timeout:g} s · {expanded:,} "
@@ -322,17 +317,16 @@ class PlanScreen(Screen):
 
     def _show(self, title: str, shown, problem: str | None) -> None:
         """A finished run: title, summary, the problem panel if any, map and timeline if a plan."""
-        self._shown, self._t = shown, 0
+        self._shown = shown
         self._pause()
-        result = None if shown is None else shown[1]
-        self.query_one(ResultPane).show(title, self._description, result, problem)
-        if result is not None and result.plan is not None:
-            self._draw_instant()
+        self.query_one(ResultPane).show(title, self._description, None if shown is None else shown[1], problem)
+        self.t = 0
         self.refresh_bindings()
 
-    def _draw_instant(self) -> None:
-        problem, result = self._shown
-        self.query_one(ResultPane).draw(problem, result.plan, self._t)
+    def watch_t(self, t: int) -> None:
+        if self._plan_shown() is not None:
+            problem, result = self._shown
+            self.query_one(ResultPane).draw(problem, result.plan, t)
 
     # --- the time scrubber ---------------------------------------------------------
 
@@ -354,18 +348,18 @@ class PlanScreen(Screen):
             # no instant named: the keys step on while paused, the instant table's title says t
             self._status(f"paused · {self._key('plan.play')} plays on from the instant shown")
             return
-        if self._t >= plan.horizon:
+        if self.t >= plan.horizon:
             self._go_to(0)
         self._playing = True
         self._player.resume()
-        self._status(f"playing from t = {self._t} · {self._key('plan.play')} pauses")
+        self._status(f"playing from t = {self.t} · {self._key('plan.play')} pauses")
 
     def _play_step(self) -> None:
         plan = self._plan_shown()
-        if plan is None or self._t >= plan.horizon:
+        if plan is None or self.t >= plan.horizon:
             self._pause()
             return
-        self._go_to(self._t + 1)
+        self._go_to(self.t + 1)
 
     def _pause(self) -> None:
         self._playing = False
@@ -389,7 +383,7 @@ class PlanScreen(Screen):
         form.display = not form.display
 
     def action_step(self, delta: int) -> None:
-        self._go_to(self._t + delta)
+        self._go_to(self.t + delta)
 
     def action_step_to(self, t: int) -> None:
         """Show instant ``t``; a negative ``t`` counts from the end, as in Python."""
@@ -401,16 +395,10 @@ class PlanScreen(Screen):
         """Show instant ``t``, held within the plan (stepping past either end stays there)."""
         plan = self._plan_shown()
         if plan is not None:
-            self._t = min(max(t, 0), plan.horizon)
-            self._draw_instant()
+            self.t = min(max(t, 0), plan.horizon)
 
     def _plan_shown(self):
         return None if self._shown is None else self._shown[1].plan
-
-    @property
-    def t(self) -> int:
-        """The instant on display (tests and users read it in the instant table's title)."""
-        return self._t
 
     # --- small helpers -------------------------------------------------------------
 

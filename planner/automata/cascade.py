@@ -12,29 +12,32 @@ emits, whatever follows.  So the cascade is a DFA too:
   has emitted (accepting, and it stays);
 * a transition reads the letter through the leaves' decision diagrams only (the parents
   read their children's emissions, which are a function of the leaves' successors): the
-  leaves' diagrams are combined with ``mtbdd.apply`` into one whose terminals are the
-  leaves' successor tuples, and ``mtbdd.map_leaves`` turns each tuple into the successor
+  leaves' diagrams are combined with ``Manager.apply`` into one whose terminals are the
+  leaves' successor tuples, and ``Manager.map_leaves`` turns each tuple into the successor
   cascade state, so the work scales with the atoms the leaves test, never with ``2^|AP|``;
 * a state whose root DFA can no longer accept is the rejecting sink at once.
 
 States are numbered as a breadth-first exploration reaches them, and the result is
 minimised like any product of the engine (``minimise``), so the figure is the size of the
 minimal DFA of the hierarchy's language over plain traces.
+
+The cascade is built in the manager of the specs' DFAs (one for all of them), under its
+lock like any construction there, and cached in that manager's memos.
 """
 
 from __future__ import annotations
 
-import gc
 from collections import OrderedDict
-from contextlib import contextmanager
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from hltl.grammar import formula as f
-from hltl.planner.automata import mtbdd
+from hltl.grammar.budget import Budget
+from hltl.planner.automata.compile import building
+from hltl.planner.automata.construction import Construction
 from hltl.planner.automata.dfa import DFA
-from hltl.planner.automata.limits import Budget
 from hltl.planner.automata.minimise import minimise
+from hltl.planner.automata.mtbdd import Manager
 from hltl.planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["Hierarchy", "HierarchyDFA", "hierarchy_dfa"]
@@ -68,8 +71,8 @@ class HierarchyDFA(DFA):
 
     __slots__ = ("hierarchy",)
 
-    def __init__(self, hierarchy: Hierarchy, raw: Raw):
-        super().__init__(hierarchy.dfas[hierarchy.root].formula, raw)
+    def __init__(self, hierarchy: Hierarchy, raw: Raw, diagrams: Manager):
+        super().__init__(hierarchy.dfas[hierarchy.root].formula, raw, diagrams)
         atoms = frozenset().union(*(hierarchy.dfas[name].atoms for name in hierarchy.order
                                     if not hierarchy.children.get(name)))
         object.__setattr__(self, "atoms", tuple(sorted(atoms)))
@@ -80,8 +83,6 @@ class HierarchyDFA(DFA):
         return f"<HierarchyDFA {self.num_states} states over {len(self.atoms)} atoms>"
 
 
-_CACHE: "OrderedDict[tuple, HierarchyDFA]" = OrderedDict()
-_SINK_DIAGRAM = mtbdd.leaf(SINK)
 _CACHE_SIZE = 64
 
 
@@ -89,7 +90,8 @@ def hierarchy_dfa(hierarchy: Hierarchy, budget: Budget | None = None) -> Hierarc
     """The minimal DFA accepting exactly the plain traces that satisfy ``hierarchy`` (Alg. 1).
 
     ``budget`` counts the cascade states explored and the minimisation's passes (it raises
-    ``AutomatonTooLarge`` at a limit).  Results are cached per tree and formulas.
+    ``hltl.grammar.budget.Stopped`` at a limit).  Results are cached per tree and formulas
+    in the manager of the specs' DFAs.
 
     >>> from hltl.grammar.parser import parse_formula
     >>> from hltl.planner.automata import ltlf_to_dfa
@@ -98,61 +100,51 @@ def hierarchy_dfa(hierarchy: Hierarchy, budget: Budget | None = None) -> Hierarc
     >>> h.accepts([{"x"}, {"y"}]), h.accepts([{"y"}, {"x"}])   # G !y binds until a completes
     (True, False)
     """
+    diagrams = _manager_of(hierarchy)
+    cache = diagrams.memo("hierarchies", OrderedDict)
     key = hierarchy.key()
-    found = _CACHE.get(key)
+    found = cache.get(key)
     if found is not None:
-        _CACHE.move_to_end(key)
         return found
     budget = budget or Budget()
-    with _engine_lock(), _no_gc():
-        mark = mtbdd.node_count()
-        try:
-            raw = minimise(_explore(hierarchy, budget), budget, drop_from=mark)
-        except BaseException:  # stopped at a limit: nothing is kept
-            mtbdd.keep_only(mark, [])
-            raise
-        found = HierarchyDFA(hierarchy, raw)
-    _CACHE[key] = found
-    if len(_CACHE) > _CACHE_SIZE:
-        _CACHE.popitem(last=False)
+    with building(diagrams, budget):
+        found = cache.get(key)  # built meanwhile by the construction waited for
+        if found is None:
+            work = Construction(diagrams, budget)
+            mark = diagrams.node_count()
+            try:
+                raw = minimise(_explore(hierarchy, work), work, drop_from=mark)
+            except BaseException:  # stopped at a limit: nothing is kept
+                diagrams.keep_only(mark, [])
+                raise
+            found = cache[key] = HierarchyDFA(hierarchy, raw, diagrams)
+            if len(cache) > _CACHE_SIZE:
+                cache.popitem(last=False)
     return found
 
 
-def _engine_lock():
-    """The engine's lock: diagram nodes are made by one construction at a time.  (The one
-    place this module reaches into ``compile``; an owner object for the tables replaces it.)"""
-    from hltl.planner.automata.compile import _LOCK
-
-    return _LOCK
-
-
-@contextmanager
-def _no_gc():
-    """Pause the cyclic collector while states are made (small tuples, no cycles), as the
-    engine's constructions do: collections over the growing heap cost half the time."""
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
+def _manager_of(hierarchy: Hierarchy) -> Manager:
+    """The one manager whose nodes every spec's DFA is made of (the cascade combines them)."""
+    managers = {id(dfa.diagrams): dfa.diagrams for dfa in hierarchy.dfas.values()}
+    if len(managers) != 1:
+        raise ValueError("a hierarchy's DFAs must all be built in one manager")
+    return next(iter(managers.values()))
 
 
-def _explore(hierarchy: Hierarchy, budget: Budget) -> Raw:
+def _explore(hierarchy: Hierarchy, work: Construction) -> Raw:
     """The root's machine, built bottom-up: each subtree minimised before its parent reads it."""
     machines: dict[str, Raw] = {}
     for name in hierarchy.order:
         kids = hierarchy.children.get(name, ())
         dfa = hierarchy.dfas[name]
         if not kids:
-            machines[name] = minimise(_leaf_machine(dfa), budget)
+            machines[name] = minimise(_leaf_machine(dfa), work)
         else:
             parts = [machines.pop(kid) for kid in kids]
-            machine = _node_machine(kids, parts, dfa, name == hierarchy.root, budget)
-            machines[name] = machine if name == hierarchy.root else minimise(machine, budget)
+            machine = _node_machine(kids, parts, dfa, name == hierarchy.root, work)
+            machines[name] = machine if name == hierarchy.root else minimise(machine, work)
     if hierarchy.root not in hierarchy.children or not hierarchy.children[hierarchy.root]:
-        return _accept_once(machines[hierarchy.root])  # a one-spec file
+        return _accept_once(machines[hierarchy.root], work.diagrams)  # a one-spec file
     return machines[hierarchy.root]
 
 
@@ -166,25 +158,27 @@ def _leaf_machine(dfa: DFA) -> Raw:
     return Raw(trans, [q in dfa.accepting for q in range(dfa.num_states)], dfa.initial)
 
 
-def _accept_once(machine: Raw) -> Raw:
+def _accept_once(machine: Raw, diagrams: Manager) -> Raw:
     """From a Moore machine, the DFA of "it completed at some instant": completing leads to DONE."""
     if machine.initial == SINK:
         return machine
     done = machine.size
     memo: dict = {}
     later = lambda s: done if s != SINK and machine.accepting[s] else s  # noqa: E731
-    trans = [mtbdd.map_leaves(d, later, memo) for d in machine.trans] + [mtbdd.leaf(done)]
+    trans = [diagrams.map_leaves(d, later, memo) for d in machine.trans] + [diagrams.leaf(done)]
     return Raw(trans, [False] * machine.size + [True], machine.initial)
 
 
-def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, root: bool, budget: Budget) -> Raw:
+def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, root: bool, work: Construction) -> Raw:
     """A parent over its children's machines: its letter at an instant is the set of children
     completing then.  As a Moore machine (``root`` False), or for the root the DFA that accepts
     once the parent has completed (``DONE``, absorbing)."""
     initial = tuple(part.initial for part in parts) + (dfa.initial,)
     if dfa.initial == SINK:
         return Raw([], [], SINK)
-    numbering = Numbering(initial, budget)
+    diagrams = work.diagrams
+    numbering = Numbering(initial, work)
+    sink = diagrams.leaf(SINK)
     successors: dict[int, _Successor] = {}  # per parent state: children's successors -> state
     fold_memo: dict = {}
     trans: list[int] = []
@@ -192,13 +186,13 @@ def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, root: boo
     while len(trans) < len(states):
         state = states[len(trans)]
         if state == DONE:
-            trans.append(mtbdd.leaf(numbering(DONE)))
+            trans.append(diagrams.leaf(numbering(DONE)))
             continue
         q = state[-1]
         successor = successors.get(q)
         if successor is None:
-            successor = successors[q] = _Successor(kids, parts, dfa, q, root, numbering)
-        trans.append(successor.diagram(tuple(_SINK_DIAGRAM if c == SINK else part.trans[c]
+            successor = successors[q] = _Successor(kids, parts, dfa, q, root, numbering, diagrams)
+        trans.append(successor.diagram(tuple(sink if c == SINK else part.trans[c]
                                              for part, c in zip(parts, state)), fold_memo))
     if root:
         return Raw(trans, [key == DONE for key in states])
@@ -212,21 +206,22 @@ def _append(values: tuple, value: int) -> tuple:
 class _Successor:
     """For one parent state, from the children's successors to the next state's number."""
 
-    __slots__ = ("kids", "parts", "dfa", "state", "root", "numbering", "memo")
+    __slots__ = ("kids", "parts", "dfa", "state", "root", "numbering", "diagrams", "memo")
 
-    def __init__(self, kids, parts, dfa: DFA, q: int, root: bool, numbering: Numbering):
+    def __init__(self, kids, parts, dfa: DFA, q: int, root: bool, numbering: Numbering, diagrams: Manager):
         self.kids, self.parts, self.dfa, self.root, self.numbering = kids, parts, dfa, root, numbering
+        self.diagrams = diagrams
         self.state = dfa.initial if q in dfa.accepting else q  # completed: it starts afresh
         self.memo: dict[int, int] = {}
 
     def diagram(self, nodes: tuple[int, ...], fold_memo: dict) -> int:
         """The transition diagram from the children's diagrams ``nodes``: combined with
-        ``mtbdd.apply`` into one whose terminals are the children's successors (``fold_memo``
+        ``Manager.apply`` into one whose terminals are the children's successors (``fold_memo``
         shared by every state), each terminal tuple then mapped by ``self``."""
-        combined = mtbdd.leaf(())
+        combined = self.diagrams.leaf(())
         for n in nodes:
-            combined = mtbdd.apply(_append, combined, n, fold_memo)
-        return mtbdd.map_leaves(combined, self, self.memo)
+            combined = self.diagrams.apply(_append, combined, n, fold_memo)
+        return self.diagrams.map_leaves(combined, self, self.memo)
 
     def __call__(self, children: tuple) -> int:
         letter = frozenset(kid for kid, part, s in zip(self.kids, self.parts, children)

@@ -20,9 +20,10 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.planner.reasoning.alphabet import Trace, team_letters, trace_key
 from hltl.grammar.spec import Spec
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.reasoning.meaning import Meaning, WholeTrace, meaning_of
 from hltl.planner.reasoning.traces import Part, any_trace, shortest_trace
 from hltl.planner.world import World
@@ -50,7 +51,7 @@ Operand = Meaning | f.Formula | Spec
 
 
 def equivalence(first: Operand, second: Operand, *, world: World | None = None,
-                limits: Limits = Limits()) -> Equivalence:
+                budget: Budget | None = None) -> Equivalence:
     """Whether ``first`` and ``second`` agree on every non-empty trace, with a witness if not.
 
     A formula is read on the whole trace, a spec as a hierarchy (``meaning.meaning_of``).
@@ -67,16 +68,17 @@ def equivalence(first: Operand, second: Operand, *, world: World | None = None,
     formulas = isinstance(first, WholeTrace) and isinstance(second, WholeTrace)
     if formulas and _same_conjuncts(first.formula, second.formula):
         return Equivalence(True, seconds=time.perf_counter() - started)
-    check = Check(limits)
+    budget = budget or default_budget()
     letters = None if world is None else team_letters(world)
     try:
-        a, b = first.dfa(check), second.dfa(check)
-        only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, check)
-        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, check)
-    except Undecided as stop:
-        found = _greedy_witness(first.formula, second.formula, letters, limits) if formulas else None
+        a, b = first.dfa(budget), second.dfa(budget)
+        only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, budget)
+        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, budget)
+    except Stopped as stop:
+        limit = limit_met(stop, budget)
+        found = _greedy_witness(first.formula, second.formula, letters, budget.again()) if formulas else None
         if found is None:
-            return Equivalence(None, limit=stop.limit, seconds=time.perf_counter() - started)
+            return Equivalence(None, limit=limit, seconds=time.perf_counter() - started)
         return _checked(first, second, Equivalence(False, *found, shortest=False,
                                                    seconds=time.perf_counter() - started))
     found = [(t, side) for t, side in ((only_first, "first"), (only_second, "second")) if t is not None]
@@ -99,19 +101,18 @@ def _same_conjuncts(first: f.Formula, second: f.Formula) -> bool:
     return frozenset(f.conjuncts(first)) == frozenset(f.conjuncts(second))
 
 
-def _greedy_witness(first: f.Formula, second: f.Formula, letters, limits: Limits):
+def _greedy_witness(first: f.Formula, second: f.Formula, letters, budget: Budget):
     """(trace, side) satisfying one formula and falsifying a conjunct of the other, or None."""
-    check = Check(limits)
     try:
         for this, other, side in ((first, second, "first"), (second, first, "second")):
             mine = f.conjuncts(this)
-            parts = [Part(check.dfa(c)) for c in mine]
+            parts = [Part(automaton(c, budget)) for c in mine]
             for conjunct in (c for c in f.conjuncts(other) if c not in mine):  # those cannot fail
-                trace = any_trace(parts + [Part(check.dfa(conjunct), negated=True)], letters, check)
+                trace = any_trace(parts + [Part(automaton(conjunct, budget), negated=True)], letters, budget)
                 if trace is not None:
                     return trace, side
-    except Undecided:
-        pass
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
     return None
 
 
@@ -141,12 +142,12 @@ def verdict_words(found: Equivalence, first: str, second: str, world_name: str |
 FLAT_LABELS = ("the spec", "its flat formula")
 
 
-def against_flattening(spec: Spec, *, world: World | None = None, limits: Limits = Limits()) -> Equivalence:
+def against_flattening(spec: Spec, *, world: World | None = None, budget: Budget | None = None) -> Equivalence:
     """Whether ``spec`` (Alg. 1) means what its flattening means on whole traces: the verdict
     ``hltl compare`` and the editor's flat comparison print beside the figures (first: the spec)."""
     from hltl.grammar.flatten import flatten
 
-    return equivalence(spec, WholeTrace(flatten(spec).formula), world=world, limits=limits)
+    return equivalence(spec, WholeTrace(flatten(spec).formula), world=world, budget=budget)
 
 
 def flat_words(spec: Spec, found: Equivalence, world_name: str | None = None) -> tuple[str, str]:

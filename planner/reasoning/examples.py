@@ -16,9 +16,10 @@ import time
 from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
-from hltl.planner.reasoning.alphabet import Letter, Trace, sorted_letters, team_letters, trace_key
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.spec import Spec
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.alphabet import Letter, Trace, sorted_letters, team_letters, trace_key
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.reasoning.meaning import Hierarchy, completions, spec_satisfied
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
 from hltl.planner.world import World
@@ -61,7 +62,7 @@ class Example:
 
 
 def example(formula: f.Formula, *, violating: bool = False, world: World | None = None,
-            limits: Limits = Limits()) -> Example:
+            budget: Budget | None = None) -> Example:
     """The shortest non-empty trace satisfying ``formula`` (``violating``: falsifying it).
 
     >>> from hltl.grammar.parser import parse_formula
@@ -72,21 +73,21 @@ def example(formula: f.Formula, *, violating: bool = False, world: World | None 
     'unsatisfiable'
     """
     started = time.perf_counter()
-    check = Check(limits)
+    budget = budget or default_budget()
     letters = None if world is None else team_letters(world)
     try:
-        found = _search(formula, violating, letters, check)
+        found = _search(formula, violating, letters, budget)
         if found is None:
-            return Example(None, None, _why_none(formula, violating, world, limits),
+            return Example(None, None, _why_none(formula, violating, world, budget),
                            seconds=time.perf_counter() - started)
-    except Undecided as stop:
-        return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
+    except Stopped as stop:
+        return Example(None, None, "undecided", limit_met(stop, budget), seconds=time.perf_counter() - started)
     trace, shortest = found
     return Example(not violating, trace, shortest=shortest, seconds=time.perf_counter() - started)
 
 
 def spec_example(spec: Spec, *, violating: bool = False, world: World | None = None,
-                 limits: Limits = Limits()) -> Example:
+                 budget: Budget | None = None) -> Example:
     """The shortest plain trace on which ``spec`` is satisfied as ``hltl eval`` says (Alg. 1:
     its root completes; ``violating``: it never does), decided on the hierarchy's automaton
     and checked by the semantics before it is returned.  ``steps`` say which specs complete
@@ -99,20 +100,21 @@ def spec_example(spec: Spec, *, violating: bool = False, world: World | None = N
     """
     started = time.perf_counter()
     meaning = Hierarchy(spec)
-    check = Check(limits)
+    budget = budget or default_budget()
     letters = None if world is None else team_letters(world)
     try:
-        trace = shortest_trace([Part(meaning.dfa(check), violating)], letters, check)
+        trace = shortest_trace([Part(meaning.dfa(budget), violating)], letters, budget)
         if trace is None:
-            reason = "valid" if violating else _why_none_of(meaning, world, limits)
+            reason = "valid" if violating else _why_none_of(meaning, world, budget)
             return Example(None, None, reason, seconds=time.perf_counter() - started)
         shortest = True
         if meaning.satisfied(trace) == violating:
             raise AssertionError(f"the hierarchy's automaton and `hltl eval` disagree on {trace!r}")
-    except Undecided as stop:
-        trace = _without_the_automaton(spec, violating, world, limits)
+    except Stopped as stop:
+        limit = limit_met(stop, budget)
+        trace = _without_the_automaton(spec, violating, world, budget.again())
         if trace is None:
-            return Example(None, None, "undecided", stop.limit, seconds=time.perf_counter() - started)
+            return Example(None, None, "undecided", limit, seconds=time.perf_counter() - started)
         shortest = False
     words = completions(spec, trace)
     steps = tuple(Step(None, letter, tuple(name for name in spec.post_order() if words[name][t]))
@@ -120,7 +122,7 @@ def spec_example(spec: Spec, *, violating: bool = False, world: World | None = N
     return Example(not violating, trace, steps=steps, shortest=shortest, seconds=time.perf_counter() - started)
 
 
-def _without_the_automaton(spec: Spec, violating: bool, world, limits: Limits) -> Trace | None:
+def _without_the_automaton(spec: Spec, violating: bool, world, budget: Budget) -> Trace | None:
     """When the hierarchy's automaton is out of reach, a trace found otherwise that `hltl eval`
     confirms, or None: a counter-example among one-letter traces; an example of a one-spec file
     greedily over its conjuncts; of a hierarchy, the letters of a run working one leaf per
@@ -133,51 +135,52 @@ def _without_the_automaton(spec: Spec, violating: bool, world, limits: Limits) -
             [frozenset(), frozenset(spec.atoms), *(frozenset({a}) for a in spec.atoms)])
         return next(((x,) for x in letters if not spec_satisfied(spec, (x,))), None)
     if spec.is_leaf(spec.root):
-        found = example(spec.formula(spec.root), world=world, limits=limits)
+        found = example(spec.formula(spec.root), world=world, budget=budget)
     else:
         try:
-            found = hierarchy_example(spec, world=world, limits=limits)
+            found = hierarchy_example(spec, world=world, budget=budget)
         except PlanningError:
             return None
     return found.trace if found.trace is not None and spec_satisfied(spec, found.trace) else None
 
 
-def _why_none_of(meaning: Hierarchy, world, limits: Limits) -> str:
+def _why_none_of(meaning: Hierarchy, world, budget: Budget) -> str:
     """No trace of the world's letters satisfies it: does any trace at all?"""
     if world is None:
         return "unsatisfiable"
-    check = Check(limits)
+    budget = budget.again()
     try:
-        anywhere = shortest_trace([Part(meaning.dfa(check))], None, check)
-    except Undecided:
+        anywhere = shortest_trace([Part(meaning.dfa(budget))], None, budget)
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
         return "unsatisfiable-in-world"
     return "unsatisfiable" if anywhere is None else "unsatisfiable-in-world"
 
 
-def _search(formula, violating: bool, letters, check: Check) -> tuple[Trace, bool] | None:
+def _search(formula, violating: bool, letters, budget: Budget) -> tuple[Trace, bool] | None:
     """(trace, shortest?) or None when there is none."""
     pieces = f.conjuncts(formula) if violating else _disjuncts(formula)
     if len(pieces) > 1:  # least over the pieces, each with its own small automaton
-        found = [t for t in (_least(piece, violating, letters, check) for piece in pieces) if t]
+        found = [t for t in (_least(piece, violating, letters, budget) for piece in pieces) if t]
         return (min(found, key=trace_key), True) if found else None
     try:
-        trace = _least(formula, violating, letters, check)
-    except Undecided:
-        if violating or len(f.conjuncts(formula)) < 2:
+        trace = _least(formula, violating, letters, budget)
+    except Stopped as stop:
+        if stop.cancelled or violating or len(f.conjuncts(formula)) < 2:
             raise
-        return _greedy(formula, letters, check)
+        return _greedy(formula, letters, budget)
     return None if trace is None else (trace, True)
 
 
-def _least(formula, violating: bool, letters, check: Check) -> Trace | None:
-    return shortest_trace([Part(check.dfa(formula), violating)], letters, check)
+def _least(formula, violating: bool, letters, budget: Budget) -> Trace | None:
+    return shortest_trace([Part(automaton(formula, budget), violating)], letters, budget)
 
 
-def _greedy(formula, letters, check: Check) -> tuple[Trace, bool] | None:
+def _greedy(formula, letters, budget: Budget) -> tuple[Trace, bool] | None:
     """Over the conjuncts' automata, with a fresh budget: the whole automaton met the limit."""
-    check = Check(check.limits)
-    parts = [Part(check.dfa(c)) for c in f.conjuncts(formula)]
-    trace = any_trace(parts, letters, check)
+    budget = budget.again()
+    parts = [Part(automaton(c, budget)) for c in f.conjuncts(formula)]
+    trace = any_trace(parts, letters, budget)
     return None if trace is None else (trace, False)
 
 
@@ -187,16 +190,17 @@ def _disjuncts(formula: f.Formula) -> tuple[f.Formula, ...]:
     return (formula,)
 
 
-def _why_none(formula, violating: bool, world, limits: Limits) -> str:
+def _why_none(formula, violating: bool, world, budget: Budget) -> str:
     """No trace over the letters searched: is it the formula, or the world's letters?
 
-    Undecided in general, it is at least unsatisfiable in the world.
+    undecided in general, it is at least unsatisfiable in the world.
     """
     if violating:
         return "valid"
     if world is None:
         return "unsatisfiable"
     try:
-        return "unsatisfiable-in-world" if satisfiable(formula, None, Check(limits)) else "unsatisfiable"
-    except Undecided:
+        return "unsatisfiable-in-world" if satisfiable(formula, None, budget.again()) else "unsatisfiable"
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
         return "unsatisfiable-in-world"

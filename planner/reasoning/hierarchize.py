@@ -33,12 +33,13 @@ import time
 from dataclasses import dataclass, field, replace
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.flatten import flatten
 from hltl.grammar.operators import word_spellings
 from hltl.grammar.printer import to_ascii
 from hltl.grammar.spec import Definition, Spec
 from hltl.planner.reasoning.equivalence import Equivalence, equivalence
-from hltl.planner.reasoning.limits import Check, Limits, Undecided
+from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
 from hltl.planner.reasoning.meaning import WholeTrace, one_spec_file
 from hltl.planner.world import World
 
@@ -77,7 +78,7 @@ def yes_no(found: Equivalence) -> str:
 
 
 def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), world: World | None = None,
-                limits: Limits = Limits(), source: str = "the input") -> Proposal:
+                budget: Budget | None = None, source: str = "the input") -> Proposal:
     """A hierarchical spec for ``formula`` (as written: macro references kept, ``macros`` given).
 
     >>> from hltl.grammar.parser import parse_formula
@@ -86,33 +87,35 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     ('mission', ('p_d1', 'p_d2'), 'yes')
     """
     started = time.perf_counter()
+    budget = budget or default_budget()  # each check below gets it afresh
     expand = Spec((), macros).expand
     shape = _Shape(formula, expand)
-    spec, notes = _propose(shape, macros, world, limits)
+    spec, notes = _propose(shape, macros, world, budget)
     whole = expand(formula)
     if world is not None:
         notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
-    before, before_limit = _states([whole], limits)
-    first = _judged(spec, shape, whole, world, limits, source, (before, before_limit), tuple(notes))
+    before, before_limit = _states([whole], budget.again())
+    first = _judged(spec, shape, whole, world, budget, source, (before, before_limit), tuple(notes))
     binding = _binding_spec(shape, spec)
     if binding is None:
         return replace(first, seconds=time.perf_counter() - started)
-    second = _judged(binding, shape, whole, world, limits, source, (before, before_limit), tuple(notes) + (
+    second = _judged(binding, shape, whole, world, budget, source, (before, before_limit), tuple(notes) + (
         "every leaf keeps the safety constraints, so each binds until the root completes "
         "(Def. 1 allows no propositions in a composite); after the root completes nothing binds",))
     text = first.text + "\n" + _commented(second.text)
     return replace(first, text=text, binding=second, seconds=time.perf_counter() - started)
 
 
-def _judged(spec: Spec, shape: "_Shape", whole: f.Formula, world, limits: Limits, source: str,
+def _judged(spec: Spec, shape: "_Shape", whole: f.Formula, world, budget: Budget, source: str,
             before_sizes, notes: tuple[str, ...]) -> Proposal:
-    """``spec`` as a proposal for ``whole``: its sizes and its three relations to the input."""
-    verdict = equivalence(flatten(spec).formula, whole, world=world, limits=limits)
-    as_file = equivalence(spec, one_spec_file(whole), world=world, limits=limits)
-    on_traces = equivalence(spec, WholeTrace(whole), world=world, limits=limits)
+    """``spec`` as a proposal for ``whole``: its sizes and its three relations to the input
+    (each decided under ``budget`` afresh)."""
+    verdict = equivalence(flatten(spec).formula, whole, world=world, budget=budget.again())
+    as_file = equivalence(spec, one_spec_file(whole), world=world, budget=budget.again())
+    on_traces = equivalence(spec, WholeTrace(whole), world=world, budget=budget.again())
     bindings = _bindings(shape, spec)
     before, before_limit = before_sizes
-    after, _ = _states([spec.formula(n) for n in spec.names], limits)
+    after, _ = _states([spec.formula(n) for n in spec.names], budget.again())
     text = _text(spec, source, before, before_limit, after, (verdict, as_file, on_traces), bindings + notes)
     return Proposal(spec, text, before, after, verdict, as_file, on_traces, bindings, notes, before_limit)
 
@@ -220,7 +223,7 @@ def _kind(conjunct: f.Formula) -> str:
     return "other"
 
 
-def _propose(shape: _Shape, macros, world, limits: Limits) -> tuple[Spec, list[str]]:
+def _propose(shape: _Shape, macros, world, budget: Budget) -> tuple[Spec, list[str]]:
     """The spec with the orderings as sequencing, if its flattening is equivalent; else merged."""
     notes: list[str] = []
     if shape.orderings:
@@ -231,7 +234,7 @@ def _propose(shape: _Shape, macros, world, limits: Limits) -> tuple[Spec, list[s
         else:
             candidate = _build(shape, macros, chains)
             checked = equivalence(flatten(candidate).formula,
-                                  f.conjoin(shape.expanded), world=world, limits=limits)
+                                  f.conjoin(shape.expanded), world=world, budget=budget.again())
             if checked.equivalent:
                 return candidate, notes
             notes.append(_why_not_sequenced(shape, checked))
@@ -350,13 +353,12 @@ class _Names:
         return candidate
 
 
-def _states(formulas, limits: Limits) -> tuple[int | None, str | None]:
+def _states(formulas, budget: Budget) -> tuple[int | None, str | None]:
     """Summed states of the formulas' minimal DFAs, or (None, the limit met)."""
-    check = Check(limits)
     try:
-        return sum(check.dfa(x).num_states for x in formulas), None
-    except Undecided as stop:
-        return None, stop.limit
+        return sum(automaton(x, budget).num_states for x in formulas), None
+    except Stopped as stop:
+        return None, limit_met(stop, budget)
 
 
 RELATIONS = ("flattening equivalent to the input",

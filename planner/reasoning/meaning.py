@@ -17,11 +17,12 @@ from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 from hltl.grammar import formula as f
+from hltl.grammar.budget import Budget
 from hltl.grammar.semantics import StateSpec, holds, output_words
 from hltl.grammar.spec import Definition, Spec
-from hltl.planner.automata import DFA, AutomatonTooLarge
+from hltl.planner.automata import DFA
 from hltl.planner.automata.cascade import hierarchy_dfa, spec_hierarchy
-from hltl.planner.reasoning.limits import Check
+from hltl.planner.reasoning.checking import PHASE, automaton
 
 __all__ = ["RULE", "Meaning", "Hierarchy", "WholeTrace", "meaning_of", "spec_satisfied",
            "one_spec_file", "completions"]
@@ -34,7 +35,8 @@ RULE = ("a spec file means what `hltl eval` says of it (Alg. 1: satisfied once i
 class Meaning:
     """A language of non-empty plain traces: an automaton to decide on, an evaluator to check."""
 
-    def dfa(self, check: Check) -> DFA:
+    def dfa(self, budget: Budget) -> DFA:
+        """Its automaton within what is left of ``budget`` (``Stopped`` at a limit)."""
         raise NotImplementedError
 
     def satisfied(self, trace: Sequence[Collection[str]]) -> bool:
@@ -52,8 +54,8 @@ class WholeTrace(Meaning):
 
     formula: f.Formula
 
-    def dfa(self, check: Check) -> DFA:
-        return check.dfa(self.formula)
+    def dfa(self, budget: Budget) -> DFA:
+        return automaton(self.formula, budget)
 
     def satisfied(self, trace) -> bool:
         return holds(self.formula, trace)
@@ -69,16 +71,14 @@ class Hierarchy(Meaning):
 
     spec: Spec
 
-    def dfa(self, check: Check) -> DFA:
+    def dfa(self, budget: Budget) -> DFA:
         spec = self.spec
         order = spec.post_order()
         shape = spec_hierarchy(order, {name: spec.children(name) for name in order},
-                               {name: spec.formula(name) for name in order}, check.dfa)
-        check.tick()
-        try:
-            return hierarchy_dfa(shape, check.budget)
-        except AutomatonTooLarge as error:
-            raise check._stopped(error) from None  # the one place a cascade meets the check's limits
+                               {name: spec.formula(name) for name in order},
+                               lambda formula: automaton(formula, budget))
+        budget.check(PHASE)
+        return hierarchy_dfa(shape, budget)
 
     def satisfied(self, trace) -> bool:
         return spec_satisfied(self.spec, trace)

@@ -6,7 +6,8 @@ import pytest
 
 from hltl.grammar import formula as f
 from hltl.grammar.operators import by_spelling, operators, spellings, word_spellings
-from hltl.grammar.parser import lark_parser, parse_formula
+from hltl.grammar.lark_grammar import lark_parser
+from hltl.grammar.parser import parse_formula
 
 SHAPES = {0: "{op}", 1: "{op} a", 2: "a {op} b"}
 
@@ -29,6 +30,11 @@ def test_spellings_keep_the_grammar_order_ascii_first():
     assert operators()["eventually"].spellings == ("F", "<>", "◇", "◊")
     assert operators()["eventually"].unicode == "◇"
     assert operators()["weak_next"].unicode == "N"  # no Unicode spelling: the ASCII one
+
+
+def test_chain_spellings_are_read_through_the_grammars_repetition_rule():
+    assert operators()["and_"].spellings == ("&", "&&", "∧")
+    assert operators()["or_"].spellings == ("|", "||", "∨")
 
 
 def test_word_spellings_are_the_operators_that_look_like_names():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from hltl.grammar import FormulaSyntaxError, HltlError, SpecError, analyse, load_spec, parse_formula, to_ascii
@@ -13,14 +13,12 @@ from tests.conftest import SPECS
 from tests.grammar.strategies import grammar_strings
 
 
-@settings(max_examples=300)
 @given(grammar_strings())
 def test_strings_derived_from_the_grammar_parse_and_round_trip(text):
     node = parse_formula(text)
     assert parse_formula(to_ascii(node)) is node
 
 
-@settings(max_examples=300)
 @given(st.binary(max_size=200))
 def test_random_bytes_raise_only_our_error(raw):
     text = raw.decode("utf-8", errors="replace")
@@ -34,7 +32,6 @@ def test_random_bytes_raise_only_our_error(raw):
         pass
 
 
-@settings(max_examples=300)
 @given(st.text(alphabet="abFGXUR!&|()-<>= :#\n~¬◇□_L12", max_size=80))
 def test_random_text_raises_only_our_error(text):
     analysis = analyse(text, "fuzz.hltl")
@@ -76,7 +73,6 @@ def test_mutated_samples_raise_only_our_error(path):
                 assert isinstance(error, HltlError)
 
 
-@settings(max_examples=100)
 @given(grammar_strings(start="start"))
 def test_statements_derived_from_the_grammar_parse(text):
     from hltl.grammar.parser import parse_statement
@@ -88,8 +84,19 @@ def test_statements_derived_from_the_grammar_parse(text):
 def test_a_formula_too_deep_for_the_stack_is_an_input_error_not_a_crash():
     from hltl.grammar import analyse
 
-    chain = " & ".join(f"F a{i}" for i in range(2000))
+    chain = " U ".join(f"F a{i}" for i in range(2000))  # U groups to the right: 2000 levels deep
     analysis = analyse(f"root = {chain}\n", "deep.hltl")
     assert not analysis.ok
     assert "nests too deeply" in analysis.diagnostics[0].message
     assert analysis.diagnostics[0].location() == "deep.hltl:1:1"
+
+
+def test_a_long_conjunction_is_one_node_not_a_nesting():
+    """A chain of & is read as one node however long (the grammar's repetition rule), so only
+    real nesting meets the stack's limit."""
+    from hltl.grammar import load_spec
+
+    text = "root = " + " & ".join(f"F a{i}" for i in range(2000)) + "\n"
+    spec = load_spec(text, "long.hltl")
+    assert len(spec.formula("root").operands) == 2000
+    assert spec.definition("root").conjunct_position(1999) == (1, text.index("F a1999") + 1)

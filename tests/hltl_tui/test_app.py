@@ -35,6 +35,29 @@ def test_modes_switch_by_key_and_ctrl_q_quits():
     assert app.return_code == 0
 
 
+def test_the_app_class_starts_without_arguments_as_textual_run_starts_it(tmp_path, monkeypatch):
+    """``textual run hltl.tui.studio:StudioApp`` makes ``StudioApp()``: a new file on the editor,
+    and every mode's screen answers the app's questions (keys it refuses, unsaved work) as a
+    StudioScreen."""
+    from hltl.tui.studio import StudioApp
+    from hltl.tui.screens.base import StudioScreen
+
+    monkeypatch.chdir(tmp_path)
+    seen = {}
+
+    async def steps(app, pilot):
+        seen["title"] = app.screen.sub_title
+        await pilot.press("f3", "f4", "f2")
+        seen["screens"] = dict(app.mode_screens)
+        seen["unsaved"] = app.unsaved_work()
+
+    app = run(StudioApp(), steps)
+    assert seen["title"] == "untitled.hltl"
+    assert set(seen["screens"]) == {"editor", "plan", "study"}
+    assert all(isinstance(screen, StudioScreen) for screen in seen["screens"].values())
+    assert seen["unsaved"] == []
+
+
 def test_launch_from_the_command_line():
     launch = parse_args(["x.hltl", "--world", "office", "--mode", "plan"])
     assert launch == Launch(spec="x.hltl", world="office", mode="plan")
@@ -63,11 +86,14 @@ def test_a_keys_file_remaps_a_binding(tmp_path):
 
 
 BROKEN_KEYS = [
-    ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "did you mean 'editor.save'"]),
+    ("editor.save: ctrl+w\neditor.sav: ctrl+e\n", ["keys.yaml:2:1", "unknown binding 'editor.sav' (did you mean "
+                                                "'editor.save'?)"]),
     ("editor.save: [ctrl+w\n", ["not valid YAML"]),
-    ("editor.save: 'ctrl w'\n", ["needs keys such as"]),
+    ("editor.save: 'ctrl w'\n", ['editor.save: must be keys such as', 'not "ctrl w"']),
     (None, ["keys.yaml: error: no such file"]),  # no file at all
-    ("editor.save: ctrl+zz\n", ["needs keys such as"]),
+    ("editor.save: ctrl+zz\n", ["must be keys such as"]),
+    ("editor.sav: ctrl+w\neditor.open: 7\n", ["keys.yaml:1:1: error: unknown binding 'editor.sav'",
+                                              "keys.yaml:2:14: error: editor.open: must be keys such as"]),
     ("editor.save: ctrl+w\neditor.save: ctrl+e\n", ["keys.yaml:2:1", "given twice"]),
     ("editor.save: &a [*a]\n", ["keys.yaml:1:", "cycle"]),
     ('l0: &l0 ["k", "k", "k", "k", "k", "k", "k", "k", "k", "k"]\n'
@@ -214,7 +240,7 @@ def test_study_answers_are_exported_as_csv_from_the_palette_as_the_cli_writes_th
 
 
 def test_the_editors_help_says_how_to_leave_the_text_and_those_keys_do_it(tmp_path):
-    """The ways out of the editor (Escape, shift+tab) were undocumented (issue 15, found 11)."""
+    """The ways out of the editor (Escape, shift+tab) are in its help, and they work: a key nobody can find is no way out."""
     spec = small_spec(tmp_path)
     found = {}
 

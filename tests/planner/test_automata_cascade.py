@@ -17,11 +17,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hltl.grammar import load_spec
+from hltl.grammar.budget import Budget
 from hltl.grammar.parser import parse_formula
 from hltl.planner.automata import ltlf_to_dfa
 from hltl.planner.automata.cascade import Hierarchy as Shape
 from hltl.planner.automata.cascade import hierarchy_dfa
-from hltl.planner.reasoning.limits import Check, Limits
 from hltl.planner.reasoning.meaning import Hierarchy, spec_satisfied
 from hltl.planner.reasoning.traces import Part, shortest_trace
 
@@ -30,7 +30,7 @@ SPECS = sorted((Path(__file__).resolve().parents[2] / "samples" / "specs").glob(
 BIG = {"flat12", "flat13", "flat23", "flat123", "scenario12", "scenario13", "scenario23", "scenario123",
        "scenario1or2and3", "scenario1or2or3"}
 FAST = [p for p in SPECS if p.stem not in BIG]
-LIMITS = Limits(seconds=600, max_states=2_000_000)
+BUDGET = Budget(seconds=600, max_states=2_000_000)
 
 
 def _spec(path: Path):
@@ -44,9 +44,9 @@ def _built(path: Path):
     """(spec, its cascade DFA, the shortest trace it accepts), once per file."""
     if path not in _BUILT:
         spec = _spec(path)
-        check = Check(LIMITS)
-        dfa = Hierarchy(spec).dfa(check)
-        _BUILT[path] = spec, dfa, shortest_trace([Part(dfa)], None, check)
+        budget = BUDGET.again()
+        dfa = Hierarchy(spec).dfa(budget)
+        _BUILT[path] = spec, dfa, shortest_trace([Part(dfa)], None, budget)
     return _BUILT[path]
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from hypothesis import given, settings
+from hypothesis import given
 
 from hltl.grammar import semantics
 from hltl.grammar.parser import parse_formula
@@ -23,7 +23,6 @@ def run_json(data: dict, word) -> bool:
     return state in data["accepting"]
 
 
-@settings(max_examples=100, deadline=None, derandomize=True)
 @given(formulas(atoms=("a", "b"), max_leaves=8))
 def test_json_is_complete_deterministic_and_equivalent(formula):
     dfa = ltlf_to_dfa(formula)
@@ -56,11 +55,10 @@ def test_dot_and_hoa_shapes():
 
 
 def test_engine_imports_no_ui():
-    import subprocess
-    import sys
+    from tests.cli import python
 
     code = ("import sys, pkgutil, importlib, hltl.planner.automata as pa\n"
             "for m in pkgutil.iter_modules(pa.__path__): importlib.import_module('hltl.planner.automata.' + m.name)\n"
             "print(sorted(n for n in sys.modules if n.split('.')[0] in ('rich', 'textual') or n.startswith('hltl.tui')))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = python("-c", code, check_rc=0)
     assert out.stdout.strip() == "[]"

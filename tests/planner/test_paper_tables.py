@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from hltl.planner import paper_tables as pt
+from hltl.planner.bench import paper_tables as pt
 from hltl.planner.planning import PlanOptions, plan
 from hltl.planner.problem import make_problem
 from hltl.planner.scenario import bundled_scenarios, load_scenario
@@ -153,9 +153,7 @@ def test_hltl_bench_paper_writes_the_table_as_json(capsys):
 def test_hltl_bench_paper_refuses_a_table_it_does_not_have(capsys):
     from hltl.tui.cli import main
 
-    with pytest.raises(SystemExit) as stop:
-        main(["bench", "paper", "--table", "tab:heur"])
-    assert stop.value.code == 2
+    assert main(["bench", "paper", "--table", "tab:heur"]) == 2
     assert "invalid choice: 'tab:heur'" in capsys.readouterr().err
 
 

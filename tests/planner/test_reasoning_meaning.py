@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import pytest
 
+from hltl.grammar.budget import Budget
 from hltl.grammar.flatten import flatten
 from hltl.grammar.parser import parse_formula
-from hltl.planner.reasoning import Limits, equivalence
+from hltl.planner.reasoning import equivalence
 from hltl.planner.reasoning.hierarchize import hierarchize
 from hltl.planner.reasoning.meaning import Hierarchy, WholeTrace, one_spec_file, spec_satisfied
 from tests.planner.reasoning_fixtures import sample
@@ -30,15 +31,15 @@ PAIRS = [
     ("example1_fine", "example1_standard", False, None),
 ]
 BIG_PAIRS = [("scenario12", "flat12"), ("scenario13", "flat13"), ("scenario23", "flat23")]
-LIMITS = Limits(seconds=120, max_states=2_000_000)
+BUDGET = Budget(seconds=120, max_states=2_000_000)
 
 
 def _checked_verdict(a: str, b: str, flattened: bool = False):
     first, second = sample(a), sample(b)
     if flattened:
-        found = equivalence(WholeTrace(flatten(first).formula), WholeTrace(flatten(second).formula), limits=LIMITS)
+        found = equivalence(WholeTrace(flatten(first).formula), WholeTrace(flatten(second).formula), budget=BUDGET.again())
         return found.equivalent
-    found = equivalence(first, second, limits=LIMITS)
+    found = equivalence(first, second, budget=BUDGET.again())
     if found.equivalent is False:
         trace = found.witness
         said = (spec_satisfied(first, trace), spec_satisfied(second, trace))
@@ -79,7 +80,7 @@ def test_hierarchize_says_both_relations_and_names_the_constraints_that_end():
 @pytest.mark.parametrize("name, as_file", [("flat1", False), ("flat2", True), ("flat3", False)])
 def test_hierarchize_on_the_flat_scenarios(name, as_file):
     spec = sample(name)
-    found = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, limits=LIMITS)
+    found = hierarchize(spec.definition(spec.root).formula, macros=spec.macros, budget=BUDGET.again())
     assert found.verdict == "yes" and found.as_spec_file.equivalent is as_file
     assert found.on_whole_traces.equivalent is False and found.bindings
     for relation in (found.as_spec_file, found.on_whole_traces):

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import json
 import sqlite3
-import subprocess
-import sys
 
 import pytest
 
-from hltl.studies.schema import bundled_path
+from hltl.studies.study_file import bundled_path
 
-from tests.studies.conftest import ENV, hltl, hltl_command
+from tests.cli import hltl, hltl_process, python
 
 BROKEN_FORMULA = """\
 study: {id: s, title: T, version: 1}
@@ -38,7 +36,7 @@ def test_check_the_bundled_study():
 @pytest.mark.parametrize("text, words", [
     ("study: [\n", "not valid YAML"),
     (BROKEN_FORMULA, "items[0].forms.standard:"),
-    ("- just a list\n", "a study file is a mapping"),
+    ("- just a list\n", "the file must be a mapping with the keys study, propositions"),
 ])
 def test_check_reports_bad_files(tmp_path, text, words):
     path = tmp_path / "bad.yaml"
@@ -96,9 +94,9 @@ def test_bad_answers_files_are_refused_before_anything_is_recorded(tmp_path, ans
         "typo.json": {**script, "task2": {"answer": "standard", "secs": 4}},
     }
     messages = {"unknown.json": "unknown item id 'task55'", "value.json": "option index 0..3",
-                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "seconds must be",
-                "nan.json": "not NaN", "inf.json": "not Infinity", "missing.json": '"seconds" is missing',
-                "typo.json": "unknown key 'secs'; did you mean 'seconds'?"}
+                "pref.json": "'standard' or 'hierarchical'", "seconds.json": "task2.seconds: must be",
+                "nan.json": "not NaN", "inf.json": "not Infinity", "missing.json": "task2: missing key 'seconds'",
+                "typo.json": "unknown key 'secs' (did you mean 'seconds'?)"}
     for name, data in cases.items():
         path = tmp_path / name
         path.write_text(json.dumps(data))
@@ -180,9 +178,8 @@ def test_interactive_run_with_typed_answers(tmp_path, study):
             lines.append("A")
         else:
             lines.append("1")
-    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "I1", "--seed", 2),
-                            input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
+    result = hltl_process("study", "run", "--db", db, "--participant", "I1", "--seed", 2,
+                          stdin="\n".join(lines) + "\n", check_rc=0)
     assert "done, thank you" in result.stdout and "question 20 of 20" in result.stdout
     with sqlite3.connect(db) as connection:
         rows = dict(connection.execute("SELECT item, answer FROM answers").fetchall())
@@ -193,20 +190,19 @@ def test_interactive_run_with_typed_answers(tmp_path, study):
 
 def test_interactive_decline(tmp_path):
     db = tmp_path / "s.db"
-    result = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "D1"),
-                            input="n\n", capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0 and "declined" in result.stdout
+    result = hltl_process("study", "run", "--db", db, "--participant", "D1", stdin="n\n", check_rc=0)
+    assert "declined" in result.stdout
     with sqlite3.connect(db) as connection:
         assert connection.execute("SELECT status FROM sessions").fetchall() == [("declined",)]
 
 
 def test_importing_studies_loads_no_ui_and_no_pandas():
-    code = ("import sys, hltl.studies, hltl.studies.model, hltl.studies.schema, hltl.studies.randomise, "
+    code = ("import sys, hltl.studies, hltl.studies.model, hltl.studies.study_file, hltl.studies.randomise, "
             "hltl.studies.session, hltl.studies.store, hltl.studies.runner, hltl.studies.analysis, "
             "hltl.studies.figures; "
             "hltl.studies.bundled_study(); "
             "print(sorted(m for m in ('textual', 'rich', 'pandas', 'matplotlib') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    out = python("-c", code, check_rc=0).stdout
     assert out.strip() == "[]"
 
 
@@ -233,9 +229,8 @@ flow: [consent, intro, g]
 def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
     study_path, db = tmp_path / "markup.yaml", tmp_path / "s.db"
     study_path.write_text(MARKUP_STUDY, encoding="utf-8")
-    asked = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "M1"),
-                           input="y\n\n1\n2\n", capture_output=True, text=True, timeout=60)
-    assert asked.returncode == 0, asked.stderr
+    asked = hltl_process("study", "run", study_path, "--db", db, "--participant", "M1", stdin="y\n\n1\n2\n",
+                         check_rc=0)
     for shown in ("Markup [b]study[/b] [/]", "Hello [/]", "Do you agree [Enter]", "p at [/] some [Enter] point",
                   "Does this run [/] complete it?", "1. [/]", "2. press [Enter]"):
         assert shown in asked.stdout, shown
@@ -251,13 +246,12 @@ def test_study_texts_that_look_like_markup_are_printed_as_written(tmp_path):
 def test_declining_after_some_answers_says_they_stay_recorded(tmp_path):
     study_path, db = tmp_path / "late.yaml", tmp_path / "s.db"
     study_path.write_text(MARKUP_STUDY.replace("flow: [consent, intro, g]", "flow: [intro, g, consent]"))
-    result = subprocess.run(hltl_command("study", "run", study_path, "--db", db, "--participant", "L1"),
-                            input="\n1\n1\nn\n", capture_output=True, text=True, timeout=60, env=ENV)
-    assert result.returncode == 0, result.stderr
+    result = hltl_process("study", "run", study_path, "--db", db, "--participant", "L1", stdin="\n1\n1\nn\n",
+                          check_rc=0)
     assert "declined" in result.stdout and "the 2 answers given before stay in the database" in result.stdout
 
 
-# --- command-line values and messages (issue 17) -----------------------------------------------
+# --- command-line values and messages: a bad value gets one line naming it ----------------------
 
 
 @pytest.mark.parametrize("args, words", [
@@ -317,7 +311,7 @@ def test_bytes_that_are_not_utf8_are_reported_at_their_line_and_column(tmp_path,
     _no_traceback(result)
 
 
-# --- status and copy (issue 13) -----------------------------------------------------------------
+# --- status and copy: what a running study looks like -------------------------------------------
 
 
 def test_status_json_counts_sessions_and_participants(tmp_path, answers_file):

@@ -9,7 +9,6 @@ import os
 import re
 import shutil
 import sqlite3
-import subprocess
 import tempfile
 from pathlib import Path
 
@@ -18,7 +17,7 @@ import pytest
 from hltl.studies import runner
 from hltl.studies.store import Store, StoreUnavailable
 
-from tests.studies.conftest import hltl, hltl_command
+from tests.cli import hltl, hltl_process
 from tests.studies.fixtures import answer_all
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,16 +39,15 @@ def digest(path) -> str:
 
 
 @pytest.mark.parametrize("spelling", ["{db}", "./{name}", "{db}-wal", "{db}-shm", "link", "hard"])
-def test_export_refuses_to_write_over_the_database_however_it_is_named(finished_db, spelling,
-                                                                        monkeypatch):
-    monkeypatch.chdir(finished_db.parent)
+def test_export_refuses_to_write_over_the_database_however_it_is_named(finished_db, spelling):
     if spelling == "link":
         (finished_db.parent / "link").symlink_to(finished_db)
     if spelling == "hard":
         os.link(finished_db, finished_db.parent / "hard")
     out = spelling.format(db=finished_db, name=finished_db.name)
     before = digest(finished_db)
-    result = hltl("study", "export", "--db", finished_db, "--csv", out, "--force", check_rc=1)
+    result = hltl("study", "export", "--db", finished_db, "--csv", out, "--force", check_rc=1,
+                  cwd=finished_db.parent)
     assert "is the study database" in result.stderr and "Traceback" not in result.stderr
     assert digest(finished_db) == before
     with Store(finished_db, create=False) as store:
@@ -147,7 +145,7 @@ def test_the_app_readers_leave_a_foreign_database_untouched(tmp_path):
     from hltl.tui.widgets.study_results import load_report
     from hltl.tui.widgets.study_start import unfinished_codes
     from hltl.studies.model import StudyError
-    from hltl.studies.schema import bundled_study
+    from hltl.studies.study_file import bundled_study
 
     db = foreign_database(tmp_path / "other.db")
     before = digest(db)
@@ -271,9 +269,8 @@ def typed_answers(study, seed: int) -> list[str]:
 def test_a_participant_who_leaves_on_the_thank_you_page_is_counted(tmp_path, study):
     db = tmp_path / "s.db"
     lines = typed_answers(study, 3)[:-1]  # everything but the Enter on the last page, 'thanks'
-    left = subprocess.run(hltl_command("study", "run", "--db", db, "--participant", "T1", "--seed", 3),
-                          input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=60)
-    assert left.returncode == 130, left.stderr  # the window closed (end of input) on the last page
+    hltl_process("study", "run", "--db", db, "--participant", "T1", "--seed", 3, stdin="\n".join(lines) + "\n",
+                 check_rc=130)  # the window closed (end of input) on the last page
     report = json.loads(hltl("study", "analyze", "--db", db, "--json").stdout)
     assert report["participants"] == 1
     with Store(db, create=False) as store:
@@ -285,7 +282,7 @@ def test_a_participant_who_leaves_on_the_thank_you_page_is_counted(tmp_path, stu
 
 
 def test_the_last_answer_completes_the_session_but_not_before_a_consent_page(tmp_path):
-    from hltl.studies.schema import load_study
+    from hltl.studies.study_file import load_study
 
     from tests.studies.fixtures import MINIMAL
 
@@ -319,7 +316,7 @@ def test_ending_a_session_the_last_answer_completed_is_fine_and_lets_the_claim_g
 def test_the_docs_name_every_table_and_column_the_database_has(tmp_path):
     """What is stored about a participant and a machine is what docs/studies.md says: every
     table, every column (the claims' host name and process id included), and how many tables."""
-    text = (ROOT / "docs" / "hltl.studies.md").read_text(encoding="utf-8")
+    text = (ROOT / "docs" / "studies.md").read_text(encoding="utf-8")
     section = text.split("## The database", 1)[1].split("\n## ", 1)[0]
     with Store(tmp_path / "s.db") as store:
         tables = [row["name"] for row in store.db.all(

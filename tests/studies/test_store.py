@@ -16,7 +16,8 @@ from hltl.studies import runner
 from hltl.studies.database import SCHEMA_VERSION
 from hltl.studies.store import Store, StoreConflict
 
-from tests.studies.conftest import hltl, hltl_command, script_for
+from tests.cli import hltl, hltl_command
+from tests.studies.conftest import script_for
 from tests.studies.fixtures import silence_claims
 
 
@@ -77,7 +78,7 @@ def test_codes_are_unique_and_pseudonymous(tmp_path, study):
 
 
 def test_resume_refuses_a_changed_study_file(tmp_path, study):
-    from hltl.studies.schema import load_study
+    from hltl.studies.study_file import load_study
 
     with Store(tmp_path / "s.db") as store:
         runner.start(store, study, code="P1")

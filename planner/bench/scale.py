@@ -272,11 +272,9 @@ def fit_growth(results: list[TrialResult], sweep: str) -> dict | None:
 
 
 def plot(results: list[TrialResult], out: Path) -> list[Path]:
-    """One PNG per sweep: runtime, expanded nodes, peak memory and cost against its size."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    """One PNG per sweep: runtime, expanded nodes, peak memory and cost against its size
+    (a ``Figure`` of its own, not pyplot's, so no backend is chosen or switched here)."""
+    from matplotlib.figure import Figure
 
     paths = []
     for sweep, (_, label) in SWEEP_AXIS.items():
@@ -284,7 +282,8 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
         if not points:
             continue
         sizes = [size for size, _ in points]
-        figure, axes = plt.subplots(2, 2, figsize=(9, 6.5))
+        figure = Figure(figsize=(9, 6.5))
+        axes = figure.subplots(2, 2)
         for ax, (key, title) in zip(axes.flat, [("runtime_s", "runtime (s, median)"),
                                                 ("expanded", "expanded nodes (median)"),
                                                 ("peak_mb", "peak memory (MB, median)"),
@@ -299,7 +298,6 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
         figure.tight_layout()
         path = out / f"scale_{sweep}.png"
         figure.savefig(path, dpi=100)
-        plt.close(figure)
         paths.append(path)
     return paths
 
@@ -308,7 +306,7 @@ def plot(results: list[TrialResult], out: Path) -> list[Path]:
 
 @dataclass(frozen=True)
 class ScaleReport:
-    rows: tuple            # planner.bench.TargetResult per sweep and size
+    rows: tuple            # bench.plans.TargetResult per sweep and size
     growth: tuple[dict, ...]
     csv: str
     plots: tuple[str, ...]
@@ -326,7 +324,7 @@ class ScaleReport:
 def report(results: list[TrialResult], out: Path) -> ScaleReport:
     """Rows (median time per size, the issue's targets where it sets one), the fitted growth,
     and the CSV and PNG files written to ``out``."""
-    from hltl.planner.bench import TargetResult
+    from hltl.planner.bench.plans import TargetResult
 
     out.mkdir(parents=True, exist_ok=True)
     rows = []

@@ -1,10 +1,12 @@
 """Automata benchmarks: medians of cold builds over the bundled sample specs.
 
-Measured against the targets of issue 3: every formula of a hierarchical
-sample spec under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms,
-flat scenarios 1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s,
-flat 1∧2∧3 built (issue 14: under 10 minutes; 126,480 states) or stopped cleanly at the
-limit.  Each repeat starts cold (``clear_cache``).  Returns data; the CLI renders it.
+Measured against the engine's speed targets (what keeps the editor's live checks
+and the planner's start interactive): every formula of a hierarchical sample spec
+under 20 ms, all formulas of scenario 1∧2∧3 together under 200 ms, flat scenarios
+1/2 under 1 s, 3 under 5 s, 1∧2 / 1∧3 / 2∧3 under 10 / 30 / 60 s, flat 1∧2∧3 built
+(126,480 states, under 10 minutes: the largest sample must finish) or stopped
+cleanly at the limit.  Each repeat starts cold (``clear_cache``).  Returns data;
+the CLI renders it.
 """
 
 from __future__ import annotations
@@ -16,9 +18,10 @@ from dataclasses import asdict, dataclass
 from importlib import resources
 
 from hltl.grammar import load_spec
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.flatten import flatten
 from hltl.planner.automata.compile import clear_cache, ltlf_to_dfa
-from hltl.planner.automata.limits import AutomatonTooLarge, stopped_by
+from hltl.planner.automata.construction import stopped_by
 
 __all__ = ["Result", "run", "sample_specs"]
 
@@ -105,12 +108,12 @@ def _flat(specs: dict, repeat: int, big_repeat: int, limit_s: float, max_states:
         clear_cache()
         started = time.perf_counter()
         try:
-            dfa = ltlf_to_dfa(formula, timeout=limit_s, max_states=max_states)
+            dfa = ltlf_to_dfa(formula, Budget(limit_s, max_states))
             results.append(Result("flat scenario123", time.perf_counter() - started, limit_s,
                                   dfa.num_states, _reference_note("scenario123", dfa.num_states)))
-        except AutomatonTooLarge as error:
-            results.append(Result("flat scenario123", error.seconds, None, None,
-                                  f"> {error.states_reached} states, {stopped_by(error.limit)}"))
+        except Stopped as stop:
+            results.append(Result("flat scenario123", stop.seconds, None, None,
+                                  f"> {stop.states_reached} states, {stopped_by(stop.reason)}"))
     return results
 
 
