@@ -174,26 +174,33 @@ REASONING_SECONDS = 5.0  # an equivalence or a hierarchy asked for from the pale
 
 def warnings(checked, text: str, cancel=None) -> tuple:
     """The semantic warnings of a text that checks, on its world, under lint's limits per check
-    (a check that does not finish is a warning of kind ``skipped`` that names the limit), then
-    the information notes (``ends-with-leaf``, severity "note")."""
+    (a check that does not finish is a warning of kind ``skipped`` that names the limit)."""
     from dataclasses import replace
 
-    from hltl.planner.reasoning.lint import LINT_LIMITS, lint, notes
+    from hltl.planner.reasoning.lint import LINT_LIMITS, lint
 
     limits = replace(LINT_LIMITS, cancel=cancel)
-    spec = checked.analysis.spec
-    return lint(spec, world=checked.choice.world, limits=limits, source=text) + notes(spec, text)
+    return lint(checked.analysis.spec, world=checked.choice.world, limits=limits, source=text)
 
 
 def example_of(spec, name: str, world=None, violating: bool = False, seconds: float = EXAMPLE_SECONDS,
                cancel=None):
-    """An example run (``violating``: a counter-example) of the spec ``name``, as ``hltl
-    example`` finds it: the shortest trace on which the hierarchy under ``name`` is satisfied
-    as ``hltl eval`` says (``hltl.planner.reasoning.Example``)."""
-    from hltl.planner.reasoning import Limits as Budget, spec_example, subtree
+    """An example run (``violating``: a counter-example) of the spec ``name``: the shortest
+    trace of a leaf, a run of the hierarchy below a composite (``hltl.planner.reasoning.Example``).
+
+    A hierarchy the search refuses (a parent with too many children) gives an Example
+    without a trace whose ``limit`` says why.
+    """
+    from hltl.planner.errors import PlanningError
+    from hltl.planner.reasoning import Example, Limits as Budget, example, hierarchy_example, subtree
 
     limits = Budget(seconds=seconds, max_states=50_000, cancel=cancel)
-    return spec_example(subtree(spec, name), violating=violating, world=world, limits=limits)
+    if spec.is_leaf(name):
+        return example(spec.formula(name), violating=violating, world=world, limits=limits)
+    try:
+        return hierarchy_example(subtree(spec, name), violating=violating, world=world, limits=limits)
+    except PlanningError as error:
+        return Example(None, None, "undecided", error.diagnostics[0].message)
 
 
 def examples(spec, first: str | None, world=None, cancel=None, seconds: float = EXAMPLES_SECONDS):

@@ -23,7 +23,13 @@ WHY = {
     "valid": "every trace satisfies it",
     "undecided": "undecided",
 }
-WHY_RUN = {  # the same for a spec read as `hltl eval` reads it (Alg. 1)
+WHY_RUN = {  # the same for a hierarchy's one-leaf-per-instant runs (the editor's run panel)
+    "unsatisfiable": "no run with one leaf worked on per instant satisfies it",
+    "unsatisfiable-in-world": "no such run the world can produce satisfies it (some other run does)",
+    "valid": "every run satisfies it (its root completes at once)",
+    "undecided": "undecided",
+}
+WHY_SPEC = {  # the same for a spec read as `hltl eval` reads it (Alg. 1)
     "unsatisfiable": "its root completes on no trace",
     "unsatisfiable-in-world": "its root completes on no trace the world can produce (on some other trace it does)",
     "valid": "its root completes on every trace",
@@ -93,7 +99,7 @@ def _print(label: str, found, violating: bool, world, runs: bool) -> None:
     console = Console(highlight=False, soft_wrap=True)
     seconds = f"{found.seconds * 1000:.0f} ms"
     if not found.found:
-        why = (WHY_RUN if runs else WHY)[found.reason] + (f" within {found.limit}" if found.limit else "")
+        why = (WHY_SPEC if runs else WHY)[found.reason] + (f" within {found.limit}" if found.limit else "")
         console.print(f"{escape(label)}: no {'counter-example' if violating else 'example'}: {why} ({seconds})")
         return
     kind = "the shortest trace" if found.shortest else "a trace (found greedily, maybe not the shortest)"

@@ -167,7 +167,7 @@ class MeaningAids:
                 self._example_alone(self.generation, analysis.spec, name, violating, self.choice.world)
             return
         world = self.choice.world.name if self.choice.world is not None else None
-        panel.show(title, run_view.example_view(name, found, violating, world))
+        panel.show(title, run_view.example_view(name, found, violating, world, not analysis.spec.is_leaf(name)))
 
     @work(thread=True, exclusive=True, group="example", exit_on_error=False)
     def _example_alone(self, generation: int, spec, name: str, violating: bool, world) -> None:

@@ -67,9 +67,8 @@ def test_the_spec_under_the_cursor_shows_its_example_run_and_f9_its_counter_exam
     assert counter.satisfies is False and not holds(formula, list(counter.trace))
     drawn = seen["drawn"].splitlines()
     rows = [line.split(None, 1) for line in drawn if line.strip()[:1].isdigit()]
-    assert [(int(t), rest[rest.index("{"):].strip()) for t, rest in rows] == \
+    assert [(int(t), letter.strip()) for t, letter in rows] == \
         [(t, letter_text(letter)) for t, letter in enumerate(example.trace)]  # time -> letter, in order
-    assert rows[-1][1].split()[0] == "phi2_1" and "completes" in seen["drawn"]  # it completes at the end
     assert "world office" in seen["drawn"] and "violates phi2_1" in seen["counter_drawn"]
 
 
@@ -143,7 +142,6 @@ def test_semantic_warnings_are_listed_with_the_problems_and_underlined(tmp_path)
     drive(Launch(spec=str(path)), steps)
     said = seen["problems"]
     assert "3:11: warning (valid):" in said and "4:1: warning (unsatisfiable):" in said
-    assert "3:11: note: 'G (x | !x)' binds only until 'a' completes" in said  # information, not a warning
     assert "error" not in said
     assert {"G", "b"} <= seen["underlined"]  # the redundant conjunct, the unsatisfiable spec
 
