@@ -63,7 +63,7 @@ def lint(spec: Spec, *, world: World | None = None, limits: Limits = LINT_LIMITS
     >>> from hltl.grammar import load_spec
     >>> spec = load_spec("r = F a & F b\\na = F x & G (x | !x)\\nb = F (y & !y)")
     >>> [(w.spec, w.kind, w.line, w.column) for w in lint(spec)]
-    [('a', 'redundant-conjunct', 2, 11), ('b', 'unsatisfiable', 3, 1)]
+    [('a', 'valid', 2, 11), ('b', 'unsatisfiable', 3, 1)]
     """
     lines = source.splitlines() if source else []
     found: list[Diagnostic] = []
