@@ -24,7 +24,7 @@ __all__ = ["LiveBudgets", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Meas
            "compare_flat",
            "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
            "comparison_status", "warnings", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
-           "flat_formula", "REASONING_SECONDS"]
+           "flat_formula", "flat_meaning", "REASONING_SECONDS"]
 
 DEFAULT_WORLD = "office"  # the world of a new file when the app was given none
 
@@ -158,6 +158,14 @@ def compare_flat(spec, limits: LiveBudgets = LIVE, cancel=None, measured: Measur
     return compare(spec, limits.flat.again(cancel=cancel), builds=measured.builds)
 
 
+def flat_meaning(spec, limits: LiveBudgets = LIVE, cancel=None):
+    """Whether ``spec`` (Alg. 1) means what its flat formula means, as ``hltl compare`` says it
+    (``(spec, Equivalence)``, for ``equivalence.flat_words``), within the flat side's budget."""
+    from hltl.planner.reasoning.equivalence import against_flattening
+
+    return spec, against_flattening(spec, budget=limits.flat.again(cancel=cancel))
+
+
 # --- reasoning: warnings and example runs (planner.reasoning) ---------------------------
 
 EXAMPLE_SECONDS = 1.0  # one example run or counter-example (lint's budget per check)
@@ -184,7 +192,6 @@ def example_of(spec, name: str, world=None, violating: bool = False, seconds: fl
     A hierarchy the search refuses (a parent with too many children) gives an Example
     without a trace whose ``limit`` says why.
     """
-    from hltl.grammar.budget import Budget
     from hltl.planner.errors import PlanningError
     from hltl.planner.reasoning import Example, example, hierarchy_example, subtree
 

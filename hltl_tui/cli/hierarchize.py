@@ -3,8 +3,13 @@
     hltl hierarchize FILE [--world W] [--json]        a flat spec (a hierarchy: its flattening)
     hltl hierarchize --formula F [--world W] [--json]
 
-Prints a valid .hltl file whose comment header gives the automaton sizes before and after and
-whether its flattening is equivalent to the input (yes, no or undecided).  Exit 0 whenever a
+Prints a valid .hltl file whose comment header gives the automaton sizes before and after,
+whether its flattening is equivalent to the input, and whether the proposal (read as `hltl
+eval` reads it, Alg. 1) means the same as the formula read as a spec file and as the formula
+on whole traces (yes, no or undecided, with a witness), and which safety constraints now end
+with a leaf.  Where a safety constraint sits in some leaves only, a second proposal follows
+as comments (JSON ``binding``): every leaf keeps every safety constraint, so it binds until
+the root completes.  Exit 0 whenever a
 proposal is printed.
 """
 
@@ -19,8 +24,10 @@ SUMMARY = "propose a hierarchical spec for a standard formula"
 DETAILS = ("Propose an H-LTL_f spec for a standard formula: eventualities become leaves "
            "under a root F a & F b & ..., safety constraints go with the leaves that use their "
            "propositions, orderings become sequencing where the flattening stays equivalent. The "
-           "header gives automaton sizes before and after and whether the proposal's flattening is "
-           "equivalent to the input (yes, no or undecided).")
+           "header gives automaton sizes before and after, whether the proposal's flattening is "
+           "equivalent to the input, whether the proposal (Alg. 1) means the same as the formula read "
+           "as a spec file and as the formula on whole traces (each with a witness when not), and "
+           "which safety constraints now bind only until a leaf completes.")
 
 
 def arguments(parser) -> None:
@@ -74,6 +81,13 @@ def with_directive(text: str, directive: str | None) -> str:
 
 
 def _as_data(found) -> dict:
+    data = _proposal_data(found)
+    if found.binding is not None:
+        data["binding"] = _proposal_data(found.binding)
+    return data
+
+
+def _proposal_data(found) -> dict:
     spec = found.spec
     return {
         "text": found.text,
@@ -86,8 +100,17 @@ def _as_data(found) -> dict:
         "equivalent": found.equivalence.equivalent,
         "verdict": found.verdict,
         "witness": trace_data(found.equivalence.witness),
+        "same_as_spec_file": _relation(found.as_spec_file),
+        "same_on_whole_traces": _relation(found.on_whole_traces),
+        "bindings": list(found.bindings),
         "notes": list(found.notes),
     }
+
+
+def _relation(found) -> dict:
+    """One relation of the proposal (Alg. 1) to the input: yes/no/undecided and the witness."""
+    return {"equivalent": found.equivalent, "witness": trace_data(found.witness),
+            "satisfied_by": {"first": "proposal", "second": "input"}.get(found.satisfied_by)}
 
 
 def _ascii(spec, name: str) -> str:

@@ -82,10 +82,11 @@ class SizesReady(Message):
 
 @dataclass
 class ComparisonReady(Message):
-    """The flat comparison for the text of ``generation``."""
+    """The flat comparison for the text of ``generation``: the figures, and what the two mean."""
 
     generation: int
     comparison: Comparison
+    meaning: tuple | None = None  # (spec, Equivalence): live.flat_meaning, for equivalence.flat_words
 
 
 @dataclass
@@ -330,7 +331,8 @@ class EditorScreen(MeaningAids, StudioScreen):
             self.post_message(SizesReady(generation, measured))
             self.reason(checked, text, generation, cancelled, row)
             comparison = live.compare_flat(analysis.spec, limits, cancelled, measured)
-            self.post_message(ComparisonReady(generation, comparison))
+            meaning = live.flat_meaning(analysis.spec, limits, cancelled)
+            self.post_message(ComparisonReady(generation, comparison, meaning))
         except Stopped:
             return  # a newer text replaced this one
 
@@ -379,7 +381,7 @@ class EditorScreen(MeaningAids, StudioScreen):
     def on_comparison_ready(self, message: ComparisonReady) -> None:
         if message.generation != self.generation:
             return
-        self.query_one(ComparisonPanel).show(message.comparison)
+        self.query_one(ComparisonPanel).show(message.comparison, message.meaning)
         self._status(live.comparison_status(message.comparison))
 
     def on_screen_resume(self) -> None:

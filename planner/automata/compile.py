@@ -28,7 +28,7 @@ from hltl.planner.automata.product import intersect
 from hltl.planner.automata.progression import explore
 from hltl.planner.automata.raw import Raw
 
-__all__ = ["ltlf_to_dfa", "clear_cache", "SHARED"]
+__all__ = ["ltlf_to_dfa", "clear_cache", "SHARED", "building"]
 
 # The diagrams of every caller that brings no manager of its own: its memos cache the
 # automata compiled there, so the editor, the planner and the reasoning aids share them.
@@ -88,7 +88,7 @@ def ltlf_to_dfa(
         with suppress(KeyError):  # dropped meanwhile by another thread's construction
             cache.move_to_end(formula)
         return found
-    with _holding(diagrams, budget), _collector_paused():
+    with building(diagrams, budget):
         found = cache.get(formula)  # built meanwhile by the construction waited for
         if found is None:
             work = Construction(diagrams, budget, progress)
@@ -97,6 +97,15 @@ def ltlf_to_dfa(
         else:
             cache.move_to_end(formula)
     return found
+
+
+@contextmanager
+def building(diagrams: Manager, budget: Budget):
+    """One construction's hold on ``diagrams``: the manager's lock (waited for under
+    ``budget``) with the collector paused.  Every construction in a manager (this module's,
+    a hierarchy's cascade) makes its nodes under it."""
+    with _holding(diagrams, budget), _collector_paused():
+        yield
 
 
 @contextmanager

@@ -4,7 +4,7 @@ One module per aid, each a pure function returning frozen dataclasses, never pri
 check under a budget (``hltl.grammar.budget.Budget``: seconds, states, a cancel hook) so that the editor can
 ask from a worker thread while a person types:
 
-``examples``      the shortest trace satisfying (violating) a formula;
+``examples``      the shortest trace satisfying (violating) a formula, or a spec as eval reads it;
 ``runs``          an example run of a whole hierarchy (a state-specification sequence);
 ``lint``          semantic warnings: unsatisfiable, valid, redundant conjuncts, vacuity, ...;
 ``equivalence``   equivalence decided exactly, with the shortest distinguishing trace;
@@ -18,10 +18,10 @@ above are imported when first used.
 
 from hltl.grammar.lazy import export_lazily
 
-__all__ = ["Example", "Step", "example", "hierarchy_example",
+__all__ = ["Example", "Step", "example", "spec_example", "hierarchy_example",
            "subtree", "Equivalence", "equivalence"]
 export_lazily(__name__, {
-    "examples": ("Example", "Step", "example"),
+    "examples": ("Example", "Step", "example", "spec_example"),
     "runs": ("hierarchy_example", "subtree"),
     "equivalence": ("Equivalence", "equivalence"),
 })

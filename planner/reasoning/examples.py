@@ -17,22 +17,27 @@ from dataclasses import dataclass, field
 
 from hltl.grammar import formula as f
 from hltl.grammar.budget import Budget, Stopped
-from hltl.planner.reasoning.alphabet import Letter, Trace, team_letters, trace_key
+from hltl.grammar.spec import Spec
+from hltl.planner.reasoning.alphabet import Letter, Trace, sorted_letters, team_letters, trace_key
 from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
+from hltl.planner.reasoning.meaning import Hierarchy, completions, spec_satisfied
 from hltl.planner.reasoning.traces import Part, any_trace, satisfiable, shortest_trace
 from hltl.planner.world import World
 
-__all__ = ["Step", "Example", "example", "REASONS"]
+__all__ = ["Step", "Example", "example", "spec_example", "REASONS"]
 
 REASONS = ("unsatisfiable", "valid", "unsatisfiable-in-world", "undecided")
 
 
 @dataclass(frozen=True)
 class Step:
-    """One instant of a hierarchy's run: the leaf worked on (None: none) and its letter."""
+    """One instant of a hierarchy's run: the leaf worked on (None: none) and its letter;
+    on a plain trace (every leaf reads every letter) ``completes`` names the specs that
+    complete at that instant (Alg. 1's output words)."""
 
     spec: str | None
     letter: Letter
+    completes: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -79,6 +84,77 @@ def example(formula: f.Formula, *, violating: bool = False, world: World | None 
         return Example(None, None, "undecided", limit_met(stop, budget), seconds=time.perf_counter() - started)
     trace, shortest = found
     return Example(not violating, trace, shortest=shortest, seconds=time.perf_counter() - started)
+
+
+def spec_example(spec: Spec, *, violating: bool = False, world: World | None = None,
+                 budget: Budget | None = None) -> Example:
+    """The shortest plain trace on which ``spec`` is satisfied as ``hltl eval`` says (Alg. 1:
+    its root completes; ``violating``: it never does), decided on the hierarchy's automaton
+    and checked by the semantics before it is returned.  ``steps`` say which specs complete
+    at each instant.
+
+    >>> from hltl.grammar import load_spec
+    >>> found = spec_example(load_spec("r = F (a & F b)\\na = F x & G !y\\nb = F y"))
+    >>> [(sorted(step.letter), step.completes) for step in found.steps]
+    [(['x'], ('a',)), (['y'], ('b', 'r'))]
+    """
+    started = time.perf_counter()
+    meaning = Hierarchy(spec)
+    budget = budget or default_budget()
+    letters = None if world is None else team_letters(world)
+    try:
+        trace = shortest_trace([Part(meaning.dfa(budget), violating)], letters, budget)
+        if trace is None:
+            reason = "valid" if violating else _why_none_of(meaning, world, budget)
+            return Example(None, None, reason, seconds=time.perf_counter() - started)
+        shortest = True
+        if meaning.satisfied(trace) == violating:
+            raise AssertionError(f"the hierarchy's automaton and `hltl eval` disagree on {trace!r}")
+    except Stopped as stop:
+        limit = limit_met(stop, budget)
+        trace = _without_the_automaton(spec, violating, world, budget.again())
+        if trace is None:
+            return Example(None, None, "undecided", limit, seconds=time.perf_counter() - started)
+        shortest = False
+    words = completions(spec, trace)
+    steps = tuple(Step(None, letter, tuple(name for name in spec.post_order() if words[name][t]))
+                  for t, letter in enumerate(trace))
+    return Example(not violating, trace, steps=steps, shortest=shortest, seconds=time.perf_counter() - started)
+
+
+def _without_the_automaton(spec: Spec, violating: bool, world, budget: Budget) -> Trace | None:
+    """When the hierarchy's automaton is out of reach, a trace found otherwise that `hltl eval`
+    confirms, or None: a counter-example among one-letter traces; an example of a one-spec file
+    greedily over its conjuncts; of a hierarchy, the letters of a run working one leaf per
+    instant (``runs``), when every leaf reading all of them still completes the root."""
+    from hltl.planner.errors import PlanningError
+    from hltl.planner.reasoning.runs import hierarchy_example
+
+    if violating:
+        letters = team_letters(world) if world is not None else sorted_letters(
+            [frozenset(), frozenset(spec.atoms), *(frozenset({a}) for a in spec.atoms)])
+        return next(((x,) for x in letters if not spec_satisfied(spec, (x,))), None)
+    if spec.is_leaf(spec.root):
+        found = example(spec.formula(spec.root), world=world, budget=budget)
+    else:
+        try:
+            found = hierarchy_example(spec, world=world, budget=budget)
+        except PlanningError:
+            return None
+    return found.trace if found.trace is not None and spec_satisfied(spec, found.trace) else None
+
+
+def _why_none_of(meaning: Hierarchy, world, budget: Budget) -> str:
+    """No trace of the world's letters satisfies it: does any trace at all?"""
+    if world is None:
+        return "unsatisfiable"
+    budget = budget.again()
+    try:
+        anywhere = shortest_trace([Part(meaning.dfa(budget))], None, budget)
+    except Stopped as stop:
+        limit_met(stop, budget)  # raised again when cancelled
+        return "unsatisfiable-in-world"
+    return "unsatisfiable" if anywhere is None else "unsatisfiable-in-world"
 
 
 def _search(formula, violating: bool, letters, budget: Budget) -> tuple[Trace, bool] | None:

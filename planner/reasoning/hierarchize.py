@@ -13,15 +13,24 @@ The paper names this an open challenge; this is a first answer, checked rather t
   equivalent to the input; otherwise the two leaves become one, the ordering inside.
 
 The proposal's flattening (``hltl.grammar.flatten``) is then compared with the input
-(``equivalence``): the verdict is yes, no or undecided, never claimed without deciding.
+(``equivalence``): the verdict is yes, no or undecided, never claimed without deciding.  So
+is what the proposal *means* (Alg. 1, on its cascade automaton) against the formula read two
+ways (``meaning.RULE``): as a one-spec file (satisfied once some prefix satisfies it) and on
+the whole trace.  A hierarchy is satisfied once its root completes, so a safety constraint
+put in a leaf binds only until that leaf completes; each such constraint is named.
 Automaton sizes before (the input's minimal DFA) and after (summed over the proposal's
 formulas) say what the hierarchy saves.
+
+Where a safety constraint sits in some leaves only, a second proposal follows, as comments
+under the first (so the output stays one file): the same hierarchy with every safety
+conjunct in every leaf, so it binds until the root completes, with the same three relations
+(what remains different: nothing binds after the root completes).
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from hltl.grammar import formula as f
 from hltl.grammar.budget import Budget, Stopped
@@ -31,9 +40,10 @@ from hltl.grammar.printer import to_ascii
 from hltl.grammar.spec import Definition, Spec
 from hltl.planner.reasoning.equivalence import Equivalence, equivalence
 from hltl.planner.reasoning.checking import automaton, default_budget, limit_met
+from hltl.planner.reasoning.meaning import WholeTrace, one_spec_file
 from hltl.planner.world import World
 
-__all__ = ["Proposal", "hierarchize"]
+__all__ = ["Proposal", "hierarchize", "yes_no", "RELATIONS"]
 
 
 @dataclass(frozen=True)
@@ -49,14 +59,22 @@ class Proposal:
     states_before: int | None
     states_after: int | None
     equivalence: Equivalence
+    as_spec_file: Equivalence  # the proposal (Alg. 1) against the formula as a one-spec file
+    on_whole_traces: Equivalence  # the proposal (Alg. 1) against the formula on whole traces
+    bindings: tuple[str, ...] = ()  # each safety constraint that now ends with leaves
     notes: tuple[str, ...] = ()
     before_limit: str | None = None
+    binding: "Proposal | None" = None  # the second proposal: safety constraints in every leaf
     seconds: float = field(default=0.0, compare=False)
 
     @property
     def verdict(self) -> str:
         """``yes``, ``no`` or ``undecided``: is the flattening equivalent to the input?"""
-        return {True: "yes", False: "no", None: "undecided"}[self.equivalence.equivalent]
+        return yes_no(self.equivalence)
+
+
+def yes_no(found: Equivalence) -> str:
+    return {True: "yes", False: "no", None: "undecided"}[found.equivalent]
 
 
 def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), world: World | None = None,
@@ -73,14 +91,73 @@ def hierarchize(formula: f.Formula, *, macros: tuple[Definition, ...] = (), worl
     expand = Spec((), macros).expand
     shape = _Shape(formula, expand)
     spec, notes = _propose(shape, macros, world, budget)
-    verdict = equivalence(flatten(spec).formula, expand(formula), world=world, budget=budget.again())
+    whole = expand(formula)
     if world is not None:
         notes.insert(0, f"equivalence decided on the traces the world '{world.name}' can produce")
-    before, before_limit = _states([expand(formula)], budget.again())
+    before, before_limit = _states([whole], budget.again())
+    first = _judged(spec, shape, whole, world, budget, source, (before, before_limit), tuple(notes))
+    binding = _binding_spec(shape, spec)
+    if binding is None:
+        return replace(first, seconds=time.perf_counter() - started)
+    second = _judged(binding, shape, whole, world, budget, source, (before, before_limit), tuple(notes) + (
+        "every leaf keeps the safety constraints, so each binds until the root completes "
+        "(Def. 1 allows no propositions in a composite); after the root completes nothing binds",))
+    text = first.text + "\n" + _commented(second.text)
+    return replace(first, text=text, binding=second, seconds=time.perf_counter() - started)
+
+
+def _judged(spec: Spec, shape: "_Shape", whole: f.Formula, world, budget: Budget, source: str,
+            before_sizes, notes: tuple[str, ...]) -> Proposal:
+    """``spec`` as a proposal for ``whole``: its sizes and its three relations to the input
+    (each decided under ``budget`` afresh)."""
+    verdict = equivalence(flatten(spec).formula, whole, world=world, budget=budget.again())
+    as_file = equivalence(spec, one_spec_file(whole), world=world, budget=budget.again())
+    on_traces = equivalence(spec, WholeTrace(whole), world=world, budget=budget.again())
+    bindings = _bindings(shape, spec)
+    before, before_limit = before_sizes
     after, _ = _states([spec.formula(n) for n in spec.names], budget.again())
-    text = _text(spec, source, before, before_limit, after, verdict, notes)
-    return Proposal(spec, text, before, after, verdict, tuple(notes), before_limit,
-                    time.perf_counter() - started)
+    text = _text(spec, source, before, before_limit, after, (verdict, as_file, on_traces), bindings + notes)
+    return Proposal(spec, text, before, after, verdict, as_file, on_traces, bindings, notes, before_limit)
+
+
+def _binding_spec(shape: "_Shape", spec: Spec) -> Spec | None:
+    """The proposal with every safety conjunct of the input in every leaf, or None when that
+    changes nothing (no safety conjunct, one leaf, or each already everywhere)."""
+    safety = [c for c, kind in zip(shape.written, shape.kind) if kind == "safety"]
+    if not safety or len(spec.leaves) < 2:
+        return None
+    definitions = []
+    for d in spec.definitions:
+        mine = f.conjuncts(d.formula)
+        missing = tuple(c for c in safety if c not in mine) if spec.is_leaf(d.name) else ()
+        definitions.append(replace(d, formula=f.conjoin(mine + missing)) if missing else d)
+    if all(a is b for a, b in zip(definitions, spec.definitions)):
+        return None
+    return Spec(tuple(definitions), spec.macros)
+
+
+def _commented(text: str) -> str:
+    """The second proposal as comments, so the output stays one valid file (the first)."""
+    lines = ["# --- a second proposal: the safety constraints bind as long as the hierarchy runs ---"]
+    lines += [line if line.startswith("#") else f"# {line}" if line else "#" for line in text.splitlines()]
+    return "\n".join(lines) + "\n"
+
+
+def _bindings(shape: "_Shape", spec: Spec) -> tuple[str, ...]:
+    """"`G !c` binds until a and b complete": each safety conjunct of the input that sits in
+    leaves of a hierarchy (it binds until each of those leaves completes, not to the end)."""
+    if len(spec.names) == 1:
+        return ()
+    found = []
+    for written, kind in zip(shape.written, shape.kind):
+        if kind != "safety":
+            continue
+        holders = [leaf for leaf in spec.leaves if written in f.conjuncts(spec.definition(leaf).formula)]
+        if holders:
+            names = " and ".join(holders) if len(holders) < 3 else ", ".join(holders[:-1]) + " and " + holders[-1]
+            found.append(f"`{to_ascii(written)}` binds until {names} complete{'s' * (len(holders) == 1)}, "
+                         "not to the end of the trace")
+    return tuple(found)
 
 
 class _Shape:
@@ -284,19 +361,26 @@ def _states(formulas, budget: Budget) -> tuple[int | None, str | None]:
         return None, limit_met(stop, budget)
 
 
-def _text(spec: Spec, source: str, before, before_limit, after, verdict: Equivalence, notes) -> str:
+RELATIONS = ("flattening equivalent to the input",
+             "same as the formula read as a spec file (Alg. 1)",
+             "same as the formula on whole traces")
+
+
+def _text(spec: Spec, source: str, before, before_limit, after, verdicts, notes) -> str:
     count = len(spec.names)
     before_text = f"{before}" if before is not None else f"not built ({before_limit})"
     after_text = f"{after}" if after is not None else "not built"
     lines = [f"# Proposed by hltl hierarchize for {source}.",
              f"# automaton states: input {before_text}; proposal {after_text} "
              f"(summed over its {count} formula{'s' * (count != 1)})",
-             "# flattening equivalent to the input: "
-             + {True: "yes", False: "no", None: "undecided"}[verdict.equivalent]]
-    if verdict.equivalent is False:
-        lines.append(f"# they differ on {_trace_text(verdict.witness)} (satisfied by the "
-                     f"{'input' if verdict.satisfied_by == 'second' else 'flattening'})")
-    elif verdict.equivalent is None:
-        lines.append(f"# (not decided within {verdict.limit})")
+             "# the proposal means what `hltl eval` says of it (Alg. 1: satisfied once its root completes)"]
+    sides = (("flattening", "input"), ("proposal", "formula as a spec file"), ("proposal", "formula"))
+    for relation, verdict, (mine, theirs) in zip(RELATIONS, verdicts, sides):
+        lines.append(f"# {relation}: {yes_no(verdict)}")
+        if verdict.equivalent is False:
+            lines.append(f"#   they differ on {_trace_text(verdict.witness)} (satisfied by the "
+                         f"{theirs if verdict.satisfied_by == 'second' else mine} only)")
+        elif verdict.equivalent is None:
+            lines.append(f"#   (not decided within {verdict.limit})")
     lines += [f"# {note}" for note in notes]
     return "\n".join(lines) + "\n\n" + spec.to_text()

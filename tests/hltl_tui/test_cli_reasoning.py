@@ -9,9 +9,10 @@ import pytest
 from hltl.grammar import load_spec
 from hltl.grammar.parser import parse_formula
 from hltl.grammar.semantics import holds
+from hltl.planner.reasoning.meaning import spec_satisfied
 from hltl.tui.cli import main
 from hltl.planner.automata import clear_cache
-from tests.planner.reasoning_fixtures import run_satisfies, sample
+from tests.planner.reasoning_fixtures import sample
 
 
 def run_json(capsys, *argv: str) -> tuple[int, dict]:
@@ -26,19 +27,20 @@ def test_example_of_a_formula(capsys):
     assert code == 0 and data["satisfies"] is False and not holds(parse_formula("F (a & X b)"), [set()])
 
 
-def test_example_of_a_hierarchy_has_steps_that_satisfy_it(capsys):
+def test_example_of_a_hierarchy_is_a_trace_eval_says_satisfies_it(capsys):
     code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--world", "office")
     spec = sample("scenario1")
     assert code == 0 and data["satisfies"] is True and set(data) == {"satisfies", "trace", "steps", "shortest"}
     assert [step["letter"] for step in data["steps"]] == data["trace"]
-    from hltl.planner.reasoning import Step
-    assert run_satisfies(spec, [Step(s["spec"], frozenset(s["letter"])) for s in data["steps"]])
+    assert spec_satisfied(spec, data["trace"]) and data["steps"][-1]["completes"][-1] == "phi1_1"
+    code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--violating")
+    assert code == 0 and not spec_satisfied(spec, data["trace"]) and len(data["trace"]) == 1
 
 
 def test_example_of_a_leaf_spec_is_its_formulas(capsys):
     code, data = run_json(capsys, "example", "samples/specs/scenario1.hltl", "--spec", "phi2_1")
-    assert code == 0 and "steps" not in data
     assert holds(sample("scenario1").formula("phi2_1"), [frozenset(x) for x in data["trace"]])
+    assert code == 0 and data["steps"][-1]["completes"] == ["phi2_1"]
 
 
 @pytest.mark.parametrize("argv, reason", [
@@ -59,8 +61,9 @@ def test_no_example_exits_3_with_the_reason(capsys, argv, reason):
 def test_example_human_output_is_a_timeline(capsys):
     assert main(["example", "samples/specs/scenario1.hltl", "--world", "none"]) == 0
     out = capsys.readouterr().out
-    assert "phi1_1 (samples/specs/scenario1.hltl): a run that satisfies it, 4 instants" in out
-    assert "phi2_1" in out and "{d5, default}" in out
+    assert ("phi1_1 (samples/specs/scenario1.hltl): the shortest trace that satisfies it "
+            "(as `hltl eval` reads it, Alg. 1), 2 instants") in out
+    assert "completes" in out and "phi2_1, phi2_2, phi1_1" in out and "{d5, default, g}" in out
 
 
 def test_a_files_world_line_gives_the_letters_as_the_editor_shows_them(capsys, tmp_path):
@@ -68,7 +71,7 @@ def test_a_files_world_line_gives_the_letters_as_the_editor_shows_them(capsys, t
     the editor, reading the file's @world office, showed the office's 7-instant run."""
     assert main(["example", "samples/specs/scenario1.hltl"]) == 0
     out = capsys.readouterr().out
-    assert "a run that satisfies it in world 'office', 7 instants" in out
+    assert "satisfies it (as `hltl eval` reads it, Alg. 1) in world 'office', 5 instants" in out
     code, data = run_json(capsys, "example", "samples/specs/flat2.hltl")
     assert code == 0 and all(len(set(letter) & {"d5", "d7", "d10", "p"}) <= 1 for letter in data["trace"])
     assert main(["equiv", "--formula", "F (d5 & dd7)", "samples/specs/flat1.hltl"]) == 1
@@ -112,6 +115,7 @@ def test_example_bad_input(capsys, tmp_path):
 def test_equiv_verdicts_and_exit_codes(capsys, argv, expected, code):
     found, data = run_json(capsys, "equiv", *argv)
     assert found == code
+    assert data.pop("reading").startswith("reading ")
     if expected is not None:
         assert data == expected
     if data["witness"] is not None and argv[0] == "--formula" and argv[2] == "--formula":
@@ -136,7 +140,7 @@ def test_equiv_undecided_exits_3(capsys):
 
 def test_equiv_past_the_limits_still_finds_a_difference(capsys):
     found, data = run_json(capsys, "equiv", "samples/specs/flat123.hltl", "samples/specs/flat12.hltl",
-                           "--max-states", "5000")  # flat 1∧2∧3 has no automaton within that
+                           "--flattened", "--max-states", "5000")  # flat 1∧2∧3 has no automaton within that
     assert found == 4 and data["satisfied_by"] == "second" and data["shortest"] is False
     trace = [frozenset(x) for x in data["witness"]]
     assert holds(sample("flat12").formula("phi1_1"), trace)
@@ -148,24 +152,42 @@ def test_equiv_usage_and_human_output(capsys):
     assert main(["equiv", "--formula", "F (a & F b)", "--formula", "F a & F b"]) == 4
     out = capsys.readouterr().out
     assert "this trace satisfies F a & F b but not F (a & F b)" in out and "0  {b}" in out
+    assert out.startswith("reading F (a & F b) as the formula on the whole trace; F a & F b as the formula")
+
+
+def test_equiv_reads_files_as_eval_does_and_says_so(capsys):
+    """Issue 21's reproduction: a leaf's G binds until the leaf completes, so these differ."""
+    found, data = run_json(capsys, "equiv", "samples/specs/scenario1.hltl", "samples/specs/flat1.hltl")
+    assert found == 4 and data["satisfied_by"] == "first"
+    assert "scenario1.hltl as a hierarchy (Alg. 1: once its root completes)" in data["reading"]
+    assert "flat1.hltl as a spec file (Alg. 1: once some prefix satisfies it)" in data["reading"]
+    trace = [frozenset(x) for x in data["witness"]]
+    assert spec_satisfied(sample("scenario1"), trace) and not spec_satisfied(sample("flat1"), trace)
+    found, data = run_json(capsys, "equiv", "samples/specs/scenario1.hltl", "samples/specs/flat1.hltl",
+                           "--flattened")
+    assert found == 0 and "scenario1.hltl (flattened) as the formula on the whole trace" in data["reading"]
 
 
 def test_hierarchize_prints_a_spec_that_checks(capsys, tmp_path):
     assert main(["hierarchize", "samples/specs/flat2.hltl"]) == 0
     text = capsys.readouterr().out
     assert text.startswith("# Proposed by hltl hierarchize for samples/specs/flat2.hltl.\n"
-                           "# automaton states: input 53; proposal 23 (summed over its 4 formulas)\n"
-                           "# flattening equivalent to the input: yes\n")
+                           "# automaton states: input 53; proposal 23 (summed over its 4 formulas)\n")
+    assert "# flattening equivalent to the input: yes\n" in text
+    assert "# same as the formula read as a spec file (Alg. 1): yes\n" in text
+    assert "# same as the formula on whole traces: no\n" in text
     path = tmp_path / "proposal.hltl"
     path.write_text(text)
     assert main(["check", str(path)]) == 0
-    assert main(["equiv", str(path), "samples/specs/flat2.hltl"]) == 0
+    assert main(["equiv", str(path), "samples/specs/flat2.hltl", "--flattened"]) == 0
+    assert main(["equiv", str(path), "samples/specs/flat2.hltl"]) == 0  # flat2 read as a spec file
     capsys.readouterr()
 
 
 def test_hierarchize_json_and_a_hierarchy_input(capsys):
     code, data = run_json(capsys, "hierarchize", "samples/specs/scenario1.hltl", "--world", "office")
     assert code == 0 and data["verdict"] == "yes" and data["equivalent"] is True and data["witness"] is None
+    assert data["same_as_spec_file"]["equivalent"] is not None and data["bindings"]
     assert (data["states_before"], data["states_after"]) == (20, 15)
     assert data["specs"][data["root"]]["children"] == ["d5_default_carrybin", "g_emptybin_d5"]
     assert load_spec(data["text"]).root == data["root"]
