@@ -1,7 +1,7 @@
 """Load with a real tool: Locust (headless, on loopback) runs simulated participants through
 a 20-item study against one ``hltl serve study``, with SQLite and with PostgreSQL: nothing
-lost or duplicated, every session completed, the server's time from an answer's arrival to
-its commit times measured (Locust's own end-to-end figures print beside them, ``-s``).
+lost or duplicated, every session completed, and the server's time from an answer's arrival
+to its commit measured (Locust's own end-to-end figures print beside it, ``-s``).
 300 participants in the slow suite (the times printed, not asserted); ``make test`` runs 10 who think
 0.2 s (nothing timed)."""
 
