@@ -19,7 +19,7 @@ $(RUN_STAMP): pyproject.toml | $(BIN)/python
 	touch $@
 
 $(TEST_STAMP): pyproject.toml | $(BIN)/python
-	$(BIN)/pip install --quiet -e '.[postgres,serve,dask,lsp]' --group test
+	$(BIN)/pip install --quiet -e '.[postgres,serve,dask,lsp,symbolic]' --group test
 	touch $@ $(RUN_STAMP)
 
 run: $(RUN_STAMP)  ## the main job: check the bundled specs, compare automata, plan scenario 1

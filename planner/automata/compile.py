@@ -1,11 +1,10 @@
 """``ltlf_to_dfa``: the engine's entry point, with the compositional path for conjunctions.
 
 A formula whose negation normal form is a conjunction is compiled conjunct by
-conjunct; each part is minimised, then parts are intersected smallest first
-and minimised after every product.  Flat specs are big conjunctions of task
-formulas, and products of minimal parts stay far smaller than what
-progression of the whole formula would reach; the left fold multiplies by one
-small factor per step, so intermediate automata stay near the final size.  Other formulas go through
+conjunct; each part is minimised, then parts are intersected in ``compose.ORDER``
+(pairwise, the two smallest first: measured fastest) and minimised after every product.
+Flat specs are big conjunctions of task formulas, and products of minimal parts stay far
+smaller than what progression of the whole formula would reach.  Other formulas go through
 progression and minimisation directly.
 """
 
@@ -20,11 +19,11 @@ from contextlib import contextmanager, suppress
 from hltl.grammar import formula as f
 from hltl.grammar.budget import Budget
 from hltl.planner.automata import terms as t
+from hltl.planner.automata.compose import fold
 from hltl.planner.automata.construction import NORMAL_FORM, PHASE, Construction
 from hltl.planner.automata.dfa import DFA
 from hltl.planner.automata.minimise import minimise
 from hltl.planner.automata.mtbdd import Manager
-from hltl.planner.automata.product import intersect
 from hltl.planner.automata.progression import explore
 from hltl.planner.automata.raw import Raw
 
@@ -174,22 +173,7 @@ def _remember(cache: OrderedDict, key, value) -> None:
 def _compile(term: t.Term, work: Construction) -> Raw:
     if term.op != t.OP_AND:
         return _part(term, work)
-    parts = sorted((_part(conjunct, work) for conjunct in term.args), key=lambda raw: raw.size)
-    result = parts[0]
-    for part in parts[1:]:  # a left fold, smallest first: every step adds one small factor
-        result = _step(result, part, work)
-    return result
-
-
-def _step(result: Raw, part: Raw, work: Construction) -> Raw:
-    """The product of ``result`` and ``part``, minimised; the product's own nodes are given
-    back to the manager (a big product has millions, its minimal automaton far fewer)."""
-    mark = work.diagrams.node_count()
-    try:
-        return minimise(intersect(result, part, work), work, drop_from=mark)
-    except BaseException:  # stopped at a limit: nothing is kept
-        work.diagrams.keep_only(mark, [])
-        raise
+    return fold([_part(conjunct, work) for conjunct in term.args], work)  # in compose.ORDER
 
 
 def _part(term: t.Term, work: Construction) -> Raw:

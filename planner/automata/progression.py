@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from hltl.planner.automata import terms as t
 from hltl.planner.automata.construction import PROGRESSION, Construction
+from hltl.planner.automata.implication import absorbing_or
 from hltl.planner.automata.mtbdd import Manager
 from hltl.planner.automata.raw import SINK, Numbering, Raw
 
@@ -28,7 +29,7 @@ def _and(x: t.Term, y: t.Term) -> t.Term:
 
 
 def _or(x: t.Term, y: t.Term) -> t.Term:
-    return t.mk_or((x, y))
+    return absorbing_or(x, y)  # implied disjuncts dropped: see ``implication``
 
 
 class Unfolding:

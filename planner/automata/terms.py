@@ -258,7 +258,10 @@ _CANON: dict[Term, Term] = {}
 
 
 def clear_memos() -> None:
+    from hltl.planner.automata import implication
+
     _CANON.clear()
+    implication.clear_memos()
 
 
 def canonical(term: Term, poll: Poll = None) -> Term:
@@ -292,14 +295,18 @@ def _dnf(term: Term, poll: Poll) -> list[frozenset[Term]]:
 
 
 def _absorb(clauses: list[frozenset[Term]], poll: Poll) -> list[frozenset[Term]]:
-    """Drop duplicate clauses and clauses that contain another one."""
+    """Drop duplicate clauses and clauses that imply another one (``implication``: those that
+    contain another, and those whose terms imply its terms, as ``b`` implies ``a U b``)."""
+    from hltl.planner.automata.implication import clause_implies
+
     unique = sorted(set(clauses), key=len)
     kept: list[frozenset[Term]] = []
     long = poll is not None and len(unique) * len(unique) > POLL_EVERY
     for number, clause in enumerate(unique):
         if long and not number % 64:
             poll()
-        if not any(other <= clause for other in kept):
+        if not any(other <= clause or clause_implies(clause, other) for other in kept):
+            kept = [other for other in kept if not clause_implies(other, clause)]
             kept.append(clause)
     return kept
 

@@ -21,6 +21,7 @@ from hltl.grammar import formula as f
 from hltl.grammar import load_spec, semantics
 from hltl.grammar.parser import parse_formula
 from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.bench.mona import to_ltlf2dfa
 from tests.planner.formulas import formulas
 
 if shutil.which("mona") is None and os.environ.get("HLTL_REQUIRE_MONA"):
@@ -33,30 +34,6 @@ pytestmark = [
 ]
 
 SPECS = sorted((Path(__file__).resolve().parents[2] / "samples" / "specs").glob("*.hltl"))
-# ltlf2dfa has no W: a W b = (a U b) | G a.  N is WX.
-_UNARY = {f.Not: "!", f.Next: "X", f.WeakNext: "WX", f.Eventually: "F", f.Always: "G"}
-_BINARY = {f.Until: "U", f.Release: "R", f.Implies: "->", f.Equiv: "<->"}
-_CONSTANT = {f.TrueF: "true", f.FalseF: "false", f.Last: "last"}
-
-
-def to_ltlf2dfa(node: f.Formula, names: dict[str, str]) -> str:
-    """Fully parenthesised ltlf2dfa syntax; atoms renamed to p0, p1, ..."""
-    if isinstance(node, f.Atom):
-        return names.setdefault(node.name, f"p{len(names)}")
-    if isinstance(node, f.Constant):
-        return _CONSTANT[type(node)]
-    if type(node) in _UNARY:
-        return f"{_UNARY[type(node)]}({to_ltlf2dfa(node.operand, names)})"
-    if isinstance(node, f.WeakUntil):
-        a, b = to_ltlf2dfa(node.left, names), to_ltlf2dfa(node.right, names)
-        return f"(({a}) U ({b})) | G({a})"
-    if type(node) in _BINARY:
-        a, b = to_ltlf2dfa(node.left, names), to_ltlf2dfa(node.right, names)
-        return f"({a}) {_BINARY[type(node)]} ({b})"
-    joiner = " & " if isinstance(node, f.And) else " | "
-    return joiner.join(f"({to_ltlf2dfa(op, names)})" for op in node.operands)
-
-
 class MonaDFA:
     """The DFA in ltlf2dfa's DOT output (MONA's extra state 0 already dropped by ltlf2dfa)."""
 

@@ -17,6 +17,7 @@ from hltl.grammar.check import load_spec_file
 from hltl.grammar.parser import parse_formula
 from hltl.planner.automata import SHARED, clear_cache, ltlf_to_dfa, mtbdd
 from hltl.planner.automata import compile as compile_
+from hltl.planner.automata import compose
 from hltl.planner.automata import terms as t
 from hltl.planner.automata.construction import Construction
 from hltl.planner.automata.minimise import minimise
@@ -100,7 +101,7 @@ def test_a_fold_step_gives_back_its_product_nodes():
     expected = scalar_minimise(product).size
     assert SHARED.keep_only(before, []) == [] and SHARED.node_count() == before
     with mock.patch("hltl.planner.automata.minimise.GIVE_BACK_FROM", 0):  # a small product here
-        kept = compile_._step(result, part, work())
+        kept = compose.step(result, part, work())
     made = [n for n in SHARED.post_order(kept.trans) if n >= before]
     assert kept.size == expected < product.size
     assert 0 < len(made) and SHARED.node_count() == before + len(made) < before + product_nodes
@@ -111,7 +112,7 @@ def _operands_of_last_step(name: str):
     parts = sorted((compile_._part(c, work()) for c in term.args), key=lambda raw: raw.size)
     result = parts[0]
     for part in parts[1:-1]:
-        result = compile_._step(result, part, work())
+        result = compose.step(result, part, work())
     return result, parts[-1]
 
 
@@ -134,7 +135,7 @@ def test_a_stopped_step_gives_back_every_node_it_made():
     result, part = _operands_of_last_step("flat12")
     before = SHARED.node_count()
     with pytest.raises(Stopped):
-        compile_._step(result, part, work(Budget(max_states=500)))
+        compose.step(result, part, work(Budget(max_states=500)))
     assert SHARED.node_count() == before
 
 
