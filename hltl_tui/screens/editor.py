@@ -302,7 +302,9 @@ class EditorScreen(MeaningAids, StudioScreen):
         self.workers.cancel_group(self, "live")
         self.stop_meaning()
 
-    def _recheck_now(self, limits: live.LiveBudgets = live.LIVE) -> None:
+    def _recheck_now(self, limits: live.LiveBudgets | None = None) -> None:
+        """Check the text now, with ``limits`` (the live ones, read at the call, by default)."""
+        limits = limits or live.LIVE
         self.generation += 1
         self._scheduled_text = self.source.text
         self._status("checking…")

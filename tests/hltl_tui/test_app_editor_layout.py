@@ -4,8 +4,12 @@ the comparison panel, the footer, and the snapshots of scenario123."""
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 import pytest
+
+from hltl.grammar.budget import Budget
+from hltl.tui import live
 
 from hltl.tui.app import Launch
 from tests.conftest import ROOT
@@ -178,6 +182,10 @@ def test_the_footer_shows_quit_help_and_the_other_screens(size):
 @pytest.mark.parametrize("size", SIZES, ids=lambda s: f"{s[0]}x{s[1]}")
 def test_editor_snapshot_of_scenario123(size, monkeypatch):
     monkeypatch.chdir(ROOT)  # the header shows the path as given: the same in every checkout
+    # One limit for the flat automaton: with the time limit and the state limit both live, which
+    # one a 126,480-state product meets first depends on the machine's speed, and so would the
+    # status line. The time limit alone stops it on every machine (the whole build takes minutes).
+    monkeypatch.setattr(live, "LIVE", replace(live.LIVE, flat=Budget(live.LIVE.flat.seconds)))
 
     async def steps(app, pilot):
         app.screen.query_one("#source").cursor_blink = False  # a blink is a timing too: always on
