@@ -12,7 +12,6 @@ import math
 import statistics
 from collections import Counter
 
-from hltl.studies.analysis_tables import MEAN_METHOD, SHARE_METHOD
 from hltl.studies.estimates import Estimate, Table
 from hltl.studies.model import FORMS, Study
 
@@ -248,16 +247,12 @@ def methods(study: Study, tables: tuple[Table, ...], min_accuracy: float, max_at
     if max_attention_failures is not None:
         rule.append(f"they failed more than {_many(max_attention_failures, 'attention check')}")
     intervals = any(row.ci_low is not None for table in tables for row in table.rows)
-    plain = {SHARE_METHOD, MEAN_METHOD} & set(named)
     return {
         "who": "The analysis counts the sessions that ended (completed or screened out); running and declined "
                "sessions are left out.",
         "rule": "A participant was excluded if " + ", if ".join(rule[:-1]) + ", or if " + rule[-1] + ".",
         "tests": named,
         "intervals": "Intervals are 95 %." if intervals else "",
-        "plain": ("Shares and means marked \u201cno interval\u201d are descriptive: they count answers, which are "
-                  "not independent (each participant gives several), so no interval or test is given for them."
-                  if plain else ""),
         "sensitivity": any(table.sensitivity for table in tables),
         "software": ", ".join(f"{name} {version}" for name, version in software.items()),
     }

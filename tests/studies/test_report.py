@@ -25,7 +25,6 @@ import pytest
 from PIL import Image
 
 from hltl.studies.analysis import analyze
-from hltl.studies.analysis_tables import SHARE_METHOD, share_tables
 from hltl.studies.estimates import Estimate, Table
 from hltl.studies.randomise import realise
 from hltl.studies.report import recorded, render_report
@@ -141,25 +140,7 @@ def test_every_table_the_analysis_gives_is_on_the_page_with_its_method(page, dat
         assert table.question in captions
         for row in table.rows:
             assert row.label in shown.words and row.method in methods
-    rows = re.findall(r'<tr><th scope="row">share preferring hierarchical, all tasks</th><td>([^<]+)</td>\s*'
-                      r'<td class="number">(\d+)</td><td class="number">([^<]+)</td>', page)
-    if tables[0].rows[0].method == SHARE_METHOD:  # until studies.inference gives its own tables
-        assert rows == [(SHARE_METHOD, "21", "0.857")]  # 18 of 21 preferences (test_analysis.py)
 
-
-def test_share_tables_carry_the_analysis_figures_as_fractions(database, study):
-    with Store(database, create=False) as store:
-        report = analyze(recorded(store, study).frame(), **CRITERIA)
-    preference, accuracy, time = share_tables(report)
-    rows = {row.label: row for table in (preference, accuracy, time) for row in table.rows}
-    assert rows["share preferring hierarchical, all tasks"].estimate == pytest.approx(18 / 21)
-    assert rows["share preferring hierarchical, all tasks"].n == 21
-    assert rows["share preferring hierarchical, task4"] == Estimate(
-        "share preferring hierarchical, task4", SHARE_METHOD, 3, pytest.approx(2 / 3))
-    assert accuracy.rows[:2] == (Estimate("standard, all choice items", SHARE_METHOD, 12, 0.5),
-                                 Estimate("hierarchical, all choice items", SHARE_METHOD, 12, pytest.approx(10 / 12)))
-    assert time.rows[0].estimate == pytest.approx(85.0) and time.rows[0].method.startswith("mean")
-    assert all(row.ci_low is None and row.p is None for table in (preference, accuracy, time) for row in table.rows)
 
 
 GIVEN = (
