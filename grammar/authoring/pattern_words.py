@@ -50,7 +50,8 @@ def _slot(parts: list[str], values: dict, words: Words, same_instant: bool) -> s
     hole, join = rest[0], (rest[1] if len(rest) > 1 else None)
     names = tuple(str(n) for n in (values[hole] if isinstance(values[hole], tuple) else (values[hole],)))
     text = _names(names, join or "and", way, words, same_instant)
-    return text[0].upper() + text[1:] if way and parts[0][0].isupper() else text
+    starts_with_a_name = text.split(" ", 1)[0] == names[0]  # a name keeps its case: "a holds"
+    return text[0].upper() + text[1:] if way and parts[0][0].isupper() and not starts_with_a_name else text
 
 
 def _names(names: tuple[str, ...], join: str, way: str | None, words: Words, same_instant: bool) -> str:

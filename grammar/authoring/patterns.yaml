@@ -8,7 +8,7 @@
 #   [l pairs &: BODY]            BODY once per neighbouring pair of l, {l} the first, {l+} the next
 #   [l chain: STEP; LAST]        STEP per item with @ standing for the chain of the rest; LAST for the last
 # An English template uses {h} (the name), {visit h} (visit d5 / do carry / do *a* / reach x),
-# {at h} (at d5 / doing carry / *a* is done / x), {l and}, {l or}, {l then}, {visit l and} ...
+# {at h} (at desk d5 / carrying the bin / t is done / x holds), {l and}, {l or}, {l then}, {visit l and} ...
 # for lists, and {l many: TEXT} (TEXT only when l has two items or more).
 # examples: holes filled with names, traces (one list of propositions per instant) that
 # must satisfy the instantiated formula and traces that must not; the test suite checks them
@@ -532,7 +532,7 @@ patterns:
     description: Stay at a location until a condition holds, which must come.
     holes: [{name: l, kind: region}, {name: p, kind: proposition}]
     template: "{l} U {p}"
-    english: "Stay {at l} until {p} holds, which must come."
+    english: "{At l} at every instant until {p} holds, which must come."
     recognise: false
     office: {l: e, p: guide}
     examples:
@@ -572,7 +572,7 @@ patterns:
     description: Be at the location at n instants or more (counted in instants, so staying two instants counts two; n from 1 to 9).
     holes: [{name: l, kind: region}, {name: n, kind: number}]
     template: "[n times: F ({l} & X @); F {l}]"
-    english: "Be {at l} at {n} instants or more."
+    english: "{At l} at {n} instants or more."
     recognise: false
     states: "n + 1"
     office: {l: k, n: 3}
@@ -587,7 +587,7 @@ patterns:
     description: Be at the location at n instants or fewer (counted in instants; n from 1 to 9).
     holes: [{name: l, kind: region}, {name: n, kind: number}]
     template: "![n+1 times: F ({l} & X @); F {l}]"
-    english: "Be {at l} at {n} instants or fewer."
+    english: "{At l} at {n} instants or fewer."
     recognise: false
     states: "n + 1"
     office: {l: public, n: 1}
@@ -602,7 +602,7 @@ patterns:
     description: Be at the location at exactly n instants (counted in instants; n from 1 to 9).
     holes: [{name: l, kind: region}, {name: n, kind: number}]
     template: "[n times: !{l} U ({l} & X (@)); !{l} U ({l} & N G !{l})]"
-    english: "Be {at l} at exactly {n} instants."
+    english: "{At l} at exactly {n} instants."
     recognise: false
     states: "n + 1"
     office: {l: d5, n: 2}
@@ -855,7 +855,7 @@ patterns:
     description: The run ends at the location (it holds at the last instant).
     holes: [{name: l, kind: region}]
     template: "F ({l} & last)"
-    english: "End the run {at l}: {l} holds at the last instant."
+    english: "{At l} when the run ends, at its last instant."
     office: {l: e}
     examples:
       holes: {l: e}

@@ -56,15 +56,14 @@ class Words:
 
     def verb(self, way: str, name: str) -> tuple[str, str]:
         """(the verb, the name as it follows it) in a pattern's slot: ``("visit", "desk d5")``
-        for ``{visit l}``, ``("", "carrying the bin")`` for ``{at l}``, ``("", "a")`` without a world."""
+        for ``{visit l}``; for ``{at l}`` the name as a condition: ``("", "carrying the bin")``, and
+        ``("", "a holds")`` for a name the world does not know."""
         kind, words = self.kind(name), self._words(name)
         if way == "visit":
             if kind == "action" and len(words) == 2:
                 return "", words[0]
             return {"region": "visit", "action": "do", "spec": "do"}.get(kind, "reach"), self.place(name)
-        if kind in ("region", "action", "spec"):
-            return "", self.holds(name)
-        return "", name
+        return "", self.holds(name)
 
     def visit(self, name: str) -> str:
         """The name as something to achieve: ``reach a``, ``visit desk d5``, ``carry the bin``, ``do t``."""

@@ -623,12 +623,12 @@ formulas:
   # read after merging main: the pattern end_at (branch patterns) names it;
   # written first as: At the last instant, a holds. On a finite run, “at every instant, reach a at that instant or later” comes down to this.
   - formula: G F a
-    reading: 'End the run a: a holds at the last instant. On a finite run, “at every instant, reach a at that
+    reading: 'a holds when the run ends, at its last instant. On a finite run, “at every instant, reach a at that
       instant or later” comes down to this.'
   # read after merging main: the pattern end_at (branch patterns) names it;
   # written first as: At the last instant, a holds. On a finite run, “at some point, at every instant from then on, a holds” comes down to this.
   - formula: F G a
-    reading: 'End the run a: a holds at the last instant. On a finite run, “at some point, at every instant
+    reading: 'a holds when the run ends, at its last instant. On a finite run, “at some point, at every instant
       from then on, a holds” comes down to this.'
   - formula: F (d11 & guide U (m6 & X !guide))
     world: office
@@ -686,15 +686,15 @@ formulas:
   # read after merging main: the pattern end_at (branch patterns) names it;
   # written first as: At the last instant, a holds.
   - formula: G (last -> a)
-    reading: 'End the run a: a holds at the last instant.'
+    reading: 'a holds when the run ends, at its last instant.'
   # read after merging main: the pattern end_at (branch patterns) names it;
   # written first as: At the last instant, a holds.
   - formula: F (a & last)
-    reading: 'End the run a: a holds at the last instant.'
+    reading: 'a holds when the run ends, at its last instant.'
   # read after merging main: the pattern end_at (branch patterns) names it;
   # written first as: At the last instant, a holds.
   - formula: F (a & N false)
-    reading: 'End the run a: a holds at the last instant.'
+    reading: 'a holds when the run ends, at its last instant.'
   # where the finite meaning differs from the infinite one
   - formula: G N a
     reading: At every instant after the first, a holds.
@@ -716,7 +716,7 @@ formulas:
   # written first as: At the last instant, at desk d5. On a finite run, “at every instant, visit desk d5 at that instant or later” comes down to this.
   - formula: G F d5
     world: office
-    reading: 'End the run at desk d5: d5 holds at the last instant. On a finite run, “at every instant, visit
+    reading: 'At desk d5 when the run ends, at its last instant. On a finite run, “at every instant, visit
       desk d5 at that instant or later” comes down to this.'
   # next instants
   - formula: G (a -> X b)
@@ -955,5 +955,5 @@ files:
         Reach x.
       # read after merging main: the pattern end_at (branch patterns) names it; written first as:
       # At the last instant, z holds. On a finite run, “at every instant, reach z at that instant or later” ...
-      b: 'End the run z: z holds at the last instant. On a finite run, “at every instant, reach z at that
+      b: 'z holds when the run ends, at its last instant. On a finite run, “at every instant, reach z at that
         instant or later” comes down to this.'
