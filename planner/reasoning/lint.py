@@ -37,12 +37,18 @@ nothing at its limit (the letter-by-letter checks have passed; the flat files 1�
 1∧2∧3 have automata out of its reach).  Deciding that something is fine only
 needs a trace (found greedily over the conjuncts' small automata); only a warning needs a
 search to the end.
+
+A spec's findings are remembered (by its name, formulas, world and the limits; a check stopped by
+its cancel hook leaves nothing behind): an editor or language server lints the same specs again
+on every keystroke.  A check that met its limit is not tried again under the same limits.
 """
 
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
 from collections.abc import Callable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 from hltl.grammar import formula as f
 from hltl.grammar.budget import Budget, Stopped
@@ -83,8 +89,51 @@ def lint(spec: Spec, *, world: World | None = None, budget: Budget = LINT_BUDGET
     lines = source.splitlines() if source else []
     found: list[Diagnostic] = []
     for name in spec.names:
-        found.extend(_SpecLint(spec, name, world if spec.is_leaf(name) else None, budget, lines).run())
+        checks = _SpecLint(spec, name, world if spec.is_leaf(name) else None, budget)
+        found.extend(sorted((_placed(spec, name, finding, lines) for finding in _REMEMBERED.run(checks)),
+                            key=lambda w: (w.line, w.column)))
     return tuple(found)
+
+
+@dataclass(frozen=True)
+class _Finding:
+    """A warning before it is placed in the text (``conjunct``: the top-level conjunct, or None)."""
+
+    kind: str
+    message: str
+    conjunct: int | None = None
+
+
+def _placed(spec: Spec, name: str, finding: _Finding, lines: list[str]) -> Diagnostic:
+    definition = spec.definition(name)
+    line, column = (definition.line, definition.column) if finding.conjunct is None \
+        else definition.conjunct_position(finding.conjunct)
+    source = lines[line - 1] if 0 < line <= len(lines) else ""
+    return Diagnostic(finding.message, spec.filename, line, column, source,
+                      severity="warning", spec=name, kind=finding.kind)
+
+
+class _Remembered:
+    """The findings of the last specs linted, newest kept."""
+
+    def __init__(self, size: int = 4096):
+        self.size, self.found, self.lock = size, OrderedDict(), threading.Lock()
+
+    def run(self, checks: "_SpecLint") -> tuple[_Finding, ...]:
+        key = checks.key
+        with self.lock:
+            if key in self.found:
+                self.found.move_to_end(key)
+                return self.found[key]
+        findings = checks.run()  # Stopped by the cancel hook goes through: nothing remembered
+        with self.lock:
+            self.found[key] = findings
+            if len(self.found) > self.size:
+                self.found.popitem(last=False)
+        return findings
+
+
+_REMEMBERED = _Remembered()
 
 
 class _Skip(Exception):
@@ -94,29 +143,30 @@ class _Skip(Exception):
 class _SpecLint:
     """The checks of one spec, in the order of how basic their findings are."""
 
-    def __init__(self, spec: Spec, name: str, world: World | None, budget: Budget, lines: list[str]):
-        self.spec, self.name, self.world, self.budget, self.lines = spec, name, world, budget, lines
-        self.definition = spec.definition(name)
+    def __init__(self, spec: Spec, name: str, world: World | None, budget: Budget):
+        self.spec, self.name, self.world, self.budget = spec, name, world, budget
         self.formula = spec.formula(name)
-        self.written = f.conjuncts(self.definition.formula)
+        self.written = f.conjuncts(spec.definition(name).formula)
         self.conjuncts = tuple(spec.expand(c) for c in self.written)
-        self.found: list[Diagnostic] = []
+        self.found: list[_Finding] = []
 
-    def run(self) -> list[Diagnostic]:
+    @property
+    def key(self) -> tuple:
+        """Everything the findings depend on."""
+        return (self.name, self.spec.is_leaf(self.name), self.alone, self.formula, self.written, self.conjuncts,
+                self.world, self.budget.seconds, self.budget.max_states)
+
+    def run(self) -> tuple[_Finding, ...]:
         try:
             if not self._basic():
                 self._per_conjunct()
         except _Skip:
             pass
-        return sorted(self.found, key=lambda w: (w.line, w.column))
+        return tuple(self.found)
 
     # --- reporting --------------------------------------------------------------------
     def warn(self, kind: str, message: str, conjunct: int | None = None) -> None:
-        line, column = (self.definition.line, self.definition.column) if conjunct is None \
-            else self.definition.conjunct_position(conjunct)
-        source = self.lines[line - 1] if 0 < line <= len(self.lines) else ""
-        self.found.append(Diagnostic(message, self.spec.filename, line, column, source,
-                                     severity="warning", spec=self.name, kind=kind))
+        self.found.append(_Finding(kind, message, conjunct))
 
     def decide(self, question: str, answer: Callable[[Budget], bool], conjunct: int | None = None) -> bool:
         """``answer`` under a fresh budget; at its limit, a ``skipped`` warning and no more checks."""

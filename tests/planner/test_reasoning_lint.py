@@ -188,3 +188,19 @@ def test_the_world_kinds_agree_with_the_planner(text, infeasible):
     result = plan(problem, PlanOptions(timeout=60.0))
     assert result.status == ("infeasible" if infeasible else "solved")
     assert bool(lint(spec, world=OFFICE)) == infeasible
+
+
+def test_findings_are_remembered_and_placed_where_the_spec_now_is():
+    """The language server lints the same specs on every keystroke: the second time is read back,
+    at the positions of the text as it is now."""
+    text = "r = F a & F guard\na = F (x & X y) & F x\nguard = G (y -> !z)"
+    first = kinds(text)
+    assert first == [("a", "redundant-conjunct", 2, 19), ("guard", "completes-immediately", 3, 1)]
+    assert kinds("# a line above\n" + text) == [(n, k, line + 1, column) for n, k, line, column in first]
+
+
+def test_a_cancelled_lint_leaves_nothing_behind():
+    text = "s = F (cancelled & X y) & F cancelled"  # a formula of its own: not remembered yet
+    with pytest.raises(Stopped):
+        kinds(text, budget=Budget(seconds=1.0, max_states=50_000, cancel=lambda: True))
+    assert kinds(text, budget=Budget(seconds=1.0, max_states=50_000)) == [("s", "redundant-conjunct", 1, 27)]
