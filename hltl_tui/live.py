@@ -22,7 +22,7 @@ from hltl.grammar.budget import Budget
 
 __all__ = ["LiveBudgets", "LIVE", "THOROUGH", "worst_case_seconds", "Row", "Measured", "check", "measure",
            "compare_flat",
-           "hierarchy_rows", "readings", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
+           "hierarchy_rows", "readings", "part_at", "app_world", "STARTER", "DEFAULT_WORLD", "describe_build",
            "comparison_status", "warnings", "notes", "example_of", "examples", "EXAMPLE_SECONDS", "EXAMPLES_SECONDS",
            "flat_formula", "flat_meaning", "REASONING_SECONDS"]
 
@@ -101,13 +101,24 @@ def check(text: str, filename: str, world: str | None = None):
     return check_spec_text(text, filename, fallback=world)
 
 
-def readings(checked) -> dict[str, str]:
-    """The English of every spec of a text that checks (name -> reading), names read in its world."""
+def readings(checked, text: str | None = None) -> dict:
+    """The English of every spec of a text that checks (name -> ``Reading``), names read in its
+    world; with the ``text`` checked, every line of a reading has the span it reads."""
     if not checked.ok:
         return {}
     from hltl.grammar.authoring.english import read_spec
 
-    return {r.spec: r.english for r in read_spec(checked.analysis.spec, checked.choice.vocabulary)}
+    return {r.spec: r for r in read_spec(checked.analysis.spec, checked.choice.vocabulary, text)}
+
+
+def part_at(reading, line: int, column: int) -> int | None:
+    """The index of the line of ``reading`` that reads what is written at ``line``, ``column``
+    (1-based; the place just after a formula counts as in it): the innermost such line, None
+    when the place is in none (a comment, a spec's name)."""
+    inside = [(part.span.end - part.span.start, i) for i, part in enumerate(reading.parts)
+              if part.span is not None
+              and (part.span.line, part.span.column) <= (line, column) <= (part.span.end_line, part.span.end_column)]
+    return min(inside)[1] if inside else None
 
 
 def hierarchy_rows(spec) -> tuple[Row, ...]:

@@ -59,14 +59,14 @@ MAX_DOT_EDGES = 20_000  # above this, DOT is left to `hltl automaton --dot`
 @dataclass
 class TextChecked(Message):
     """The check of the text of ``generation``, the text itself, and the English reading of each
-    spec (name -> text) when it checks."""
+    spec (name -> ``Reading``, its lines with their spans in the text) when it checks."""
 
     generation: int
     text: str
     checked: Checked
     rows: tuple  # the hierarchy's rows (live.hierarchy_rows), empty when the text does not check
     seconds: float
-    readings: dict[str, str] = field(default_factory=dict)
+    readings: dict = field(default_factory=dict)
 
     @property
     def analysis(self):
@@ -120,7 +120,7 @@ class EditorScreen(MeaningAids, StudioScreen):
         self.analysed_text: str | None = None  # the text ``analysis`` is of
         self.rows = ()  # the hierarchy of that text (live.hierarchy_rows)
         self.chosen_world: str | None = launch.world  # the app's world (hltl-tui --world, the palette)
-        self.readings: dict[str, str] = {}  # spec -> English, for the text last checked
+        self.readings: dict = {}  # spec -> Reading (English, line by line), for the text last checked
         self._scheduled_text: str | None = None
         self._pause_timer = None
         self._problem_index = -1
@@ -334,7 +334,7 @@ class EditorScreen(MeaningAids, StudioScreen):
         checked = live.check(text, filename, world)
         analysis = checked.analysis
         rows = live.hierarchy_rows(analysis.spec) if analysis.ok else ()
-        readings = live.readings(checked)
+        readings = live.readings(checked, text)
         self.post_message(TextChecked(generation, text, checked, rows, time.perf_counter() - started, readings))
         if not analysis.ok or cancelled():
             return
@@ -505,14 +505,28 @@ class EditorScreen(MeaningAids, StudioScreen):
         return name if name in spec.names else spec.root
 
     def _show_reading(self) -> None:
-        """The English of the spec under the cursor (the root's when the cursor is elsewhere)."""
+        """The English of the spec under the cursor (the root's when the cursor is elsewhere),
+        the line that reads what the cursor is in shown in reverse -- while the text is the one
+        checked (the spans are that text's)."""
+        from rich.text import Text
+
         self.cursor_spec = self._spec_under_cursor()
         panel = self.query_one("#reading", Static)
         if not self.readings:
             panel.update("(a reading needs a text that checks)")
             return
         name = self.cursor_spec
-        panel.update(f"{name}: {self.readings.get(name, '')}")
+        reading = self.readings.get(name)
+        if reading is None:
+            panel.update(f"{name}: ")
+            return
+        row, column = self.source.cursor_location
+        here = live.part_at(reading, row + 1, column + 1) if self.source.text == self.analysed_text else None
+        shown = Text(f"{name}: ")
+        for i, part in enumerate(reading.parts):
+            shown.append("\n" if i else "")
+            shown.append(part.line, style="reverse" if i == here else "")
+        panel.update(shown)
 
     def _problem_here(self):
         """The problem under the cursor (``editing.problem_at``: another problem on its line is

@@ -244,3 +244,33 @@ def test_the_palette_offers_the_editors_commands(tmp_path):
     drive(Launch(spec=str(tmp_path / "new.hltl")), steps)
     assert {"Insert pattern  (^t)", "New task from pattern  (^n)", "Quick fix  (f6)",
             "Complete  (^space, ^@)", "Choose world…"} <= set(seen["titles"])
+
+
+def test_the_line_that_reads_what_the_cursor_is_in_is_shown_in_reverse(tmp_path):
+    """The reading names its lines' spans: the cursor in `carrybin U emptybin` marks the item
+    that reads it; on the spec's name no line is marked."""
+    seen = {}
+
+    def reversed_lines(app) -> list[str]:
+        content = app.screen.query_one("#reading").visual
+        text = str(content)
+        return [text[span.start:span.end] for span in content.spans if span.style.reverse]
+
+    async def steps(app, pilot):
+        await settled(app, pilot)
+        source = app.screen.query_one("#source")
+        row, line = next((i, line) for i, line in enumerate(source.text.split("\n")) if "phi2_1 =" in line)
+        source.cursor_location = (row, line.index("carrybin U") + 3)
+        await pilot.pause()
+        seen["inner"] = reversed_lines(app)
+        source.cursor_location = (row, line.index("F (d5") + 1)
+        await pilot.pause()
+        seen["outer"] = reversed_lines(app)
+        source.cursor_location = (row, line.index("phi2_1"))
+        await pilot.pause()
+        seen["name"] = reversed_lines(app)
+
+    drive(Launch(spec=str(scenario1_copy(tmp_path))), steps)
+    assert seen["inner"] == ["  - carrying the bin until emptying the bin (which must come);"]
+    assert seen["outer"] == ["At some point, at desk d5 and staying idle, and from the next instant (which must exist):"]
+    assert seen["name"] == []
