@@ -36,7 +36,7 @@ def _progress(args):
 
 
 def _automata(args):
-    if args.family is not None:
+    if args.family is not None or args.files is not None:
         return _families(args)
     from hltl.planner.bench import automata
 
@@ -52,7 +52,12 @@ def _families(args):
     from hltl.planner.bench import automata_families, families
 
     matplotlib.use("Agg")  # files only: no window, whatever display this machine has
-    todo = families.instances(args.family, args.size, seed=args.seed, count=args.count, variables=args.vars)
+    if args.files is not None:
+        from hltl.planner.bench import community
+
+        todo = community.from_files(Path(args.files), args.size)
+    else:
+        todo = families.instances(args.family, args.size, seed=args.seed, count=args.count, variables=args.vars)
 
     def progress(done: int, total: int, row) -> None:
         mona = "" if row.mona_status == "skipped" else f"; MONA {row.mona_status}, {row.mona_s:.2f} s, {row.mona_states}"
@@ -60,6 +65,8 @@ def _families(args):
                         f"{row.ours_states} states{mona}")
 
     rows = automata_families.measure(todo, timeout=args.timeout, mona=not args.no_mona, progress=progress)
+    if args.files is not None:
+        return [automata_families.report(todo, rows, Path(args.out), "community")]
     stem = args.family if args.family != "random-conjunction" else f"random-conjunction-m{args.vars}"
     return [automata_families.report(todo, rows, Path(args.out), f"{stem}-seed{args.seed}")]
 
@@ -160,6 +167,9 @@ def arguments(parser) -> None:
                         "automata --family: the formulas, CSV and PNG (default: bench-automata)")
     parser.add_argument("--family", choices=("random-conjunction", "gf", "u", "counter"), default=None,
                         help="automata: a benchmark family against MONA (60 s per formula by default)")
+    parser.add_argument("--files", default=None, metavar="DIR",
+                        help="automata: the community's benchmark files under DIR (*.ltlf, Lydia's syntax; e.g. "
+                        "samples/benchmarks/community) against MONA, 60 s each; --size keeps those sizes")
     parser.add_argument("--size", type=sizes, default=None, metavar="SIZES",
                         help="automata --family: n (L for random-conjunction): 8, 2,4,8, 3-10 or 2-20:2")
     parser.add_argument("--seed", type=seed_number, default=0, metavar="S",
@@ -173,13 +183,17 @@ def arguments(parser) -> None:
 
 
 def run(args) -> int:
-    if args.family is not None and args.kind != "automata":
-        args._parser.error("--family is for 'hltl bench automata'")
+    if (args.family is not None or args.files is not None) and args.kind != "automata":
+        args._parser.error("--family and --files are for 'hltl bench automata'")
+    if args.family is not None and args.files is not None:
+        args._parser.error("--family or --files, not both")
+    if args.files is not None and not _has_formulas(args.files):
+        args._parser.error(f"--files: no *.ltlf files under {args.files!r}")
     if args.family is not None and args.size is None:
         args._parser.error("--family needs --size (e.g. --size 2-16:2)")
     if args.family is not None and args.family == "random-conjunction" and args.vars < 4:
         args._parser.error("--vars: a random conjunction's cases take 4 distinct variables, so at least 4")
-    mode = "families" if args.family is not None else args.kind
+    mode = "families" if args.family is not None or args.files is not None else args.kind
     if args.repeat is None:
         args.repeat = DEFAULT_REPEAT.get(args.kind, 5)
     if args.timeout is None:
@@ -196,11 +210,17 @@ def run(args) -> int:
         _paper_tables(results)
     elif args.kind == "scale":
         _scale_report(results[0])
-    elif args.family is not None:
+    elif args.family is not None or args.files is not None:
         _family_report(results[0])
     else:
         _table(results)
     return EXIT_OK if all(r.ok for r in results) else EXIT_INPUT
+
+
+def _has_formulas(folder: str) -> bool:
+    from pathlib import Path
+
+    return Path(folder).is_dir() and any(Path(folder).rglob("*.ltlf"))
 
 
 def _has_distributed() -> bool:

@@ -26,6 +26,9 @@ from hltl.planner.bench.families import Instance
 __all__ = ["Row", "Summary", "FamilyReport", "run_ours", "measure", "summarise", "report", "GOALS"]
 
 GOALS = {"gf": 16, "u": 20, "counter": 10, "random-conjunction": 10}  # largest size to solve
+# The community's random conjunctions (``community.from_files``) are held to the random conjunctions'
+# goal; their double counters and Nim games have none (rows only).
+GOAL_OF = {"rc-lydia": "random-conjunction", "rc-syft": "random-conjunction"}
 RC_SHARE = 0.8  # of the random conjunctions to solve
 _GRACE = 5.0  # seconds past the limit before a child that did not stop is killed
 _MEMORY = 8 << 30  # bytes of address space a child may take (the machine is shared)
@@ -190,7 +193,8 @@ def summarise(rows: list[Row]) -> list[Summary]:
 
 
 def _goal(family: str, size: int, runs: list[Row]) -> bool | None:
-    if size > GOALS[family]:
+    family = GOAL_OF.get(family, family)
+    if family not in GOALS or size > GOALS[family]:
         return None
     solved = sum(r.ours_status == "solved" for r in runs)
     if family != "random-conjunction":
@@ -241,8 +245,13 @@ def plot(rows: list[Row], path: Path) -> Path:
     from matplotlib.figure import Figure
 
     families = list(dict.fromkeys(r.family for r in rows))
-    figure = Figure(figsize=(5 * len(families), 4))
-    for ax, family in zip(figure.subplots(1, len(families), squeeze=False)[0], families):
+    columns = min(len(families), 4)
+    lines = -(-len(families) // columns)
+    figure = Figure(figsize=(5 * columns, 4 * lines))
+    axes = figure.subplots(lines, columns, squeeze=False).ravel()
+    for ax in axes[len(families):]:
+        ax.set_visible(False)
+    for ax, family in zip(axes, families):
         mine = [r for r in rows if r.family == family]
         for label, status, seconds, marker in (("ours", "ours_status", "ours_s", "o"),
                                                ("MONA", "mona_status", "mona_s", "s")):

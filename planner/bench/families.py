@@ -29,9 +29,12 @@ class Instance:
     seed: int  # 0 for the deterministic families
     text: str
     variables: int = 0  # m, the candidates of a random conjunction (0 elsewhere)
+    source: str = ""  # a community file's path (``community.from_files``): then its name
 
     @property
     def name(self) -> str:
+        if self.source:
+            return self.source
         if self.family == "random-conjunction":
             return f"rc-L{self.size}-m{self.variables}-s{self.seed}"
         return f"{self.family}-{self.size}"

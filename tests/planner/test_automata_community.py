@@ -1,0 +1,110 @@
+"""The community's benchmark files (samples/benchmarks/community, WhiteMech's finite-synthesis-datasets):
+read in Lydia's syntax, classified by path, and sized as MONA sizes them."""
+
+from __future__ import annotations
+
+import os
+import random
+import shutil
+from pathlib import Path
+
+import pytest
+
+from hltl.grammar import formula as f
+from hltl.grammar import semantics
+from hltl.grammar.parser import parse_formula
+from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.bench.community import classify, from_files
+
+SAMPLE = Path(__file__).resolve().parents[2] / "samples" / "benchmarks" / "community"
+HAVE_MONA = shutil.which("mona") is not None
+if not HAVE_MONA and os.environ.get("HLTL_REQUIRE_MONA"):
+    pytest.fail("HLTL_REQUIRE_MONA is set but mona is not on PATH", pytrace=False)
+
+
+@pytest.mark.parametrize("path,expected", [
+    ("Random/Lydia/case_07_50/03.ltlf", ("rc-lydia", 7)),
+    ("Random/Syft/syft_2/004.ltlf", ("rc-syft", 2)),
+    ("Single-Counter/single/counter_15.ltlf", ("counter", 15)),
+    ("Double-Counter/double/counters_01.ltlf", ("double-counter", 1)),
+    ("Nim/nim_1/nim_1_3.ltlf", ("nim", 1)),
+    ("Elsewhere/x.ltlf", ("elsewhere", 0)),
+])
+def test_paths_name_the_family_and_size(path, expected):
+    assert classify(path) == expected
+
+
+def test_the_shipped_sample_reads_whole():
+    todo = from_files(SAMPLE)
+    by_family: dict[str, list[int]] = {}
+    for instance in todo:
+        by_family.setdefault(instance.family, []).append(instance.size)
+        assert parse_formula(instance.text) is not None  # printed back in our syntax
+    assert by_family["gf"] == list(range(1, 21)) and by_family["u"] == list(range(1, 21))
+    assert sorted(set(by_family["rc-lydia"])) == list(range(4, 11))
+    assert {"counter", "double-counter", "nim", "rc-syft"} <= set(by_family)
+    assert len({i.name for i in todo}) == len(todo)  # names are the files' (and lines') paths
+    assert [i.size for i in from_files(SAMPLE, sizes=(3,))] == [3, 3]  # gf 3, u 3
+
+
+def test_x_bang_is_strong_and_a_bare_x_weak_as_lydia_writes_them(tmp_path):
+    (tmp_path / "a.ltlf").write_text("G (p -> X[!] q) && (r -> X s)", encoding="utf-8")
+    (instance,) = from_files(tmp_path)
+    assert parse_formula(instance.text) == parse_formula("G (p -> X q) & (r -> N s)")
+
+
+def test_a_folder_without_formulas_is_an_error(tmp_path):
+    (tmp_path / "x.part").write_text(".inputs: a\n.outputs: b\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="no benchmark formulas"):
+        from_files(tmp_path)
+
+
+SMALL = ["Patterns/GFand/gfand:5", "Patterns/Uright/uright:6", "Double-Counter/double/counters_01",
+         "Random/Lydia/case_04_50/01", "Random/Lydia/case_04_50/02", "Random/Lydia/case_06_50/04"]
+
+
+@pytest.mark.mona
+@pytest.mark.skipif(not HAVE_MONA, reason="mona not on PATH (apt-get install mona)")
+@pytest.mark.parametrize("name", SMALL)
+def test_small_community_formulas_size_as_mona_does(name):
+    from hltl.planner.bench.mona import run_mona
+
+    (instance,) = [i for i in from_files(SAMPLE) if i.name == name]
+    formula = parse_formula(instance.text)
+    theirs = run_mona(formula, 30.0)
+    assert theirs.status == "solved", theirs
+    dfa = ltlf_to_dfa(formula)
+    assert dfa.complete()[0] == theirs.states
+    rng = random.Random(name)
+    atoms = sorted(f.atoms(formula))
+    for _ in range(30):
+        word = [frozenset(a for a in atoms if rng.random() < 0.5) for _ in range(rng.randint(0, 8))]
+        assert dfa.accepts(word) == semantics.holds(formula, word), word
+
+
+@pytest.mark.slow  # a fresh process per formula: make test-slow
+def test_bench_files_writes_formulas_rows_and_plot(tmp_path):
+    import csv
+
+    from hltl.tui.cli import main
+
+    folder = tmp_path / "in"
+    (folder / "Random" / "Lydia" / "case_04_50").mkdir(parents=True)
+    (folder / "Random" / "Lydia" / "case_04_50" / "02.ltlf").write_text(
+        (SAMPLE / "Random" / "Lydia" / "case_04_50" / "02.ltlf").read_text(encoding="utf-8"), encoding="utf-8")
+    (folder / "notes.part").write_text(".inputs: p164\n", encoding="utf-8")
+    out = tmp_path / "out"
+    assert main(["bench", "automata", "--files", str(folder), "--no-mona", "--out", str(out)]) == 0
+    rows = list(csv.DictReader(open(out / "community.csv", encoding="utf-8")))
+    assert [(r["family"], r["size"], r["name"], r["ours_status"]) for r in rows] == [
+        ("rc-lydia", "4", "Random/Lydia/case_04_50/02", "solved")]
+    assert (out / "community.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_bench_files_usage_errors(tmp_path, capsys):
+    from hltl.tui.cli import main
+
+    assert main(["bench", "automata", "--files", str(tmp_path)]) == 2
+    assert "no *.ltlf files" in capsys.readouterr().err
+    assert main(["bench", "automata", "--files", str(SAMPLE), "--family", "gf", "--size", "2"]) == 2
+    assert "not both" in capsys.readouterr().err
