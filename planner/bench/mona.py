@@ -70,6 +70,8 @@ def run_mona(formula: f.Formula, timeout: float) -> MonaRun:
 
     started = time.perf_counter()
     program = MonaProgram(LTLfParser()(to_ltlf2dfa(formula, {}))).mona_program()
+    if program.startswith("#"):  # ltlf2dfa's first line repeats the formula as a comment: one MONA token,
+        program = program.split("\n", 1)[1]  # "too large, exceeds YYLMAX" past about 10 kB (Nim games)
     with tempfile.TemporaryDirectory(prefix="hltl-mona-") as folder:
         path = os.path.join(folder, "formula.mona")
         with open(path, "w", encoding="utf-8") as out:

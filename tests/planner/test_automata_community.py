@@ -60,7 +60,8 @@ def test_a_folder_without_formulas_is_an_error(tmp_path):
 
 
 SMALL = ["Patterns/GFand/gfand:5", "Patterns/Uright/uright:6", "Double-Counter/double/counters_01",
-         "Random/Lydia/case_04_50/01", "Random/Lydia/case_04_50/02", "Random/Lydia/case_06_50/04"]
+         "Random/Lydia/case_04_50/01", "Random/Lydia/case_04_50/02", "Random/Lydia/case_06_50/04",
+         "Nim/nim_1/nim_1_3"]  # 17.7 kB: MONA reads it once ltlf2dfa's comment line is dropped
 
 
 @pytest.mark.mona
