@@ -109,3 +109,84 @@ def test_bench_files_usage_errors(tmp_path, capsys):
     assert "no *.ltlf files" in capsys.readouterr().err
     assert main(["bench", "automata", "--files", str(SAMPLE), "--family", "gf", "--size", "2"]) == 2
     assert "not both" in capsys.readouterr().err
+
+
+# --- counters past MONA's reach ---------------------------------------------------------------
+
+def single_counter(n: int) -> str:
+    """The Single-Counter family's n-bit file, as its generator writes it (checked against the two
+    files of the sample below): the counter starts at its inputs, counts `inc` through a carry chain,
+    and must overflow to zero if `inc` comes at least every second instant."""
+    parts = [f"((counter{i} <-> initcounter{i}))" for i in range(n)]
+    parts.append("(G (carry0 <-> inc))")
+    parts += [f"(G (carry{i} <-> (counter{i - 1} && carry{i - 1})))" for i in range(1, n)]
+    parts += [f"(G ((X[!] counter{i} -> !(counter{i} <-> carry{i})) && (X[!] !counter{i} -> (counter{i} <-> carry{i}))))"
+              for i in range(n)]
+    parts.append("((G ((!inc -> X[!] inc)) -> F (" + " && ".join(f"!counter{i}" for i in range(n)) + ")))")
+    return " && ".join(parts)
+
+
+@pytest.mark.parametrize("bits", [9, 15])
+def test_the_single_counter_generator_writes_the_communitys_files(bits):
+    path = SAMPLE / "Single-Counter" / "single" / f"counter_{bits:02d}.ltlf"
+    assert single_counter(bits) == path.read_text(encoding="utf-8")
+
+
+@pytest.mark.mona
+@pytest.mark.skipif(not HAVE_MONA, reason="mona not on PATH (apt-get install mona)")
+def test_single_counters_grow_as_mona_counts_them():
+    """MONA's minimal sizes of the 1- to 9-bit counters are 3 * 2^n, and ours equal them: the law
+    the 15-bit test below holds ours to, past MONA's memory."""
+    from hltl.grammar.budget import Budget
+    from hltl.planner.automata.conjunction import minimal_size
+    from hltl.planner.bench.mona import run_mona
+
+    for bits in range(1, 10):
+        formula = parse_formula(single_counter(bits), syntax="spot")
+        theirs = run_mona(formula, 30.0)
+        assert theirs.status == "solved" and theirs.states == 3 * 2 ** bits, (bits, theirs)
+        assert minimal_size(formula, Budget(seconds=60)).complete == theirs.states, bits
+
+
+@pytest.mark.slow  # 25 s here: make test-slow
+def test_the_15_bit_counter_within_the_limit():
+    """Past 12 bits (issue 25: untested before): the community's 15-bit counter, which MONA cannot
+    build in 8 GB, sized within 60 s at 3 * 2^15 as MONA's law for 1-9 bits says."""
+    from hltl.grammar.budget import Budget
+    from hltl.planner.automata.conjunction import minimal_size
+
+    formula = parse_formula(single_counter(15), syntax="spot")
+    assert minimal_size(formula, Budget(seconds=60)).complete == 3 * 2 ** 15
+
+
+# --- two files per family at the 60 s limit ---------------------------------------------------
+
+SLOW = ["Random/Lydia/case_07_50/03", "Random/Lydia/case_09_50/02", "Random/Syft/syft_2/002",
+        "Random/Syft/syft_2/004", "Single-Counter/single/counter_09", "Double-Counter/double/counters_01",
+        "Nim/nim_1/nim_1_3", "Patterns/GFand/gfand:20", "Patterns/Uright/uright:20"]
+
+
+@pytest.mark.slow  # about a minute in all: make test-slow
+@pytest.mark.parametrize("name", SLOW)
+def test_community_files_within_the_limit(name):
+    """Solved within 60 s; sizes equal MONA's where it finishes in 20 s (MONA in a child process
+    capped at 8 GB, as the benchmark runs it); an explicit automaton agrees with the semantics."""
+    from hltl.grammar.budget import Budget
+    from hltl.planner.automata.conjunction import minimal_size
+    from hltl.planner.bench.automata_families import _mona, in_child
+    from hltl.planner.bench.mona import available
+
+    (instance,) = [i for i in from_files(SAMPLE) if i.name == name]
+    formula = parse_formula(instance.text)
+    size = minimal_size(formula, Budget(seconds=60))
+    if available():
+        theirs = in_child(_mona, (instance.text, 20.0), 20.0)
+        if theirs.get("status") == "solved":
+            assert size.complete == theirs["states"], (name, theirs)
+    if size.method == "explicit":
+        rng = random.Random(name)
+        atoms = sorted(f.atoms(formula))
+        dfa = ltlf_to_dfa(formula)
+        for _ in range(20):
+            word = [frozenset(a for a in atoms if rng.random() < 0.5) for _ in range(rng.randint(0, 8))]
+            assert dfa.accepts(word) == semantics.holds(formula, word), word
