@@ -81,7 +81,8 @@ def run_ours(text: str, timeout: float, symbolic_from: int | None = SYMBOLIC_FRO
         status = "timeout" if stop.reason == "time" else "stopped"
         return {"status": status, "seconds": time.perf_counter() - started, "states": None, "note": str(stop)}
     seconds = time.perf_counter() - started
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    peak = max(resource.getrusage(who).ru_maxrss for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) / 1024
+    # (the symbolic count runs in a forked child under a time limit: conjunction._symbolic_within)
     return {"status": "solved", "seconds": seconds, "states": size.complete, "peak_mb": peak,
             "method": size.method}
 

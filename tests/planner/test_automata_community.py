@@ -190,3 +190,40 @@ def test_community_files_within_the_limit(name):
         for _ in range(20):
             word = [frozenset(a for a in atoms if rng.random() < 0.5) for _ in range(rng.randint(0, 8))]
             assert dfa.accepts(word) == semantics.holds(formula, word), word
+
+
+# --- the symbolic count within its time limit -------------------------------------------------
+
+def test_the_symbolic_count_gives_the_same_sizes_in_its_child_process():
+    """With a time limit the symbolic count runs in a forked child (conjunction._symbolic_within):
+    the same sizes as in-process; a spent limit stops (the slow test below stops inside the child)."""
+    from hltl.grammar.budget import Budget, Stopped
+    from hltl.planner.automata.conjunction import minimal_size
+    from hltl.planner.bench.families import counter, gf, rc
+
+    methods = set()
+    for instance in (gf(12), gf(14), counter(6), rc(8, 10, 5)):
+        formula = parse_formula(instance.text)
+        inside, forked = minimal_size(formula), minimal_size(formula, Budget(seconds=60))
+        assert forked == inside, instance.name
+        methods.add(forked.method)
+    assert "symbolic" in methods
+    with pytest.raises(Stopped) as stop:
+        minimal_size(parse_formula(gf(12).text), Budget(seconds=1e-9))
+    assert stop.value.reason == "time"
+
+
+@pytest.mark.slow  # 3 s: make test-slow
+def test_the_limit_holds_on_a_long_cudd_call():
+    """A Lydia conjunction of nine bounded responses: one CUDD call of its equivalence runs for
+    seconds, so in-process it came back 14 s past a 10 s limit; now within the limit + 1 s."""
+    import time
+
+    from hltl.grammar.budget import Budget, Stopped
+    from hltl.planner.automata.conjunction import minimal_size
+
+    (instance,) = [i for i in from_files(SAMPLE) if i.name == "Random/Lydia/case_09_50/05"]
+    started = time.perf_counter()
+    with pytest.raises(Stopped):
+        minimal_size(parse_formula(instance.text), Budget(seconds=3))
+    assert time.perf_counter() - started < 4
