@@ -206,7 +206,7 @@ def test_a_submodule_never_takes_the_name_of_an_export_it_shares():
 def test_the_experiments_are_the_bench_package_and_the_library_never_imports_it():
     bench = {path.stem for path in (ROOT / "planner" / "bench").glob("*.py")} - {"__init__"}
     assert bench == {"automata", "plans", "optimum", "paper_tables", "scale", "world_lint", "slow_formulas",
-                     "families", "automata_families", "mona"}
+                     "families", "automata_families", "mona", "community"}
     offenders = {str(path.relative_to(ROOT)) for folder in ("grammar", "planner", "studies")
                  for path in (ROOT / folder).rglob("*.py") if "bench" not in path.relative_to(ROOT).parts
                  if reaches_any(imported_modules(path), "hltl.planner.bench")}
