@@ -178,6 +178,13 @@ class Database:
                 raise
             self._run("COMMIT", ())
 
+    def write(self, statements) -> list[list[dict]]:
+        """``statements`` (pairs of SQL and parameters) in one write transaction, as
+        :meth:`transaction` runs them (one writer at a time, all or nothing); each one's rows.
+        A kind may send them in fewer round trips (PostgreSQL: one)."""
+        with self.transaction():
+            return [self.all(sql, params) for sql, params in statements]
+
     @contextmanager
     def errors(self):
         try:

@@ -38,6 +38,8 @@ class PostgresDatabase(Database):
         psycopg = _psycopg()
         from psycopg.rows import dict_row
 
+        self._found_tables: set[str] = set()  # has_table's
+
         try:
             connection = psycopg.connect(self.target, autocommit=True, row_factory=dict_row,
                                          connect_timeout=10)
@@ -94,7 +96,11 @@ class PostgresDatabase(Database):
         return {row["table_name"] for row in rows}
 
     def has_table(self, name: str) -> bool:
-        return name in self.tables()
+        """Asked of the catalogue once per table found (a table of ours, once there, stays): the
+        door asks it on every visit, and the catalogue's view is no cheap query."""
+        if name not in self._found_tables and name in self.tables():
+            self._found_tables.add(name)
+        return name in self._found_tables
 
     def after_copy(self) -> None:
         for table in ("sessions", "answers"):
@@ -104,6 +110,32 @@ class PostgresDatabase(Database):
     def begin(self) -> None:
         # one round trip (no parameters: the simple protocol, which takes two statements at once)
         self.connection.execute(f"BEGIN; SELECT pg_advisory_xact_lock({WRITE_LOCK:d})")
+
+    def write(self, statements) -> list[list[dict]]:
+        """The whole transaction in one round trip: ``BEGIN``, the write lock, the statements and
+        ``COMMIT`` as one query of the simple protocol, their parameters bound by psycopg in the
+        client (``ClientCursor``, which quotes each value as a literal); where one fails, the
+        server skips the rest, and the transaction is rolled back (no ``%`` in the statements but
+        their ``?``).  Under load a round trip costs a wait for the database's process and then
+        for this one's thread: an answer's four became one (docs/studies.md, "Speed")."""
+        psycopg = _psycopg()
+        script = "; ".join(["BEGIN", f"SELECT pg_advisory_xact_lock({WRITE_LOCK:d})",
+                            *(sql.replace("?", "%s") for sql, _ in statements), "COMMIT"])
+        values = tuple(value for _, params in statements for value in params)
+        with self.errors():
+            cursor = psycopg.ClientCursor(self.connection)
+            try:
+                cursor.execute(script, values)
+            except BaseException:
+                if self.connection.info.transaction_status != psycopg.pq.TransactionStatus.IDLE:
+                    self.connection.execute("ROLLBACK")
+                raise
+            results = []  # one per statement of the script, from BEGIN to COMMIT
+            while True:
+                results.append([] if cursor.description is None else [dict(row) for row in cursor.fetchall()])
+                if not cursor.nextset():
+                    break
+            return results[2:2 + len(statements)]
 
     def translate(self, error: Exception) -> Exception | None:
         psycopg = _psycopg()

@@ -37,6 +37,12 @@ ANSWER_COLUMNS = ("participant", "status", "item", "task", "kind", "form", "answ
 _CODE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,39}$")
 
 
+# Inside a write: this store holds the session (its claim's token) and the session is running
+# (parameters: the session's id, the token); what _check_held checks, as SQL.
+_HELD = ("EXISTS (SELECT 1 FROM claims c JOIN sessions s ON s.id = c.session WHERE c.session = ? "
+         "AND c.token = ? AND s.status = 'running')")
+
+
 def valid_code(code: str) -> bool:
     """A pseudonymous participant code: letters, digits, '-' and '_' (at most 40)."""
     return bool(_CODE.match(code))
@@ -317,20 +323,30 @@ class Store:
         ``ends``: the session ends with this answer, so its status becomes ``ends``
         ("completed": its last answer; "screened_out") in the same transaction: a participant
         who closes the window on the last page counts.  An item answered already is
-        :class:`StoreConflict`."""
+        :class:`StoreConflict`.
+
+        One :meth:`~hltl.studies.database.Database.write` (PostgreSQL: one round trip): the answer
+        inserted only while this store holds the running session, the end only with it; when
+        nothing was inserted, the check runs again on its own and says why."""
         correct = None if answer.correct is None else int(answer.correct)
-        with self.db.transaction():
+        values = (session.id, session.participant, answer.item, answer.kind, answer.task, answer.form,
+                  answer.first, answer.position, answer.answer, correct, answer.seconds,
+                  int(answer.timed_out), _now(), order_text(answer.order), answer.browser_ms)
+        held = (session.id, self.holder.token)
+        statements = [("INSERT INTO answers (session, participant, item, kind, task, form, first, position, "
+                       "answer, correct, seconds, timed_out, answered_at, option_order, browser_ms) "
+                       f"SELECT ?,?,?,?,?,?,?,?,?,?,?,?,?,?,? WHERE {_HELD} RETURNING id", values + held)]
+        if ends is not None:
+            statements.append(("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ? AND "
+                               "EXISTS (SELECT 1 FROM answers WHERE session = ? AND item = ?)",
+                               (ends, _now(), session.id, session.id, answer.item)))
+        if self.db.write(statements)[0]:
+            return
+        with self.db.transaction():  # not recorded: why (SessionInUse), or, changed meanwhile, recorded now
             self._check_held(session.id, session.participant)
-            self.db.run(
-                "INSERT INTO answers (session, participant, item, kind, task, form, first, position, "
-                "answer, correct, seconds, timed_out, answered_at, option_order, browser_ms) "
-                "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                (session.id, session.participant, answer.item, answer.kind, answer.task, answer.form,
-                 answer.first, answer.position, answer.answer, correct, answer.seconds,
-                 int(answer.timed_out), _now(), order_text(answer.order), answer.browser_ms))
+            self.db.run(statements[0][0].replace(f" WHERE {_HELD} RETURNING id", ""), values)
             if ends is not None:
-                self.db.run("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ?",
-                            (ends, _now(), session.id))
+                self.db.run(*statements[1])
 
     def session_state(self, session_id: int) -> tuple[str, int] | None:
         """The session's status and how many answers it has, in one read: what a server that

@@ -57,6 +57,23 @@ def test_answers_are_committed_at_once_and_never_twice(store_target, minimal):
         assert len(reader.answers()) == 1
 
 
+def test_a_write_that_fails_half_way_leaves_nothing_and_the_store_writes_on(store_target, minimal):
+    """``Database.write`` is one transaction (PostgreSQL: one query, its values bound in the
+    client): a conflict in its second statement undoes the first, the connection takes the
+    next write, and values of every kind come back as given."""
+    with Store(store_target) as store:
+        runner.start(store, minimal, code="W1", seed=1)
+        insert = "INSERT INTO participants VALUES (?, ?) RETURNING code, created_at"
+        with pytest.raises(StoreConflict):
+            store.db.write([(insert, ("W2", "t")), (insert, ("W1", "t"))])
+        assert store.codes_like("W2") == []
+        odd = "it's 50% \\ 'quoted' ? -- not a comment; DROP TABLE answers"
+        rows = store.db.write([(insert, ("W3", odd)), ("SELECT count(*) AS n FROM participants WHERE code IN (?, ?)",
+                                                        ("W1", "W3")), ("DELETE FROM door WHERE client = ?", (None,))])
+        assert rows == [[{"code": "W3", "created_at": odd}], [{"n": 2}], []]
+        assert len(store.answers()) == 0 and store.session("W1").status == "running"
+
+
 def test_the_last_answer_completes_the_session(store_target, minimal):
     with Store(store_target) as store:
         record, session = runner.start(store, minimal, code="P2", seed=1)
