@@ -1,9 +1,12 @@
 """One server process's way into the study: its store, and the engine's moves per request.
 
-Each worker process holds one store connection, used by one thread of its own
-(``Engine.call``): requests' store calls queue for it and run one at a time, each the moment
-the one before ends, so a slow commit never holds up the event loop, nor does a busy event
-loop hold up the store.  Nothing about
+Each worker process holds its store connections in threads of their own (``Engine.call``):
+one with SQLite, ``STORE_THREADS`` with PostgreSQL (a connection each); requests' store calls
+queue for them and each starts the moment a thread is free, so a slow commit never holds up
+the event loop, nor does a busy event loop hold up the store.  The calls of two threads may
+meet over one session (two tabs): the store decides (one answer per item, the claim checked
+in each write), and what this process keeps is checked against the store on every call, so
+a copy kept a moment late is read again.  Nothing about
 a participant lives only here: the store has it all, so any worker (or a restarted server)
 serves any link.  What a process read of a running session (its steps, the items answered)
 it keeps (:class:`Kept`) and checks on every request against the store in one read (the
@@ -21,6 +24,7 @@ import hmac
 import logging
 import os
 import socket
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -28,15 +32,18 @@ from functools import partial
 
 from hltl.studies import runner
 from hltl.studies.claims import Holder
+from hltl.studies.database import is_url
 from hltl.studies.runner import AlreadyAnswered
 from hltl.studies.session import Session
-from hltl.studies.store import Recruitment, SessionRecord, Store
+from hltl.studies.model import StudyError
+from hltl.studies.store import Recruitment, SessionRecord, Store, StoreUnavailable
 
 from hltl.tui.web.steps import answer_value, lead_pages, standing
 
 __all__ = ["Engine", "Standing", "DoorRules", "DoorClosed", "Kept", "ACTIVE_SECONDS"]
 
 ACTIVE_SECONDS = 600.0  # a session seen this recently is "in progress" (for --max-sessions)
+STORE_THREADS = 4  # a PostgreSQL store's threads (and connections) per server process
 KEPT_AT_MOST = 50_000  # sessions (and link spellings) one process keeps in memory; then it starts afresh
 
 
@@ -88,28 +95,54 @@ class Engine:
         self.study, self.max_sessions, self.door = study, max_sessions, door
         self._secret = secret
         token = hashlib.sha256(b"claims:" + secret).hexdigest()[:16]
-        self.store = Store(db, holder=Holder(token, socket.gethostname(), os.getpid()), durable=durable)
+        self._open = partial(Store, db, holder=Holder(token, socket.gethostname(), os.getpid()), durable=durable)
+        self._stores = [self._open()]  # this thread's; with SQLite every call's
+        self._local = threading.local()
+        self._own_stores = is_url(db)  # PostgreSQL: a connection per store thread
         lapsed = self.store.lapse_unused_codes(door.lapse_hours)
         if lapsed:
             log.info("lapsed %d codes never used in %g hours", lapsed, door.lapse_hours)
         self.lead = lead_pages(study)
-        self._thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="hltl-store")
+        self._thread = ThreadPoolExecutor(max_workers=STORE_THREADS if self._own_stores else 1,
+                                          thread_name_prefix="hltl-store")
         self._claimed: set[int] = set()  # sessions this process has claimed (once is enough)
         self._active: dict[str, float] = {}  # code -> when last seen (monotonic s)
         self._shown: dict[tuple[int, int], int] = {}  # (session, position) -> first sent (wall ms)
         self._kept: dict[str, Kept] = {}  # stored code -> its running session as last read
         self._spellings: dict[str, str] = {}  # a link's code -> its stored spelling (codes with a session)
 
-    async def call(self, job, *args, **keywords):
-        """``job(*args, **keywords)`` in the store's thread, after the calls queued before it.
+    @property
+    def store(self) -> Store:
+        """The calling thread's store: with PostgreSQL each store thread opens its own at its
+        first call (a database out of reach then: StoreUnavailable, and the next call tries
+        again); with SQLite every call shares one."""
+        if not self._own_stores or threading.current_thread() is threading.main_thread():
+            return self._stores[0]
+        store = getattr(self._local, "store", None)
+        if store is None:
+            try:
+                store = self._local.store = self._open()
+            except StoreUnavailable:
+                raise
+            except StudyError as error:  # cannot connect now: a 503, as a connection lost meanwhile
+                raise StoreUnavailable(error.diagnostics) from None
+            self._stores.append(store)
+        return store
 
-        One thread rather than a lock around a pool's: the next call starts as soon as one ends,
-        not once the event loop has come round to resuming the request that made it."""
+    async def call(self, job, *args, **keywords):
+        """``job(*args, **keywords)`` in a store thread, after the calls queued before it.
+
+        Threads of their own rather than a lock around a pool's: the next call starts as soon as
+        one ends, not once the event loop has come round to resuming the request that made it.
+        SQLite has one (its writers take turns anyway, and a second connection would wait out
+        the first's lock in sleeps); PostgreSQL ``STORE_THREADS``, each with its connection,
+        so one call's round trip to the database no longer holds up every other call."""
         return await asyncio.get_running_loop().run_in_executor(self._thread, partial(job, *args, **keywords))
 
     def close(self) -> None:
         self._thread.shutdown(wait=True)  # the calls queued run first
-        self.store.close()
+        for store in self._stores:
+            store.close()
 
     # --- in progress ----------------------------------------------------------------------
     def full(self, code: str | None = None) -> bool:
@@ -147,7 +180,7 @@ class Engine:
         self._kept.pop(code, None)
         self._active.pop(code, None)
 
-    # --- the moves (each runs in the store's thread) -----------------------------------------
+    # --- the moves (each runs in a store thread) ---------------------------------------------
     def known(self, code: str) -> str | None:
         """The stored spelling of a link's code (StudyError: two spellings), None: unknown."""
         found = runner.resolve_code(self.store, code, exact_wins=False)

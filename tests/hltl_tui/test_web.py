@@ -115,6 +115,49 @@ def test_two_workers_on_one_database_each_go_on_from_the_answers_the_other_recor
     assert len(read_answers(db)) == ITEMS
 
 
+def test_forms_posted_at_once_are_each_recorded_once_on_the_stores_threads(db):
+    """With PostgreSQL a server's store calls run on several threads, a connection each: six
+    participants' answers posted at once, each form four times (a double click, a replay),
+    are recorded once each, and every participant goes on to the next question."""
+    import asyncio
+    from urllib.parse import urlencode
+
+    with client(db) as http:
+        people = [Participant(http, f"./?PROLIFIC_PID=p{k}&STUDY_ID=st1").open().agree().post("page", choice="next")
+                  for k in range(6)]
+    assert {person.heading for person in people} == {"Question 1 of 4"}
+    app = make_app(load_study(SERVED_STUDY, filename="served.yaml"), db, secret=SECRET)
+
+    async def post(form: dict) -> int:  # one POST straight to the ASGI app: its status
+        body = urlencode(form).encode()
+        scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": "POST",
+                 "scheme": "http", "path": "/answer", "raw_path": b"/answer", "query_string": b"", "root_path": "",
+                 "headers": [(b"host", b"127.0.0.1"), (b"content-type", b"application/x-www-form-urlencoded"),
+                             (b"content-length", str(len(body)).encode())],
+                 "client": ("127.0.0.1", 50000), "server": ("127.0.0.1", 80)}
+        sent, started = [{"type": "http.request", "body": body, "more_body": False}], []
+
+        async def receive():
+            return sent.pop() if sent else await asyncio.Event().wait()
+
+        async def send(message):
+            if message["type"] == "http.response.start":
+                started.append(message["status"])
+
+        await app(scope, receive, send)
+        return started[0]
+
+    async def post_at_once() -> list[int]:
+        async with app.router.lifespan_context(app):
+            return await asyncio.gather(*(post({"token": person.token, "choice": "0"})
+                                          for person in people for _ in range(4)))
+
+    assert set(asyncio.run(post_at_once())) == {303}
+    assert sorted(row[0] for row in read_answers(db)) == sorted(person.code for person in people)
+    with client(db) as http:
+        assert {Participant(http, person.link).open().heading for person in people} == {"Question 2 of 4"}
+
+
 def test_declining_asks_once_then_speaks_to_the_participant_and_is_counted(sqlite_db):
     with client(sqlite_db) as http:
         visitor = Participant(http, PANEL).open().post("page", choice="decline")
