@@ -167,14 +167,11 @@ class Store:
         unless it had ``per_minute`` already (False).  In the store, so every server process
         shares the count; the minutes before are deleted on the way."""
         minute = now().strftime("%Y-%m-%dT%H:%M")
-        with self.db.transaction():
-            self.db.run("DELETE FROM door WHERE minute < ?", (minute,))
-            row = self.db.one("SELECT issued FROM door WHERE client = ? AND minute = ?", (client, minute))
-            if row is not None and row["issued"] >= per_minute:
-                return False
-            self.db.run("INSERT INTO door VALUES (?, ?, 1) ON CONFLICT (client, minute) DO UPDATE SET "
-                        "issued = door.issued + 1", (client, minute))
-        return True
+        _, counted = self.db.write([  # one write (PostgreSQL: one round trip); no row: it had them all
+            ("DELETE FROM door WHERE minute < ?", (minute,)),
+            ("INSERT INTO door VALUES (?, ?, 1) ON CONFLICT (client, minute) DO UPDATE SET "
+             "issued = door.issued + 1 WHERE door.issued < ? RETURNING issued", (client, minute, per_minute))])
+        return bool(counted)
 
     def lapsed(self, code: str, hours: float) -> bool:
         """Whether ``code`` was issued more than ``hours`` ago and never used (no session)."""

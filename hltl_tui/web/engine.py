@@ -240,16 +240,19 @@ class Engine:
         code's existing session kept (a second tab, a replayed form).  A fresh code counts
         against ``client``'s (its address's) fresh codes this minute: DoorClosed over them."""
         code = code or self.panel_code(recruitment)
-        if code is None:
+        if code is None:  # a fresh code: it, its panel ids and its session made in one transaction
             if not self.store.admit_fresh_code(self.client_key(client), self.door.fresh_codes_per_minute):
                 raise DoorClosed(client)
             code = runner.new_code()
-            self.store.issue(code, recruitment)
-        if self.store.has_session(code):
+            entered = runner.Entered(*runner.start(self.store, self.study, code=code, recruitment=recruitment,
+                                                   consented=agree))
+        elif self.store.has_session(code):
             return code
-        entered = runner.enter(self.store, self.study, code, consented=agree)
+        else:
+            entered = runner.enter(self.store, self.study, code, consented=agree)
         self._claimed.add(entered.record.id)
         if agree:
+            self._keep(code, entered.record, entered.session)  # the next page reads only its state
             self._seen(code)
             log.info("join %s", code)
         else:
