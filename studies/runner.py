@@ -139,9 +139,13 @@ def leave_page(store: Store, record: SessionRecord, session: Session, *, agree: 
 
 
 def give(store: Store, record: SessionRecord, session: Session, value=None, *,
-         seconds: float | None = None, timed_out: bool = False, browser_ms: float | None = None) -> Answer:
+         seconds: float | None = None, timed_out: bool = False, browser_ms: float | None = None,
+         answers: int | None = None) -> Answer | None:
     """Answer the current item and commit the answer before anything else happens
-    (``browser_ms``: the browser's own time for it, recorded beside the server's).
+    (``browser_ms``: the browser's own time for it, recorded beside the server's;
+    ``answers``: only while the store has that many answers of the session, as ``session``
+    was read, and the session is running and held by ``store``: None, nothing recorded and
+    the session not moved, when not).
 
     The session moves on only once the store has the answer: if the write raises,
     the session is still at the item, so the same answer can be given again.  An answer
@@ -152,7 +156,8 @@ def give(store: Store, record: SessionRecord, session: Session, value=None, *,
         answer = replace(answer, browser_ms=browser_ms)
     ends = session.ends_with(answer)
     try:
-        store.record(record, answer, ends=ends)
+        if not store.record(record, answer, ends=ends, answers=answers):
+            return None
     except StoreConflict:
         raise AlreadyAnswered(Diagnostic(
             "this item was already answered - is this participant's session open in another window?",

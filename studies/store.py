@@ -314,13 +314,15 @@ class Store:
                         (_now(), record.id))
 
     # --- answers ------------------------------------------------------------------------
-    def record(self, session: SessionRecord, answer: Answer, *, ends: str | None = None) -> None:
+    def record(self, session: SessionRecord, answer: Answer, *, ends: str | None = None,
+               answers: int | None = None) -> bool:
         """Store one answer now (its own committed transaction), unless the session was taken over.
 
         ``ends``: the session ends with this answer, so its status becomes ``ends``
         ("completed": its last answer; "screened_out") in the same transaction: a participant
         who closes the window on the last page counts.  An item answered already is
-        :class:`StoreConflict`.
+        :class:`StoreConflict`.  ``answers``: only while the session has that many answers (as
+        the caller read it) and this store holds it running: False, nothing recorded, when not.
 
         One :meth:`~hltl.studies.database.Database.write` (PostgreSQL: one round trip): the answer
         inserted only while this store holds the running session, the end only with it; when
@@ -329,21 +331,26 @@ class Store:
         values = (session.id, session.participant, answer.item, answer.kind, answer.task, answer.form,
                   answer.first, answer.position, answer.answer, correct, answer.seconds,
                   int(answer.timed_out), _now(), order_text(answer.order), answer.browser_ms)
-        held = (session.id, self.holder.token)
+        held, unchanged = (session.id, self.holder.token), ""
+        if answers is not None:
+            unchanged, held = " AND (SELECT COUNT(*) FROM answers WHERE session = ?) = ?", (*held, session.id, answers)
         statements = [("INSERT INTO answers (session, participant, item, kind, task, form, first, position, "
                        "answer, correct, seconds, timed_out, answered_at, option_order, browser_ms) "
-                       f"SELECT ?,?,?,?,?,?,?,?,?,?,?,?,?,?,? WHERE {_HELD} RETURNING id", values + held)]
+                       f"SELECT ?,?,?,?,?,?,?,?,?,?,?,?,?,?,? WHERE {_HELD}{unchanged} RETURNING id", values + held)]
         if ends is not None:
             statements.append(("UPDATE sessions SET status = ?, finished_at = ? WHERE id = ? AND "
                                "EXISTS (SELECT 1 FROM answers WHERE session = ? AND item = ?)",
                                (ends, _now(), session.id, session.id, answer.item)))
         if self.db.write(statements)[0]:
-            return
+            return True
+        if answers is not None:
+            return False
         with self.db.transaction():  # not recorded: why (SessionInUse), or, changed meanwhile, recorded now
             self._check_held(session.id, session.participant)
             self.db.run(statements[0][0].replace(f" WHERE {_HELD} RETURNING id", ""), values)
             if ends is not None:
                 self.db.run(*statements[1])
+        return True
 
     def session_state(self, session_id: int) -> tuple[str, int] | None:
         """The session's status and how many answers it has, in one read: what a server that

@@ -228,6 +228,10 @@ class Engine:
         if record.status != "running":
             self._forget(code)
             return Standing(code, record.status, record)
+        return self._at(code, record, session, asked)
+
+    def _at(self, code: str, record: SessionRecord, session: Session, asked: int | None) -> Standing:
+        """A running session (as read, or as kept) at the step to show."""
         self._keep(code, record, session)
         self._seen(code)
         position = standing(self.study, record.steps, session.position, asked)
@@ -280,18 +284,33 @@ class Engine:
         ``position`` ``seconds`` after it was first sent (``browser_ms``: the browser's own time,
         None without JavaScript): "recorded", "timed out",
         "stale" (that page is no longer the current one: not recorded) or the session's end."""
-        here = self.stand(code, position)
+        kept = self._kept.get(code)
+        if kept is not None:  # first as kept, without reading: the write checks that nothing changed
+            here = self._at(code, kept.record, kept.session(self.study), position)
+            outcome = self._give(here, position, item_id, choice, seconds, timed_out, browser_ms,
+                                 answers=len(kept.answered))
+            if outcome is not None:
+                return outcome
+        here = self.stand(code, position)  # not kept, or changed meanwhile: as the store has it now
         if here.status != "running":
             return here.status
-        session = here.session
+        return self._give(here, position, item_id, choice, seconds, timed_out, browser_ms)
+
+    def _give(self, here: Standing, position: int, item_id: str, choice: int | None, seconds: float,
+              timed_out: bool, browser_ms: float | None, *, answers: int | None = None) -> str | None:
+        """:meth:`give` at ``here``; ``answers``: only while the session has that many answers and
+        is running, this server's (None: it has not, nothing recorded)."""
+        session, code = here.session, here.code
         if session.position != position or session.item is None or session.item.id != item_id:
-            return "stale"
+            return "stale" if answers is None else None
         try:
             value = None if timed_out else answer_value(session.item, session.current, choice)
             answer = runner.give(self.store, here.record, session, value, seconds=seconds, timed_out=timed_out,
-                                 browser_ms=browser_ms)
+                                 browser_ms=browser_ms, answers=answers)
         except AlreadyAnswered:
             return "stale"  # a replayed form, or another tab a moment sooner
+        if answer is None:
+            return None
         if session.state in runner.ENDED:
             runner.finish_if_done(self.store, here.record, session)
             self._forget(code)

@@ -57,6 +57,28 @@ def test_answers_are_committed_at_once_and_never_twice(store_target, minimal):
         assert len(reader.answers()) == 1
 
 
+def test_an_answer_given_as_read_is_recorded_only_while_the_session_is_as_read(store_target, minimal):
+    """``answers=``: what a server kept of a session (its answer count) is checked in the write
+    itself: another window's answer meanwhile, or the session taken over, records nothing
+    (None, the session not moved) and raises nothing; the caller reads again."""
+    with Store(store_target) as first:
+        record, session = runner.start(first, minimal, code="A1", seed=1)
+        past_pages(session)
+        position = session.position
+        assert runner.give(first, record, session, "standard", seconds=1, answers=1) is None
+        assert session.position == position and first.answers() == []
+        assert runner.give(first, record, session, "standard", seconds=1, answers=0) is not None
+        assert session.position > position and len(first.answers()) == 1
+        silence(store_target, 3600)
+        with Store(store_target) as second:
+            runner.resume(second, minimal, "A1")  # taken over
+        position = session.position
+        assert runner.give(first, record, session, 0, seconds=1, answers=1) is None  # an objective item
+        assert session.position == position
+    with Store(store_target, create=False) as reader:
+        assert len(reader.answers()) == 1
+
+
 def test_a_write_that_fails_half_way_leaves_nothing_and_the_store_writes_on(store_target, minimal):
     """``Database.write`` is one transaction (PostgreSQL: one query, its values bound in the
     client): a conflict in its second statement undoes the first, the connection takes the
