@@ -102,7 +102,7 @@ def from_environment() -> Starlette:
     secret come from the environment the server set (a URL's password stays out of argv)."""
     from hltl.tui.study_view import read_study
 
-    # The store's thread, back from the database, waits for the event loop to let go of the GIL: at
+    # A store thread, back from the database, waits for the event loop to let go of the GIL: at
     # most Python's 5 ms by default, 0.5 ms here (200 participants: commit p95 190 -> 52 ms and
     # 360 -> 200 ms in two runs on a loaded machine, for about a tenth more CPU).
     sys.setswitchinterval(SWITCH_SECONDS)
@@ -265,7 +265,7 @@ class Pages:
     async def answer(self, request: Request) -> Response:
         """Record the answer; the redirect's ``Server-Timing: commit`` says how long from this
         handler's start to the answer committed (what the load test reports): with the wait for
-        the store's thread behind other requests, without the time the request waited in the
+        a store thread behind other requests, without the time the request waited in the
         socket and the event loop before uvicorn handed it here (Locust's end-to-end figure has
         that)."""
         arrived = time.perf_counter()
