@@ -116,12 +116,13 @@ def test_three_hundred_participants_lose_and_duplicate_nothing(tmp_path, db):
 
 
 @pytest.mark.slow
-def test_a_server_killed_half_way_loses_nothing_and_everyone_resumes_from_their_link(tmp_path):
+def test_a_server_killed_half_way_loses_nothing_and_everyone_resumes_from_their_link(tmp_path, db):
     """kill -9 once half the answers are in, a new server on the same port: the participants'
-    refused connections are waited out and retried, every session completes, nothing is lost."""
+    refused connections are waited out and retried, every session completes, nothing is lost
+    (SQLite, and PostgreSQL with its writes sent as one query each on several connections)."""
     import time
 
-    users, db = 100, tmp_path / "load.db"
+    users = 100
     study = tmp_path / "load.yaml"
     study.write_text(load_study(), encoding="utf-8")
     server = Server(study, db, extra=PROXY).start()
