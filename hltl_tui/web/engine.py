@@ -1,9 +1,12 @@
 """One server process's way into the study: its store, and the engine's moves per request.
 
-Each worker process holds one store connection, used by one thread of its own
-(``Engine.call``): requests' store calls queue for it and run one at a time, each the moment
-the one before ends, so a slow commit never holds up the event loop, nor does a busy event
-loop hold up the store.  Nothing about
+Each worker process holds its store connections in threads of their own (``Engine.call``):
+one with SQLite, ``STORE_THREADS`` with PostgreSQL (a connection each); requests' store calls
+queue for them and each starts the moment a thread is free, so a slow commit never holds up
+the event loop, nor does a busy event loop hold up the store.  The calls of two threads may
+meet over one session (two tabs): the store decides (one answer per item, the claim checked
+in each write), and what this process keeps is checked against the store on every call, so
+a copy kept a moment late is read again.  Nothing about
 a participant lives only here: the store has it all, so any worker (or a restarted server)
 serves any link.  What a process read of a running session (its steps, the items answered)
 it keeps (:class:`Kept`) and checks on every request against the store in one read (the
@@ -21,6 +24,7 @@ import hmac
 import logging
 import os
 import socket
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
@@ -28,15 +32,18 @@ from functools import partial
 
 from hltl.studies import runner
 from hltl.studies.claims import Holder
+from hltl.studies.database import is_url
 from hltl.studies.runner import AlreadyAnswered
 from hltl.studies.session import Session
-from hltl.studies.store import Recruitment, SessionRecord, Store
+from hltl.studies.model import StudyError
+from hltl.studies.store import Recruitment, SessionRecord, Store, StoreUnavailable
 
 from hltl.tui.web.steps import answer_value, lead_pages, standing
 
 __all__ = ["Engine", "Standing", "DoorRules", "DoorClosed", "Kept", "ACTIVE_SECONDS"]
 
 ACTIVE_SECONDS = 600.0  # a session seen this recently is "in progress" (for --max-sessions)
+STORE_THREADS = 4  # a PostgreSQL store's threads (and connections) per server process
 KEPT_AT_MOST = 50_000  # sessions (and link spellings) one process keeps in memory; then it starts afresh
 
 
@@ -88,28 +95,54 @@ class Engine:
         self.study, self.max_sessions, self.door = study, max_sessions, door
         self._secret = secret
         token = hashlib.sha256(b"claims:" + secret).hexdigest()[:16]
-        self.store = Store(db, holder=Holder(token, socket.gethostname(), os.getpid()), durable=durable)
+        self._open = partial(Store, db, holder=Holder(token, socket.gethostname(), os.getpid()), durable=durable)
+        self._stores = [self._open()]  # this thread's; with SQLite every call's
+        self._local = threading.local()
+        self._own_stores = is_url(db)  # PostgreSQL: a connection per store thread
         lapsed = self.store.lapse_unused_codes(door.lapse_hours)
         if lapsed:
             log.info("lapsed %d codes never used in %g hours", lapsed, door.lapse_hours)
         self.lead = lead_pages(study)
-        self._thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="hltl-store")
+        self._thread = ThreadPoolExecutor(max_workers=STORE_THREADS if self._own_stores else 1,
+                                          thread_name_prefix="hltl-store")
         self._claimed: set[int] = set()  # sessions this process has claimed (once is enough)
         self._active: dict[str, float] = {}  # code -> when last seen (monotonic s)
         self._shown: dict[tuple[int, int], int] = {}  # (session, position) -> first sent (wall ms)
         self._kept: dict[str, Kept] = {}  # stored code -> its running session as last read
         self._spellings: dict[str, str] = {}  # a link's code -> its stored spelling (codes with a session)
 
-    async def call(self, job, *args, **keywords):
-        """``job(*args, **keywords)`` in the store's thread, after the calls queued before it.
+    @property
+    def store(self) -> Store:
+        """The calling thread's store: with PostgreSQL each store thread opens its own at its
+        first call (a database out of reach then: StoreUnavailable, and the next call tries
+        again); with SQLite every call shares one."""
+        if not self._own_stores or threading.current_thread() is threading.main_thread():
+            return self._stores[0]
+        store = getattr(self._local, "store", None)
+        if store is None:
+            try:
+                store = self._local.store = self._open()
+            except StoreUnavailable:
+                raise
+            except StudyError as error:  # cannot connect now: a 503, as a connection lost meanwhile
+                raise StoreUnavailable(error.diagnostics) from None
+            self._stores.append(store)
+        return store
 
-        One thread rather than a lock around a pool's: the next call starts as soon as one ends,
-        not once the event loop has come round to resuming the request that made it."""
+    async def call(self, job, *args, **keywords):
+        """``job(*args, **keywords)`` in a store thread, after the calls queued before it.
+
+        Threads of their own rather than a lock around a pool's: the next call starts as soon as
+        one ends, not once the event loop has come round to resuming the request that made it.
+        SQLite has one (its writers take turns anyway, and a second connection would wait out
+        the first's lock in sleeps); PostgreSQL ``STORE_THREADS``, each with its connection,
+        so one call's round trip to the database no longer holds up every other call."""
         return await asyncio.get_running_loop().run_in_executor(self._thread, partial(job, *args, **keywords))
 
     def close(self) -> None:
         self._thread.shutdown(wait=True)  # the calls queued run first
-        self.store.close()
+        for store in self._stores:
+            store.close()
 
     # --- in progress ----------------------------------------------------------------------
     def full(self, code: str | None = None) -> bool:
@@ -147,7 +180,7 @@ class Engine:
         self._kept.pop(code, None)
         self._active.pop(code, None)
 
-    # --- the moves (each runs in the store's thread) -----------------------------------------
+    # --- the moves (each runs in a store thread) ---------------------------------------------
     def known(self, code: str) -> str | None:
         """The stored spelling of a link's code (StudyError: two spellings), None: unknown."""
         found = runner.resolve_code(self.store, code, exact_wins=False)
@@ -195,6 +228,10 @@ class Engine:
         if record.status != "running":
             self._forget(code)
             return Standing(code, record.status, record)
+        return self._at(code, record, session, asked)
+
+    def _at(self, code: str, record: SessionRecord, session: Session, asked: int | None) -> Standing:
+        """A running session (as read, or as kept) at the step to show."""
         self._keep(code, record, session)
         self._seen(code)
         position = standing(self.study, record.steps, session.position, asked)
@@ -207,16 +244,19 @@ class Engine:
         code's existing session kept (a second tab, a replayed form).  A fresh code counts
         against ``client``'s (its address's) fresh codes this minute: DoorClosed over them."""
         code = code or self.panel_code(recruitment)
-        if code is None:
+        if code is None:  # a fresh code: it, its panel ids and its session made in one transaction
             if not self.store.admit_fresh_code(self.client_key(client), self.door.fresh_codes_per_minute):
                 raise DoorClosed(client)
             code = runner.new_code()
-            self.store.issue(code, recruitment)
-        if self.store.has_session(code):
+            entered = runner.Entered(*runner.start(self.store, self.study, code=code, recruitment=recruitment,
+                                                   consented=agree))
+        elif self.store.has_session(code):
             return code
-        entered = runner.enter(self.store, self.study, code, consented=agree)
+        else:
+            entered = runner.enter(self.store, self.study, code, consented=agree)
         self._claimed.add(entered.record.id)
         if agree:
+            self._keep(code, entered.record, entered.session)  # the next page reads only its state
             self._seen(code)
             log.info("join %s", code)
         else:
@@ -244,18 +284,33 @@ class Engine:
         ``position`` ``seconds`` after it was first sent (``browser_ms``: the browser's own time,
         None without JavaScript): "recorded", "timed out",
         "stale" (that page is no longer the current one: not recorded) or the session's end."""
-        here = self.stand(code, position)
+        kept = self._kept.get(code)
+        if kept is not None:  # first as kept, without reading: the write checks that nothing changed
+            here = self._at(code, kept.record, kept.session(self.study), position)
+            outcome = self._give(here, position, item_id, choice, seconds, timed_out, browser_ms,
+                                 answers=len(kept.answered))
+            if outcome is not None:
+                return outcome
+        here = self.stand(code, position)  # not kept, or changed meanwhile: as the store has it now
         if here.status != "running":
             return here.status
-        session = here.session
+        return self._give(here, position, item_id, choice, seconds, timed_out, browser_ms)
+
+    def _give(self, here: Standing, position: int, item_id: str, choice: int | None, seconds: float,
+              timed_out: bool, browser_ms: float | None, *, answers: int | None = None) -> str | None:
+        """:meth:`give` at ``here``; ``answers``: only while the session has that many answers and
+        is running, this server's (None: it has not, nothing recorded)."""
+        session, code = here.session, here.code
         if session.position != position or session.item is None or session.item.id != item_id:
-            return "stale"
+            return "stale" if answers is None else None
         try:
             value = None if timed_out else answer_value(session.item, session.current, choice)
             answer = runner.give(self.store, here.record, session, value, seconds=seconds, timed_out=timed_out,
-                                 browser_ms=browser_ms)
+                                 browser_ms=browser_ms, answers=answers)
         except AlreadyAnswered:
             return "stale"  # a replayed form, or another tab a moment sooner
+        if answer is None:
+            return None
         if session.state in runner.ENDED:
             runner.finish_if_done(self.store, here.record, session)
             self._forget(code)
