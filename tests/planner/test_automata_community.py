@@ -151,12 +151,14 @@ def test_single_counters_grow_as_mona_counts_them():
 @pytest.mark.slow  # 25 s here: make test-slow
 def test_the_15_bit_counter_within_the_limit():
     """Past 12 bits (issue 25: untested before): the community's 15-bit counter, which MONA cannot
-    build in 8 GB, sized within 60 s at 3 * 2^15 as MONA's law for 1-9 bits says."""
+    build in 8 GB, sized at 3 * 2^15 as MONA's law for 1-9 bits says.  It takes 18-25 s on a
+    quiet machine (`hltl bench automata --files`); the limit here only guards against a hang, so
+    a loaded CI worker does not fail it."""
     from hltl.grammar.budget import Budget
     from hltl.planner.automata.conjunction import minimal_size
 
     formula = parse_formula(single_counter(15), syntax="spot")
-    assert minimal_size(formula, Budget(seconds=60)).complete == 3 * 2 ** 15
+    assert minimal_size(formula, Budget(seconds=240)).complete == 3 * 2 ** 15
 
 
 # --- two files per family at the 60 s limit ---------------------------------------------------
