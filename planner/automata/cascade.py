@@ -38,6 +38,7 @@ from hltl.planner.automata.construction import PRODUCT, Construction
 from hltl.planner.automata.dfa import DFA
 from hltl.planner.automata.minimise import minimise
 from hltl.planner.automata.mtbdd import Manager
+from hltl.planner.automata.relevance import Relevance, relevance
 from hltl.planner.automata.raw import SINK, Numbering, Raw
 
 __all__ = ["Hierarchy", "HierarchyDFA", "hierarchy_dfa"]
@@ -132,54 +133,86 @@ def _manager_of(hierarchy: Hierarchy) -> Manager:
     return next(iter(managers.values()))
 
 
+# What follows a spec's completion, as the spec above it sees it (``relevance``):
+RESTARTS = "restarts"  # it starts afresh and is read again
+STOPS = "stops"  # nothing reads it any more: it may as well never complete again (SINK)
+STAYS = "stays"  # the root: the hierarchy is satisfied, whatever follows (DONE, accepting)
+
+
 def _explore(hierarchy: Hierarchy, work: Construction) -> Raw:
-    """The root's machine, built bottom-up: each subtree minimised before its parent reads it."""
+    """The root's machine, built bottom-up: each subtree minimised before its parent reads it,
+    each built for what its parent reads of it (``_contexts``)."""
+    after, reads = _contexts(hierarchy)
     machines: dict[str, Raw] = {}
     for name in hierarchy.order:
         kids = hierarchy.children.get(name, ())
         dfa = hierarchy.dfas[name]
         if not kids:
-            machines[name] = minimise(_leaf_machine(dfa), work)
+            machine = _leaf_machine(dfa, after[name], work)
         else:
             parts = [machines.pop(kid) for kid in kids]
-            machine = _node_machine(kids, parts, dfa, name == hierarchy.root, work.step(PRODUCT))
-            machines[name] = machine if name == hierarchy.root else minimise(machine, work)
-    if hierarchy.root not in hierarchy.children or not hierarchy.children[hierarchy.root]:
-        return _accept_once(machines[hierarchy.root], work.diagrams)  # a one-spec file
+            machine = _node_machine(kids, parts, dfa, after[name], reads[name], work.step(PRODUCT))
+        machines[name] = machine if name == hierarchy.root else minimise(machine, work)
     return machines[hierarchy.root]
 
 
-def _leaf_machine(dfa: DFA) -> Raw:
-    """A spec as a Moore machine: a state is accepting when the spec completes on entering it,
-    and from there on it reads as its initial state (the segment starts afresh)."""
+def _contexts(hierarchy: Hierarchy) -> tuple[dict[str, str], dict[str, Relevance]]:
+    """Top-down: what follows each spec's completion (RESTARTS, STOPS, STAYS for the root),
+    and what each parent reads of its children."""
+    after = {hierarchy.root: STAYS}
+    reads: dict[str, Relevance] = {}
+    for name in reversed(hierarchy.order):  # every parent before its children
+        kids = hierarchy.children.get(name, ())
+        if kids:
+            reads[name] = found = relevance(hierarchy.dfas[name], kids, after[name] == RESTARTS)
+            after.update((kid, STOPS if kid in found.once else RESTARTS) for kid in kids)
+    return after, reads
+
+
+def _leaf_machine(dfa: DFA, after: str, work: Construction) -> Raw:
+    """A spec as a Moore machine: a state is accepting when the spec completes on entering it;
+    from there on it reads as its initial state (the segment starts afresh), or as ``after`` says."""
     if dfa.initial == SINK:
         return Raw([], [], SINK)
     restart = dfa.diagram(dfa.initial)
     trans = [restart if q in dfa.accepting else dfa.diagram(q) for q in range(dfa.num_states)]
-    return Raw(trans, [q in dfa.accepting for q in range(dfa.num_states)], dfa.initial)
+    machine = Raw(trans, [q in dfa.accepting for q in range(dfa.num_states)], dfa.initial)
+    return machine if after == RESTARTS else _completing(machine, after, work)
 
 
-def _accept_once(machine: Raw, diagrams: Manager) -> Raw:
-    """From a Moore machine, the DFA of "it completed at some instant": completing leads to DONE."""
-    if machine.initial == SINK:
-        return machine
-    done = machine.size
+def _completing(machine: Raw, after: str, work: Construction) -> Raw:
+    """``machine`` with every completion leading to one state, DONE, and then ``after``: DONE
+    for good (STAYS) or nothing (STOPS).  The initial state is no completion, even when it is
+    accepting (the empty segment)."""
+    diagrams = work.diagrams
+    numbering = Numbering(machine.initial, work.step(PRODUCT))
+    later = lambda s: SINK if s == SINK else numbering(DONE if machine.accepting[s] else s)  # noqa: E731
     memo: dict = {}
-    later = lambda s: done if s != SINK and machine.accepting[s] else s  # noqa: E731
-    trans = [diagrams.map_leaves(d, later, memo) for d in machine.trans] + [diagrams.leaf(done)]
-    return Raw(trans, [False] * machine.size + [True], machine.initial)
+    trans: list[int] = []
+    states = numbering.keys
+    while len(trans) < len(states):
+        state = states[len(trans)]
+        if state == DONE:
+            trans.append(diagrams.leaf(numbering(DONE) if after == STAYS else SINK))
+        else:
+            trans.append(diagrams.map_leaves(machine.trans[state], later, memo))
+    return Raw(trans, [key == DONE for key in states])
 
 
-def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, root: bool, work: Construction) -> Raw:
+def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, after: str, reads: Relevance,
+                  work: Construction) -> Raw:
     """A parent over its children's machines: its letter at an instant is the set of children
-    completing then.  As a Moore machine (``root`` False), or for the root the DFA that accepts
-    once the parent has completed (``DONE``, absorbing)."""
-    initial = tuple(part.initial for part in parts) + (dfa.initial,)
+    completing then.  As a Moore machine that restarts (``after`` RESTARTS), or one whose
+    completions lead to DONE and then ``after``.  A child the parent no longer reads is
+    forgotten (SINK in the state: ``reads``)."""
     if dfa.initial == SINK:
         return Raw([], [], SINK)
+    keep = reads.keeps(dfa.initial, kids)
+    initial = tuple(part.initial if k else SINK for part, k in zip(parts, keep)) + (dfa.initial,)
     diagrams = work.diagrams
     numbering = Numbering(initial, work)
     sink = diagrams.leaf(SINK)
+    keeps = [reads.keeps(q, kids) for q in range(dfa.num_states)]
     successors: dict[int, _Successor] = {}  # per parent state: children's successors -> state
     fold_memo: dict = {}
     trans: list[int] = []
@@ -187,17 +220,17 @@ def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, root: boo
     while len(trans) < len(states):
         state = states[len(trans)]
         if state == DONE:
-            trans.append(diagrams.leaf(numbering(DONE)))
+            trans.append(diagrams.leaf(numbering(DONE)) if after == STAYS else sink)
             continue
         q = state[-1]
         successor = successors.get(q)
         if successor is None:
-            successor = successors[q] = _Successor(kids, parts, dfa, q, root, numbering, diagrams)
+            successor = successors[q] = _Successor(kids, parts, dfa, q, after, keeps, numbering, diagrams)
         trans.append(successor.diagram(tuple(sink if c == SINK else part.trans[c]
                                              for part, c in zip(parts, state)), fold_memo))
-    if root:
-        return Raw(trans, [key == DONE for key in states])
-    return Raw(trans, [dfa.accepting.__contains__(key[-1]) for key in states])
+    if after == RESTARTS:
+        return Raw(trans, [dfa.accepting.__contains__(key[-1]) for key in states])
+    return Raw(trans, [key == DONE for key in states])
 
 
 def _append(values: tuple, value: int) -> tuple:
@@ -207,12 +240,15 @@ def _append(values: tuple, value: int) -> tuple:
 class _Successor:
     """For one parent state, from the children's successors to the next state's number."""
 
-    __slots__ = ("kids", "parts", "dfa", "state", "root", "numbering", "diagrams", "memo")
+    __slots__ = ("kids", "parts", "dfa", "state", "completes", "keep", "numbering", "diagrams", "memo")
 
-    def __init__(self, kids, parts, dfa: DFA, q: int, root: bool, numbering: Numbering, diagrams: Manager):
-        self.kids, self.parts, self.dfa, self.root, self.numbering = kids, parts, dfa, root, numbering
+    def __init__(self, kids, parts, dfa: DFA, q: int, after: str, keeps: Sequence[tuple[bool, ...]],
+                 numbering: Numbering, diagrams: Manager):
+        self.kids, self.parts, self.dfa, self.numbering = kids, parts, dfa, numbering
         self.diagrams = diagrams
         self.state = dfa.initial if q in dfa.accepting else q  # completed: it starts afresh
+        self.completes = after != RESTARTS  # a completion leads to DONE
+        self.keep = keeps  # per parent state: which children it may still read
         self.memo: dict[int, int] = {}
 
     def diagram(self, nodes: tuple[int, ...], fold_memo: dict) -> int:
@@ -230,9 +266,10 @@ class _Successor:
         q = self.dfa.step(self.state, letter)
         if q == SINK:
             return SINK
-        if self.root and q in self.dfa.accepting:
+        if self.completes and q in self.dfa.accepting:
             return self.numbering(DONE)
-        return self.numbering(children + (q,))
+        kept = tuple(s if k else SINK for s, k in zip(children, self.keep[q]))
+        return self.numbering(kept + (q,))
 
 
 def spec_hierarchy(order: Sequence[str], children: Mapping[str, Sequence[str]],
