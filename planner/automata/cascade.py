@@ -207,7 +207,7 @@ def _node_machine(kids: Sequence[str], parts: Sequence[Raw], dfa: DFA, after: st
     forgotten (SINK in the state: ``reads``)."""
     if dfa.initial == SINK:
         return Raw([], [], SINK)
-    keep = reads.keeps(dfa.initial, kids)
+    keep = reads.keeps(None, kids)
     initial = tuple(part.initial if k else SINK for part, k in zip(parts, keep)) + (dfa.initial,)
     diagrams = work.diagrams
     numbering = Numbering(initial, work)

@@ -31,20 +31,24 @@ __all__ = ["Relevance", "relevance"]
 class Relevance:
     """Per state of a parent's DFA, the children it may still read; those it reads once."""
 
-    reads: tuple[frozenset[str], ...]  # from a state on (the letter read there included)
+    reads: tuple[frozenset[str], ...]  # once a transition entered the state (letter read there on)
+    start: frozenset[str]  # before the first letter (the initial state, no completion yet)
     once: frozenset[str]  # read only until they first complete
 
-    def keeps(self, state: int, kids: Sequence[str]) -> tuple[bool, ...]:
-        """Per child, whether the parent in ``state`` may still read it."""
-        return tuple(kid in self.reads[state] for kid in kids)
+    def keeps(self, state: int | None, kids: Sequence[str]) -> tuple[bool, ...]:
+        """Per child, whether the parent, having entered ``state`` (None: at the start), may
+        still read it."""
+        reads = self.start if state is None else self.reads[state]
+        return tuple(kid in reads for kid in kids)
 
 
 def relevance(dfa: DFA, kids: Sequence[str], restarts: bool) -> Relevance:
     """What ``dfa`` (a parent's, over its children's names) reads of ``kids``.
 
-    ``restarts``: the parent starts afresh after it completes and is read again (an
-    accepting state then reads as the initial state); otherwise nothing is read after it
-    completes.
+    Entering an accepting state is a completion: with ``restarts`` the parent starts
+    afresh and is read again (the state reads as the initial state), otherwise nothing is
+    read after it.  The start is no completion, even when the initial state accepts (the
+    empty segment satisfies the parent: ``G !x``).
 
     >>> from hltl.grammar.parser import parse_formula
     >>> from hltl.planner.automata import ltlf_to_dfa
@@ -57,22 +61,23 @@ def relevance(dfa: DFA, kids: Sequence[str], restarts: bool) -> Relevance:
     d = dfa.diagrams
     n = dfa.num_states
     if dfa.initial == SINK:
-        return Relevance((), frozenset())
-    diagram = [_read_at(dfa, q, restarts) for q in range(n)]
+        return Relevance((), frozenset(), frozenset(kids))
+    # the points a letter is read at: each state as entered, and the start (number n)
+    diagram = [_read_at(dfa, q, restarts) for q in range(n)] + [dfa.diagram(dfa.initial)]
     tests = [frozenset() if root is None else _atoms(d, root) for root in diagram]
     succ = [() if root is None else tuple(s for s in _values(d, root, None) if s != SINK) for root in diagram]
     reads = list(tests)
     changed = True
     while changed:  # a parent's DFA has a few states: a plain fixpoint
         changed = False
-        for q in range(n):
+        for q in range(n + 1):
             grown = reads[q].union(*(reads[s] for s in succ[q]))
             if grown != reads[q]:
                 reads[q], changed = grown, True
     once = frozenset(kid for kid in kids
-                     if all(kid not in reads[s] for q in range(n) if diagram[q] is not None
-                            for s in _values(d, diagram[q], kid) if s != SINK))
-    return Relevance(tuple(reads), once)
+                     if all(kid not in reads[s] for root in diagram if root is not None
+                            for s in _values(d, root, kid) if s != SINK))
+    return Relevance(tuple(reads[:n]), reads[n], once)
 
 
 def _read_at(dfa: DFA, q: int, restarts: bool) -> int | None:

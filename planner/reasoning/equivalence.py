@@ -6,7 +6,8 @@ non-empty trace (over all letters, or the world's).  Decided on their minimal DF
 spec's is its hierarchy's cascade): the product with one part negated has an
 accepted trace exactly when one formula accepts what the other rejects, so the shortest of
 the traces of ``A and not B`` and ``not A and B`` is the shortest witness, and the formula
-that accepts it is named.  Two conjunctions of the same conjuncts (in any order, repeated or
+that accepts it is named (once the first is found, the second product is searched no deeper
+than its length: an exhaustive search of a big product that holds no shorter one is spared).  Two conjunctions of the same conjuncts (in any order, repeated or
 not) are equivalent without any automaton: that decides flat specs whose automata are out
 of reach.  When the automata are out of reach otherwise, a witness is still searched over
 the conjuncts' small automata (``A`` and the negation of one conjunct of ``B``, and the other
@@ -73,7 +74,9 @@ def equivalence(first: Operand, second: Operand, *, world: World | None = None,
     try:
         a, b = first.dfa(budget), second.dfa(budget)
         only_first = shortest_trace([Part(a), Part(b, negated=True)], letters, budget)
-        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, budget)
+        # no longer than the first's: the shorter of the two is the witness
+        only_second = shortest_trace([Part(a, negated=True), Part(b)], letters, budget,
+                                     longest=None if only_first is None else len(only_first))
     except Stopped as stop:
         limit = limit_met(stop, budget)
         found = _greedy_witness(first.formula, second.formula, letters, budget.again()) if formulas else None

@@ -150,12 +150,15 @@ class _Node:
         return tuple(reversed(letters))
 
 
-def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: Budget) -> Trace | None:
+def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: Budget,
+                   longest: int | None = None) -> Trace | None:
     """The shortest non-empty trace all ``parts`` accept, least letter by letter among those.
 
     ``letters`` None: any set of the parts' atoms; else exactly these, in ``letter_key``
     order.  Breadth first with each layer in the order of its traces, so the first accepting
     state met ends the least trace; the initial state is not one (traces are non-empty).
+    ``longest``: None as well when there is none of at most that length (a caller that has
+    a witness of that length already need not search the whole product for a shorter one).
 
     >>> from hltl.grammar.parser import parse_formula
     >>> from hltl.planner.automata import ltlf_to_dfa
@@ -165,10 +168,13 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, bu
     [[], ['a']]
     >>> shortest_trace([Part(a), Part(a, negated=True)], None, Budget()) is None
     True
+    >>> shortest_trace([Part(a), Part(b)], None, Budget(), longest=1) is None
+    True
     """
     space = _Space(parts, letters)
-    layer, seen = [_Node(space.initial, None, None)], set()
-    while layer:
+    layer, seen, length = [_Node(space.initial, None, None)], set(), 0
+    while layer and (longest is None or length < longest):
+        length += 1  # of the traces of the next layer
         following = []
         for node in layer:
             for child in _unseen_children(space, node, seen, budget):

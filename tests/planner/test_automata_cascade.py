@@ -91,11 +91,11 @@ def test_cascade_accepts_what_eval_satisfies(path):
     _fixed_seed_run(path, 40)
 
 
-# The combined hierarchies 1∧3, 2∧3, 1∧2∧3, (1∨2)∧3 and 1∨2∨3 are left out: their cascades are
-# not built within minutes here (the compositional, symbolic construction of the automata's
-# scale work is what they need); the flat files and 1∧2 build in seconds.
+# The combined hierarchies 1∧2∧3, (1∨2)∧3 and 1∨2∨3 are left out: their cascades meet the
+# memory guard (a root over three scenarios); the flat files, 1∧2, 1∧3 and 2∧3 build in seconds.
 BUILT_IN_TIME = sorted(path for path in set(SPECS) - set(FAST)
-                       if path.stem in {"flat12", "flat123", "flat13", "flat23", "scenario12"})
+                       if path.stem in {"flat12", "flat123", "flat13", "flat23", "scenario12", "scenario13",
+                                        "scenario23"})
 
 
 @pytest.mark.slow

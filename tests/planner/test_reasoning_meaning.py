@@ -32,9 +32,10 @@ PAIRS = [
     ("example1", "example1_standard", False, False),
     ("example1_fine", "example1_standard", False, False),
 ]
-# 1∧3 and 2∧3 are left out: their hierarchies' automata are not built within 120 s here (the
-# compositional, symbolic construction the automata's scale work brings is what they need).
-BIG_PAIRS = [("scenario12", "flat12")]
+# The combined scenarios: seconds each (1∧3 and 2∧3 took a minute before their cascades read
+# each child only as long as its parent reads it, planner/automata/relevance.py).
+BIG_PAIRS = [("scenario12", "flat12", False, True), ("scenario13", "flat13", False, True),
+             ("scenario23", "flat23", False, True)]
 BUDGET = Budget(seconds=120, max_states=2_000_000)
 
 
@@ -66,9 +67,10 @@ def test_bundled_pairs_under_alg1_and_by_their_flattenings(a, b, alg1, flat):
 
 @pytest.mark.slow
 @pytest.mark.xdist_group("big-automata")  # gigabytes each: one at a time (make test-slow)
-@pytest.mark.parametrize("a, b", BIG_PAIRS)
-def test_big_bundled_pairs_are_decided_and_witnesses_check(a, b):
-    assert _checked_verdict(a, b) is not None
+@pytest.mark.parametrize("a, b, alg1, flat", BIG_PAIRS, ids=lambda x: str(x))
+def test_big_bundled_pairs_are_decided_and_witnesses_check(a, b, alg1, flat):
+    assert _checked_verdict(a, b) is alg1
+    assert _checked_verdict(a, b, flattened=True) is flat
 
 
 def test_a_one_spec_file_is_satisfied_once_some_prefix_satisfies_it():
