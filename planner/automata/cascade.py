@@ -142,7 +142,7 @@ STAYS = "stays"  # the root: the hierarchy is satisfied, whatever follows (DONE,
 def _explore(hierarchy: Hierarchy, work: Construction) -> Raw:
     """The root's machine, built bottom-up: each subtree minimised before its parent reads it,
     each built for what its parent reads of it (``_contexts``)."""
-    after, reads = _contexts(hierarchy)
+    after, reads = _contexts(hierarchy, work.poll)
     machines: dict[str, Raw] = {}
     for name in hierarchy.order:
         kids = hierarchy.children.get(name, ())
@@ -156,7 +156,7 @@ def _explore(hierarchy: Hierarchy, work: Construction) -> Raw:
     return machines[hierarchy.root]
 
 
-def _contexts(hierarchy: Hierarchy) -> tuple[dict[str, str], dict[str, Relevance]]:
+def _contexts(hierarchy: Hierarchy, tick) -> tuple[dict[str, str], dict[str, Relevance]]:
     """Top-down: what follows each spec's completion (RESTARTS, STOPS, STAYS for the root),
     and what each parent reads of its children."""
     after = {hierarchy.root: STAYS}
@@ -164,7 +164,7 @@ def _contexts(hierarchy: Hierarchy) -> tuple[dict[str, str], dict[str, Relevance
     for name in reversed(hierarchy.order):  # every parent before its children
         kids = hierarchy.children.get(name, ())
         if kids:
-            reads[name] = found = relevance(hierarchy.dfas[name], kids, after[name] == RESTARTS)
+            reads[name] = found = relevance(hierarchy.dfas[name], kids, after[name] == RESTARTS, tick)
             after.update((kid, STOPS if kid in found.once else RESTARTS) for kid in kids)
     return after, reads
 

@@ -18,7 +18,7 @@ and a child read once are not.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from hltl.planner.automata.dfa import DFA
@@ -42,13 +42,14 @@ class Relevance:
         return tuple(kid in reads for kid in kids)
 
 
-def relevance(dfa: DFA, kids: Sequence[str], restarts: bool) -> Relevance:
+def relevance(dfa: DFA, kids: Sequence[str], restarts: bool, tick: Callable[[], None] | None = None) -> Relevance:
     """What ``dfa`` (a parent's, over its children's names) reads of ``kids``.
 
     Entering an accepting state is a completion: with ``restarts`` the parent starts
     afresh and is read again (the state reads as the initial state), otherwise nothing is
     read after it.  The start is no completion, even when the initial state accepts (the
-    empty segment satisfies the parent: ``G !x``).
+    empty segment satisfies the parent: ``G !x``).  ``tick`` is called every round of the
+    fixpoint (a construction's poll: it raises at the budget's limits).
 
     >>> from hltl.grammar.parser import parse_formula
     >>> from hltl.planner.automata import ltlf_to_dfa
@@ -69,6 +70,8 @@ def relevance(dfa: DFA, kids: Sequence[str], restarts: bool) -> Relevance:
     reads = list(tests)
     changed = True
     while changed:  # a parent's DFA has a few states: a plain fixpoint
+        if tick is not None:
+            tick()
         changed = False
         for q in range(n + 1):
             grown = reads[q].union(*(reads[s] for s in succ[q]))

@@ -17,9 +17,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hltl.grammar import load_spec
-from hltl.grammar.budget import Budget
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.parser import parse_formula
-from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.automata import clear_cache, ltlf_to_dfa
 from hltl.planner.automata.cascade import Hierarchy as Shape
 from hltl.planner.automata.cascade import hierarchy_dfa
 from hltl.planner.reasoning.meaning import Hierarchy, spec_satisfied
@@ -148,3 +148,17 @@ def test_an_unsatisfiable_root_has_the_empty_language():
     dfas = {"a": ltlf_to_dfa(parse_formula("F x")), "r": ltlf_to_dfa(parse_formula("F a & G !a"))}
     dfa = hierarchy_dfa(Shape(("a", "r"), {"r": ("a",)}, dfas))
     assert dfa.num_states == 0 and not dfa.accepts([{"x"}])
+
+
+def test_the_cascade_stops_at_the_budget_and_keeps_nothing_of_a_stopped_build():
+    """Every step of the cascade (what parents read, the products, the minimisations) answers
+    to the one budget; a build stopped at a limit leaves nothing behind it in the cache."""
+    spec = _spec(next(p for p in SPECS if p.stem == "scenario3"))
+    clear_cache()
+    with pytest.raises(Stopped) as stop:
+        Hierarchy(spec).dfa(Budget(max_states=50))
+    assert stop.value.reason == "states"
+    with pytest.raises(Stopped) as stop:
+        Hierarchy(spec).dfa(Budget(cancel=lambda: True))
+    assert stop.value.reason == "cancelled"
+    assert Hierarchy(spec).dfa(Budget()).num_states == 200
