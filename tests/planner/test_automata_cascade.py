@@ -17,9 +17,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hltl.grammar import load_spec
-from hltl.grammar.budget import Budget
+from hltl.grammar.budget import Budget, Stopped
 from hltl.grammar.parser import parse_formula
-from hltl.planner.automata import ltlf_to_dfa
+from hltl.planner.automata import clear_cache, ltlf_to_dfa
 from hltl.planner.automata.cascade import Hierarchy as Shape
 from hltl.planner.automata.cascade import hierarchy_dfa
 from hltl.planner.reasoning.meaning import Hierarchy, spec_satisfied
@@ -91,11 +91,11 @@ def test_cascade_accepts_what_eval_satisfies(path):
     _fixed_seed_run(path, 40)
 
 
-# The combined hierarchies 1∧3, 2∧3, 1∧2∧3, (1∨2)∧3 and 1∨2∨3 are left out: their cascades are
-# not built within minutes here (the compositional, symbolic construction of the automata's
-# scale work is what they need); the flat files and 1∧2 build in seconds.
+# The combined hierarchies 1∧2∧3, (1∨2)∧3 and 1∨2∨3 are left out: their cascades meet the
+# memory guard (a root over three scenarios); the flat files, 1∧2, 1∧3 and 2∧3 build in seconds.
 BUILT_IN_TIME = sorted(path for path in set(SPECS) - set(FAST)
-                       if path.stem in {"flat12", "flat123", "flat13", "flat23", "scenario12"})
+                       if path.stem in {"flat12", "flat123", "flat13", "flat23", "scenario12", "scenario13",
+                                        "scenario23"})
 
 
 @pytest.mark.slow
@@ -148,3 +148,17 @@ def test_an_unsatisfiable_root_has_the_empty_language():
     dfas = {"a": ltlf_to_dfa(parse_formula("F x")), "r": ltlf_to_dfa(parse_formula("F a & G !a"))}
     dfa = hierarchy_dfa(Shape(("a", "r"), {"r": ("a",)}, dfas))
     assert dfa.num_states == 0 and not dfa.accepts([{"x"}])
+
+
+def test_the_cascade_stops_at_the_budget_and_keeps_nothing_of_a_stopped_build():
+    """Every step of the cascade (what parents read, the products, the minimisations) answers
+    to the one budget; a build stopped at a limit leaves nothing behind it in the cache."""
+    spec = _spec(next(p for p in SPECS if p.stem == "scenario3"))
+    clear_cache()
+    with pytest.raises(Stopped) as stop:
+        Hierarchy(spec).dfa(Budget(max_states=50))
+    assert stop.value.reason == "states"
+    with pytest.raises(Stopped) as stop:
+        Hierarchy(spec).dfa(Budget(cancel=lambda: True))
+    assert stop.value.reason == "cancelled"
+    assert Hierarchy(spec).dfa(Budget()).num_states == 200
