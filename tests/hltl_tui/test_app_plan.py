@@ -396,6 +396,9 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant(monkeypatch):
             press_while_busy(app, "ctrl+g")
             await until(pilot, lambda: planning(app))
             press_while_busy(app, "escape")
+            # the run stays held until the app has taken the key: released first, a quick plan
+            # could finish before the key is read (it did once in CI), and nothing is cancelled
+            await until(pilot, lambda: status(app).startswith("cancelling"))
         await until(pilot, lambda: cancelled(seen))
         await pilot.pause()
         found["same"] = before == [text(screen.query_one(f"#plan-{part}"))
