@@ -45,10 +45,9 @@ on every keystroke.  A check that met its limit is not tried again under the sam
 
 from __future__ import annotations
 
-import threading
-from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 from hltl.grammar import formula as f
 from hltl.grammar.budget import Budget, Stopped
@@ -90,7 +89,7 @@ def lint(spec: Spec, *, world: World | None = None, budget: Budget = LINT_BUDGET
     found: list[Diagnostic] = []
     for name in spec.names:
         checks = _SpecLint(spec, name, world if spec.is_leaf(name) else None, budget)
-        found.extend(sorted((_placed(spec, name, finding, lines) for finding in _REMEMBERED.run(checks)),
+        found.extend(sorted((_placed(spec, name, finding, lines) for finding in _remembered(checks)),
                             key=lambda w: (w.line, w.column)))
     return tuple(found)
 
@@ -113,27 +112,11 @@ def _placed(spec: Spec, name: str, finding: _Finding, lines: list[str]) -> Diagn
                       severity="warning", spec=name, kind=finding.kind)
 
 
-class _Remembered:
-    """The findings of the last specs linted, newest kept."""
-
-    def __init__(self, size: int = 4096):
-        self.size, self.found, self.lock = size, OrderedDict(), threading.Lock()
-
-    def run(self, checks: "_SpecLint") -> tuple[_Finding, ...]:
-        key = checks.key
-        with self.lock:
-            if key in self.found:
-                self.found.move_to_end(key)
-                return self.found[key]
-        findings = checks.run()  # Stopped by the cancel hook goes through: nothing remembered
-        with self.lock:
-            self.found[key] = findings
-            if len(self.found) > self.size:
-                self.found.popitem(last=False)
-        return findings
-
-
-_REMEMBERED = _Remembered()
+@lru_cache(maxsize=4096)
+def _remembered(checks: "_SpecLint") -> tuple[_Finding, ...]:
+    """The findings of ``checks``, or of earlier checks with the same key (``_SpecLint`` is
+    equal by it); ``Stopped`` by the cancel hook goes through, and is not remembered."""
+    return checks.run()
 
 
 class _Skip(Exception):
@@ -155,6 +138,12 @@ class _SpecLint:
         """Everything the findings depend on."""
         return (self.name, self.spec.is_leaf(self.name), self.alone, self.formula, self.written, self.conjuncts,
                 self.world, self.budget.seconds, self.budget.max_states)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, _SpecLint) and self.key == other.key
+
+    def __hash__(self) -> int:
+        return hash(self.key)
 
     def run(self) -> tuple[_Finding, ...]:
         try:
