@@ -41,8 +41,8 @@ def test_the_heuristics_table_measures_each_setting_and_sets_the_papers_means_be
 def _starts(name: str, robots: int, seed: int):
     return load_scenario(bundled_scenarios()[name]).world.sample_starts(robots, seed)
 
-@pytest.mark.slow  # the paper's table measured again: tens of plans
 
+@pytest.mark.slow  # the paper's table measured again: tens of plans
 def test_the_heuristics_table_optimum_is_the_one_worked_out_by_hand():
     """Scenarios 1 and 2 with 2 robots: 'c optimum' equals the optimum computed from the formulas
     with grid distances alone (tests/planner/office_by_hand.py), no plan is cheaper, and the
@@ -54,9 +54,13 @@ def test_the_heuristics_table_optimum_is_the_one_worked_out_by_hand():
         assert _column(table, label, "c optimum").ours == sum(optima) / 2
         for h in pt.HEURISTIC_RUNS:
             cost = _column(table, label, f"c {h}")
-            assert cost.ours is None or cost.ours >= sum(optima) / 2
+            if cost.note == "":  # both seeds planned: the mean of two costs, each at least its optimum
+                assert cost.ours >= sum(optima) / 2
+            elif cost.ours is not None:  # a seed ran out of time: the mean is over the seeds that finished
+                assert cost.ours >= min(optima)
     gap_note = next(note for note in table.notes if note.startswith("Mean gap"))
     assert "all +" in gap_note and "(4 runs)" in gap_note
+    assert " -" not in gap_note  # no plan cheaper than its seed's optimum
 
 
 def test_the_comparison_table_costs_scenario1_at_its_hand_worked_optimum():

@@ -76,6 +76,18 @@ def test_a_robot_that_must_wait_in_a_mode_pays_for_what_it_does_meanwhile(heuris
     assert data["search"]["optimal"] is (heuristics != "all")
 
 
+_TIMED_PLAN = """
+import sys, time
+from hltl.planner import PlanOptions, bundled_scenarios, load_scenario, make_problem, parse_heuristics, plan
+name, robots, heuristics, budget = sys.argv[1], int(sys.argv[2]), sys.argv[3], float(sys.argv[4])
+scenario = load_scenario(bundled_scenarios()[name])
+problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=0))
+started = time.perf_counter()
+result = plan(problem, PlanOptions(heuristics=parse_heuristics(heuristics), timeout=budget))
+print(time.perf_counter() - started, result.status, result.plan is None)
+"""
+
+
 @pytest.mark.parametrize("name, robots, heuristics, budget", [
     ("flat12", 2, "none", 3.0),     # the automata take part of the budget, the search the rest
     ("scenario3", 6, "none", 1.0),  # the search alone
@@ -83,15 +95,16 @@ def test_a_robot_that_must_wait_in_a_mode_pays_for_what_it_does_meanwhile(heuris
 ])
 @pytest.mark.slow  # over 3 s: make test-slow
 def test_the_timeout_is_one_budget_for_automata_tables_and_search(name, robots, heuristics, budget):
-    from hltl.planner.automata import clear_cache
+    """Timed in a fresh interpreter, as a user's `hltl plan` is: the worker's heap, grown by the
+    tests before this one, would charge its garbage collections to the planner."""
+    import subprocess
+    import sys
 
-    clear_cache()
-    scenario = load_scenario(bundled_scenarios()[name])
-    problem = make_problem(scenario.world, scenario.spec, scenario.team(count=robots, seed=0))
-    started = time.perf_counter()
-    result = plan(problem, PlanOptions(heuristics=parse_heuristics(heuristics), timeout=budget))
-    assert time.perf_counter() - started < budget + 1
-    assert result.status == "timeout" and result.plan is None
+    done = subprocess.run([sys.executable, "-c", _TIMED_PLAN, name, str(robots), heuristics, str(budget)],
+                          capture_output=True, text=True, timeout=120, check=True)
+    seconds, status, no_plan = done.stdout.split()
+    assert float(seconds) < budget + 1
+    assert status == "timeout" and no_plan == "True"
 
 
 @pytest.mark.slow  # over 3 s: make test-slow
