@@ -19,7 +19,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from hltl.grammar import formula as f
@@ -42,26 +42,64 @@ class Part:
 
 
 class _View:
-    """A part as tables: states 0..n-1 (the sink included), acceptance, distance to it."""
+    """A part as tables: states 0..n-1 (the sink included), acceptance, and (found when first
+    asked) each state's distance to it."""
 
-    def __init__(self, accepting: list[bool], succ: list[Sequence[int]], negated: bool):
+    def __init__(self, accepting: list[bool], succ: Callable[[], Sequence[Sequence[int]]], negated: bool):
         self.accepting = [acc != negated for acc in accepting]
-        self.dist = distances_to_acceptance(self.accepting, succ)
+        self._succ, self._dist = succ, None
+
+    @property
+    def dist(self) -> list[float]:
+        if self._dist is None:
+            self._dist = distances_to_acceptance(self.accepting, self._succ())
+        return self._dist
+
+    def live(self, q: int) -> bool:
+        """Whether some continuation from ``q`` is accepted."""
+        return self.dist[q] < INF
 
 
 class _Symbolic(_View):
-    """A part over all letters: successors read off its decision diagrams."""
+    """A part over all letters: successors read off its decision diagrams.
+
+    Its DFA is trimmed, so unless negated every state but the sink is live, and the
+    distances (a pass over every diagram: a minute on a 100,000-state automaton) are found
+    only for the greedy search's guide or a negated part."""
 
     def __init__(self, part: Part):
         dfa = part.dfa
         self.sink = n = dfa.num_states
         self.initial = n if dfa.initial == SINK else dfa.initial
         self.cursors = [dfa.diagram(q) for q in range(n)] + [FIXED_SINK]
-        succ = [[n if s == SINK else s for s in dfa.targets(q)] for q in range(n)] + [[n]]
+        self.negated, self._diagrams, self._accepts_next = part.negated, dfa.diagrams, {}
+
+        def succ():
+            return [[n if s == SINK else s for s in dfa.targets(q)] for q in range(n)] + [[n]]
         super().__init__([q in dfa.accepting for q in range(n)] + [False], succ, part.negated)
 
     def state(self, value: int) -> int:
         return self.sink if value == SINK else value
+
+    def live(self, q: int) -> bool:
+        return q != self.sink if not self.negated else super().live(q)
+
+    def may_accept_next(self, q: int) -> bool:
+        """Whether some letter leads ``q`` to an accepting state: an accepting leaf below its
+        diagram (remembered per node, so the states' shared sub-diagrams are read once)."""
+        cursor = self.cursors[q]
+        return self.accepting[self.sink] if cursor == FIXED_SINK else self._accepting_below(cursor)
+
+    def _accepting_below(self, node: int) -> bool:
+        found = self._accepts_next.get(node)
+        if found is None:
+            diagrams = self._diagrams
+            if diagrams.is_leaf(node):
+                found = self.accepting[self.state(diagrams.value(node))]
+            else:
+                found = self._accepting_below(diagrams.low(node)) or self._accepting_below(diagrams.high(node))
+            self._accepts_next[node] = found
+        return found
 
 
 class _Explicit(_View):
@@ -70,7 +108,10 @@ class _Explicit(_View):
     def __init__(self, part: Part, letters: tuple[Letter, ...]):
         ldfa = part.dfa.over_letters(letters)
         self.initial, self.delta = ldfa.initial, ldfa.delta
-        super().__init__([q in ldfa.accepting for q in range(ldfa.num_states)], ldfa.delta, part.negated)
+        super().__init__([q in ldfa.accepting for q in range(ldfa.num_states)], lambda: ldfa.delta, part.negated)
+
+    def may_accept_next(self, q: int) -> bool:
+        return any(self.accepting[s] for s in self.delta[q])
 
 
 def distances_to_acceptance(accepting: list[bool], succ: list[Sequence[int]]) -> list[float]:
@@ -118,8 +159,13 @@ class _Space:
             found = self._moves[states] = tuple(
                 (letter, nxt) for letter, nxt in (self._symbolic(states) if self.letters is None
                                                    else self._explicit(states))
-                if all(v.dist[q] < INF for v, q in zip(self.views, nxt)))
+                if all(v.live(q) for v, q in zip(self.views, nxt)))
         return found
+
+    def may_accept_next(self, states: tuple) -> bool:
+        """False only if no letter leads to an accepting state: some part has no accepting
+        successor (exact for one part)."""
+        return all(v.may_accept_next(q) for v, q in zip(self.views, states))
 
     def _symbolic(self, states: tuple):
         cursors = tuple(v.cursors[q] for v, q in zip(self.views, states))
@@ -175,6 +221,9 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, bu
     layer, seen, length = [_Node(space.initial, None, None)], set(), 0
     while layer and (longest is None or length < longest):
         length += 1  # of the traces of the next layer
+        found = _first_accepted_child(space, layer, budget)
+        if found is not None:
+            return found.trace()
         following = []
         for node in layer:
             for child in _unseen_children(space, node, seen, budget):
@@ -211,6 +260,21 @@ def _greedy(parts: Sequence[Part], letters: tuple[Letter, ...] | None, budget: B
             if space.accepting(child.states):
                 return child.trace()
             heapq.heappush(heap, (space.distance(child.states), next(order), child))
+    return None
+
+
+def _first_accepted_child(space: _Space, layer: list[_Node], budget: Budget) -> _Node | None:
+    """The least accepting child of the first node of ``layer`` that has one: the end of the
+    least trace one letter longer.  Only the nodes that may reach acceptance in one letter are
+    expanded, so a layer of thousands of states whose last letter is near costs a look at each
+    node's leaves, not all their moves.  (An accepting state is never met before the search
+    ends, so whether it was seen does not matter.)"""
+    for node in layer:
+        budget.check(PHASE)
+        if space.may_accept_next(node.states):
+            for letter, states in space.moves(node.states):
+                if space.accepting(states):
+                    return _Node(states, letter, node)
     return None
 
 
