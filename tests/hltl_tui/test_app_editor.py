@@ -14,7 +14,10 @@ from hltl.tui.app import Launch, make_app
 from tests.conftest import ROOT
 
 SCENARIO1 = ROOT / "samples" / "specs" / "scenario1.hltl"
-WAIT_STEPS = 200  # x 0.05 s: ten seconds at most, far above what a check takes
+WAIT_STEPS = 200  # x 0.05 s: ten seconds at most, far above what a check of a small spec takes
+# The three-scenario specs' check takes about 8 s on a quiet machine (the flat automaton's 3 s
+# limit among them), and twice that beside another busy test worker.
+BIG_SPEC_SECONDS = 60.0
 
 
 def drive(launch: Launch, steps, size=(150, 45)):
@@ -46,16 +49,16 @@ def problems(app) -> str:
     return app.screen.query_one("#problems").text
 
 
-async def until(pilot, condition, what: str) -> None:
-    for _ in range(WAIT_STEPS):
+async def until(pilot, condition, what: str, seconds: float = WAIT_STEPS * 0.05) -> None:
+    for _ in range(round(seconds / 0.05)):
         if condition():
             return
         await pilot.pause(0.05)
     raise AssertionError(f"timed out waiting for {what}")
 
 
-async def settled(app, pilot) -> None:
-    await until(pilot, lambda: "up to date" in status(app) or "problem" in status(app), "live checking")
+async def settled(app, pilot, seconds: float = WAIT_STEPS * 0.05) -> None:
+    await until(pilot, lambda: "up to date" in status(app) or "problem" in status(app), "live checking", seconds)
 
 
 async def show_broken(app, pilot, text: str) -> None:

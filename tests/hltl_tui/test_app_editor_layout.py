@@ -14,7 +14,7 @@ from hltl.tui import live
 from hltl.tui.app import Launch
 from tests.conftest import ROOT
 from tests.hltl_tui.snapshots import SIZES, assert_snapshot, masked_durations, screen_text
-from tests.hltl_tui.test_app_editor import drive, settled, status, until
+from tests.hltl_tui.test_app_editor import BIG_SPEC_SECONDS, drive, settled, status, until
 
 SCENARIO123 = ROOT / "samples" / "specs" / "scenario123.hltl"
 SIX_PROBLEMS = """\
@@ -49,7 +49,7 @@ def test_the_sizes_table_shows_every_name_and_column_whole_on_first_paint(size):
     seen = {}
 
     async def steps(app, pilot):
-        await settled(app, pilot)
+        await settled(app, pilot, BIG_SPEC_SECONDS)
         table = app.screen.query_one("#sizes")
         table.focus()  # scrolls it into view where the column is too short for every panel
         await until(pilot, lambda: app.screen.can_view_entire(table), "the table in view")
@@ -138,7 +138,7 @@ def test_the_comparison_panel_keeps_its_border_and_hint_and_can_be_maximised(siz
     seen = {}
 
     async def steps(app, pilot):
-        await settled(app, pilot)
+        await settled(app, pilot, BIG_SPEC_SECONDS)
         await pilot.pause(0.2)  # the status line just grew: let the layout follow
         panel = app.screen.query_one("#comparison")
         panel.focus()  # as Tab or Escape from the text would: the side column scrolls to it
@@ -168,7 +168,7 @@ def test_the_footer_shows_quit_help_and_the_other_screens(size):
     seen = {}
 
     async def steps(app, pilot):
-        await settled(app, pilot)
+        await settled(app, pilot, BIG_SPEC_SECONDS)
         seen["footer"] = screen_text(app).splitlines()[-1]
 
     scenario123(steps, size)
@@ -189,8 +189,9 @@ def test_editor_snapshot_of_scenario123(size, monkeypatch):
 
     async def steps(app, pilot):
         app.screen.query_one("#source").cursor_blink = False  # a blink is a timing too: always on
-        await settled(app, pilot)
-        await until(pilot, lambda: app.screen._examples_done == app.screen.generation, "the example runs")
+        await settled(app, pilot, BIG_SPEC_SECONDS)
+        await until(pilot, lambda: app.screen._examples_done == app.screen.generation, "the example runs",
+                    BIG_SPEC_SECONDS)
         await pilot.pause(0.2)
         assert_snapshot(app, f"editor-{size[0]}x{size[1]}")
 

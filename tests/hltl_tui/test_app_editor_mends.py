@@ -14,7 +14,7 @@ from hltl.tui.screens.patterns import HoleForm
 from tests.conftest import ROOT
 from tests.hltl_tui.snapshots import screen_text
 from tests.hltl_tui.test_app_authoring import checked, popup_texts, type_text
-from tests.hltl_tui.test_app_editor import drive, scenario1_copy, settled, status, until
+from tests.hltl_tui.test_app_editor import BIG_SPEC_SECONDS, drive, scenario1_copy, settled, status, until
 from tests.hltl_tui.test_app_editor_layout import region_text
 
 NARROW = (80, 24)
@@ -119,7 +119,8 @@ def test_every_label_of_the_hierarchy_shows_its_real_length_at_80x24():
     shown: dict[str, str] = {}
 
     async def steps(app, pilot):
-        await until(pilot, lambda: "ok" in status(app) or "up to date" in status(app), "the check")
+        await until(pilot, lambda: "ok" in status(app) or "up to date" in status(app), "the check",
+                    BIG_SPEC_SECONDS)
         tree = app.screen.query_one("#hierarchy")
         tree.focus()
         await until(pilot, lambda: app.screen.can_view_entire(tree), "the hierarchy in view")
