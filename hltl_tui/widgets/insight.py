@@ -101,13 +101,24 @@ class SizesTable(DataTable):
         self.add_columns("spec", "states / transitions", "time")
 
     def show(self, rows, measured) -> None:
+        cells = [(row.name, live.describe_build(measured.builds[row.name]),
+                  durations.milliseconds(measured.builds[row.name].seconds)) for row in rows]
+        cells.append(("total", live.describe_build(measured.total), durations.milliseconds(measured.seconds)))
         self.clear()
-        for row in rows:
-            build = measured.builds[row.name]
-            self.add_row(row.name, live.describe_build(build), durations.milliseconds(build.seconds), key=row.name)
-        self.add_row("total", live.describe_build(measured.total), durations.milliseconds(measured.seconds),
-                     key=TOTAL)
+        self._fit_columns(cells)
+        for values, key in zip(cells, [row.name for row in rows] + [TOTAL]):
+            self.add_row(*values, key=key)
         self.set_class(False, "-stale")
+
+    def _fit_columns(self, cells) -> None:
+        """Each column as wide as what it shows now.  DataTable's own widths only grow, and are
+        measured when the table is next idle: a screen painted before that, or after a longer
+        figure was replaced, showed columns too wide or too narrow for their text."""
+        from rich.cells import cell_len
+
+        for index, column in enumerate(self.ordered_columns):
+            column.auto_width = False
+            column.width = max([cell_len(column.label.plain)] + [cell_len(values[index]) for values in cells])
 
 
 class ComparisonPanel(Static, can_focus=True):
