@@ -94,6 +94,7 @@ class PlanScreen(StudioScreen):
         self.spec_world: str | None = None  # the editor's world for a spec without an @world line
         self._run = 0                 # the newest run; older runs' messages are stale
         self._active: PlanRequest | None = None
+        self._cancelling = False      # Escape was pressed on the active run
         self._started: float | None = None  # when the newest run started (None: not yet)
         self._diagrams = None         # the plans' own decision diagrams (a Manager), made on the first run
         self._counts = (0, 0)         # expanded, generated, from the newest progress report
@@ -189,6 +190,7 @@ class PlanScreen(StudioScreen):
             return
         self._run += 1
         self._active, self._started, self._counts = request, None, (0, 0)
+        self._cancelling = False
         self.query_one("#plan-cancel", Button).disabled = False
         if self._shown is None:
             self.query_one("#plan-title", Static).update(f"Planning {request.describe()} …")
@@ -209,7 +211,8 @@ class PlanScreen(StudioScreen):
         if self._active is None:
             return
         self.workers.cancel_group(self, "plan")
-        self._status(f"cancelling {self._active.describe()} …")
+        self._cancelling = True
+        self._show_running()
 
     def _request(self) -> PlanRequest | None:
         """The form as a request, or None after marking what is wrong."""
@@ -282,6 +285,9 @@ class PlanScreen(StudioScreen):
         if self._active is None:
             return
         run, cancels = self._active, f"{self._key('plan.cancel')} cancels"
+        if self._cancelling:  # the clock goes on, but the status keeps saying what was asked
+            self._status(f"cancelling {run.describe()} …")
+            return
         expanded, generated = self._counts
         elapsed = 0.0 if self._started is None else time.monotonic() - self._started
         self._status(f"planning {run.describe()} · {durations.seconds(elapsed, 1)} of {run.timeout:g} s · {expanded:,} "

@@ -399,6 +399,8 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant(monkeypatch):
             # the run stays held until the app has taken the key: released first, a quick plan
             # could finish before the key is read (it did once in CI), and nothing is cancelled
             await until(pilot, lambda: status(app).startswith("cancelling"))
+            await pilot.pause(0.6)  # two ticks of the running clock: they overwrote it once
+            found["still cancelling"] = status(app).startswith("cancelling")
         await until(pilot, lambda: cancelled(seen))
         await pilot.pause()
         found["same"] = before == [text(screen.query_one(f"#plan-{part}"))
@@ -409,6 +411,7 @@ def test_cancelling_keeps_the_previous_plan_at_the_same_instant(monkeypatch):
 
     run(make_app(Launch(mode="plan")), steps, seen)
     assert found["same"] and found["t"] == 2 and not found["stale"] and not found["panel"]
+    assert found["still cancelling"]
     assert found["status"].startswith("cancelled") and "the plan shown is the previous one" in found["status"]
 
 
