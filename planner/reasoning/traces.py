@@ -224,13 +224,8 @@ def shortest_trace(parts: Sequence[Part], letters: tuple[Letter, ...] | None, bu
         found = _first_accepted_child(space, layer, budget)
         if found is not None:
             return found.trace()
-        following = []
-        for node in layer:
-            for child in _unseen_children(space, node, seen, budget):
-                if space.accepting(child.states):
-                    return child.trace()
-                following.append(child)
-        layer = following
+        # no node of this layer has an accepting child (found above): go one letter deeper
+        layer = [child for node in layer for child in _unseen_children(space, node, seen, budget)]
     return None
 
 
